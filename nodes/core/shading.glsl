@@ -1,0 +1,55 @@
+// Shading helpers shared by the light and effect nodes (a prelude fragment: no metadata block).
+// They march the scene through fx_scene(), declared in the prelude.
+
+// Hard shadow (the seed's shadow ray): 1.0 when nothing lies between ro and ro + rd * tmax,
+// else 0.0. The march is bounded by `steps`; hits count when d < eps.
+float fx_shadow_hard(vec3 ro, vec3 rd, float tmax, float eps, int steps) {
+  float t = 0.0;
+  for (int i = 0; i < steps; i++) {
+    float d = fx_scene(ro + rd * t).d;
+    if (d < eps) return 0.0;
+    t += d;
+    if (t > tmax) return 1.0;
+  }
+  return 1.0;
+}
+
+// Soft shadow (Quilez, with the improved penumbra estimate): 0 in full shadow, 1 in full light;
+// larger k gives harder edges.
+float fx_shadow_soft(vec3 ro, vec3 rd, float tmax, float eps, float k, int steps) {
+  float res = 1.0;
+  float t = 0.0;
+  float ph = 1e10;
+  for (int i = 0; i < steps; i++) {
+    float h = fx_scene(ro + rd * t).d;
+    if (h < eps) return 0.0;
+    float y = h * h / (2.0 * ph);
+    float dd = sqrt(max(h * h - y * y, 0.0));
+    res = min(res, k * dd / max(t - y, 1e-6));
+    ph = h;
+    t += h;
+    if (t > tmax) break;
+  }
+  return clamp(res, 0.0, 1.0);
+}
+
+// Visibility of a light from a surface point: mode 0 none, 1 hard, 2 soft. The ray starts
+// `bias` off the surface along the normal and counts hits below a quarter of the bias.
+float fx_light_visibility(Surface s, vec3 l, float tmax, int mode, float bias, float k, int steps) {
+  if (mode == 0) return 1.0;
+  vec3 ro = s.p + s.n * bias;
+  if (mode == 1) return fx_shadow_hard(ro, l, tmax, 0.25 * bias, steps);
+  return fx_shadow_soft(ro, l, tmax, 0.25 * bias, k, steps);
+}
+
+// Phong shading of one light of colour lcol from direction l (normalised, towards the light).
+// shadow_strength: how much of the direct light a full shadow removes (the seed's
+// shadowDiffuse = 1 - shadow_strength). Returns diffuse + specular only (no ambient).
+vec3 fx_phong_term(Surface s, vec3 albedo, vec3 l, vec3 lcol, float diffuse, float specular,
+                   float shininess, float vis, float shadow_strength) {
+  float dif = clamp(dot(s.n, l) * diffuse, 0.0, 1.0);
+  vec3 h = normalize(l - s.rd);
+  float spe = specular * pow(clamp(dot(s.n, h), 0.0, 1.0), shininess) * step(0.0, dot(s.n, l));
+  float shade = mix(1.0, vis, shadow_strength);
+  return lcol * shade * (albedo * dif + vec3(spe));
+}

@@ -1,0 +1,16 @@
+/* fxnode
+{
+  "name": "intersection",
+  "category": "combine",
+  "output": "sdf",
+  "doc": "The intersection of two fields: where both are solid; the trap comes from the farther surface.",
+  "inputs": [
+    {"name": "a", "type": "sdf", "doc": "First field."},
+    {"name": "b", "type": "sdf", "doc": "Second field."}
+  ]
+}
+*/
+//--- instance
+Sdf a = @a(p);
+Sdf b = @b(p);
+return a.d > b.d ? a : b;

@@ -1,0 +1,16 @@
+/* fxnode
+{
+  "name": "union",
+  "category": "combine",
+  "output": "sdf",
+  "doc": "The union of two fields: the nearer surface, with its orbit trap.",
+  "inputs": [
+    {"name": "a", "type": "sdf"},
+    {"name": "b", "type": "sdf"}
+  ]
+}
+*/
+//--- instance
+Sdf a = @a(p);
+Sdf b = @b(p);
+return a.d < b.d ? a : b;

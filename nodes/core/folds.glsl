@@ -1,0 +1,150 @@
+// Fold-step arithmetic shared by the fold nodes, the `iterate` node and the monolithic IFS and
+// escape-time fractals (a prelude fragment: no metadata block). Sharing these functions is what
+// makes a Mandelbox composed from box_fold -> sphere_fold -> scale_offset render the same image
+// as the mandelbox node: both run exactly this arithmetic, in this order.
+
+// Orbit traps. xyz always hold min |x|, |y|, |z| over the orbit; w holds the chosen shape trap:
+// mode 0 min r^2 (the default, the seed's four channels), 1 min distance to the point shape.xyz,
+// 2 min distance to the plane dot(z, normalize(shape.xyz)) = shape.w, 3 min distance to the
+// sphere shell about shape.xyz of radius shape.w.
+vec4 fx_trap_apply(vec4 trap, vec3 z, int mode, vec4 shape) {
+  if (mode == 0) return fx_trap_update(trap, z);
+  float w;
+  if (mode == 1) w = length(z - shape.xyz);
+  else if (mode == 2) w = abs(dot(z, normalize(shape.xyz)) - shape.w);
+  else w = abs(length(z - shape.xyz) - shape.w);
+  return min(trap, vec4(abs(z), w));
+}
+
+// A fresh state at point p: z = p, the given fourth component, dr = 1, c = p.
+FoldState fx_fold_begin(vec3 p, float w) {
+  FoldState s;
+  s.z = p;
+  s.w = w;
+  s.dr = 1.0;
+  s.c = p;
+  s.trap = fx_trap_init();
+  s.i = 0;
+  return s;
+}
+
+// |z| over all four components (w is 0 for 3D chains).
+float fx_fold_radius(FoldState s) { return sqrt(dot(s.z, s.z) + s.w * s.w); }
+
+// Box fold (Mandelbox): reflect each component about +-limit when it lies beyond it.
+void fx_fold_box(inout FoldState s, float limit) { s.z = clamp(s.z, -limit, limit) * 2.0 - s.z; }
+
+// Sphere fold (Mandelbox): inside min_r2 scale by fixed_r2 / min_r2, inside fixed_r2 invert.
+void fx_fold_sphere(inout FoldState s, float min_r2, float fixed_r2) {
+  float r2 = dot(s.z, s.z);
+  if (r2 < min_r2) {
+    float k = fixed_r2 / min_r2;
+    s.z *= k;
+    s.dr *= k;
+  } else if (r2 < fixed_r2) {
+    float k = fixed_r2 / r2;
+    s.z *= k;
+    s.dr *= k;
+  }
+}
+
+// Scale and offset. mode 0: z = scale * z + c (Mandelbrot style; dr = dr |scale| + 1);
+// 1: z = scale * z + offset (Julia style); 2: z = scale * z - offset (scale - 1) (IFS about
+// the centre `offset`). Modes 1 and 2: dr = dr |scale|.
+void fx_fold_scale_offset(inout FoldState s, float scale, int mode, vec3 offset) {
+  if (mode == 0) {
+    s.z = scale * s.z + s.c;
+    s.dr = s.dr * abs(scale) + 1.0;
+  } else if (mode == 1) {
+    s.z = scale * s.z + offset;
+    s.dr = s.dr * abs(scale);
+  } else {
+    s.z = scale * s.z - offset * (scale - 1.0);
+    s.dr = s.dr * abs(scale);
+  }
+}
+
+// Absolute-value fold on the axes whose mask component is > 0.5.
+void fx_fold_abs(inout FoldState s, vec3 mask) { s.z = mix(s.z, abs(s.z), step(0.5, mask)); }
+
+// Plane fold: reflect z across the plane dot(z, n) = d when it lies on the negative side.
+void fx_fold_plane(inout FoldState s, vec3 n, float d) {
+  float t = dot(s.z, n) - d;
+  if (t < 0.0) s.z -= 2.0 * t * n;
+}
+
+// Menger fold: sort the components so that x >= y >= z (three conditional swaps).
+void fx_fold_menger(inout FoldState s) {
+  vec3 z = s.z;
+  if (z.x < z.y) z.xy = z.yx;
+  if (z.x < z.z) z.xz = z.zx;
+  if (z.y < z.z) z.yz = z.zy;
+  s.z = z;
+}
+
+// Sierpinski (tetrahedral) fold: reflect across the planes x + y = 0, x + z = 0, y + z = 0.
+void fx_fold_sierpinski(inout FoldState s) {
+  vec3 z = s.z;
+  if (z.x + z.y < 0.0) z.xy = -z.yx;
+  if (z.x + z.z < 0.0) z.xz = -z.zx;
+  if (z.y + z.z < 0.0) z.yz = -z.zy;
+  s.z = z;
+}
+
+// Icosahedral fold (Knighty's kaleidoscopic IFS): abs, then reflections across three planes
+// through the origin spanned with the golden ratio.
+void fx_fold_icosahedral(inout FoldState s) {
+  const float phi = 1.61803398875;
+  const vec3 n1 = vec3(-0.809016994, 0.309016994, 0.5);        // normalize(-phi, phi - 1, 1)
+  const vec3 n2 = vec3(0.309016994, -0.5, 0.809016994);        // normalize(1, -phi, phi + 1)
+  const vec3 n3 = vec3(0.0, 0.0, -1.0);
+  vec3 z = abs(s.z);
+  float t = dot(z, n1); if (t > 0.0) z -= 2.0 * t * n1;
+  t = dot(z, n2); if (t > 0.0) z -= 2.0 * t * n2;
+  t = dot(z, n3); if (t > 0.0) z -= 2.0 * t * n3;
+  t = dot(z, n2); if (t > 0.0) z -= 2.0 * t * n2;
+  s.z = z;
+}
+
+// Rotation step: z = M z for a rotation matrix built once per call site.
+void fx_fold_rotate(inout FoldState s, mat3 m) { s.z = m * s.z; }
+
+// Mandelbulb power step (triplex z^n, no "+ c": follow it with scale_offset add-c).
+void fx_fold_bulb(inout FoldState s, float power) {
+  float r = length(s.z);
+  float theta = acos(clamp(s.z.z / max(r, 1e-12), -1.0, 1.0)) * power;
+  float phi = atan(s.z.y, s.z.x) * power;
+  s.dr = power * pow(r, power - 1.0) * s.dr;
+  s.z = pow(r, power) * vec3(sin(theta) * cos(phi), sin(theta) * sin(phi), cos(theta));
+}
+
+// Quaternion square plus a constant: q = q^2 + c with q = (z, w); dr = 2 |q| dr.
+void fx_fold_quat_square(inout FoldState s, vec4 c) {
+  vec4 q = vec4(s.z, s.w);
+  s.dr = 2.0 * length(q) * s.dr;
+  q = vec4(q.x * q.x - dot(q.yzw, q.yzw), 2.0 * q.x * q.yzw) + c;
+  s.z = q.xyz;
+  s.w = q.w;
+}
+
+// Distance to the tetrahedron with vertices (1,1,1), (-1,-1,1), (1,-1,-1), (-1,1,-1) times size.
+float fx_tetra_dist(vec3 z, float size) {
+  float m = max(max(-z.x - z.y - z.z, z.x + z.y - z.z), max(z.x - z.y + z.z, -z.x + z.y + z.z));
+  return (m - size) * 0.57735026919;
+}
+
+// The distance estimate that ends a fold chain. mode 0 linear |z| / |dr|, 1 logarithmic
+// 0.5 ln|z| |z| / |dr| (bulbs, Julia sets), 2 box of half size `size` / |dr| (Menger),
+// 3 tetrahedron of size `size` / |dr|, 4 sphere of radius `size` / |dr|.
+float fx_fold_de(FoldState s, int mode, float size) {
+  float r = fx_fold_radius(s);
+  float dr = abs(s.dr);
+  if (mode == 0) return r / dr;
+  if (mode == 1) return 0.5 * log(max(r, 1e-12)) * r / dr;
+  if (mode == 2) {
+    vec3 q = abs(s.z) - vec3(size);
+    return (length(max(q, 0.0)) + min(max(q.x, max(q.y, q.z)), 0.0)) / dr;
+  }
+  if (mode == 3) return fx_tetra_dist(s.z, size) / dr;
+  return (r - size) / dr;
+}

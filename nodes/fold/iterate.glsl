@@ -1,0 +1,31 @@
+/* fxnode
+{
+  "name": "iterate",
+  "category": "fold",
+  "output": "sdf",
+  "doc": "Runs a chain of fold steps N times from z = p (bailout optional) and ends with a chosen distance estimate.",
+  "inputs": [
+    {"name": "steps", "type": "fold", "doc": "The last step of the chain (steps link through their prev inputs)."}
+  ],
+  "params": [
+    {"name": "iterations", "type": "int", "default": 10, "min": 1, "max": 64, "doc": "How many times the chain runs."},
+    {"name": "bailout", "type": "float", "default": 0.0, "min": 0.0, "max": 1000.0, "doc": "Stop once |z| exceeds this (0: never; escape-time chains want about 2 to 10)."},
+    {"name": "estimate", "type": "enum", "options": ["linear", "log", "box", "tetra", "sphere"], "default": "linear", "doc": "Distance estimate: |z|/dr (boxes, IFS), log (bulbs, Julia), box, tetrahedron or sphere of de_size over dr."},
+    {"name": "de_size", "type": "float", "default": 1.0, "min": 0.0, "max": 8.0, "doc": "Half size of the box, size of the tetrahedron or radius of the sphere estimate."},
+    {"name": "de_scale", "type": "float", "default": 1.0, "min": 0.05, "max": 2.0, "doc": "Factor on the estimate; lower it when a hybrid chain overshoots (holes, noise)."},
+    {"name": "w", "type": "float", "default": 0.0, "min": -2.0, "max": 2.0, "doc": "Starting fourth component: the 3D slice of a quaternion chain."},
+    {"name": "trap", "type": "enum", "options": ["axes", "point", "plane", "shell"], "default": "axes", "doc": "Orbit trap in the w channel: min r^2, or min distance to a point, a plane or a sphere shell (xyz: min |x|, |y|, |z|)."},
+    {"name": "trap_shape", "type": "vec4", "default": [0.0, 0.0, 0.0, 1.0], "min": -8.0, "max": 8.0, "doc": "Trap shape: point xyz; plane normal xyz and offset w; shell centre xyz and radius w."}
+  ]
+}
+*/
+//--- instance
+FoldState s = fx_fold_begin(p, $w);
+float bail2 = $bailout * $bailout;
+for (int i = 0; i < $iterations; i++) {
+  s.i = i;
+  @steps(s);
+  s.trap = fx_trap_apply(s.trap, s.z, $trap, $trap_shape);
+  if (bail2 > 0.0 && dot(s.z, s.z) + s.w * s.w > bail2) break;
+}
+return Sdf(fx_fold_de(s, $estimate, $de_size) * $de_scale, s.trap);

@@ -1,0 +1,35 @@
+/* fxnode
+{
+  "name": "mandelbulb",
+  "category": "fractal",
+  "output": "sdf",
+  "doc": "The Mandelbulb (White, Nylander): the power-n triplex iteration z = z^n + p with its log distance estimate.",
+  "params": [
+    {"name": "power", "type": "float", "default": 8.0, "min": 1.0, "max": 16.0, "doc": "Exponent of the triplex power; 8 is the classic bulb."},
+    {"name": "iterations", "type": "int", "default": 10, "min": 1, "max": 64, "doc": "Iterations of the formula."},
+    {"name": "bailout", "type": "float", "default": 2.0, "min": 1.0, "max": 16.0, "doc": "Escape radius."},
+    {"name": "trap", "type": "enum", "options": ["axes", "point", "plane", "shell"], "default": "axes", "doc": "Orbit trap in the w channel: min r^2, or min distance to a point, a plane or a sphere shell (xyz: min |x|, |y|, |z|)."},
+    {"name": "trap_shape", "type": "vec4", "default": [0.0, 0.0, 0.0, 1.0], "min": -8.0, "max": 8.0, "doc": "Trap shape: point xyz; plane normal xyz and offset w; shell centre xyz and radius w."}
+  ]
+}
+*/
+Sdf fx_mandelbulb(vec3 p, float power, int iterations, float bailout, int trap_mode, vec4 shape) {
+  vec3 z = p;
+  float dr = 1.0;
+  float r = length(z);
+  vec4 trap = fx_trap_init();
+  for (int i = 0; i < iterations; i++) {
+    r = length(z);
+    if (r > bailout) break;
+    trap = fx_trap_apply(trap, z, trap_mode, shape);
+    float theta = acos(clamp(z.z / max(r, 1e-12), -1.0, 1.0)) * power;
+    float phi = atan(z.y, z.x) * power;
+    dr = power * pow(r, power - 1.0) * dr + 1.0;
+    z = pow(r, power) * vec3(sin(theta) * cos(phi), sin(theta) * sin(phi), cos(theta)) + p;
+  }
+  r = length(z);
+  return Sdf(0.5 * log(max(r, 1e-12)) * r / dr, trap);
+}
+
+//--- instance
+return fx_mandelbulb(p, $power, $iterations, $bailout, $trap, $trap_shape);

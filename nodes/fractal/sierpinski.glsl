@@ -1,0 +1,37 @@
+/* fxnode
+{
+  "name": "sierpinski",
+  "category": "fractal",
+  "output": "sdf",
+  "doc": "The Sierpinski tetrahedron as a folding IFS: tetrahedral fold, optional rotation, z = scale z - offset (scale - 1); linear estimate.",
+  "params": [
+    {"name": "scale", "type": "float", "default": 2.0, "min": 1.1, "max": 4.0, "doc": "Scale factor (the seed: 2)."},
+    {"name": "offset", "type": "vec3", "default": [1.0, 1.0, 1.0], "min": -4.0, "max": 4.0, "doc": "IFS centre: a vertex of the tetrahedron."},
+    {"name": "iterations", "type": "int", "default": 20, "min": 1, "max": 64, "doc": "Iterations (the seed: 20)."},
+    {"name": "bailout", "type": "float", "default": 0.0, "min": 0.0, "max": 1000.0, "doc": "Stop once |z| exceeds this (0: never)."},
+    {"name": "rotation_axis", "type": "vec3", "default": [0.0, 0.0, 1.0], "min": -1.0, "max": 1.0, "doc": "Axis of the optional rotation after each fold."},
+    {"name": "rotation_angle", "type": "float", "default": 0.0, "min": -180.0, "max": 180.0, "doc": "Rotation per iteration in degrees (0: none, the plain tetrahedron)."},
+    {"name": "trap", "type": "enum", "options": ["axes", "point", "plane", "shell"], "default": "axes", "doc": "Orbit trap in the w channel: min r^2, or min distance to a point, a plane or a sphere shell (xyz: min |x|, |y|, |z|)."},
+    {"name": "trap_shape", "type": "vec4", "default": [0.0, 0.0, 0.0, 1.0], "min": -8.0, "max": 8.0, "doc": "Trap shape: point xyz; plane normal xyz and offset w; shell centre xyz and radius w."}
+  ]
+}
+*/
+// The same arithmetic, in the same order, as iterate(sierpinski_fold [-> rotate_fold] ->
+// scale_offset(ifs)) with the linear estimate; the rotation only runs when its angle is not 0.
+Sdf fx_sierpinski(vec3 p, float scale, vec3 offset, int iterations, float bailout, vec3 axis,
+                  float angle, int trap, vec4 shape) {
+  FoldState s = fx_fold_begin(p, 0.0);
+  float bail2 = bailout * bailout;
+  mat3 m = fx_rotation(normalize(axis), radians(angle));
+  for (int i = 0; i < iterations; i++) {
+    fx_fold_sierpinski(s);
+    if (angle != 0.0) fx_fold_rotate(s, m);
+    fx_fold_scale_offset(s, scale, 2, offset);
+    s.trap = fx_trap_apply(s.trap, s.z, trap, shape);
+    if (bail2 > 0.0 && dot(s.z, s.z) + s.w * s.w > bail2) break;
+  }
+  return Sdf(fx_fold_de(s, 0, 1.0), s.trap);
+}
+
+//--- instance
+return fx_sierpinski(p, $scale, $offset, $iterations, $bailout, $rotation_axis, $rotation_angle, $trap, $trap_shape);

@@ -1,0 +1,100 @@
+/* fxnode
+{
+  "name": "render",
+  "category": "output",
+  "output": "none",
+  "doc": "The output node: camera, sphere-tracing march, shading, background, effects and display transform.",
+  "inputs": [
+    {"name": "scene", "type": "sdf", "doc": "The distance field to render."},
+    {"name": "color", "type": "color", "optional": true, "doc": "Surface albedo (grey when unconnected)."},
+    {"name": "light", "type": "light", "optional": true, "default": "fx_unlit", "doc": "Lighting; unlit albedo when unconnected."},
+    {"name": "background", "type": "color", "optional": true, "default": "fx_default_background", "doc": "Colour of rays that miss."},
+    {"name": "effect", "type": "effect", "optional": true, "doc": "Post-shading effects (fog, glow), applied to every pixel."}
+  ],
+  "params": [
+    {"name": "camera_position", "type": "vec3", "default": [0.0, 0.0, -3.0], "min": -100, "max": 100, "doc": "Where the camera is."},
+    {"name": "camera_target", "type": "vec3", "default": [0.0, 0.0, 0.0], "min": -100, "max": 100, "doc": "The point the camera looks at."},
+    {"name": "fov", "type": "float", "default": 60.0, "min": 5.0, "max": 170.0, "doc": "Vertical field of view in degrees."},
+    {"name": "max_steps", "type": "int", "default": 128, "min": 1, "max": 4096, "doc": "Most sphere-tracing steps per ray."},
+    {"name": "threshold", "type": "enum", "options": ["absolute", "footprint"], "default": "footprint", "doc": "Hit when d < epsilon, or when d < footprint * t * pixel angle."},
+    {"name": "epsilon", "type": "float", "default": 0.0005, "min": 0.000001, "max": 0.1, "doc": "Absolute hit threshold (also the floor of the footprint threshold)."},
+    {"name": "footprint", "type": "float", "default": 1.0, "min": 0.05, "max": 8.0, "doc": "Hit threshold in pixels, for the footprint mode."},
+    {"name": "max_distance", "type": "float", "default": 50.0, "min": 0.1, "max": 10000.0, "doc": "Rays that travel this far miss."},
+    {"name": "exposure", "type": "float", "default": 1.0, "min": 0.0, "max": 16.0, "doc": "Linear scale before tone mapping."},
+    {"name": "tonemap", "type": "enum", "options": ["none", "reinhard", "aces"], "default": "none", "doc": "Tone-mapping curve applied to the accumulated mean."},
+    {"name": "gamma", "type": "float", "default": 2.2, "min": 0.5, "max": 4.0, "doc": "Display gamma; 1 leaves values linear."}
+  ]
+}
+*/
+vec3 fx_unlit(Surface s, vec3 albedo) { return albedo; }
+vec3 fx_default_background(Surface s) { return vec3(0.0); }
+
+//--- instance
+Sdf fx_scene(vec3 p) { return @scene(p); }
+
+float fx_hit_threshold(float t, float pixel_angle) {
+  if ($threshold == 0) return $epsilon;
+  return max($epsilon, $footprint * t * pixel_angle);
+}
+
+// Sphere tracing from ro along rd. Returns the distance travelled; steps and hit by out.
+float fx_march(vec3 ro, vec3 rd, float pixel_angle, out float steps, out bool hit) {
+  float t = 0.0;
+  hit = false;
+  int i = 0;
+  for (; i < $max_steps; i++) {
+    float d = fx_scene(ro + rd * t).d;
+    if (d < fx_hit_threshold(t, pixel_angle)) { hit = true; break; }
+    t += d;
+    if (t > $max_distance) break;
+  }
+  steps = float(i) / float($max_steps);
+  return t;
+}
+
+// Tetrahedral normal: four field evaluations instead of the six of central differences.
+vec3 fx_normal(vec3 p, float h) {
+  const vec2 k = vec2(1.0, -1.0);
+  return normalize(k.xyy * fx_scene(p + k.xyy * h).d + k.yyx * fx_scene(p + k.yyx * h).d +
+                   k.yxy * fx_scene(p + k.yxy * h).d + k.xxx * fx_scene(p + k.xxx * h).d);
+}
+
+// The camera basis looking from camera_position at camera_target, y up.
+mat3 fx_camera_basis() {
+  vec3 f = normalize($camera_target - $camera_position);
+  vec3 up = abs(f.y) > 0.999 ? vec3(0.0, 0.0, 1.0) : vec3(0.0, 1.0, 0.0);
+  vec3 r = normalize(cross(up, f));
+  return mat3(r, cross(f, r), f);
+}
+
+// One sample of the pixel at fragCoord (in pixels, sub-pixel jitter included): linear colour.
+vec3 fx_render_pixel(vec2 fragCoord, vec2 resolution) {
+  float focal = 1.0 / tan(radians($fov) * 0.5);
+  Surface s;
+  s.uv = (2.0 * fragCoord - resolution) / resolution.y;
+  s.ro = $camera_position;
+  s.rd = normalize(fx_camera_basis() * vec3(s.uv, focal));
+  float pixel_angle = 2.0 / (resolution.y * focal);
+  s.t = fx_march(s.ro, s.rd, pixel_angle, s.steps, s.hit);
+  s.p = s.ro + s.rd * s.t;
+  vec3 col;
+  if (s.hit) {
+    Sdf at = fx_scene(s.p);
+    s.trap = at.trap;
+    s.n = fx_normal(s.p, max(0.5 * fx_hit_threshold(s.t, pixel_angle), 1e-6));
+    col = @light(s, @color(s));
+  } else {
+    s.trap = vec4(FX_FAR);
+    s.n = -s.rd;
+    col = @background(s);
+  }
+  return @effect(col, s);
+}
+
+// Display transform of the accumulated linear mean: exposure, tone map, gamma.
+vec3 fx_display(vec3 linear) {
+  vec3 c = max(linear * $exposure, vec3(0.0));
+  if ($tonemap == 1) c = c / (1.0 + c);
+  if ($tonemap == 2) c = clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
+  return pow(clamp(c, 0.0, 1.0), vec3(1.0 / $gamma));
+}

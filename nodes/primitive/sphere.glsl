@@ -1,0 +1,13 @@
+/* fxnode
+{
+  "name": "sphere",
+  "category": "primitive",
+  "output": "sdf",
+  "doc": "A sphere of the given radius about the origin: exact distance.",
+  "params": [
+    {"name": "radius", "type": "float", "default": 1.0, "min": 0.001, "max": 100.0, "doc": "Radius."}
+  ]
+}
+*/
+//--- instance
+return Sdf(length(p) - $radius, fx_trap_update(fx_trap_init(), p));

@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(fxplorer VERSION 0.1.0 LANGUAGES CXX)
+
+# fxplorer: a node-graph fractal composer. engine/ is the library (graph model, node library,
+# code generator, glslang validation, GL renderer), nodes/ the node library as data files,
+# editor/ the `fxplorer` executable, tests/ the GoogleTest suite, bench/ Google Benchmarks.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FX_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FX_BUILD_BENCH "Build the Google Benchmarks" ON)
+option(FX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FX_WERROR "Treat warnings as errors" OFF)
+
+add_library(fx_warnings INTERFACE)
+target_compile_options(fx_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${FX_WERROR}>:-Werror>
+  # GCC 12 reports a false -Wrestrict inside std::string concatenation at -O2 (GCC bug 105329).
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
+if(FX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every dependency is a Debian bookworm package (scripts/install-deps.sh installs them).
+find_package(Threads REQUIRED)        # glslang's config needs it first
+find_package(glslang REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+# OpenImageIO's CMake config points at a missing /usr/include/opencv4 on bookworm: use pkg-config.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_subdirectory(nodes)
+add_subdirectory(engine)
+add_subdirectory(editor)
+
+if(FX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FX_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

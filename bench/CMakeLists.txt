@@ -1,0 +1,8 @@
+# Google Benchmarks (Debian's libbenchmark-dev). Results and commands: docs/PERFORMANCE.md.
+find_package(benchmark REQUIRED)
+file(GLOB FX_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+foreach(src IN LISTS FX_BENCH_SOURCES)
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(${name} "${src}")
+  target_link_libraries(${name} PRIVATE fx_engine fx_warnings benchmark::benchmark)
+endforeach()

@@ -1,0 +1,75 @@
+// fxplorer check: load, generate and validate graphs without rendering (CI, pre-commit hooks).
+#include <iostream>
+
+#include "commands.h"
+#include "fx/codegen.h"
+#include "fx/glsl_validator.h"
+#include "fx/graph_io.h"
+
+namespace fx::cli {
+
+namespace {
+
+struct CheckOptions {
+  std::vector<std::string> files;
+  bool quiet = false;
+};
+
+// Checks one graph for both targets; returns the problems found.
+std::vector<Diagnostic> check_graph(const std::string& file, const NodeLibrary& library, int& node_count) {
+  std::vector<Diagnostic> problems;
+  try {
+    Graph graph = load_graph_file(file, library);
+    struct Variant {
+      Target target;
+      GlslDialect dialect;
+      const char* name;
+    };
+    for (const Variant& v : {Variant{Target::Glsl, GlslDialect::Desktop450, "glsl"},
+                             Variant{Target::Shadertoy, GlslDialect::ShadertoyEs300, "shadertoy"}}) {
+      GeneratedShader shader = generate_shader(graph, library, {v.target, false});
+      node_count = shader.node_count;
+      ValidationResult result = validate_generated(shader, v.dialect);
+      for (const auto& e : result.errors) {
+        Diagnostic d = shader_error_diagnostic(shader, e.line, e.message, file);
+        d.message = std::string("[") + v.name + "] " + d.message;
+        problems.push_back(std::move(d));
+      }
+    }
+  } catch (const InputError& e) {
+    for (Diagnostic d : e.diagnostics()) {
+      if (d.file.empty()) d.file = file;
+      problems.push_back(std::move(d));
+    }
+  }
+  return problems;
+}
+
+}  // namespace
+
+void register_check(CLI::App& app, const GlobalOptions& global, CommandBody& run) {
+  auto options = std::make_shared<CheckOptions>();
+  CLI::App* cmd = app.add_subcommand("check", "Parse, type-check, generate and validate graphs with glslang (both targets)");
+  cmd->add_option("graphs", options->files, "Graph files")->required()->type_name("GRAPH.json");
+  cmd->add_flag("-q,--quiet", options->quiet, "Print only problems");
+  cmd->callback([&run, &global, options] {
+    run = [&global, options] {
+      std::vector<Diagnostic> library_problems;
+      NodeLibrary library = load_node_library(global, &library_problems);
+      bool all_ok = library_problems.empty();
+      for (const auto& file : options->files) {
+        int nodes = 0;
+        auto problems = check_graph(file, library, nodes);
+        if (problems.empty()) {
+          if (!options->quiet) std::cout << file << ": ok (" << nodes << " nodes; glsl and shadertoy valid)\n";
+        } else {
+          all_ok = false;
+          print_diagnostics(problems);
+        }
+      }
+      return all_ok ? kExitOk : kExitBadInput;
+    };
+  });
+}
+
+}  // namespace fx::cli

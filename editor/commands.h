@@ -1,0 +1,42 @@
+#pragma once
+// The fxplorer subcommands. Each lives in its own cmd_<name>.cpp and registers itself on the
+// CLI11 app; main.cpp only wires them up and maps exceptions to exit codes.
+#include <CLI/CLI.hpp>
+
+#include "fx/node_library.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace fx::cli {
+
+// Exit codes shared by every command (DESIGN.md): 0 ok, 1 failure while working, 2 bad input.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+// Options every command shares.
+struct GlobalOptions {
+  std::vector<std::string> node_dirs;  // --nodes DIR (repeatable), plus $FXPLORER_NODES
+};
+
+// A command's body: returns the exit code. Throwing fx::InputError maps to 2, other
+// std::exception to 1 (main.cpp prints the message).
+using CommandBody = std::function<int()>;
+
+// The built-in node library plus --nodes folders and $FXPLORER_NODES (':'-separated). Problems
+// in user node files are printed to stderr as warnings; those files are skipped. `problems`,
+// when given, receives them too (check turns them into exit code 2).
+NodeLibrary load_node_library(const GlobalOptions& global, std::vector<Diagnostic>* problems = nullptr);
+
+// Prints every diagnostic of an InputError, one line each, to stderr.
+void print_diagnostics(const std::vector<Diagnostic>& diagnostics);
+
+void register_check(CLI::App& app, const GlobalOptions& global, CommandBody& run);
+void register_compile(CLI::App& app, const GlobalOptions& global, CommandBody& run);
+void register_nodes(CLI::App& app, const GlobalOptions& global, CommandBody& run);
+void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& run);
+void register_extract(CLI::App& app, const GlobalOptions& global, CommandBody& run);
+
+}  // namespace fx::cli

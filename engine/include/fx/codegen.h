@@ -1,0 +1,58 @@
+#pragma once
+// The code generator: graph -> one GLSL fragment shader plus its parameter table.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fx/graph.h"
+#include "fx/node_library.h"
+
+namespace fx {
+
+inline constexpr const char* kGeneratorVersion = "fxplorer-codegen 1";
+
+enum class Target {
+  Glsl,       // #version 450 core, params as uniforms u_<node>_<param>, accumulation main()
+  Shadertoy,  // mainImage(out vec4, in vec2) with everything baked; GLSL ES 3.00 compatible
+};
+
+struct CodegenOptions {
+  Target target = Target::Glsl;
+  bool bake = false;  // params become constants (always for Shadertoy)
+};
+
+// One uniform the renderer or editor sets without recompiling.
+struct ParamSlot {
+  std::string uniform;  // u_<node>_<param>
+  std::string node_id;
+  std::string param;
+  ParamType type = ParamType::Float;
+  std::vector<double> value;  // the graph's value (or the default), as components
+  double min = 0.0, max = 0.0;
+  bool has_range = false;
+};
+
+struct GeneratedShader {
+  std::string source;
+  std::vector<ParamSlot> params;
+  // Where each line of source came from: line_origins[i] describes line i+1.
+  struct LineOrigin {
+    std::string node_id;  // the node instance ("" for generator-written lines)
+    std::string file;     // the node file ("" for generator-written lines)
+    int line = 0;         // 1-based line in that file
+  };
+  std::vector<LineOrigin> line_origins;
+  std::uint64_t hash = 0;  // FNV-1a of source; keys the program cache
+  int node_count = 0;      // nodes reachable from the output
+
+  const ParamSlot* find_param(std::string_view node_id, std::string_view param) const;
+  // The node that produced a 1-based line, "" if none.
+  const std::string& node_at_line(int line) const;
+  const LineOrigin* origin_of_line(int line) const;
+};
+
+// Runs every pass. Throws InputError (with node ids and JSON pointers) on a bad graph.
+GeneratedShader generate_shader(const Graph& graph, const NodeLibrary& library,
+                                const CodegenOptions& options = {});
+
+}  // namespace fx

@@ -1,0 +1,47 @@
+#pragma once
+// The graph model: nodes with typed params, links between ports, one output node.
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fx/value.h"
+
+namespace fx {
+
+struct Node {
+  std::string id;    // unique, identifier-safe: [A-Za-z_][A-Za-z0-9_]*
+  std::string type;  // a node library name
+  std::map<std::string, Value> params;  // only the params the file sets; others take defaults
+  std::array<double, 2> position{0.0, 0.0};  // editor canvas position
+};
+
+struct Endpoint {
+  std::string node;
+  std::string port;
+  bool operator==(const Endpoint&) const = default;
+};
+
+struct Link {
+  Endpoint from;  // an output port ("out")
+  Endpoint to;    // an input port, or a param name (a value link that drives the param)
+  bool operator==(const Link&) const = default;
+};
+
+inline constexpr int kGraphFormatVersion = 1;
+
+struct Graph {
+  std::string title;
+  std::string description;
+  std::string author;
+  std::string output;  // id of the output node that roots the scene
+  std::vector<Node> nodes;
+  std::vector<Link> links;
+
+  const Node* find(std::string_view id) const;
+  Node* find(std::string_view id);
+};
+
+bool is_identifier_safe(std::string_view id);
+
+}  // namespace fx

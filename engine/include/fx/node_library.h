@@ -1,0 +1,91 @@
+#pragma once
+// The node library: node definitions read from data files (nodes/<category>/<name>.glsl).
+// See docs/node-format.md for the file format.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fx/diagnostics.h"
+#include "fx/value.h"
+
+namespace fx {
+
+// The closed set of port types. Function-typed ports (sdf..effect) carry a GLSL function that
+// the consuming node calls at a point of its choosing; value ports (float, vec3) drive params.
+enum class PortType { Sdf, Fold, Color, Light, Effect, Float, Vec3, None };
+
+std::string_view port_type_name(PortType t);
+std::optional<PortType> port_type_from_name(std::string_view name);
+
+struct PortDef {
+  std::string name;
+  PortType type = PortType::Sdf;
+  bool optional = false;
+  std::string default_function;  // GLSL function used when unconnected ("" = fx_none_<type>)
+  std::string doc;
+};
+
+struct ParamDef {
+  std::string name;
+  ParamType type = ParamType::Float;
+  Value default_value;
+  double min = 0.0, max = 0.0;       // inclusive range, per component
+  bool has_range = false;
+  std::vector<std::string> options;  // enum options, in index order
+  std::string doc;
+};
+
+struct NodeDef {
+  std::string name;
+  std::string category;
+  std::string doc;
+  PortType output = PortType::Sdf;
+  std::vector<PortDef> inputs;
+  std::vector<ParamDef> params;
+  std::string library_glsl;  // emitted once per node type used
+  std::string instance_glsl; // body of each instance's function (global scope for sinks)
+  std::string source_path;   // where the definition came from, for messages
+  int library_line = 1;      // 1-based line of library_glsl in the file
+  int instance_line = 1;     // 1-based line of instance_glsl in the file
+
+  const PortDef* find_input(std::string_view port) const;
+  const ParamDef* find_param(std::string_view param) const;
+};
+
+// Parses one node file. Throws InputError naming the path and line on malformed metadata.
+NodeDef parse_node_file(std::string_view text, const std::string& path);
+// Whether a file is a node definition (starts with an fxnode block) or a prelude fragment.
+bool is_node_file(std::string_view text);
+
+class NodeLibrary {
+ public:
+  // The library compiled into the binary (nodes/ at build time).
+  static NodeLibrary builtin();
+
+  // Adds or overrides nodes from every .glsl file under dir. A malformed file is reported in
+  // `problems` and skipped; the rest of the library stays usable.
+  void add_directory(const std::filesystem::path& dir, std::vector<Diagnostic>& problems);
+  void add(NodeDef def);
+
+  const NodeDef* find(std::string_view name) const;
+  std::vector<const NodeDef*> all() const;  // sorted by category, then name
+  const std::string& prelude() const { return prelude_; }
+  // Problems met while loading the built-in library (malformed files are skipped).
+  const std::vector<Diagnostic>& problems() const { return problems_; }
+
+  // The known node name closest to `name` (edit distance), for "did you mean" hints.
+  std::string nearest(std::string_view name) const;
+
+ private:
+  std::map<std::string, NodeDef, std::less<>> defs_;
+  std::string prelude_;
+  std::vector<Diagnostic> problems_;
+
+  void add_file(std::string_view text, const std::string& path, bool is_prelude_fragment,
+                std::vector<Diagnostic>& problems);
+};
+
+}  // namespace fx

@@ -1,0 +1,104 @@
+// The analysis passes of the code generator: index, reachability, type check, schedule, naming.
+#include <set>
+#include <unordered_map>
+
+#include "fx/codegen_passes.h"
+#include "fx/graph_io.h"
+#include "graph_order.h"
+
+namespace fx::passes {
+
+GraphIndex index_graph(const Graph& graph, const NodeLibrary& library) {
+  auto problems = validate_graph(graph, library);
+  if (!problems.empty()) throw InputError(std::move(problems));
+  GraphIndex index;
+  index.graph = &graph;
+  const size_t n = graph.nodes.size();
+  index.defs.resize(n);
+  index.feeds.resize(n);
+  std::unordered_map<std::string, int> by_id;
+  by_id.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    by_id.emplace(graph.nodes[i].id, static_cast<int>(i));
+    index.defs[i] = library.find(graph.nodes[i].type);
+  }
+  for (const Link& l : graph.links) index.feeds[by_id.at(l.to.node)][l.to.port] = by_id.at(l.from.node);
+  std::string output = graph.output;
+  if (output.empty())  // in-memory graphs may leave it to the single output node
+    for (size_t i = 0; i < n; ++i)
+      if (index.defs[i]->output == PortType::None) output = graph.nodes[i].id;
+  index.output = by_id.at(output);
+  return index;
+}
+
+std::vector<bool> reachable_from_output(const GraphIndex& index) {
+  std::vector<bool> reached(index.defs.size(), false);
+  std::vector<int> stack{index.output};
+  reached[index.output] = true;
+  while (!stack.empty()) {
+    int i = stack.back();
+    stack.pop_back();
+    for (const auto& [_, source] : index.feeds[i])
+      if (!reached[source]) {
+        reached[source] = true;
+        stack.push_back(source);
+      }
+  }
+  return reached;
+}
+
+void type_check(const GraphIndex& index, const std::vector<bool>& reachable) {
+  DiagnosticSink sink;
+  for (size_t i = 0; i < index.defs.size(); ++i) {
+    if (!reachable[i]) continue;
+    const Node& node = index.graph->nodes[i];
+    for (const PortDef& in : index.defs[i]->inputs)
+      if (!in.optional && !index.feeds[i].count(in.name))
+        sink.add({"", 0, 0, node.id, "/nodes/" + std::to_string(i),
+                  "required input '" + in.name + "' (" + std::string(port_type_name(in.type)) +
+                      ") of node type '" + node.type + "' is not connected"});
+  }
+  sink.throw_if_any();
+}
+
+std::vector<int> schedule(const GraphIndex& index, const std::vector<bool>& reachable) {
+  std::vector<std::vector<int>> deps(index.defs.size());
+  for (size_t i = 0; i < index.defs.size(); ++i)
+    for (const auto& [_, source] : index.feeds[i]) deps[i].push_back(source);
+  std::vector<int> cycle;
+  std::vector<int> order = topological_order(deps, reachable, &cycle);
+  if (!cycle.empty()) {
+    std::string path;
+    for (int i : cycle) path += index.graph->nodes[i].id + " -> ";
+    path += index.graph->nodes[cycle.front()].id;
+    throw InputError({{"", 0, 0, index.graph->nodes[cycle.front()].id, "/nodes/" + std::to_string(cycle.front()),
+                       "cycle: " + path}});
+  }
+  return order;
+}
+
+std::vector<std::string> assign_names(const GraphIndex& index, const std::vector<int>& order) {
+  std::vector<std::string> names(index.defs.size());
+  std::set<std::string> used;  // every base name and every uniform name taken so far
+  for (int i : order) {
+    std::string base;
+    for (char c : index.graph->nodes[i].id)
+      if (c != '_' || (!base.empty() && base.back() != '_')) base += c;
+    while (!base.empty() && base.back() == '_') base.pop_back();
+    if (base.empty()) base = "node";
+    auto uniforms_free = [&](const std::string& candidate) {
+      if (used.count("n_" + candidate)) return false;
+      for (const ParamDef& p : index.defs[i]->params)
+        if (used.count("u_" + candidate + "_" + p.name)) return false;
+      return true;
+    };
+    std::string name = base;
+    for (int suffix = 2; !uniforms_free(name); ++suffix) name = base + "_" + std::to_string(suffix);
+    used.insert("n_" + name);
+    for (const ParamDef& p : index.defs[i]->params) used.insert("u_" + name + "_" + p.name);
+    names[i] = name;
+  }
+  return names;
+}
+
+}  // namespace fx::passes

@@ -1,0 +1,134 @@
+#include "json_util.h"
+
+#include <cmath>
+
+#include "text_util.h"
+
+namespace fx::json_util {
+
+using nlohmann::json;
+
+std::string get_string(const json& j, const char* key, const std::string& where, std::vector<std::string>& errors) {
+  if (!j.is_object() || !j.contains(key)) {
+    errors.push_back(where + ": missing \"" + key + "\"");
+    return "";
+  }
+  if (!j[key].is_string()) {
+    errors.push_back(where + ": \"" + key + "\" must be a string, not " + describe_json(j[key]));
+    return "";
+  }
+  return j[key].get<std::string>();
+}
+
+std::string describe_json(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a bool";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array of " + std::to_string(j.size());
+    case json::value_t::object: return "an object";
+    default: return "a number";
+  }
+}
+
+std::optional<Value> json_to_value(const json& j, std::string& problem) {
+  if (j.is_boolean()) return Value(j.get<bool>());
+  if (j.is_string()) return Value(j.get<std::string>());
+  if (j.is_number()) {
+    double d = j.get<double>();
+    if (!std::isfinite(d)) {
+      problem = "is not a finite number";
+      return std::nullopt;
+    }
+    return Value(d);
+  }
+  if (j.is_array()) {
+    std::vector<double> v;
+    for (const auto& e : j) {
+      if (!e.is_number() || !std::isfinite(e.get<double>())) {
+        problem = "must be an array of finite numbers";
+        return std::nullopt;
+      }
+      v.push_back(e.get<double>());
+    }
+    return Value(std::move(v));
+  }
+  problem = "must be a number, bool, array of numbers or enum name, not " + describe_json(j);
+  return std::nullopt;
+}
+
+namespace {
+std::string expected_shape(const ParamDef& p) {
+  switch (p.type) {
+    case ParamType::Float: return "a number";
+    case ParamType::Int: return "a whole number";
+    case ParamType::Bool: return "true or false";
+    case ParamType::Enum: return "one of " + join_choices(p.options);
+    case ParamType::Color: return "an array of 3 numbers (r, g, b)";
+    default: return "an array of " + std::to_string(component_count(p.type)) + " numbers";
+  }
+}
+}  // namespace
+
+bool check_value(const Value& v, const ParamDef& p, std::string& problem) {
+  auto wrong = [&]() {
+    problem = "expected " + expected_shape(p);
+    return false;
+  };
+  switch (p.type) {
+    case ParamType::Float:
+    case ParamType::Int:
+      if (!std::holds_alternative<double>(v)) return wrong();
+      if (p.type == ParamType::Int && std::floor(std::get<double>(v)) != std::get<double>(v)) return wrong();
+      break;
+    case ParamType::Bool:
+      if (!std::holds_alternative<bool>(v)) return wrong();
+      return true;
+    case ParamType::Enum: {
+      if (!std::holds_alternative<std::string>(v)) return wrong();
+      const auto& name = std::get<std::string>(v);
+      for (const auto& o : p.options)
+        if (o == name) return true;
+      std::string hint = nearest_name(name, p.options);
+      problem = "'" + name + "' is not an option; expected " + join_choices(p.options) +
+                (hint.empty() ? "" : " (did you mean '" + hint + "'?)");
+      return false;
+    }
+    default:
+      if (!std::holds_alternative<std::vector<double>>(v) ||
+          std::get<std::vector<double>>(v).size() != static_cast<size_t>(component_count(p.type)))
+        return wrong();
+  }
+  if (p.has_range) {
+    for (double c : value_components(v)) {
+      if (c < p.min || c > p.max) {
+        problem = glsl_float(c) + " is out of range [" + glsl_float(p.min) + ", " + glsl_float(p.max) + "]";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+std::optional<Value> value_for_param(const json& j, const ParamDef& param, std::string& problem) {
+  auto v = json_to_value(j, problem);
+  if (!v) return std::nullopt;
+  if (!check_value(*v, param, problem)) return std::nullopt;
+  return v;
+}
+
+nlohmann::ordered_json value_to_json(const Value& v) {
+  auto number = [](double d) -> nlohmann::ordered_json {
+    // Whole numbers print without a fraction so ints stay ints; the bytes stay stable.
+    if (std::floor(d) == d && std::fabs(d) < 9.0e15) return static_cast<long long>(d);
+    return d;
+  };
+  if (const auto* d = std::get_if<double>(&v)) return number(*d);
+  if (const auto* b = std::get_if<bool>(&v)) return *b;
+  if (const auto* s = std::get_if<std::string>(&v)) return *s;
+  auto arr = nlohmann::ordered_json::array();
+  for (double c : std::get<std::vector<double>>(v)) arr.push_back(number(c));
+  return arr;
+}
+
+}  // namespace fx::json_util

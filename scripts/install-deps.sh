@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every package fxplorer needs on Debian 12 (bookworm). Idempotent: re-running
+# only installs what is missing. All third-party code comes from Debian; nothing is vendored.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git
+  # libraries named by the product card and DESIGN.md
+  glslang-dev glslang-tools
+  libglfw3-dev libglm-dev libtinygltf-dev libopenimageio-dev
+  nlohmann-json3-dev libimgui-dev libepoxy-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # headless and windowed rendering without a GPU (Mesa llvmpipe, Xvfb)
+  libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev mesa-utils xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,14 @@
+# One GoogleTest executable; every TEST becomes a CTest test (gtest_discover_tests).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB FX_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_executable(fx_tests ${FX_TEST_SOURCES})
+target_link_libraries(fx_tests PRIVATE fx_engine fx_warnings GTest::gtest_main
+                      nlohmann_json::nlohmann_json PkgConfig::OIIO)
+target_compile_definitions(fx_tests PRIVATE
+  FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  FX_BINARY="$<TARGET_FILE:fxplorer>")
+add_dependencies(fx_tests fxplorer)
+gtest_discover_tests(fx_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300)

@@ -1,0 +1,117 @@
+// The node file parser: metadata, sections, placeholders, and the errors a node author sees.
+#include <gtest/gtest.h>
+
+#include "fx/node_library.h"
+
+namespace {
+
+const char* const kGoodNode = R"(/* fxnode
+{
+  "name": "shell",
+  "category": "primitive",
+  "output": "sdf",
+  "doc": "A hollow sphere.",
+  "inputs": [{"name": "inner", "type": "sdf", "optional": true}],
+  "params": [
+    {"name": "radius", "type": "float", "default": 1.0, "min": 0.1, "max": 10.0, "doc": "Radius."},
+    {"name": "mode", "type": "enum", "options": ["thin", "thick"], "default": "thick"}
+  ]
+}
+*/
+float fx_shell(vec3 p, float r) { return abs(length(p) - r); }
+
+//--- instance
+return Sdf(fx_shell(p, $radius), @inner(p).trap);
+)";
+
+std::string first_message(const fx::InputError& e) { return e.diagnostics().at(0).to_string(); }
+
+TEST(NodeFileFormat, ParsesMetadataAndSections) {
+  fx::NodeDef def = fx::parse_node_file(kGoodNode, "nodes/primitive/shell.glsl");
+  EXPECT_EQ(def.name, "shell");
+  EXPECT_EQ(def.category, "primitive");
+  EXPECT_EQ(def.output, fx::PortType::Sdf);
+  ASSERT_EQ(def.inputs.size(), 1u);
+  EXPECT_TRUE(def.inputs[0].optional);
+  ASSERT_EQ(def.params.size(), 2u);
+  EXPECT_EQ(def.params[0].type, fx::ParamType::Float);
+  EXPECT_EQ(std::get<double>(def.params[0].default_value), 1.0);
+  EXPECT_EQ(def.params[1].options, (std::vector<std::string>{"thin", "thick"}));
+  EXPECT_NE(def.library_glsl.find("float fx_shell"), std::string::npos);
+  EXPECT_EQ(def.library_line, 15);  // the line after "*/"
+  EXPECT_EQ(def.instance_glsl.find("return Sdf"), 0u);
+  EXPECT_EQ(def.instance_line, 19);
+}
+
+TEST(NodeFileFormat, MissingMetadataBlockIsReported) {
+  try {
+    fx::parse_node_file("float f() { return 1.0; }\n//--- instance\n", "x.glsl");
+    FAIL() << "expected an error";
+  } catch (const fx::InputError& e) {
+    EXPECT_EQ(first_message(e), "x.glsl:1: a node file must start with a '/* fxnode { ... } */' metadata block");
+  }
+}
+
+TEST(NodeFileFormat, BadJsonNamesTheLine) {
+  std::string text = "/* fxnode\n{\n  \"name\": \"x\",\n  \"category\" \"y\"\n}\n*/\n//--- instance\n";
+  try {
+    fx::parse_node_file(text, "bad.glsl");
+    FAIL() << "expected an error";
+  } catch (const fx::InputError& e) {
+    EXPECT_EQ(e.diagnostics().at(0).line, 4);
+    EXPECT_NE(first_message(e).find("invalid metadata JSON"), std::string::npos) << first_message(e);
+  }
+}
+
+TEST(NodeFileFormat, DefaultOutsideRangeIsReported) {
+  std::string text = kGoodNode;
+  text.replace(text.find("\"default\": 1.0"), 14, "\"default\": 99.0");
+  try {
+    fx::parse_node_file(text, "shell.glsl");
+    FAIL() << "expected an error";
+  } catch (const fx::InputError& e) {
+    EXPECT_NE(first_message(e).find("default of param 'radius': 99.0 is out of range [0.1, 10.0]"), std::string::npos)
+        << first_message(e);
+  }
+}
+
+TEST(NodeFileFormat, UnknownPlaceholderNamesItsLine) {
+  std::string text = kGoodNode;
+  text.replace(text.find("$radius"), 7, "$radios");
+  try {
+    fx::parse_node_file(text, "shell.glsl");
+    FAIL() << "expected an error";
+  } catch (const fx::InputError& e) {
+    EXPECT_EQ(first_message(e), "shell.glsl:19: '$radios' is not a param of node type 'shell'");
+  }
+}
+
+TEST(NodeFileFormat, MissingInstanceMarkerIsReported) {
+  std::string text = kGoodNode;
+  text.erase(text.find("//--- instance"), 14);
+  EXPECT_THROW(fx::parse_node_file(text, "shell.glsl"), fx::InputError);
+}
+
+TEST(NodeFileFormat, UnknownTypesAreReported) {
+  std::string text = kGoodNode;
+  text.replace(text.find("\"type\": \"float\""), 15, "\"type\": \"double\"");
+  try {
+    fx::parse_node_file(text, "shell.glsl");
+    FAIL() << "expected an error";
+  } catch (const fx::InputError& e) {
+    EXPECT_NE(first_message(e).find("unknown param type 'double'"), std::string::npos) << first_message(e);
+  }
+}
+
+TEST(NodeLibrary, BuiltinLibraryLoadsWithoutProblems) {
+  fx::NodeLibrary lib = fx::NodeLibrary::builtin();
+  for (const auto& d : lib.problems()) ADD_FAILURE() << d.to_string();
+  ASSERT_NE(lib.find("render"), nullptr);
+  ASSERT_NE(lib.find("mandelbulb"), nullptr);
+  EXPECT_EQ(lib.find("render")->output, fx::PortType::None);
+  EXPECT_NE(lib.prelude().find("struct Sdf"), std::string::npos);
+  EXPECT_EQ(lib.nearest("mandelbul"), "mandelbulb");
+  EXPECT_EQ(lib.nearest("zzzzzzzzzzzz"), "");
+}
+
+}  // namespace

@@ -1,0 +1,55 @@
+// fxplorer extract: the graph a render carries in its metadata, byte for byte.
+#include <filesystem>
+#include <iostream>
+
+#include "commands.h"
+#include "fx/graph_io.h"
+#include "fx/image_io.h"
+
+namespace fx::cli {
+namespace {
+
+struct ExtractOptions {
+  std::string image;
+  std::string output = "-";
+};
+
+[[noreturn]] void bad_input(const std::string& file, const std::string& message) {
+  Diagnostic d;
+  d.file = file;
+  d.message = message;
+  throw InputError({d});
+}
+
+int extract_command(const ExtractOptions& o) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(o.image, ec)) bad_input(o.image, "no such file");
+  if (!looks_like_image_file(o.image)) bad_input(o.image, "not a PNG or EXR image (only those carry a graph)");
+  std::optional<std::string> graph;
+  try {
+    graph = read_embedded_graph(o.image);
+  } catch (const std::exception& e) {
+    bad_input(o.image, e.what());
+  }
+  if (!graph) bad_input(o.image, "the image carries no fxplorer graph");
+  if (o.output == "-") {
+    std::cout << *graph;
+  } else {
+    write_file_atomically(o.output, *graph);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void register_extract(CLI::App& app, const GlobalOptions& /*global*/, CommandBody& run) {
+  auto options = std::make_shared<ExtractOptions>();
+  CLI::App* cmd = app.add_subcommand("extract", "Write the graph a PNG or EXR render carries");
+  cmd->add_option("image", options->image, "A render made by fxplorer")->required()->type_name("IMAGE.png");
+  cmd->add_option("-o,--output", options->output, "Graph file to write, or - for stdout")->type_name("GRAPH.json");
+  cmd->callback([&run, options] {
+    run = [options] { return extract_command(*options); };
+  });
+}
+
+}  // namespace fx::cli

@@ -1,0 +1,300 @@
+// fxplorer render: a graph (or an image carrying one) -> an image file, headless through EGL.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <regex>
+#include <sstream>
+
+#include "commands.h"
+#include "fx/codegen.h"
+#include "fx/gl_context.h"
+#include "fx/graph_io.h"
+#include "fx/image_io.h"
+#include "fx/renderer.h"
+
+#ifndef FX_VERSION
+#define FX_VERSION "unknown"
+#endif
+
+namespace fx::cli {
+namespace {
+
+// Each side of a picture at most this: with tiles the GPU's limit does not matter, but a side
+// this long already means gigabytes of pixels.
+constexpr int kMaxImageSide = 65536;
+constexpr int kMaxSamples = 1 << 16;
+
+struct RenderOptions {
+  std::string input;
+  std::string output;
+  std::string size = "1280x720";
+  int samples = 16;
+  int tile = kDefaultTileSize;
+  double time = 0.0;
+  std::string camera;
+  std::string format;
+  bool quiet = false;
+  int bench = 0;
+  bool list_gpus = false;
+};
+
+[[noreturn]] void bad_input(const std::string& file, const std::string& message) {
+  Diagnostic d;
+  d.file = file;
+  d.message = message;
+  throw InputError({d});
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+  static const std::regex pattern(R"(^\s*(\d{1,9})\s*[xX]\s*(\d{1,9})\s*$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, pattern)) bad_input("", "--size " + text + ": expected WIDTHxHEIGHT, e.g. 1280x720");
+  const long long w = std::stoll(m[1].str()), h = std::stoll(m[2].str());
+  if (w < 1 || h < 1) bad_input("", "--size " + text + ": width and height must be at least 1");
+  if (w > kMaxImageSide || h > kMaxImageSide || w * h > kMaxImagePixels) {
+    bad_input("", "--size " + text + ": " + std::to_string(w * h) + " pixels is more than the " +
+                      std::to_string(kMaxImagePixels) + " (16384x16384) an image may have, or a side exceeds " +
+                      std::to_string(kMaxImageSide));
+  }
+  return {static_cast<int>(w), static_cast<int>(h)};
+}
+
+std::vector<double> parse_camera(const std::string& text) {
+  std::vector<double> values;
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) {
+    try {
+      size_t used = 0;
+      const double v = std::stod(item, &used);
+      if (item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(v)) throw std::invalid_argument(item);
+      values.push_back(v);
+    } catch (const std::exception&) {
+      bad_input("", "--camera " + text + ": '" + item + "' is not a number");
+    }
+  }
+  if (values.size() != 3 && values.size() != 6 && values.size() != 7) {
+    bad_input("", "--camera " + text + ": expected px,py,pz[,tx,ty,tz[,fov]] (3, 6 or 7 numbers), got " +
+                      std::to_string(values.size()));
+  }
+  return values;
+}
+
+ImageFormat choose_format(const RenderOptions& o) {
+  const std::optional<ImageFormat> from_path = image_format_from_path(o.output);
+  if (!o.format.empty()) {
+    const std::optional<ImageFormat> named = image_format_from_name(o.format);
+    if (!named) bad_input("", "--format " + o.format + ": unknown format (png, png16, exr, tif, jpg)");
+    // png16 goes into a .png file; otherwise an extension naming another format is a mistake.
+    const bool both_png = (*named == ImageFormat::Png || *named == ImageFormat::Png16) && from_path == ImageFormat::Png;
+    if (from_path && *from_path != *named && !both_png) {
+      bad_input(o.output, "--format " + o.format + " does not match the file extension " +
+                              std::filesystem::path(o.output).extension().string());
+    }
+    return *named;
+  }
+  if (!from_path) {
+    bad_input(o.output, "cannot tell the image format from the extension '" +
+                            std::filesystem::path(o.output).extension().string() +
+                            "' (png, exr, tif, jpg); use --format");
+  }
+  return *from_path;
+}
+
+// Refuses an output that cannot be written before spending minutes rendering it.
+void check_writable(const std::string& output) {
+  namespace fs = std::filesystem;
+  const fs::path path(output);
+  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) bad_input(output, "the output is a folder, not a file");
+  if (!fs::is_directory(dir, ec)) bad_input(output, "cannot write: folder " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) bad_input(output, "cannot write: folder " + dir.string() + " is not writable");
+  if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0) bad_input(output, "cannot write: file is read-only");
+}
+
+Graph load_input(const std::string& input, const NodeLibrary& library) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(input, ec)) bad_input(input, "no such file");
+  if (!looks_like_image_file(input)) return load_graph_file(input, library);
+  std::optional<std::string> embedded;
+  try {
+    embedded = read_embedded_graph(input);
+  } catch (const std::exception& e) {
+    bad_input(input, e.what());
+  }
+  if (!embedded) bad_input(input, "the image carries no fxplorer graph (only fxplorer's PNG and EXR renders do)");
+  return parse_graph(*embedded, input, library);
+}
+
+// Writes the override into the graph itself, so the picture and the graph it carries agree.
+void apply_camera(Graph& graph, const NodeLibrary& library, const std::vector<double>& camera) {
+  Node* output = graph.find(graph.output);
+  const NodeDef* def = output != nullptr ? library.find(output->type) : nullptr;
+  const bool has_camera = def != nullptr && def->find_param("camera_position") && def->find_param("camera_target") &&
+                          def->find_param("fov");
+  if (!has_camera) bad_input("", "--camera: the output node has no camera_position/camera_target/fov params");
+  output->params["camera_position"] = std::vector<double>(camera.begin(), camera.begin() + 3);
+  if (camera.size() >= 6) output->params["camera_target"] = std::vector<double>(camera.begin() + 3, camera.begin() + 6);
+  if (camera.size() == 7) output->params["fov"] = camera[6];
+}
+
+std::string format_duration(double seconds) {
+  char text[32];
+  if (seconds >= 3600) std::snprintf(text, sizeof text, "%dh%02dm", static_cast<int>(seconds / 3600), static_cast<int>(seconds / 60) % 60);
+  else if (seconds >= 60) std::snprintf(text, sizeof text, "%dm%02ds", static_cast<int>(seconds / 60), static_cast<int>(seconds) % 60);
+  else std::snprintf(text, sizeof text, "%.1fs", seconds);
+  return text;
+}
+
+// A one-line bar on stderr, redrawn at most ten times a second.
+class ProgressBar {
+ public:
+  void update(const RenderProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    const bool last = p.passes_done == p.passes_total;
+    if (!last && shown_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
+    last_draw_ = now;
+    shown_ = true;
+    const double fraction = p.passes_total > 0 ? static_cast<double>(p.passes_done) / static_cast<double>(p.passes_total) : 1.0;
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(fraction * kWidth);
+    const double eta = fraction > 0 ? p.seconds * (1.0 - fraction) / fraction : 0.0;
+    std::fprintf(stderr, "\r[%s%s] %3d%%  tile %d/%d  %s elapsed, %s left  ", std::string(static_cast<size_t>(filled), '#').c_str(),
+                 std::string(static_cast<size_t>(kWidth - filled), '.').c_str(), static_cast<int>(fraction * 100.0),
+                 std::min(p.tile + 1, p.tiles), p.tiles, format_duration(p.seconds).c_str(), format_duration(eta).c_str());
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (shown_) std::fputs("\n", stderr);
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_draw_{};
+  bool shown_ = false;
+};
+
+int list_devices() {
+  for (const GlDeviceInfo& d : list_gl_devices()) {
+    std::cout << d.name << ": " << (d.usable ? d.renderer : "unusable: " + d.renderer)
+              << (d.usable && d.software ? " [software]" : "") << '\n';
+  }
+  try {
+    HeadlessGlContext context;
+    std::cout << "render uses: " << context.device_name() << " (" << context.renderer() << ")\n";
+  } catch (const GlError& e) {
+    std::cout << "render uses: none (" << e.what() << ")\n";
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+void run_bench(Renderer& renderer, const RenderSettings& settings, int frames) {
+  renderer.render(settings);  // warm-up: first-use costs (shader JIT, allocation) are not the frame time
+  std::vector<double> ms;
+  for (int i = 0; i < frames; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    renderer.render(settings);  // ends in a read-back, so the GPU work is done when it returns
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::vector<double> sorted = ms;
+  std::sort(sorted.begin(), sorted.end());
+  const size_t n = sorted.size();
+  const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  std::printf("bench: %dx%d, %d sample(s), tile %d, %d frame(s): median %.1f ms, min %.1f ms per frame\n",
+              settings.width, settings.height, settings.samples, settings.tile_size, frames, median, sorted.front());
+  std::printf("GL_RENDERER: %s\n", renderer.gl_renderer().c_str());
+}
+
+int render_command(const GlobalOptions& global, const RenderOptions& o) {
+  if (o.list_gpus) return list_devices();
+  if (o.input.empty()) bad_input("", "render needs a graph file or an image carrying one");
+  if (o.output.empty() && o.bench == 0) bad_input("", "render needs -o OUTPUT (or --bench N)");
+  if (o.samples < 1 || o.samples > kMaxSamples) {
+    bad_input("", "--samples " + std::to_string(o.samples) + ": expected 1.." + std::to_string(kMaxSamples));
+  }
+  if (o.tile < 1) bad_input("", "--tile " + std::to_string(o.tile) + ": expected a tile side of at least 1 pixel");
+  if (o.bench < 0) bad_input("", "--bench " + std::to_string(o.bench) + ": expected a number of frames");
+  if (!std::isfinite(o.time)) bad_input("", "--time: expected a finite number of seconds");
+  const auto [width, height] = parse_size(o.size);
+  std::optional<ImageFormat> format;
+  if (!o.output.empty()) {
+    format = choose_format(o);
+    check_writable(o.output);
+  }
+
+  // Everything about the input is checked before a GL context is made: bad input is exit 2
+  // whether or not this machine can render.
+  NodeLibrary library = load_node_library(global);
+  Graph graph = load_input(o.input, library);
+  if (!o.camera.empty()) apply_camera(graph, library, parse_camera(o.camera));
+  const GeneratedShader shader = generate_shader(graph, library, {Target::Glsl, false});
+
+  HeadlessGlContext context;
+  Renderer renderer;
+  try {
+    renderer.set_shader(shader);
+  } catch (InputError& e) {
+    // Name the graph file on driver errors, as `fxplorer check` does for glslang's.
+    std::vector<Diagnostic> diagnostics = e.diagnostics();
+    for (Diagnostic& d : diagnostics)
+      if (d.file.empty()) d.file = o.input;
+    throw InputError(std::move(diagnostics));
+  }
+
+  RenderSettings settings;
+  settings.width = width;
+  settings.height = height;
+  settings.samples = o.samples;
+  settings.tile_size = o.tile;
+  settings.time = o.time;
+  if (o.bench > 0) {
+    run_bench(renderer, settings, o.bench);
+    if (o.output.empty()) return kExitOk;
+  }
+
+  ProgressBar bar;
+  if (!o.quiet && ::isatty(STDERR_FILENO)) settings.progress = [&bar](const RenderProgress& p) { bar.update(p); };
+  const Image image = renderer.render(settings);
+  bar.finish();
+
+  ImageMetadata metadata;
+  metadata.graph_json = serialize_graph(graph);
+  metadata.generator = std::string("fxplorer ") + FX_VERSION + " (" + kGeneratorVersion + ")";
+  write_image(image, o.output, *format, metadata);
+  if (!o.quiet && !format_carries_graph(*format)) {
+    std::cerr << o.output << ": note: " << image_format_name(*format) << " files do not carry the graph (png and exr do)\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& run) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a graph to an image file, headless (EGL; llvmpipe without a GPU)");
+  cmd->add_option("input", options->input, "Graph file, or a PNG/EXR render carrying its graph")->type_name("GRAPH.json|IMAGE.png");
+  cmd->add_option("-o,--output", options->output, "Image to write; the extension picks the format")->type_name("OUT.png");
+  cmd->add_option("--size", options->size, "Image size")->type_name("WxH")->capture_default_str();
+  cmd->add_option("--samples", options->samples, "Jittered samples per pixel (1 = raw, unantialiased)")->capture_default_str();
+  cmd->add_option("--tile", options->tile, "Tile side in pixels: bounds the time of each GPU draw")->capture_default_str();
+  cmd->add_option("--time", options->time, "Time in seconds, for animated params")->capture_default_str();
+  cmd->add_option("--camera", options->camera, "Camera position[, target[, vertical fov in degrees]]")
+      ->type_name("px,py,pz[,tx,ty,tz[,fov]]");
+  cmd->add_option("--format", options->format, "png, png16, exr, tif or jpg (default: from the extension)");
+  cmd->add_flag("-q,--quiet", options->quiet, "No progress bar or notes");
+  cmd->add_option("--bench", options->bench, "Render N frames after a warm-up; print median and min ms per frame")
+      ->type_name("N");
+  cmd->add_flag("--gpu", options->list_gpus, "List the headless GL devices and the one render would use");
+  cmd->callback([&run, &global, options] {
+    run = [&global, options] { return render_command(global, *options); };
+  });
+}
+
+}  // namespace fx::cli

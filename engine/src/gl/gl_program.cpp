@@ -1,0 +1,182 @@
+#include "gl/gl_program.h"
+
+#include <regex>
+
+#include "fx/gl_context.h"
+#include "fx/glsl_validator.h"
+#include "fx/renderer.h"
+
+namespace fx::gl {
+namespace {
+
+// The full-screen triangle: three vertices from gl_VertexID cover the viewport, no buffers.
+constexpr const char* kFullScreenVertexShader = R"(#version 450 core
+void main() {
+  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+// Diagnostics beyond this many add nothing a user can act on.
+constexpr size_t kMaxDiagnostics = 20;
+
+std::string shader_log(GLuint shader) {
+  GLint length = 0;
+  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<size_t>(length > 0 ? length : 0), '\0');
+  if (length > 0) glGetShaderInfoLog(shader, length, nullptr, log.data());
+  while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+  return log;
+}
+
+std::string program_log(GLuint program) {
+  GLint length = 0;
+  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<size_t>(length > 0 ? length : 0), '\0');
+  if (length > 0) glGetProgramInfoLog(program, length, nullptr, log.data());
+  while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+  return log;
+}
+
+GLuint compile_stage(GLenum stage, const std::string& source, const GeneratedShader* generated) {
+  GLuint shader = glCreateShader(stage);
+  const char* text = source.c_str();
+  const auto length = static_cast<GLint>(source.size());
+  glShaderSource(shader, 1, &text, &length);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok == GL_TRUE) return shader;
+  const std::string log = shader_log(shader);
+  glDeleteShader(shader);
+  if (generated == nullptr) {
+    // The vertex shader is ours: a failure is a driver problem, not the graph's.
+    throw GlError("the GL driver rejected the renderer's vertex shader: " + log);
+  }
+  throw ShaderBuildError(driver_log_diagnostics(log, *generated), log);
+}
+
+}  // namespace
+
+int uniform_components(GLenum type) {
+  switch (type) {
+    case GL_FLOAT: case GL_INT: case GL_BOOL: case GL_UNSIGNED_INT: return 1;
+    case GL_FLOAT_VEC2: case GL_INT_VEC2: case GL_BOOL_VEC2: return 2;
+    case GL_FLOAT_VEC3: case GL_INT_VEC3: case GL_BOOL_VEC3: return 3;
+    case GL_FLOAT_VEC4: case GL_INT_VEC4: case GL_BOOL_VEC4: return 4;
+    default: return 0;
+  }
+}
+
+std::vector<Diagnostic> driver_log_diagnostics(std::string_view log, const GeneratedShader& shader) {
+  static const std::regex mesa(R"(^\s*\d+:(\d+)\(\d+\):\s*(?:error|warning):\s*(.*)$)");
+  static const std::regex nvidia(R"(^\s*\d+\((\d+)\)\s*:\s*(?:error|warning)\s*\w*:\s*(.*)$)");
+  static const std::regex amd(R"(^\s*(?:ERROR|WARNING):\s*\d+:(\d+):\s*(.*)$)");
+  std::vector<Diagnostic> out;
+  size_t start = 0;
+  while (start < log.size() && out.size() < kMaxDiagnostics) {
+    size_t end = log.find('\n', start);
+    if (end == std::string_view::npos) end = log.size();
+    const std::string line(log.substr(start, end - start));
+    start = end + 1;
+    // Only errors: warnings would bury the cause.
+    if (line.find("error") == std::string::npos && line.find("ERROR") == std::string::npos) continue;
+    std::smatch m;
+    Diagnostic d;
+    if (std::regex_match(line, m, mesa) || std::regex_match(line, m, nvidia) || std::regex_match(line, m, amd)) {
+      // Same wording as glslang's errors in `fxplorer check`: node, node file line, generated line.
+      const int generated_line = std::stoi(m[1].str());
+      d = shader_error_diagnostic(shader, generated_line, "GL driver: " + m[2].str(), "");
+      if (d.node_id.empty()) d.node_id = shader.node_at_line(generated_line);
+    } else {
+      d.message = "GL driver: " + line;
+    }
+    out.push_back(std::move(d));
+  }
+  if (out.empty()) {
+    Diagnostic d;
+    d.message = log.empty() ? "GL driver rejected the shader without a message" : "GL driver: " + std::string(log);
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+Program::Program(const GeneratedShader& shader) : source_(shader.source) {
+  const GLuint vertex = compile_stage(GL_VERTEX_SHADER, kFullScreenVertexShader, nullptr);
+  GLuint fragment = 0;
+  try {
+    fragment = compile_stage(GL_FRAGMENT_SHADER, shader.source, &shader);
+  } catch (...) {
+    glDeleteShader(vertex);
+    throw;
+  }
+  id_ = glCreateProgram();
+  glAttachShader(id_, vertex);
+  glAttachShader(id_, fragment);
+  glLinkProgram(id_);
+  glDetachShader(id_, vertex);
+  glDetachShader(id_, fragment);
+  glDeleteShader(vertex);
+  glDeleteShader(fragment);
+  GLint linked = GL_FALSE;
+  glGetProgramiv(id_, GL_LINK_STATUS, &linked);
+  if (linked != GL_TRUE) {
+    const std::string log = program_log(id_);
+    glDeleteProgram(id_);
+    id_ = 0;
+    throw ShaderBuildError(driver_log_diagnostics(log, shader), log);
+  }
+
+  GLint count = 0, max_name = 0;
+  glGetProgramiv(id_, GL_ACTIVE_UNIFORMS, &count);
+  glGetProgramiv(id_, GL_ACTIVE_UNIFORM_MAX_LENGTH, &max_name);
+  std::string name(static_cast<size_t>(max_name > 0 ? max_name : 1), '\0');
+  for (GLint i = 0; i < count; ++i) {
+    GLsizei length = 0;
+    GLint size = 0;
+    GLenum type = 0;
+    glGetActiveUniform(id_, static_cast<GLuint>(i), max_name, &length, &size, &type, name.data());
+    std::string uniform_name(name.data(), static_cast<size_t>(length));
+    const GLint location = glGetUniformLocation(id_, uniform_name.c_str());
+    if (location >= 0) uniforms_[uniform_name] = UniformInfo{location, type};
+  }
+  const auto location_of = [&](std::string_view n) {
+    const UniformInfo* u = find_uniform(n);
+    return u != nullptr ? u->location : -1;
+  };
+  resolution = location_of("fx_resolution");
+  offset = location_of("fx_offset");
+  time = location_of("fx_time");
+  frame = location_of("fx_frame");
+  mode = location_of("fx_mode");
+  accum = location_of("fx_accum");
+  if (mode < 0 || accum < 0) {
+    glDeleteProgram(id_);
+    id_ = 0;
+    Diagnostic d;
+    d.message = "the shader does not follow the renderer contract: it never reads fx_mode and fx_accum "
+                "(mode 1 must resolve texelFetch(fx_accum, ...))";
+    throw ShaderBuildError({d}, "");
+  }
+}
+
+Program::~Program() {
+  if (id_ != 0) glDeleteProgram(id_);
+}
+
+const UniformInfo* Program::find_uniform(std::string_view name) const {
+  auto it = uniforms_.find(name);
+  return it != uniforms_.end() ? &it->second : nullptr;
+}
+
+Program& ProgramCache::get(const GeneratedShader& shader) {
+  auto it = programs_.find(shader.hash);
+  // Comparing the source guards against a hash collision (and a hand-made shader with no hash).
+  if (it != programs_.end() && it->second->source() == shader.source) return *it->second;
+  auto program = std::make_unique<Program>(shader);
+  Program& ref = *program;
+  programs_[shader.hash] = std::move(program);
+  return ref;
+}
+
+}  // namespace fx::gl

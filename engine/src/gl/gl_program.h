@@ -1,0 +1,64 @@
+#pragma once
+// A linked GL program built from a generated fragment shader plus the renderer's full-screen
+// triangle vertex shader, with its active uniforms looked up once.
+#include <epoxy/gl.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "fx/codegen.h"
+#include "fx/diagnostics.h"
+
+namespace fx::gl {
+
+struct UniformInfo {
+  GLint location = -1;
+  GLenum type = 0;  // GL_FLOAT, GL_FLOAT_VEC3, GL_INT, GL_BOOL, ...
+};
+
+class Program {
+ public:
+  // Compiles and links; throws ShaderBuildError naming the nodes of the failing lines.
+  explicit Program(const GeneratedShader& shader);
+  ~Program();
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+
+  GLuint id() const { return id_; }
+  const std::string& source() const { return source_; }
+  // The active uniform called `name`, nullptr when absent or optimised away.
+  const UniformInfo* find_uniform(std::string_view name) const;
+
+  // The renderer contract's uniforms (-1 where the shader does not use one).
+  GLint resolution = -1, offset = -1, time = -1, frame = -1, mode = -1, accum = -1;
+
+ private:
+  GLuint id_ = 0;
+  std::string source_;
+  std::map<std::string, UniformInfo, std::less<>> uniforms_;
+};
+
+// Components a uniform of GL type `type` takes, 0 for types parameters never have.
+int uniform_components(GLenum type);
+
+// Programs keyed by GeneratedShader::hash, so hot reload and re-renders never recompile an
+// unchanged shader.
+class ProgramCache {
+ public:
+  Program& get(const GeneratedShader& shader);
+  size_t size() const { return programs_.size(); }
+
+ private:
+  std::unordered_map<std::uint64_t, std::unique_ptr<Program>> programs_;
+};
+
+// Turns a driver's info log into diagnostics on generated lines and their nodes. Understands
+// Mesa ("0:12(5): error: ..."), NVIDIA ("0(12) : error C1008: ...") and AMD/glslang
+// ("ERROR: 0:12: ...") formats; lines it cannot place become diagnostics with line 0.
+std::vector<Diagnostic> driver_log_diagnostics(std::string_view log, const GeneratedShader& shader);
+
+}  // namespace fx::gl

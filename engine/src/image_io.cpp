@@ -1,0 +1,158 @@
+#include "fx/image_io.h"
+
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <fstream>
+#include <stdexcept>
+
+namespace fx {
+namespace {
+
+std::string lowercase(std::string_view s) {
+  std::string out(s);
+  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
+  return out;
+}
+
+struct FormatInfo {
+  const char* oiio_name;  // the OpenImageIO plugin
+  OIIO::TypeDesc pixel_type;
+  int channels;           // alpha is always 1 in a render: RGB keeps files small, except EXR
+};
+
+FormatInfo format_info(ImageFormat format) {
+  switch (format) {
+    case ImageFormat::Png: return {"png", OIIO::TypeDesc::UINT8, 3};
+    case ImageFormat::Png16: return {"png", OIIO::TypeDesc::UINT16, 3};
+    case ImageFormat::Exr: return {"openexr", OIIO::TypeDesc::HALF, 4};
+    case ImageFormat::Tiff: return {"tiff", OIIO::TypeDesc::UINT16, 3};
+    case ImageFormat::Jpeg: return {"jpeg", OIIO::TypeDesc::UINT8, 3};
+  }
+  return {"png", OIIO::TypeDesc::UINT8, 3};
+}
+
+// A name no concurrent writer in this or another process picks: pid plus a counter.
+std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
+  static std::atomic<unsigned> counter{0};
+  const std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  return dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" +
+                std::to_string(counter++));
+}
+
+}  // namespace
+
+std::optional<ImageFormat> image_format_from_name(std::string_view name) {
+  const std::string n = lowercase(name);
+  if (n == "png") return ImageFormat::Png;
+  if (n == "png16") return ImageFormat::Png16;
+  if (n == "exr") return ImageFormat::Exr;
+  if (n == "tif" || n == "tiff") return ImageFormat::Tiff;
+  if (n == "jpg" || n == "jpeg") return ImageFormat::Jpeg;
+  return std::nullopt;
+}
+
+std::optional<ImageFormat> image_format_from_path(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  if (ext.empty()) return std::nullopt;
+  return image_format_from_name(std::string_view(ext).substr(1));
+}
+
+std::string_view image_format_name(ImageFormat format) {
+  switch (format) {
+    case ImageFormat::Png: return "png";
+    case ImageFormat::Png16: return "png16";
+    case ImageFormat::Exr: return "exr";
+    case ImageFormat::Tiff: return "tif";
+    case ImageFormat::Jpeg: return "jpg";
+  }
+  return "png";
+}
+
+bool format_carries_graph(ImageFormat format) {
+  return format == ImageFormat::Png || format == ImageFormat::Png16 || format == ImageFormat::Exr;
+}
+
+void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
+                 const ImageMetadata& metadata) {
+  if (image.width < 1 || image.height < 1 ||
+      image.rgba.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4) {
+    throw std::invalid_argument(path.string() + ": cannot write an empty or malformed image");
+  }
+  const FormatInfo info = format_info(format);
+  const std::filesystem::path tmp = temporary_sibling(path);
+  auto fail = [&](const std::string& what) {
+    std::error_code ignore;
+    std::filesystem::remove(tmp, ignore);
+    throw std::runtime_error(path.string() + ": cannot write image: " + what);
+  };
+
+  auto out = OIIO::ImageOutput::create(info.oiio_name);
+  if (!out) fail("no OpenImageIO writer for " + std::string(info.oiio_name) + " (" + OIIO::geterror() + ")");
+  OIIO::ImageSpec spec(image.width, image.height, info.channels, info.pixel_type);
+  if (format_carries_graph(format)) {
+    if (!metadata.graph_json.empty()) spec.attribute(kGraphAttribute, metadata.graph_json);
+    if (!metadata.generator.empty()) spec.attribute(kGeneratorAttribute, metadata.generator);
+  }
+  if (!metadata.generator.empty()) spec.attribute("Software", metadata.generator);
+  if (format == ImageFormat::Jpeg) spec.attribute("Compression", "jpeg:95");
+  if (format == ImageFormat::Exr) spec.attribute("compression", "zip");
+  // Display values already carry their gamma: the file's colour space says so.
+  spec.attribute("oiio:ColorSpace", format == ImageFormat::Exr ? "linear" : "sRGB");
+
+  if (!out->open(tmp.string(), spec)) fail(out->geterror());
+  // The image is RGBA; a stride of 4 floats hands the writer only the channels it keeps.
+  const OIIO::stride_t pixel_stride = 4 * sizeof(float);
+  if (!out->write_image(OIIO::TypeDesc::FLOAT, image.rgba.data(), pixel_stride)) {
+    const std::string error = out->geterror();
+    out->close();
+    fail(error);
+  }
+  if (!out->close()) fail(out->geterror());
+  out.reset();
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) fail(ec.message());
+}
+
+Image read_image(const std::filesystem::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) throw std::runtime_error(path.string() + ": cannot read image: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  Image image(spec.width, spec.height);
+  const int channels = std::min(spec.nchannels, 4);
+  std::fill(image.rgba.begin(), image.rgba.end(), 1.0f);
+  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, image.rgba.data(), 4 * sizeof(float))) {
+    throw std::runtime_error(path.string() + ": cannot read image: " + in->geterror());
+  }
+  if (channels == 1) {
+    // Grey: copy into green and blue so comparisons see a colour image.
+    for (size_t i = 0; i < image.rgba.size(); i += 4) image.rgba[i + 1] = image.rgba[i + 2] = image.rgba[i];
+  }
+  in->close();
+  return image;
+}
+
+std::optional<std::string> read_embedded_graph(const std::filesystem::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) throw std::runtime_error(path.string() + ": cannot read image: " + OIIO::geterror());
+  const OIIO::ParamValue* graph = in->spec().find_attribute(kGraphAttribute, OIIO::TypeDesc::STRING);
+  std::optional<std::string> result;
+  if (graph != nullptr) result = graph->get_string_indexed(0);  // the whole string: get_string() formats for display
+  in->close();
+  return result;
+}
+
+bool looks_like_image_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char magic[8] = {0};
+  if (!in.read(reinterpret_cast<char*>(magic), sizeof magic)) return false;
+  const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  const unsigned char exr[4] = {0x76, 0x2f, 0x31, 0x01};
+  return std::equal(png, png + 8, magic) || std::equal(exr, exr + 4, magic);
+}
+
+}  // namespace fx

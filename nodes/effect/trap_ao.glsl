@@ -9,8 +9,8 @@
   ],
   "params": [
     {"name": "channel", "type": "enum", "options": ["x", "y", "z", "w"], "default": "w", "doc": "Which trap channel (w: min r^2)."},
-    {"name": "gain", "type": "float", "default": 1.5, "min": 0.0, "max": 100.0, "doc": "Scale of the shade before clamping to 1."},
-    {"name": "exponent", "type": "float", "default": 1.0, "min": 0.05, "max": 16.0, "doc": "Contrast of the shade."},
+    {"name": "gain", "type": "float", "default": 0.3, "min": 0.0, "max": 100.0, "doc": "Scale of the shade before clamping to 1."},
+    {"name": "exponent", "type": "float", "default": 2.0, "min": 0.05, "max": 16.0, "doc": "Contrast of the shade."},
     {"name": "strength", "type": "float", "default": 1.0, "min": 0.0, "max": 1.0, "doc": "How much of the shade is applied."}
   ]
 }

@@ -21,11 +21,11 @@ Sdf fx_mandelbulb(vec3 p, float power, int iterations, float bailout, int trap_m
   for (int i = 0; i < iterations; i++) {
     r = length(z);
     if (r > bailout) break;
-    trap = fx_trap_apply(trap, z, trap_mode, shape);
     float theta = acos(clamp(z.z / max(r, 1e-12), -1.0, 1.0)) * power;
     float phi = atan(z.y, z.x) * power;
     dr = power * pow(r, power - 1.0) * dr + 1.0;
     z = pow(r, power) * vec3(sin(theta) * cos(phi), sin(theta) * sin(phi), cos(theta)) + p;
+    trap = fx_trap_apply(trap, z, trap_mode, shape);
   }
   r = length(z);
   return Sdf(0.5 * log(max(r, 1e-12)) * r / dr, trap);

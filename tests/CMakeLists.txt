@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB FX_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(fx_tests ${FX_TEST_SOURCES})
-target_link_libraries(fx_tests PRIVATE fx_engine fx_warnings GTest::gtest_main
+target_link_libraries(fx_tests PRIVATE fx_engine fx_editor_model fx_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json PkgConfig::OIIO)
 target_compile_definitions(fx_tests PRIVATE
   FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -38,9 +38,9 @@ TEST(NodeFileFormat, ParsesMetadataAndSections) {
   EXPECT_EQ(std::get<double>(def.params[0].default_value), 1.0);
   EXPECT_EQ(def.params[1].options, (std::vector<std::string>{"thin", "thick"}));
   EXPECT_NE(def.library_glsl.find("float fx_shell"), std::string::npos);
-  EXPECT_EQ(def.library_line, 15);  // the line after "*/"
+  EXPECT_EQ(def.library_line, 13);  // library code starts right after "*/", on its line
   EXPECT_EQ(def.instance_glsl.find("return Sdf"), 0u);
-  EXPECT_EQ(def.instance_line, 19);
+  EXPECT_EQ(def.instance_line, 17);
 }
 
 TEST(NodeFileFormat, MissingMetadataBlockIsReported) {
@@ -82,7 +82,7 @@ TEST(NodeFileFormat, UnknownPlaceholderNamesItsLine) {
     fx::parse_node_file(text, "shell.glsl");
     FAIL() << "expected an error";
   } catch (const fx::InputError& e) {
-    EXPECT_EQ(first_message(e), "shell.glsl:19: '$radios' is not a param of node type 'shell'");
+    EXPECT_EQ(first_message(e), "shell.glsl:17: '$radios' is not a param of node type 'shell'");
   }
 }
 

@@ -51,6 +51,8 @@ std::vector<int> topological_order(const std::vector<std::vector<int>>& deps, co
     // path[seen_at[at]..] is the cycle, walked against the links; reverse into link order.
     cycle->assign(path.begin() + seen_at[at], path.end());
     std::reverse(cycle->begin(), cycle->end());
+    // Start at the lowest index so the same cycle is always reported the same way.
+    std::rotate(cycle->begin(), std::min_element(cycle->begin(), cycle->end()), cycle->end());
   }
   return order;
 }

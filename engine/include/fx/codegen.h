@@ -42,7 +42,7 @@ struct GeneratedShader {
     int line = 0;         // 1-based line in that file
   };
   std::vector<LineOrigin> line_origins;
-  std::uint64_t hash = 0;  // FNV-1a of source; keys the program cache
+  std::uint64_t hash = 0;  // of the source less uniform defaults: keys the program cache
   int node_count = 0;      // nodes reachable from the output
 
   const ParamSlot* find_param(std::string_view node_id, std::string_view param) const;

@@ -86,17 +86,32 @@ std::string comment_safe(std::string_view text) {
   std::string out;
   for (char c : text) {
     bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                 std::string_view(" .,:;!?()'+-_&#%=<>[]").find(c) != std::string_view::npos;
+                 std::string_view(" .,:;!?()'+-_&%=<>[]").find(c) != std::string_view::npos;
     out += plain ? c : '?';
   }
   return out.substr(0, 120);
 }
 
-std::uint64_t fnv1a(std::string_view text) {
-  std::uint64_t h = 1469598103934665603ull;
+void fnv1a(std::uint64_t& h, std::string_view text) {
   for (unsigned char c : text) {
     h ^= c;
     h *= 1099511628211ull;
+  }
+}
+
+// The program cache key: FNV-1a of the source with the uniforms' default values left out, so
+// that a param change (a uniform set at run time) never looks like a new program.
+std::uint64_t structure_hash(std::string_view source) {
+  std::uint64_t h = 1469598103934665603ull;
+  size_t start = 0;
+  while (start < source.size()) {
+    size_t end = source.find('\n', start);
+    if (end == std::string_view::npos) end = source.size();
+    std::string_view line = source.substr(start, end - start);
+    if (line.starts_with("uniform ")) line = line.substr(0, line.find(" = "));
+    fnv1a(h, line);
+    fnv1a(h, "\n");
+    start = end + 1;
   }
   return h;
 }
@@ -233,7 +248,7 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
 
   result.source = out.take_source();
   result.line_origins = out.take_origins();
-  result.hash = fnv1a(result.source);
+  result.hash = structure_hash(result.source);
   return result;
 }
 

@@ -5,8 +5,8 @@
   "output": "sdf",
   "doc": "The union of two fields: the nearer surface, with its orbit trap.",
   "inputs": [
-    {"name": "a", "type": "sdf"},
-    {"name": "b", "type": "sdf"}
+    {"name": "a", "type": "sdf", "doc": "First field."},
+    {"name": "b", "type": "sdf", "doc": "Second field."}
   ]
 }
 */

@@ -1,0 +1,197 @@
+// The example graphs under graphs/: each loads, carries a title and a one-line description,
+// compiles for both targets and validates with glslang; each renders a picture that is not
+// blank; and the composed fractals (built from fold steps inside iterate) render the same image
+// as their monolithic nodes, the two graphs being identical apart from the scene subgraph.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "fx/codegen.h"
+#include "fx/glsl_validator.h"
+#include "fx/graph_io.h"
+#include "image_compare.h"
+#include "render_test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path graphs_dir() { return fs::path(FX_SOURCE_DIR) / "graphs"; }
+
+std::vector<fs::path> example_graphs() {
+  std::vector<fs::path> out;
+  for (const auto& entry : fs::recursive_directory_iterator(graphs_dir()))
+    if (entry.is_regular_file() && entry.path().extension() == ".json" &&
+        entry.path().filename().string().find("schema") == std::string::npos)
+      out.push_back(entry.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string errors_of(const fx::ValidationResult& r) {
+  std::string s;
+  for (const auto& e : r.errors) s += "  line " + std::to_string(e.line) + " [" + e.node_id + "] " + e.message + "\n";
+  return s.empty() ? r.log : s;
+}
+
+const fx::NodeLibrary& library() { return fx::test::builtin_library(); }
+
+TEST(ExampleGraphs, TheSeedFiguresAndComposedGraphsExist) {
+  int seed = 0, composed = 0;
+  for (const fs::path& p : example_graphs()) {
+    const std::string rel = fs::relative(p, graphs_dir()).generic_string();
+    if (rel.rfind("seed/fig", 0) == 0) ++seed;
+    if (rel.rfind("composed/", 0) == 0) ++composed;
+  }
+  EXPECT_EQ(seed, 17) << "one graph per seed figure, 4 to 20";
+  for (int fig = 4; fig <= 20; ++fig) {
+    char prefix[32];
+    std::snprintf(prefix, sizeof prefix, "fig%02d-", fig);
+    bool found = false;
+    for (const auto& e : fs::directory_iterator(graphs_dir() / "seed"))
+      found = found || e.path().filename().string().rfind(prefix, 0) == 0;
+    EXPECT_TRUE(found) << "graphs/seed/" << prefix << "*.json";
+  }
+  EXPECT_GE(composed, 6 + 5) << "three from-folds/node pairs and at least five hybrids";
+}
+
+TEST(ExampleGraphs, EveryGraphLoadsCompilesForBothTargetsAndValidates) {
+  const auto paths = example_graphs();
+  ASSERT_FALSE(paths.empty());
+  for (const fs::path& path : paths) {
+    SCOPED_TRACE(path.string());
+    fx::Graph graph;
+    ASSERT_NO_THROW(graph = fx::load_graph_file(path, library()));
+    EXPECT_FALSE(graph.title.empty());
+    EXPECT_FALSE(graph.description.empty());
+    EXPECT_EQ(graph.description.find('\n'), std::string::npos) << "one-line description";
+    const fx::GeneratedShader glsl = fx::generate_shader(graph, library(), {fx::Target::Glsl, false});
+    const fx::ValidationResult g = fx::validate_generated(glsl, fx::GlslDialect::Desktop450);
+    EXPECT_TRUE(g.ok) << "GL 4.5:\n" << errors_of(g);
+    const fx::GeneratedShader toy = fx::generate_shader(graph, library(), {fx::Target::Shadertoy, true});
+    const fx::ValidationResult t = fx::validate_generated(toy, fx::GlslDialect::ShadertoyEs300);
+    EXPECT_TRUE(t.ok) << "Shadertoy ES 3.00:\n" << errors_of(t);
+  }
+}
+
+// Saving is stable: the canonical form of each example parses back to the same canonical form.
+TEST(ExampleGraphs, EveryGraphRoundTripsThroughTheCanonicalForm) {
+  for (const fs::path& path : example_graphs()) {
+    SCOPED_TRACE(path.string());
+    const fx::Graph graph = fx::load_graph_file(path, library());
+    const std::string once = fx::serialize_graph(graph);
+    EXPECT_EQ(fx::serialize_graph(fx::parse_graph(once, path.string(), library())), once);
+  }
+}
+
+fx::Image render_graph(const fx::Graph& graph, int w, int h, int samples) {
+  return fx::test::render_shader(fx::generate_shader(graph, library(), {fx::Target::Glsl, false}), w, h, samples);
+}
+
+// Every example draws something: the picture is not one flat colour (a blank or a miss-all view).
+TEST(ExampleGraphs, EveryGraphRendersAPictureThatIsNotFlat) {
+  for (const fs::path& path : example_graphs()) {
+    SCOPED_TRACE(path.string());
+    const fx::Graph graph = fx::load_graph_file(path, library());
+    const fx::Image image = render_graph(graph, 48, 27, 1);
+    double sum = 0.0, sum2 = 0.0;
+    const int n = image.width * image.height;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        const float* px = image.pixel(x, y);
+        const double l = (px[0] + px[1] + px[2]) / 3.0;
+        ASSERT_TRUE(std::isfinite(l));
+        sum += l;
+        sum2 += l * l;
+      }
+    const double mean = sum / n;
+    EXPECT_GT(std::sqrt(std::max(sum2 / n - mean * mean, 0.0)), 0.01) << "flat picture, mean " << mean;
+  }
+}
+
+// The nodes reachable backwards from `root` (links run from -> to).
+std::set<std::string> upstream(const fx::Graph& g, const std::string& root) {
+  std::set<std::string> seen{root};
+  std::vector<std::string> todo{root};
+  while (!todo.empty()) {
+    const std::string id = todo.back();
+    todo.pop_back();
+    for (const fx::Link& l : g.links)
+      if (l.to.node == id && seen.insert(l.from.node).second) todo.push_back(l.from.node);
+  }
+  return seen;
+}
+
+std::set<std::string> scene_subgraph(const fx::Graph& g) {
+  for (const fx::Link& l : g.links)
+    if (l.to.node == g.output && l.to.port == "scene") return upstream(g, l.from.node);
+  return {};
+}
+
+class ComposedPair : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ComposedPair, FromFoldsMatchesTheMonolithicNode) {
+  const std::string f = GetParam();
+  const fx::Graph node = fx::load_graph_file(graphs_dir() / "composed" / (f + "-node.json"), library());
+  const fx::Graph folds = fx::load_graph_file(graphs_dir() / "composed" / (f + "-from-folds.json"), library());
+
+  // Identical apart from the scene subgraph: same non-scene nodes, params and links.
+  const auto scene_a = scene_subgraph(node), scene_b = scene_subgraph(folds);
+  ASSERT_FALSE(scene_a.empty());
+  ASSERT_FALSE(scene_b.empty());
+  const auto rest = [](const fx::Graph& g, const std::set<std::string>& scene) {
+    std::vector<std::string> out;
+    for (const fx::Node& n : g.nodes)
+      if (!scene.count(n.id)) out.push_back(n.id + ":" + n.type);
+    for (const fx::Link& l : g.links)
+      if (!scene.count(l.to.node)) out.push_back(l.from.node + "." + l.from.port + "->" + l.to.node + "." + l.to.port);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  EXPECT_EQ(rest(node, scene_a), rest(folds, scene_b));
+  for (const fx::Node& n : node.nodes) {
+    if (scene_a.count(n.id)) continue;
+    const fx::Node* other = folds.find(n.id);
+    ASSERT_NE(other, nullptr) << n.id;
+    EXPECT_EQ(n.params, other->params) << n.id;
+  }
+  // The monolithic node is really replaced by a fold chain inside iterate.
+  bool has_iterate = false;
+  for (const std::string& id : scene_b) has_iterate = has_iterate || folds.find(id)->type == "iterate";
+  EXPECT_TRUE(has_iterate);
+
+  // The same picture, within a tight tolerance (both run the same fold arithmetic in the same order).
+  const fx::Image a = render_graph(node, 128, 72, 1);
+  const fx::Image b = render_graph(folds, 128, 72, 1);
+  fx::test::ImageTolerance tight;
+  tight.max_mean_abs_error = 0.002;
+  tight.pixel_threshold = 0.05;
+  tight.max_fraction_off = 0.002;
+  EXPECT_TRUE(fx::test::images_similar(b, a, "composed-" + f, tight));
+}
+
+INSTANTIATE_TEST_SUITE_P(Graphs, ComposedPair, ::testing::Values("mandelbox", "sierpinski", "menger"));
+
+// A wrong fold must not pass as a match: the Menger chain without its z-plane fold differs.
+TEST(ComposedPairs, AChainMissingAStepDoesNotMatch) {
+  const fx::Graph node = fx::load_graph_file(graphs_dir() / "composed" / "menger-node.json", library());
+  fx::Graph folds = fx::load_graph_file(graphs_dir() / "composed" / "menger-from-folds.json", library());
+  // Route iterate.steps to the step before the plane fold.
+  std::string before_plane;
+  for (const fx::Link& l : folds.links)
+    if (folds.find(l.to.node)->type == "plane_fold" && l.to.port == "prev") before_plane = l.from.node;
+  ASSERT_FALSE(before_plane.empty());
+  for (fx::Link& l : folds.links)
+    if (folds.find(l.to.node)->type == "iterate" && l.to.port == "steps") l.from.node = before_plane;
+  const fx::Image a = render_graph(node, 96, 54, 1);
+  const fx::Image b = render_graph(folds, 96, 54, 1);
+  const fx::test::ImageDifference d = fx::test::measure_difference(a, b, 0.05);
+  EXPECT_GT(d.fraction_off, 0.01);
+}
+
+}  // namespace

@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   register_nodes(app, global, run);
   register_render(app, global, run);
   register_extract(app, global, run);
+  register_view(app, global, run);
 
   try {
     app.parse(argc, argv);

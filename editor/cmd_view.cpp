@@ -1,0 +1,90 @@
+// fxplorer view: the window with the node editor (editor/viewer/).
+#include <filesystem>
+#include <iostream>
+#include <regex>
+
+#include <unistd.h>
+
+#include "commands.h"
+#include "viewer/viewer_app.h"
+
+namespace fx::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+struct ViewCliOptions {
+  std::string file;
+  std::string size = "1280x720";
+  int frames = 0;
+  std::string screenshot;
+  std::string replay;
+  int samples = 64;
+  double moving_scale = 0.0;
+  bool orbit_demo = false;
+};
+
+fs::path executable_dir() {
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path{} : exe.parent_path();
+}
+
+// The source tree of a development build (build/<preset>/editor/fxplorer), or of the cwd.
+std::vector<fs::path> source_roots() {
+  std::vector<fs::path> roots{fs::current_path()};
+  fs::path dir = executable_dir();
+  for (int up = 0; up < 4 && !dir.empty(); ++up, dir = dir.parent_path()) roots.push_back(dir);
+  return roots;
+}
+
+fs::path find_in_source(const fs::path& relative) {
+  for (const auto& root : source_roots())
+    if (std::error_code ec; fs::exists(root / relative, ec)) return root / relative;
+  return {};
+}
+}  // namespace
+
+void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run) {
+  auto o = std::make_shared<ViewCliOptions>();
+  CLI::App* cmd = app.add_subcommand("view", "Open the viewer and node editor (hot-reloads the graph file)");
+  cmd->add_option("graph", o->file, "Graph file (default: graphs/examples/mandelbulb.json)")->type_name("GRAPH.json");
+  cmd->add_option("--size", o->size, "Window size")->type_name("WxH");
+  cmd->add_option("--samples", o->samples, "Samples accumulated when the view is still")->check(CLI::Range(1, 4096));
+  cmd->add_option("--moving-scale", o->moving_scale, "Resolution scale while moving (default: adapt to ~25 fps)")
+      ->check(CLI::Range(0.0, 1.0));
+  auto* test = "Testing";
+  cmd->add_option("--frames", o->frames, "Run this many frames, then exit")->group(test);
+  cmd->add_option("--screenshot", o->screenshot, "Write a screenshot of the window after the last frame")->group(test)->type_name("OUT.png");
+  cmd->add_option("--replay", o->replay, "Feed mouse/key events from a replay file (docs/viewer.md)")->group(test)->type_name("FILE");
+  cmd->add_flag("--orbit-demo", o->orbit_demo, "Turn the camera every frame (frame-rate measurement)")->group(test);
+  cmd->callback([&run, &global, o] {
+    run = [&global, o] {
+      std::smatch m;
+      if (!std::regex_match(o->size, m, std::regex(R"((\d+)x(\d+))")))
+        throw InputError({{"", 0, 0, "", "", "--size must be WxH, e.g. 1280x720 (got '" + o->size + "')"}});
+      viewer::ViewerOptions v;
+      v.width = std::max(64, std::stoi(m[1]));
+      v.height = std::max(64, std::stoi(m[2]));
+      v.graph_file = o->file;
+      if (v.graph_file.empty()) {
+        v.graph_file = find_in_source("graphs/examples/mandelbulb.json");
+        if (v.graph_file.empty())
+          throw InputError({{"", 0, 0, "", "", "no graph given and graphs/examples/mandelbulb.json not found; pass a graph file"}});
+      }
+      v.max_samples = o->samples;
+      v.moving_scale = o->moving_scale;
+      v.frames = o->frames;
+      v.screenshot = o->screenshot;
+      v.replay = o->replay;
+      v.orbit_demo = o->orbit_demo;
+      v.load_library = [&global] { return load_node_library(global); };
+      // A development build watches its source nodes/ folder, so editing a node file hot-reloads.
+      if (fs::path nodes = find_in_source("nodes/core/prelude.glsl"); !nodes.empty()) v.source_node_dir = nodes.parent_path().parent_path();
+      for (const auto& d : global.node_dirs) v.user_node_dirs.push_back(d);
+      return viewer::run_viewer(v);
+    };
+  });
+}
+
+}  // namespace fx::cli

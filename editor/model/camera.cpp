@@ -1,0 +1,89 @@
+// Camera motion in spherical coordinates around the target (orbit) or the eye (fly), y up.
+#include "model/camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fx::editor {
+
+namespace {
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Vec3 mul(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+double len(const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+Vec3 norm(const Vec3& a) {
+  double l = len(a);
+  return l > 0 ? mul(a, 1.0 / l) : Vec3{0, 0, 1};
+}
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+constexpr double kMaxPitch = 1.55;  // just short of straight up/down, where the basis flips
+
+// Direction (unit) from yaw/pitch and back.
+Vec3 direction(double yaw, double pitch) {
+  return {std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)};
+}
+void angles(const Vec3& d, double& yaw, double& pitch) {
+  Vec3 n = norm(d);
+  pitch = std::asin(std::clamp(n[1], -1.0, 1.0));
+  yaw = std::atan2(n[0], n[2]);
+}
+}  // namespace
+
+void Camera::set(const Vec3& position, const Vec3& target) {
+  position_ = position;
+  target_ = target;
+  if (len(sub(position_, target_)) < 1e-9) position_ = add(target_, {0, 0, -1});
+}
+
+double Camera::distance() const { return len(sub(position_, target_)); }
+
+void Camera::orbit(double dx, double dy) {
+  double yaw, pitch;
+  angles(sub(position_, target_), yaw, pitch);  // from the target out to the eye
+  yaw -= dx * kRadiansPerPixel;
+  pitch = std::clamp(pitch + dy * kRadiansPerPixel, -kMaxPitch, kMaxPitch);
+  position_ = add(target_, mul(direction(yaw, pitch), distance()));
+}
+
+void Camera::zoom(double steps) {
+  double d = std::clamp(distance() * std::pow(0.85, steps), 1e-5, 1e4);
+  position_ = add(target_, mul(norm(sub(position_, target_)), d));
+}
+
+void Camera::look(double dx, double dy) {
+  double yaw, pitch;
+  angles(sub(target_, position_), yaw, pitch);  // from the eye to the target
+  yaw += dx * kRadiansPerPixel;
+  pitch = std::clamp(pitch - dy * kRadiansPerPixel, -kMaxPitch, kMaxPitch);
+  target_ = add(position_, mul(direction(yaw, pitch), distance()));
+}
+
+void Camera::fly(const FlyKeys& keys, double seconds, double surface_distance) {
+  Vec3 forward = norm(sub(target_, position_));
+  Vec3 right = norm(cross({0, 1, 0}, forward));
+  Vec3 up{0, 1, 0};
+  Vec3 move{0, 0, 0};
+  if (keys.forward) move = add(move, forward);
+  if (keys.back) move = sub(move, forward);
+  if (keys.right) move = add(move, right);
+  if (keys.left) move = sub(move, right);
+  if (keys.up) move = add(move, up);
+  if (keys.down) move = sub(move, up);
+  if (len(move) == 0) return;
+  double speed = std::clamp(surface_distance, 1e-5, 100.0) * (keys.fast ? 4.0 : 1.0);
+  Vec3 step = mul(norm(move), speed * seconds);
+  position_ = add(position_, step);
+  target_ = add(target_, step);
+}
+
+void Camera::frame(double radius, double fov_degrees) {
+  double half = std::max(0.05, fov_degrees * 3.14159265358979 / 360.0);
+  double d = std::max(1e-3, radius) / std::sin(half) * 1.1;
+  Vec3 out = norm(sub(position_, target_));
+  target_ = {0, 0, 0};
+  position_ = mul(out, d);
+}
+
+}  // namespace fx::editor

@@ -1,0 +1,415 @@
+// EditorDocument: commands, undo/redo by graph snapshots, connect rules, clipboard.
+#include "model/editor_document.h"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "fx/graph_io.h"
+
+namespace fx::editor {
+
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+[[noreturn]] void refuse(const std::string& message) { throw std::invalid_argument(message); }
+
+Node& node_or_throw(Graph& g, const std::string& id) {
+  Node* n = g.find(id);
+  if (!n) refuse("no node '" + id + "'");
+  return *n;
+}
+
+std::string join(const std::vector<std::string>& ids) {
+  std::string s;
+  for (const auto& id : ids) s += (s.empty() ? "" : ",") + id;
+  return s;
+}
+
+bool has_cycle(const std::vector<Diagnostic>& ds) {
+  return std::any_of(ds.begin(), ds.end(), [](const Diagnostic& d) { return d.message.rfind("cycle", 0) == 0; });
+}
+
+// A clipboard/graph-file JSON value as a Value (the shape decides, as in graph files).
+Value value_from_json(const nlohmann::json& j) {
+  if (j.is_boolean()) return j.get<bool>();
+  if (j.is_number()) return j.get<double>();
+  if (j.is_string()) return j.get<std::string>();
+  if (j.is_array()) {
+    std::vector<double> v;
+    for (const auto& c : j) {
+      if (!c.is_number()) refuse("clipboard: a vector param holds a non-number");
+      v.push_back(c.get<double>());
+    }
+    return v;
+  }
+  refuse("clipboard: unsupported param value " + j.dump());
+}
+
+std::vector<Node> copy_nodes(const Graph& g, const std::vector<std::string>& ids, std::vector<Link>& links) {
+  std::vector<Node> nodes;
+  for (const auto& n : g.nodes)
+    if (std::find(ids.begin(), ids.end(), n.id) != ids.end()) nodes.push_back(n);
+  for (const auto& l : g.links)
+    if (std::find(ids.begin(), ids.end(), l.from.node) != ids.end() &&
+        std::find(ids.begin(), ids.end(), l.to.node) != ids.end())
+      links.push_back(l);
+  return nodes;
+}
+
+}  // namespace
+
+std::string command_label(const Command& command) {
+  return std::visit(Overloaded{
+                        [](const AddNode& c) { return "add " + c.type; },
+                        [](const DeleteNodes& c) { return "delete " + join(c.ids); },
+                        [](const MoveNodes& c) { return "move " + join(c.ids); },
+                        [](const Connect& c) { return "connect " + c.from.node + " -> " + c.to.node + "." + c.to.port; },
+                        [](const Disconnect& c) { return "disconnect " + c.link.from.node + " -> " + c.link.to.node + "." + c.link.to.port; },
+                        [](const SetParam& c) { return "set " + c.node + "." + c.param; },
+                        [](const ResetParam& c) { return "reset " + c.node + "." + c.param; },
+                        [](const DuplicateNodes& c) { return "duplicate " + join(c.ids); },
+                        [](const Paste&) { return std::string("paste"); },
+                        [](const ReplaceGraph& c) { return c.label; },
+                    },
+                    command);
+}
+
+std::optional<PortType> param_port_type(const ParamDef& def) {
+  switch (def.type) {
+    case ParamType::Float:
+    case ParamType::Int:
+    case ParamType::Bool: return PortType::Float;
+    case ParamType::Vec3:
+    case ParamType::Color: return PortType::Vec3;
+    default: return std::nullopt;
+  }
+}
+
+std::string first_input_for(const NodeDef& def, PortType type) {
+  for (const auto& in : def.inputs)
+    if (in.type == type) return in.name;
+  for (const auto& p : def.params)
+    if (param_port_type(p) == type) return p.name;
+  return "";
+}
+
+Value param_value(const Node& node, const ParamDef& def) {
+  auto it = node.params.find(def.name);
+  return it == node.params.end() ? def.default_value : it->second;
+}
+
+EditorDocument::EditorDocument(const NodeLibrary& library, Graph graph, std::filesystem::path path)
+    : library_(&library), graph_(std::move(graph)), path_(std::move(path)) {}
+
+std::string EditorDocument::fresh_id(const std::string& base) const {
+  std::string stem;
+  for (char c : base) stem += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
+  if (stem.empty() || std::isdigit(static_cast<unsigned char>(stem[0]))) stem = "n_" + stem;
+  if (stem.size() > 56) stem.resize(56);
+  // A pasted "box_fold_2" continues from "box_fold", not "box_fold_2_2".
+  if (auto us = stem.rfind('_'); us != std::string::npos && us + 1 < stem.size() &&
+                                 std::all_of(stem.begin() + us + 1, stem.end(), ::isdigit))
+    if (graph_.find(stem)) stem.resize(us);
+  if (!graph_.find(stem)) return stem;
+  for (int k = 2;; ++k) {
+    std::string id = stem + "_" + std::to_string(k);
+    if (!graph_.find(id)) return id;
+  }
+}
+
+void EditorDocument::select_only(const std::string& id) {
+  selection.clear();
+  if (!id.empty()) selection.insert(id);
+}
+
+ConnectCheck EditorDocument::check_connect(const Endpoint& from, const Endpoint& to) const {
+  ConnectCheck result;
+  if (from.node == to.node) {
+    result.reason = "a node cannot feed itself";
+    return result;
+  }
+  if (!graph_.find(from.node) || !graph_.find(to.node)) {
+    result.reason = "no node '" + (graph_.find(from.node) ? to.node : from.node) + "'";
+    return result;
+  }
+  Graph candidate = graph_;
+  auto& links = candidate.links;
+  for (auto it = links.begin(); it != links.end(); ++it)
+    if (it->to == to) {
+      if (it->from == from) {
+        result.reason = "already linked";
+        return result;
+      }
+      result.replaces = *it;
+      links.erase(it);
+      break;
+    }
+  links.push_back({from, to});
+  const std::string at = "/links/" + std::to_string(links.size() - 1);
+  auto problems = validate_graph(candidate, *library_);
+  for (const auto& d : problems)
+    if (d.pointer == at || d.pointer.rfind(at + "/", 0) == 0) {
+      result.reason = d.message;
+      return result;
+    }
+  if (has_cycle(problems) && !has_cycle(validate_graph(graph_, *library_))) {
+    for (const auto& d : problems)
+      if (d.message.rfind("cycle", 0) == 0) result.reason = "would make a " + d.message;
+    return result;
+  }
+  result.ok = true;
+  return result;
+}
+
+std::vector<const NodeDef*> EditorDocument::compatible_node_types(PortType type, bool from_input) const {
+  std::vector<const NodeDef*> out;
+  for (const NodeDef* def : library_->all()) {
+    bool ok = from_input ? def->output == type : !first_input_for(*def, type).empty();
+    if (ok) out.push_back(def);
+  }
+  return out;
+}
+
+std::string EditorDocument::copy_selection() const {
+  Graph clip;
+  clip.title = "fxplorer clipboard";
+  std::vector<std::string> ids(selection.begin(), selection.end());
+  clip.nodes = copy_nodes(graph_, ids, clip.links);
+  return serialize_graph(clip);
+}
+
+void EditorDocument::set_camera(const std::array<double, 3>& position, const std::array<double, 3>& target) {
+  Node* render = graph_.find(graph_.output);
+  if (!render) return;
+  Value p = std::vector<double>(position.begin(), position.end());
+  Value t = std::vector<double>(target.begin(), target.end());
+  if (render->params["camera_position"] == p && render->params["camera_target"] == t) return;
+  render->params["camera_position"] = p;
+  render->params["camera_target"] = t;
+  revision_ = next_revision_++;  // unsaved, but not an undo step
+}
+
+Change EditorDocument::apply_one(Graph& g, const Command& command) {
+  return std::visit(
+      Overloaded{
+          [&](const AddNode& c) {
+            const NodeDef* def = library_->find(c.type);
+            if (!def) refuse("unknown node type '" + c.type + "'");
+            if (def->output == PortType::None && !g.output.empty() && g.find(g.output))
+              refuse("the graph already has an output node ('" + g.output + "')");
+            std::string id = c.id.empty() ? fresh_id(c.type) : c.id;
+            if (!is_identifier_safe(id)) refuse("id '" + id + "' is not identifier-safe");
+            if (g.find(id)) refuse("a node '" + id + "' already exists");
+            g.nodes.push_back({id, c.type, {}, c.position});
+            if (def->output == PortType::None) g.output = id;
+            selection = {id};
+            return Change::Topology;
+          },
+          [&](const DeleteNodes& c) {
+            for (const auto& id : c.ids) {
+              node_or_throw(g, id);
+              if (id == g.output) refuse("'" + id + "' is the output node that roots the graph; it cannot be deleted");
+            }
+            auto gone = [&](const std::string& id) { return std::find(c.ids.begin(), c.ids.end(), id) != c.ids.end(); };
+            std::erase_if(g.nodes, [&](const Node& n) { return gone(n.id); });
+            std::erase_if(g.links, [&](const Link& l) { return gone(l.from.node) || gone(l.to.node); });
+            for (const auto& id : c.ids) selection.erase(id);
+            return Change::Topology;
+          },
+          [&](const MoveNodes& c) {
+            for (const auto& id : c.ids) {
+              Node& n = node_or_throw(g, id);
+              n.position[0] += c.delta[0];
+              n.position[1] += c.delta[1];
+            }
+            return Change::Layout;
+          },
+          [&](const Connect& c) {
+            ConnectCheck check = check_connect(c.from, c.to);
+            if (!check.ok) refuse("cannot link " + c.from.node + ".out to " + c.to.node + "." + c.to.port + ": " + check.reason);
+            if (check.replaces) std::erase(g.links, *check.replaces);
+            g.links.push_back({c.from, c.to});
+            return Change::Topology;
+          },
+          [&](const Disconnect& c) {
+            if (std::erase(g.links, c.link) == 0) refuse("no such link");
+            return Change::Topology;
+          },
+          [&](const SetParam& c) {
+            Node& n = node_or_throw(g, c.node);
+            const NodeDef* def = library_->find(n.type);
+            const ParamDef* p = def ? def->find_param(c.param) : nullptr;
+            if (!p) refuse("node '" + c.node + "' has no param '" + c.param + "'");
+            Graph probe;
+            probe.nodes.push_back(n);
+            probe.nodes.back().params = {{c.param, c.value}};
+            for (const auto& d : validate_graph(probe, *library_))
+              if (d.pointer == "/nodes/0/params/" + c.param) refuse(d.message);
+            n.params[c.param] = c.value;
+            return Change::Params;
+          },
+          [&](const ResetParam& c) {
+            Node& n = node_or_throw(g, c.node);
+            n.params.erase(c.param);
+            return Change::Params;
+          },
+          [&](const DuplicateNodes& c) {
+            Graph clip;
+            clip.nodes = copy_nodes(g, c.ids, clip.links);
+            return apply_one(g, Paste{serialize_graph(clip), c.offset});
+          },
+          [&](const Paste& c) {
+            nlohmann::json j;
+            try {
+              j = nlohmann::json::parse(c.clipboard);
+            } catch (const std::exception&) {
+              refuse("the clipboard does not hold fxplorer nodes");
+            }
+            if (!j.is_object() || !j.contains("nodes") || !j["nodes"].is_array())
+              refuse("the clipboard does not hold fxplorer nodes");
+            std::map<std::string, std::string> renamed;
+            std::set<std::string> pasted;
+            for (const auto& jn : j["nodes"]) {
+              Node n;
+              n.id = jn.value("id", "");
+              n.type = jn.value("type", "");
+              const NodeDef* def = library_->find(n.type);
+              if (!def) refuse("clipboard: unknown node type '" + n.type + "'");
+              if (def->output == PortType::None && !g.output.empty()) continue;  // one output per graph
+              if (jn.contains("position") && jn["position"].is_array() && jn["position"].size() == 2)
+                n.position = {jn["position"][0].get<double>() + c.offset[0], jn["position"][1].get<double>() + c.offset[1]};
+              if (jn.contains("params") && jn["params"].is_object())
+                for (const auto& [name, v] : jn["params"].items()) n.params[name] = value_from_json(v);
+              std::string old = n.id;
+              Graph saved = graph_;
+              graph_ = g;  // fresh_id looks at the graph being built
+              n.id = fresh_id(old.empty() ? n.type : old);
+              graph_ = std::move(saved);
+              renamed[old] = n.id;
+              pasted.insert(n.id);
+              if (def->output == PortType::None) g.output = n.id;
+              g.nodes.push_back(std::move(n));
+            }
+            if (j.contains("links") && j["links"].is_array())
+              for (const auto& jl : j["links"]) {
+                auto split = [](const std::string& s) {
+                  auto dot = s.find('.');
+                  return dot == std::string::npos ? Endpoint{s, ""} : Endpoint{s.substr(0, dot), s.substr(dot + 1)};
+                };
+                Endpoint from = split(jl.value("from", "")), to = split(jl.value("to", ""));
+                if (!renamed.count(from.node) || !renamed.count(to.node)) continue;
+                g.links.push_back({{renamed[from.node], from.port}, {renamed[to.node], to.port}});
+              }
+            if (pasted.empty()) refuse("nothing to paste");
+            selection = pasted;
+            return Change::Topology;
+          },
+          [&](const ReplaceGraph& c) {
+            g = c.graph;
+            std::erase_if(selection, [&](const std::string& id) { return !g.find(id); });
+            return Change::Topology | Change::Params | Change::Layout;
+          },
+      },
+      command);
+}
+
+namespace {
+std::string merge_key(const Command& command) {
+  if (auto* s = std::get_if<SetParam>(&command)) return "param:" + s->node + "." + s->param;
+  if (auto* m = std::get_if<MoveNodes>(&command)) return "move:" + join(m->ids);
+  return "";
+}
+}  // namespace
+
+void EditorDocument::push(Step step, bool merge) {
+  step.revision = next_revision_++;
+  step.selection_after = selection;
+  if (merge && !sealed_ && cursor_ == history_.size() && cursor_ > 0 && !step.merge_key.empty() &&
+      history_.back().merge_key == step.merge_key) {
+    Step& last = history_.back();
+    last.after = std::move(step.after);
+    last.change = last.change | step.change;
+    last.revision = step.revision;
+    last.selection_after = step.selection_after;
+  } else {
+    history_.resize(cursor_);
+    history_.push_back(std::move(step));
+    cursor_ = history_.size();
+  }
+  revision_ = history_.back().revision;
+  sealed_ = !merge;
+}
+
+Change EditorDocument::apply(const Command& command, bool merge) {
+  Graph g = graph_;
+  auto selection_before = selection;
+  Change change;
+  try {
+    change = apply_one(g, command);
+  } catch (...) {
+    selection = selection_before;
+    throw;
+  }
+  Step step{command_label(command), merge ? merge_key(command) : "", graph_, g, change, {}, 0};
+  graph_ = std::move(g);
+  push(std::move(step), merge);
+  return change;
+}
+
+Change EditorDocument::apply_group(const std::vector<Command>& commands, const std::string& label) {
+  Graph before = graph_;
+  auto selection_before = selection;
+  Change change = Change::None;
+  try {
+    for (const auto& c : commands) {
+      Graph g = graph_;
+      change = change | apply_one(g, c);
+      graph_ = std::move(g);  // later commands (connect) check against the earlier ones' result
+    }
+  } catch (...) {
+    graph_ = std::move(before);
+    selection = selection_before;
+    throw;
+  }
+  push({label, "", std::move(before), graph_, change, {}, 0}, false);
+  return change;
+}
+
+std::string EditorDocument::undo_label() const { return can_undo() ? history_[cursor_ - 1].label : ""; }
+std::string EditorDocument::redo_label() const { return can_redo() ? history_[cursor_].label : ""; }
+
+Change EditorDocument::undo() {
+  if (!can_undo()) return Change::None;
+  Step& s = history_[--cursor_];
+  graph_ = s.before;
+  std::erase_if(selection, [&](const std::string& id) { return !graph_.find(id); });
+  revision_ = cursor_ == 0 ? 0 : history_[cursor_ - 1].revision;
+  sealed_ = true;
+  return s.change;
+}
+
+Change EditorDocument::redo() {
+  if (!can_redo()) return Change::None;
+  Step& s = history_[cursor_++];
+  graph_ = s.after;
+  selection = s.selection_after;
+  revision_ = s.revision;
+  sealed_ = true;
+  return s.change;
+}
+
+void EditorDocument::save(const std::filesystem::path& path) {
+  if (!path.empty()) path_ = path;
+  if (path_.empty()) throw std::runtime_error("no file name to save to");
+  save_graph_file(graph_, path_);
+  mark_saved();
+}
+
+}  // namespace fx::editor

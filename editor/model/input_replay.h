@@ -1,0 +1,39 @@
+#pragma once
+// Scripted input for tests: a replay file of mouse and key events, turned into the complete
+// input state of each frame, which the viewer feeds to ImGui and the camera in place of GLFW's.
+// One command per line (one frame each unless said); '#' starts a comment:
+//   wait N                  N frames with no change
+//   move X Y                mouse to window pixel (X, Y)
+//   down BUTTON / up BUTTON left | right | middle
+//   drag X0 Y0 X1 Y1 [N]    move, press left, N moves (default 8), release
+//   wheel DY                one wheel step of DY notches (positive = away from the user)
+//   key NAME [ctrl] [shift] press on this frame, release on the next: a..z, 0..9, delete,
+//                           backspace, tab, enter, escape, space, f1..f12, up/down/left/right
+//   hold NAME N [shift]     hold a key for N frames (fly with w, a, s, d, q, e)
+//   text STRING             typed characters (search boxes)
+//   screenshot PATH         write a screenshot of the window at this frame
+//   wait-file PATH          keep drawing frames (same input) until PATH exists (test sync)
+//   sleep SECONDS           keep drawing frames for SECONDS of wall time
+#include <array>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace fx::editor {
+
+struct ReplayFrame {
+  double mouse_x = 0, mouse_y = 0;
+  std::array<bool, 3> buttons{false, false, false};  // left, right, middle
+  double wheel = 0;
+  std::set<std::string> keys;  // held key names
+  bool ctrl = false, shift = false;
+  std::string text;
+  std::string screenshot;  // "" = none
+  std::string wait_for_file;  // hold this frame until the file exists
+  double sleep_seconds = 0;   // hold this frame for this long
+};
+
+// Throws std::invalid_argument naming the line on a malformed command.
+std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string& filename);
+
+}  // namespace fx::editor

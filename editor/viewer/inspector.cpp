@@ -1,0 +1,116 @@
+// Inspector widgets per ParamType.
+#include "viewer/inspector.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace fx::viewer {
+
+namespace {
+// Drag speed for an unbounded value: a hundredth of its size, at least 0.001.
+float drag_speed(const ParamDef& p, const std::vector<double>& v) {
+  if (p.has_range) return static_cast<float>(std::max(1e-4, (p.max - p.min) / 400.0));
+  double m = 0.1;
+  for (double c : v) m = std::max(m, std::abs(c));
+  return static_cast<float>(m / 100.0);
+}
+}  // namespace
+
+InspectorResult draw_inspector(const editor::EditorDocument& doc) {
+  InspectorResult result;
+  if (doc.selection.size() != 1) {
+    ImGui::TextDisabled(doc.selection.empty() ? "Select a node to edit its parameters." : "%d nodes selected.",
+                        static_cast<int>(doc.selection.size()));
+    return result;
+  }
+  const Node* node = doc.graph().find(*doc.selection.begin());
+  const NodeDef* def = node ? doc.library().find(node->type) : nullptr;
+  if (!def) return result;
+  ImGui::Text("%s", node->id.c_str());
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s / %s", def->category.c_str(), def->name.c_str());
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextDisabled("%s", def->doc.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::Separator();
+  for (const ParamDef& p : def->params) {
+    ImGui::PushID(p.name.c_str());
+    const Link* driver = nullptr;
+    for (const auto& l : doc.graph().links)
+      if (l.to.node == node->id && l.to.port == p.name) driver = &l;
+    if (driver) {
+      ImGui::Text("%s", p.name.c_str());
+      ImGui::SameLine();
+      ImGui::TextDisabled("driven by %s", driver->from.node.c_str());
+      ImGui::PopID();
+      continue;
+    }
+    Value current = editor::param_value(*node, p);
+    std::vector<double> v = value_components(current, p.options);
+    float f[4] = {0, 0, 0, 0};
+    for (size_t i = 0; i < v.size() && i < 4; ++i) f[i] = static_cast<float>(v[i]);
+    const float lo = static_cast<float>(p.min), hi = static_cast<float>(p.max);
+    bool changed = false;
+    Value next = current;
+    const char* label = p.name.c_str();
+    switch (p.type) {
+      case ParamType::Float:
+        changed = p.has_range ? ImGui::SliderFloat(label, f, lo, hi, "%.4g") : ImGui::DragFloat(label, f, drag_speed(p, v));
+        next = static_cast<double>(f[0]);
+        break;
+      case ParamType::Int: {
+        int i = static_cast<int>(v.empty() ? 0 : v[0]);
+        changed = p.has_range && p.max - p.min <= 256 ? ImGui::SliderInt(label, &i, static_cast<int>(p.min), static_cast<int>(p.max))
+                                                      : ImGui::DragInt(label, &i, 1.0f, static_cast<int>(p.min), static_cast<int>(p.max));
+        next = static_cast<double>(i);
+        break;
+      }
+      case ParamType::Bool: {
+        bool b = std::holds_alternative<bool>(current) && std::get<bool>(current);
+        changed = ImGui::Checkbox(label, &b);
+        next = b;
+        break;
+      }
+      case ParamType::Vec2:
+      case ParamType::Vec3:
+      case ParamType::Vec4: {
+        int n = component_count(p.type);
+        float speed = drag_speed(p, v);
+        float dlo = p.has_range ? lo : 0.0f, dhi = p.has_range ? hi : 0.0f;
+        changed = n == 2 ? ImGui::DragFloat2(label, f, speed, dlo, dhi, "%.4g")
+                         : n == 3 ? ImGui::DragFloat3(label, f, speed, dlo, dhi, "%.4g") : ImGui::DragFloat4(label, f, speed, dlo, dhi, "%.4g");
+        next = std::vector<double>(f, f + n);
+        break;
+      }
+      case ParamType::Color:
+        changed = ImGui::ColorEdit3(label, f, ImGuiColorEditFlags_Float);
+        next = std::vector<double>(f, f + 3);
+        break;
+      case ParamType::Enum: {
+        int index = v.empty() ? 0 : static_cast<int>(v[0]);
+        const std::string preview = index >= 0 && index < static_cast<int>(p.options.size()) ? p.options[index] : "?";
+        if (ImGui::BeginCombo(label, preview.c_str())) {
+          for (size_t k = 0; k < p.options.size(); ++k)
+            if (ImGui::Selectable(p.options[k].c_str(), static_cast<int>(k) == index)) {
+              next = p.options[k];
+              changed = true;
+            }
+          ImGui::EndCombo();
+        }
+        break;
+      }
+    }
+    if (ImGui::IsItemHovered() && !p.doc.empty()) ImGui::SetTooltip("%s\n(right-click: reset to default)", p.doc.c_str());
+    if (ImGui::IsItemClicked(ImGuiMouseButton_Right)) result.commands.push_back(editor::ResetParam{node->id, p.name});
+    if (changed) {
+      result.commands.push_back(editor::SetParam{node->id, p.name, next});
+      result.merge = true;
+    }
+    if (ImGui::IsItemDeactivatedAfterEdit()) result.seal = true;
+    ImGui::PopID();
+  }
+  return result;
+}
+
+}  // namespace fx::viewer

@@ -1,0 +1,69 @@
+#pragma once
+// The node canvas: draws the document's graph with ImDrawList and turns mouse and keys into
+// commands (imnodes-style: the canvas owns no graph state; the caller applies what it returns).
+#include <imgui.h>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/editor_document.h"
+
+namespace fx::viewer {
+
+struct CanvasResult {
+  std::vector<editor::Command> commands;  // applied one undo step each...
+  bool merge = false;                     // ...folded into the previous step (drags)
+  std::string group_label;                // ...or, when set, all together as one step
+  bool seal = false;                      // a drag ended
+  std::string message;                    // a refusal to show the user ("cannot link ...")
+  bool copy = false;                      // put doc.copy_selection() on the clipboard
+};
+
+class NodeCanvas {
+ public:
+  // Draws into the current ImGui window, filling its content region. `errors` maps node ids to
+  // the message shown on them (validation, glslang or driver errors).
+  CanvasResult draw(editor::EditorDocument& doc, const std::map<std::string, std::string>& errors);
+  void open_add_menu() { request_add_menu_ = true; }
+  void fit_on_next_draw() { fit_ = true; }
+
+  ImVec2 scroll{40.0f, 40.0f};
+  float zoom = 0.8f;
+
+ private:
+  enum class Drag { None, Nodes, Link, Box, Pan };
+  struct Port {
+    std::string node, name;
+    PortType type = PortType::Sdf;
+    bool output = false, param = false, linked = false;
+    ImVec2 pos;
+  };
+  struct Box {
+    const Node* node = nullptr;
+    const NodeDef* def = nullptr;
+    ImVec2 min, max;
+  };
+  Drag drag_ = Drag::None;
+  Port link_start_;                     // where a link drag began (output, or input when reversed)
+  std::optional<Link> detaching_;       // the link lifted off an input
+  std::map<std::string, editor::ConnectCheck> checks_;  // per "node.port", for the current drag
+  ImVec2 press_;
+  bool request_add_menu_ = false;
+  bool fit_ = true;  // frame every node on the next draw (a new document)
+  ImVec2 add_at_;                       // canvas coordinates of the new node
+  std::optional<Port> add_from_;        // link dropped on empty space: filter + connect
+  char search_[64] = "";
+  std::string context_node_;
+
+  ImVec2 to_screen(ImVec2 origin, const std::array<double, 2>& p) const;
+  ImVec2 to_canvas(ImVec2 origin, ImVec2 screen) const;
+  void layout(const editor::EditorDocument& doc, ImVec2 origin, std::vector<Box>& boxes, std::vector<Port>& ports) const;
+  static std::string key(const Port& p) { return p.node + "." + p.name; }
+  void add_menu(editor::EditorDocument& doc, CanvasResult& result);
+};
+
+ImU32 port_color(PortType type);
+
+}  // namespace fx::viewer

@@ -1,0 +1,922 @@
+// The viewer: one loop that polls input (GLFW or a replay file), draws the ImGui panels, applies
+// their commands to the document, regenerates the shader on topology changes (keeping the last
+// good one on errors), and accumulates the fractal progressively behind the panels.
+#include "viewer/viewer_app.h"
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "fx/codegen.h"
+#include "fx/glsl_validator.h"
+#include "fx/graph_io.h"
+#include "fx/image_io.h"
+#include "fx/renderer.h"
+#include "model/camera.h"
+#include "model/editor_document.h"
+#include "model/input_replay.h"
+#include "viewer/distance_probe.h"
+#include "viewer/inspector.h"
+#include "viewer/node_canvas.h"
+
+namespace fx::viewer {
+
+namespace fs = std::filesystem;
+using editor::Change;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::vector<std::string> dropped_files;
+void on_drop(GLFWwindow*, int count, const char** paths) {
+  for (int i = 0; i < count; ++i) dropped_files.emplace_back(paths[i]);
+}
+
+int glfw_key(const std::string& name) {
+  if (name.size() == 1 && std::isalpha(static_cast<unsigned char>(name[0]))) return GLFW_KEY_A + (std::tolower(name[0]) - 'a');
+  if (name.size() == 1 && std::isdigit(static_cast<unsigned char>(name[0]))) return GLFW_KEY_0 + (name[0] - '0');
+  if (name.size() >= 2 && name[0] == 'f' && std::isdigit(static_cast<unsigned char>(name[1]))) return GLFW_KEY_F1 + std::atoi(name.c_str() + 1) - 1;
+  static const std::map<std::string, int> named = {
+      {"delete", GLFW_KEY_DELETE}, {"backspace", GLFW_KEY_BACKSPACE}, {"tab", GLFW_KEY_TAB}, {"enter", GLFW_KEY_ENTER},
+      {"escape", GLFW_KEY_ESCAPE}, {"space", GLFW_KEY_SPACE}, {"up", GLFW_KEY_UP}, {"down", GLFW_KEY_DOWN},
+      {"left", GLFW_KEY_LEFT}, {"right", GLFW_KEY_RIGHT}, {"pageup", GLFW_KEY_PAGE_UP}, {"pagedown", GLFW_KEY_PAGE_DOWN},
+      {"plus", GLFW_KEY_EQUAL}, {"minus", GLFW_KEY_MINUS}};
+  auto it = named.find(name);
+  return it == named.end() ? -1 : it->second;
+}
+
+fs::path config_dir() {
+  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x) return fs::path(x) / "fxplorer";
+  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".config" / "fxplorer";
+  return {};
+}
+
+std::optional<fs::file_time_type> mtime(const fs::path& p) {
+  std::error_code ec;
+  auto t = fs::last_write_time(p, ec);
+  if (ec) return std::nullopt;
+  return t;
+}
+
+// A fingerprint of every node file in the watched folders (paths + mtimes).
+std::string node_dirs_stamp(const std::vector<fs::path>& dirs) {
+  std::string stamp;
+  for (const auto& dir : dirs) {
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+      if (it->path().extension() == ".glsl")
+        if (auto t = mtime(it->path())) stamp += it->path().string() + std::to_string(t->time_since_epoch().count()) + ";";
+  }
+  return stamp;
+}
+
+std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+class Viewer {
+ public:
+  explicit Viewer(const ViewerOptions& options) : options_(options) {}
+  int run();
+
+ private:
+  const ViewerOptions& options_;
+  GLFWwindow* window_ = nullptr;
+  NodeLibrary library_;
+  std::unique_ptr<editor::EditorDocument> doc_;
+  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<DistanceProbe> probe_;
+  NodeCanvas canvas_;
+  editor::Camera camera_;
+  GeneratedShader shader_;  // the last good one (what is on screen)
+  bool has_shader_ = false;
+  std::map<std::string, std::string> node_errors_;
+  std::string status_;
+  bool status_is_error_ = false;
+  std::string title_;
+
+  // progressive display
+  bool restart_ = true;
+  double scale_ = 1.0;           // of the accumulation target
+  double moving_scale_ = 0.25;   // adapts to the frame budget
+  Clock::time_point last_motion_ = Clock::now();
+  double last_sample_seconds_ = 0.0;
+  int target_w_ = 0, target_h_ = 0;
+
+  // files
+  std::optional<fs::file_time_type> graph_mtime_;
+  std::string node_stamp_;
+  std::vector<fs::path> watched_dirs_;
+  Clock::time_point last_poll_ = Clock::now();
+  std::vector<std::string> recent_;
+
+  // panels
+  bool show_nodes_ = true, show_inspector_ = true, show_status_ = true;
+  bool want_close_prompt_ = false, want_open_ = false, want_save_as_ = false, want_shot_ = false, want_export_ = false;
+  char path_buf_[512] = "";
+  int shot_size_[2] = {1920, 1080};
+  int shot_samples_ = 16;
+  int export_target_ = 0;
+  bool export_bake_ = true;
+
+  // fps
+  int frames_ = 0;
+  Clock::time_point fps_start_ = Clock::now();
+  double fps_ = 0.0;
+  int fps_frames_ = 0;
+
+  void set_status(const std::string& s, bool error) {
+    status_ = s;
+    status_is_error_ = error;
+    if (error || options_.frames > 0 || !options_.replay.empty()) std::cerr << "fxplorer view: " << s << '\n';
+  }
+  void open_document(Graph graph, const fs::path& path);
+  bool open_file(const fs::path& path);
+  void add_recent(const fs::path& path);
+  void rebuild();
+  void push_params();
+  void push_camera();
+  void on_change(Change change);
+  void apply(const std::vector<editor::Command>& commands, bool merge, const std::string& group);
+  void watch_files();
+  void save(const fs::path& path);
+  void undo();
+  void redo();
+  void draw_ui();
+  void draw_menu();
+  void draw_popups();
+  bool camera_input(double dt);
+  double surface_distance();
+  void frame_fractal();
+  void render_fractal(bool moving);
+  void write_window_screenshot(const fs::path& path);
+  void screenshot(const fs::path& path, int w, int h, int samples);
+  void export_shader(const fs::path& path, bool shadertoy, bool bake);
+  void apply_replay(const editor::ReplayFrame& frame);
+  void update_title();
+};
+
+void Viewer::add_recent(const fs::path& path) {
+  std::string p = fs::absolute(path).lexically_normal().string();
+  std::erase(recent_, p);
+  recent_.insert(recent_.begin(), p);
+  if (recent_.size() > 10) recent_.resize(10);
+  fs::path dir = config_dir();
+  if (dir.empty() || options_.frames > 0) return;  // tests leave the user's config alone
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  std::string text;
+  for (const auto& r : recent_) text += r + "\n";
+  try {
+    write_file_atomically(dir / "recent.txt", text);
+  } catch (const std::exception&) {
+  }
+}
+
+void Viewer::open_document(Graph graph, const fs::path& path) {
+  doc_ = std::make_unique<editor::EditorDocument>(library_, std::move(graph), path);
+  graph_mtime_ = path.empty() ? std::nullopt : mtime(path);
+  const Node* render = doc_->graph().find(doc_->graph().output);
+  const NodeDef* def = render ? library_.find(render->type) : nullptr;
+  if (render && def) {
+    auto get = [&](const char* name) {
+      auto v = value_components(editor::param_value(*render, *def->find_param(name)));
+      return editor::Vec3{v.size() > 0 ? v[0] : 0, v.size() > 1 ? v[1] : 0, v.size() > 2 ? v[2] : 0};
+    };
+    camera_.set(get("camera_position"), get("camera_target"));
+  }
+  if (!path.empty()) add_recent(path);
+  canvas_.fit_on_next_draw();
+  rebuild();
+  update_title();
+}
+
+bool Viewer::open_file(const fs::path& path) {
+  try {
+    Graph g;
+    if (looks_like_image_file(path)) {
+      auto json = read_embedded_graph(path);
+      if (!json) throw std::runtime_error(path.string() + ": the image carries no fxplorer graph");
+      g = parse_graph(*json, path.string(), library_);
+      open_document(std::move(g), {});
+      set_status("opened the graph embedded in " + path.string() + " (Save As to keep it)", false);
+    } else {
+      g = load_graph_file(path, library_);
+      open_document(std::move(g), path);
+      set_status("opened " + path.string(), false);
+    }
+    return true;
+  } catch (const InputError& e) {
+    set_status(e.diagnostics().empty() ? e.what() : e.diagnostics().front().to_string(), true);
+  } catch (const std::exception& e) {
+    set_status(e.what(), true);
+  }
+  return false;
+}
+
+void Viewer::update_title() {
+  std::string name = doc_->path().empty() ? "untitled" : doc_->path().filename().string();
+  std::string title = "fxplorer - " + name + (doc_->dirty() ? " *" : "");
+  if (title != title_) {
+    glfwSetWindowTitle(window_, title.c_str());
+    title_ = title;
+  }
+}
+
+// Topology changed: validate, generate, check with glslang, compile. Any failure names nodes and
+// keeps the last good shader (and image) on screen.
+void Viewer::rebuild() {
+  node_errors_.clear();
+  restart_ = true;
+  const std::string file = doc_->path().string();
+  auto fail = [&](const std::vector<Diagnostic>& ds, const std::string& what) {
+    for (const auto& d : ds)
+      if (!d.node_id.empty() && !node_errors_.count(d.node_id)) node_errors_[d.node_id] = d.message;
+    set_status(what + (ds.empty() ? "" : ": " + ds.front().to_string()) + (has_shader_ ? " (showing the last good image)" : ""), true);
+  };
+  auto problems = validate_graph(doc_->graph(), library_, file);
+  if (!problems.empty()) return fail(problems, "graph not valid");
+  try {
+    GeneratedShader shader = generate_shader(doc_->graph(), library_);
+    ValidationResult checked = validate_generated(shader, GlslDialect::Desktop450);
+    if (!checked.ok) {
+      std::vector<Diagnostic> ds;
+      for (const auto& e : checked.errors) ds.push_back(shader_error_diagnostic(shader, e.line, e.message, file));
+      return fail(ds, "shader does not compile");
+    }
+    renderer_->set_shader(shader);
+    shader_ = std::move(shader);
+    has_shader_ = true;
+    if (!probe_->set_shader(shader_)) std::cerr << "fxplorer view: the distance probe did not build; fly speed follows the target distance\n";
+    push_params();
+    push_camera();
+    if (status_is_error_) set_status("ok", false);
+  } catch (const InputError& e) {
+    fail(e.diagnostics(), "cannot generate the shader");
+  }
+}
+
+void Viewer::push_params() {
+  if (!has_shader_) return;
+  const Graph& g = doc_->graph();
+  for (const ParamSlot& slot : shader_.params) {
+    const Node* node = g.find(slot.node_id);
+    const NodeDef* def = node ? library_.find(node->type) : nullptr;
+    const ParamDef* p = def ? def->find_param(slot.param) : nullptr;
+    if (!p || (slot.node_id == g.output && slot.param.rfind("camera_", 0) == 0)) continue;
+    auto v = value_components(editor::param_value(*node, *p), p->options);
+    try {
+      renderer_->set_param(slot.uniform, v);
+      probe_->set_param(slot.uniform, v);
+    } catch (const std::exception& e) {
+      set_status(slot.uniform + ": " + e.what(), true);
+    }
+  }
+  restart_ = true;
+}
+
+void Viewer::push_camera() {
+  if (!has_shader_) return;
+  const std::string& out = doc_->graph().output;
+  auto set = [&](const char* param, const editor::Vec3& v) {
+    if (const ParamSlot* s = shader_.find_param(out, param)) {
+      std::vector<double> c(v.begin(), v.end());
+      renderer_->set_param(s->uniform, c);
+      probe_->set_param(s->uniform, c);
+    }
+  };
+  set("camera_position", camera_.position());
+  set("camera_target", camera_.target());
+  restart_ = true;
+}
+
+void Viewer::on_change(Change change) {
+  if (editor::has(change, Change::Topology)) rebuild();
+  else if (editor::has(change, Change::Params)) push_params();
+  // An edit of the render node's camera params moves the view.
+  const Graph& g = doc_->graph();
+  if (const Node* render = g.find(g.output); render && (editor::has(change, Change::Params) || editor::has(change, Change::Topology))) {
+    const NodeDef* def = library_.find(render->type);
+    auto get = [&](const char* name) {
+      auto v = value_components(editor::param_value(*render, *def->find_param(name)));
+      return editor::Vec3{v.size() > 0 ? v[0] : 0, v.size() > 1 ? v[1] : 0, v.size() > 2 ? v[2] : 0};
+    };
+    if (def && def->find_param("camera_position") && (get("camera_position") != camera_.position() || get("camera_target") != camera_.target())) {
+      camera_.set(get("camera_position"), get("camera_target"));
+      push_camera();
+    }
+  }
+  update_title();
+}
+
+void Viewer::apply(const std::vector<editor::Command>& commands, bool merge, const std::string& group) {
+  if (commands.empty()) return;
+  try {
+    if (!group.empty() && commands.size() > 1) on_change(doc_->apply_group(commands, group));
+    else
+      for (const auto& c : commands) on_change(doc_->apply(c, merge));
+  } catch (const std::invalid_argument& e) {
+    set_status(e.what(), true);
+  }
+}
+
+void Viewer::undo() {
+  if (!doc_->can_undo()) return;
+  std::string label = doc_->undo_label();
+  on_change(doc_->undo());
+  set_status("undo " + label, false);
+}
+void Viewer::redo() {
+  if (!doc_->can_redo()) return;
+  std::string label = doc_->redo_label();
+  on_change(doc_->redo());
+  set_status("redo " + label, false);
+}
+
+// Polled ~4 times a second: the graph file (an external edit becomes an undoable step; a broken
+// or half-written file leaves everything as it is and says why) and the node folders.
+void Viewer::watch_files() {
+  if (seconds_since(last_poll_) < 0.25) return;
+  last_poll_ = Clock::now();
+  if (!watched_dirs_.empty()) {
+    std::string stamp = node_dirs_stamp(watched_dirs_);
+    if (!node_stamp_.empty() && stamp != node_stamp_) {
+      // The document holds a pointer to library_: replace its contents in place.
+      std::vector<Diagnostic> problems;
+      if (options_.source_node_dir.empty()) {
+        library_ = options_.load_library();
+      } else {
+        library_ = NodeLibrary{};
+        library_.add_directory(options_.source_node_dir, problems);
+        for (const auto& dir : options_.user_node_dirs) library_.add_directory(dir, problems);
+      }
+      if (!problems.empty()) set_status("node file skipped: " + problems.front().to_string(), true);
+      else set_status("node library reloaded", false);
+      rebuild();
+    }
+    node_stamp_ = stamp;
+  }
+  if (doc_->path().empty()) return;
+  auto t = mtime(doc_->path());
+  if (!t || t == graph_mtime_) return;
+  graph_mtime_ = t;
+  try {
+    Graph g = load_graph_file(doc_->path(), library_);
+    if (serialize_graph(g) == serialize_graph(doc_->graph())) {
+      if (status_is_error_) rebuild();
+      return;
+    }
+    on_change(doc_->apply(editor::ReplaceGraph{g, "reload " + doc_->path().filename().string()}));
+    doc_->mark_saved();  // the document is what the file says now
+    update_title();
+    if (!status_is_error_) set_status("reloaded " + doc_->path().string() + " (Ctrl+Z undoes the reload)", false);
+  } catch (const InputError& e) {
+    node_errors_.clear();
+    for (const auto& d : e.diagnostics())
+      if (!d.node_id.empty()) node_errors_[d.node_id] = d.message;
+    set_status("reload failed, keeping the last good graph: " +
+                   (e.diagnostics().empty() ? std::string(e.what()) : e.diagnostics().front().to_string()),
+               true);
+  } catch (const std::exception& e) {
+    set_status(std::string("reload failed: ") + e.what(), true);
+  }
+}
+
+void Viewer::save(const fs::path& path) {
+  try {
+    doc_->set_camera(camera_.position(), camera_.target());
+    doc_->save(path);
+    graph_mtime_ = mtime(doc_->path());
+    add_recent(doc_->path());
+    set_status("saved " + doc_->path().string(), false);
+  } catch (const std::exception& e) {
+    set_status(std::string("save failed: ") + e.what(), true);
+  }
+  update_title();
+}
+
+double Viewer::surface_distance() {
+  auto d = probe_->distances({camera_.position()});
+  if (d.empty() || !std::isfinite(d[0])) return std::max(1e-3, camera_.distance() * 0.5);
+  return std::max(1e-5, static_cast<double>(std::abs(d[0])));
+}
+
+// F: a sphere around the origin that holds the surface, estimated from the distance field at six
+// points on the axes (a distance estimate is a lower bound, so the frame errs on the loose side).
+void Viewer::frame_fractal() {
+  const double r0 = 20.0;
+  std::vector<std::array<double, 3>> points = {{r0, 0, 0}, {-r0, 0, 0}, {0, r0, 0}, {0, -r0, 0}, {0, 0, r0}, {0, 0, -r0}};
+  auto d = probe_->distances(points);
+  double radius = 1.5;
+  if (!d.empty()) {
+    radius = 0.0;
+    for (float x : d) radius = std::max(radius, r0 - static_cast<double>(x));
+    radius = std::clamp(radius, 0.05, r0);
+  }
+  double fov = 60.0;
+  const Graph& g = doc_->graph();
+  if (const Node* render = g.find(g.output))
+    if (const ParamSlot* s = shader_.find_param(render->id, "fov"); s && !s->value.empty()) {
+      const NodeDef* def = library_.find(render->type);
+      auto v = value_components(editor::param_value(*render, *def->find_param("fov")));
+      fov = v.empty() ? s->value[0] : v[0];
+    }
+  camera_.mode = editor::Camera::Mode::Orbit;
+  camera_.frame(radius, fov);
+  push_camera();
+  set_status("framed a radius of " + std::to_string(radius).substr(0, 5), false);
+}
+
+// Mouse and keys on the fractal (not over a panel). Returns whether the camera moved.
+bool Viewer::camera_input(double dt) {
+  ImGuiIO& io = ImGui::GetIO();
+  bool moved = false;
+  if (!io.WantCaptureMouse) {
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+      if (camera_.mode == editor::Camera::Mode::Orbit) camera_.orbit(io.MouseDelta.x, io.MouseDelta.y);
+      else camera_.look(io.MouseDelta.x, io.MouseDelta.y);
+      moved = true;
+    }
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+      camera_.look(io.MouseDelta.x, io.MouseDelta.y);
+      moved = true;
+    }
+    if (io.MouseWheel != 0.0f) {
+      camera_.zoom(io.MouseWheel);
+      moved = true;
+    }
+  }
+  if (!io.WantTextInput && !io.KeyCtrl) {
+    editor::FlyKeys keys;
+    keys.forward = ImGui::IsKeyDown(GLFW_KEY_W);
+    keys.back = ImGui::IsKeyDown(GLFW_KEY_S);
+    keys.left = ImGui::IsKeyDown(GLFW_KEY_A);
+    keys.right = ImGui::IsKeyDown(GLFW_KEY_D);
+    keys.up = ImGui::IsKeyDown(GLFW_KEY_E);
+    keys.down = ImGui::IsKeyDown(GLFW_KEY_Q);
+    keys.fast = io.KeyShift;
+    if (keys.any()) {
+      camera_.fly(keys, std::min(dt, 0.1), surface_distance());
+      moved = true;
+    }
+    const bool zoom_in = ImGui::IsKeyDown(GLFW_KEY_EQUAL) || ImGui::IsKeyDown(GLFW_KEY_KP_ADD) || ImGui::IsKeyDown(GLFW_KEY_PAGE_UP);
+    const bool zoom_out = ImGui::IsKeyDown(GLFW_KEY_MINUS) || ImGui::IsKeyDown(GLFW_KEY_KP_SUBTRACT) || ImGui::IsKeyDown(GLFW_KEY_PAGE_DOWN);
+    if (zoom_in || zoom_out) {
+      camera_.zoom((zoom_in ? 3.0 : -3.0) * std::min(dt, 0.1));
+      moved = true;
+    }
+    if (ImGui::IsKeyPressed(GLFW_KEY_F, false) && !ImGui::IsAnyItemActive()) frame_fractal();
+    if (ImGui::IsKeyPressed(GLFW_KEY_V, false)) {
+      camera_.mode = camera_.mode == editor::Camera::Mode::Orbit ? editor::Camera::Mode::Fly : editor::Camera::Mode::Orbit;
+      set_status(camera_.mode == editor::Camera::Mode::Orbit ? "orbit camera" : "fly camera: drag to look, WASD/QE to fly", false);
+    }
+  }
+  if (options_.orbit_demo) {
+    camera_.orbit(4.0, 0.0);
+    moved = true;
+  }
+  if (moved) push_camera();
+  return moved;
+}
+
+// Progressive display: while anything moves, one sample at a reduced resolution sized to keep
+// ~25 frames per second; when still, climb back to full resolution in doublings, then accumulate
+// jittered samples up to the cap.
+void Viewer::render_fractal(bool moving) {
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  if (fw <= 0 || fh <= 0 || !has_shader_) return;
+  if (moving) last_motion_ = Clock::now();
+  const bool settling = seconds_since(last_motion_) < 0.12;
+  double want = scale_;
+  if (moving || settling) want = moving_scale_;
+  else if (scale_ < 1.0 && renderer_->accumulated_samples() >= 1) want = std::min(1.0, scale_ * 2.0);
+  if (moving || want != scale_ || restart_ || fw != target_w_ || fh != target_h_) {
+    scale_ = want;
+    target_w_ = fw;
+    target_h_ = fh;
+    renderer_->begin_accumulation(std::max(1, static_cast<int>(fw * scale_)), std::max(1, static_cast<int>(fh * scale_)),
+                                  glfwGetTime());
+    restart_ = false;
+  }
+  if (renderer_->accumulated_samples() < (scale_ < 1.0 ? 1 : options_.max_samples)) {
+    auto t0 = Clock::now();
+    renderer_->add_sample();
+    glFinish();
+    last_sample_seconds_ = seconds_since(t0);
+    if (scale_ < 1.0 && options_.moving_scale <= 0.0 && (moving || settling)) {
+      // Pixels per second measured at this scale -> the scale that fits 40 ms.
+      double budget = 0.040, cost = std::max(1e-4, last_sample_seconds_);
+      moving_scale_ = std::clamp(scale_ * std::sqrt(budget / cost), 1.0 / 16.0, 0.5);
+      moving_scale_ = std::round(moving_scale_ * 64.0) / 64.0;
+    }
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fw, fh);
+  renderer_->resolve_to_bound_framebuffer();
+}
+
+void Viewer::write_window_screenshot(const fs::path& path) {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  std::vector<float> rows(static_cast<size_t>(w) * h * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rows.data());
+  Image image(w, h);
+  for (int y = 0; y < h; ++y)
+    std::copy_n(rows.data() + static_cast<size_t>(h - 1 - y) * w * 4, static_cast<size_t>(w) * 4, image.pixel(0, y));
+  for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 1.0f;
+  try {
+    write_image(image, path, ImageFormat::Png, {serialize_graph(doc_->graph()), std::string("fxplorer view")});
+    set_status("window screenshot " + path.string(), false);
+  } catch (const std::exception& e) {
+    set_status(e.what(), true);
+  }
+}
+
+// F12: a full render through the renderer's tiled path, with the graph embedded in the PNG.
+void Viewer::screenshot(const fs::path& path, int w, int h, int samples) {
+  if (!has_shader_) return set_status("no image to save", true);
+  try {
+    doc_->set_camera(camera_.position(), camera_.target());
+    RenderSettings settings;
+    settings.width = w;
+    settings.height = h;
+    settings.samples = samples;
+    auto t0 = Clock::now();
+    Image image = renderer_->render(settings);
+    auto format = image_format_from_path(path).value_or(ImageFormat::Png);
+    write_image(image, path, format, {serialize_graph(doc_->graph()), std::string("fxplorer view")});
+    set_status("saved " + path.string() + " (" + std::to_string(w) + "x" + std::to_string(h) + ", " + std::to_string(samples) +
+                   " samples, " + std::to_string(seconds_since(t0)).substr(0, 4) + " s)",
+               false);
+  } catch (const std::exception& e) {
+    set_status(std::string("screenshot failed: ") + e.what(), true);
+  }
+  restart_ = true;
+  update_title();
+}
+
+void Viewer::export_shader(const fs::path& path, bool shadertoy, bool bake) {
+  try {
+    doc_->set_camera(camera_.position(), camera_.target());
+    GeneratedShader s = generate_shader(doc_->graph(), library_, {shadertoy ? Target::Shadertoy : Target::Glsl, bake});
+    ValidationResult checked = validate_generated(s, shadertoy ? GlslDialect::ShadertoyEs300 : GlslDialect::Desktop450);
+    if (!checked.ok) throw std::runtime_error("glslang: " + (checked.errors.empty() ? checked.log : checked.errors.front().message));
+    write_file_atomically(path, s.source);
+    set_status("exported " + path.string(), false);
+  } catch (const InputError& e) {
+    set_status(e.diagnostics().empty() ? e.what() : e.diagnostics().front().to_string(), true);
+  } catch (const std::exception& e) {
+    set_status(std::string("export failed: ") + e.what(), true);
+  }
+  update_title();
+}
+
+void Viewer::draw_menu() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) want_open_ = true;
+    if (ImGui::BeginMenu("Open Recent", !recent_.empty())) {
+      for (const auto& r : recent_)
+        if (ImGui::MenuItem(r.c_str())) open_file(r);
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Save", "Ctrl+S")) doc_->path().empty() ? void(want_save_as_ = true) : save({});
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) want_save_as_ = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Screenshot...", "F12")) want_shot_ = true;
+    if (ImGui::MenuItem("Export shader...")) want_export_ = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem(("Undo " + doc_->undo_label()).c_str(), "Ctrl+Z", false, doc_->can_undo())) undo();
+    if (ImGui::MenuItem(("Redo " + doc_->redo_label()).c_str(), "Ctrl+Shift+Z", false, doc_->can_redo())) redo();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Add node...", "Space")) canvas_.open_add_menu();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    ImGui::MenuItem("Node editor", nullptr, &show_nodes_);
+    ImGui::MenuItem("Inspector", nullptr, &show_inspector_);
+    ImGui::MenuItem("Status line", nullptr, &show_status_);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Frame the fractal", "F")) frame_fractal();
+    bool fly = camera_.mode == editor::Camera::Mode::Fly;
+    if (ImGui::MenuItem("Fly camera", "V", &fly)) camera_.mode = fly ? editor::Camera::Mode::Fly : editor::Camera::Mode::Orbit;
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void Viewer::draw_popups() {
+  auto path_popup = [&](bool& want, const char* id, const char* button, auto&& action) {
+    if (want) {
+      ImGui::OpenPopup(id);
+      std::string init = doc_->path().empty() ? "untitled.json" : doc_->path().string();
+      if (std::string(id) == "Screenshot")
+        init = (doc_->path().empty() ? fs::path("screenshot") : fs::path(doc_->path()).replace_extension("")).string() + "-shot.png";
+      if (std::string(id) == "Export shader") init = fs::path(init).replace_extension(".frag").string();
+      std::snprintf(path_buf_, sizeof path_buf_, "%s", init.c_str());
+      want = false;
+    }
+    if (ImGui::BeginPopupModal(id, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+      ImGui::SetNextItemWidth(420);
+      ImGui::InputText("path", path_buf_, sizeof path_buf_);
+      action();
+      if (ImGui::Button(button) || ImGui::IsKeyPressed(GLFW_KEY_ENTER)) {
+        ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+        return true;
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
+      ImGui::EndPopup();
+    }
+    return false;
+  };
+  if (path_popup(want_open_, "Open", "Open", [] {})) open_file(path_buf_);
+  if (path_popup(want_save_as_, "Save As", "Save", [] {})) save(path_buf_);
+  if (path_popup(want_shot_, "Screenshot", "Render", [&] {
+        ImGui::InputInt2("size", shot_size_);
+        ImGui::InputInt("samples", &shot_samples_);
+      }))
+    screenshot(path_buf_, std::max(1, shot_size_[0]), std::max(1, shot_size_[1]), std::max(1, shot_samples_));
+  if (path_popup(want_export_, "Export shader", "Export", [&] {
+        ImGui::Combo("target", &export_target_, "glsl (GL 4.5 core)\0shadertoy\0");
+        ImGui::Checkbox("bake params into constants", &export_bake_);
+      }))
+    export_shader(path_buf_, export_target_ == 1, export_bake_);
+
+  if (want_close_prompt_) {
+    ImGui::OpenPopup("Unsaved changes");
+    want_close_prompt_ = false;
+  }
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("Save the changes to %s before closing?", doc_->path().empty() ? "the graph" : doc_->path().filename().string().c_str());
+    if (ImGui::Button("Save")) {
+      if (doc_->path().empty()) want_save_as_ = true;
+      else {
+        save({});
+        if (!doc_->dirty()) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+      }
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard")) {
+      doc_->mark_saved();
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+void Viewer::draw_ui() {
+  ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 display = io.DisplaySize;
+  draw_menu();
+  const float menu_h = ImGui::GetFrameHeight();
+  const float status_h = show_status_ ? ImGui::GetFrameHeight() + 8 : 0;
+  const float inspector_w = std::min(340.0f, display.x * 0.32f);
+  const float nodes_h = std::floor(display.y * 0.40f);
+
+  if (show_nodes_) {
+    ImGui::SetNextWindowPos({0, display.y - status_h - nodes_h}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize({display.x - (show_inspector_ ? inspector_w : 0), nodes_h}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {2, 2});
+    if (ImGui::Begin("Nodes", &show_nodes_, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+      CanvasResult r = canvas_.draw(*doc_, node_errors_);
+      if (!r.message.empty()) set_status(r.message, true);
+      if (r.copy) {
+        ImGui::SetClipboardText(doc_->copy_selection().c_str());
+        set_status("copied " + std::to_string(doc_->selection.size()) + " node(s)", false);
+      }
+      apply(r.commands, r.merge, r.group_label);
+      if (r.seal) doc_->seal();
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+  }
+  if (show_inspector_) {
+    ImGui::SetNextWindowPos({display.x - inspector_w, menu_h}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize({inspector_w, display.y - menu_h - status_h}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    if (ImGui::Begin("Inspector", &show_inspector_)) {
+      InspectorResult r = draw_inspector(*doc_);
+      apply(r.commands, r.merge, "");
+      if (r.seal) doc_->seal();
+      if (doc_->selection.size() == 1)
+        if (auto err = node_errors_.find(*doc_->selection.begin()); err != node_errors_.end()) {
+          ImGui::Separator();
+          ImGui::PushTextWrapPos(0.0f);
+          ImGui::TextColored({1.0f, 0.45f, 0.45f, 1.0f}, "%s", err->second.c_str());
+          ImGui::PopTextWrapPos();
+        }
+    }
+    ImGui::End();
+  }
+  if (show_status_) {
+    ImGui::SetNextWindowPos({0, display.y - status_h});
+    ImGui::SetNextWindowSize({display.x, status_h});
+    ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+    int samples = has_shader_ ? renderer_->accumulated_samples() : 0;
+    ImGui::Text("%s  %dx%d  samples %d/%d  %.1f fps  %s |", camera_.mode == editor::Camera::Mode::Orbit ? "orbit" : "fly",
+                std::max(1, static_cast<int>(target_w_ * scale_)), std::max(1, static_cast<int>(target_h_ * scale_)), samples,
+                scale_ < 1.0 ? 1 : options_.max_samples, fps_, doc_->dirty() ? "modified" : "saved");
+    ImGui::SameLine();
+    if (status_is_error_) ImGui::TextColored({1.0f, 0.4f, 0.4f, 1.0f}, "%s", first_line(status_).c_str());
+    else ImGui::TextDisabled("%s", first_line(status_).c_str());
+    ImGui::End();
+  }
+  draw_popups();
+
+  // Global shortcuts.
+  if (!io.WantTextInput) {
+    const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) shift ? redo() : undo();
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) redo();
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) (shift || doc_->path().empty()) ? void(want_save_as_ = true) : save({});
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) want_open_ = true;
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) want_shot_ = true;
+  }
+}
+
+void Viewer::apply_replay(const editor::ReplayFrame& f) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = {static_cast<float>(f.mouse_x), static_cast<float>(f.mouse_y)};
+  for (int i = 0; i < 3; ++i) io.MouseDown[i] = f.buttons[i];
+  io.MouseWheel = static_cast<float>(f.wheel);
+  std::fill(std::begin(io.KeysDown), std::end(io.KeysDown), false);
+  for (const auto& k : f.keys)
+    if (int code = glfw_key(k); code >= 0) io.KeysDown[code] = true;
+  io.KeyCtrl = f.ctrl;
+  io.KeyShift = f.shift;
+  io.KeyAlt = io.KeySuper = false;
+  if (!f.text.empty()) io.AddInputCharactersUTF8(f.text.c_str());
+}
+
+int Viewer::run() {
+  library_ = options_.load_library();
+  if (!options_.source_node_dir.empty()) watched_dirs_.push_back(options_.source_node_dir);
+  watched_dirs_.insert(watched_dirs_.end(), options_.user_node_dirs.begin(), options_.user_node_dirs.end());
+  std::vector<editor::ReplayFrame> replay;
+  if (!options_.replay.empty()) {
+    std::ifstream in(options_.replay);
+    if (!in) throw InputError({{options_.replay.string(), 0, 0, "", "", "cannot open the replay file"}});
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+      replay = editor::parse_replay(text.str(), options_.replay.string());
+    } catch (const std::invalid_argument& e) {
+      throw InputError({{options_.replay.string(), 0, 0, "", "", e.what()}});
+    }
+  }
+  Graph first = load_graph_file(options_.graph_file, library_);  // bad input: exit 2 before a window opens
+
+  if (!glfwInit()) throw std::runtime_error("cannot initialise GLFW (is there a display? try xvfb-run)");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  window_ = glfwCreateWindow(options_.width, options_.height, "fxplorer", nullptr, nullptr);
+  if (!window_) {
+    glfwTerminate();
+    throw std::runtime_error("cannot open a window with an OpenGL 4.5 core context");
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(options_.frames > 0 || !replay.empty() ? 0 : 1);
+  glfwSetDropCallback(window_, on_drop);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // layout comes from the window size, not a file in the cwd
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 450 core");
+
+  int code = 0;
+  {
+    renderer_ = std::make_unique<Renderer>();
+    probe_ = std::make_unique<DistanceProbe>();
+    if (options_.moving_scale > 0) moving_scale_ = options_.moving_scale;
+    if (fs::path dir = config_dir(); !dir.empty()) {
+      std::ifstream in(dir / "recent.txt");
+      for (std::string line; std::getline(in, line);)
+        if (!line.empty()) recent_.push_back(line);
+    }
+    open_document(std::move(first), options_.graph_file);
+    node_stamp_ = node_dirs_stamp(watched_dirs_);
+
+    const int total_frames = options_.frames > 0 ? options_.frames : (replay.empty() ? 0 : static_cast<int>(replay.size()) + 2);
+    size_t replay_at = 0;
+    std::optional<Clock::time_point> hold_since;
+    Clock::time_point last = Clock::now();
+    long long moving_frames = 0;
+    double moving_seconds = 0.0;
+    while (true) {
+      glfwPollEvents();
+      if (glfwWindowShouldClose(window_)) {
+        if (doc_->dirty() && total_frames == 0) {
+          glfwSetWindowShouldClose(window_, GLFW_FALSE);
+          want_close_prompt_ = true;
+        } else {
+          break;
+        }
+      }
+      for (const auto& f : dropped_files) open_file(f);
+      dropped_files.clear();
+      watch_files();
+
+      const double dt = seconds_since(last);
+      last = Clock::now();
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      const editor::ReplayFrame* step = replay_at < replay.size() ? &replay[replay_at] : nullptr;
+      if (step) apply_replay(*step);
+      ImGui::NewFrame();
+      draw_ui();
+      bool moving = camera_input(dt) || restart_;
+      auto t0 = Clock::now();
+      render_fractal(moving);
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (moving) {
+        glFinish();
+        ++moving_frames;
+        moving_seconds += seconds_since(t0);  // render + UI time of moving frames
+      }
+      if (step && !step->screenshot.empty()) write_window_screenshot(step->screenshot);
+      ++frames_;
+      if (total_frames > 0 && frames_ >= total_frames && !options_.screenshot.empty()) write_window_screenshot(options_.screenshot);
+      glfwSwapBuffers(window_);
+
+      ++fps_frames_;
+      if (double s = seconds_since(fps_start_); s >= 0.5) {
+        fps_ = fps_frames_ / s;
+        fps_frames_ = 0;
+        fps_start_ = Clock::now();
+      }
+      if (step) {  // a held frame (wait-file, sleep) repeats until its condition is met
+        bool hold = false;
+        if (!step->wait_for_file.empty() && !fs::exists(step->wait_for_file)) hold = true;
+        if (step->sleep_seconds > 0) {
+          if (!hold_since) hold_since = Clock::now();
+          if (seconds_since(*hold_since) < step->sleep_seconds) hold = true;
+        }
+        if (!hold) {
+          ++replay_at;
+          hold_since.reset();
+        }
+        if (hold && total_frames > 0) --frames_;
+      }
+      if (total_frames > 0 && frames_ >= total_frames) break;
+    }
+    if (total_frames > 0) {
+      std::cerr << "fxplorer view: " << frames_ << " frames; " << moving_frames << " moving frames at "
+                << (moving_seconds > 0 ? moving_frames / moving_seconds : 0.0) << " fps (render + UI, target "
+                << static_cast<int>(target_w_ * moving_scale_) << "x" << static_cast<int>(target_h_ * moving_scale_) << " of "
+                << target_w_ << "x" << target_h_ << "); " << (has_shader_ ? renderer_->gl_renderer() : "") << '\n';
+    }
+    probe_.reset();
+    renderer_.reset();
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+  return code;
+}
+
+}  // namespace
+
+int run_viewer(const ViewerOptions& options) {
+  Viewer viewer(options);
+  return viewer.run();
+}
+
+}  // namespace fx::viewer

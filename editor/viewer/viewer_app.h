@@ -1,0 +1,33 @@
+#pragma once
+// `fxplorer view`: the GLFW window with the fractal filling it and the editor panels over it.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fx/node_library.h"
+
+namespace fx::viewer {
+
+struct ViewerOptions {
+  std::filesystem::path graph_file;
+  int width = 1280, height = 720;
+  int max_samples = 64;             // accumulation cap when still
+  double moving_scale = 0.0;        // resolution scale while moving; 0 = adapt to ~25 fps
+  // Test-only: run N frames (0 = until closed), write a screenshot of the window at the end,
+  // feed input from a replay file, turn the camera every frame (frame-rate measurement).
+  int frames = 0;
+  std::filesystem::path screenshot;
+  std::filesystem::path replay;
+  bool orbit_demo = false;
+  std::function<NodeLibrary()> load_library;         // built-in + user folders
+  // Hot-reloaded node folders: the source tree's nodes/ of a development build (on a change it
+  // replaces the built-in library, prelude included) and the user's --nodes folders.
+  std::filesystem::path source_node_dir;
+  std::vector<std::filesystem::path> user_node_dirs;
+};
+
+// Returns the process exit code. Throws std::runtime_error when no window/context can be made.
+int run_viewer(const ViewerOptions& options);
+
+}  // namespace fx::viewer

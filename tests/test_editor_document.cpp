@@ -1,0 +1,278 @@
+// The editor model without a window: commands, undo/redo, connect rules, clipboard, save.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "fx/codegen.h"
+#include "fx/graph_io.h"
+#include "model/editor_document.h"
+
+namespace {
+
+using namespace fx;
+using namespace fx::editor;
+
+const NodeLibrary& library() {
+  static const NodeLibrary lib = NodeLibrary::builtin();
+  return lib;
+}
+
+Graph mandelbulb() { return load_graph_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", library()); }
+
+bool linked(const Graph& g, const std::string& from, const std::string& to, const std::string& port) {
+  for (const auto& l : g.links)
+    if (l.from.node == from && l.to.node == to && l.to.port == port) return true;
+  return false;
+}
+
+TEST(EditorDocument, AddNodeUndoRedo) {
+  EditorDocument doc(library(), mandelbulb());
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_FALSE(doc.can_undo());
+  Change c = doc.apply(AddNode{"box_fold", {10, 20}});
+  EXPECT_TRUE(has(c, Change::Topology));
+  ASSERT_NE(doc.graph().find("box_fold"), nullptr);
+  EXPECT_EQ(doc.graph().find("box_fold")->position[1], 20.0);
+  EXPECT_EQ(doc.selection, std::set<std::string>{"box_fold"});
+  EXPECT_TRUE(doc.dirty());
+  doc.apply(AddNode{"box_fold", {0, 0}});
+  EXPECT_NE(doc.graph().find("box_fold_2"), nullptr);
+  EXPECT_EQ(doc.undo_label(), "add box_fold");
+  doc.undo();
+  doc.undo();
+  EXPECT_EQ(doc.graph().find("box_fold"), nullptr);
+  EXPECT_FALSE(doc.dirty()) << "back at the opened state";
+  doc.redo();
+  EXPECT_NE(doc.graph().find("box_fold"), nullptr);
+  EXPECT_TRUE(doc.can_redo());
+  doc.apply(AddNode{"sphere_fold", {0, 0}});
+  EXPECT_FALSE(doc.can_redo()) << "a new edit drops the redo branch";
+}
+
+TEST(EditorDocument, RefusesUnknownTypeAndSecondOutput) {
+  EditorDocument doc(library(), mandelbulb());
+  EXPECT_THROW(doc.apply(AddNode{"no_such_node", {0, 0}}), std::invalid_argument);
+  try {
+    doc.apply(AddNode{"render", {0, 0}});
+    FAIL() << "a second render node was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("already has an output node"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(doc.can_undo()) << "refused edits leave no undo step";
+}
+
+TEST(EditorDocument, ConnectChecksTypesWithReasons) {
+  EditorDocument doc(library(), mandelbulb());
+  // colour output into the sdf scene input: refused, naming both ends and both types.
+  ConnectCheck bad = doc.check_connect({"paint", "out"}, {"render", "scene"});
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.reason.find("color"), std::string::npos) << bad.reason;
+  EXPECT_NE(bad.reason.find("sdf"), std::string::npos) << bad.reason;
+  EXPECT_THROW(doc.apply(Connect{{"paint", "out"}, {"render", "scene"}}), std::invalid_argument);
+
+  ConnectCheck self = doc.check_connect({"bulb", "out"}, {"bulb", "power"});
+  EXPECT_FALSE(self.ok);
+
+  // A compatible link into an occupied input replaces the old one.
+  doc.apply(AddNode{"sphere", {0, 0}});
+  ConnectCheck ok = doc.check_connect({"sphere", "out"}, {"render", "scene"});
+  EXPECT_TRUE(ok.ok) << ok.reason;
+  ASSERT_TRUE(ok.replaces.has_value());
+  EXPECT_EQ(ok.replaces->from.node, "bulb");
+  doc.apply(Connect{{"sphere", "out"}, {"render", "scene"}});
+  EXPECT_TRUE(linked(doc.graph(), "sphere", "render", "scene"));
+  EXPECT_FALSE(linked(doc.graph(), "bulb", "render", "scene"));
+  doc.undo();
+  EXPECT_TRUE(linked(doc.graph(), "bulb", "render", "scene"));
+  EXPECT_FALSE(linked(doc.graph(), "sphere", "render", "scene"));
+}
+
+TEST(EditorDocument, ConnectRefusesCycles) {
+  EditorDocument doc(library(), mandelbulb());
+  doc.apply(AddNode{"box_fold", {0, 0}, "a"});
+  doc.apply(AddNode{"sphere_fold", {0, 0}, "b"});
+  doc.apply(Connect{{"a", "out"}, {"b", "prev"}});
+  ConnectCheck cycle = doc.check_connect({"b", "out"}, {"a", "prev"});
+  EXPECT_FALSE(cycle.ok);
+  EXPECT_NE(cycle.reason.find("cycle"), std::string::npos) << cycle.reason;
+}
+
+TEST(EditorDocument, ValueNodesDriveParams) {
+  EditorDocument doc(library(), mandelbulb());
+  doc.apply(AddNode{"float_value", {0, 0}, "k"});
+  EXPECT_TRUE(doc.check_connect({"k", "out"}, {"bulb", "power"}).ok);
+  EXPECT_FALSE(doc.check_connect({"k", "out"}, {"render", "camera_position"}).ok) << "float into a vec3 param";
+  auto types = doc.compatible_node_types(PortType::Fold, /*from_input=*/true);
+  ASSERT_FALSE(types.empty());
+  for (const NodeDef* def : types) EXPECT_EQ(def->output, PortType::Fold) << def->name;
+  auto takers = doc.compatible_node_types(PortType::Fold, /*from_input=*/false);
+  EXPECT_TRUE(std::any_of(takers.begin(), takers.end(), [](const NodeDef* d) { return d->name == "iterate"; }));
+}
+
+TEST(EditorDocument, DeleteRemovesLinksAndUndoRestores) {
+  EditorDocument doc(library(), mandelbulb());
+  const size_t links = doc.graph().links.size();
+  doc.apply(DeleteNodes{{"paint"}});
+  EXPECT_EQ(doc.graph().find("paint"), nullptr);
+  EXPECT_EQ(doc.graph().links.size(), links - 1);
+  EXPECT_THROW(doc.apply(DeleteNodes{{"render"}}), std::invalid_argument);
+  doc.undo();
+  EXPECT_NE(doc.graph().find("paint"), nullptr);
+  EXPECT_TRUE(linked(doc.graph(), "paint", "render", "color"));
+}
+
+TEST(EditorDocument, SliderDragIsOneUndoStep) {
+  EditorDocument doc(library(), mandelbulb());
+  for (double p = 8.0; p <= 10.0; p += 0.5) EXPECT_EQ(doc.apply(SetParam{"bulb", "power", p}, /*merge=*/true), Change::Params);
+  doc.seal();
+  doc.apply(SetParam{"bulb", "power", 3.0}, true);
+  EXPECT_EQ(std::get<double>(doc.graph().find("bulb")->params.at("power")), 3.0);
+  doc.undo();
+  EXPECT_EQ(std::get<double>(doc.graph().find("bulb")->params.at("power")), 10.0);
+  doc.undo();
+  EXPECT_EQ(std::get<double>(doc.graph().find("bulb")->params.at("power")), 8.0);
+  EXPECT_FALSE(doc.can_undo());
+  EXPECT_THROW(doc.apply(SetParam{"bulb", "power", std::string("high")}), std::invalid_argument);
+  EXPECT_THROW(doc.apply(SetParam{"bulb", "no_param", 1.0}), std::invalid_argument);
+}
+
+TEST(EditorDocument, NodeDragMergesAndPositionsAreSaved) {
+  EditorDocument doc(library(), mandelbulb());
+  for (int i = 0; i < 5; ++i) doc.apply(MoveNodes{{"bulb", "sky"}, {10, -5}}, true);
+  doc.seal();
+  EXPECT_EQ(doc.graph().find("bulb")->position[0], 50.0);
+  EXPECT_EQ(doc.graph().find("sky")->position[1], 600.0 - 25.0);
+  auto dir = std::filesystem::temp_directory_path() / "fx_editor_doc_test";
+  std::filesystem::create_directories(dir);
+  doc.save(dir / "moved.json");
+  EXPECT_FALSE(doc.dirty());
+  Graph back = load_graph_file(dir / "moved.json", library());
+  EXPECT_EQ(back.find("bulb")->position[0], 50.0);
+  doc.undo();
+  EXPECT_TRUE(doc.dirty());
+  EXPECT_EQ(doc.graph().find("bulb")->position[0], 0.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(EditorDocument, CopyPasteBetweenGraphsRenamesAndKeepsInnerLinks) {
+  EditorDocument a(library(), mandelbulb());
+  a.apply(AddNode{"box_fold", {0, 0}, "bf"});
+  a.apply(AddNode{"sphere_fold", {0, 0}, "sf"});
+  a.apply(Connect{{"bf", "out"}, {"sf", "prev"}});
+  a.apply(SetParam{"bf", "limit", 1.5});
+  a.selection = {"bf", "sf", "render"};
+  std::string clip = a.copy_selection();
+
+  EditorDocument b(library(), mandelbulb());
+  b.apply(AddNode{"box_fold", {0, 0}, "bf"});  // forces a rename on paste
+  b.apply(Paste{clip, {100, 0}});
+  EXPECT_EQ(b.selection.size(), 2u) << "the render node is not pasted into a graph that has one";
+  ASSERT_NE(b.graph().find("bf_2"), nullptr);
+  ASSERT_NE(b.graph().find("sf"), nullptr);
+  EXPECT_TRUE(linked(b.graph(), "bf_2", "sf", "prev"));
+  EXPECT_EQ(std::get<double>(b.graph().find("bf_2")->params.at("limit")), 1.5);
+  EXPECT_EQ(b.graph().find("bf_2")->position[0], 100.0);
+  EXPECT_TRUE(validate_graph(b.graph(), library()).empty());
+  EXPECT_THROW(b.apply(Paste{"not json", {0, 0}}), std::invalid_argument);
+  b.undo();
+  EXPECT_EQ(b.graph().find("sf"), nullptr);
+}
+
+TEST(EditorDocument, DuplicateCopiesSelection) {
+  EditorDocument doc(library(), mandelbulb());
+  doc.apply(DuplicateNodes{{"bulb", "paint"}, {30, 30}});
+  EXPECT_NE(doc.graph().find("bulb_2"), nullptr);
+  EXPECT_NE(doc.graph().find("paint_2"), nullptr);
+  EXPECT_EQ(doc.selection, (std::set<std::string>{"bulb_2", "paint_2"}));
+  EXPECT_EQ(doc.graph().find("paint_2")->position[1], 230.0);
+}
+
+TEST(EditorDocument, GroupIsOneStepAndRollsBackOnFailure) {
+  EditorDocument doc(library(), mandelbulb());
+  doc.apply_group({AddNode{"sphere", {0, 0}, "ball"}, Connect{{"ball", "out"}, {"render", "scene"}}}, "add sphere");
+  EXPECT_TRUE(linked(doc.graph(), "ball", "render", "scene"));
+  doc.undo();
+  EXPECT_EQ(doc.graph().find("ball"), nullptr);
+  EXPECT_TRUE(linked(doc.graph(), "bulb", "render", "scene"));
+  EXPECT_THROW(doc.apply_group({AddNode{"sphere", {0, 0}, "ball"}, Connect{{"ball", "out"}, {"render", "color"}}}, "x"),
+               std::invalid_argument);
+  EXPECT_EQ(doc.graph().find("ball"), nullptr) << "a failed group leaves nothing behind";
+}
+
+TEST(EditorDocument, ReloadIsUndoable) {
+  EditorDocument doc(library(), mandelbulb());
+  Graph edited = doc.graph();
+  edited.find("bulb")->params["power"] = 3.0;
+  doc.apply(ReplaceGraph{edited, "reload"});
+  EXPECT_EQ(std::get<double>(doc.graph().find("bulb")->params.at("power")), 3.0);
+  doc.undo();
+  EXPECT_EQ(std::get<double>(doc.graph().find("bulb")->params.at("power")), 8.0);
+}
+
+// Builds the composed Mandelbox from folds through commands only, and checks it generates.
+TEST(EditorDocument, ComposedMandelboxByCommands) {
+  EditorDocument doc(library(), mandelbulb());
+  doc.apply(AddNode{"box_fold", {0, 0}, "box"});
+  doc.apply(AddNode{"sphere_fold", {0, 0}, "ball"});
+  doc.apply(AddNode{"scale_offset", {0, 0}, "scale"});
+  doc.apply(AddNode{"iterate", {0, 0}, "loop"});
+  doc.apply(Connect{{"box", "out"}, {"ball", "prev"}});
+  doc.apply(Connect{{"ball", "out"}, {"scale", "prev"}});
+  doc.apply(Connect{{"scale", "out"}, {"loop", "steps"}});
+  doc.apply(Connect{{"loop", "out"}, {"render", "scene"}});
+  doc.apply(DeleteNodes{{"bulb"}});
+  EXPECT_TRUE(validate_graph(doc.graph(), library()).empty());
+  GeneratedShader shader = generate_shader(doc.graph(), library());
+  EXPECT_NE(shader.source.find("[loop] iterate"), std::string::npos);
+}
+
+}  // namespace
+
+#include "model/camera.h"
+#include "model/input_replay.h"
+
+namespace {
+
+TEST(EditorCamera, OrbitKeepsDistanceAndZoomApproaches) {
+  fx::editor::Camera cam;
+  cam.set({0, 0, -3}, {0, 0, 0});
+  cam.orbit(100, 30);
+  EXPECT_NEAR(cam.distance(), 3.0, 1e-9);
+  EXPECT_GT(std::abs(cam.position()[0]), 0.1);
+  cam.zoom(2);
+  EXPECT_NEAR(cam.distance(), 3.0 * 0.85 * 0.85, 1e-9);
+}
+
+TEST(EditorCamera, FlySpeedFollowsSurfaceDistanceAndTime) {
+  fx::editor::Camera cam;
+  cam.set({0, 0, -3}, {0, 0, 0});
+  fx::editor::FlyKeys keys;
+  keys.forward = true;
+  cam.fly(keys, 0.5, 0.2);  // half a second at 0.2 units/s
+  EXPECT_NEAR(cam.position()[2], -3.0 + 0.1, 1e-9);
+  EXPECT_NEAR(cam.distance(), 3.0, 1e-9) << "the target moves along";
+  fx::editor::Camera twice = cam;
+  cam.fly(keys, 0.1, 0.2);
+  cam.fly(keys, 0.1, 0.2);
+  twice.fly(keys, 0.2, 0.2);
+  EXPECT_NEAR(cam.position()[2], twice.position()[2], 1e-9) << "frame-rate independent";
+  cam.look(50, 0);
+  EXPECT_NEAR(cam.distance(), 3.0, 1e-9);
+}
+
+TEST(EditorReplay, ParsesCommandsIntoFrames) {
+  auto frames = fx::editor::parse_replay("# a test\nmove 10 20\ndrag 10 20 30 40 2\nkey z ctrl\nwait 3\nscreenshot a.png\n", "t.replay");
+  // move(1) + drag(1 + 1 + 2 + 1) + key(2) + wait(3) + screenshot(1)
+  ASSERT_EQ(frames.size(), 12u);
+  EXPECT_EQ(frames[0].mouse_x, 10);
+  EXPECT_TRUE(frames[2].buttons[0]);
+  EXPECT_EQ(frames[4].mouse_y, 40);
+  EXPECT_FALSE(frames[5].buttons[0]);
+  EXPECT_TRUE(frames[6].keys.count("z") && frames[6].ctrl);
+  EXPECT_TRUE(frames[7].keys.empty());
+  EXPECT_EQ(frames[11].screenshot, "a.png");
+  EXPECT_THROW(fx::editor::parse_replay("jump 1\n", "t.replay"), std::invalid_argument);
+}
+
+}  // namespace

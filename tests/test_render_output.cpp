@@ -1,0 +1,216 @@
+// Image files: every format writes, PNG and EXR carry the graph, writes are atomic, and the
+// `render` / `extract` commands turn a render back into its graph.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "fx/graph_io.h"
+#include "fx/image_io.h"
+#include "image_compare.h"
+#include "render_test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh folder per test, removed afterwards.
+class TempFolder {
+ public:
+  TempFolder() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() /
+            ("fx-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempFolder() {
+    std::error_code ignore;
+    fs::remove_all(path_, ignore);
+  }
+  const fs::path& path() const { return path_; }
+  size_t entries() const { return static_cast<size_t>(std::distance(fs::directory_iterator(path_), fs::directory_iterator())); }
+
+ private:
+  fs::path path_;
+};
+
+fx::Image gradient(int w, int h) {
+  fx::Image image(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float* p = image.pixel(x, y);
+      p[0] = float(x) / float(w - 1);
+      p[1] = float(y) / float(h - 1);
+      p[2] = 0.25f;
+      p[3] = 1.0f;
+    }
+  return image;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs fxplorer with `args`; returns its exit code, stderr in `err`.
+int run_fxplorer(const std::string& args, std::string* err = nullptr, const std::string& env = "") {
+  const fs::path err_file = fs::temp_directory_path() / ("fx-cli-stderr-" + std::to_string(::getpid()));
+  const std::string command = env + " \"" FX_BINARY "\" " + args + " > /dev/null 2> \"" + err_file.string() + "\"";
+  const int status = std::system(command.c_str());
+  if (err != nullptr) *err = read_text(err_file);
+  fs::remove(err_file);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const std::string kExample = std::string(FX_SOURCE_DIR) + "/graphs/examples/mandelbulb.json";
+
+TEST(ImageOutput, EveryFormatWritesAndReadsBack) {
+  TempFolder dir;
+  const fx::Image image = gradient(40, 20);
+  for (const char* name : {"png", "png16", "exr", "tif", "jpg"}) {
+    const fx::ImageFormat format = *fx::image_format_from_name(name);
+    const fs::path path = dir.path() / (std::string("out.") + name);
+    fx::write_image(image, path, format);
+    const fx::Image back = fx::read_image(path);
+    // JPEG is lossy; the others only quantise.
+    const double allowed = format == fx::ImageFormat::Jpeg ? 0.03 : 0.003;
+    EXPECT_TRUE(fx::test::images_similar(back, image, std::string("format_") + name, {allowed, 0.1, 0.0})) << name;
+  }
+  EXPECT_EQ(dir.entries(), 5u) << "no temporary files left";
+}
+
+TEST(ImageOutput, PngAndExrCarryTheGraphByteForByte) {
+  TempFolder dir;
+  const std::string graph = "{\n  \"title\": \"Ünïcødé ✓ \\\"quoted\\\"\",\n  \"big\": \"" + std::string(20000, 'x') + "\"\n}\n";
+  for (fx::ImageFormat format : {fx::ImageFormat::Png, fx::ImageFormat::Png16, fx::ImageFormat::Exr}) {
+    const fs::path path = dir.path() / ("carrier." + std::string(fx::image_format_name(format)));
+    fx::write_image(gradient(8, 8), path, format, {graph, "fxplorer test"});
+    EXPECT_TRUE(fx::looks_like_image_file(path));
+    EXPECT_EQ(fx::read_embedded_graph(path), graph) << fx::image_format_name(format);
+  }
+  const fs::path jpeg = dir.path() / "plain.jpg";
+  fx::write_image(gradient(8, 8), jpeg, fx::ImageFormat::Jpeg, {graph, "fxplorer test"});
+  EXPECT_EQ(fx::read_embedded_graph(jpeg), std::nullopt);
+}
+
+TEST(ImageOutput, FailedWriteLeavesNothingBehind) {
+  TempFolder dir;
+  const fs::path folder_in_the_way = dir.path() / "taken.png";
+  fs::create_directory(folder_in_the_way);
+  EXPECT_THROW(fx::write_image(gradient(8, 8), folder_in_the_way, fx::ImageFormat::Png), std::runtime_error);
+  EXPECT_THROW(fx::write_image(gradient(8, 8), dir.path() / "missing" / "x.png", fx::ImageFormat::Png), std::runtime_error);
+  EXPECT_EQ(dir.entries(), 1u) << "only the folder that was in the way";
+}
+
+TEST(ImageOutput, FormatNamesAndExtensions) {
+  EXPECT_EQ(fx::image_format_from_name("PNG16"), fx::ImageFormat::Png16);
+  EXPECT_EQ(fx::image_format_from_name("tiff"), fx::ImageFormat::Tiff);
+  EXPECT_EQ(fx::image_format_from_name("bmp"), std::nullopt);
+  EXPECT_EQ(fx::image_format_from_path("a/b.JPEG"), fx::ImageFormat::Jpeg);
+  EXPECT_EQ(fx::image_format_from_path("noext"), std::nullopt);
+}
+
+TEST(RenderCommand, RenderExtractGivesTheIdenticalGraph) {
+  TempFolder dir;
+  const fs::path png = dir.path() / "bulb.png", extracted = dir.path() / "bulb.json";
+  std::string err;
+  ASSERT_EQ(run_fxplorer("render \"" + kExample + "\" -o \"" + png.string() + "\" --size 48x27 --samples 1 --quiet", &err), 0) << err;
+  const fx::Image image = fx::read_image(png);
+  EXPECT_EQ(image.width, 48);
+  EXPECT_EQ(image.height, 27);
+  ASSERT_EQ(run_fxplorer("extract \"" + png.string() + "\" -o \"" + extracted.string() + "\"", &err), 0) << err;
+  const fx::Graph original = fx::load_graph_file(kExample, fx::test::builtin_library());
+  EXPECT_EQ(read_text(extracted), fx::serialize_graph(original));
+
+  // The render is a shareable graph: rendering the PNG gives the same picture again.
+  const fs::path again = dir.path() / "again.png";
+  ASSERT_EQ(run_fxplorer("render \"" + png.string() + "\" -o \"" + again.string() + "\" --size 48x27 --samples 1 -q", &err), 0) << err;
+  EXPECT_TRUE(fx::test::images_similar(fx::read_image(again), image, "render_from_png", {0.0, 0.0, 0.0}));
+}
+
+TEST(RenderCommand, CameraOverrideTravelsWithTheGraph) {
+  TempFolder dir;
+  const fs::path png = dir.path() / "moved.exr";
+  std::string err;
+  ASSERT_EQ(run_fxplorer("render \"" + kExample + "\" -o \"" + png.string() +
+                             "\" --size 16x9 --samples 1 -q --camera 0,0,-3,0,0,0,45",
+                         &err),
+            0)
+      << err;
+  const fx::Graph carried = fx::parse_graph(*fx::read_embedded_graph(png), "carried.json", fx::test::builtin_library());
+  const fx::Node* render = carried.find(carried.output);
+  ASSERT_NE(render, nullptr);
+  EXPECT_EQ(std::get<std::vector<double>>(render->params.at("camera_position")), (std::vector<double>{0, 0, -3}));
+  EXPECT_EQ(std::get<double>(render->params.at("fov")), 45.0);
+}
+
+TEST(RenderCommand, BadInputExitsTwoAndLeavesNoFile) {
+  TempFolder dir;
+  const std::string out = (dir.path() / "out.png").string();
+  const fs::path broken = dir.path() / "broken.json";
+  std::ofstream(broken) << R"({"format": "fxplorer-graph", "version": 1, "nodes": [{"id": "a", "type": "no_such_node"}]})";
+  const fs::path not_json = dir.path() / "garbage.json";
+  std::ofstream(not_json) << "{ this is not json";
+  const std::string example = "\"" + kExample + "\" ";
+  const struct {
+    std::string args, expect_in_message;
+    bool one_line = true;  // graph problems may be several, one line each
+  } cases[] = {
+      {"render " + example + "-o " + out + " --size 0x0", "at least 1"},
+      {"render " + example + "-o " + out + " --size 100000x100000", "pixels"},
+      {"render " + example + "-o " + out + " --size huge", "WIDTHxHEIGHT"},
+      {"render " + example + "-o " + out + " --format bmp", "unknown format"},
+      {"render " + example + "-o " + (dir.path() / "out.xyz").string(), "format"},
+      {"render " + example + "-o /nonexistent-folder/out.png", "does not exist"},
+      {"render " + example + "-o " + out + " --samples 0", "--samples"},
+      {"render " + example + "-o " + out + " --camera 1,2", "--camera"},
+      {"render " + broken.string() + " -o " + out, "no_such_node", false},
+      {"render " + not_json.string() + " -o " + out, "garbage.json"},
+      {"render " + (dir.path() / "missing.json").string() + " -o " + out, "no such file"},
+      {"extract " + broken.string() + " -o " + out, "not a PNG"},
+  };
+  for (const auto& c : cases) {
+    std::string err;
+    const std::string quiet = c.args.starts_with("render") ? " -q" : "";
+    EXPECT_EQ(run_fxplorer(c.args + quiet, &err), 2) << c.args << "\n" << err;
+    EXPECT_NE(err.find(c.expect_in_message), std::string::npos) << c.args << "\n" << err;
+    if (c.one_line) EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
+  }
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(dir.entries(), 2u) << "only the two input files";
+}
+
+TEST(RenderCommand, NoGlContextExitsOneWithOneLine) {
+  TempFolder dir;
+  const std::string out = (dir.path() / "out.png").string();
+  std::string err;
+  // glvnd finds no EGL vendor: what a machine without any GL driver looks like.
+  EXPECT_EQ(run_fxplorer("render \"" + kExample + "\" -o " + out + " --size 8x8 -q", &err,
+                         "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json"),
+            1)
+      << err;
+  EXPECT_NE(err.find("OpenGL 4.5"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(RenderCommand, BenchPrintsFrameTimesAndRenderer) {
+  const fs::path log = fs::temp_directory_path() / ("fx-bench-" + std::to_string(::getpid()));
+  const std::string command = "\"" FX_BINARY "\" render \"" + kExample + "\" --size 32x18 --samples 1 --bench 2 > \"" +
+                              log.string() + "\" 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(log);
+  const std::string text = read_text(log);
+  fs::remove(log);
+  EXPECT_NE(text.find("median"), std::string::npos) << text;
+  EXPECT_NE(text.find("GL_RENDERER: "), std::string::npos) << text;
+}
+
+}  // namespace

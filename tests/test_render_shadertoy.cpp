@@ -1,0 +1,75 @@
+// The Shadertoy export, run the way Shadertoy runs it (mainImage called per pixel with
+// iResolution, iTime, iFrame, iMouse set by the host), must draw what the native renderer draws.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "fx/graph_io.h"
+#include "image_compare.h"
+#include "render_test_support.h"
+
+namespace {
+
+// A tiny Shadertoy-style host on desktop GL 4.5: declares Shadertoy's inputs and calls
+// mainImage once per pixel. It speaks the renderer's contract (fx_mode 0 samples, 1 resolves)
+// so the same renderer can draw it; one sample per pixel, at the pixel centre, as Shadertoy does.
+fx::GeneratedShader shadertoy_host(const std::string& body) {
+  fx::GeneratedShader host;
+  host.source = R"(#version 450 core
+uniform vec3 iResolution;
+uniform float iTime;
+uniform int iFrame;
+uniform vec4 iMouse;
+uniform vec2 fx_resolution;
+uniform vec2 fx_offset;
+uniform int fx_mode;
+uniform sampler2D fx_accum;
+layout(location = 0) out vec4 fx_out;
+#line 1
+)" + body + R"(
+void main() {
+  if (fx_mode == 1) {
+    vec4 sum = texelFetch(fx_accum, ivec2(gl_FragCoord.xy), 0);
+    fx_out = vec4(sum.rgb / sum.a, 1.0);
+    return;
+  }
+  vec4 colour;
+  mainImage(colour, gl_FragCoord.xy + fx_offset);
+  fx_out = vec4(colour.rgb, 1.0);
+}
+)";
+  host.hash = std::hash<std::string>{}(host.source);
+  return host;
+}
+
+TEST(RenderShadertoy, ExportRunByAShadertoyHostMatchesTheNativeRender) {
+  constexpr int kWidth = 128, kHeight = 72;
+  const fx::Graph graph =
+      fx::load_graph_file(std::string(FX_SOURCE_DIR) + "/graphs/examples/mandelbulb.json", fx::test::builtin_library());
+  const fx::GeneratedShader native = fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, false});
+  const fx::GeneratedShader exported =
+      fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Shadertoy, true});
+  ASSERT_NE(exported.source.find("mainImage"), std::string::npos);
+
+  fx::test::gl_context();
+  fx::Renderer renderer;
+  fx::RenderSettings settings;
+  settings.width = kWidth;
+  settings.height = kHeight;
+  settings.samples = 1;
+
+  renderer.set_shader(native);
+  const fx::Image expected = renderer.render(settings);
+
+  renderer.set_shader(shadertoy_host(exported.source));
+  ASSERT_TRUE(renderer.set_param("iResolution", {double(kWidth), double(kHeight), 1.0}));
+  renderer.set_param("iTime", {0.0});
+  renderer.set_param("iFrame", {0.0});
+  renderer.set_param("iMouse", {0.0, 0.0, 0.0, 0.0});
+  const fx::Image actual = renderer.render(settings);
+
+  // Baked constants and uniforms may round differently in the driver; the picture must agree.
+  EXPECT_TRUE(fx::test::images_similar(actual, expected, "shadertoy_vs_native", {0.005, 0.1, 0.005}));
+}
+
+}  // namespace

@@ -1,0 +1,168 @@
+// The viewer in a real window under Xvfb: screenshots of the whole window, hot reload, and
+// scripted input (replay files in tests/viewer/) through the real UI.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "fx/image_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+bool have_xvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+
+fs::path scratch(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("fx_viewer_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs `fxplorer view ARGS` under Xvfb in `dir`; returns the exit code, stderr in `log`.
+int run_viewer(const fs::path& dir, const std::string& args, std::string& log) {
+  std::string cmd = "cd '" + dir.string() + "' && timeout 240 xvfb-run -a -s '-screen 0 1280x800x24' '" FX_BINARY "' view " + args +
+                    " > stdout.txt 2> stderr.txt";
+  int rc = std::system(cmd.c_str());
+  std::ifstream in(dir / "stderr.txt");
+  std::stringstream s;
+  s << in.rdbuf();
+  log = s.str();
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+struct RegionStats {
+  double mean[3] = {0, 0, 0};
+  double stddev = 0;       // of luminance
+  double dark = 0;         // fraction of pixels with luminance < 0.2
+};
+
+RegionStats stats(const fx::Image& img, int x0, int y0, int x1, int y1) {
+  RegionStats r;
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const float* p = img.pixel(x, y);
+      double l = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+      for (int c = 0; c < 3; ++c) r.mean[c] += p[c];
+      sum += l;
+      sum2 += l * l;
+      r.dark += l < 0.2;
+      ++n;
+    }
+  for (double& m : r.mean) m /= n;
+  r.stddev = std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
+  r.dark /= n;
+  return r;
+}
+
+double mean_abs_diff(const fx::Image& a, const fx::Image& b, int x0, int y0, int x1, int y1) {
+  double d = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      for (int c = 0; c < 3; ++c) d += std::abs(a.pixel(x, y)[c] - b.pixel(x, y)[c]);
+  return d / ((x1 - x0) * (y1 - y0) * 3.0);
+}
+
+// The default layout at 960x540: the fractal behind everything, the node canvas in the bottom
+// 40% (left of the inspector), the inspector on the right.
+constexpr int kW = 960, kH = 540;
+void expect_fractal_and_editor(const fx::Image& img) {
+  ASSERT_EQ(img.width, kW);
+  ASSERT_EQ(img.height, kH);
+  RegionStats fractal = stats(img, 260, 60, 620, 280);
+  RegionStats sky = stats(img, 10, 40, 120, 120);
+  RegionStats canvas = stats(img, 10, 340, 620, 500);
+  EXPECT_GT(fractal.stddev, 0.05) << "the fractal area is flat: no fractal drawn";
+  EXPECT_GT(std::abs(fractal.mean[0] - sky.mean[0]) + std::abs(fractal.mean[2] - sky.mean[2]), 0.1)
+      << "the fractal area looks like the sky";
+  EXPECT_GT(canvas.dark, 0.6) << "no node canvas at the bottom";
+  EXPECT_LT(fractal.dark, 0.5);
+}
+
+TEST(ViewerWindow, ScreenshotShowsFractalAndEditor) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed";
+  fs::path dir = scratch("shot");
+  std::string log;
+  int rc = run_viewer(dir, "'" FX_SOURCE_DIR "/graphs/examples/mandelbulb.json' --size 960x540 --frames 8 --screenshot window.png", log);
+  ASSERT_EQ(rc, 0) << log;
+  fx::Image img = fx::read_image(dir / "window.png");
+  expect_fractal_and_editor(img);
+  auto graph = fx::read_embedded_graph(dir / "window.png");
+  ASSERT_TRUE(graph.has_value()) << "the screenshot carries the graph";
+  EXPECT_NE(graph->find("mandelbulb"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(ViewerWindow, HotReloadShowsEditsAndKeepsLastGoodOnBrokenFile) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed";
+  fs::path dir = scratch("reload");
+  fs::copy_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", dir / "g.json");
+  std::string log;
+  int rc = -1;
+  std::thread viewer([&] {
+    rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/hot_reload.replay'", log);
+  });
+  auto wait_for = [&](const fs::path& p) {
+    for (int i = 0; i < 1200 && !fs::exists(p); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the PNG is renamed into place whole
+    return fs::exists(p);
+  };
+  auto rewrite = [&](const std::string& from, const std::string& to) {
+    std::ifstream in(dir / "g.json");
+    std::stringstream s;
+    s << in.rdbuf();
+    std::string text = s.str();
+    auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, from.size(), to);
+    std::ofstream(dir / "g.json", std::ios::trunc) << text;
+  };
+  bool before = wait_for(dir / "before.png");
+  if (before) rewrite("\"power\": 8.0", "\"power\": 2.0");
+  std::ofstream(dir / "go_edit") << "";
+  bool edited = wait_for(dir / "edited.png");
+  if (edited) rewrite("\"links\"", "\"links\" [[[");  // a half-written, broken file
+  std::ofstream(dir / "go_break") << "";
+  viewer.join();
+  ASSERT_EQ(rc, 0) << log;
+  ASSERT_TRUE(before && edited) << log;
+  fx::Image a = fx::read_image(dir / "before.png"), b = fx::read_image(dir / "edited.png"), c = fx::read_image(dir / "broken.png");
+  expect_fractal_and_editor(a);
+  EXPECT_GT(mean_abs_diff(a, b, 200, 40, 640, 290), 0.05) << "the power-2 edit did not show";
+  EXPECT_LT(mean_abs_diff(b, c, 200, 40, 640, 290), 0.03) << "the broken file changed the picture";
+  EXPECT_NE(log.find("reloaded"), std::string::npos) << log;
+  EXPECT_NE(log.find("reload failed"), std::string::npos) << log;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ViewerWindow, ReplayAddsNodeUndoesRedoesAndSaves) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed";
+  fs::path dir = scratch("replay");
+  fs::copy_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", dir / "g.json");
+  std::string log;
+  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/add_undo_redo_save.replay'", log);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("undo add sphere_fold"), std::string::npos) << log;
+  EXPECT_NE(log.find("redo add sphere_fold"), std::string::npos) << log;
+  EXPECT_NE(log.find("saved"), std::string::npos) << log;
+  std::ifstream in(dir / "g.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_NE(s.str().find("\"type\": \"sphere_fold\""), std::string::npos) << "the redone node was saved:\n" << s.str();
+  EXPECT_TRUE(fs::exists(dir / "after.png"));
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -182,7 +182,9 @@ TEST(RenderCommand, BadInputExitsTwoAndLeavesNoFile) {
     const std::string quiet = c.args.starts_with("render") ? " -q" : "";
     EXPECT_EQ(run_fxplorer(c.args + quiet, &err), 2) << c.args << "\n" << err;
     EXPECT_NE(err.find(c.expect_in_message), std::string::npos) << c.args << "\n" << err;
-    if (c.one_line) EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
+    if (c.one_line) {
+      EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
+    }
   }
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(dir.entries(), 2u) << "only the two input files";

@@ -100,8 +100,9 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
   if (!metadata.generator.empty()) spec.attribute("Software", metadata.generator);
   if (format == ImageFormat::Jpeg) spec.attribute("Compression", "jpeg:95");
   if (format == ImageFormat::Exr) spec.attribute("compression", "zip");
-  // Display values already carry their gamma: the file's colour space says so.
-  spec.attribute("oiio:ColorSpace", format == ImageFormat::Exr ? "linear" : "sRGB");
+  // The pixels are display values (the graph's tone map and gamma applied), EXR included: say
+  // so rather than let readers assume EXR means linear light.
+  spec.attribute("oiio:ColorSpace", "sRGB");
 
   if (!out->open(tmp.string(), spec)) fail(out->geterror());
   // The image is RGBA; a stride of 4 floats hands the writer only the channels it keeps.

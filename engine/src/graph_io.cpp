@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -33,6 +34,102 @@ void line_and_column(std::string_view text, size_t byte, int& line, int& column)
   }
 }
 
+// A short description of a JSON value for messages: scalars as written (strings cut short),
+// containers by their kind (never dumped: a hostile file may nest them millions deep).
+std::string quote_json(const json& j) {
+  if (j.is_string()) {
+    std::string s = j.get<std::string>();
+    if (s.size() > 40) s = s.substr(0, 40) + "...";
+    return json(s).dump();
+  }
+  if (j.is_primitive()) return j.dump();
+  return json_util::describe_json(j);
+}
+
+std::string escape_pointer_token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+// nlohmann's DOM builder, plus the JSON pointer of the value being read and the details of a
+// parse error (position, token), which the DOM parser would otherwise throw away.
+class TrackingSax : public nlohmann::detail::json_sax_dom_parser<json> {
+ public:
+  using Base = nlohmann::detail::json_sax_dom_parser<json>;
+  explicit TrackingSax(json& root) : Base(root, true) {}
+
+  bool null() { return value_done(Base::null()); }
+  bool boolean(bool v) { return value_done(Base::boolean(v)); }
+  bool number_integer(number_integer_t v) { return value_done(Base::number_integer(v)); }
+  bool number_unsigned(number_unsigned_t v) { return value_done(Base::number_unsigned(v)); }
+  bool number_float(number_float_t v, const string_t& s) { return value_done(Base::number_float(v, s)); }
+  bool string(string_t& v) { return value_done(Base::string(v)); }
+  bool binary(binary_t& v) { return value_done(Base::binary(v)); }
+  bool start_object(std::size_t n) {
+    frames_.push_back({false, 0, {}});
+    return Base::start_object(n);
+  }
+  bool key(string_t& k) {
+    frames_.back().key = k;
+    return Base::key(k);
+  }
+  bool end_object() {
+    frames_.pop_back();
+    return value_done(Base::end_object());
+  }
+  bool start_array(std::size_t n) {
+    frames_.push_back({true, 0, {}});
+    return Base::start_array(n);
+  }
+  bool end_array() {
+    frames_.pop_back();
+    return value_done(Base::end_array());
+  }
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& token, const Exception& ex) {
+    error_id = ex.id;
+    error_position = position;
+    error_token = token;
+    error_what = ex.what();
+    error_pointer = pointer();
+    return false;
+  }
+
+  int error_id = 0;
+  std::size_t error_position = 0;
+  std::string error_token, error_what, error_pointer;
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t index;
+    std::string key;
+  };
+  std::vector<Frame> frames_;
+
+  bool value_done(bool ok) {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    return ok;
+  }
+  std::string pointer() const {
+    std::string out;
+    for (const Frame& f : frames_) out += "/" + (f.array ? std::to_string(f.index) : escape_pointer_token(f.key));
+    return out;
+  }
+};
+
+// A number too large for a double (1e999): where it is, and what it said.
+struct NonFinite {
+  std::string pointer;
+  std::string token;
+  int line = 0, column = 0;
+};
+
 bool parse_endpoint(const std::string& text, Endpoint& out) {
   auto dot = text.find('.');
   if (dot == std::string::npos || text.find('.', dot + 1) != std::string::npos) return false;
@@ -46,9 +143,17 @@ void migrate_v0_to_v1(json& root) {
   if (root.contains("links") && root["links"].is_array()) {
     for (auto& link : root["links"]) {
       if (!link.is_object() || !link.contains("from_node")) continue;
+      // A field of the wrong type is kept as it is, so the reader reports it at from/to.
+      auto end = [&](const char* node_key, const char* port_key, const char* default_port) -> json {
+        const json node = link.contains(node_key) ? link[node_key] : json("");
+        const json port = link.contains(port_key) ? link[port_key] : json(default_port);
+        if (!node.is_string()) return node;
+        if (!port.is_string()) return port;
+        return node.get<std::string>() + "." + port.get<std::string>();
+      };
       json migrated;
-      migrated["from"] = link.value("from_node", "") + "." + link.value("from_port", "out");
-      migrated["to"] = link.value("to_node", "") + "." + link.value("to_port", "");
+      migrated["from"] = end("from_node", "from_port", "out");
+      migrated["to"] = end("to_node", "to_port", "");
       link = migrated;
     }
   }
@@ -106,7 +211,7 @@ class GraphReader {
     if (!root.contains("format")) {
       error("", "/format", "missing \"format\": expected \"fxplorer-graph\"");
     } else if (root["format"] != "fxplorer-graph") {
-      error("", "/format", "format is " + root["format"].dump() + ", expected \"fxplorer-graph\": not an fxplorer graph file");
+      error("", "/format", "format is " + quote_json(root["format"]) + ", expected \"fxplorer-graph\": not an fxplorer graph file");
     }
     if (!root.contains("version")) {
       error("", "/version", "missing \"version\" (this build writes version " + std::to_string(kGraphFormatVersion) + ")");
@@ -114,7 +219,7 @@ class GraphReader {
     }
     const json& v = root["version"];
     if (!v.is_number_integer()) {
-      error("", "/version", "\"version\" must be a whole number, not " + v.dump());
+      error("", "/version", "\"version\" must be a whole number, not " + quote_json(v));
       return;
     }
     long long version = v.get<long long>();
@@ -212,10 +317,11 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
   for (int i = 0; i < n; ++i) {
     const Node& node = g.nodes[i];
     const std::string at = "/nodes/" + std::to_string(i);
-    if (!is_identifier_safe(node.id)) {
+    if (!is_identifier_safe(node.id))
       error(node.id, at + "/id",
             "id '" + node.id + "' is not identifier-safe (1-64 letters, digits or _, not starting with a digit)");
-    } else if (auto [it, fresh] = index_of.emplace(node.id, i); !fresh) {
+    // Unsafe ids are still indexed, so links to them do not add "missing node" noise.
+    if (auto [it, fresh] = index_of.emplace(node.id, i); !fresh) {
       error(node.id, at + "/id", "duplicate id '" + node.id + "' (first used at /nodes/" + std::to_string(it->second) + ")");
     }
     defs[i] = library.find(node.type);
@@ -334,18 +440,83 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
     fail(0, 0, "file is " + std::to_string(text.size() / (1024 * 1024)) + " MiB; graph files are limited to " +
                    std::to_string(kMaxGraphFileBytes / (1024 * 1024)) + " MiB");
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) fail(0, 0, "file is empty: expected a JSON graph");
+  // Parse. A number beyond double range (1e999) is a parse error to nlohmann; it is recorded with
+  // its position and JSON pointer, replaced by null, and parsing goes on so that every problem
+  // in the file is still reported (the null's own complaint is then rewritten below).
+  std::string patched;  // a copy of the text, made only when a number has to be replaced
+  std::string_view input = text;
+  std::vector<NonFinite> non_finite;
   json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  for (;;) {
+    root = json();
+    TrackingSax sax(root);
+    if (json::sax_parse(input, &sax)) break;
+    const std::size_t pos = std::min(sax.error_position, input.size());
+    const std::size_t token_start = pos >= sax.error_token.size() ? pos - sax.error_token.size() : 0;
     int line = 0, column = 0;
-    line_and_column(text, e.byte > 0 ? e.byte - 1 : 0, line, column);
-    std::string what = e.what();
-    auto pos = what.find("syntax error");
-    fail(line, column, "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+    if (sax.error_id == 406 && input.substr(token_start, sax.error_token.size()) == sax.error_token &&
+        non_finite.size() < 16) {
+      line_and_column(input, token_start, line, column);
+      non_finite.push_back({sax.error_pointer, sax.error_token, line, column});
+      if (patched.empty()) patched = std::string(text);
+      patched.replace(token_start, sax.error_token.size(), "null");
+      input = patched;
+      continue;
+    }
+    std::string what = sax.error_what;
+    auto at = what.find("syntax error");
+    what = at == std::string::npos ? what : what.substr(at);
+    if (sax.error_id == 406) {
+      what = sax.error_token + " is not a finite number";
+      line_and_column(input, token_start, line, column);
+    } else if (what.find("unexpected end of input") != std::string::npos) {
+      line_and_column(input, input.size(), line, column);
+    } else if (what.find("unexpected string literal") != std::string::npos ||
+               what.find("unexpected number literal") != std::string::npos) {
+      // A value where something else belongs (often a missing comma): point at its start and show it.
+      line_and_column(input, token_start, line, column);
+      what += "; found " + sax.error_token;
+    } else {
+      // A lexer error or a misplaced bracket: the position is the last character read.
+      line_and_column(input, pos > 0 ? pos - 1 : 0, line, column);
+    }
+    fail(line, column, "invalid JSON: " + what);
   }
   GraphReader reader(filename);
-  Graph g = reader.read(root);
+  Graph g;
+  try {
+    g = reader.read(root);
+  } catch (const InputError&) {
+  }
+  if (!non_finite.empty()) {
+    // Each non-finite number gives one message, at its own line, column and pointer; the
+    // complaint about the null that replaced it (at the same pointer, or at the array holding
+    // it) is what it becomes, keeping the node id the reader found.
+    std::vector<Diagnostic> kept;
+    std::vector<bool> used(non_finite.size(), false);
+    for (Diagnostic d : reader.sink().items()) {
+      bool replaced = false;
+      for (size_t i = 0; i < non_finite.size() && !replaced; ++i) {
+        const NonFinite& nf = non_finite[i];
+        bool inside = nf.pointer == d.pointer ||
+                      (nf.pointer.starts_with(d.pointer + "/") &&
+                       nf.pointer.find('/', d.pointer.size() + 1) == std::string::npos);
+        if (!inside) continue;
+        if (!used[i]) {
+          used[i] = true;
+          kept.push_back({filename, nf.line, nf.column, d.node_id, nf.pointer,
+                          nf.token + " is not a finite number (JSON numbers must fit a double)"});
+        }
+        replaced = true;
+      }
+      if (!replaced) kept.push_back(std::move(d));
+    }
+    for (size_t i = 0; i < non_finite.size(); ++i)
+      if (!used[i])
+        kept.push_back({filename, non_finite[i].line, non_finite[i].column, "", non_finite[i].pointer,
+                        non_finite[i].token + " is not a finite number (JSON numbers must fit a double)"});
+    throw InputError(std::move(kept));
+  }
   reader.sink().throw_if_any();
   if (g.output.empty()) {
     // Default: the single output node. validate_graph reports none or several.

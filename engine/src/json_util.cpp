@@ -68,11 +68,23 @@ std::string expected_shape(const ParamDef& p) {
     default: return "an array of " + std::to_string(component_count(p.type)) + " numbers";
   }
 }
+
+
+// What a decoded value is, for "expected X, not Y".
+std::string describe_value(const Value& v) {
+  if (const auto* d = std::get_if<double>(&v)) return "the number " + glsl_float(*d);
+  if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (const auto* s = std::get_if<std::string>(&v)) {
+    std::string text = s->size() > 40 ? s->substr(0, 40) + "..." : *s;
+    return "the string \"" + text + "\"";
+  }
+  return "an array of " + std::to_string(std::get<std::vector<double>>(v).size()) + " numbers";
+}
 }  // namespace
 
 bool check_value(const Value& v, const ParamDef& p, std::string& problem) {
   auto wrong = [&]() {
-    problem = "expected " + expected_shape(p);
+    problem = "expected " + expected_shape(p) + ", not " + describe_value(v);
     return false;
   };
   switch (p.type) {

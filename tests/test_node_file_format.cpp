@@ -1,5 +1,11 @@
 // The node file parser: metadata, sections, placeholders, and the errors a node author sees.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "fx/node_library.h"
 
@@ -112,6 +118,63 @@ TEST(NodeLibrary, BuiltinLibraryLoadsWithoutProblems) {
   EXPECT_NE(lib.prelude().find("struct Sdf"), std::string::npos);
   EXPECT_EQ(lib.nearest("mandelbul"), "mandelbulb");
   EXPECT_EQ(lib.nearest("zzzzzzzzzzzz"), "");
+}
+
+}  // namespace
+
+namespace {
+
+// A user node folder with one good node, one that overrides a built-in, and one malformed file.
+class UserNodeFolder : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = std::filesystem::temp_directory_path() / ("fx_user_nodes_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir / "mine");
+    write("mine/shell.glsl", kGoodNode);
+    std::string override_sphere = kGoodNode;
+    override_sphere.replace(override_sphere.find("\"shell\""), 7, "\"sphere\"");
+    write("mine/sphere.glsl", override_sphere);
+    write("mine/broken.glsl", "/* fxnode\n{\"name\": \"broken\",\n \"output\": \"sdf\" \"doc\": \"x\"}\n*/\n//--- instance\n");
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  void write(const std::string& rel, const std::string& text) { std::ofstream(dir / rel) << text; }
+
+  std::filesystem::path dir;
+};
+
+TEST_F(UserNodeFolder, AddsAndOverridesNodesAndSkipsAMalformedFile) {
+  fx::NodeLibrary lib = fx::NodeLibrary::builtin();
+  size_t builtin_count = lib.all().size();
+  std::vector<fx::Diagnostic> problems;
+  lib.add_directory(dir, problems);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].file, (dir / "mine/broken.glsl").string());
+  EXPECT_EQ(problems[0].line, 3) << problems[0].to_string();
+  EXPECT_NE(lib.find("shell"), nullptr);
+  EXPECT_EQ(lib.find("broken"), nullptr);
+  EXPECT_EQ(lib.find("sphere")->category, "primitive");
+  EXPECT_NE(lib.find("sphere")->library_glsl.find("fx_shell"), std::string::npos) << "the user file overrides";
+  EXPECT_EQ(lib.all().size(), builtin_count + 1);
+  EXPECT_NE(lib.find("mandelbulb"), nullptr) << "the rest of the library stays usable";
+}
+
+TEST_F(UserNodeFolder, MissingFolderIsReported) {
+  fx::NodeLibrary lib = fx::NodeLibrary::builtin();
+  std::vector<fx::Diagnostic> problems;
+  lib.add_directory(dir / "nope", problems);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].to_string().find("node folder does not exist"), std::string::npos);
+}
+
+TEST_F(UserNodeFolder, CheckWarnsAboutTheFileAndExitsTwo) {
+  std::string command = std::string(FX_BINARY) + " --nodes " + dir.string() + " check " + FX_SOURCE_DIR +
+                        "/graphs/examples/mandelbulb.json 2>" + (dir / "err.txt").string() + " >/dev/null";
+  int status = std::system(command.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream err(dir / "err.txt");
+  std::string line;
+  std::getline(err, line);
+  EXPECT_EQ(line.rfind("warning: " + (dir / "mine/broken.glsl").string() + ":3: invalid metadata JSON", 0), 0u) << line;
 }
 
 }  // namespace

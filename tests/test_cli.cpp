@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "test_support.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
 #include "fx/node_library.h"
@@ -23,12 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string quoted(const std::string& s) {
   std::string out = "'";
@@ -45,15 +40,6 @@ std::vector<std::string> lines(const std::string& text) {
 
 std::string bad_file(const std::string& name) { return std::string(FX_TEST_DATA_DIR) + "/bad/" + name; }
 
-std::vector<fs::path> example_graphs() {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(FX_SOURCE_DIR) / "graphs"))
-    if (e.is_regular_file() && e.path().extension() == ".json" &&
-        e.path().filename().string().find(".schema.") == std::string::npos)
-      out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 struct Result {
   int code = -1;
@@ -79,8 +65,8 @@ class Cli : public ::testing::Test {
     int status = std::system(line.c_str());
     Result r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_bytes(out);
-    r.err = read_bytes(err);
+    r.out = fx::test::read_file_bytes(out);
+    r.err = fx::test::read_file_bytes(err);
     return r;
   }
   Result fxplorer(const std::string& args) { return shell(quoted(FX_BINARY) + " " + args); }
@@ -97,7 +83,7 @@ class Cli : public ::testing::Test {
 
 TEST_F(Cli, CheckAcceptsEveryExampleGraph) {
   std::string args = "check";
-  auto graphs = example_graphs();
+  auto graphs = fx::test::example_graph_files();
   ASSERT_FALSE(graphs.empty());
   for (const auto& g : graphs) args += " " + quoted(g.string());
   Result r = fxplorer(args);
@@ -212,7 +198,7 @@ testing::AssertionResult glslang_accepts(const fs::path& file) {
   const std::string cmd = "glslangValidator -S frag " + quoted(file.string()) + " >" + quoted(log) + " 2>&1";
   int status = std::system(cmd.c_str());
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return testing::AssertionSuccess();
-  return testing::AssertionFailure() << "glslangValidator refused " << file.string() << ":\n" << read_bytes(log);
+  return testing::AssertionFailure() << "glslangValidator refused " << file.string() << ":\n" << fx::test::read_file_bytes(log);
 }
 
 bool have_glslang_validator() { return std::system("command -v glslangValidator >/dev/null 2>&1") == 0; }
@@ -223,7 +209,7 @@ TEST_F(Cli, CompiledShadersPassGlslangValidatorAsFiles) {
   // targets in-process by check; this proves the written files stand alone).
   std::vector<fs::path> graphs;
   std::set<fs::path> folders;
-  for (const fs::path& g : example_graphs())
+  for (const fs::path& g : fx::test::example_graph_files())
     if (g.parent_path().filename() == "examples" || folders.insert(g.parent_path()).second) graphs.push_back(g);
   int n = 0;
   for (const fs::path& graph : graphs) {
@@ -235,7 +221,7 @@ TEST_F(Cli, CompiledShadersPassGlslangValidatorAsFiles) {
     EXPECT_EQ(r.out, "");
     const fs::path glsl = dir_ / "work" / (name + ".frag");
     ASSERT_TRUE(fs::exists(glsl));
-    EXPECT_TRUE(read_bytes(glsl).starts_with("#version 450 core"));
+    EXPECT_TRUE(fx::test::read_file_bytes(glsl).starts_with("#version 450 core"));
     EXPECT_TRUE(glslang_accepts(glsl));
     if (graph.filename() == "mandelbulb.json") {  // baked once: the same emitter with constants
       r = fxplorer("compile " + quoted(graph.string()) + " --bake -o " + name + ".baked.frag");
@@ -245,7 +231,7 @@ TEST_F(Cli, CompiledShadersPassGlslangValidatorAsFiles) {
     // Shadertoy: a mainImage body, validated wrapped the way Shadertoy wraps it.
     r = fxplorer("compile " + quoted(graph.string()) + " --target shadertoy -o " + name + ".shadertoy.glsl");
     ASSERT_EQ(r.code, 0) << r.err;
-    const std::string body = read_bytes(dir_ / "work" / (name + ".shadertoy.glsl"));
+    const std::string body = fx::test::read_file_bytes(dir_ / "work" / (name + ".shadertoy.glsl"));
     EXPECT_NE(body.find("void mainImage(out vec4"), std::string::npos);
     EXPECT_EQ(body.find("#version"), std::string::npos);
     const fs::path wrapped = dir_ / "work" / (name + ".shadertoy.frag");
@@ -260,7 +246,7 @@ TEST_F(Cli, CompileToStdoutIsTheSameAsToAFile) {
   ASSERT_EQ(to_file.code, 0) << to_file.err;
   Result to_stdout = fxplorer("compile " + graph + " -o -");
   ASSERT_EQ(to_stdout.code, 0) << to_stdout.err;
-  EXPECT_EQ(to_stdout.out, read_bytes(dir_ / "work" / "out.frag"));
+  EXPECT_EQ(to_stdout.out, fx::test::read_file_bytes(dir_ / "work" / "out.frag"));
   Result plain = fxplorer("compile " + graph);
   EXPECT_EQ(plain.out, to_stdout.out);
   EXPECT_EQ(files_in_work(), std::vector<std::string>{"out.frag"});  // no temporary file left
@@ -279,7 +265,7 @@ TEST_F(Cli, CompileOfABadGraphExits2AndWritesNothing) {
   { std::ofstream(dir_ / "work" / "out.frag") << "previous"; }
   Result r = fxplorer("compile " + quoted(bad_file("cycle.json")) + " -o out.frag --target shadertoy");
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(read_bytes(dir_ / "work" / "out.frag"), "previous");
+  EXPECT_EQ(fx::test::read_file_bytes(dir_ / "work" / "out.frag"), "previous");
   EXPECT_EQ(files_in_work(), std::vector<std::string>{"out.frag"});
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "test_support.h"
 #include "fx/codegen.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
@@ -23,15 +24,6 @@ namespace fs = std::filesystem;
 
 fs::path graphs_dir() { return fs::path(FX_SOURCE_DIR) / "graphs"; }
 
-std::vector<fs::path> example_graphs() {
-  std::vector<fs::path> out;
-  for (const auto& entry : fs::recursive_directory_iterator(graphs_dir()))
-    if (entry.is_regular_file() && entry.path().extension() == ".json" &&
-        entry.path().filename().string().find("schema") == std::string::npos)
-      out.push_back(entry.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 std::string errors_of(const fx::ValidationResult& r) {
   std::string s;
@@ -43,7 +35,7 @@ const fx::NodeLibrary& library() { return fx::test::builtin_library(); }
 
 TEST(ExampleGraphs, TheSeedFiguresAndComposedGraphsExist) {
   int seed = 0, composed = 0;
-  for (const fs::path& p : example_graphs()) {
+  for (const fs::path& p : fx::test::example_graph_files()) {
     const std::string rel = fs::relative(p, graphs_dir()).generic_string();
     if (rel.rfind("seed/fig", 0) == 0) ++seed;
     if (rel.rfind("composed/", 0) == 0) ++composed;
@@ -61,7 +53,7 @@ TEST(ExampleGraphs, TheSeedFiguresAndComposedGraphsExist) {
 }
 
 TEST(ExampleGraphs, EveryGraphLoadsCompilesForBothTargetsAndValidates) {
-  const auto paths = example_graphs();
+  const auto paths = fx::test::example_graph_files();
   ASSERT_FALSE(paths.empty());
   for (const fs::path& path : paths) {
     SCOPED_TRACE(path.string());
@@ -81,7 +73,7 @@ TEST(ExampleGraphs, EveryGraphLoadsCompilesForBothTargetsAndValidates) {
 
 // Saving is stable: the canonical form of each example parses back to the same canonical form.
 TEST(ExampleGraphs, EveryGraphRoundTripsThroughTheCanonicalForm) {
-  for (const fs::path& path : example_graphs()) {
+  for (const fs::path& path : fx::test::example_graph_files()) {
     SCOPED_TRACE(path.string());
     const fx::Graph graph = fx::load_graph_file(path, library());
     const std::string once = fx::serialize_graph(graph);
@@ -94,26 +86,6 @@ fx::Image render_graph(const fx::Graph& graph, int w, int h, int samples) {
 }
 
 // Every example draws something: the picture is not one flat colour (a blank or a miss-all view).
-TEST(ExampleGraphs, EveryGraphRendersAPictureThatIsNotFlat) {
-  for (const fs::path& path : example_graphs()) {
-    SCOPED_TRACE(path.string());
-    const fx::Graph graph = fx::load_graph_file(path, library());
-    const fx::Image image = render_graph(graph, 48, 27, 1);
-    double sum = 0.0, sum2 = 0.0;
-    const int n = image.width * image.height;
-    for (int y = 0; y < image.height; ++y)
-      for (int x = 0; x < image.width; ++x) {
-        const float* px = image.pixel(x, y);
-        const double l = (px[0] + px[1] + px[2]) / 3.0;
-        ASSERT_TRUE(std::isfinite(l));
-        sum += l;
-        sum2 += l * l;
-      }
-    const double mean = sum / n;
-    EXPECT_GT(std::sqrt(std::max(sum2 / n - mean * mean, 0.0)), 0.01) << "flat picture, mean " << mean;
-  }
-}
-
 // The nodes reachable backwards from `root` (links run from -> to).
 std::set<std::string> upstream(const fx::Graph& g, const std::string& root) {
   std::set<std::string> seen{root};

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "test_support.h"
 #include "fx/graph_io.h"
 
 namespace {
@@ -21,23 +22,7 @@ const fx::NodeLibrary& library() {
   return lib;
 }
 
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
-// Every example graph (graphs/**/*.json, not the schema).
-std::vector<fs::path> example_graphs() {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(FX_SOURCE_DIR) / "graphs"))
-    if (e.is_regular_file() && e.path().extension() == ".json" &&
-        e.path().filename().string().find(".schema.") == std::string::npos)
-      out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 std::vector<std::string> names_in(const fs::path& dir) {
   std::vector<std::string> out;
@@ -108,16 +93,16 @@ TEST_F(GraphSaver, LoadSaveLoadIsTheIdentity) {
   fx::save_graph_file(g, file);
   fx::Graph back = fx::load_graph_file(file, library());
   expect_same_graph(g, back, "awkward graph");
-  EXPECT_EQ(fx::serialize_graph(back), read_bytes(file));
+  EXPECT_EQ(fx::serialize_graph(back), fx::test::read_file_bytes(file));
 }
 
 TEST_F(GraphSaver, SavingTwiceGivesTheSameBytes) {
   fs::path a = dir_ / "a.json", b = dir_ / "b.json";
   fx::save_graph_file(awkward_graph(), a);
   fx::save_graph_file(fx::load_graph_file(a, library()), b);
-  EXPECT_EQ(read_bytes(a), read_bytes(b));
+  EXPECT_EQ(fx::test::read_file_bytes(a), fx::test::read_file_bytes(b));
   fx::save_graph_file(fx::load_graph_file(b, library()), a);
-  EXPECT_EQ(read_bytes(a), read_bytes(b));
+  EXPECT_EQ(fx::test::read_file_bytes(a), fx::test::read_file_bytes(b));
   EXPECT_EQ(fx::serialize_graph(awkward_graph()), fx::serialize_graph(awkward_graph()));
 }
 
@@ -175,7 +160,7 @@ TEST_F(GraphSaver, WriteIsAtomicAndLeavesNoTemporaryFile) {
   // Replacing a longer file leaves exactly the new bytes.
   { std::ofstream(file) << std::string(100000, 'x'); }
   fx::save_graph_file(awkward_graph(), file);
-  EXPECT_EQ(read_bytes(file), fx::serialize_graph(awkward_graph()));
+  EXPECT_EQ(fx::test::read_file_bytes(file), fx::serialize_graph(awkward_graph()));
   EXPECT_EQ(names_in(dir_), std::vector<std::string>{"g.json"});
   // A relative path (no folder part) is written in the current folder.
   fs::path cwd = fs::current_path();
@@ -211,7 +196,7 @@ TEST_F(GraphSaver, UnwritablePathThrowsAndLeavesNothing) {
 }
 
 TEST_F(GraphSaver, EveryExampleGraphRoundTrips) {
-  auto graphs = example_graphs();
+  auto graphs = fx::test::example_graph_files();
   ASSERT_FALSE(graphs.empty());
   for (const fs::path& path : graphs) {
     SCOPED_TRACE(path.string());
@@ -220,7 +205,7 @@ TEST_F(GraphSaver, EveryExampleGraphRoundTrips) {
     fx::save_graph_file(g, saved);
     fx::Graph back = fx::load_graph_file(saved, library());
     expect_same_graph(g, back, path.string());
-    EXPECT_EQ(fx::serialize_graph(back), read_bytes(saved));
+    EXPECT_EQ(fx::serialize_graph(back), fx::test::read_file_bytes(saved));
   }
 }
 

@@ -1,10 +1,12 @@
-// Golden images: every example graph rendered small and compared with its reference under
+// Golden images: every graph under graphs/ rendered small and compared with its reference under
 // tests/golden/. Regenerate deliberately with FX_UPDATE_GOLDEN=1 (then look at the images).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <vector>
 
+#include "test_support.h"
 #include "fx/graph_io.h"
 #include "image_compare.h"
 #include "render_test_support.h"
@@ -13,28 +15,47 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> example_graphs() {
-  std::vector<fs::path> graphs;
-  for (const auto& entry : fs::directory_iterator(fs::path(FX_SOURCE_DIR) / "graphs" / "examples"))
-    if (entry.path().extension() == ".json") graphs.push_back(entry.path());
-  std::sort(graphs.begin(), graphs.end());
-  return graphs;
+
+// A picture with no contrast (all black, all background) would make a golden test pass nothing.
+::testing::AssertionResult has_contrast(const fx::Image& image) {
+  double sum = 0.0, sum2 = 0.0;
+  const int n = image.width * image.height;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const float* px = image.pixel(x, y);
+      const double l = (px[0] + px[1] + px[2]) / 3.0;
+      if (!std::isfinite(l)) return ::testing::AssertionFailure() << "non-finite pixel at " << x << "," << y;
+      sum += l;
+      sum2 += l * l;
+    }
+  const double mean = sum / n;
+  const double deviation = std::sqrt(std::max(sum2 / n - mean * mean, 0.0));
+  if (deviation > 0.01) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "flat picture: mean " << mean << ", deviation " << deviation;
+}
+
+// "graphs/seed/fig04-silhouette.json" -> "seed-fig04-silhouette".
+std::string golden_name(const fs::path& graph) {
+  const fs::path rel = fs::relative(graph, fs::path(FX_SOURCE_DIR) / "graphs");
+  return rel.parent_path().string() + "-" + rel.stem().string();
 }
 
 TEST(RenderGolden, EveryExampleMatchesItsReference) {
-  const std::vector<fs::path> graphs = example_graphs();
-  ASSERT_FALSE(graphs.empty());
+  const std::vector<fs::path> graphs = fx::test::example_graph_files();
+  ASSERT_GE(graphs.size(), 25u);
   fx::test::gl_context();
   fx::Renderer renderer;
   fx::RenderSettings settings;
-  settings.width = 128;
-  settings.height = 72;
-  settings.samples = 4;
+  settings.width = 96;
+  settings.height = 54;
+  settings.samples = 2;
   for (const fs::path& path : graphs) {
     SCOPED_TRACE(path.string());
     const fx::Graph graph = fx::load_graph_file(path, fx::test::builtin_library());
     renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, false}));
-    EXPECT_TRUE(fx::test::matches_golden(renderer.render(settings), "example_" + path.stem().string()));
+    const fx::Image image = renderer.render(settings);
+    EXPECT_TRUE(has_contrast(image));
+    EXPECT_TRUE(fx::test::matches_golden(image, golden_name(path)));
   }
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "test_support.h"
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
 #include "image_compare.h"
@@ -53,19 +54,13 @@ fx::Image gradient(int w, int h) {
   return image;
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Runs fxplorer with `args`; returns its exit code, stderr in `err`.
 int run_fxplorer(const std::string& args, std::string* err = nullptr, const std::string& env = "") {
   const fs::path err_file = fs::temp_directory_path() / ("fx-cli-stderr-" + std::to_string(::getpid()));
   const std::string command = env + " \"" FX_BINARY "\" " + args + " > /dev/null 2> \"" + err_file.string() + "\"";
   const int status = std::system(command.c_str());
-  if (err != nullptr) *err = read_text(err_file);
+  if (err != nullptr) *err = fx::test::read_file_bytes(err_file);
   fs::remove(err_file);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -128,7 +123,7 @@ TEST(RenderCommand, RenderExtractGivesTheIdenticalGraph) {
   EXPECT_EQ(image.height, 27);
   ASSERT_EQ(run_fxplorer("extract \"" + png.string() + "\" -o \"" + extracted.string() + "\"", &err), 0) << err;
   const fx::Graph original = fx::load_graph_file(kExample, fx::test::builtin_library());
-  EXPECT_EQ(read_text(extracted), fx::serialize_graph(original));
+  EXPECT_EQ(fx::test::read_file_bytes(extracted), fx::serialize_graph(original));
 
   // The render is a shareable graph: rendering the PNG gives the same picture again.
   const fs::path again = dir.path() / "again.png";
@@ -208,8 +203,8 @@ TEST(RenderCommand, BenchPrintsFrameTimesAndRenderer) {
   const fs::path log = fs::temp_directory_path() / ("fx-bench-" + std::to_string(::getpid()));
   const std::string command = "\"" FX_BINARY "\" render \"" + kExample + "\" --size 32x18 --samples 1 --bench 2 > \"" +
                               log.string() + "\" 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(log);
-  const std::string text = read_text(log);
+  ASSERT_EQ(std::system(command.c_str()), 0) << fx::test::read_file_bytes(log);
+  const std::string text = fx::test::read_file_bytes(log);
   fs::remove(log);
   EXPECT_NE(text.find("median"), std::string::npos) << text;
   EXPECT_NE(text.find("GL_RENDERER: "), std::string::npos) << text;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "test_support.h"
 namespace {
 
 namespace fs = std::filesystem;
@@ -121,13 +122,6 @@ const SchemaChecker& checker() {
   return c;
 }
 
-std::vector<fs::path> example_graphs() {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(FX_SOURCE_DIR) / "graphs"))
-    if (e.is_regular_file() && e.path().extension() == ".json" && e.path() != kSchemaPath) out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 std::string joined(const std::vector<std::string>& lines) {
   std::string s;
@@ -142,7 +136,7 @@ TEST(GraphSchema, IsDraft2020WithOnlyCheckedKeywords) {
 }
 
 TEST(GraphSchema, EveryExampleGraphValidates) {
-  auto graphs = example_graphs();
+  auto graphs = fx::test::example_graph_files();
   ASSERT_GE(graphs.size(), 1u);
   for (const fs::path& p : graphs) {
     auto errors = checker().validate(read_json(p));

@@ -1,0 +1,31 @@
+#pragma once
+// Helpers every kind of test shares: the example graph files and reading a file whole.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fx::test {
+
+// Every example graph: graphs/**/*.json except the JSON Schema, sorted.
+inline std::vector<std::filesystem::path> example_graph_files() {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> out;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(FX_SOURCE_DIR) / "graphs"))
+    if (e.is_regular_file() && e.path().extension() == ".json" &&
+        e.path().filename().string().find(".schema.") == std::string::npos)
+      out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+inline std::string read_file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace fx::test

@@ -30,13 +30,13 @@ TEST(EditorDocument, AddNodeUndoRedo) {
   EditorDocument doc(library(), mandelbulb());
   EXPECT_FALSE(doc.dirty());
   EXPECT_FALSE(doc.can_undo());
-  Change c = doc.apply(AddNode{"box_fold", {10, 20}});
+  Change c = doc.apply(AddNode{"box_fold", {10, 20}, ""});
   EXPECT_TRUE(has(c, Change::Topology));
   ASSERT_NE(doc.graph().find("box_fold"), nullptr);
   EXPECT_EQ(doc.graph().find("box_fold")->position[1], 20.0);
   EXPECT_EQ(doc.selection, std::set<std::string>{"box_fold"});
   EXPECT_TRUE(doc.dirty());
-  doc.apply(AddNode{"box_fold", {0, 0}});
+  doc.apply(AddNode{"box_fold", {0, 0}, ""});
   EXPECT_NE(doc.graph().find("box_fold_2"), nullptr);
   EXPECT_EQ(doc.undo_label(), "add box_fold");
   doc.undo();
@@ -46,15 +46,15 @@ TEST(EditorDocument, AddNodeUndoRedo) {
   doc.redo();
   EXPECT_NE(doc.graph().find("box_fold"), nullptr);
   EXPECT_TRUE(doc.can_redo());
-  doc.apply(AddNode{"sphere_fold", {0, 0}});
+  doc.apply(AddNode{"sphere_fold", {0, 0}, ""});
   EXPECT_FALSE(doc.can_redo()) << "a new edit drops the redo branch";
 }
 
 TEST(EditorDocument, RefusesUnknownTypeAndSecondOutput) {
   EditorDocument doc(library(), mandelbulb());
-  EXPECT_THROW(doc.apply(AddNode{"no_such_node", {0, 0}}), std::invalid_argument);
+  EXPECT_THROW(doc.apply(AddNode{"no_such_node", {0, 0}, ""}), std::invalid_argument);
   try {
-    doc.apply(AddNode{"render", {0, 0}});
+    doc.apply(AddNode{"render", {0, 0}, ""});
     FAIL() << "a second render node was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("already has an output node"), std::string::npos) << e.what();
@@ -75,7 +75,7 @@ TEST(EditorDocument, ConnectChecksTypesWithReasons) {
   EXPECT_FALSE(self.ok);
 
   // A compatible link into an occupied input replaces the old one.
-  doc.apply(AddNode{"sphere", {0, 0}});
+  doc.apply(AddNode{"sphere", {0, 0}, ""});
   ConnectCheck ok = doc.check_connect({"sphere", "out"}, {"render", "scene"});
   EXPECT_TRUE(ok.ok) << ok.reason;
   ASSERT_TRUE(ok.replaces.has_value());

@@ -833,7 +833,9 @@ int Viewer::run() {
 
     const int total_frames = options_.frames > 0 ? options_.frames : (replay.empty() ? 0 : static_cast<int>(replay.size()) + 2);
     size_t replay_at = 0;
-    std::optional<Clock::time_point> hold_since;
+    // When the current held replay step began (a plain flag + time: GCC 12 misreports an optional here).
+    bool holding = false;
+    Clock::time_point hold_since{};
     Clock::time_point last = Clock::now();
     long long moving_frames = 0;
     double moving_seconds = 0.0;
@@ -884,12 +886,15 @@ int Viewer::run() {
         bool hold = false;
         if (!step->wait_for_file.empty() && !fs::exists(step->wait_for_file)) hold = true;
         if (step->sleep_seconds > 0) {
-          if (!hold_since) hold_since = Clock::now();
-          if (seconds_since(*hold_since) < step->sleep_seconds) hold = true;
+          if (!holding) {
+            holding = true;
+            hold_since = Clock::now();
+          }
+          if (seconds_since(hold_since) < step->sleep_seconds) hold = true;
         }
         if (!hold) {
           ++replay_at;
-          hold_since.reset();
+          holding = false;
         }
         if (hold && total_frames > 0) --frames_;
       }

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   register_render(app, global, run);
   register_extract(app, global, run);
   register_view(app, global, run);
+  register_mesh(app, global, run);
 
   try {
     app.parse(argc, argv);

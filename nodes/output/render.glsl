@@ -59,6 +59,22 @@ vec3 fx_normal(vec3 p, float h) {
                    k.yxy * fx_scene(p + k.yxy * h).d + k.xxx * fx_scene(p + k.xxx * h).d);
 }
 
+// The albedo at a surface point p with normal n, as the colour input sees it there (a hit seen
+// head-on along -n, at distance 1): for mesh vertex colours (fxplorer mesh).
+vec3 fx_albedo_at(vec3 p, vec3 n) {
+  Surface s;
+  s.ro = p + n;
+  s.rd = -n;
+  s.t = 1.0;
+  s.hit = true;
+  s.p = p;
+  s.n = n;
+  s.trap = fx_scene(p).trap;
+  s.steps = 0.0;
+  s.uv = vec2(0.0);
+  return @color(s);
+}
+
 // The camera basis looking from camera_position at camera_target, y up.
 mat3 fx_camera_basis() {
   vec3 f = normalize($camera_target - $camera_position);

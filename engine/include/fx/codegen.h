@@ -14,6 +14,8 @@ inline constexpr const char* kGeneratorVersion = "fxplorer-codegen 1";
 enum class Target {
   Glsl,       // #version 450 core, params as uniforms u_<node>_<param>, accumulation main()
   Shadertoy,  // mainImage(out vec4, in vec2) with everything baked; GLSL ES 3.00 compatible
+  Field,      // #version 450 core field sampler for meshing (fx/mesh.h): mode 0 writes fx_scene(p).d
+              // at the grid points of one slice, mode 1 the normal (and albedo) at listed points
 };
 
 struct CodegenOptions {

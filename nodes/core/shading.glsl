@@ -1,6 +1,14 @@
 // Shading helpers shared by the light and effect nodes (a prelude fragment: no metadata block).
 // They march the scene through fx_scene(), declared in the prelude.
 
+// The ray's interval inside the scene's bounding sphere (t_near, t_far; t_far < t_near when it
+// misses), defined by the output node (its bound_radius param; the whole ray when 0).
+vec2 fx_scene_bounds(vec3 ro, vec3 rd);
+
+// The least hit threshold of shadow rays, set by the output node for each shaded point (its
+// shadow_footprint param times the pixel footprint there); 0 leaves the light's own threshold.
+float fx_shadow_eps = 0.0;
+
 // Hard shadow (the seed's shadow ray): 1.0 when nothing lies between ro and ro + rd * tmax,
 // else 0.0. The march is bounded by `steps`; hits count when d < eps.
 float fx_shadow_hard(vec3 ro, vec3 rd, float tmax, float eps, int steps) {
@@ -26,6 +34,7 @@ float fx_shadow_soft(vec3 ro, vec3 rd, float tmax, float eps, float k, int steps
     float y = h * h / (2.0 * ph);
     float dd = sqrt(max(h * h - y * y, 0.0));
     res = min(res, k * dd / max(t - y, 1e-6));
+    if (res < 0.001) return 0.0;  // early exit: already in full shadow
     ph = h;
     t += h;
     if (t > tmax) break;
@@ -34,12 +43,16 @@ float fx_shadow_soft(vec3 ro, vec3 rd, float tmax, float eps, float k, int steps
 }
 
 // Visibility of a light from a surface point: mode 0 none, 1 hard, 2 soft. The ray starts
-// `bias` off the surface along the normal and counts hits below a quarter of the bias.
+// `bias` off the surface along the normal and counts hits below a quarter of the bias. It is
+// bounded: it stops where it leaves the scene's bounding sphere (nothing lies beyond it).
 float fx_light_visibility(Surface s, vec3 l, float tmax, int mode, float bias, float k, int steps) {
   if (mode == 0) return 1.0;
   vec3 ro = s.p + s.n * bias;
-  if (mode == 1) return fx_shadow_hard(ro, l, tmax, 0.25 * bias, steps);
-  return fx_shadow_soft(ro, l, tmax, 0.25 * bias, k, steps);
+  tmax = min(tmax, fx_scene_bounds(ro, l).y);
+  if (tmax <= 0.0) return 1.0;
+  float eps = max(0.25 * bias, fx_shadow_eps);
+  if (mode == 1) return fx_shadow_hard(ro, l, tmax, eps, steps);
+  return fx_shadow_soft(ro, l, tmax, eps, k, steps);
 }
 
 // Phong shading of one light of colour lcol from direction l (normalised, towards the light).

@@ -20,6 +20,12 @@
     {"name": "epsilon", "type": "float", "default": 0.0005, "min": 0.000001, "max": 0.1, "doc": "Absolute hit threshold (also the floor of the footprint threshold)."},
     {"name": "footprint", "type": "float", "default": 1.0, "min": 0.05, "max": 8.0, "doc": "Hit threshold in pixels, for the footprint mode."},
     {"name": "max_distance", "type": "float", "default": 50.0, "min": 0.1, "max": 10000.0, "doc": "Rays that travel this far miss."},
+    {"name": "normals", "type": "enum", "options": ["tetrahedral", "central"], "default": "tetrahedral", "doc": "Surface normal from 4 field evaluations (tetrahedral) or 6 (central differences)."},
+    {"name": "relaxation", "type": "float", "default": 1.0, "min": 1.0, "max": 2.0, "doc": "Over-relaxed sphere tracing (Keinert et al. 2014): steps of relaxation * d, falling back to plain steps when one overshoots; 1 = plain."},
+    {"name": "bound_radius", "type": "float", "default": 0.0, "min": 0.0, "max": 1000.0, "doc": "Radius of a sphere holding the whole scene: rays march only inside it, shadow rays stop at its exit; 0 = no bound."},
+    {"name": "bound_center", "type": "vec3", "default": [0.0, 0.0, 0.0], "min": -100, "max": 100, "doc": "Centre of the bounding sphere."},
+    {"name": "shadow_footprint", "type": "float", "default": 0.0, "min": 0.0, "max": 4.0, "doc": "Shadow rays count an occluder hit below this many pixel footprints at the shaded point (detail finer than a pixel casts no visible shadow); 0 = the light's absolute threshold only."},
+    {"name": "debug", "type": "enum", "options": ["off", "steps", "normals", "hit"], "default": "off", "doc": "Debug view: off; march steps / max_steps as a heat map (where the time goes); normals; hit mask (white hit, black miss)."},
     {"name": "exposure", "type": "float", "default": 1.0, "min": 0.0, "max": 16.0, "doc": "Linear scale before tone mapping."},
     {"name": "tonemap", "type": "enum", "options": ["none", "reinhard", "aces"], "default": "none", "doc": "Tone-mapping curve applied to the accumulated mean."},
     {"name": "gamma", "type": "float", "default": 2.2, "min": 0.5, "max": 4.0, "doc": "Display gamma; 1 leaves values linear."}
@@ -37,26 +43,72 @@ float fx_hit_threshold(float t, float pixel_angle) {
   return max($epsilon, $footprint * t * pixel_angle);
 }
 
-// Sphere tracing from ro along rd. Returns the distance travelled; steps and hit by out.
+// The ray's interval inside the bounding sphere: (t_near, t_far), t_far < t_near when it misses.
+// Without a bound (bound_radius 0) the whole ray. Shadow rays clip to it too (core/shading.glsl).
+vec2 fx_scene_bounds(vec3 ro, vec3 rd) {
+  if ($bound_radius <= 0.0) return vec2(0.0, FX_FAR);
+  vec3 oc = ro - $bound_center;
+  float b = dot(oc, rd);
+  float h = b * b - (dot(oc, oc) - $bound_radius * $bound_radius);
+  if (h < 0.0) return vec2(1.0, -1.0);
+  h = sqrt(h);
+  return vec2(max(-b - h, 0.0), -b + h);
+}
+
+// Sphere tracing from ro along rd inside the bounding sphere, over-relaxed when relaxation > 1:
+// a step of omega * d that overshoots (the unbounding spheres of two points do not overlap) is
+// taken back and the march goes on with plain steps. Returns the distance travelled; steps
+// (0..1 of max_steps) and hit by out.
 float fx_march(vec3 ro, vec3 rd, float pixel_angle, out float steps, out bool hit) {
-  float t = 0.0;
   hit = false;
+  vec2 range = fx_scene_bounds(ro, rd);
+  float tmax = min($max_distance, range.y);
+  if (range.y < range.x) {
+    steps = 0.0;
+    return $max_distance;
+  }
+  float t = range.x;
+  float omega = $relaxation;
+  float prev_d = 0.0;
+  float step = 0.0;
   int i = 0;
   for (; i < $max_steps; i++) {
     float d = fx_scene(ro + rd * t).d;
-    if (d < fx_hit_threshold(t, pixel_angle)) { hit = true; break; }
-    t += d;
-    if (t > $max_distance) break;
+    if (omega > 1.0 && d + prev_d < step) {
+      t += prev_d - step;  // back to the last point, then a plain step
+      step = prev_d;
+      omega = 1.0;
+    } else {
+      if (d < fx_hit_threshold(t, pixel_angle)) { hit = true; break; }
+      step = omega * d;
+      prev_d = d;
+    }
+    t += step;
+    if (t > tmax) break;
   }
   steps = float(i) / float($max_steps);
-  return t;
+  // A ray that left the bounding sphere misses as if it had gone to max_distance (for fog).
+  return (!hit && t >= range.y) ? max(t, $max_distance) : t;
 }
 
-// Tetrahedral normal: four field evaluations instead of the six of central differences.
+// Surface normal. Tetrahedral: four field evaluations; central differences: six.
 vec3 fx_normal(vec3 p, float h) {
+  if ($normals == 1) {
+    const vec2 e = vec2(1.0, 0.0);
+    return normalize(vec3(fx_scene(p + e.xyy * h).d - fx_scene(p - e.xyy * h).d,
+                          fx_scene(p + e.yxy * h).d - fx_scene(p - e.yxy * h).d,
+                          fx_scene(p + e.yyx * h).d - fx_scene(p - e.yyx * h).d));
+  }
   const vec2 k = vec2(1.0, -1.0);
   return normalize(k.xyy * fx_scene(p + k.xyy * h).d + k.yyx * fx_scene(p + k.yyx * h).d +
                    k.yxy * fx_scene(p + k.yxy * h).d + k.xxx * fx_scene(p + k.xxx * h).d);
+}
+
+// Heat map of t in 0..1: black, blue, green, yellow, red (linear colour, so gamma applies).
+vec3 fx_heat(float t) {
+  t = clamp(t, 0.0, 1.0);
+  vec3 c = clamp(vec3(1.5 - abs(4.0 * t - vec3(3.0, 2.0, 1.0))), 0.0, 1.0);
+  return c * min(1.0, 8.0 * t);
 }
 
 // The albedo at a surface point p with normal n, as the colour input sees it there (a hit seen
@@ -93,15 +145,20 @@ vec3 fx_render_pixel(vec2 fragCoord, vec2 resolution) {
   float pixel_angle = 2.0 / (resolution.y * focal);
   s.t = fx_march(s.ro, s.rd, pixel_angle, s.steps, s.hit);
   s.p = s.ro + s.rd * s.t;
+  if ($debug == 1) return fx_heat(s.steps);
+  if ($debug == 3) return vec3(s.hit ? 1.0 : 0.0);
   vec3 col;
   if (s.hit) {
     Sdf at = fx_scene(s.p);
     s.trap = at.trap;
     s.n = fx_normal(s.p, max(0.5 * fx_hit_threshold(s.t, pixel_angle), 1e-6));
+    if ($debug == 2) return 0.5 + 0.5 * s.n;
+    fx_shadow_eps = $shadow_footprint * s.t * pixel_angle;
     col = @light(s, @color(s));
   } else {
     s.trap = vec4(FX_FAR);
     s.n = -s.rd;
+    if ($debug == 2) return vec3(0.0);
     col = @background(s);
   }
   return @effect(col, s);

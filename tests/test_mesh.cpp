@@ -235,7 +235,9 @@ size_t check_gltf(const nlohmann::json& j, const std::string& bin) {
     EXPECT_EQ(a.at("type"), type);
     EXPECT_EQ(a.at("componentType"), component);
     const size_t count = a.at("count");
-    if (count_expected) EXPECT_EQ(count, count_expected);
+    if (count_expected) {
+      EXPECT_EQ(count, count_expected);
+    }
     const auto& view = views.at(a.at("bufferView").get<size_t>());
     const size_t per = type == "VEC3" ? 12 : 4;
     EXPECT_LE(a.value("byteOffset", 0) + count * per, view.at("byteLength").get<size_t>());

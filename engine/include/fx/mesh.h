@@ -67,7 +67,7 @@ using FieldSliceFn = std::function<void(int k, std::vector<float>& values)>;
 Mesh extract_isosurface(const MeshGrid& grid, const FieldSliceFn& slice, const MeshProgressFn& progress = {});
 
 // Bytes the mesher needs for a cubic grid of `resolution` cells: the slices, the edge maps, the
-// GL read-back and a typical fractal surface (about 12 resolution^2 vertices) with its file.
+// GL read-back and a typical fractal surface (about 24 resolution^2 vertices) with its file.
 std::uint64_t mesh_memory_estimate(int resolution);
 
 struct MeshSettings {

@@ -1,8 +1,11 @@
-// glTF 2.0 output through tinygltf (Debian's shared libtinygltf: no implementation macro here).
+// glTF 2.0 output: the model and its JSON through tinygltf (Debian's shared libtinygltf: no
+// implementation macro here); the GLB container and the .bin assembled from the mesh directly.
 #include <tiny_gltf.h>
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <sstream>
@@ -17,27 +20,38 @@ namespace {
 constexpr int kArrayBuffer = 34962;         // GL_ARRAY_BUFFER
 constexpr int kElementArrayBuffer = 34963;  // GL_ELEMENT_ARRAY_BUFFER
 
-void append_bytes(std::vector<unsigned char>& data, const void* src, size_t bytes) {
-  const size_t at = data.size();
-  data.resize(at + bytes);
-  if (bytes > 0) std::memcpy(data.data() + at, src, bytes);
-  while (data.size() % 4 != 0) data.push_back(0);  // every view starts 4-byte aligned
-}
+// The binary buffer, described rather than copied: the pieces of the mesh's arrays in order,
+// each padded to 4 bytes, so the file is assembled from the mesh in one pass (one copy of the
+// data in memory, not the three a tinygltf buffer, its BIN chunk and a stream would take).
+struct BinaryLayout {
+  std::vector<std::pair<const void*, size_t>> pieces;
+  size_t length = 0;
+};
 
-int add_view(tinygltf::Model& model, const void* src, size_t bytes, int target) {
+size_t padded(size_t n) { return (n + 3) / 4 * 4; }
+
+int add_view(tinygltf::Model& model, BinaryLayout& layout, const void* src, size_t bytes, int target) {
   tinygltf::BufferView view;
   view.buffer = 0;
-  view.byteOffset = model.buffers[0].data.size();
+  view.byteOffset = layout.length;
   view.byteLength = bytes;
   view.target = target;
-  append_bytes(model.buffers[0].data, src, bytes);
+  layout.pieces.emplace_back(src, bytes);
+  layout.length += padded(bytes);
   model.bufferViews.push_back(view);
   return static_cast<int>(model.bufferViews.size() - 1);
 }
 
-int add_vec3_accessor(tinygltf::Model& model, const std::vector<float>& values, bool bounds) {
+void append_binary(std::string& out, const BinaryLayout& layout) {
+  for (const auto& [src, bytes] : layout.pieces) {
+    out.append(static_cast<const char*>(src), bytes);
+    out.append(padded(bytes) - bytes, '\0');
+  }
+}
+
+int add_vec3_accessor(tinygltf::Model& model, BinaryLayout& layout, const std::vector<float>& values, bool bounds) {
   tinygltf::Accessor accessor;
-  accessor.bufferView = add_view(model, values.data(), values.size() * sizeof(float), kArrayBuffer);
+  accessor.bufferView = add_view(model, layout, values.data(), values.size() * sizeof(float), kArrayBuffer);
   accessor.byteOffset = 0;
   accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
   accessor.type = TINYGLTF_TYPE_VEC3;
@@ -54,7 +68,7 @@ int add_vec3_accessor(tinygltf::Model& model, const std::vector<float>& values, 
   return static_cast<int>(model.accessors.size() - 1);
 }
 
-tinygltf::Model build_model(const Mesh& mesh, const std::string& generator) {
+tinygltf::Model build_model(const Mesh& mesh, const std::string& generator, BinaryLayout& layout) {
   if (mesh.indices.empty() || mesh.positions.empty()) throw std::invalid_argument("cannot write an empty mesh");
   const size_t n = mesh.vertex_count();
   if ((!mesh.normals.empty() && mesh.normals.size() != 3 * n) || (!mesh.colors.empty() && mesh.colors.size() != 3 * n)) {
@@ -63,18 +77,16 @@ tinygltf::Model build_model(const Mesh& mesh, const std::string& generator) {
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = generator;
-  model.buffers.emplace_back();
-  model.buffers[0].data.reserve(4 * (mesh.positions.size() + mesh.normals.size() + mesh.colors.size() +
-                                     mesh.indices.size()) + 16);
+  model.buffers.emplace_back();  // its data stays empty: see BinaryLayout
 
   tinygltf::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  primitive.attributes["POSITION"] = add_vec3_accessor(model, mesh.positions, true);
-  if (!mesh.normals.empty()) primitive.attributes["NORMAL"] = add_vec3_accessor(model, mesh.normals, false);
-  if (!mesh.colors.empty()) primitive.attributes["COLOR_0"] = add_vec3_accessor(model, mesh.colors, false);
+  primitive.attributes["POSITION"] = add_vec3_accessor(model, layout, mesh.positions, true);
+  if (!mesh.normals.empty()) primitive.attributes["NORMAL"] = add_vec3_accessor(model, layout, mesh.normals, false);
+  if (!mesh.colors.empty()) primitive.attributes["COLOR_0"] = add_vec3_accessor(model, layout, mesh.colors, false);
 
   tinygltf::Accessor indices;
-  indices.bufferView = add_view(model, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t),
+  indices.bufferView = add_view(model, layout, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t),
                                 kElementArrayBuffer);
   indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
   indices.type = TINYGLTF_TYPE_SCALAR;
@@ -107,19 +119,62 @@ tinygltf::Model build_model(const Mesh& mesh, const std::string& generator) {
   return model;
 }
 
-std::string serialize(const tinygltf::Model& model, bool binary) {
+// tinygltf's JSON for the model, with buffer 0 described by `buffer` (tinygltf would write the
+// empty data as a data URI).
+nlohmann::json model_json(const tinygltf::Model& model, nlohmann::json buffer) {
   tinygltf::TinyGLTF writer;
-  std::ostringstream out(std::ios::binary);
-  if (!writer.WriteGltfSceneToStream(&model, out, !binary, binary) || !out) {
+  std::ostringstream out;
+  if (!writer.WriteGltfSceneToStream(&model, out, false, false) || !out) {
     throw std::runtime_error("tinygltf could not serialise the mesh");
   }
-  return std::move(out).str();
+  nlohmann::json json = nlohmann::json::parse(out.str());
+  json["buffers"][0] = std::move(buffer);
+  return json;
+}
+
+// A relative URI reference for a file name: RFC 3986 unreserved characters as they are, the
+// rest percent-encoded (spaces, '#', '%', non-ASCII).
+std::string uri_escape(const std::string& name) {
+  std::string out;
+  for (unsigned char c : name) {
+    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+
+void put_u32(std::string& out, std::uint32_t v) {
+  char bytes[4];
+  std::memcpy(bytes, &v, 4);  // glTF is little-endian, as is every machine fxplorer builds on
+  out.append(bytes, 4);
 }
 
 }  // namespace
 
 std::string mesh_to_glb(const Mesh& mesh, const std::string& generator) {
-  return serialize(build_model(mesh, generator), true);
+  BinaryLayout layout;
+  const tinygltf::Model model = build_model(mesh, generator, layout);
+  std::string json = model_json(model, {{"byteLength", layout.length}}).dump();
+  json.append(padded(json.size()) - json.size(), ' ');  // the JSON chunk pads with spaces
+  const size_t total = 12 + 8 + json.size() + 8 + layout.length;
+  if (total > 0xFFFFFFFFull) throw std::runtime_error("the mesh is too large for a .glb (4 GiB); use --gltf");
+  std::string out;
+  out.reserve(total);
+  out.append("glTF", 4);
+  put_u32(out, 2);
+  put_u32(out, static_cast<std::uint32_t>(total));
+  put_u32(out, static_cast<std::uint32_t>(json.size()));
+  put_u32(out, 0x4E4F534Au);  // "JSON"
+  out += json;
+  put_u32(out, static_cast<std::uint32_t>(layout.length));
+  put_u32(out, 0x004E4942u);  // "BIN\0"
+  append_binary(out, layout);
+  return out;
 }
 
 void write_mesh_glb(const Mesh& mesh, const std::filesystem::path& path, const std::string& generator) {
@@ -127,16 +182,18 @@ void write_mesh_glb(const Mesh& mesh, const std::filesystem::path& path, const s
 }
 
 void write_mesh_gltf(const Mesh& mesh, const std::filesystem::path& gltf_path, const std::string& generator) {
-  tinygltf::Model model = build_model(mesh, generator);
+  BinaryLayout layout;
+  const tinygltf::Model model = build_model(mesh, generator, layout);
   std::filesystem::path bin_path = gltf_path;
   bin_path.replace_extension(".bin");
-  // tinygltf writes buffers to streams only as data URIs; write the JSON without the data and
-  // point the buffer at the .bin instead.
-  std::vector<unsigned char> data;
-  data.swap(model.buffers[0].data);
-  nlohmann::json json = nlohmann::json::parse(serialize(model, false));
-  json["buffers"][0] = {{"byteLength", data.size()}, {"uri", bin_path.filename().string()}};
-  write_file_atomically(bin_path, std::string_view(reinterpret_cast<const char*>(data.data()), data.size()));
+  const nlohmann::json json =
+      model_json(model, {{"byteLength", layout.length}, {"uri", uri_escape(bin_path.filename().string())}});
+  {
+    std::string bin;
+    bin.reserve(layout.length);
+    append_binary(bin, layout);
+    write_file_atomically(bin_path, bin);
+  }
   write_file_atomically(gltf_path, json.dump(2) + "\n");
 }
 

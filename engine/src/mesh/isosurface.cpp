@@ -33,10 +33,11 @@ std::uint64_t mesh_memory_estimate(int resolution) {
   const std::uint64_t plane = n * n;
   // Two slices of floats, the read-back, 3 + 3 in-plane and 4 crossing edge maps of int32.
   const std::uint64_t working = plane * (2 * 4 + 4 + 10 * 4);
-  // A fractal's surface: ~12 N^2 vertices (36 bytes each with normal and colour, 12 more with
-  // colour) and ~2 triangles per vertex (24 bytes), held once as the mesh and once as the file.
-  const std::uint64_t vertices = 12 * plane;
-  const std::uint64_t mesh = vertices * (36 + 24) * 2;
+  // A fractal's surface: ~24 N^2 vertices (the Mandelbulb at N = 256 has 23 N^2), each 48 bytes
+  // with normal and colour plus ~6 indices (24 bytes), held as the mesh and again as the file,
+  // with half again for the vectors' growth.
+  const std::uint64_t vertices = 24 * plane;
+  const std::uint64_t mesh = vertices * (48 + 24) * 3;
   return working + mesh + (64ull << 20);  // + the GL context and program
 }
 

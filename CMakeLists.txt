@@ -23,8 +23,9 @@ target_compile_options(fx_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:$
   # GCC 12 reports a false -Wrestrict inside std::string concatenation at -O2 (GCC bug 105329).
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 if(FX_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Debian builds glslang without RTTI, so UBSan's vptr check cannot link against it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 # Every dependency is a Debian bookworm package (scripts/install-deps.sh installs them).

@@ -75,7 +75,7 @@ float fx_march(vec3 ro, vec3 rd, float pixel_angle, out float steps, out bool hi
   for (; i < $max_steps; i++) {
     float d = fx_scene(ro + rd * t).d;
     if (omega > 1.0 && d + prev_d < step) {
-      t += prev_d - step;  // back to the last point, then a plain step
+      t -= step;  // back to the last point; the += below takes a plain step from it
       step = prev_d;
       omega = 1.0;
     } else {

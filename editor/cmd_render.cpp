@@ -41,6 +41,7 @@ struct RenderOptions {
   std::string camera;
   std::string format;
   bool quiet = false;
+  bool uniforms = false;  // keep params as uniforms instead of baking them
   int bench = 0;
   bool list_gpus = false;
 };
@@ -234,7 +235,9 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   NodeLibrary library = load_node_library(global);
   Graph graph = load_input(o.input, library);
   if (!o.camera.empty()) apply_camera(graph, library, parse_camera(o.camera));
-  const GeneratedShader shader = generate_shader(graph, library, {Target::Glsl, false});
+  // A final render never changes a param, so bake them: constants let the GLSL compiler fold
+  // and unroll the fractal loops (0.6 -> 0.4 of a hand-written shader's time; PERFORMANCE.md).
+  const GeneratedShader shader = generate_shader(graph, library, {Target::Glsl, !o.uniforms});
 
   HeadlessGlContext context;
   Renderer renderer;
@@ -289,6 +292,7 @@ void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& ru
       ->type_name("px,py,pz[,tx,ty,tz[,fov]]");
   cmd->add_option("--format", options->format, "png, png16, exr, tif or jpg (default: from the extension)");
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar or notes");
+  cmd->add_flag("--uniforms", options->uniforms, "Keep params as uniforms (as the viewer does) instead of baking them");
   cmd->add_option("--bench", options->bench, "Render N frames after a warm-up; print median and min ms per frame")
       ->type_name("N");
   cmd->add_flag("--gpu", options->list_gpus, "List the headless GL devices and the one render would use");

@@ -88,7 +88,7 @@ void expect_fractal_and_editor(const fx::Image& img) {
 }
 
 TEST(ViewerWindow, ScreenshotShowsFractalAndEditor) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed";
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   fs::path dir = scratch("shot");
   std::string log;
   int rc = run_viewer(dir, "'" FX_SOURCE_DIR "/graphs/examples/mandelbulb.json' --size 960x540 --frames 8 --screenshot window.png", log);
@@ -102,7 +102,7 @@ TEST(ViewerWindow, ScreenshotShowsFractalAndEditor) {
 }
 
 TEST(ViewerWindow, HotReloadShowsEditsAndKeepsLastGoodOnBrokenFile) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed";
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   fs::path dir = scratch("reload");
   fs::copy_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", dir / "g.json");
   std::string log;
@@ -148,7 +148,7 @@ TEST(ViewerWindow, HotReloadShowsEditsAndKeepsLastGoodOnBrokenFile) {
 namespace {
 
 TEST(ViewerWindow, ReplayAddsNodeUndoesRedoesAndSaves) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed";
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   fs::path dir = scratch("replay");
   fs::copy_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", dir / "g.json");
   std::string log;
@@ -162,6 +162,36 @@ TEST(ViewerWindow, ReplayAddsNodeUndoesRedoesAndSaves) {
   s << in.rdbuf();
   EXPECT_NE(s.str().find("\"type\": \"sphere_fold\""), std::string::npos) << "the redone node was saved:\n" << s.str();
   EXPECT_TRUE(fs::exists(dir / "after.png"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// Drag-to-connect through the real UI: the replay drags from paint's output port onto
+// render.color (the canvas layout of tests/viewer/connect.json in a 960x540 window), saves, then
+// undoes. The saved file has the link; the sphere turns red with it and grey again after undo.
+TEST(ViewerWindow, ReplayDragConnectsPortsAndUndoRemovesTheLink) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch("connect");
+  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
+  std::string log;
+  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/connect.replay'", log);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("undo connect paint -> render.color"), std::string::npos) << log;
+  std::ifstream in(dir / "g.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_NE(s.str().find("\"from\": \"paint.out\",\n      \"to\": \"render.color\""), std::string::npos)
+      << "the link made by dragging was saved:\n" << s.str();
+  // The sphere's middle, above the node panel: red once linked, the default grey after undo.
+  const fx::Image connected = fx::read_image((dir / "connected.png").string());
+  const fx::Image undone = fx::read_image((dir / "undone.png").string());
+  RegionStats red = stats(connected, 440, 160, 520, 240);
+  RegionStats grey = stats(undone, 440, 160, 520, 240);
+  EXPECT_GT(red.mean[0], red.mean[1] + 0.3) << "linked: the solid colour node paints the sphere";
+  EXPECT_LT(std::fabs(grey.mean[0] - grey.mean[1]), 0.05) << "undone: back to the default grey albedo";
   fs::remove_all(dir);
 }
 

@@ -116,6 +116,7 @@ class Viewer {
   double moving_scale_ = 0.25;   // adapts to the frame budget
   Clock::time_point last_motion_ = Clock::now();
   double last_sample_seconds_ = 0.0;
+  double last_frame_seconds_ = 0.0;  // the whole previous frame: events, UI, render, present
   int target_w_ = 0, target_h_ = 0;
 
   // files
@@ -518,10 +519,14 @@ void Viewer::render_fractal(bool moving) {
     auto t0 = Clock::now();
     renderer_->add_sample();
     glFinish();
+    const double previous_sample_seconds = last_sample_seconds_;  // part of last_frame_seconds_
     last_sample_seconds_ = seconds_since(t0);
     if (scale_ < 1.0 && options_.moving_scale <= 0.0 && (moving || settling)) {
-      // Pixels per second measured at this scale -> the scale that fits 40 ms.
-      double budget = 0.040, cost = std::max(1e-4, last_sample_seconds_);
+      // The sample gets what the rest of the frame (UI, present) leaves of a 40 ms frame, so the
+      // whole frame, not just the draw, keeps ~25 fps; pixels per second measured at this scale
+      // give the scale that fits that budget.
+      const double rest_of_frame = std::max(0.0, last_frame_seconds_ - previous_sample_seconds);
+      double budget = std::clamp(0.040 - rest_of_frame, 0.008, 0.040), cost = std::max(1e-4, last_sample_seconds_);
       moving_scale_ = std::clamp(scale_ * std::sqrt(budget / cost), 1.0 / 16.0, 0.5);
       moving_scale_ = std::round(moving_scale_ * 64.0) / 64.0;
     }
@@ -839,6 +844,7 @@ int Viewer::run() {
     Clock::time_point last = Clock::now();
     long long moving_frames = 0;
     double moving_seconds = 0.0;
+    double moving_wall_seconds = 0.0;  // whole frames (events, UI, render, present) while moving
     while (true) {
       glfwPollEvents();
       if (glfwWindowShouldClose(window_)) {
@@ -855,6 +861,7 @@ int Viewer::run() {
 
       const double dt = seconds_since(last);
       last = Clock::now();
+      last_frame_seconds_ = dt;
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       const editor::ReplayFrame* step = replay_at < replay.size() ? &replay[replay_at] : nullptr;
@@ -870,6 +877,7 @@ int Viewer::run() {
         glFinish();
         ++moving_frames;
         moving_seconds += seconds_since(t0);  // render + UI time of moving frames
+        moving_wall_seconds += dt;
       }
       if (step && !step->screenshot.empty()) write_window_screenshot(step->screenshot);
       ++frames_;
@@ -902,7 +910,8 @@ int Viewer::run() {
     }
     if (total_frames > 0) {
       std::cerr << "fxplorer view: " << frames_ << " frames; " << moving_frames << " moving frames at "
-                << (moving_seconds > 0 ? moving_frames / moving_seconds : 0.0) << " fps (render + UI, target "
+                << (moving_seconds > 0 ? moving_frames / moving_seconds : 0.0) << " fps (render + UI; "
+                << (moving_wall_seconds > 0 ? moving_frames / moving_wall_seconds : 0.0) << " fps whole frames; target "
                 << static_cast<int>(target_w_ * moving_scale_) << "x" << static_cast<int>(target_h_ * moving_scale_) << " of "
                 << target_w_ << "x" << target_h_ << "); " << (has_shader_ ? renderer_->gl_renderer() : "") << '\n';
     }

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "fx/image_io.h"
 
 namespace {
@@ -192,6 +194,43 @@ TEST(ViewerWindow, ReplayDragConnectsPortsAndUndoRemovesTheLink) {
   RegionStats grey = stats(undone, 440, 160, 520, 240);
   EXPECT_GT(red.mean[0], red.mean[1] + 0.3) << "linked: the solid colour node paints the sphere";
   EXPECT_LT(std::fabs(grey.mean[0] - grey.mean[1]), 0.05) << "undone: back to the default grey albedo";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+double camera_distance(const std::string& graph_json) {
+  const auto graph = nlohmann::json::parse(graph_json);
+  for (const auto& node : graph["nodes"])
+    if (node["type"] == "render") {
+      const auto& p = node["params"]["camera_position"];
+      return std::sqrt(p[0].get<double>() * p[0].get<double>() + p[1].get<double>() * p[1].get<double>() +
+                       p[2].get<double>() * p[2].get<double>());
+    }
+  return -1.0;
+}
+
+// Fly into the composed Mandelbox with the keyboard and save: the saved camera is nearer the
+// fractal (which sits at the origin), and the file still loads as a graph.
+TEST(ViewerWindow, ReplayFliesTowardsTheSurfaceAndSavesTheCamera) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch("fly");
+  fs::copy_file(FX_SOURCE_DIR "/graphs/composed/mandelbox-from-folds.json", dir / "g.json");
+  std::ifstream before_in(dir / "g.json");
+  std::stringstream before;
+  before << before_in.rdbuf();
+  std::string log;
+  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/fly_and_save.replay'", log);
+  ASSERT_EQ(rc, 0) << log;
+  std::ifstream after_in(dir / "g.json");
+  std::stringstream after;
+  after << after_in.rdbuf();
+  const double start = camera_distance(before.str()), end = camera_distance(after.str());
+  EXPECT_GT(start, 10.0);
+  EXPECT_LT(end, 0.8 * start) << "flying forward must bring the camera nearer: " << start << " -> " << end;
+  EXPECT_GT(end, 1.0) << "speed scales with the distance to the surface: no overshoot through the box";
   fs::remove_all(dir);
 }
 

@@ -33,13 +33,6 @@ struct MeshOptions {
   double time = 0.0;
 };
 
-[[noreturn]] void bad_input(const std::string& file, const std::string& message) {
-  Diagnostic d;
-  d.file = file;
-  d.message = message;
-  throw InputError({d});
-}
-
 std::string mebibytes(std::uint64_t bytes) {
   char text[32];
   if (bytes >= (1ull << 30)) std::snprintf(text, sizeof text, "%.1f GiB", static_cast<double>(bytes) / (1ull << 30));
@@ -71,18 +64,7 @@ void check_resolution(int n) {
 
 std::optional<Box3> parse_bounds(const std::string& text) {
   if (text == "auto") return std::nullopt;
-  std::vector<double> v;
-  std::stringstream list(text);
-  for (std::string item; std::getline(list, item, ',');) {
-    try {
-      size_t used = 0;
-      const double x = std::stod(item, &used);
-      if (item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(x)) throw std::invalid_argument(item);
-      v.push_back(x);
-    } catch (const std::exception&) {
-      bad_input("", "--bounds " + text + ": '" + item + "' is not a number");
-    }
-  }
+  const std::vector<double> v = parse_number_list("--bounds", text);
   if (v.size() != 6) {
     bad_input("", "--bounds " + text + ": expected auto or xmin,ymin,zmin,xmax,ymax,zmax (6 numbers), got " +
                       std::to_string(v.size()));
@@ -94,16 +76,6 @@ std::optional<Box3> parse_bounds(const std::string& text) {
     if (!(box.max[a] > box.min[a])) bad_input("", "--bounds " + text + ": each max must be greater than its min");
   }
   return box;
-}
-
-void check_writable_file(const std::filesystem::path& path) {
-  namespace fs = std::filesystem;
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) bad_input(path.string(), "the output is a folder, not a file");
-  if (!fs::is_directory(dir, ec)) bad_input(path.string(), "cannot write: folder " + dir.string() + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) bad_input(path.string(), "cannot write: folder " + dir.string() + " is not writable");
-  if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0) bad_input(path.string(), "cannot write: file is read-only");
 }
 
 class SliceBar {
@@ -143,11 +115,11 @@ int mesh_command(const GlobalOptions& global, const MeshOptions& o) {
   const std::string ext = output.extension().string();
   if (o.gltf && ext != ".gltf") bad_input(o.output, "--gltf writes a .gltf file (and a .bin beside it)");
   if (!o.gltf && ext != ".glb") bad_input(o.output, "the output must be a .glb file (or .gltf with --gltf)");
-  check_writable_file(output);
+  check_output_writable(output.string());
   if (o.gltf) {
     std::filesystem::path bin = output;
     bin.replace_extension(".bin");
-    check_writable_file(bin);
+    check_output_writable(bin.string());
   }
 
   // Everything about the input is checked before a GL context is made.

@@ -46,13 +46,6 @@ struct RenderOptions {
   bool list_gpus = false;
 };
 
-[[noreturn]] void bad_input(const std::string& file, const std::string& message) {
-  Diagnostic d;
-  d.file = file;
-  d.message = message;
-  throw InputError({d});
-}
-
 std::pair<int, int> parse_size(const std::string& text) {
   static const std::regex pattern(R"(^\s*(\d{1,9})\s*[xX]\s*(\d{1,9})\s*$)");
   std::smatch m;
@@ -68,18 +61,7 @@ std::pair<int, int> parse_size(const std::string& text) {
 }
 
 std::vector<double> parse_camera(const std::string& text) {
-  std::vector<double> values;
-  std::stringstream list(text);
-  for (std::string item; std::getline(list, item, ',');) {
-    try {
-      size_t used = 0;
-      const double v = std::stod(item, &used);
-      if (item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(v)) throw std::invalid_argument(item);
-      values.push_back(v);
-    } catch (const std::exception&) {
-      bad_input("", "--camera " + text + ": '" + item + "' is not a number");
-    }
-  }
+  const std::vector<double> values = parse_number_list("--camera", text);
   if (values.size() != 3 && values.size() != 6 && values.size() != 7) {
     bad_input("", "--camera " + text + ": expected px,py,pz[,tx,ty,tz[,fov]] (3, 6 or 7 numbers), got " +
                       std::to_string(values.size()));
@@ -106,18 +88,6 @@ ImageFormat choose_format(const RenderOptions& o) {
                             "' (png, exr, tif, jpg); use --format");
   }
   return *from_path;
-}
-
-// Refuses an output that cannot be written before spending minutes rendering it.
-void check_writable(const std::string& output) {
-  namespace fs = std::filesystem;
-  const fs::path path(output);
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) bad_input(output, "the output is a folder, not a file");
-  if (!fs::is_directory(dir, ec)) bad_input(output, "cannot write: folder " + dir.string() + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) bad_input(output, "cannot write: folder " + dir.string() + " is not writable");
-  if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0) bad_input(output, "cannot write: file is read-only");
 }
 
 Graph load_input(const std::string& input, const NodeLibrary& library) {
@@ -227,7 +197,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   std::optional<ImageFormat> format;
   if (!o.output.empty()) {
     format = choose_format(o);
-    check_writable(o.output);
+    check_output_writable(o.output);
   }
 
   // Everything about the input is checked before a GL context is made: bad input is exit 2

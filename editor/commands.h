@@ -33,6 +33,16 @@ NodeLibrary load_node_library(const GlobalOptions& global, std::vector<Diagnosti
 // Prints every diagnostic of an InputError, one line each, to stderr.
 void print_diagnostics(const std::vector<Diagnostic>& diagnostics);
 
+// Throws an InputError (exit 2) with one diagnostic about `file` ("" for an option).
+[[noreturn]] void bad_input(const std::string& file, const std::string& message);
+
+// Refuses an output that cannot be written before any work is spent on it: a folder, a
+// missing or read-only folder, a read-only file.
+void check_output_writable(const std::string& output);
+
+// "1.5, -2,3" -> {1.5, -2, 3}; a non-number is bad input naming the option and the item.
+std::vector<double> parse_number_list(const std::string& option, const std::string& text);
+
 void register_check(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_compile(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_nodes(CLI::App& app, const GlobalOptions& global, CommandBody& run);

@@ -1,36 +1,10 @@
 // fxplorer: the command-line entry point. Subcommands live in cmd_<name>.cpp; this file wires
 // them up and maps failures to exit codes (0 ok, 1 failure while working, 2 bad input).
-#include <cstdlib>
 #include <iostream>
-#include <sstream>
 
 #include "commands.h"
 #include "fx/codegen.h"
 #include "fx/diagnostics.h"
-
-namespace fx::cli {
-
-NodeLibrary load_node_library(const GlobalOptions& global, std::vector<Diagnostic>* problems) {
-  NodeLibrary library = NodeLibrary::builtin();
-  std::vector<Diagnostic> found = library.problems();
-  std::vector<std::string> dirs;
-  if (const char* env = std::getenv("FXPLORER_NODES")) {
-    std::stringstream list(env);
-    for (std::string dir; std::getline(list, dir, ':');)
-      if (!dir.empty()) dirs.push_back(dir);
-  }
-  dirs.insert(dirs.end(), global.node_dirs.begin(), global.node_dirs.end());
-  for (const auto& dir : dirs) library.add_directory(dir, found);
-  for (const auto& d : found) std::cerr << "warning: " << d.to_string() << " (node file skipped)\n";
-  if (problems) problems->insert(problems->end(), found.begin(), found.end());
-  return library;
-}
-
-void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
-  for (const auto& d : diagnostics) std::cerr << d.to_string() << '\n';
-}
-
-}  // namespace fx::cli
 
 int main(int argc, char** argv) {
   using namespace fx::cli;

@@ -9,14 +9,6 @@
 namespace fx::gl {
 namespace {
 
-// The full-screen triangle: three vertices from gl_VertexID cover the viewport, no buffers.
-constexpr const char* kFullScreenVertexShader = R"(#version 450 core
-void main() {
-  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
-}
-)";
-
 // Diagnostics beyond this many add nothing a user can act on.
 constexpr size_t kMaxDiagnostics = 20;
 

@@ -15,6 +15,15 @@
 
 namespace fx::gl {
 
+// The full-screen triangle: three vertices from gl_VertexID cover the viewport, no buffers.
+// Every fragment program of the engine (renderer, field sampler) pairs with it.
+inline constexpr const char* kFullScreenVertexShader = R"(#version 450 core
+void main() {
+  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
 struct UniformInfo {
   GLint location = -1;
   GLenum type = 0;  // GL_FLOAT, GL_FLOAT_VEC3, GL_INT, GL_BOOL, ...

@@ -14,13 +14,6 @@
 namespace fx {
 namespace {
 
-constexpr const char* kFullScreenVertexShader = R"(#version 450 core
-void main() {
-  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
-}
-)";
-
 // Points per mode-1 draw: a 1024 x 128 texture.
 constexpr int kPointsWidth = 1024;
 constexpr int kPointsRows = 128;
@@ -56,7 +49,7 @@ class FieldSampler {
  public:
   explicit FieldSampler(const GeneratedShader& shader) {
     if (epoxy_gl_version() < 45) throw GlError("meshing needs OpenGL 4.5 core; the current context is older");
-    const GLuint vs = compile(GL_VERTEX_SHADER, kFullScreenVertexShader, nullptr);
+    const GLuint vs = compile(GL_VERTEX_SHADER, gl::kFullScreenVertexShader, nullptr);
     GLuint fs = 0;
     try {
       fs = compile(GL_FRAGMENT_SHADER, shader.source, &shader);
@@ -85,6 +78,12 @@ class FieldSampler {
     max_texture_ = max_texture;
   }
   ~FieldSampler() {
+    // Unbind before deleting: a deleted program that stays current lives on until it is
+    // unbound, and whoever restores "the program that was current" afterwards (the renderer
+    // does) would then name a program that no longer exists (GL_INVALID_VALUE).
+    glUseProgram(0);
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     release_targets();
     if (points_texture_) glDeleteTextures(1, &points_texture_);
     if (vertex_array_) glDeleteVertexArrays(1, &vertex_array_);

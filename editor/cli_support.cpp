@@ -1,0 +1,69 @@
+// What the subcommands share: loading the node library, printing and raising input errors,
+// checking outputs, parsing option values.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+
+namespace fx::cli {
+
+NodeLibrary load_node_library(const GlobalOptions& global, std::vector<Diagnostic>* problems) {
+  NodeLibrary library = NodeLibrary::builtin();
+  std::vector<Diagnostic> found = library.problems();
+  std::vector<std::string> dirs;
+  if (const char* env = std::getenv("FXPLORER_NODES")) {
+    std::stringstream list(env);
+    for (std::string dir; std::getline(list, dir, ':');)
+      if (!dir.empty()) dirs.push_back(dir);
+  }
+  dirs.insert(dirs.end(), global.node_dirs.begin(), global.node_dirs.end());
+  for (const auto& dir : dirs) library.add_directory(dir, found);
+  for (const auto& d : found) std::cerr << "warning: " << d.to_string() << " (node file skipped)\n";
+  if (problems) problems->insert(problems->end(), found.begin(), found.end());
+  return library;
+}
+
+void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
+  for (const auto& d : diagnostics) std::cerr << d.to_string() << '\n';
+}
+
+void bad_input(const std::string& file, const std::string& message) {
+  Diagnostic d;
+  d.file = file;
+  d.message = message;
+  throw InputError({d});
+}
+
+void check_output_writable(const std::string& output) {
+  namespace fs = std::filesystem;
+  const fs::path path(output);
+  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) bad_input(output, "the output is a folder, not a file");
+  if (!fs::is_directory(dir, ec)) bad_input(output, "cannot write: folder " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) bad_input(output, "cannot write: folder " + dir.string() + " is not writable");
+  if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0) bad_input(output, "cannot write: file is read-only");
+}
+
+std::vector<double> parse_number_list(const std::string& option, const std::string& text) {
+  std::vector<double> values;
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) {
+    try {
+      size_t used = 0;
+      const double v = std::stod(item, &used);
+      if (item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(v)) throw std::invalid_argument(item);
+      values.push_back(v);
+    } catch (const std::exception&) {
+      bad_input("", option + " " + text + ": '" + item + "' is not a number");
+    }
+  }
+  return values;
+}
+
+}  // namespace fx::cli

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "progress_line.h"
 #include "fx/codegen.h"
 #include "fx/gl_context.h"
 #include "fx/graph_io.h"
@@ -78,33 +79,6 @@ std::optional<Box3> parse_bounds(const std::string& text) {
   return box;
 }
 
-class SliceBar {
- public:
-  void update(const MeshProgress& p) {
-    const auto now = std::chrono::steady_clock::now();
-    const bool last = p.slice == p.slices;
-    if (!last && shown_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
-    last_draw_ = now;
-    shown_ = true;
-    const double fraction = p.slices > 0 ? static_cast<double>(p.slice) / p.slices : 1.0;
-    constexpr int kWidth = 30;
-    const int filled = static_cast<int>(fraction * kWidth);
-    const double eta = fraction > 0 ? p.seconds * (1.0 - fraction) / fraction : 0.0;
-    std::fprintf(stderr, "\r[%s%s] %3d%%  slice %d/%d  %.1fs elapsed, %.1fs left  ",
-                 std::string(static_cast<size_t>(filled), '#').c_str(),
-                 std::string(static_cast<size_t>(kWidth - filled), '.').c_str(), static_cast<int>(fraction * 100.0),
-                 p.slice, p.slices, p.seconds, eta);
-    std::fflush(stderr);
-  }
-  void finish() {
-    if (shown_) std::fputs("\n", stderr);
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_draw_{};
-  bool shown_ = false;
-};
-
 int mesh_command(const GlobalOptions& global, const MeshOptions& o) {
   if (o.input.empty()) bad_input("", "mesh needs a graph file");
   if (o.output.empty()) bad_input("", "mesh needs -o OUTPUT (.glb, or .gltf with --gltf)");
@@ -135,8 +109,10 @@ int mesh_command(const GlobalOptions& global, const MeshOptions& o) {
   settings.bounds = bounds;
   settings.colors = o.colors;
   settings.time = o.time;
-  SliceBar bar;
-  if (!o.quiet && ::isatty(STDERR_FILENO)) settings.progress = [&bar](const MeshProgress& p) { bar.update(p); };
+  ProgressLine bar;
+  if (!o.quiet && ::isatty(STDERR_FILENO)) settings.progress = [&bar](const MeshProgress& p) {
+      bar.update(p.slice, p.slices, "slice " + std::to_string(p.slice) + "/" + std::to_string(p.slices), p.seconds);
+    };
   MeshResult result;
   try {
     result = mesh_graph(graph, library, settings);

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "progress_line.h"
 #include "fx/codegen.h"
 #include "fx/gl_context.h"
 #include "fx/graph_io.h"
@@ -116,41 +117,6 @@ void apply_camera(Graph& graph, const NodeLibrary& library, const std::vector<do
   if (camera.size() == 7) output->params["fov"] = camera[6];
 }
 
-std::string format_duration(double seconds) {
-  char text[32];
-  if (seconds >= 3600) std::snprintf(text, sizeof text, "%dh%02dm", static_cast<int>(seconds / 3600), static_cast<int>(seconds / 60) % 60);
-  else if (seconds >= 60) std::snprintf(text, sizeof text, "%dm%02ds", static_cast<int>(seconds / 60), static_cast<int>(seconds) % 60);
-  else std::snprintf(text, sizeof text, "%.1fs", seconds);
-  return text;
-}
-
-// A one-line bar on stderr, redrawn at most ten times a second.
-class ProgressBar {
- public:
-  void update(const RenderProgress& p) {
-    const auto now = std::chrono::steady_clock::now();
-    const bool last = p.passes_done == p.passes_total;
-    if (!last && shown_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
-    last_draw_ = now;
-    shown_ = true;
-    const double fraction = p.passes_total > 0 ? static_cast<double>(p.passes_done) / static_cast<double>(p.passes_total) : 1.0;
-    constexpr int kWidth = 30;
-    const int filled = static_cast<int>(fraction * kWidth);
-    const double eta = fraction > 0 ? p.seconds * (1.0 - fraction) / fraction : 0.0;
-    std::fprintf(stderr, "\r[%s%s] %3d%%  tile %d/%d  %s elapsed, %s left  ", std::string(static_cast<size_t>(filled), '#').c_str(),
-                 std::string(static_cast<size_t>(kWidth - filled), '.').c_str(), static_cast<int>(fraction * 100.0),
-                 std::min(p.tile + 1, p.tiles), p.tiles, format_duration(p.seconds).c_str(), format_duration(eta).c_str());
-    std::fflush(stderr);
-  }
-  void finish() {
-    if (shown_) std::fputs("\n", stderr);
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_draw_{};
-  bool shown_ = false;
-};
-
 int list_devices() {
   for (const GlDeviceInfo& d : list_gl_devices()) {
     std::cout << d.name << ": " << (d.usable ? d.renderer : "unusable: " + d.renderer)
@@ -232,8 +198,11 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
     if (o.output.empty()) return kExitOk;
   }
 
-  ProgressBar bar;
-  if (!o.quiet && ::isatty(STDERR_FILENO)) settings.progress = [&bar](const RenderProgress& p) { bar.update(p); };
+  ProgressLine bar;
+  if (!o.quiet && ::isatty(STDERR_FILENO)) settings.progress = [&bar](const RenderProgress& p) {
+      bar.update(p.passes_done, p.passes_total,
+                 "tile " + std::to_string(std::min(p.tile + 1, p.tiles)) + "/" + std::to_string(p.tiles), p.seconds);
+    };
   const Image image = renderer.render(settings);
   bar.finish();
 

@@ -93,7 +93,7 @@ std::vector<Diagnostic> driver_log_diagnostics(std::string_view log, const Gener
   return out;
 }
 
-Program::Program(const GeneratedShader& shader) : source_(shader.source) {
+GLuint link_full_screen_program(const GeneratedShader& shader) {
   const GLuint vertex = compile_stage(GL_VERTEX_SHADER, kFullScreenVertexShader, nullptr);
   GLuint fragment = 0;
   try {
@@ -102,22 +102,26 @@ Program::Program(const GeneratedShader& shader) : source_(shader.source) {
     glDeleteShader(vertex);
     throw;
   }
-  id_ = glCreateProgram();
-  glAttachShader(id_, vertex);
-  glAttachShader(id_, fragment);
-  glLinkProgram(id_);
-  glDetachShader(id_, vertex);
-  glDetachShader(id_, fragment);
+  const GLuint id = glCreateProgram();
+  glAttachShader(id, vertex);
+  glAttachShader(id, fragment);
+  glLinkProgram(id);
+  glDetachShader(id, vertex);
+  glDetachShader(id, fragment);
   glDeleteShader(vertex);
   glDeleteShader(fragment);
   GLint linked = GL_FALSE;
-  glGetProgramiv(id_, GL_LINK_STATUS, &linked);
+  glGetProgramiv(id, GL_LINK_STATUS, &linked);
   if (linked != GL_TRUE) {
-    const std::string log = program_log(id_);
-    glDeleteProgram(id_);
-    id_ = 0;
+    const std::string log = program_log(id);
+    glDeleteProgram(id);
     throw ShaderBuildError(driver_log_diagnostics(log, shader), log);
   }
+  return id;
+}
+
+Program::Program(const GeneratedShader& shader) : source_(shader.source) {
+  id_ = link_full_screen_program(shader);
 
   GLint count = 0, max_name = 0;
   glGetProgramiv(id_, GL_ACTIVE_UNIFORMS, &count);

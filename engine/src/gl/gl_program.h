@@ -29,6 +29,10 @@ struct UniformInfo {
   GLenum type = 0;  // GL_FLOAT, GL_FLOAT_VEC3, GL_INT, GL_BOOL, ...
 };
 
+// Compiles the full-screen vertex shader and `shader`'s fragment code and links them; returns
+// the program id (the caller owns it). Throws ShaderBuildError naming the failing lines' nodes.
+GLuint link_full_screen_program(const GeneratedShader& shader);
+
 class Program {
  public:
   // Compiles and links; throws ShaderBuildError naming the nodes of the failing lines.

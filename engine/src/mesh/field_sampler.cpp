@@ -25,53 +25,12 @@ void check_gl(const char* during) {
   if (e != GL_NO_ERROR) throw GlError("OpenGL error 0x" + std::to_string(e) + " during " + during);
 }
 
-GLuint compile(GLenum stage, const std::string& source, const GeneratedShader* generated) {
-  GLuint shader = glCreateShader(stage);
-  const char* text = source.c_str();
-  const auto length = static_cast<GLint>(source.size());
-  glShaderSource(shader, 1, &text, &length);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok == GL_TRUE) return shader;
-  GLint log_length = 0;
-  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &log_length);
-  std::string log(static_cast<size_t>(std::max(log_length, 1)), '\0');
-  glGetShaderInfoLog(shader, log_length, nullptr, log.data());
-  while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
-  glDeleteShader(shader);
-  if (generated == nullptr) throw GlError("the GL driver rejected the mesher's vertex shader: " + log);
-  throw ShaderBuildError(gl::driver_log_diagnostics(log, *generated), log);
-}
-
 // The GL objects of one meshing run, freed on every exit path.
 class FieldSampler {
  public:
   explicit FieldSampler(const GeneratedShader& shader) {
     if (epoxy_gl_version() < 45) throw GlError("meshing needs OpenGL 4.5 core; the current context is older");
-    const GLuint vs = compile(GL_VERTEX_SHADER, gl::kFullScreenVertexShader, nullptr);
-    GLuint fs = 0;
-    try {
-      fs = compile(GL_FRAGMENT_SHADER, shader.source, &shader);
-    } catch (...) {
-      glDeleteShader(vs);
-      throw;
-    }
-    program_ = glCreateProgram();
-    glAttachShader(program_, vs);
-    glAttachShader(program_, fs);
-    glLinkProgram(program_);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint linked = GL_FALSE;
-    glGetProgramiv(program_, GL_LINK_STATUS, &linked);
-    if (linked != GL_TRUE) {
-      GLint n = 0;
-      glGetProgramiv(program_, GL_INFO_LOG_LENGTH, &n);
-      std::string log(static_cast<size_t>(std::max(n, 1)), '\0');
-      glGetProgramInfoLog(program_, n, nullptr, log.data());
-      throw ShaderBuildError(gl::driver_log_diagnostics(log, shader), log);
-    }
+    program_ = gl::link_full_screen_program(shader);
     glCreateVertexArrays(1, &vertex_array_);
     GLint max_texture = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);

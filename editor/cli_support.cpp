@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <unordered_map>
 
 #include "commands.h"
 
@@ -23,13 +24,47 @@ NodeLibrary load_node_library(const GlobalOptions& global, std::vector<Diagnosti
   }
   dirs.insert(dirs.end(), global.node_dirs.begin(), global.node_dirs.end());
   for (const auto& dir : dirs) library.add_directory(dir, found);
-  for (const auto& d : found) std::cerr << "warning: " << d.to_string() << " (node file skipped)\n";
+  print_diagnostics(found, "warning: ", " (node file skipped)");
   if (problems) problems->insert(problems->end(), found.begin(), found.end());
   return library;
 }
 
-void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
-  for (const auto& d : diagnostics) std::cerr << d.to_string() << '\n';
+namespace {
+// A message quotes names from the input, which may hold newlines or escape sequences: one
+// problem stays one line, and nothing reaches the terminal as a control character.
+std::string one_line(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) out += '?';
+    else out += c;
+  }
+  return out;
+}
+}  // namespace
+
+void print_diagnostics(const std::vector<Diagnostic>& diagnostics, std::string_view prefix, std::string_view suffix) {
+  std::unordered_map<std::string, size_t> printed;
+  std::vector<std::string> files;  // in order of first appearance
+  for (const auto& d : diagnostics) {
+    auto [it, first] = printed.try_emplace(d.file, 0);
+    if (first) files.push_back(d.file);
+    if (++it->second <= kMaxDiagnosticsPerFile) std::cerr << prefix << one_line(d.to_string()) << suffix << '\n';
+  }
+  for (const auto& file : files) {
+    const size_t count = printed[file];
+    if (count <= kMaxDiagnosticsPerFile) continue;
+    const std::string more = std::to_string(count - kMaxDiagnosticsPerFile) + " more problems";
+    std::cerr << prefix << (file.empty() ? "... and " + more : one_line(file) + ": ... and " + more + " in " + one_line(file))
+              << '\n';
+  }
+}
+
+void print_failure(std::string_view what) {
+  std::cerr << "fxplorer: " << one_line(what) << '\n';
 }
 
 void bad_input(const std::string& file, const std::string& message) {

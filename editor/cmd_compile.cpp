@@ -32,7 +32,9 @@ void register_compile(CLI::App& app, const GlobalOptions& global, CommandBody& r
       NodeLibrary library = load_node_library(global);
       Graph graph = load_graph_file(options->file, library);
       const bool shadertoy = options->target == "shadertoy";
-      GeneratedShader shader = generate_shader(graph, library, {shadertoy ? Target::Shadertoy : Target::Glsl, options->bake});
+      GeneratedShader shader = naming_file(options->file, [&] {
+        return generate_shader(graph, library, {shadertoy ? Target::Shadertoy : Target::Glsl, options->bake});
+      });
       ValidationResult result =
           validate_generated(shader, shadertoy ? GlslDialect::ShadertoyEs300 : GlslDialect::Desktop450);
       if (!result.ok) {

@@ -115,13 +115,10 @@ int mesh_command(const GlobalOptions& global, const MeshOptions& o) {
     };
   MeshResult result;
   try {
-    result = mesh_graph(graph, library, settings);
-  } catch (InputError& e) {
+    result = naming_file(o.input, [&] { return mesh_graph(graph, library, settings); });
+  } catch (const InputError&) {
     bar.finish();
-    std::vector<Diagnostic> diagnostics = e.diagnostics();
-    for (Diagnostic& d : diagnostics)
-      if (d.file.empty()) d.file = o.input;
-    throw InputError(std::move(diagnostics));
+    throw;
   }
   bar.finish();
 

@@ -121,7 +121,8 @@ void register_nodes(CLI::App& app, const GlobalOptions& global, CommandBody& run
       if (*as_json) {
         nlohmann::ordered_json all = nlohmann::ordered_json::array();
         for (const NodeDef* d : defs) all.push_back(node_json(*d));
-        std::cout << all.dump(2) << "\n";
+        // A node file's path may be any bytes; JSON wants UTF-8, so bad bytes become U+FFFD.
+        std::cout << all.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
       } else if (*as_markdown) {
         print_markdown(defs);
       } else {

@@ -173,19 +173,12 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   if (!o.camera.empty()) apply_camera(graph, library, parse_camera(o.camera));
   // A final render never changes a param, so bake them: constants let the GLSL compiler fold
   // and unroll the fractal loops (0.6 -> 0.4 of a hand-written shader's time; PERFORMANCE.md).
-  const GeneratedShader shader = generate_shader(graph, library, {Target::Glsl, !o.uniforms});
+  const GeneratedShader shader = naming_file(o.input, [&] { return generate_shader(graph, library, {Target::Glsl, !o.uniforms}); });
 
   HeadlessGlContext context;
   Renderer renderer;
-  try {
-    renderer.set_shader(shader);
-  } catch (InputError& e) {
-    // Name the graph file on driver errors, as `fxplorer check` does for glslang's.
-    std::vector<Diagnostic> diagnostics = e.diagnostics();
-    for (Diagnostic& d : diagnostics)
-      if (d.file.empty()) d.file = o.input;
-    throw InputError(std::move(diagnostics));
-  }
+  // Name the graph file on driver errors, as `fxplorer check` does for glslang's.
+  naming_file(o.input, [&] { renderer.set_shader(shader); });
 
   RenderSettings settings;
   settings.width = width;

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fx::cli {
@@ -30,8 +31,31 @@ using CommandBody = std::function<int()>;
 // when given, receives them too (check turns them into exit code 2).
 NodeLibrary load_node_library(const GlobalOptions& global, std::vector<Diagnostic>* problems = nullptr);
 
-// Prints every diagnostic of an InputError, one line each, to stderr.
-void print_diagnostics(const std::vector<Diagnostic>& diagnostics);
+// At most this many problems are printed per file; the rest are counted on one more line.
+inline constexpr size_t kMaxDiagnosticsPerFile = 50;
+
+// Prints diagnostics to stderr, one line each (control characters escaped), at most
+// kMaxDiagnosticsPerFile per file, then "FILE: ... and N more problems in FILE". `prefix` and
+// `suffix` frame each line ("warning: ", " (node file skipped)").
+void print_diagnostics(const std::vector<Diagnostic>& diagnostics, std::string_view prefix = "",
+                       std::string_view suffix = "");
+
+// Prints a failure while working (exit code 1) as one line: "fxplorer: what".
+void print_failure(std::string_view what);
+
+// Runs `body`; an InputError from it comes out with `file` on every diagnostic that names no
+// file (the generator's passes know nodes, not files).
+template <class Body>
+auto naming_file(const std::string& file, Body&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::vector<Diagnostic> diagnostics = e.diagnostics();
+    for (Diagnostic& d : diagnostics)
+      if (d.file.empty()) d.file = file;
+    throw InputError(std::move(diagnostics));
+  }
+}
 
 // Throws an InputError (exit 2) with one diagnostic about `file` ("" for an option).
 [[noreturn]] void bad_input(const std::string& file, const std::string& message);

@@ -1,6 +1,8 @@
 // fxplorer: the command-line entry point. Subcommands live in cmd_<name>.cpp; this file wires
 // them up and maps failures to exit codes (0 ok, 1 failure while working, 2 bad input).
 #include <iostream>
+#include <new>
+#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "fx/codegen.h"
@@ -32,13 +34,25 @@ int main(int argc, char** argv) {
     int code = app.exit(e);
     return code == 0 ? kExitOk : kExitBadInput;
   }
+  // The one exception boundary of a command. Bad input is printed as its diagnostics; anything
+  // else is a failure while working, one line, never a library's raw text.
   try {
     return run ? run() : kExitBadInput;
   } catch (const fx::InputError& e) {
     print_diagnostics(e.diagnostics());
     return kExitBadInput;
+  } catch (const nlohmann::json::exception& e) {
+    // Every reader checks its fields first, so this is a bug; say so without nlohmann's "[json.exception...]".
+    std::string what = e.what();
+    if (auto close = what.find("] "); what.starts_with("[json.exception") && close != std::string::npos)
+      what = what.substr(close + 2);
+    print_failure("unexpected JSON error (a bug; please report it): " + what);
+  } catch (const std::bad_alloc&) {
+    print_failure("out of memory");
   } catch (const std::exception& e) {
-    std::cerr << "fxplorer: " << e.what() << '\n';
-    return kExitFailure;
+    print_failure(e.what());
+  } catch (...) {
+    print_failure("unexpected error");
   }
+  return kExitFailure;
 }

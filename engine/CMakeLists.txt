@@ -6,6 +6,7 @@ target_include_directories(fx_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(fx_engine
   PUBLIC fx_nodes glm::glm
-  PRIVATE fx_warnings nlohmann_json::nlohmann_json
+  PUBLIC nlohmann_json::nlohmann_json  # fx/json_reader.h
+  PRIVATE fx_warnings
           glslang::glslang glslang::glslang-default-resource-limits
           PkgConfig::EPOXY PkgConfig::EGL PkgConfig::OIIO Threads::Threads TinyGLTF::TinyGLTF)

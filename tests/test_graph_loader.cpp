@@ -301,17 +301,23 @@ TEST(GraphLoader, StructuralProblemsAreAllReported) {
                     }));
 }
 
-TEST(GraphLoader, DeeplyNestedJsonDoesNotOverflow) {
-  // A hostile file: a value nested 300 000 arrays deep where a string belongs.
+TEST(GraphLoader, DeeplyNestedJsonIsRefusedWhileParsing) {
+  // A hostile file: a value nested 300 000 arrays deep where a string belongs. The parser stops
+  // at the 101st level (fx::kMaxJsonDepth), at its bracket, naming where it is.
   std::string deep(300'000, '[');
   deep += std::string(300'000, ']');
   EXPECT_EQ(text_errors("{\"format\": " + deep + ", \"version\": 1, \"nodes\": []}"),
-            Lines{"g.json: at /format: format is an array of 1, expected \"fxplorer-graph\": not an fxplorer graph "
-                  "file"});
+            Lines{"g.json:1:111: at /format/0/0/0/0/0/0/0/...: arrays and objects nested more than 100 levels deep"});
   EXPECT_EQ(text_errors(graph_text("{\"id\": \"ball\", \"type\": \"sphere\", \"params\": {\"radius\": " + deep +
                                        "}}, {\"id\": \"render\", \"type\": \"render\"}",
                                    kBallToRender)),
-            Lines{"g.json: node 'ball' at /nodes/0/params/radius: param 'radius' must be an array of finite numbers"});
+            Lines{"g.json:1:204: at /nodes/0/params/radius/0/0/0/0/...: arrays and objects nested more than 100 levels "
+                  "deep"});
+  // 100 levels (the object holding "format" is the first) are still read, and reported as usual.
+  std::string limit = std::string(99, '[') + std::string(99, ']');
+  EXPECT_EQ(text_errors("{\"format\": " + limit + ", \"version\": 1, \"nodes\": []}"),
+            Lines{"g.json: at /format: format is an array of 1, expected \"fxplorer-graph\": not an fxplorer graph "
+                  "file"});
 }
 
 TEST(GraphLoader, FileOverTheSizeLimitIsRefusedUnread) {

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "fx/json_reader.h"
 #include "graph_order.h"
 #include "json_util.h"
 #include "text_util.h"
@@ -20,115 +21,15 @@ namespace {
 
 using nlohmann::json;
 
-// Positions of a parse error in the text, for "file:line:col".
-void line_and_column(std::string_view text, size_t byte, int& line, int& column) {
-  line = 1;
-  column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-}
-
 // A short description of a JSON value for messages: scalars as written (strings cut short),
 // containers by their kind (never dumped: a hostile file may nest them millions deep).
 std::string quote_json(const json& j) {
   if (j.is_string()) {
-    std::string s = j.get<std::string>();
-    if (s.size() > 40) s = s.substr(0, 40) + "...";
-    return json(s).dump();
+    return json(shorten(j.get<std::string>(), 40)).dump();
   }
   if (j.is_primitive()) return j.dump();
   return json_util::describe_json(j);
 }
-
-std::string escape_pointer_token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
-  }
-  return out;
-}
-
-// nlohmann's DOM builder, plus the JSON pointer of the value being read and the details of a
-// parse error (position, token), which the DOM parser would otherwise throw away.
-class TrackingSax : public nlohmann::detail::json_sax_dom_parser<json> {
- public:
-  using Base = nlohmann::detail::json_sax_dom_parser<json>;
-  explicit TrackingSax(json& root) : Base(root, true) {}
-
-  bool null() { return value_done(Base::null()); }
-  bool boolean(bool v) { return value_done(Base::boolean(v)); }
-  bool number_integer(number_integer_t v) { return value_done(Base::number_integer(v)); }
-  bool number_unsigned(number_unsigned_t v) { return value_done(Base::number_unsigned(v)); }
-  bool number_float(number_float_t v, const string_t& s) { return value_done(Base::number_float(v, s)); }
-  bool string(string_t& v) { return value_done(Base::string(v)); }
-  bool binary(binary_t& v) { return value_done(Base::binary(v)); }
-  bool start_object(std::size_t n) {
-    frames_.push_back({false, 0, {}});
-    return Base::start_object(n);
-  }
-  bool key(string_t& k) {
-    frames_.back().key = k;
-    return Base::key(k);
-  }
-  bool end_object() {
-    frames_.pop_back();
-    return value_done(Base::end_object());
-  }
-  bool start_array(std::size_t n) {
-    frames_.push_back({true, 0, {}});
-    return Base::start_array(n);
-  }
-  bool end_array() {
-    frames_.pop_back();
-    return value_done(Base::end_array());
-  }
-  template <class Exception>
-  bool parse_error(std::size_t position, const std::string& token, const Exception& ex) {
-    error_id = ex.id;
-    error_position = position;
-    error_token = token;
-    error_what = ex.what();
-    error_pointer = pointer();
-    return false;
-  }
-
-  int error_id = 0;
-  std::size_t error_position = 0;
-  std::string error_token, error_what, error_pointer;
-
- private:
-  struct Frame {
-    bool array;
-    std::size_t index;
-    std::string key;
-  };
-  std::vector<Frame> frames_;
-
-  bool value_done(bool ok) {
-    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
-    return ok;
-  }
-  std::string pointer() const {
-    std::string out;
-    for (const Frame& f : frames_) out += "/" + (f.array ? std::to_string(f.index) : escape_pointer_token(f.key));
-    return out;
-  }
-};
-
-// A number too large for a double (1e999): where it is, and what it said.
-struct NonFinite {
-  std::string pointer;
-  std::string token;
-  int line = 0, column = 0;
-};
 
 bool parse_endpoint(const std::string& text, Endpoint& out) {
   auto dot = text.find('.');
@@ -143,18 +44,18 @@ void migrate_v0_to_v1(json& root) {
   if (root.contains("links") && root["links"].is_array()) {
     for (auto& link : root["links"]) {
       if (!link.is_object() || !link.contains("from_node")) continue;
-      // A field of the wrong type is kept as it is, so the reader reports it at from/to.
+      // A field of the wrong type is moved as it is (never copied), so the reader reports it at from/to.
       auto end = [&](const char* node_key, const char* port_key, const char* default_port) -> json {
-        const json node = link.contains(node_key) ? link[node_key] : json("");
-        const json port = link.contains(port_key) ? link[port_key] : json(default_port);
-        if (!node.is_string()) return node;
-        if (!port.is_string()) return port;
-        return node.get<std::string>() + "." + port.get<std::string>();
+        json* node = link.contains(node_key) ? &link[node_key] : nullptr;
+        json* port = link.contains(port_key) ? &link[port_key] : nullptr;
+        if (node && !node->is_string()) return std::move(*node);
+        if (port && !port->is_string()) return std::move(*port);
+        return (node ? node->get<std::string>() : std::string()) + "." + (port ? port->get<std::string>() : default_port);
       };
       json migrated;
       migrated["from"] = end("from_node", "from_port", "out");
       migrated["to"] = end("to_node", "to_port", "");
-      link = migrated;
+      link = std::move(migrated);
     }
   }
   root["version"] = 1;
@@ -355,9 +256,17 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
   for (size_t k = 0; k < g.links.size(); ++k) {
     const Link& l = g.links[k];
     const std::string at = "/links/" + std::to_string(k);
+    // The reader reports a malformed end of a file's link and stops there; a graph built in
+    // memory gets the same message here.
+    bool ends_named = true;
+    for (const auto& [end, name] : {std::pair{&l.from, "from"}, std::pair{&l.to, "to"}})
+      if (end->node.empty() || end->port.empty()) {
+        error("", at + "/" + name, std::string("\"") + name + "\" must be a string \"node.port\"");
+        ends_named = false;
+      }
+    if (!ends_named) continue;
     auto from_it = index_of.find(l.from.node);
     auto to_it = index_of.find(l.to.node);
-    if (l.from.node.empty() || l.to.node.empty()) continue;  // malformed, reported by the reader
     if (from_it == index_of.end()) error("", at + "/from", "link from missing node '" + l.from.node + "'");
     if (to_it == index_of.end()) error("", at + "/to", "link to missing node '" + l.to.node + "'");
     if (from_it == index_of.end() || to_it == index_of.end()) continue;
@@ -432,92 +341,91 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
   return out;
 }
 
-Graph parse_graph(std::string_view text, const std::string& filename, const NodeLibrary& library) {
-  auto fail = [&](int line, int column, const std::string& message) {
-    throw InputError({{filename, line, column, "", "", message}});
-  };
-  if (text.size() > kMaxGraphFileBytes)
-    fail(0, 0, "file is " + std::to_string(text.size() / (1024 * 1024)) + " MiB; graph files are limited to " +
-                   std::to_string(kMaxGraphFileBytes / (1024 * 1024)) + " MiB");
-  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) fail(0, 0, "file is empty: expected a JSON graph");
-  // Parse. A number beyond double range (1e999) is a parse error to nlohmann; it is recorded with
-  // its position and JSON pointer, replaced by null, and parsing goes on so that every problem
-  // in the file is still reported (the null's own complaint is then rewritten below).
-  std::string patched;  // a copy of the text, made only when a number has to be replaced
-  std::string_view input = text;
-  std::vector<NonFinite> non_finite;
-  json root;
-  for (;;) {
-    root = json();
-    TrackingSax sax(root);
-    if (json::sax_parse(input, &sax)) break;
-    const std::size_t pos = std::min(sax.error_position, input.size());
-    const std::size_t token_start = pos >= sax.error_token.size() ? pos - sax.error_token.size() : 0;
-    int line = 0, column = 0;
-    if (sax.error_id == 406 && input.substr(token_start, sax.error_token.size()) == sax.error_token &&
-        non_finite.size() < 16) {
-      line_and_column(input, token_start, line, column);
-      non_finite.push_back({sax.error_pointer, sax.error_token, line, column});
-      if (patched.empty()) patched = std::string(text);
-      patched.replace(token_start, sax.error_token.size(), "null");
-      input = patched;
-      continue;
+namespace {
+
+std::string non_finite_message(const NonFiniteNumber& number) {
+  return number.token + " is not a finite number (JSON numbers must fit a double)";
+}
+
+// The reader's complaints about the nulls that stood in for non-finite numbers (at the number's
+// pointer, or at the array holding it) become one message per number, at its own line, column
+// and pointer, keeping the node id the reader found. `only_numbers` tells whether nothing else
+// was wrong.
+std::vector<Diagnostic> merge_non_finite(const std::vector<Diagnostic>& reader_problems,
+                                         const std::vector<NonFiniteNumber>& numbers, const std::string& filename,
+                                         bool& only_numbers) {
+  std::vector<Diagnostic> merged;
+  std::vector<bool> used(numbers.size(), false);
+  only_numbers = true;
+  for (const Diagnostic& d : reader_problems) {
+    bool replaced = false;
+    for (size_t i = 0; i < numbers.size(); ++i) {
+      const NonFiniteNumber& number = numbers[i];
+      const bool inside = number.pointer == d.pointer ||
+                          (number.pointer.starts_with(d.pointer + "/") &&
+                           number.pointer.find('/', d.pointer.size() + 1) == std::string::npos);
+      if (!inside) continue;
+      replaced = true;
+      if (!used[i]) merged.push_back({filename, number.line, number.column, d.node_id, number.pointer, non_finite_message(number)});
+      used[i] = true;
     }
-    std::string what = sax.error_what;
-    auto at = what.find("syntax error");
-    what = at == std::string::npos ? what : what.substr(at);
-    if (sax.error_id == 406) {
-      what = sax.error_token + " is not a finite number";
-      line_and_column(input, token_start, line, column);
-    } else if (what.find("unexpected end of input") != std::string::npos) {
-      line_and_column(input, input.size(), line, column);
-    } else if (what.find("unexpected string literal") != std::string::npos ||
-               what.find("unexpected number literal") != std::string::npos) {
-      // A value where something else belongs (often a missing comma): point at its start and show it.
-      line_and_column(input, token_start, line, column);
-      what += "; found " + sax.error_token;
-    } else {
-      // A lexer error or a misplaced bracket: the position is the last character read.
-      line_and_column(input, pos > 0 ? pos - 1 : 0, line, column);
+    if (!replaced) {
+      merged.push_back(d);
+      only_numbers = false;
     }
-    fail(line, column, "invalid JSON: " + what);
   }
+  for (size_t i = 0; i < numbers.size(); ++i)
+    if (!used[i]) merged.push_back({filename, numbers[i].line, numbers[i].column, "", numbers[i].pointer, non_finite_message(numbers[i])});
+  return merged;
+}
+
+// Whether a value at this pointer can be left out with the graph still meaning what it says: a
+// param (its default stands in) or a position: /nodes/N/params/NAME[/K], /nodes/N/position[/K].
+bool is_param_or_position(std::string_view pointer) {
+  std::vector<std::string_view> tokens;
+  for (size_t start = 1; start <= pointer.size();) {
+    size_t slash = std::min(pointer.find('/', start), pointer.size());
+    tokens.push_back(pointer.substr(start, slash - start));
+    start = slash + 1;
+  }
+  if (tokens.size() < 3 || tokens[0] != "nodes") return false;
+  if (tokens[2] == "params") return tokens.size() == 4 || tokens.size() == 5;
+  if (tokens[2] == "position") return tokens.size() == 3 || tokens.size() == 4;
+  return false;
+}
+
+}  // namespace
+
+Graph parse_graph(std::string_view text, const std::string& filename, const NodeLibrary& library) {
+  auto fail = [&](const std::string& message) { throw InputError({{filename, 0, 0, "", "", message}}); };
+  if (text.size() > kMaxGraphFileBytes)
+    fail("file is " + std::to_string(text.size() / (1024 * 1024)) + " MiB; graph files are limited to " +
+         std::to_string(kMaxGraphFileBytes / (1024 * 1024)) + " MiB");
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) fail("file is empty: expected a JSON graph");
+  // Numbers beyond double range are read as null and reported below, so that every other
+  // problem in the file is still found in the same run.
+  std::vector<NonFiniteNumber> non_finite;
+  json root = parse_json_bounded(text, filename, {"JSON", &non_finite});
   GraphReader reader(filename);
   Graph g;
+  bool read_whole = true;
   try {
     g = reader.read(root);
   } catch (const InputError&) {
+    read_whole = false;  // the header was wrong; the rest was not read
   }
+  std::vector<Diagnostic> problems = reader.sink().items();
+  bool structure_sound = problems.empty();
   if (!non_finite.empty()) {
-    // Each non-finite number gives one message, at its own line, column and pointer; the
-    // complaint about the null that replaced it (at the same pointer, or at the array holding
-    // it) is what it becomes, keeping the node id the reader found.
-    std::vector<Diagnostic> kept;
-    std::vector<bool> used(non_finite.size(), false);
-    for (Diagnostic d : reader.sink().items()) {
-      bool replaced = false;
-      for (size_t i = 0; i < non_finite.size() && !replaced; ++i) {
-        const NonFinite& nf = non_finite[i];
-        bool inside = nf.pointer == d.pointer ||
-                      (nf.pointer.starts_with(d.pointer + "/") &&
-                       nf.pointer.find('/', d.pointer.size() + 1) == std::string::npos);
-        if (!inside) continue;
-        if (!used[i]) {
-          used[i] = true;
-          kept.push_back({filename, nf.line, nf.column, d.node_id, nf.pointer,
-                          nf.token + " is not a finite number (JSON numbers must fit a double)"});
-        }
-        replaced = true;
-      }
-      if (!replaced) kept.push_back(std::move(d));
-    }
-    for (size_t i = 0; i < non_finite.size(); ++i)
-      if (!used[i])
-        kept.push_back({filename, non_finite[i].line, non_finite[i].column, "", non_finite[i].pointer,
-                        non_finite[i].token + " is not a finite number (JSON numbers must fit a double)"});
-    throw InputError(std::move(kept));
+    bool only_numbers = false;
+    problems = merge_non_finite(problems, non_finite, filename, only_numbers);
+    // Without its bad param values and positions the graph is still the graph the file means,
+    // so its semantic problems are reported now rather than after the numbers are fixed.
+    structure_sound = read_whole && only_numbers &&
+                      std::all_of(non_finite.begin(), non_finite.end(),
+                                  [](const NonFiniteNumber& n) { return is_param_or_position(n.pointer); });
   }
-  reader.sink().throw_if_any();
+  if (!structure_sound) throw InputError(std::move(problems));
   if (g.output.empty()) {
     // Default: the single output node. validate_graph reports none or several.
     const Node* sink = nullptr;
@@ -529,7 +437,8 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
       }
     if (sinks == 1) g.output = sink->id;
   }
-  auto problems = validate_graph(g, library, filename);
+  auto semantic = validate_graph(g, library, filename);
+  problems.insert(problems.end(), semantic.begin(), semantic.end());
   if (!problems.empty()) throw InputError(std::move(problems));
   return g;
 }
@@ -580,7 +489,9 @@ std::string serialize_graph(const Graph& g) {
     links.push_back(std::move(link));
   }
   root["links"] = std::move(links);
-  return root.dump(2) + "\n";
+  // Text edited in memory may hold invalid UTF-8 (file text never does: the reader checks it);
+  // it is written as U+FFFD rather than failing the save.
+  return root.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {

@@ -20,6 +20,11 @@ std::string get_string(const json& j, const char* key, const std::string& where,
   return j[key].get<std::string>();
 }
 
+std::string optional_string(const json& j, const char* key, const std::string& where, std::vector<std::string>& errors) {
+  if (!j.is_object() || !j.contains(key)) return "";
+  return get_string(j, key, where, errors);
+}
+
 std::string describe_json(const json& j) {
   switch (j.type()) {
     case json::value_t::null: return "null";
@@ -75,8 +80,7 @@ std::string describe_value(const Value& v) {
   if (const auto* d = std::get_if<double>(&v)) return "the number " + glsl_float(*d);
   if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   if (const auto* s = std::get_if<std::string>(&v)) {
-    std::string text = s->size() > 40 ? s->substr(0, 40) + "..." : *s;
-    return "the string \"" + text + "\"";
+    return "the string \"" + shorten(*s, 40) + "\"";
   }
   return "an array of " + std::to_string(std::get<std::vector<double>>(v).size()) + " numbers";
 }
@@ -91,7 +95,15 @@ bool check_value(const Value& v, const ParamDef& p, std::string& problem) {
     case ParamType::Float:
     case ParamType::Int:
       if (!std::holds_alternative<double>(v)) return wrong();
-      if (p.type == ParamType::Int && std::floor(std::get<double>(v)) != std::get<double>(v)) return wrong();
+      if (p.type == ParamType::Int) {
+        const double d = std::get<double>(v);
+        if (std::floor(d) != d) return wrong();
+        // GLSL ints are 32-bit; a larger value would be cut (or undefined) on its way to the shader.
+        if (d < -2147483648.0 || d > 2147483647.0) {
+          problem = glsl_float(d) + " does not fit a 32-bit int (GLSL int params hold -2147483648 to 2147483647)";
+          return false;
+        }
+      }
       break;
     case ParamType::Bool:
       if (!std::holds_alternative<bool>(v)) return wrong();
@@ -111,6 +123,11 @@ bool check_value(const Value& v, const ParamDef& p, std::string& problem) {
           std::get<std::vector<double>>(v).size() != static_cast<size_t>(component_count(p.type)))
         return wrong();
   }
+  for (double c : value_components(v))
+    if (!std::isfinite(c)) {  // files cannot hold one; an edit in memory can
+      problem = glsl_float(c) + " is not a finite number";
+      return false;
+    }
   if (p.has_range) {
     for (double c : value_components(v)) {
       if (c < p.min || c > p.max) {

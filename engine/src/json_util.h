@@ -14,6 +14,10 @@ namespace fx::json_util {
 std::string get_string(const nlohmann::json& j, const char* key, const std::string& where,
                        std::vector<std::string>& errors);
 
+// The string member `key` of object j, "" when absent; records an error when it is not a string.
+std::string optional_string(const nlohmann::json& j, const char* key, const std::string& where,
+                            std::vector<std::string>& errors);
+
 // A graph-file JSON value as a Value, without knowing its param (the shape decides).
 // Returns nullopt and sets problem for null, objects, mixed arrays and non-finite numbers.
 std::optional<Value> json_to_value(const nlohmann::json& j, std::string& problem);

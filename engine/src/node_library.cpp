@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "embedded_nodes.h"
+#include "fx/json_reader.h"
 #include "fx/graph.h"
 #include "json_util.h"
 #include "text_util.h"
@@ -71,7 +72,11 @@ void check_placeholders(const NodeDef& def, std::string_view glsl, int first_lin
   }
 }
 
-// Reads one param of the metadata block, checking its default against its own type and range.
+// An int param's values become GLSL ints, which are 32-bit.
+bool fits_glsl_int(double v) { return v >= -2147483648.0 && v <= 2147483647.0; }
+
+// Reads one param of the metadata block (`where` names it: "metadata at /params/2"), checking
+// its default against its own type and range.
 ParamDef parse_param(const json& j, const std::string& where, std::vector<std::string>& errors) {
   ParamDef p;
   p.name = json_util::get_string(j, "name", where, errors);
@@ -82,21 +87,26 @@ ParamDef parse_param(const json& j, const std::string& where, std::vector<std::s
     errors.push_back(where + ": unknown param type '" + type +
                      "' (expected float, int, bool, vec2, vec3, vec4, color or enum)");
   }
-  p.doc = j.value("doc", "");
+  p.doc = json_util::optional_string(j, "doc", where, errors);
   if (p.type == ParamType::Enum) {
     if (!j.contains("options") || !j["options"].is_array() || j["options"].empty()) {
       errors.push_back(where + ": enum param '" + p.name + "' needs a non-empty \"options\" array");
     } else {
-      for (const auto& o : j["options"]) p.options.push_back(o.is_string() ? o.get<std::string>() : "?");
+      for (const auto& o : j["options"]) {
+        if (!o.is_string()) errors.push_back(where + ": enum param '" + p.name + "': options must be strings, not " + json_util::describe_json(o));
+        p.options.push_back(o.is_string() ? o.get<std::string>() : "?");
+      }
     }
   }
   if (j.contains("min") || j.contains("max")) {
-    if (!j.value("min", json()).is_number() || !j.value("max", json()).is_number()) {
+    if (!j.contains("min") || !j["min"].is_number() || !j.contains("max") || !j["max"].is_number()) {
       errors.push_back(where + ": param '" + p.name + "' needs both \"min\" and \"max\" as numbers");
     } else {
       p.min = j["min"].get<double>();
       p.max = j["max"].get<double>();
       p.has_range = true;
+      if (p.type == ParamType::Int && (!fits_glsl_int(p.min) || !fits_glsl_int(p.max)))
+        errors.push_back(where + ": int param '" + p.name + "' has a range beyond a 32-bit GLSL int");
     }
   }
   if (!j.contains("default")) {
@@ -110,6 +120,25 @@ ParamDef parse_param(const json& j, const std::string& where, std::vector<std::s
     errors.push_back(where + ": default of param '" + p.name + "': " + problem);
   }
   return p;
+}
+
+// Reads one input of the metadata block (`where` names it: "metadata at /inputs/0").
+PortDef parse_input(const json& j, const std::string& where, std::vector<std::string>& errors) {
+  PortDef port;
+  port.name = json_util::get_string(j, "name", where, errors);
+  std::string type = json_util::get_string(j, "type", where, errors);
+  auto t = port_type_from_name(type);
+  if (!t || *t == PortType::None) errors.push_back(where + ": input '" + port.name + "' has unknown type '" + type + "'");
+  else port.type = *t;
+  if (j.contains("optional")) {
+    if (j["optional"].is_boolean()) port.optional = j["optional"].get<bool>();
+    else errors.push_back(where + ": \"optional\" must be true or false, not " + json_util::describe_json(j["optional"]));
+  }
+  port.default_function = json_util::optional_string(j, "default", where, errors);
+  if (!port.default_function.empty() && !is_identifier_safe(port.default_function))
+    errors.push_back(where + ": input '" + port.name + "' default must name a GLSL function");
+  port.doc = json_util::optional_string(j, "doc", where, errors);
+  return port;
 }
 
 }  // namespace
@@ -156,13 +185,12 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
   std::string_view meta_text = text.substr(json_begin, close - json_begin);
   json meta;
   try {
-    meta = json::parse(meta_text);
-  } catch (const json::parse_error& e) {
-    size_t at = e.byte > 0 ? e.byte - 1 : 0;
-    std::string what = e.what();
-    auto colon = what.find("syntax error");
-    fail(line_of_offset(text, json_begin + at),
-         "invalid metadata JSON: " + (colon == std::string::npos ? what : what.substr(colon)));
+    meta = parse_json_bounded(meta_text, path, {"metadata JSON", nullptr});
+  } catch (const InputError& e) {
+    // Positions in the metadata text become lines of the file (node-file messages name lines).
+    const Diagnostic& d = e.diagnostics().front();
+    std::string message = d.pointer.empty() ? d.message : "at " + d.pointer + ": " + d.message;
+    fail(line_of_offset(text, json_begin) + std::max(d.line, 1) - 1, message);
   }
   int meta_line = line_of_offset(text, open);
   if (!meta.is_object()) fail(meta_line, "metadata must be a JSON object");
@@ -191,35 +219,30 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
     if (!is_identifier_safe(name)) errors.push_back(std::string("metadata: ") + what + " name '" + name + "' is not identifier-safe");
     if (!names.insert(name).second) errors.push_back("metadata: '" + name + "' is declared twice (inputs and params share one namespace)");
   };
-  if (meta.contains("inputs")) {
-    if (!meta["inputs"].is_array()) errors.push_back("metadata: \"inputs\" must be an array");
-    else
-      for (const auto& in : meta["inputs"]) {
-        PortDef port;
-        std::string w = "metadata input";
-        port.name = json_util::get_string(in, "name", w, errors);
-        std::string type = json_util::get_string(in, "type", w, errors);
-        auto t = port_type_from_name(type);
-        if (!t || *t == PortType::None) errors.push_back("metadata: input '" + port.name + "' has unknown type '" + type + "'");
-        else port.type = *t;
-        port.optional = in.value("optional", false);
-        port.default_function = in.value("default", "");
-        if (!port.default_function.empty() && !is_identifier_safe(port.default_function))
-          errors.push_back("metadata: input '" + port.name + "' default must name a GLSL function");
-        port.doc = in.value("doc", "");
-        claim(port.name, "input");
-        def.inputs.push_back(std::move(port));
-      }
-  }
-  if (meta.contains("params")) {
-    if (!meta["params"].is_array()) errors.push_back("metadata: \"params\" must be an array");
-    else
-      for (const auto& pj : meta["params"]) {
-        ParamDef p = parse_param(pj, "metadata", errors);
-        claim(p.name, "param");
-        def.params.push_back(std::move(p));
-      }
-  }
+  // Each entry of "inputs" and "params" must be an object; anything else is reported and left out.
+  auto entries = [&](const char* key, auto read_one) {
+    if (!meta.contains(key)) return;
+    const json& list = meta[key];
+    if (!list.is_array()) {
+      errors.push_back(std::string("metadata: \"") + key + "\" must be an array, not " + json_util::describe_json(list));
+      return;
+    }
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string at = std::string("metadata at /") + key + "/" + std::to_string(i);
+      if (!list[i].is_object()) errors.push_back(at + ": must be an object with \"name\" and \"type\", not " + json_util::describe_json(list[i]));
+      else read_one(list[i], at);
+    }
+  };
+  entries("inputs", [&](const json& j, const std::string& at) {
+    PortDef port = parse_input(j, at, errors);
+    claim(port.name, "input");
+    def.inputs.push_back(std::move(port));
+  });
+  entries("params", [&](const json& j, const std::string& at) {
+    ParamDef p = parse_param(j, at, errors);
+    claim(p.name, "param");
+    def.params.push_back(std::move(p));
+  });
   if (!errors.empty()) {
     std::vector<Diagnostic> diags;
     for (auto& e : errors) diags.push_back({path, meta_line, 0, "", "", e});
@@ -259,6 +282,9 @@ void NodeLibrary::add_file(std::string_view text, const std::string& path, bool 
     add(parse_node_file(text, path));
   } catch (const InputError& e) {
     problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+  } catch (const std::exception& e) {
+    // Not expected (every field is checked), but one bad file must never stop the library loading.
+    problems.push_back({path, 0, 0, "", "", std::string("cannot read the node file: ") + e.what()});
   }
 }
 
@@ -316,37 +342,6 @@ std::vector<const NodeDef*> NodeLibrary::all() const {
   std::stable_sort(out.begin(), out.end(),
                    [](const NodeDef* a, const NodeDef* b) { return a->category < b->category; });
   return out;
-}
-
-namespace {
-size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-}  // namespace
-
-std::string nearest_name(std::string_view name, const std::vector<std::string>& candidates) {
-  std::string best;
-  size_t best_distance = std::string::npos;
-  for (const auto& c : candidates) {
-    size_t d = edit_distance(name, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  // Only a plausible typo is worth suggesting.
-  return best_distance <= std::max<size_t>(2, name.size() / 3) ? best : "";
 }
 
 std::string NodeLibrary::nearest(std::string_view name) const {

@@ -1,5 +1,6 @@
 // The emit pass: writes the one fragment shader, recording which node produced each line.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "fx/codegen_passes.h"
@@ -51,11 +52,18 @@ std::string glsl_type(ParamType t) {
   return "float";
 }
 
+// Validation keeps int params within 32 bits; the clamp keeps the conversion defined whatever
+// an in-memory graph holds.
+std::string glsl_int(double v) {
+  if (std::isnan(v)) v = 0.0;
+  return std::to_string(static_cast<long long>(std::clamp(v, -2147483648.0, 2147483647.0)));
+}
+
 std::string glsl_literal(ParamType t, const std::vector<double>& c) {
   switch (t) {
     case ParamType::Float: return glsl_float(c.at(0));
     case ParamType::Int:
-    case ParamType::Enum: return std::to_string(static_cast<long long>(c.at(0)));
+    case ParamType::Enum: return glsl_int(c.at(0));
     case ParamType::Bool: return c.at(0) != 0.0 ? "true" : "false";
     default: {
       std::string s = glsl_type(t) + "(";

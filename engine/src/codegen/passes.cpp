@@ -1,6 +1,6 @@
 // The analysis passes of the code generator: index, reachability, type check, schedule, naming.
-#include <set>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "fx/codegen_passes.h"
 #include "fx/graph_io.h"
@@ -79,7 +79,10 @@ std::vector<int> schedule(const GraphIndex& index, const std::vector<bool>& reac
 
 std::vector<std::string> assign_names(const GraphIndex& index, const std::vector<int>& order) {
   std::vector<std::string> names(index.defs.size());
-  std::set<std::string> used;  // every base name and every uniform name taken so far
+  std::unordered_set<std::string> used;  // every function name and every uniform name taken so far
+  // Where the search for a free "<base>_<k>" resumes: each k below it was taken when tried, and
+  // taken names stay taken, so thousands of ids collapsing to one base cost linear time.
+  std::unordered_map<std::string, int> next_suffix;
   for (int i : order) {
     std::string base;
     for (char c : index.graph->nodes[i].id)
@@ -93,7 +96,11 @@ std::vector<std::string> assign_names(const GraphIndex& index, const std::vector
       return true;
     };
     std::string name = base;
-    for (int suffix = 2; !uniforms_free(name); ++suffix) name = base + "_" + std::to_string(suffix);
+    if (!uniforms_free(name)) {
+      int& suffix = next_suffix.try_emplace(base, 2).first->second;
+      do name = base + "_" + std::to_string(suffix++);
+      while (!uniforms_free(name));
+    }
     used.insert("n_" + name);
     for (const ParamDef& p : index.defs[i]->params) used.insert("u_" + name + "_" + p.name);
     names[i] = name;

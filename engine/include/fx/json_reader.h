@@ -1,0 +1,42 @@
+#pragma once
+// The one way fxplorer reads JSON that comes from outside (graph files, node-file metadata, the
+// clipboard, the graph embedded in an image): nesting is bounded while parsing, so nothing
+// recursive that later walks, copies or prints a value can run off the stack.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fx/diagnostics.h"
+
+namespace fx {
+
+// Deepest nesting of arrays and objects accepted. Graph files nest 5 deep and node metadata 4;
+// nlohmann's copy, comparison and dump recurse once per level, and 100 levels of that is a few
+// kilobytes of stack.
+inline constexpr int kMaxJsonDepth = 100;
+
+// A number beyond double range (1e999) met by parse_json_bounded when it was asked to go on.
+struct NonFiniteNumber {
+  std::string pointer;  // JSON pointer of the number, e.g. "/nodes/0/params/radius"
+  std::string token;    // as written, e.g. "1e999"
+  int line = 0, column = 0;
+};
+
+// How parse_json_bounded reports and recovers.
+struct JsonReadOptions {
+  // "invalid <what>: ..." in syntax-error messages, e.g. "metadata JSON".
+  std::string what = "JSON";
+  // When set, numbers beyond double range are read as null and recorded here (up to 16; the
+  // next one is an error), so that the caller can report every problem of a file at once.
+  // When null, the first such number is an error.
+  std::vector<NonFiniteNumber>* non_finite = nullptr;
+};
+
+// Parses `text` as one JSON value. Nesting deeper than kMaxJsonDepth is refused as soon as the
+// parser reaches it, before the tree below is built. Throws InputError with one diagnostic
+// naming `source_name`, the line and column, and (for too deep nesting) the JSON pointer.
+nlohmann::json parse_json_bounded(std::string_view text, const std::string& source_name,
+                                  const JsonReadOptions& options = {});
+
+}  // namespace fx

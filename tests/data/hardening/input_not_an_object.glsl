@@ -1,0 +1,2 @@
+/* fxnode{"inputs":[0]}*/
+//--- instance

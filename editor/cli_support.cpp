@@ -24,7 +24,7 @@ NodeLibrary load_node_library(const GlobalOptions& global, std::vector<Diagnosti
   }
   dirs.insert(dirs.end(), global.node_dirs.begin(), global.node_dirs.end());
   for (const auto& dir : dirs) library.add_directory(dir, found);
-  print_diagnostics(found, "warning: ", " (node file skipped)");
+  print_diagnostics(found, 0, "warning: ", " (node file skipped)");
   if (problems) problems->insert(problems->end(), found.begin(), found.end());
   return library;
 }
@@ -46,16 +46,22 @@ std::string one_line(std::string_view text) {
 }
 }  // namespace
 
-void print_diagnostics(const std::vector<Diagnostic>& diagnostics, std::string_view prefix, std::string_view suffix) {
-  std::unordered_map<std::string, size_t> printed;
+void print_diagnostics(const std::vector<Diagnostic>& diagnostics, size_t omitted, std::string_view prefix,
+                       std::string_view suffix) {
+  std::unordered_map<std::string, size_t> found;
   std::vector<std::string> files;  // in order of first appearance
   for (const auto& d : diagnostics) {
-    auto [it, first] = printed.try_emplace(d.file, 0);
+    auto [it, first] = found.try_emplace(d.file, 0);
     if (first) files.push_back(d.file);
     if (++it->second <= kMaxDiagnosticsPerFile) std::cerr << prefix << one_line(d.to_string()) << suffix << '\n';
   }
+  if (omitted > 0) {
+    const std::string file = diagnostics.empty() ? "" : diagnostics.back().file;
+    if (found.try_emplace(file, 0).second) files.push_back(file);
+    found[file] += omitted;
+  }
   for (const auto& file : files) {
-    const size_t count = printed[file];
+    const size_t count = found[file];
     if (count <= kMaxDiagnosticsPerFile) continue;
     const std::string more = std::to_string(count - kMaxDiagnosticsPerFile) + " more problems";
     std::cerr << prefix << (file.empty() ? "... and " + more : one_line(file) + ": ... and " + more + " in " + one_line(file))

@@ -15,8 +15,9 @@ struct CheckOptions {
   bool quiet = false;
 };
 
-// Checks one graph for both targets; returns the problems found.
-std::vector<Diagnostic> check_graph(const std::string& file, const NodeLibrary& library, int& node_count) {
+// Checks one graph for both targets; returns the problems found (`omitted` counts those left out).
+std::vector<Diagnostic> check_graph(const std::string& file, const NodeLibrary& library, int& node_count,
+                                    size_t& omitted) {
   std::vector<Diagnostic> problems;
   try {
     Graph graph = load_graph_file(file, library);
@@ -37,6 +38,7 @@ std::vector<Diagnostic> check_graph(const std::string& file, const NodeLibrary& 
       }
     }
   } catch (const InputError& e) {
+    omitted = e.omitted();
     for (Diagnostic d : e.diagnostics()) {
       if (d.file.empty()) d.file = file;
       problems.push_back(std::move(d));
@@ -59,12 +61,13 @@ void register_check(CLI::App& app, const GlobalOptions& global, CommandBody& run
       bool all_ok = library_problems.empty();
       for (const auto& file : options->files) {
         int nodes = 0;
-        auto problems = check_graph(file, library, nodes);
+        size_t omitted = 0;
+        auto problems = check_graph(file, library, nodes, omitted);
         if (problems.empty()) {
           if (!options->quiet) std::cout << file << ": ok (" << nodes << " nodes; glsl and shadertoy valid)\n";
         } else {
           all_ok = false;
-          print_diagnostics(problems);
+          print_diagnostics(problems, omitted);
         }
       }
       return all_ok ? kExitOk : kExitBadInput;

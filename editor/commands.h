@@ -35,9 +35,10 @@ NodeLibrary load_node_library(const GlobalOptions& global, std::vector<Diagnosti
 inline constexpr size_t kMaxDiagnosticsPerFile = 50;
 
 // Prints diagnostics to stderr, one line each (control characters escaped), at most
-// kMaxDiagnosticsPerFile per file, then "FILE: ... and N more problems in FILE". `prefix` and
-// `suffix` frame each line ("warning: ", " (node file skipped)").
-void print_diagnostics(const std::vector<Diagnostic>& diagnostics, std::string_view prefix = "",
+// kMaxDiagnosticsPerFile per file, then "FILE: ... and N more problems in FILE". `omitted`
+// counts problems an InputError left out, in the last diagnostic's file. `prefix` and `suffix`
+// frame each line ("warning: ", " (node file skipped)").
+void print_diagnostics(const std::vector<Diagnostic>& diagnostics, size_t omitted = 0, std::string_view prefix = "",
                        std::string_view suffix = "");
 
 // Prints a failure while working (exit code 1) as one line: "fxplorer: what".
@@ -53,7 +54,7 @@ auto naming_file(const std::string& file, Body&& body) -> decltype(body()) {
     std::vector<Diagnostic> diagnostics = e.diagnostics();
     for (Diagnostic& d : diagnostics)
       if (d.file.empty()) d.file = file;
-    throw InputError(std::move(diagnostics));
+    throw InputError(std::move(diagnostics), e.omitted());
   }
 }
 

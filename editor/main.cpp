@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   try {
     return run ? run() : kExitBadInput;
   } catch (const fx::InputError& e) {
-    print_diagnostics(e.diagnostics());
+    print_diagnostics(e.diagnostics(), e.omitted());
     return kExitBadInput;
   } catch (const nlohmann::json::exception& e) {
     // Every reader checks its fields first, so this is a bug; say so without nlohmann's "[json.exception...]".

@@ -280,15 +280,21 @@ return Sdf(length(p) - $b_radius, fx_trap_init());
 TEST(HardeningLinear, LongUnknownTypesGetNoHintAndTypos) {
   // 8 000 nodes with 1 000-character unknown types: an 8 MB file that took 11 s computing edit
   // distances against every node type. Names longer than any real one now get no hint.
-  std::string nodes;
+  std::string nodes = R"({"id": "bulb", "type": "mandelblub"}, )";
   for (int i = 0; i < 8000; ++i)
     nodes += "{\"id\": \"n" + std::to_string(i) + "\", \"type\": \"" + std::string(1000, 'a' + i % 26) + "\"}, ";
-  nodes += R"({"id": "bulb", "type": "mandelblub"}, {"id": "render", "type": "render"})";
-  const Lines errors = graph_errors(graph_text(nodes, R"({"from": "bulb.out", "to": "render.scene"})"));
-  ASSERT_EQ(errors.size(), 8001u);
-  EXPECT_EQ(errors[0], "g.json: node 'n0' at /nodes/0/type: unknown node type '" + std::string(1000, 'a') + "'");
-  EXPECT_EQ(errors[8000], "g.json: node 'bulb' at /nodes/8000/type: unknown node type 'mandelblub' (did you mean "
-                          "'mandelbulb'?)");
+  nodes += R"({"id": "render", "type": "render"})";
+  try {
+    fx::parse_graph(graph_text(nodes, R"({"from": "bulb.out", "to": "render.scene"})"), "g.json", library());
+    FAIL() << "expected an error";
+  } catch (const fx::InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), fx::kMaxDiagnostics);
+    EXPECT_EQ(e.omitted(), 8001u - fx::kMaxDiagnostics);
+    EXPECT_EQ(e.diagnostics()[0].to_string(),
+              "g.json: node 'bulb' at /nodes/0/type: unknown node type 'mandelblub' (did you mean 'mandelbulb'?)");
+    EXPECT_EQ(e.diagnostics()[1].to_string(),
+              "g.json: node 'n0' at /nodes/1/type: unknown node type '" + std::string(1000, 'a') + "'");
+  }
 }
 
 TEST(HardeningLinear, HintsWithinTheBandAreTheSameAsBefore) {
@@ -362,6 +368,35 @@ TEST(HardeningInMemory, EmptyLinkEndpointIsAnInputError) {
     FAIL() << "expected an error";
   } catch (const fx::InputError& e) {
     EXPECT_EQ(lines_of(e), Lines{"at /links/1/from: \"from\" must be a string \"node.port\""});
+  }
+}
+
+// ---- 7. Problems are kept up to a cap and counted beyond it
+
+TEST(HardeningCaps, AMillionBadNodesKeepAThousandProblemsAndCountTheRest) {
+  // A 2 MB array of numbers where nodes belong: each used to keep its own diagnostic (14 s and
+  // 900 MB in `fxplorer check`).
+  std::string nodes = "1";
+  for (int i = 1; i < 1'000'000; ++i) nodes += ",1";
+  try {
+    fx::parse_graph(graph_text(nodes, ""), "g.json", library());
+    FAIL() << "expected an error";
+  } catch (const fx::InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), fx::kMaxDiagnostics);
+    EXPECT_EQ(e.omitted(), 1'000'000u - fx::kMaxDiagnostics);
+    EXPECT_EQ(e.diagnostics().back().to_string(),
+              "g.json: at /nodes/999: a node must be an object with \"id\" and \"type\", not a number");
+    EXPECT_TRUE(std::string(e.what()).ends_with("\n... and 999000 more problems"));
+  }
+  // The semantic checks are capped the same way: a thousand unknown types and one more.
+  std::string unknown;
+  for (int i = 0; i < 1001; ++i) unknown += (i ? ", " : "") + std::string("{\"id\": \"n") + std::to_string(i) + "\", \"type\": \"nope\"}";
+  try {
+    fx::parse_graph(graph_text(unknown, ""), "g.json", library());
+    FAIL() << "expected an error";
+  } catch (const fx::InputError& e) {
+    EXPECT_EQ(e.diagnostics().size(), fx::kMaxDiagnostics);
+    EXPECT_EQ(e.omitted(), 2u);  // the last unknown type and "no output node"
   }
 }
 

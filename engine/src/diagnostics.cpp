@@ -19,18 +19,17 @@ std::string Diagnostic::to_string() const {
   return out;
 }
 
-namespace {
-std::string join_lines(const std::vector<Diagnostic>& diagnostics) {
-  std::string out;
-  for (const auto& d : diagnostics) {
-    if (!out.empty()) out += '\n';
-    out += d.to_string();
+InputError::InputError(std::vector<Diagnostic> diagnostics, size_t omitted)
+    : std::runtime_error("invalid input"), diagnostics_(std::move(diagnostics)), omitted_(omitted) {
+  if (diagnostics_.size() > kMaxDiagnostics) {
+    omitted_ += diagnostics_.size() - kMaxDiagnostics;
+    diagnostics_.resize(kMaxDiagnostics);
   }
-  return out;
+  for (const auto& d : diagnostics_) {
+    if (!message_.empty()) message_ += '\n';
+    message_ += d.to_string();
+  }
+  if (omitted_ > 0) message_ += "\n... and " + std::to_string(omitted_) + " more problems";
 }
-}  // namespace
-
-InputError::InputError(std::vector<Diagnostic> diagnostics)
-    : std::runtime_error(join_lines(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
 }  // namespace fx

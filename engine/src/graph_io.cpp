@@ -206,10 +206,12 @@ class GraphReader {
 
 }  // namespace
 
-std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& library, const std::string& filename) {
+std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& library, const std::string& filename,
+                                       size_t* omitted) {
   std::vector<Diagnostic> out;
   auto error = [&](const std::string& node, const std::string& pointer, const std::string& message) {
-    out.push_back({filename, 0, 0, node, pointer, message});
+    if (omitted && out.size() >= kMaxDiagnostics) ++*omitted;
+    else out.push_back({filename, 0, 0, node, pointer, message});
   };
   const int n = static_cast<int>(g.nodes.size());
   std::unordered_map<std::string, int> index_of;
@@ -415,6 +417,7 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
     read_whole = false;  // the header was wrong; the rest was not read
   }
   std::vector<Diagnostic> problems = reader.sink().items();
+  size_t omitted = reader.sink().omitted();
   bool structure_sound = problems.empty();
   if (!non_finite.empty()) {
     bool only_numbers = false;
@@ -425,7 +428,7 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
                       std::all_of(non_finite.begin(), non_finite.end(),
                                   [](const NonFiniteNumber& n) { return is_param_or_position(n.pointer); });
   }
-  if (!structure_sound) throw InputError(std::move(problems));
+  if (!structure_sound) throw InputError(std::move(problems), omitted);
   if (g.output.empty()) {
     // Default: the single output node. validate_graph reports none or several.
     const Node* sink = nullptr;
@@ -437,9 +440,9 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
       }
     if (sinks == 1) g.output = sink->id;
   }
-  auto semantic = validate_graph(g, library, filename);
+  auto semantic = validate_graph(g, library, filename, &omitted);
   problems.insert(problems.end(), semantic.begin(), semantic.end());
-  if (!problems.empty()) throw InputError(std::move(problems));
+  if (!problems.empty()) throw InputError(std::move(problems), omitted);
   return g;
 }
 

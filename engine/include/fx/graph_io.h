@@ -32,7 +32,8 @@ namespace fx {
 // the editor, get the same messages): unique identifier-safe ids, known node types, known params
 // of the right type and range, links between existing ports of compatible types, one link per
 // input, exactly one output node. Pointers assume nodes[i] <-> /nodes/i, links[k] <-> /links/k.
+// With `omitted` given, at most kMaxDiagnostics are returned and the others counted there.
 std::vector<Diagnostic> validate_graph(const Graph& graph, const NodeLibrary& library,
-                                       const std::string& filename = "");
+                                       const std::string& filename = "", size_t* omitted = nullptr);
 
 }  // namespace fx

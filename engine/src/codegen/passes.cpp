@@ -9,8 +9,9 @@
 namespace fx::passes {
 
 GraphIndex index_graph(const Graph& graph, const NodeLibrary& library) {
-  auto problems = validate_graph(graph, library);
-  if (!problems.empty()) throw InputError(std::move(problems));
+  size_t omitted = 0;
+  auto problems = validate_graph(graph, library, "", &omitted);
+  if (!problems.empty()) throw InputError(std::move(problems), omitted);
   GraphIndex index;
   index.graph = &graph;
   const size_t n = graph.nodes.size();

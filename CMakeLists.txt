@@ -17,6 +17,8 @@ option(FX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FX_BUILD_BENCH "Build the Google Benchmarks" ON)
 option(FX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FX_WERROR "Treat warnings as errors" OFF)
+option(FX_BUILD_APP "Build the fxplorer executable (CLI and viewer)" ON)
+option(FX_BUILD_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only; docs/fuzzing.md)" OFF)
 
 add_library(fx_warnings INTERFACE)
 target_compile_options(fx_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${FX_WERROR}>:-Werror>
@@ -25,6 +27,16 @@ target_compile_options(fx_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:$
 if(FX_SANITIZE)
   # Debian builds glslang without RTTI, so UBSan's vptr check cannot link against it.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+if(FX_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FX_BUILD_FUZZ needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  # The libraries get coverage instrumentation and sanitizers but no libFuzzer main; each harness
+  # links -fsanitize=fuzzer (tests/fuzz). No vptr check: Debian's glslang has no RTTI.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
@@ -52,4 +64,7 @@ if(FX_BUILD_TESTS)
 endif()
 if(FX_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FX_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git
+  # the fuzz preset: clang with libFuzzer and the sanitizer runtimes (docs/fuzzing.md)
+  clang-14 libclang-rt-14-dev
   # libraries named by the product card and DESIGN.md
   glslang-dev glslang-tools
   libglfw3-dev libglm-dev libtinygltf-dev libopenimageio-dev

@@ -2,7 +2,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB FX_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-add_executable(fx_tests ${FX_TEST_SOURCES})
+# The fuzz harnesses' checks (tests/fuzz), to replay their regression inputs in every build.
+add_executable(fx_tests ${FX_TEST_SOURCES} fuzz/fuzz_checks.cpp)
+target_include_directories(fx_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 target_link_libraries(fx_tests PRIVATE fx_engine fx_editor_model fx_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json PkgConfig::OIIO)
 target_compile_definitions(fx_tests PRIVATE

@@ -1,0 +1,142 @@
+#include "fuzz_checks.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "model/editor_document.h"
+#include "fx/codegen.h"
+#include "fx/glsl_validator.h"
+#include "fx/graph_io.h"
+#include "fx/image_io.h"
+#include "fx/node_library.h"
+
+namespace fx::fuzz {
+namespace {
+
+const NodeLibrary& library() {
+  static const NodeLibrary built_in = NodeLibrary::builtin();
+  return built_in;
+}
+
+std::string first_problem(const InputError& e) {
+  return e.diagnostics().empty() ? std::string(e.what()) : e.diagnostics().front().to_string();
+}
+
+// What a paste lands in: a valid scene with room for more nodes.
+constexpr const char* kPasteBase = R"({
+  "format": "fxplorer-graph", "version": 1, "output": "render",
+  "nodes": [
+    {"id": "ball", "type": "sphere", "position": [0, 0], "params": {"radius": 1.0}},
+    {"id": "render", "type": "render", "position": [300, 0], "params": {}}
+  ],
+  "links": [{"from": "ball.out", "to": "render.scene"}]
+})";
+
+// One file per process, so parallel fuzzing jobs (-jobs, -fork) do not share it.
+class ScratchFile {
+ public:
+  ~ScratchFile() {
+    std::error_code ignored;
+    for (const auto& p : {png_, exr_}) std::filesystem::remove(p, ignored);
+  }
+  // OIIO picks its reader by extension first, so an EXR-looking file is named like one.
+  const std::filesystem::path& write(std::string_view bytes) {
+    const bool exr = bytes.size() >= 4 && bytes.substr(0, 4) == std::string_view("\x76\x2f\x31\x01", 4);
+    const std::filesystem::path& path = exr ? exr_ : png_;
+    std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    return path;
+  }
+
+ private:
+  std::filesystem::path stem_ = std::filesystem::temp_directory_path() / ("fxplorer-fuzz-" + std::to_string(getpid()));
+  std::filesystem::path png_ = stem_.string() + ".png", exr_ = stem_.string() + ".exr";
+};
+
+}  // namespace
+
+void check_graph_text(std::string_view text) {
+  Graph graph;
+  try {
+    graph = parse_graph(text, "fuzz.json", library());
+  } catch (const InputError&) {
+    return;
+  }
+  const std::string saved = serialize_graph(graph);
+  try {
+    if (serialize_graph(parse_graph(saved, "saved.json", library())) != saved)
+      throw FuzzFinding("saving is not stable: a saved graph reloads to different bytes");
+  } catch (const InputError& e) {
+    throw FuzzFinding("the loader refuses the file it saved: " + first_problem(e));
+  }
+  for (const ShaderVariant& v : kShaderVariants) {
+    GeneratedShader shader;
+    try {
+      shader = generate_shader(graph, library(), {v.target, v.bake});
+    } catch (const InputError&) {
+      continue;
+    }
+    const ValidationResult result = validate_generated(shader, v.dialect);
+    if (!result.ok)
+      throw FuzzFinding(std::string("glslang refuses the ") + v.name + " shader of a graph the loader accepts: " +
+                        (result.errors.empty() ? result.log : result.errors.front().message));
+  }
+}
+
+void check_node_file_text(std::string_view text) {
+  try {
+    if (is_node_file(text)) (void)parse_node_file(text, "fuzz.glsl");
+  } catch (const InputError&) {
+  }
+}
+
+void check_paste_text(std::string_view text) {
+  static const Graph base = parse_graph(kPasteBase, "base.json", library());
+  editor::EditorDocument doc(library(), base);
+  const std::string before = serialize_graph(doc.graph());
+  auto refused = [&] {
+    if (serialize_graph(doc.graph()) != before) throw FuzzFinding("a refused paste changed the graph");
+  };
+  try {
+    doc.apply(editor::Paste{std::string(text)});
+  } catch (const std::invalid_argument&) {
+    return refused();
+  } catch (const InputError&) {
+    return refused();
+  }
+  const std::vector<Diagnostic> problems = validate_graph(doc.graph(), library(), "pasted.json");
+  if (!problems.empty())
+    throw FuzzFinding("a paste was accepted into a graph that does not validate: " + problems.front().to_string());
+  try {
+    (void)parse_graph(serialize_graph(doc.graph()), "pasted.json", library());
+  } catch (const InputError& e) {
+    throw FuzzFinding("the loader refuses the graph a paste made, once saved: " + first_problem(e));
+  }
+  doc.undo();
+  if (serialize_graph(doc.graph()) != before) throw FuzzFinding("undo after a paste does not restore the graph");
+}
+
+void check_image_bytes(std::string_view bytes) {
+  static ScratchFile scratch;
+  const std::filesystem::path& path = scratch.write(bytes);
+  // As `render` and `extract` do: only PNG and EXR files are read for a graph.
+  if (!looks_like_image_file(path)) return;
+  std::optional<std::string> graph;
+  try {
+    graph = read_embedded_graph(path);
+  } catch (const std::runtime_error&) {
+    return;
+  }
+  if (graph) check_graph_text(*graph);
+}
+
+void check_by_harness(std::string_view harness, std::string_view input) {
+  if (harness == "graph") return check_graph_text(input);
+  if (harness == "node_file") return check_node_file_text(input);
+  if (harness == "paste") return check_paste_text(input);
+  if (harness == "image") return check_image_bytes(input);
+  throw std::invalid_argument("no fuzz harness named '" + std::string(harness) + "'");
+}
+
+}  // namespace fx::fuzz

@@ -223,7 +223,7 @@ TEST_F(Codegen, ValueNodesDriveParamsWithoutAUniform) {
   auto shader = fx::generate_shader(g, library);
   EXPECT_EQ(shader.find_param("ball", "radius"), nullptr);
   EXPECT_NE(shader.find_param("k", "value"), nullptr);
-  EXPECT_NE(shader.source.find("length(p) - n_k()"), std::string::npos);
+  EXPECT_NE(shader.source.find("length(p) - clamp(n_k(), "), std::string::npos) << shader.source;  // within radius's range
   EXPECT_LT(shader.source.find("float n_k()"), shader.source.find("Sdf n_ball(vec3 p)"));
   EXPECT_TRUE(fx::validate_generated(shader, fx::GlslDialect::Desktop450).ok);
 }

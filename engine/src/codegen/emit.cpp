@@ -227,6 +227,10 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
         body += "u_" + names[i] + "_" + name;
       } else {
         std::string call = "n_" + names[fed->second] + "()";
+        // A driven param keeps its range, as a set one does: node code may rely on it (a negative
+        // Phong exponent made Inf pixels; found by tests/test_random_graphs.cpp).
+        if (p->has_range && p->type != ParamType::Bool)
+          call = "clamp(" + call + ", " + glsl_float(p->min) + ", " + glsl_float(p->max) + ")";
         if (p->type == ParamType::Int) body += "int(" + call + ")";
         else if (p->type == ParamType::Bool) body += "(" + call + " > 0.5)";
         else body += call;

@@ -76,13 +76,17 @@ GeneratedShader linear_output_shader(const Graph& graph) {
   return shader;
 }
 
+int non_finite_channels(const Image& image) {
+  int bad = 0;
+  for (float c : image.rgba) bad += std::isfinite(c) ? 0 : 1;
+  return bad;
+}
+
 TEST(RandomGraphs, TinyRendersHaveOnlyFinitePixels) {
   for (std::uint64_t seed = 1; seed <= kRenderedGraphs; ++seed) {
     const Graph graph = random_valid_graph(builtin_library(), seed);
-    const Image image = render_shader(linear_output_shader(graph), 16, 9, 1);
-    int bad = 0;
-    for (float c : image.rgba) bad += std::isfinite(c) ? 0 : 1;
-    EXPECT_EQ(bad, 0) << "non-finite channels in the render of " << describe(seed, graph);
+    EXPECT_EQ(non_finite_channels(render_shader(linear_output_shader(graph), 16, 9, 1)), 0)
+        << "non-finite channels in the render of " << describe(seed, graph);
   }
 }
 
@@ -102,10 +106,23 @@ TEST(RandomGraphFindings, DrivenParamBelowItsRangeIsClampedAndRendersFinite) {
   })", "driven.json", builtin_library());
   const GeneratedShader shader = linear_output_shader(graph);
   EXPECT_NE(shader.source.find("clamp(n_low(), 1.0, 512.0)"), std::string::npos) << shader.source;
-  const Image image = render_shader(shader, 16, 9, 1);
-  int bad = 0;
-  for (float c : image.rgba) bad += std::isfinite(c) ? 0 : 1;
-  EXPECT_EQ(bad, 0);
+  EXPECT_EQ(non_finite_channels(render_shader(shader, 16, 9, 1)), 0);
+}
+
+// Found by the property (seeds 38 and 48, minimised): the camera inside a wide cylinder, on its
+// plane of symmetry y = 0, so every ray hits at t = 0 where the field's gradient is zero, and
+// normalize(0) made every pixel NaN. Both normal estimates now fall back to a unit vector.
+TEST(RandomGraphFindings, ZeroGradientAtTheHitGivesAFiniteNormal) {
+  for (const char* normals : {"tetrahedral", "central"}) {
+    const Graph graph = parse_graph(std::string(R"({
+      "format": "fxplorer-graph", "version": 1, "output": "render",
+      "nodes": [{"id": "tube", "type": "cylinder", "params": {"radius": 60.9}},
+                {"id": "render", "type": "render", "params": {"debug": "normals", "normals": ")") +
+                                        normals + R"("}}],
+      "links": [{"from": "tube.out", "to": "render.scene"}]
+    })", "inside.json", builtin_library());
+    EXPECT_EQ(non_finite_channels(render_shader(linear_output_shader(graph), 16, 9, 1)), 0) << normals;
+  }
 }
 
 }  // namespace

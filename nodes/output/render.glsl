@@ -91,16 +91,23 @@ float fx_march(vec3 ro, vec3 rd, float pixel_angle, out float steps, out bool hi
   return (!hit && t >= range.y) ? max(t, $max_distance) : t;
 }
 
+// A gradient that vanishes (a ray starting inside a solid, on its plane of symmetry) has no
+// direction: up then, rather than normalize(0)'s NaN (found by tests/test_random_graphs.cpp).
+vec3 fx_unit_gradient(vec3 g) {
+  float len2 = dot(g, g);
+  return len2 > 1e-30 ? g * inversesqrt(len2) : vec3(0.0, 1.0, 0.0);
+}
+
 // Surface normal. Tetrahedral: four field evaluations; central differences: six.
 vec3 fx_normal(vec3 p, float h) {
   if ($normals == 1) {
     const vec2 e = vec2(1.0, 0.0);
-    return normalize(vec3(fx_scene(p + e.xyy * h).d - fx_scene(p - e.xyy * h).d,
+    return fx_unit_gradient(vec3(fx_scene(p + e.xyy * h).d - fx_scene(p - e.xyy * h).d,
                           fx_scene(p + e.yxy * h).d - fx_scene(p - e.yxy * h).d,
                           fx_scene(p + e.yyx * h).d - fx_scene(p - e.yyx * h).d));
   }
   const vec2 k = vec2(1.0, -1.0);
-  return normalize(k.xyy * fx_scene(p + k.xyy * h).d + k.yyx * fx_scene(p + k.yyx * h).d +
+  return fx_unit_gradient(k.xyy * fx_scene(p + k.xyy * h).d + k.yyx * fx_scene(p + k.yyx * h).d +
                    k.yxy * fx_scene(p + k.yxy * h).d + k.xxx * fx_scene(p + k.xxx * h).d);
 }
 

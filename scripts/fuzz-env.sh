@@ -3,6 +3,7 @@
 FUZZ_BUILD=build/fuzz
 FUZZ_BIN=$FUZZ_BUILD/tests/fuzz
 FUZZ_HARNESSES=(graph node_file paste image)
+export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 
 # The committed seeds, then the project's own files of that kind (read only: libFuzzer writes
 # new inputs to the first corpus folder only).

@@ -163,6 +163,10 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
     auto colon = what.find("syntax error");
     fail(line_of_offset(text, json_begin + at),
          "invalid metadata JSON: " + (colon == std::string::npos ? what : what.substr(colon)));
+  } catch (const json::out_of_range& e) {  // a number beyond double's range, e.g. 1e400 (found by fuzz_node_file)
+    std::string what = e.what();
+    auto message = what.find("] ");
+    fail(line_of_offset(text, open), "invalid metadata JSON: " + (message == std::string::npos ? what : what.substr(message + 2)));
   }
   int meta_line = line_of_offset(text, open);
   if (!meta.is_object()) fail(meta_line, "metadata must be a JSON object");

@@ -128,7 +128,14 @@ void check_image_bytes(std::string_view bytes) {
   } catch (const std::runtime_error&) {
     return;
   }
-  if (graph) check_graph_text(*graph);
+  // The loader on what came out; what it accepts is fuzz_graph's business (glslang would cost
+  // this harness most of its speed).
+  if (graph) {
+    try {
+      (void)parse_graph(*graph, path.string(), library());
+    } catch (const InputError&) {
+    }
+  }
 }
 
 void check_by_harness(std::string_view harness, std::string_view input) {

@@ -47,7 +47,8 @@ void check_node_file_text(std::string_view text);
 void check_paste_text(std::string_view text);
 
 // Arbitrary bytes as an image file that `render`/`extract` would read a graph from: reading the
-// embedded graph fails with std::runtime_error only; an embedded graph gets check_graph_text.
+// embedded graph fails with std::runtime_error only; the loader refuses an embedded graph with
+// InputError only.
 void check_image_bytes(std::string_view bytes);
 
 // The harness names (the folders under tests/fuzz/corpus and tests/fuzz/regressions).

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "fuzz_checks.h"
+#include "fx/image_io.h"
 #include "test_support.h"
 
 namespace fx::test {
@@ -43,6 +44,20 @@ TEST(FuzzRegressions, EverySeedPassesItsHarnessChecks) {
     for (const auto& entry :
          std::filesystem::directory_iterator(std::filesystem::path(FX_SOURCE_DIR) / "tests/fuzz/corpus" / harness))
       EXPECT_NO_THROW(fuzz::check_by_harness(harness, read_file_bytes(entry.path()))) << entry.path();
+}
+
+// fuzz_image: an EXR header attribute claiming 1.2 GB in a 433-byte file made OpenEXR allocate
+// 1.2 GB before finding the file short. The claim is refused before OpenEXR reads the header.
+TEST(FuzzRegressions, ExrAttributeClaimingMoreThanTheFileIsRefusedFirst) {
+  const std::filesystem::path file = kRegressions / "image/exr-attribute-claims-more-than-the-file.exr";
+  try {
+    (void)read_embedded_graph(file);
+    ADD_FAILURE() << "read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("claims 1212747008 bytes; the file has 120 left"), std::string::npos) << e.what();
+  }
+  // Real EXR renders still give their graph.
+  EXPECT_TRUE(read_embedded_graph(std::filesystem::path(FX_SOURCE_DIR) / "tests/fuzz/corpus/image/julia.exr"));
 }
 
 }  // namespace

@@ -43,6 +43,67 @@ std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
                 std::to_string(counter++));
 }
 
+enum class CarrierKind { None, Png, Exr };
+
+// What the first bytes say the file is, among the formats that carry a graph.
+CarrierKind carrier_kind(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char magic[8] = {0};
+  if (!in.read(reinterpret_cast<char*>(magic), sizeof magic)) return CarrierKind::None;
+  const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  const unsigned char exr[4] = {0x76, 0x2f, 0x31, 0x01};
+  if (std::equal(png, png + 8, magic)) return CarrierKind::Png;
+  if (std::equal(exr, exr + 4, magic)) return CarrierKind::Exr;
+  return CarrierKind::None;
+}
+
+// OpenEXR allocates an attribute's claimed size before it reads the value, so a few hundred
+// bytes claiming a 1.2 GB attribute cost 1.2 GB (found by fuzz_image). A graph carrier comes from
+// anyone: every attribute of its headers must fit in the file before OpenEXR sees it.
+void check_exr_attribute_sizes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::uintmax_t file_size = std::filesystem::file_size(path);
+  auto refuse = [&](const std::string& why) {
+    throw std::runtime_error(path.string() + ": cannot read image: OpenEXR header " + why);
+  };
+  auto printable = [](std::string text) {  // the message stays one line
+    for (char& c : text) c = std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+    return text;
+  };
+  // A name or a type: at most 255 characters and a NUL (OpenEXR's own limit with long names).
+  auto read_word = [&](std::string& word) {
+    word.clear();
+    for (char c; in.get(c);) {
+      if (c == '\0') return;
+      if (word.size() == 255) refuse("has a name longer than 255 characters");
+      word += c;
+    }
+    refuse("is truncated");
+  };
+  char preamble[8];
+  if (!in.read(preamble, sizeof preamble)) refuse("is truncated");
+  const bool multipart = (static_cast<unsigned char>(preamble[5]) & 0x10) != 0;  // version flag bit 12
+  std::string name, type;
+  while (true) {
+    read_word(name);
+    if (name.empty()) return;  // the end of the header list (multi-part) or an empty header
+    while (!name.empty()) {
+      read_word(type);
+      unsigned char size_bytes[4];
+      if (!in.read(reinterpret_cast<char*>(size_bytes), 4)) refuse("is truncated");
+      const std::uint32_t size = size_bytes[0] | size_bytes[1] << 8 | size_bytes[2] << 16 |
+                                 static_cast<std::uint32_t>(size_bytes[3]) << 24;
+      const std::uintmax_t left = file_size - static_cast<std::uintmax_t>(in.tellg());
+      if (size > left)
+        refuse("attribute '" + printable(name) + "' claims " + std::to_string(size) + " bytes; the file has " +
+               std::to_string(left) + " left");
+      in.seekg(size, std::ios::cur);
+      read_word(name);
+    }
+    if (!multipart) return;
+  }
+}
+
 }  // namespace
 
 std::optional<ImageFormat> image_format_from_name(std::string_view name) {
@@ -138,6 +199,7 @@ Image read_image(const std::filesystem::path& path) {
 }
 
 std::optional<std::string> read_embedded_graph(const std::filesystem::path& path) {
+  if (carrier_kind(path) == CarrierKind::Exr) check_exr_attribute_sizes(path);
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw std::runtime_error(path.string() + ": cannot read image: " + OIIO::geterror());
   const OIIO::ParamValue* graph = in->spec().find_attribute(kGraphAttribute, OIIO::TypeDesc::STRING);
@@ -147,13 +209,6 @@ std::optional<std::string> read_embedded_graph(const std::filesystem::path& path
   return result;
 }
 
-bool looks_like_image_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char magic[8] = {0};
-  if (!in.read(reinterpret_cast<char*>(magic), sizeof magic)) return false;
-  const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  const unsigned char exr[4] = {0x76, 0x2f, 0x31, 0x01};
-  return std::equal(png, png + 8, magic) || std::equal(exr, exr + 4, magic);
-}
+bool looks_like_image_file(const std::filesystem::path& path) { return carrier_kind(path) != CarrierKind::None; }
 
 }  // namespace fx

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <functional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +20,7 @@
 #include "fx/gl_context.h"
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
+#include "fx/render_checkpoint.h"
 #include "fx/renderer.h"
 
 #ifndef FX_VERSION
@@ -45,6 +48,12 @@ struct RenderOptions {
   bool uniforms = false;  // keep params as uniforms instead of baking them
   int bench = 0;
   bool list_gpus = false;
+  double draw_budget = kDefaultDrawBudget;
+  bool draw_stats = false;
+  std::string checkpoint;
+  double checkpoint_every = 60.0;
+  std::string resume;
+  int stop_after_tiles = 0;  // test flag: write the checkpoint and stop, as a crash would
 };
 
 std::pair<int, int> parse_size(const std::string& text) {
@@ -132,13 +141,29 @@ int list_devices() {
   return kExitOk;
 }
 
+std::string draw_stats_line(const DrawStats& stats, double budget) {
+  std::string sides;
+  for (int side : stats.sides) sides += (sides.empty() ? "" : ", ") + std::to_string(side);
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "draws: %lld, slowest %.1f ms (piece side %d), slowest at the final side %.1f ms, budget %.0f ms; "
+                "piece sides used: %s; recoveries: %d",
+                stats.draws, stats.slowest_draw_seconds * 1e3, stats.slowest_draw_side,
+                stats.slowest_at_final_side_seconds * 1e3, budget * 1e3, sides.c_str(), stats.recoveries);
+  return line;
+}
+
 void run_bench(Renderer& renderer, const RenderSettings& settings, int frames) {
   renderer.render(settings);  // warm-up: first-use costs (shader JIT, allocation) are not the frame time
   std::vector<double> ms;
+  DrawStats stats;
   for (int i = 0; i < frames; ++i) {
     const auto start = std::chrono::steady_clock::now();
-    renderer.render(settings);  // ends in a read-back, so the GPU work is done when it returns
+    RenderJob job(renderer, settings);
+    while (!job.step(1e9)) {
+    }  // ends in a read-back, so the GPU work is done when it returns
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    stats = job.stats();
   }
   std::vector<double> sorted = ms;
   std::sort(sorted.begin(), sorted.end());
@@ -146,7 +171,53 @@ void run_bench(Renderer& renderer, const RenderSettings& settings, int frames) {
   const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
   std::printf("bench: %dx%d, %d sample(s), tile %d, %d frame(s): median %.1f ms, min %.1f ms per frame\n",
               settings.width, settings.height, settings.samples, settings.tile_size, frames, median, sorted.front());
+  std::printf("%s\n", draw_stats_line(stats, settings.draw_budget).c_str());
   std::printf("GL_RENDERER: %s\n", renderer.gl_renderer().c_str());
+}
+
+std::optional<RenderCheckpoint> read_checkpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) bad_input(path, "cannot open the checkpoint");
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  try {
+    return decode_checkpoint(bytes.str());
+  } catch (const std::invalid_argument& e) {
+    bad_input(path, e.what());
+  }
+  return std::nullopt;
+}
+
+// FX_INJECT_DRAW_FAILURE=N makes the Nth draw (from 1) fail as a lost context would, so the
+// recovery path can be exercised from outside.
+std::function<bool(long long)> injected_failure() {
+  const char* text = std::getenv("FX_INJECT_DRAW_FAILURE");
+  if (text == nullptr || *text == '\0') return {};
+  char* end = nullptr;
+  const long long n = std::strtoll(text, &end, 10);
+  if (*end != '\0' || n < 1) bad_input("", std::string("FX_INJECT_DRAW_FAILURE=") + text + ": expected a draw number from 1");
+  return [n](long long draw) { return draw == n - 1; };
+}
+
+// Steps the job, writing the checkpoint every so often; false when --stop-after-tiles stopped it.
+bool run_job(RenderJob& job, const RenderOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  auto last_write = Clock::now();
+  const auto write = [&] {
+    write_file_atomically(o.checkpoint, encode_checkpoint(job.checkpoint()));
+    last_write = Clock::now();
+  };
+  // With --stop-after-tiles a step is one draw, so the render stops right after the tile.
+  const double step_seconds = o.stop_after_tiles > 0 ? 0.0 : 0.25;
+  while (!job.step(step_seconds)) {
+    if (o.stop_after_tiles > 0 && job.progress().tile >= o.stop_after_tiles) {
+      if (!o.checkpoint.empty()) write();
+      return false;
+    }
+    if (!o.checkpoint.empty() && std::chrono::duration<double>(Clock::now() - last_write).count() >= o.checkpoint_every)
+      write();
+  }
+  return true;
 }
 
 int render_command(const GlobalOptions& global, const RenderOptions& o) {
@@ -159,6 +230,13 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   if (o.tile < 1) bad_input("", "--tile " + std::to_string(o.tile) + ": expected a tile side of at least 1 pixel");
   if (o.bench < 0) bad_input("", "--bench " + std::to_string(o.bench) + ": expected a number of frames");
   if (!std::isfinite(o.time)) bad_input("", "--time: expected a finite number of seconds");
+  if (!(o.draw_budget >= 0.0) || !std::isfinite(o.draw_budget))
+    bad_input("", "--draw-budget: expected seconds per draw (0 = untimed)");
+  if (!(o.checkpoint_every > 0.0)) bad_input("", "--checkpoint-every: expected a positive number of seconds");
+  if (o.stop_after_tiles < 0) bad_input("", "--stop-after-tiles: expected a number of tiles");
+  if (!o.checkpoint.empty()) check_output_writable(o.checkpoint);
+  const std::optional<RenderCheckpoint> resumed = o.resume.empty() ? std::nullopt : read_checkpoint(o.resume);
+  const std::function<bool(long long)> fail_draw = injected_failure();
   const auto [width, height] = parse_size(o.size);
   std::optional<ImageFormat> format;
   if (!o.output.empty()) {
@@ -175,8 +253,13 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   // and unroll the fractal loops (0.6 -> 0.4 of a hand-written shader's time; PERFORMANCE.md).
   const GeneratedShader shader = generate_shader(graph, library, {Target::Glsl, !o.uniforms});
 
-  HeadlessGlContext context;
+  auto context = std::make_unique<HeadlessGlContext>();
   Renderer renderer;
+  // A lost context is replaced by a fresh one; the renderer rebuilds its state in it.
+  renderer.set_context_reset([&context] {
+    context.reset();
+    context = std::make_unique<HeadlessGlContext>();
+  });
   try {
     renderer.set_shader(shader);
   } catch (InputError& e) {
@@ -193,6 +276,8 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   settings.samples = o.samples;
   settings.tile_size = o.tile;
   settings.time = o.time;
+  settings.draw_budget = o.draw_budget;
+  settings.fail_draw = fail_draw;
   if (o.bench > 0) {
     run_bench(renderer, settings, o.bench);
     if (o.output.empty()) return kExitOk;
@@ -203,13 +288,32 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
       bar.update(p.passes_done, p.passes_total,
                  "tile " + std::to_string(std::min(p.tile + 1, p.tiles)) + "/" + std::to_string(p.tiles), p.seconds);
     };
-  const Image image = renderer.render(settings);
+  RenderJob job(renderer, settings);
+  if (resumed) {
+    try {
+      job.resume(*resumed);
+    } catch (const std::invalid_argument& e) {
+      bad_input(o.resume, std::string(e.what()) + "; render it with the graph and options it was made with");
+    }
+  }
+  const bool finished = run_job(job, o);
   bar.finish();
+  if (o.draw_stats) std::cerr << "fxplorer render: " << draw_stats_line(job.stats(), settings.draw_budget) << '\n';
+  if (!finished) {
+    std::cerr << "fxplorer render: stopped after " << job.progress().tile << " tile(s) (--stop-after-tiles)"
+              << (o.checkpoint.empty() ? "" : "; checkpoint " + o.checkpoint) << '\n';
+    return kExitFailure;
+  }
+  const Image image = job.take_image();
 
   ImageMetadata metadata;
   metadata.graph_json = serialize_graph(graph);
   metadata.generator = std::string("fxplorer ") + FX_VERSION + " (" + kGeneratorVersion + ")";
   write_image(image, o.output, *format, metadata);
+  if (!o.checkpoint.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(o.checkpoint, ec);  // the picture is whole: nothing left to resume
+  }
   if (!o.quiet && !format_carries_graph(*format)) {
     std::cerr << o.output << ": note: " << image_format_name(*format) << " files do not carry the graph (png and exr do)\n";
   }
@@ -233,6 +337,18 @@ void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& ru
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar or notes");
   cmd->add_flag("--uniforms", options->uniforms, "Keep params as uniforms (as the viewer does) instead of baking them");
   cmd->add_option("--bench", options->bench, "Render N frames after a warm-up; print median and min ms per frame")
+      ->type_name("N");
+  cmd->add_option("--draw-budget", options->draw_budget,
+                  "Seconds one GPU draw may take; slower draws halve the piece side (0 = untimed)")
+      ->capture_default_str();
+  cmd->add_flag("--draw-stats", options->draw_stats, "Print the slowest draw and the piece sides used");
+  cmd->add_option("--checkpoint", options->checkpoint, "Save the finished tiles to FILE now and then (removed when done)")
+      ->type_name("FILE");
+  cmd->add_option("--checkpoint-every", options->checkpoint_every, "Seconds between checkpoint writes")
+      ->capture_default_str();
+  cmd->add_option("--resume", options->resume, "Continue the render a checkpoint FILE holds")->type_name("FILE");
+  cmd->add_option("--stop-after-tiles", options->stop_after_tiles,
+                  "Testing: stop after N tiles, as a crash would, leaving the checkpoint")
       ->type_name("N");
   cmd->add_flag("--gpu", options->list_gpus, "List the headless GL devices and the one render would use");
   cmd->callback([&run, &global, options] {

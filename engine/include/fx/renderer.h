@@ -14,6 +14,7 @@
 #include "fx/codegen.h"
 #include "fx/diagnostics.h"
 #include "fx/image.h"
+#include "fx/render_checkpoint.h"
 
 namespace fx {
 
@@ -30,6 +31,8 @@ class ShaderBuildError : public InputError {
 };
 
 // Where a long render is, for progress bars. One unit of work = one sample pass over one tile.
+inline constexpr double kDefaultDrawBudget = 0.5;  // seconds
+
 struct RenderProgress {
   int tile = 0;          // tiles finished
   int tiles = 0;
@@ -38,17 +41,38 @@ struct RenderProgress {
   double seconds = 0.0;  // since render() started
 };
 
+// What the draw scheduler did, for --bench and the tests: each draw (one sample pass over one
+// piece of a tile) is timed when a draw budget is set, and the piece side halves after a draw
+// that ran over it.
+struct DrawStats {
+  long long draws = 0;
+  double slowest_draw_seconds = 0.0;
+  int slowest_draw_side = 0;           // the piece side of that draw
+  std::vector<int> sides;              // every piece side used, in the order first used
+  // The slowest draw at the final (smallest) side: what the budget holds to once it has adapted.
+  double slowest_at_final_side_seconds = 0.0;
+  int recoveries = 0;                  // failed draws recovered from (context and state rebuilt)
+};
+
 struct RenderSettings {
   int width = 640;
   int height = 360;
   int samples = 1;     // jittered passes averaged per pixel; 1 = the raw, unjittered image
   int tile_size = 0;   // side of the square tiles drawn; 0 = kDefaultTileSize
   double time = 0.0;   // seconds, for animated params (fx_time)
+  // Each draw waits for the GPU (glFinish) and is timed; one over this many seconds halves the
+  // side of the pieces drawn after it, so no draw trips a driver watchdog (Windows: ~2 s).
+  // 0 = no timing, the driver may queue draws.
+  double draw_budget = kDefaultDrawBudget;
   // Called after every pass; keep it cheap (throttle printing on the caller's side).
   std::function<void(const RenderProgress&)> progress;
+  // Test hook: return true to make draw number `draw` (0-based, in this render) fail as a lost
+  // context would; the render recovers and redraws the tile it was in.
+  std::function<bool(long long draw)> fail_draw;
 };
 
 inline constexpr int kDefaultTileSize = 256;
+inline constexpr int kMinDrawSide = 8;  // pieces never shrink below this many pixels a side
 // The largest picture render() accepts: 2^28 pixels (16384 x 16384), 4 GiB of float RGBA in
 // memory. Tiles let it exceed the GPU's texture limit; host memory is what bounds it.
 inline constexpr long long kMaxImagePixels = 1ll << 28;
@@ -57,6 +81,8 @@ inline constexpr long long kMaxImagePixels = 1ll << 28;
 // pixel centre, so one sample is the plain image; later ones follow the R2 low-discrepancy
 // sequence, so any prefix covers the pixel evenly and renders are reproducible.
 std::array<double, 2> sample_jitter(int index);
+
+class RenderJob;
 
 class Renderer {
  public:
@@ -73,22 +99,72 @@ class Renderer {
   // throws std::invalid_argument when the number of components is wrong for its type.
   bool set_param(std::string_view uniform, const std::vector<double>& value);
 
-  // A complete picture: tiles x samples passes. Throws GlError on driver failures.
+  // A complete picture: a RenderJob stepped to the end. Throws GlError on driver failures that
+  // recovery could not get past.
   Image render(const RenderSettings& settings);
 
   // The progressive path (the viewer): accumulate into a width x height target one pass at a
   // time and show the running mean after each. begin_accumulation() is cheap when the size is
   // unchanged (it only clears), so call it whenever the camera or a parameter moves.
   void begin_accumulation(int width, int height, double time = 0.0);
-  void add_sample();  // one pass over the whole target, drawn tile by tile
-  int accumulated_samples() const;
+  void add_sample();  // finishes the pass in progress (a whole pass if none is), untimed
+  // Draws pieces of passes until about `budget_seconds` are spent or `max_samples` passes are
+  // complete; each draw is timed and its piece sized to take at most `draw_budget` seconds. A
+  // pass may end in a later call: the target's alpha counts samples per pixel, so a resolve in
+  // between is still each pixel's own mean. Returns the seconds spent.
+  double advance_accumulation(double budget_seconds, double draw_budget, int max_samples);
+  int accumulated_samples() const;      // complete passes
+  double pass_fraction() const;         // of the pass in progress, 0 when none is
+  const DrawStats& accumulation_stats() const;
   // Draws the display image into the currently bound draw framebuffer, scaled to the current
   // viewport (so a smaller target can be shown full size while the camera moves).
   void resolve_to_bound_framebuffer();
 
+  // After a failed draw (a GL error, a lost context) the renderer rebuilds its GL objects
+  // (program recompiled from the GeneratedShader, params, targets) and redraws from the last
+  // finished tile. With a reset function set, it first calls it to make a fresh context current
+  // (objects of the old one are abandoned, not deleted); without, it rebuilds in the current one.
+  void set_context_reset(std::function<void()> reset);
+
   // Programs compiled so far (the cache is keyed by GeneratedShader::hash).
   size_t cached_programs() const;
   std::string gl_renderer() const;  // GL_RENDERER
+
+ private:
+  friend class RenderJob;
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// A render that can be advanced a little at a time (the viewer's F12 between UI frames), cancelled,
+// checkpointed and resumed. It keeps the shader and param values the renderer had when it was
+// made, so edits between steps do not reach the picture, and leaves the renderer's progressive
+// target and current params as they were after each step.
+class RenderJob {
+ public:
+  // Throws std::invalid_argument for bad settings, std::logic_error without a shader.
+  RenderJob(Renderer& renderer, RenderSettings settings);
+  ~RenderJob();
+  RenderJob(const RenderJob&) = delete;
+  RenderJob& operator=(const RenderJob&) = delete;
+
+  // Draws until about `budget_seconds` are spent (at least one draw); returns done().
+  // Throws GlError when a tile keeps failing after recovery.
+  bool step(double budget_seconds);
+  bool done() const;
+  void cancel();
+  bool cancelled() const;
+  RenderProgress progress() const;
+  const DrawStats& stats() const;
+  const Image& image() const;  // finished tiles; the rest black until drawn
+  Image take_image();
+
+  // Everything that decides the pixels (shader source, param values, size, samples, time).
+  std::uint64_t key() const;
+  RenderCheckpoint checkpoint() const;
+  // Continues from `checkpoint`: its finished tiles are kept, its pending ones drawn. Throws
+  // std::invalid_argument when it came from another shader or other settings.
+  void resume(const RenderCheckpoint& checkpoint);
 
  private:
   struct State;

@@ -175,4 +175,9 @@ Program& ProgramCache::get(const GeneratedShader& shader) {
   return ref;
 }
 
+void ProgramCache::abandon_all() {
+  for (auto& entry : programs_) entry.second->abandon();
+  programs_.clear();
+}
+
 }  // namespace fx::gl

@@ -42,6 +42,8 @@ class Program {
   Program& operator=(const Program&) = delete;
 
   GLuint id() const { return id_; }
+  // Forgets the program without deleting it: its context is gone (see Renderer::set_context_reset).
+  void abandon() { id_ = 0; }
   const std::string& source() const { return source_; }
   // The active uniform called `name`, nullptr when absent or optimised away.
   const UniformInfo* find_uniform(std::string_view name) const;
@@ -64,6 +66,8 @@ class ProgramCache {
  public:
   Program& get(const GeneratedShader& shader);
   size_t size() const { return programs_.size(); }
+  void clear() { programs_.clear(); }
+  void abandon_all();  // after a lost context: forget every program without deleting it
 
  private:
   std::unordered_map<std::uint64_t, std::unique_ptr<Program>> programs_;

@@ -12,6 +12,10 @@ RenderTarget::~RenderTarget() { release(); }
 void RenderTarget::release() {
   if (framebuffer_ != 0) glDeleteFramebuffers(1, &framebuffer_);
   if (texture_ != 0) glDeleteTextures(1, &texture_);
+  abandon();
+}
+
+void RenderTarget::abandon() {
   framebuffer_ = texture_ = 0;
   width_ = height_ = 0;
   format_ = 0;

@@ -15,6 +15,8 @@ class RenderTarget {
   // (Re)allocates only when the size or format changes. Throws GlError if incomplete.
   void ensure(int width, int height, GLenum internal_format);
   void release();
+  // Forgets the texture and framebuffer without deleting them: their context is gone.
+  void abandon();
 
   GLuint framebuffer() const { return framebuffer_; }
   GLuint texture() const { return texture_; }

@@ -1,0 +1,250 @@
+// Tiled renders a budget at a time: each tile accumulates its samples in its own float target,
+// drawn in pieces that the draw budget sizes, then is resolved and read back into the image.
+// A failed draw rebuilds the renderer and redraws the tile it was in; finished tiles are kept.
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <deque>
+#include <stdexcept>
+
+#include "fx/gl_context.h"
+#include "fx/renderer.h"
+#include "gl/gl_state_guard.h"
+#include "gl/renderer_state.h"
+
+namespace fx {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A tile that fails this many times in a row is not a passing driver hiccup.
+constexpr int kMaxTileFailures = 3;
+
+std::uint64_t fnv1a(std::uint64_t h, const void* data, size_t size) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  return h;
+}
+
+}  // namespace
+
+struct RenderJob::State {
+  Renderer::State& renderer;
+  RenderSettings settings;
+  GeneratedShader shader;
+  ParamValues values;
+  gl::DrawSizer sizer;
+  int tile_size = 0;
+  int target_w = 0, target_h = 0;
+  Image image;
+  std::deque<gl::Tile> tiles;  // still to draw; the front one is in progress
+  RenderProgress progress;
+  Clock::time_point started = Clock::now();
+  long long draws = 0;  // numbers the draws for the failure hook
+  bool cancelled = false;
+
+  // The tile in progress.
+  bool tile_started = false;
+  int sample = 0;
+  gl::PassPieces pieces;
+  int failures_in_tile = 0;
+
+  State(Renderer::State& r, RenderSettings s, int tile)
+      : renderer(r), settings(std::move(s)), shader(r.shader), values(r.values),
+        sizer(settings.draw_budget, tile, false), tile_size(tile) {}
+
+  gl::Program& program() { return renderer.cache.get(shader); }
+
+  gl::Program& prepare() {
+    gl::Program& p = program();
+    renderer.write_params(p, values);
+    renderer.tile_accum.ensure(target_w, target_h, GL_RGBA32F);
+    renderer.tile_resolve.ensure(target_w, target_h, GL_RGBA32F);
+    renderer.begin_draws(p, settings.width, settings.height, settings.time);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    return p;
+  }
+
+  gl::Program& recover() {
+    if (++failures_in_tile >= kMaxTileFailures) {
+      const gl::Tile& t = tiles.front();
+      throw GlError("the tile at " + std::to_string(t.x) + "," + std::to_string(t.y) + " failed " +
+                    std::to_string(failures_in_tile) + " times in a row, each after rebuilding the GL state");
+    }
+    sizer.count_recovery();
+    renderer.rebuild();
+    progress.passes_done -= sample;  // the tile's samples went with its target
+    tile_started = false;
+    return prepare();
+  }
+
+  void finish_tile(const gl::Program& p, const gl::Tile& tile, std::vector<float>& pixels) {
+    const gl::Tile local{0, 0, tile.width, tile.height};
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, renderer.tile_resolve.framebuffer());
+    renderer.begin_resolving(renderer.tile_accum);
+    renderer.draw(p, local, tile.x, tile.y, settings.samples, 1);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer.tile_resolve.framebuffer());
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    pixels.resize(static_cast<size_t>(tile.width) * static_cast<size_t>(tile.height) * 4);
+    glReadPixels(0, 0, tile.width, tile.height, GL_RGBA, GL_FLOAT, pixels.data());
+    // GL rows run bottom-up, the image's top-down.
+    for (int row = 0; row < tile.height; ++row) {
+      const int image_y = settings.height - 1 - (tile.y + row);
+      const float* src = pixels.data() + static_cast<size_t>(row) * static_cast<size_t>(tile.width) * 4;
+      std::copy(src, src + static_cast<size_t>(tile.width) * 4, image.pixel(tile.x, image_y));
+    }
+  }
+
+  void report_pass() {
+    ++progress.passes_done;
+    if (!settings.progress) return;
+    // Waiting for the pass keeps the progress (and its ETA) honest; without a callback the
+    // driver is free to queue passes.
+    glFinish();
+    progress.seconds = seconds_between(started, Clock::now());
+    settings.progress(progress);
+  }
+};
+
+RenderJob::RenderJob(Renderer& renderer, RenderSettings settings) {
+  Renderer::State& r = *renderer.state_;
+  r.require_program();
+  if (settings.width < 1 || settings.height < 1) throw std::invalid_argument("render size must be at least 1x1");
+  if (settings.samples < 1) throw std::invalid_argument("render needs at least one sample");
+  if (static_cast<long long>(settings.width) * settings.height > kMaxImagePixels) {
+    throw std::invalid_argument("render size exceeds the largest image (" + std::to_string(kMaxImagePixels) +
+                                " pixels)");
+  }
+  if (!(settings.draw_budget >= 0.0)) throw std::invalid_argument("the draw budget must be 0 (untimed) or more seconds");
+  const int tile = std::min(settings.tile_size > 0 ? settings.tile_size : kDefaultTileSize, r.max_tile);
+  state_ = std::make_unique<State>(r, std::move(settings), tile);
+  State& s = *state_;
+  s.target_w = std::min(tile, s.settings.width);
+  s.target_h = std::min(tile, s.settings.height);
+  s.image = Image(s.settings.width, s.settings.height);
+  const std::vector<gl::Tile> tiles = gl::make_tiles({0, 0, s.settings.width, s.settings.height}, tile);
+  s.tiles.assign(tiles.begin(), tiles.end());
+  s.progress.tiles = static_cast<int>(tiles.size());
+  s.progress.passes_total = static_cast<long long>(tiles.size()) * s.settings.samples;
+}
+
+RenderJob::~RenderJob() = default;
+
+bool RenderJob::step(double budget_seconds) {
+  State& s = *state_;
+  if (s.cancelled || s.tiles.empty()) return true;
+  const auto started = Clock::now();
+  const bool timed = s.settings.draw_budget > 0.0;
+  gl::GlStateGuard guard;
+  drain_gl_errors();
+  gl::Program* p = &s.prepare();
+  std::vector<float> pixels;
+  for (long long drawn = 0; !s.tiles.empty(); ++drawn) {
+    const gl::Tile tile = s.tiles.front();
+    // The tile's own targets start at (0, 0): gl_FragCoord is tile-local and fx_offset carries
+    // the tile origin, so every pixel computes exactly what one big draw would.
+    const gl::Tile local{0, 0, tile.width, tile.height};
+    if (!s.tile_started) {
+      const float zero[4] = {0, 0, 0, 0};
+      glClearNamedFramebufferfv(s.renderer.tile_accum.framebuffer(), GL_COLOR, 0, zero);
+      s.sample = 0;
+      s.pieces.start(local, s.sizer.side());
+      s.tile_started = true;
+    }
+    const gl::Tile piece = s.pieces.front();
+    if (drawn > 0 && seconds_between(started, Clock::now()) + s.sizer.predict(piece) > budget_seconds) break;
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.renderer.tile_accum.framebuffer());
+    s.renderer.begin_accumulating();
+    const auto jitter = sample_jitter(s.sample);
+    const auto t0 = Clock::now();
+    s.renderer.draw(*p, piece, tile.x + jitter[0], tile.y + jitter[1], s.sample, 0);
+    const bool injected = s.settings.fail_draw && s.settings.fail_draw(s.draws);
+    ++s.draws;
+    if (timed || injected) {
+      if (draws_failed(injected)) {
+        p = &s.recover();
+        continue;
+      }
+      if (timed && s.sizer.record(piece, seconds_between(t0, Clock::now()))) s.pieces.resplit(s.sizer.side());
+    }
+    s.pieces.pop_front();
+    if (!s.pieces.empty()) continue;
+    ++s.sample;
+    s.report_pass();
+    if (s.sample < s.settings.samples) {
+      s.pieces.start(local, s.sizer.side());
+      continue;
+    }
+    s.finish_tile(*p, tile, pixels);
+    if (glGetError() != GL_NO_ERROR || glGetGraphicsResetStatus() != GL_NO_ERROR) {
+      p = &s.recover();
+      continue;
+    }
+    s.tiles.pop_front();
+    s.tile_started = false;
+    s.failures_in_tile = 0;
+    ++s.progress.tile;
+  }
+  // The progressive path draws with the renderer's own values; this job's are only its own.
+  if (s.renderer.program == p) s.renderer.write_params(*p, s.renderer.values);
+  return s.tiles.empty();
+}
+
+bool RenderJob::done() const { return state_->tiles.empty(); }
+void RenderJob::cancel() { state_->cancelled = true; }
+bool RenderJob::cancelled() const { return state_->cancelled; }
+
+RenderProgress RenderJob::progress() const {
+  RenderProgress p = state_->progress;
+  p.seconds = seconds_between(state_->started, Clock::now());
+  return p;
+}
+
+const DrawStats& RenderJob::stats() const { return state_->sizer.stats(); }
+const Image& RenderJob::image() const { return state_->image; }
+Image RenderJob::take_image() { return std::move(state_->image); }
+
+std::uint64_t RenderJob::key() const {
+  const State& s = *state_;
+  std::uint64_t h = 1469598103934665603ull;
+  h = fnv1a(h, s.shader.source.data(), s.shader.source.size());
+  for (const auto& [uniform, value] : s.values) {
+    h = fnv1a(h, uniform.data(), uniform.size() + 1);
+    h = fnv1a(h, value.data(), value.size() * sizeof(double));
+  }
+  const int numbers[3] = {s.settings.width, s.settings.height, s.settings.samples};
+  h = fnv1a(h, numbers, sizeof numbers);
+  return fnv1a(h, &s.settings.time, sizeof s.settings.time);
+}
+
+RenderCheckpoint RenderJob::checkpoint() const {
+  const State& s = *state_;
+  RenderCheckpoint c;
+  c.key = key();
+  for (const gl::Tile& t : s.tiles) c.pending.push_back({t.x, t.y, t.width, t.height});
+  c.image = s.image;
+  return c;
+}
+
+void RenderJob::resume(const RenderCheckpoint& c) {
+  State& s = *state_;
+  if (c.key != key() || c.image.width != s.settings.width || c.image.height != s.settings.height) {
+    throw std::invalid_argument("the checkpoint belongs to another graph or other render settings (size, samples, time)");
+  }
+  s.image = c.image;
+  s.tiles.clear();
+  // Re-cut at this render's tile size: the targets are only that big.
+  for (const RenderCheckpoint::Rect& r : c.pending)
+    for (const gl::Tile& t : gl::make_tiles({r.x, r.y, r.width, r.height}, s.tile_size)) s.tiles.push_back(t);
+  s.tile_started = false;
+  s.progress.tile = 0;
+  s.progress.tiles = static_cast<int>(s.tiles.size());
+  s.progress.passes_done = 0;
+  s.progress.passes_total = static_cast<long long>(s.tiles.size()) * s.settings.samples;
+}
+
+}  // namespace fx

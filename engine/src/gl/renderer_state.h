@@ -1,0 +1,65 @@
+#pragma once
+// The renderer's GL objects and the draw primitives shared by Renderer (the progressive path)
+// and RenderJob (tiled renders), with what it takes to rebuild them after a lost context.
+#include <epoxy/gl.h>
+
+#include <chrono>
+#include <functional>
+#include <stdexcept>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fx/renderer.h"
+#include "gl/draw_scheduler.h"
+#include "gl/gl_program.h"
+#include "gl/render_target.h"
+
+namespace fx {
+
+using ParamValues = std::map<std::string, std::vector<double>, std::less<>>;
+
+struct Renderer::State {
+  GLuint vertex_array = 0;
+  gl::ProgramCache cache;
+  gl::Program* program = nullptr;
+  GeneratedShader shader;  // the current one: recompiled from here after a lost context
+  ParamValues values;      // what set_param wrote, written again after a rebuild
+  int max_tile = 0;        // the largest square both a texture and a viewport can be
+  std::function<void()> context_reset;
+
+  // RenderJob: per-tile targets, reused between renders.
+  gl::RenderTarget tile_accum, tile_resolve;
+
+  // The progressive path.
+  gl::RenderTarget progressive_accum, progressive_display;
+  int progressive_samples = 0;
+  double progressive_time = 0.0;
+  gl::PassPieces progressive_pass;
+  gl::DrawSizer progressive_sizer{0.0, kDefaultTileSize, true};
+
+  void create_objects();
+  // After a failed draw: a fresh context (if a reset function is set) and every object again;
+  // the progressive target comes back cleared, at its size.
+  void rebuild();
+  void require_program() const {
+    if (program == nullptr) throw std::logic_error("Renderer: set_shader() before drawing");
+  }
+  // Writes one parameter into `target`; false when the program has no such active uniform.
+  bool write_param(const gl::Program& target, std::string_view uniform, const std::vector<double>& value) const;
+  void write_params(const gl::Program& target, const ParamValues& params) const;
+
+  void draw(const gl::Program& p, const gl::Tile& viewport, double offset_x, double offset_y, int frame, int mode) const;
+  void begin_draws(const gl::Program& p, int width, int height, double time) const;
+  void begin_accumulating() const;
+  void begin_resolving(const gl::RenderTarget& accum) const;
+};
+
+// Waits for the draws so far and says whether they failed: a GL error, a context reset, or the
+// test hook's injected failure.
+bool draws_failed(bool injected);
+void drain_gl_errors();
+[[noreturn]] void throw_gl_failure(const std::string& during);
+double seconds_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b);
+
+}  // namespace fx

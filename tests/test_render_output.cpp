@@ -210,4 +210,107 @@ TEST(RenderCommand, BenchPrintsFrameTimesAndRenderer) {
   EXPECT_NE(text.find("GL_RENDERER: "), std::string::npos) << text;
 }
 
+TEST(RenderCommand, BenchPrintsTheDrawStats) {
+  const fs::path log = fs::temp_directory_path() / ("fx-bench-stats-" + std::to_string(::getpid()));
+  const std::string command = "\"" FX_BINARY "\" render \"" + kExample + "\" --size 32x18 --samples 2 --bench 1 > \"" +
+                              log.string() + "\" 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << fx::test::read_file_bytes(log);
+  const std::string text = fx::test::read_file_bytes(log);
+  fs::remove(log);
+  EXPECT_NE(text.find("draws: 2, slowest"), std::string::npos) << text;
+  EXPECT_NE(text.find("piece sides used: "), std::string::npos) << text;
+}
+
+// The part of a --draw-stats line after `label`, up to the next ';'.
+std::string stats_field(const std::string& text, const std::string& label) {
+  const size_t at = text.find(label);
+  if (at == std::string::npos) return "";
+  const size_t from = at + label.size();
+  return text.substr(from, text.find(';', from) - from);
+}
+
+TEST(RenderCommand, CostlySceneCutsItsDrawsToTheBudget) {
+  // The bench Mandelbox with march limits raised far past the defaults: each ray is costly.
+  TempFolder dir;
+  fx::Graph graph = fx::load_graph_file(std::string(FX_SOURCE_DIR) + "/graphs/bench/mandelbox.json", fx::test::builtin_library());
+  fx::Node* render = graph.find(graph.output);
+  ASSERT_NE(render, nullptr);
+  render->params["max_steps"] = 4096.0;
+  render->params["threshold"] = std::string("absolute");
+  render->params["epsilon"] = 0.000001;
+  const fs::path costly = dir.path() / "costly.json";
+  std::ofstream(costly) << fx::serialize_graph(graph);
+  std::string err;
+  ASSERT_EQ(run_fxplorer("render \"" + costly.string() + "\" -o \"" + (dir.path() / "out.png").string() +
+                             "\" --size 64x48 --samples 3 --draw-budget 0.002 --draw-stats -q",
+                         &err),
+            0)
+      << err;
+  const std::string sides = stats_field(err, "piece sides used: ");
+  EXPECT_NE(sides.find(','), std::string::npos) << "the pieces shrank: " << err;
+  // The renderer keeps cutting until a draw fits; it reports the slowest at the side it settled on.
+  const int final_side = std::stoi(sides.substr(sides.rfind(',') + 1));
+  const double final_ms = std::stod(stats_field(err, "slowest at the final side "));
+  if (final_side > fx::kMinDrawSide) {
+    EXPECT_LE(final_ms, 2.0) << err;
+  }
+}
+
+TEST(RenderCommand, InjectedDrawFailureGivesTheCleanPicture) {
+  TempFolder dir;
+  const fs::path clean = dir.path() / "clean.png", failed = dir.path() / "failed.png";
+  const std::string args = " --size 48x27 --samples 2 --tile 16 -q --draw-stats";
+  std::string err;
+  ASSERT_EQ(run_fxplorer("render \"" + kExample + "\" -o \"" + clean.string() + "\"" + args, &err), 0) << err;
+  EXPECT_NE(err.find("recoveries: 0"), std::string::npos) << err;
+  ASSERT_EQ(run_fxplorer("render \"" + kExample + "\" -o \"" + failed.string() + "\"" + args, &err,
+                         "FX_INJECT_DRAW_FAILURE=7"),
+            0)
+      << err;
+  EXPECT_NE(err.find("recoveries: 1"), std::string::npos) << err;
+  EXPECT_EQ(fx::read_image(failed).rgba, fx::read_image(clean).rgba);
+  EXPECT_EQ(run_fxplorer("render \"" + kExample + "\" -o \"" + failed.string() + "\"" + args, &err,
+                         "FX_INJECT_DRAW_FAILURE=x"),
+            2);
+  EXPECT_NE(err.find("FX_INJECT_DRAW_FAILURE"), std::string::npos) << err;
+}
+
+TEST(RenderCommand, StoppedRenderResumesFromItsCheckpoint) {
+  TempFolder dir;
+  const fs::path whole = dir.path() / "whole.png", resumed = dir.path() / "resumed.png", checkpoint = dir.path() / "render.ckpt";
+  const std::string args = " --size 48x27 --samples 2 --tile 16 -q";
+  const std::string source = "render \"" + kExample + "\" -o \"";
+  std::string err;
+  ASSERT_EQ(run_fxplorer(source + whole.string() + "\"" + args, &err), 0) << err;
+  // 3 x 2 tiles; stopped after 2, as a crash would.
+  EXPECT_EQ(run_fxplorer(source + resumed.string() + "\"" + args + " --checkpoint \"" + checkpoint.string() +
+                             "\" --stop-after-tiles 2",
+                         &err),
+            1);
+  EXPECT_NE(err.find("stopped after 2 tile(s)"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(resumed));
+  ASSERT_TRUE(fs::exists(checkpoint));
+
+  // A checkpoint of another render is refused, naming it.
+  EXPECT_EQ(run_fxplorer(source + resumed.string() + "\" --size 48x27 --samples 3 --tile 16 -q --resume \"" +
+                             checkpoint.string() + "\"",
+                         &err),
+            2);
+  EXPECT_NE(err.find(checkpoint.string() + ": the checkpoint belongs to another graph"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(resumed));
+
+  ASSERT_EQ(run_fxplorer(source + resumed.string() + "\"" + args + " --resume \"" + checkpoint.string() +
+                             "\" --checkpoint \"" + checkpoint.string() + "\"",
+                         &err),
+            0)
+      << err;
+  EXPECT_EQ(fx::read_image(resumed).rgba, fx::read_image(whole).rgba);
+  EXPECT_FALSE(fs::exists(checkpoint)) << "a finished render leaves no checkpoint";
+
+  const fs::path garbage = dir.path() / "garbage.ckpt";
+  std::ofstream(garbage) << "not a checkpoint";
+  EXPECT_EQ(run_fxplorer(source + resumed.string() + "\"" + args + " --resume \"" + garbage.string() + "\"", &err), 2);
+  EXPECT_NE(err.find(garbage.string() + ": not an fxplorer render checkpoint"), std::string::npos) << err;
+}
+
 }  // namespace

@@ -33,8 +33,9 @@ long long PassPieces::remaining_pixels() const {
   return n;
 }
 
-DrawSizer::DrawSizer(double budget_seconds, int max_side, bool may_grow)
-    : budget_(budget_seconds), max_side_(std::max(1, max_side)), may_grow_(may_grow), side_(max_side_) {
+DrawSizer::DrawSizer(double budget_seconds, int start_side, int max_side, bool may_grow)
+    : budget_(budget_seconds), max_side_(std::max(1, max_side)), may_grow_(may_grow),
+      side_(std::clamp(start_side, 1, max_side_)) {
   stats_.sides.push_back(side_);
 }
 
@@ -51,7 +52,7 @@ bool DrawSizer::record(const Tile& piece, double seconds) {
   seconds_per_pixel_ = seconds_per_pixel_ == 0.0 ? per_pixel : 0.5 * (seconds_per_pixel_ + per_pixel);
   if (budget_ <= 0.0) return false;
   int next = side_;
-  if (seconds > budget_ && side_ > kMinDrawSide) next = std::max(kMinDrawSide, side_ / 2);
+  if (seconds > budget_ && piece_side > kMinDrawSide) next = std::max(kMinDrawSide, std::min(side_, piece_side) / 2);
   // A quarter of the area at an eighth of the budget: the doubled side should stay at half of it.
   else if (may_grow_ && seconds < budget_ / 8.0 && piece_side == side_ && side_ < max_side_) next = std::min(max_side_, side_ * 2);
   if (next == side_) return false;

@@ -41,9 +41,11 @@ class PassPieces {
 // grows back, so once a draw has been cut to fit, none after it runs over again.
 class DrawSizer {
  public:
-  DrawSizer(double budget_seconds, int max_side, bool may_grow);
+  // Starts at `start_side`; grows (with `may_grow`) up to `max_side`.
+  DrawSizer(double budget_seconds, int start_side, int max_side, bool may_grow);
   int side() const { return side_; }
   double budget() const { return budget_; }
+  void set_budget(double seconds) { budget_ = seconds; }  // the side learnt so far stays
   // Records a timed draw of `piece`; returns true when the side shrank.
   bool record(const Tile& piece, double seconds);
   // The time a draw of `piece` should take, from the cost per pixel of the recent draws (0 before any).

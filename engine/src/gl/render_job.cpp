@@ -53,7 +53,7 @@ struct RenderJob::State {
 
   State(Renderer::State& r, RenderSettings s, int tile)
       : renderer(r), settings(std::move(s)), shader(r.shader), values(r.values),
-        sizer(settings.draw_budget, tile, false), tile_size(tile) {}
+        sizer(settings.draw_budget, tile, tile, false), tile_size(tile) {}
 
   gl::Program& program() { return renderer.cache.get(shader); }
 
@@ -164,14 +164,13 @@ bool RenderJob::step(double budget_seconds) {
     s.renderer.draw(*p, piece, tile.x + jitter[0], tile.y + jitter[1], s.sample, 0);
     const bool injected = s.settings.fail_draw && s.settings.fail_draw(s.draws);
     ++s.draws;
-    if (timed || injected) {
-      if (draws_failed(injected)) {
-        p = &s.recover();
-        continue;
-      }
-      if (timed && s.sizer.record(piece, seconds_between(t0, Clock::now()))) s.pieces.resplit(s.sizer.side());
+    if ((timed || injected) && draws_failed(injected)) {
+      p = &s.recover();
+      continue;
     }
     s.pieces.pop_front();
+    // Only what is still to draw is re-cut: the piece just drawn is done.
+    if (timed && s.sizer.record(piece, seconds_between(t0, Clock::now()))) s.pieces.resplit(s.sizer.side());
     if (!s.pieces.empty()) continue;
     ++s.sample;
     s.report_pass();

@@ -241,7 +241,7 @@ double Renderer::advance_accumulation(double budget_seconds, double draw_budget,
   const auto started = std::chrono::steady_clock::now();
   if (s.progressive_samples >= max_samples) return 0.0;
   const bool timed = draw_budget > 0.0;
-  if (timed && s.progressive_sizer.budget() != draw_budget) s.progressive_sizer = gl::DrawSizer(draw_budget, kDefaultTileSize * 4, true);
+  if (timed) s.progressive_sizer.set_budget(draw_budget);
   const gl::Tile whole{0, 0, s.progressive_accum.width(), s.progressive_accum.height()};
   gl::GlStateGuard guard;
   drain_gl_errors();
@@ -269,10 +269,11 @@ double Renderer::advance_accumulation(double budget_seconds, double draw_budget,
         s.begin_accumulating();
         continue;
       }
-      if (s.progressive_sizer.record(piece, seconds_between(t0, std::chrono::steady_clock::now())))
-        s.progressive_pass.resplit(s.progressive_sizer.side());
     }
     s.progressive_pass.pop_front();
+    // Only what is still to draw is re-cut: the piece just drawn is done.
+    if (timed && s.progressive_sizer.record(piece, seconds_between(t0, std::chrono::steady_clock::now())))
+      s.progressive_pass.resplit(s.progressive_sizer.side());
     if (s.progressive_pass.empty()) ++s.progressive_samples;
   }
   return seconds_between(started, std::chrono::steady_clock::now());

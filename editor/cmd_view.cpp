@@ -22,7 +22,17 @@ struct ViewCliOptions {
   int samples = 64;
   double moving_scale = 0.0;
   bool orbit_demo = false;
+  std::string shot_size = "1920x1080";
+  int shot_samples = 16;
+  bool until_still = false;
 };
+
+std::pair<int, int> parse_window_size(const std::string& option, const std::string& text) {
+  std::smatch m;
+  if (!std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))")))
+    throw InputError({{"", 0, 0, "", "", option + " must be WxH, e.g. 1280x720 (got '" + text + "')"}});
+  return {std::stoi(m[1]), std::stoi(m[2])};
+}
 
 fs::path executable_dir() {
   std::error_code ec;
@@ -58,14 +68,25 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
   cmd->add_option("--screenshot", o->screenshot, "Write a screenshot of the window after the last frame")->group(test)->type_name("OUT.png");
   cmd->add_option("--replay", o->replay, "Feed mouse/key events from a replay file (docs/viewer.md)")->group(test)->type_name("FILE");
   cmd->add_flag("--orbit-demo", o->orbit_demo, "Turn the camera every frame (frame-rate measurement)")->group(test);
+  cmd->add_option("--shot-size", o->shot_size, "Size the F12 screenshot dialog starts with")->type_name("WxH")->capture_default_str();
+  cmd->add_option("--shot-samples", o->shot_samples, "Samples the F12 screenshot dialog starts with")
+      ->check(CLI::Range(1, 65536))
+      ->capture_default_str();
+  cmd->add_flag("--until-still", o->until_still,
+                "Exit once the still picture has all its samples and no screenshot renders (--frames caps it)")
+      ->group(test);
   cmd->callback([&run, &global, o] {
     run = [&global, o] {
-      std::smatch m;
-      if (!std::regex_match(o->size, m, std::regex(R"((\d+)x(\d+))")))
-        throw InputError({{"", 0, 0, "", "", "--size must be WxH, e.g. 1280x720 (got '" + o->size + "')"}});
       viewer::ViewerOptions v;
-      v.width = std::max(64, std::stoi(m[1]));
-      v.height = std::max(64, std::stoi(m[2]));
+      const auto [width, height] = parse_window_size("--size", o->size);
+      v.width = std::max(64, width);
+      v.height = std::max(64, height);
+      const auto [shot_width, shot_height] = parse_window_size("--shot-size", o->shot_size);
+      if (shot_width < 1 || shot_height < 1) throw InputError({{"", 0, 0, "", "", "--shot-size must be at least 1x1"}});
+      v.shot_width = shot_width;
+      v.shot_height = shot_height;
+      v.shot_samples = o->shot_samples;
+      v.until_still = o->until_still;
       v.graph_file = o->file;
       if (v.graph_file.empty()) {
         v.graph_file = find_in_source("graphs/examples/mandelbulb.json");

@@ -33,6 +33,7 @@
 #include "viewer/distance_probe.h"
 #include "viewer/inspector.h"
 #include "viewer/node_canvas.h"
+#include "viewer/progressive_view.h"
 
 namespace fx::viewer {
 
@@ -111,13 +112,20 @@ class Viewer {
   std::string title_;
 
   // progressive display
+  std::unique_ptr<ProgressiveView> progressive_;
   bool restart_ = true;
-  double scale_ = 1.0;           // of the accumulation target
-  double moving_scale_ = 0.25;   // adapts to the frame budget
-  Clock::time_point last_motion_ = Clock::now();
-  double last_sample_seconds_ = 0.0;
   double last_frame_seconds_ = 0.0;  // the whole previous frame: events, UI, render, present
-  int target_w_ = 0, target_h_ = 0;
+
+  // F12: a render job stepped a frame budget at a time
+  struct ScreenshotJob {
+    std::unique_ptr<RenderJob> job;
+    fs::path path;
+    std::string graph_json;
+    Clock::time_point started;
+    long long frames = 0;  // UI frames drawn while it rendered
+  };
+  std::unique_ptr<ScreenshotJob> shot_;
+  long long shot_frames_total_ = 0;
 
   // files
   std::optional<fs::file_time_type> graph_mtime_;
@@ -167,6 +175,9 @@ class Viewer {
   void render_fractal(bool moving);
   void write_window_screenshot(const fs::path& path);
   void screenshot(const fs::path& path, int w, int h, int samples);
+  void step_screenshot(double budget_seconds);
+  void cancel_screenshot();
+  void draw_screenshot_progress();
   void export_shader(const fs::path& path, bool shadertoy, bool bake);
   void apply_replay(const editor::ReplayFrame& frame);
   void update_title();
@@ -495,45 +506,17 @@ bool Viewer::camera_input(double dt) {
   return moved;
 }
 
-// Progressive display: while anything moves, one sample at a reduced resolution sized to keep
-// ~25 frames per second; when still, climb back to full resolution in doublings, then accumulate
-// jittered samples up to the cap.
+// The progressive display (ProgressiveView) gets the frame's render budget, unless a menu or
+// popup is open (the UI comes first) or an F12 job is rendering (it takes the budget; a moving
+// camera still gets its low-resolution pass).
 void Viewer::render_fractal(bool moving) {
   int fw = 0, fh = 0;
   glfwGetFramebufferSize(window_, &fw, &fh);
   if (fw <= 0 || fh <= 0 || !has_shader_) return;
-  if (moving) last_motion_ = Clock::now();
-  const bool settling = seconds_since(last_motion_) < 0.12;
-  double want = scale_;
-  if (moving || settling) want = moving_scale_;
-  else if (scale_ < 1.0 && renderer_->accumulated_samples() >= 1) want = std::min(1.0, scale_ * 2.0);
-  if (moving || want != scale_ || restart_ || fw != target_w_ || fh != target_h_) {
-    scale_ = want;
-    target_w_ = fw;
-    target_h_ = fh;
-    renderer_->begin_accumulation(std::max(1, static_cast<int>(fw * scale_)), std::max(1, static_cast<int>(fh * scale_)),
-                                  glfwGetTime());
-    restart_ = false;
-  }
-  if (renderer_->accumulated_samples() < (scale_ < 1.0 ? 1 : options_.max_samples)) {
-    auto t0 = Clock::now();
-    renderer_->add_sample();
-    glFinish();
-    const double previous_sample_seconds = last_sample_seconds_;  // part of last_frame_seconds_
-    last_sample_seconds_ = seconds_since(t0);
-    if (scale_ < 1.0 && options_.moving_scale <= 0.0 && (moving || settling)) {
-      // The sample gets what the rest of the frame (UI, present) leaves of a 40 ms frame, so the
-      // whole frame, not just the draw, keeps ~25 fps; pixels per second measured at this scale
-      // give the scale that fits that budget.
-      const double rest_of_frame = std::max(0.0, last_frame_seconds_ - previous_sample_seconds);
-      double budget = std::clamp(0.040 - rest_of_frame, 0.008, 0.040), cost = std::max(1e-4, last_sample_seconds_);
-      moving_scale_ = std::clamp(scale_ * std::sqrt(budget / cost), 1.0 / 16.0, 0.5);
-      moving_scale_ = std::round(moving_scale_ * 64.0) / 64.0;
-    }
-  }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, fw, fh);
-  renderer_->resolve_to_bound_framebuffer();
+  const bool popup_open = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  progressive_->frame({fw, fh, moving, popup_open || (shot_ != nullptr && !moving), last_frame_seconds_, glfwGetTime()});
+  restart_ = false;
+  if (shot_ && !popup_open) step_screenshot(progressive_->budget());
 }
 
 void Viewer::write_window_screenshot(const fs::path& path) {
@@ -556,27 +539,82 @@ void Viewer::write_window_screenshot(const fs::path& path) {
   }
 }
 
-// F12: a full render through the renderer's tiled path, with the graph embedded in the PNG.
+// F12: a RenderJob with the graph embedded in the PNG, stepped a frame budget at a time so the
+// UI stays live; it keeps the params it started with, whatever is edited meanwhile.
 void Viewer::screenshot(const fs::path& path, int w, int h, int samples) {
   if (!has_shader_) return set_status("no image to save", true);
+  if (shot_) return set_status("a screenshot is already rendering (Escape cancels it)", true);
   try {
     doc_->set_camera(camera_.position(), camera_.target());
     RenderSettings settings;
     settings.width = w;
     settings.height = h;
     settings.samples = samples;
-    auto t0 = Clock::now();
-    Image image = renderer_->render(settings);
-    auto format = image_format_from_path(path).value_or(ImageFormat::Png);
-    write_image(image, path, format, {serialize_graph(doc_->graph()), std::string("fxplorer view")});
-    set_status("saved " + path.string() + " (" + std::to_string(w) + "x" + std::to_string(h) + ", " + std::to_string(samples) +
-                   " samples, " + std::to_string(seconds_since(t0)).substr(0, 4) + " s)",
+    // Small tiles and a draw budget under the frame's: no draw holds a UI frame up for long.
+    settings.tile_size = 128;
+    settings.draw_budget = editor::kMinFrameBudget;
+    auto job = std::make_unique<ScreenshotJob>();
+    job->job = std::make_unique<RenderJob>(*renderer_, settings);
+    job->path = path;
+    job->graph_json = serialize_graph(doc_->graph());
+    job->started = Clock::now();
+    shot_ = std::move(job);
+    set_status("rendering " + path.string() + " (" + std::to_string(w) + "x" + std::to_string(h) + ", " +
+                   std::to_string(samples) + " samples)",
                false);
   } catch (const std::exception& e) {
     set_status(std::string("screenshot failed: ") + e.what(), true);
   }
-  restart_ = true;
   update_title();
+}
+
+void Viewer::step_screenshot(double budget_seconds) {
+  const auto t0 = Clock::now();
+  try {
+    ++shot_->frames;
+    ++shot_frames_total_;
+    const bool done = shot_->job->step(budget_seconds);
+    progressive_->add_work(seconds_since(t0));
+    if (!done) return;
+    const Image image = shot_->job->take_image();
+    auto format = image_format_from_path(shot_->path).value_or(ImageFormat::Png);
+    write_image(image, shot_->path, format, {shot_->graph_json, std::string("fxplorer view")});
+    set_status("saved " + shot_->path.string() + " (" + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                   ", " + std::to_string(seconds_since(shot_->started)).substr(0, 4) + " s, " +
+                   std::to_string(shot_->frames) + " UI frames meanwhile)",
+               false);
+  } catch (const std::exception& e) {
+    set_status(std::string("screenshot failed: ") + e.what(), true);
+  }
+  shot_.reset();
+  update_title();
+}
+
+void Viewer::cancel_screenshot() {
+  if (!shot_) return;
+  shot_->job->cancel();
+  set_status("screenshot cancelled: " + shot_->path.string() + " not written", false);
+  shot_.reset();
+}
+
+void Viewer::draw_screenshot_progress() {
+  if (!shot_) return;
+  const RenderProgress p = shot_->job->progress();
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos({display.x * 0.5f, display.y - 40.0f}, ImGuiCond_Always, {0.5f, 1.0f});
+  ImGui::SetNextWindowBgAlpha(0.9f);
+  if (ImGui::Begin("Screenshot job", nullptr,
+                   ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+    const float fraction = p.passes_total > 0 ? static_cast<float>(p.passes_done) / static_cast<float>(p.passes_total) : 0.0f;
+    const std::string label = "tile " + std::to_string(std::min(p.tile + 1, p.tiles)) + "/" + std::to_string(p.tiles);
+    ImGui::Text("Rendering %s", shot_->path.filename().string().c_str());
+    ImGui::ProgressBar(fraction, {320.0f, 0.0f}, label.c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) cancel_screenshot();
+  }
+  ImGui::End();
+  const bool popup_open = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  if (shot_ && !popup_open && !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) cancel_screenshot();
 }
 
 void Viewer::export_shader(const fs::path& path, bool shadertoy, bool bake) {
@@ -747,10 +785,12 @@ void Viewer::draw_ui() {
     ImGui::SetNextWindowPos({0, display.y - status_h});
     ImGui::SetNextWindowSize({display.x, status_h});
     ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
-    int samples = has_shader_ ? renderer_->accumulated_samples() : 0;
+    const ProgressiveView& view = *progressive_;
+    int samples = has_shader_ ? view.samples() : 0;
     ImGui::Text("%s  %dx%d  samples %d/%d  %.1f fps  %s |", camera_.mode == editor::Camera::Mode::Orbit ? "orbit" : "fly",
-                std::max(1, static_cast<int>(target_w_ * scale_)), std::max(1, static_cast<int>(target_h_ * scale_)), samples,
-                scale_ < 1.0 ? 1 : options_.max_samples, fps_, doc_->dirty() ? "modified" : "saved");
+                std::max(1, static_cast<int>(view.target_width() * view.scale())),
+                std::max(1, static_cast<int>(view.target_height() * view.scale())), samples, view.sample_cap(), fps_,
+                doc_->dirty() ? "modified" : "saved");
     ImGui::SameLine();
     if (status_is_error_) ImGui::TextColored({1.0f, 0.4f, 0.4f, 1.0f}, "%s", first_line(status_).c_str());
     else ImGui::TextDisabled("%s", first_line(status_).c_str());
@@ -827,7 +867,10 @@ int Viewer::run() {
   {
     renderer_ = std::make_unique<Renderer>();
     probe_ = std::make_unique<DistanceProbe>();
-    if (options_.moving_scale > 0) moving_scale_ = options_.moving_scale;
+    progressive_ = std::make_unique<ProgressiveView>(*renderer_, options_.max_samples, options_.moving_scale);
+    shot_size_[0] = options_.shot_width;
+    shot_size_[1] = options_.shot_height;
+    shot_samples_ = options_.shot_samples;
     if (fs::path dir = config_dir(); !dir.empty()) {
       std::ifstream in(dir / "recent.txt");
       for (std::string line; std::getline(in, line);)
@@ -868,6 +911,7 @@ int Viewer::run() {
       if (step) apply_replay(*step);
       ImGui::NewFrame();
       draw_ui();
+      draw_screenshot_progress();
       bool moving = camera_input(dt) || restart_;
       auto t0 = Clock::now();
       render_fractal(moving);
@@ -907,14 +951,21 @@ int Viewer::run() {
         if (hold && total_frames > 0) --frames_;
       }
       if (total_frames > 0 && frames_ >= total_frames) break;
+      if (options_.until_still && replay_at >= replay.size() && !shot_ && progressive_->still_done()) break;
     }
     if (total_frames > 0) {
       std::cerr << "fxplorer view: " << frames_ << " frames; " << moving_frames << " moving frames at "
                 << (moving_seconds > 0 ? moving_frames / moving_seconds : 0.0) << " fps (render + UI; "
                 << (moving_wall_seconds > 0 ? moving_frames / moving_wall_seconds : 0.0) << " fps whole frames; target "
-                << static_cast<int>(target_w_ * moving_scale_) << "x" << static_cast<int>(target_h_ * moving_scale_) << " of "
-                << target_w_ << "x" << target_h_ << "); " << (has_shader_ ? renderer_->gl_renderer() : "") << '\n';
+                << static_cast<int>(progressive_->target_width() * progressive_->moving_scale()) << "x"
+                << static_cast<int>(progressive_->target_height() * progressive_->moving_scale()) << " of "
+                << progressive_->target_width() << "x" << progressive_->target_height() << "); "
+                << (has_shader_ ? renderer_->gl_renderer() : "") << '\n';
+      std::cerr << "fxplorer view: " << progressive_->stats().report(renderer_->accumulation_stats().slowest_draw_seconds)
+                << "; " << shot_frames_total_ << " UI frames while screenshot jobs rendered\n";
     }
+    shot_.reset();
+    progressive_.reset();
     probe_.reset();
     renderer_.reset();
   }

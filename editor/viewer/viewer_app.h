@@ -20,6 +20,8 @@ struct ViewerOptions {
   std::filesystem::path screenshot;
   std::filesystem::path replay;
   bool orbit_demo = false;
+  bool until_still = false;         // exit once still with every sample and no F12 job (frames caps it)
+  int shot_width = 1920, shot_height = 1080, shot_samples = 16;  // what the F12 dialog starts with
   std::function<NodeLibrary()> load_library;         // built-in + user folders
   // Hot-reloaded node folders: the source tree's nodes/ of a development build (on a change it
   // replaces the built-in library, prelude included) and the user's --nodes folders.

@@ -119,6 +119,8 @@ class Renderer {
   // Draws the display image into the currently bound draw framebuffer, scaled to the current
   // viewport (so a smaller target can be shown full size while the camera moves).
   void resolve_to_bound_framebuffer();
+  // The last resolved picture again, without resolving (the mean has not moved enough to matter).
+  void show_to_bound_framebuffer();
 
   // After a failed draw (a GL error, a lost context) the renderer rebuilds its GL objects
   // (program recompiled from the GeneratedShader, params, targets) and redraws from the last

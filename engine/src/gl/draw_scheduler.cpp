@@ -50,17 +50,22 @@ bool DrawSizer::record(const Tile& piece, double seconds) {
   if (piece_side <= side_) stats_.slowest_at_final_side_seconds = std::max(stats_.slowest_at_final_side_seconds, seconds);
   const double per_pixel = seconds / static_cast<double>(std::max(1ll, piece.pixels()));
   seconds_per_pixel_ = seconds_per_pixel_ == 0.0 ? per_pixel : 0.5 * (seconds_per_pixel_ + per_pixel);
-  if (budget_ <= 0.0) return false;
-  int next = side_;
-  if (seconds > budget_ && piece_side > kMinDrawSide) next = std::max(kMinDrawSide, std::min(side_, piece_side) / 2);
-  // A quarter of the area at an eighth of the budget: the doubled side should stay at half of it.
-  else if (may_grow_ && seconds < budget_ / 8.0 && piece_side == side_ && side_ < max_side_) next = std::min(max_side_, side_ * 2);
-  if (next == side_) return false;
-  const bool shrank = next < side_;
-  side_ = next;
-  if (shrank) stats_.slowest_at_final_side_seconds = 0.0;
+  pass_slowest_ = std::max(pass_slowest_, seconds);
+  if (budget_ <= 0.0 || seconds <= budget_ || piece_side <= kMinDrawSide) return false;
+  set_side(std::max(kMinDrawSide, std::min(side_, piece_side) / 2));
+  stats_.slowest_at_final_side_seconds = 0.0;
+  return true;
+}
+
+void DrawSizer::pass_done() {
+  // Four times the area at an eighth of the budget: the doubled side should stay at half of it.
+  if (may_grow_ && budget_ > 0.0 && pass_slowest_ < budget_ / 8.0 && side_ < max_side_) set_side(std::min(max_side_, side_ * 2));
+  pass_slowest_ = 0.0;
+}
+
+void DrawSizer::set_side(int side) {
+  side_ = side;
   if (std::find(stats_.sides.begin(), stats_.sides.end(), side_) == stats_.sides.end()) stats_.sides.push_back(side_);
-  return shrank;
 }
 
 }  // namespace fx::gl

@@ -36,9 +36,10 @@ class PassPieces {
   std::deque<Tile> pieces_;
 };
 
-// The piece side: halved after a draw over the budget; with `may_grow`, doubled after a draw far
-// under it (the viewer, whose scenes change cost as the camera moves). A final render never
-// grows back, so once a draw has been cut to fit, none after it runs over again.
+// The piece side: halved after a draw over the budget; with `may_grow`, doubled after a whole
+// pass whose every draw was far under it (the viewer, whose scenes change cost as the camera
+// moves; growing on one cheap draw would let the next piece, on costlier pixels, run far over).
+// A final render never grows back, so once a draw has been cut to fit, none after it runs over.
 class DrawSizer {
  public:
   // Starts at `start_side`; grows (with `may_grow`) up to `max_side`.
@@ -48,17 +49,20 @@ class DrawSizer {
   void set_budget(double seconds) { budget_ = seconds; }  // the side learnt so far stays
   // Records a timed draw of `piece`; returns true when the side shrank.
   bool record(const Tile& piece, double seconds);
+  void pass_done();  // grows the side when every draw of the pass was far under the budget
   // The time a draw of `piece` should take, from the cost per pixel of the recent draws (0 before any).
   double predict(const Tile& piece) const { return seconds_per_pixel_ * static_cast<double>(piece.pixels()); }
   const DrawStats& stats() const { return stats_; }
   void count_recovery() { ++stats_.recoveries; }
 
  private:
+  void set_side(int side);
   double budget_;
   int max_side_;
   bool may_grow_;
   int side_;
   double seconds_per_pixel_ = 0.0;
+  double pass_slowest_ = 0.0;
   DrawStats stats_;
 };
 

@@ -274,7 +274,10 @@ double Renderer::advance_accumulation(double budget_seconds, double draw_budget,
     // Only what is still to draw is re-cut: the piece just drawn is done.
     if (timed && s.progressive_sizer.record(piece, seconds_between(t0, std::chrono::steady_clock::now())))
       s.progressive_pass.resplit(s.progressive_sizer.side());
-    if (s.progressive_pass.empty()) ++s.progressive_samples;
+    if (s.progressive_pass.empty()) {
+      ++s.progressive_samples;
+      if (timed) s.progressive_sizer.pass_done();
+    }
   }
   return seconds_between(started, std::chrono::steady_clock::now());
 }
@@ -289,6 +292,10 @@ double Renderer::pass_fraction() const {
 }
 
 const DrawStats& Renderer::accumulation_stats() const { return state_->progressive_sizer.stats(); }
+
+namespace {
+void blit_display(const gl::RenderTarget& display, GLuint destination, const GLint viewport[4]);
+}  // namespace
 
 void Renderer::resolve_to_bound_framebuffer() {
   State& s = *state_;
@@ -310,13 +317,30 @@ void Renderer::resolve_to_bound_framebuffer() {
     s.begin_resolving(accum);
     s.draw(*s.program, {0, 0, accum.width(), accum.height()}, 0.0, 0.0, s.progressive_samples, 1);
   }
+  blit_display(display, static_cast<GLuint>(destination), viewport);
+}
+
+void Renderer::show_to_bound_framebuffer() {
+  const gl::RenderTarget& display = state_->progressive_display;
+  if (!display.allocated()) throw std::logic_error("Renderer: begin_accumulation() before showing");
+  GLint destination = 0, viewport[4] = {0, 0, 0, 0};
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &destination);
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  blit_display(display, static_cast<GLuint>(destination), viewport);
+}
+
+namespace {
+
+void blit_display(const gl::RenderTarget& display, GLuint destination, const GLint viewport[4]) {
   // A blit places the picture in the caller's viewport, scaled if the target is smaller
   // (dynamic resolution), whatever the caller's framebuffer origin.
   const bool same_size = viewport[2] == display.width() && viewport[3] == display.height();
-  glBlitNamedFramebuffer(display.framebuffer(), static_cast<GLuint>(destination), 0, 0, display.width(),
-                         display.height(), viewport[0], viewport[1], viewport[0] + viewport[2],
-                         viewport[1] + viewport[3], GL_COLOR_BUFFER_BIT, same_size ? GL_NEAREST : GL_LINEAR);
+  glBlitNamedFramebuffer(display.framebuffer(), destination, 0, 0, display.width(), display.height(), viewport[0],
+                         viewport[1], viewport[0] + viewport[2], viewport[1] + viewport[3], GL_COLOR_BUFFER_BIT,
+                         same_size ? GL_NEAREST : GL_LINEAR);
 }
+
+}  // namespace
 
 size_t Renderer::cached_programs() const { return state_->cache.size(); }
 

@@ -36,7 +36,8 @@ struct Renderer::State {
   int progressive_samples = 0;
   double progressive_time = 0.0;
   gl::PassPieces progressive_pass;
-  gl::DrawSizer progressive_sizer{0.0, kDefaultTileSize, kDefaultTileSize * 4, true};
+  // Starts small: the viewer's first draw at a new size should not hold a UI frame up.
+  gl::DrawSizer progressive_sizer{0.0, kDefaultTileSize / 2, kDefaultTileSize * 4, true};
 
   void create_objects();
   // After a failed draw: a fresh context (if a reset function is set) and every object again;

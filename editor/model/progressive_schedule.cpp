@@ -8,7 +8,10 @@ namespace fx::editor {
 
 double still_frame_budget(double last_frame_seconds, double last_render_seconds) {
   const double rest_of_frame = std::max(0.0, last_frame_seconds - last_render_seconds);
-  return std::clamp(kTargetFrameSeconds - rest_of_frame, kMinFrameBudget, kMaxFrameBudget);
+  // When the rest alone misses 30 fps, a fifth of it keeps the UI near the rate it can reach
+  // without starving the accumulation.
+  const double floor = std::clamp(0.2 * rest_of_frame, kMinFrameBudget, kMaxFrameBudget);
+  return std::clamp(kTargetFrameSeconds - rest_of_frame, floor, kMaxFrameBudget);
 }
 
 double adapted_moving_scale(double scale, double pass_seconds, double last_frame_seconds, double previous_pass_seconds) {
@@ -31,6 +34,22 @@ std::string ProgressiveStats::report(double slowest_draw_seconds) const {
                 "%.2f ms; full-resolution samples %d, the first in %lld frames; %lld paused frames",
                 still_frames, max_still_work * 1e3, max_budget * 1e3, slowest_draw_seconds * 1e3, full_samples,
                 frames_to_first_full_sample, paused_frames);
+  return line;
+}
+
+void PresentedFrames::add(Kind kind, double frame_seconds) {
+  ++frames_[kind];
+  seconds_[kind] += frame_seconds;
+}
+
+double PresentedFrames::fps(Kind kind) const { return seconds_[kind] > 0.0 ? static_cast<double>(frames_[kind]) / seconds_[kind] : 0.0; }
+
+std::string PresentedFrames::report() const {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "presented fps: still %.1f (%lld frames), moving %.1f (%lld frames), while a screenshot renders %.1f "
+                "(%lld frames)",
+                fps(Still), frames_[Still], fps(Moving), frames_[Moving], fps(Screenshot), frames_[Screenshot]);
   return line;
 }
 

@@ -7,7 +7,8 @@
 namespace fx::editor {
 
 // A still frame's render work: what a 30 fps frame leaves after the rest of the last frame
-// (events, UI, resolve, present), within [kMinFrameBudget, kMaxFrameBudget].
+// (events, UI, resolve, present), at least a fifth of that rest, within [kMinFrameBudget,
+// kMaxFrameBudget].
 inline constexpr double kTargetFrameSeconds = 1.0 / 30.0;
 inline constexpr double kMinFrameBudget = 0.004;
 inline constexpr double kMaxFrameBudget = 0.012;
@@ -29,6 +30,20 @@ struct ProgressiveStats {
 
   void record_still(double work_seconds, double budget_seconds);
   std::string report(double slowest_draw_seconds) const;  // one line
+};
+
+// Presented frames per second by what the frame was doing, for the benchmark script.
+class PresentedFrames {
+ public:
+  enum Kind { Still, Moving, Screenshot, kKinds };
+  void add(Kind kind, double frame_seconds);
+  double fps(Kind kind) const;
+  long long frames(Kind kind) const { return frames_[kind]; }
+  std::string report() const;  // one line
+
+ private:
+  long long frames_[kKinds] = {0, 0, 0};
+  double seconds_[kKinds] = {0, 0, 0};
 };
 
 }  // namespace fx::editor

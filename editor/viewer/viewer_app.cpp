@@ -126,6 +126,7 @@ class Viewer {
   };
   std::unique_ptr<ScreenshotJob> shot_;
   long long shot_frames_total_ = 0;
+  editor::PresentedFrames presented_;
 
   // files
   std::optional<fs::file_time_type> graph_mtime_;
@@ -927,6 +928,9 @@ int Viewer::run() {
       ++frames_;
       if (total_frames > 0 && frames_ >= total_frames && !options_.screenshot.empty()) write_window_screenshot(options_.screenshot);
       glfwSwapBuffers(window_);
+      presented_.add(moving ? editor::PresentedFrames::Moving
+                            : (shot_ ? editor::PresentedFrames::Screenshot : editor::PresentedFrames::Still),
+                     seconds_since(last));
 
       ++fps_frames_;
       if (double s = seconds_since(fps_start_); s >= 0.5) {
@@ -963,6 +967,7 @@ int Viewer::run() {
                 << (has_shader_ ? renderer_->gl_renderer() : "") << '\n';
       std::cerr << "fxplorer view: " << progressive_->stats().report(renderer_->accumulation_stats().slowest_draw_seconds)
                 << "; " << shot_frames_total_ << " UI frames while screenshot jobs rendered\n";
+      std::cerr << "fxplorer view: " << presented_.report() << '\n';
     }
     shot_.reset();
     progressive_.reset();

@@ -82,6 +82,8 @@ TEST(ViewerBudget, F12RendersInTheBackgroundAndCancelStopsIt) {
   ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(saved g-shot\.png \(320x180, [0-9.]+ s, ([0-9]+) UI frames meanwhile\))")))
       << log;
   EXPECT_GT(std::stoi(m[1].str()), 5) << "the UI kept drawing frames while the job rendered\n" << log;
+  // The F12 dialog was open for a few frames, twice: no render work in those.
+  EXPECT_GE(number_after(log, "samples [0-9]+, the first in [0-9]+ frames;"), 4) << log;
   const fx::Image shot = fx::read_image(dir / "g-shot.png");
   EXPECT_EQ(shot.width, 320);
   EXPECT_EQ(shot.height, 180);

@@ -38,7 +38,8 @@ void ProgressiveView::frame(const Frame& f) {
   else if (scale_ < 1.0 && samples() >= 1) want = std::min(1.0, scale_ * 2.0);
   if (!started_ || f.moving || want != scale_ || f.width != target_w_ || f.height != target_h_) {
     // A first pass that will not end this frame would leave nothing to show: keep the picture.
-    const bool whole_pass_now = (f.moving || settling) && !f.paused;
+    const bool paused = f.menu_open || f.yield_to_job;
+    const bool whole_pass_now = (f.moving || settling) && !paused;
     if (started_ && samples() >= 1 && !whole_pass_now) keep_picture(f.width, f.height);
     scale_ = want;
     target_w_ = f.width;
@@ -49,9 +50,8 @@ void ProgressiveView::frame(const Frame& f) {
     resolved_samples_ = -1;
     full_start_frames_ = scale_ >= 1.0 ? 0 : -1;
   }
-  if (f.paused) {
-    ++stats_.paused_frames;
-  } else if (samples() < sample_cap()) {
+  if (f.menu_open) ++stats_.paused_frames;
+  if (!f.menu_open && !f.yield_to_job && samples() < sample_cap()) {
     const auto t0 = Clock::now();
     if (f.moving || settling) {
       // A whole pass: the scale is chosen so that it fits the frame.

@@ -25,7 +25,8 @@ class ProgressiveView {
   struct Frame {
     int width = 0, height = 0;        // the window's framebuffer
     bool moving = false;              // the camera or a param changed: start again
-    bool paused = false;              // a menu or popup is open, or a job has the budget
+    bool menu_open = false;           // a menu or popup is open: the UI comes first
+    bool yield_to_job = false;        // an F12 job has the frame's budget
     double last_frame_seconds = 0.0;  // the whole previous frame
     double time = 0.0;                // fx_time
   };

@@ -515,7 +515,7 @@ void Viewer::render_fractal(bool moving) {
   glfwGetFramebufferSize(window_, &fw, &fh);
   if (fw <= 0 || fh <= 0 || !has_shader_) return;
   const bool popup_open = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
-  progressive_->frame({fw, fh, moving, popup_open || (shot_ != nullptr && !moving), last_frame_seconds_, glfwGetTime()});
+  progressive_->frame({fw, fh, moving, popup_open, shot_ != nullptr && !moving, last_frame_seconds_, glfwGetTime()});
   restart_ = false;
   if (shot_ && !popup_open) step_screenshot(progressive_->budget());
 }

@@ -22,6 +22,7 @@ struct ViewCliOptions {
   int samples = 64;
   double moving_scale = 0.0;
   bool orbit_demo = false;
+  double autosave_seconds = 20.0;
 };
 
 fs::path executable_dir() {
@@ -58,6 +59,9 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
   cmd->add_option("--screenshot", o->screenshot, "Write a screenshot of the window after the last frame")->group(test)->type_name("OUT.png");
   cmd->add_option("--replay", o->replay, "Feed mouse/key events from a replay file (docs/viewer.md)")->group(test)->type_name("FILE");
   cmd->add_flag("--orbit-demo", o->orbit_demo, "Turn the camera every frame (frame-rate measurement)")->group(test);
+  cmd->add_option("--autosave-seconds", o->autosave_seconds, "Seconds between autosaves of unsaved changes (default 20)")
+      ->group(test)
+      ->check(CLI::Range(0.1, 3600.0));
   cmd->callback([&run, &global, o] {
     run = [&global, o] {
       std::smatch m;
@@ -78,6 +82,7 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       v.screenshot = o->screenshot;
       v.replay = o->replay;
       v.orbit_demo = o->orbit_demo;
+      v.autosave_seconds = o->autosave_seconds;
       v.load_library = [&global] { return load_node_library(global); };
       // A development build watches its source nodes/ folder, so editing a node file hot-reloads.
       if (fs::path nodes = find_in_source("nodes/core/prelude.glsl"); !nodes.empty()) v.source_node_dir = nodes.parent_path().parent_path();

@@ -273,6 +273,121 @@ TEST(EditorReplay, ParsesCommandsIntoFrames) {
   EXPECT_TRUE(frames[7].keys.empty());
   EXPECT_EQ(frames[11].screenshot, "a.png");
   EXPECT_THROW(fx::editor::parse_replay("jump 1\n", "t.replay"), std::invalid_argument);
+  // clipboard: the rest of the line, spaces and all, set on one frame only.
+  auto clip = fx::editor::parse_replay("clipboard {\"nodes\": [1]}\nwait 1\n", "t.replay");
+  ASSERT_EQ(clip.size(), 2u);
+  EXPECT_TRUE(clip[0].set_clipboard);
+  EXPECT_EQ(clip[0].clipboard, "{\"nodes\": [1]}");
+  EXPECT_FALSE(clip[1].set_clipboard);
+}
+
+}  // namespace
+
+namespace {
+
+using Vec3 = std::array<double, 3>;
+
+Vec3 saved_camera_position(const std::filesystem::path& file) {
+  Graph g = load_graph_file(file, library());
+  auto v = value_components(g.find(g.output)->params.at("camera_position"));
+  return {v.at(0), v.at(1), v.at(2)};
+}
+
+TEST(EditorDocument, CameraMovesAreUndoableMergedAndDirty) {
+  EditorDocument doc(library(), mandelbulb());
+  const auto start = doc.camera();
+  ASSERT_TRUE(start.has_value());
+  EXPECT_EQ(start->position, (Vec3{2.0, 0.9, -1.1}));
+  EXPECT_EQ(doc.apply(SetCamera{start->position, start->target}, true), Change::None) << "no move, no step";
+  EXPECT_FALSE(doc.can_undo());
+  EXPECT_FALSE(doc.dirty());
+
+  // One orbit gesture: several moves, one undo step.
+  EXPECT_EQ(doc.apply(SetCamera{{3, 0, 0}, {0, 0, 0}}, true), Change::Camera);
+  EXPECT_TRUE(doc.dirty()) << "a camera move is an unsaved change";
+  doc.apply(SetCamera{{4, 0, 0}, {0, 0, 0}}, true);
+  doc.apply(SetCamera{{5, 1, 0}, {0, 0, 0}}, true);
+  EXPECT_EQ(doc.camera()->position, (Vec3{5, 1, 0}));
+  EXPECT_EQ(doc.undo_label(), "camera");
+
+  // A param edit between gestures keeps the camera, and its undo does too.
+  doc.apply(SetParam{"bulb", "power", 6.0});
+  EXPECT_EQ(doc.camera()->position, (Vec3{5, 1, 0}));
+  doc.undo();
+  EXPECT_EQ(doc.camera()->position, (Vec3{5, 1, 0}));
+
+  // The next gesture is its own step.
+  doc.apply(SetCamera{{6, 0, 0}, {0, 1, 0}}, true);
+  doc.undo();
+  EXPECT_EQ(doc.camera()->position, (Vec3{5, 1, 0}));
+  doc.undo();
+  EXPECT_EQ(doc.camera()->position, start->position) << "the whole first gesture was one step";
+  EXPECT_FALSE(doc.dirty()) << "back at the file's camera";
+  doc.redo();
+
+  auto dir = std::filesystem::temp_directory_path() / ("fx_doc_camera_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  doc.save(dir / "g.json");
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_EQ(saved_camera_position(dir / "g.json"), (Vec3{5, 1, 0})) << "the camera is saved into the render node";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(EditorDocument, PasteRefusesWhatTheLoaderWouldRefuseAndLeavesTheGraph) {
+  EditorDocument doc(library(), mandelbulb());
+  const std::string before = serialize_graph(doc.graph());
+  const std::string long_id(100000, 'a');
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"not json", "does not hold fxplorer nodes"},
+      {"{\"nodes\":[1]}", "/nodes/0"},
+      {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"position\":[\"left\",0]}]}", "/nodes/0/position"},
+      {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"radius\":1e300}}]}", "radius"},
+      {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"nope\":1}}]}", "unknown param 'nope'"},
+      {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"radius\":[[1]]}}]}", "/nodes/0/params/radius"},
+      {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"radius\":{\"x\":[1,2]}}}]}", "/nodes/0/params/radius"},
+      {"{\"nodes\":[{\"id\":\"it\",\"type\":\"iterate\",\"params\":{\"estimate\":\"cubic\"}}]}", "estimate"},
+      {"{\"nodes\":[{\"id\":\"a\",\"type\":\"box_fold\"},{\"id\":\"b\",\"type\":\"sphere_fold\"}],"
+       "\"links\":[{\"from\":\"a.out\",\"to\":\"b.nope\"}]}",
+       "no input or param 'nope'"},
+      {"{\"nodes\":[{\"id\":\"a\",\"type\":\"box_fold\"}],\"links\":[{\"from\":\"a.out\",\"to\":\"bulb.power\"}]}",
+       "does not hold"},
+      {"{\"nodes\":[{\"id\":\"a\",\"type\":\"box_fold\"},{\"id\":\"a\",\"type\":\"box_fold\"}]}", "two clipboard nodes"},
+      {"{\"nodes\":[{\"id\":\"" + long_id + "\",\"type\":\"" + long_id + "\"}]}", "unknown node type"},
+      {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"radius\":" + deep + "}}]}", "nested deeper"},
+      {"{\"nodes\":[]}", "nothing to paste"},
+  };
+  for (const auto& [clipboard, expected] : bad) {
+    const std::string shown = clipboard.substr(0, 80);
+    try {
+      doc.apply(Paste{clipboard});
+      ADD_FAILURE() << "pasted: " << shown;
+    } catch (const std::invalid_argument& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find(expected), std::string::npos) << shown << "\n -> " << message;
+      EXPECT_LE(message.size(), 200u) << "messages stay one short line: " << shown;
+    }
+    EXPECT_EQ(serialize_graph(doc.graph()), before) << shown;
+    EXPECT_FALSE(doc.can_undo()) << shown;
+  }
+  // The same reader takes a fragment without the file header, checked the same way.
+  doc.apply(Paste{"{\"nodes\":[{\"id\":\"ball\",\"type\":\"sphere\",\"position\":[10,20],\"params\":{\"radius\":0.5}}]}", {5, 5}});
+  ASSERT_NE(doc.graph().find("ball"), nullptr);
+  EXPECT_EQ(doc.graph().find("ball")->position[0], 15.0);
+  EXPECT_TRUE(validate_graph(doc.graph(), library()).empty());
+}
+
+TEST(EditorDocument, PastedIdsStayDistinctAcrossManyCopies) {
+  EditorDocument doc(library(), mandelbulb());
+  const std::string clip = "{\"nodes\":[{\"id\":\"box_fold_2\",\"type\":\"box_fold\"}]}";
+  std::set<std::string> ids;
+  for (int i = 0; i < 50; ++i) {
+    doc.apply(Paste{clip});
+    ids.insert(*doc.selection.begin());
+  }
+  EXPECT_EQ(ids.size(), 50u);
+  EXPECT_TRUE(ids.count("box_fold_2") && ids.count("box_fold") && ids.count("box_fold_50")) << "suffixes continue from the stem";
+  EXPECT_TRUE(validate_graph(doc.graph(), library()).empty());
 }
 
 }  // namespace

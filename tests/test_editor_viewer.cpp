@@ -10,6 +10,8 @@
 #include <sstream>
 #include <thread>
 
+#include <signal.h>
+
 #include <nlohmann/json.hpp>
 
 #include "fx/image_io.h"
@@ -27,9 +29,11 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-// Runs `fxplorer view ARGS` under Xvfb in `dir`; returns the exit code, stderr in `log`.
+// Runs `fxplorer view ARGS` under Xvfb in `dir`; returns the exit code, stderr in `log`. The
+// viewer's config (recent files) and state (recovery files) live in `dir`, not the user's home.
 int run_viewer(const fs::path& dir, const std::string& args, std::string& log) {
-  std::string cmd = "cd '" + dir.string() + "' && timeout 240 xvfb-run -a -s '-screen 0 1280x800x24' '" FX_BINARY "' view " + args +
+  std::string cmd = "cd '" + dir.string() + "' && XDG_CONFIG_HOME='" + (dir / "config").string() + "' XDG_STATE_HOME='" +
+                    (dir / "state").string() + "' timeout 240 xvfb-run -a -s '-screen 0 1280x800x24' '" FX_BINARY "' view " + args +
                     " > stdout.txt 2> stderr.txt";
   int rc = std::system(cmd.c_str());
   std::ifstream in(dir / "stderr.txt");
@@ -231,6 +235,160 @@ TEST(ViewerWindow, ReplayFliesTowardsTheSurfaceAndSavesTheCamera) {
   EXPECT_GT(start, 10.0);
   EXPECT_LT(end, 0.8 * start) << "flying forward must bring the camera nearer: " << start << " -> " << end;
   EXPECT_GT(end, 1.0) << "speed scales with the distance to the surface: no overshoot through the box";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// A scratch folder holding g.json, a copy of the example Mandelbulb.
+fs::path scratch_with_mandelbulb(const std::string& name) {
+  fs::path dir = scratch(name);
+  fs::copy_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", dir / "g.json");
+  return dir;
+}
+
+// Arguments that replay tests/viewer/NAME on g.json at 960x540.
+std::string replay_args(const std::string& name, const std::string& extra = "") {
+  return "g.json --size 960x540 " + extra + " --replay '" FX_SOURCE_DIR "/tests/viewer/" + name + "'";
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Open, Open Recent and drag-and-drop of a modified graph ask first (the replay drives Open):
+// Cancel keeps the edit and the undo history; Discard opens the file without the edit; Save
+// writes the edit and then opens.
+TEST(ViewerWindow, ReplayOpenWithUnsavedChangesAsksFirst) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch_with_mandelbulb("open_unsaved");
+  std::string log;
+  int rc = run_viewer(dir, replay_args("open_unsaved.replay"), log);
+  ASSERT_EQ(rc, 0) << log;
+  const auto kept = log.find("kept the unsaved changes");
+  ASSERT_NE(kept, std::string::npos) << "Cancel on the prompt:\n" << log;
+  EXPECT_EQ(log.rfind("opened", kept), std::string::npos) << "nothing was opened before Cancel:\n" << log;
+  EXPECT_NE(log.find("undo add sphere_fold", kept), std::string::npos) << "the undo history survived Cancel:\n" << log;
+  EXPECT_NE(log.find("discarded the unsaved changes"), std::string::npos) << log;
+  const std::string saved = read_text(dir / "g.json");
+  EXPECT_NE(saved.find("\"type\": \"sphere_fold\""), std::string::npos) << "the edit kept by Cancel was saved:\n" << saved;
+  EXPECT_EQ(saved.find("\"type\": \"box_fold\""), std::string::npos) << "the discarded edit is gone:\n" << saved;
+  EXPECT_NE(saved.find("\"type\": \"torus\""), std::string::npos) << "Save on the prompt wrote the edit:\n" << saved;
+  fs::remove_all(dir);
+}
+
+std::array<double, 3> saved_camera(const std::string& graph_json) {
+  const auto graph = nlohmann::json::parse(graph_json);
+  for (const auto& node : graph["nodes"])
+    if (node["type"] == "render") {
+      const auto& p = node["params"]["camera_position"];
+      return {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+    }
+  return {0, 0, 0};
+}
+
+// Orbit, then a param edit, then save: the saved camera is the orbited one (the edit used to
+// snap the view back to the file's camera).
+TEST(ViewerWindow, ReplayParamEditKeepsTheOrbitedCamera) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch_with_mandelbulb("orbit_param");
+  const auto before = saved_camera(read_text(dir / "g.json"));
+  std::string log;
+  int rc = run_viewer(dir, replay_args("orbit_param_save.replay"), log);
+  ASSERT_EQ(rc, 0) << log;
+  const std::string saved = read_text(dir / "g.json");
+  EXPECT_EQ(saved.find("\"power\": 8"), std::string::npos) << "the slider click changed the power:\n" << saved;
+  const auto after = saved_camera(saved);
+  double moved = 0, r0 = 0, r1 = 0;
+  for (int i = 0; i < 3; ++i) {
+    moved += (after[i] - before[i]) * (after[i] - before[i]);
+    r0 += before[i] * before[i];
+    r1 += after[i] * after[i];
+  }
+  EXPECT_GT(std::sqrt(moved), 0.2) << "the saved camera is the orbited one, not the file's:\n" << saved;
+  EXPECT_NEAR(std::sqrt(r1), std::sqrt(r0), 0.05) << "an orbit keeps the distance to the target";
+  fs::remove_all(dir);
+}
+
+// Bad clipboard content through Ctrl+V: each is a status message, the viewer keeps running and
+// the graph (embedded in the window screenshot) is unchanged; a good paste afterwards works.
+TEST(ViewerWindow, ReplayBadPasteLeavesTheGraphAndTheViewer) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch_with_mandelbulb("bad_paste");
+  const std::vector<std::string> bad = {
+      R"({"nodes":[1]})",
+      R"({"nodes":[{"id":"s","type":"sphere","position":["left",0]}]})",
+      R"({"nodes":[{"id":"s","type":"sphere","params":{"radius":1e300}}]})",
+      R"({"nodes":[{"id":"s","type":"sphere","params":{"nope":1}}]})",
+      "{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"radius\":" + std::string(5000, '[') +
+          std::string(5000, ']') + "}}]}",
+  };
+  std::ofstream replay(dir / "paste.replay");
+  replay << "wait 3\nmove 600 480\ndown left\nup left\n";
+  for (const auto& clip : bad) replay << "clipboard " << clip << "\nkey v ctrl\nwait 2\n";
+  replay << "screenshot after_bad.png\n"
+         << "clipboard {\"nodes\":[{\"id\":\"ball\",\"type\":\"sphere\",\"params\":{\"radius\":0.5}}]}\n"
+         << "key v ctrl\nwait 2\nkey s ctrl\nwait 3\n";
+  replay.close();
+  std::string log;
+  int rc = run_viewer(dir, "g.json --size 960x540 --replay paste.replay", log);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("/nodes/0: a node must be an object"), std::string::npos) << log;
+  EXPECT_NE(log.find("/position"), std::string::npos) << log;
+  EXPECT_NE(log.find("radius"), std::string::npos) << log;
+  EXPECT_NE(log.find("unknown param 'nope'"), std::string::npos) << log;
+  EXPECT_NE(log.find("nested deeper"), std::string::npos) << log;
+  auto embedded = fx::read_embedded_graph(dir / "after_bad.png");
+  ASSERT_TRUE(embedded.has_value());
+  EXPECT_EQ(nlohmann::json::parse(*embedded)["nodes"].size(), 5u) << "no bad paste changed the graph:\n" << *embedded;
+  const std::string saved = read_text(dir / "g.json");
+  EXPECT_NE(saved.find("\"id\": \"ball\""), std::string::npos) << "the good paste went in:\n" << saved;
+  EXPECT_EQ(nlohmann::json::parse(saved)["nodes"].size(), 6u) << saved;
+  fs::remove_all(dir);
+}
+
+// Autosave and recovery: edit, wait for the recovery file (a fast autosave for the test), kill
+// the viewer with SIGKILL, start again: the prompt offers the changes, Enter recovers, Ctrl+S
+// saves them to the graph file, and the recovery file is gone.
+TEST(ViewerWindow, ReplayRecoversAnEditAfterSigkill) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch_with_mandelbulb("recover");
+  const fs::path recovery_dir = dir / "state" / "fxplorer" / "recovery";
+  std::string log;
+  int rc = 0;
+  std::thread first([&] {
+    rc = run_viewer(dir, replay_args("edit_and_hang.replay", "--autosave-seconds 0.5"), log);
+  });
+  long pid = 0;
+  for (int i = 0; i < 1800 && pid == 0; ++i) {
+    std::error_code ec;
+    for (auto it = fs::directory_iterator(recovery_dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+      const std::string text = read_text(it->path());
+      if (text.find("sphere_fold") == std::string::npos) continue;
+      try {
+        pid = nlohmann::json::parse(text)["pid"].get<long>();
+      } catch (const std::exception&) {  // caught mid-rename: try again
+      }
+    }
+    if (pid == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (pid > 0) ::kill(static_cast<pid_t>(pid), SIGKILL);
+  first.join();
+  ASSERT_GT(pid, 0) << "no recovery file with the edit appeared:\n" << log;
+  EXPECT_NE(rc, 0) << "the first viewer was killed";
+  EXPECT_EQ(read_text(dir / "g.json").find("sphere_fold"), std::string::npos) << "the edit was never saved by the user";
+
+  rc = run_viewer(dir, replay_args("recover_and_save.replay"), log);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("recovered the unsaved changes"), std::string::npos) << log;
+  EXPECT_NE(read_text(dir / "g.json").find("\"type\": \"sphere_fold\""), std::string::npos) << "the recovered edit was saved";
+  std::error_code ec;
+  EXPECT_TRUE(fs::is_empty(recovery_dir, ec)) << "saving and a clean exit remove the recovery files";
   fs::remove_all(dir);
 }
 

@@ -2,8 +2,10 @@
 #include "model/editor_document.h"
 
 #include <algorithm>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "fx/graph_io.h"
 
@@ -36,21 +38,67 @@ bool has_cycle(const std::vector<Diagnostic>& ds) {
   return std::any_of(ds.begin(), ds.end(), [](const Diagnostic& d) { return d.message.rfind("cycle", 0) == 0; });
 }
 
-// A clipboard/graph-file JSON value as a Value (the shape decides, as in graph files).
-Value value_from_json(const nlohmann::json& j) {
-  if (j.is_boolean()) return j.get<bool>();
-  if (j.is_number()) return j.get<double>();
-  if (j.is_string()) return j.get<std::string>();
-  if (j.is_array()) {
-    std::vector<double> v;
-    for (const auto& c : j) {
-      if (!c.is_number()) refuse("clipboard: a vector param holds a non-number");
-      v.push_back(c.get<double>());
+// Clipboard text is anyone's text: nesting deeper than nodes need (a param array inside params
+// inside a node inside nodes is 4) is refused before a parser sees it, so no reader recurses on
+// untrusted depth.
+constexpr int kMaxClipboardDepth = 32;
+bool nests_deeper_than(std::string_view text, int limit) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limit) return true;
+    } else if (c == ']' || c == '}') {
+      --depth;
     }
-    return v;
   }
-  refuse("clipboard: unsupported param value " + j.dump());
+  return false;
 }
+
+// Messages quote user text (ids, types); a status line holds one short line.
+std::string bounded(std::string s, size_t limit = 200) {
+  s = s.substr(0, s.find('\n'));
+  if (s.size() > limit) s = s.substr(0, limit - 3) + "...";
+  return s;
+}
+
+// Fresh ids in O(1) each: the ids in use, and per stem the next suffix to try, so pasting many
+// copies of one id does not probe "x_2", "x_3", ... from the start every time.
+class IdPool {
+ public:
+  explicit IdPool(const Graph& g) {
+    taken_.reserve(g.nodes.size());
+    for (const auto& n : g.nodes) taken_.insert(n.id);
+  }
+  std::string take(const std::string& base) {
+    std::string stem;
+    for (char c : base) stem += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
+    if (stem.empty() || std::isdigit(static_cast<unsigned char>(stem[0]))) stem = "n_" + stem;
+    if (stem.size() > 56) stem.resize(56);
+    // A pasted "box_fold_2" continues from "box_fold", not "box_fold_2_2".
+    if (auto us = stem.rfind('_'); us != std::string::npos && us + 1 < stem.size() &&
+                                   std::all_of(stem.begin() + us + 1, stem.end(), ::isdigit))
+      if (taken_.count(stem)) stem.resize(us);
+    std::string id = stem;
+    if (taken_.count(stem)) {
+      int& k = next_.try_emplace(stem, 2).first->second;
+      do id = stem + "_" + std::to_string(k++);
+      while (taken_.count(id));
+    }
+    taken_.insert(id);
+    return id;
+  }
+
+ private:
+  std::unordered_set<std::string> taken_;
+  std::unordered_map<std::string, int> next_;
+};
 
 std::vector<Node> copy_nodes(const Graph& g, const std::vector<std::string>& ids, std::vector<Link>& links) {
   std::vector<Node> nodes;
@@ -76,6 +124,7 @@ std::string command_label(const Command& command) {
                         [](const ResetParam& c) { return "reset " + c.node + "." + c.param; },
                         [](const DuplicateNodes& c) { return "duplicate " + join(c.ids); },
                         [](const Paste&) { return std::string("paste"); },
+                        [](const SetCamera&) { return std::string("camera"); },
                         [](const ReplaceGraph& c) { return c.label; },
                     },
                     command);
@@ -108,21 +157,7 @@ Value param_value(const Node& node, const ParamDef& def) {
 EditorDocument::EditorDocument(const NodeLibrary& library, Graph graph, std::filesystem::path path)
     : library_(&library), graph_(std::move(graph)), path_(std::move(path)) {}
 
-std::string EditorDocument::fresh_id(const std::string& base) const {
-  std::string stem;
-  for (char c : base) stem += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
-  if (stem.empty() || std::isdigit(static_cast<unsigned char>(stem[0]))) stem = "n_" + stem;
-  if (stem.size() > 56) stem.resize(56);
-  // A pasted "box_fold_2" continues from "box_fold", not "box_fold_2_2".
-  if (auto us = stem.rfind('_'); us != std::string::npos && us + 1 < stem.size() &&
-                                 std::all_of(stem.begin() + us + 1, stem.end(), ::isdigit))
-    if (graph_.find(stem)) stem.resize(us);
-  if (!graph_.find(stem)) return stem;
-  for (int k = 2;; ++k) {
-    std::string id = stem + "_" + std::to_string(k);
-    if (!graph_.find(id)) return id;
-  }
-}
+std::string EditorDocument::fresh_id(const std::string& base) const { return IdPool(graph_).take(base); }
 
 void EditorDocument::select_only(const std::string& id) {
   selection.clear();
@@ -185,16 +220,27 @@ std::string EditorDocument::copy_selection() const {
   return serialize_graph(clip);
 }
 
-void EditorDocument::set_camera(const std::array<double, 3>& position, const std::array<double, 3>& target) {
-  Node* render = graph_.find(graph_.output);
-  if (!render) return;
-  Value p = std::vector<double>(position.begin(), position.end());
-  Value t = std::vector<double>(target.begin(), target.end());
-  if (render->params["camera_position"] == p && render->params["camera_target"] == t) return;
-  render->params["camera_position"] = p;
-  render->params["camera_target"] = t;
-  revision_ = next_revision_++;  // unsaved, but not an undo step
+std::optional<SetCamera> graph_camera(const Graph& graph, const NodeLibrary& library) {
+  const Node* render = graph.find(graph.output);
+  const NodeDef* def = render ? library.find(render->type) : nullptr;
+  const ParamDef* position = def ? def->find_param("camera_position") : nullptr;
+  const ParamDef* target = def ? def->find_param("camera_target") : nullptr;
+  if (!position || !target) return std::nullopt;
+  auto vec3 = [&](const ParamDef& p) {
+    auto v = value_components(param_value(*render, p));
+    return std::array<double, 3>{v.size() > 0 ? v[0] : 0.0, v.size() > 1 ? v[1] : 0.0, v.size() > 2 ? v[2] : 0.0};
+  };
+  return SetCamera{vec3(*position), vec3(*target)};
 }
+
+void put_camera(Graph& graph, const SetCamera& camera) {
+  if (Node* render = graph.find(graph.output)) {
+    render->params["camera_position"] = std::vector<double>(camera.position.begin(), camera.position.end());
+    render->params["camera_target"] = std::vector<double>(camera.target.begin(), camera.target.end());
+  }
+}
+
+std::optional<SetCamera> EditorDocument::camera() const { return graph_camera(graph_, *library_); }
 
 Change EditorDocument::apply_one(Graph& g, const Command& command) {
   return std::visit(
@@ -265,51 +311,14 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
             clip.nodes = copy_nodes(g, c.ids, clip.links);
             return apply_one(g, Paste{serialize_graph(clip), c.offset});
           },
-          [&](const Paste& c) {
-            nlohmann::json j;
-            try {
-              j = nlohmann::json::parse(c.clipboard);
-            } catch (const std::exception&) {
-              refuse("the clipboard does not hold fxplorer nodes");
-            }
-            if (!j.is_object() || !j.contains("nodes") || !j["nodes"].is_array())
-              refuse("the clipboard does not hold fxplorer nodes");
-            std::map<std::string, std::string> renamed;
-            std::set<std::string> pasted;
-            for (const auto& jn : j["nodes"]) {
-              Node n;
-              n.id = jn.value("id", "");
-              n.type = jn.value("type", "");
-              const NodeDef* def = library_->find(n.type);
-              if (!def) refuse("clipboard: unknown node type '" + n.type + "'");
-              if (def->output == PortType::None && !g.output.empty()) continue;  // one output per graph
-              if (jn.contains("position") && jn["position"].is_array() && jn["position"].size() == 2)
-                n.position = {jn["position"][0].get<double>() + c.offset[0], jn["position"][1].get<double>() + c.offset[1]};
-              if (jn.contains("params") && jn["params"].is_object())
-                for (const auto& [name, v] : jn["params"].items()) n.params[name] = value_from_json(v);
-              std::string old = n.id;
-              Graph saved = graph_;
-              graph_ = g;  // fresh_id looks at the graph being built
-              n.id = fresh_id(old.empty() ? n.type : old);
-              graph_ = std::move(saved);
-              renamed[old] = n.id;
-              pasted.insert(n.id);
-              if (def->output == PortType::None) g.output = n.id;
-              g.nodes.push_back(std::move(n));
-            }
-            if (j.contains("links") && j["links"].is_array())
-              for (const auto& jl : j["links"]) {
-                auto split = [](const std::string& s) {
-                  auto dot = s.find('.');
-                  return dot == std::string::npos ? Endpoint{s, ""} : Endpoint{s.substr(0, dot), s.substr(dot + 1)};
-                };
-                Endpoint from = split(jl.value("from", "")), to = split(jl.value("to", ""));
-                if (!renamed.count(from.node) || !renamed.count(to.node)) continue;
-                g.links.push_back({{renamed[from.node], from.port}, {renamed[to.node], to.port}});
-              }
-            if (pasted.empty()) refuse("nothing to paste");
-            selection = pasted;
-            return Change::Topology;
+          [&](const Paste& c) { return paste_into(g, c); },
+          [&](const SetCamera& c) {
+            const auto current = camera();
+            if (!current) refuse("the output node has no camera");
+            if (current->position == c.position && current->target == c.target) return Change::None;
+            apply_one(g, SetParam{g.output, "camera_position", std::vector<double>(c.position.begin(), c.position.end())});
+            apply_one(g, SetParam{g.output, "camera_target", std::vector<double>(c.target.begin(), c.target.end())});
+            return Change::Camera;
           },
           [&](const ReplaceGraph& c) {
             g = c.graph;
@@ -320,10 +329,66 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
       command);
 }
 
+// The clipboard goes through the graph reader (every shape problem named by its pointer) and the
+// merged graph through validate_graph: a paste that would add any problem is refused whole.
+Change EditorDocument::paste_into(Graph& g, const Paste& c) {
+  const std::string not_nodes = "the clipboard does not hold fxplorer nodes";
+  if (c.clipboard.size() > kMaxGraphFileBytes) refuse(not_nodes + " (it is larger than a graph file may be)");
+  if (nests_deeper_than(c.clipboard, kMaxClipboardDepth))
+    refuse(not_nodes + " (JSON nested deeper than " + std::to_string(kMaxClipboardDepth) + " levels)");
+  Graph clip;
+  try {
+    clip = parse_graph_fragment(c.clipboard, "clipboard");
+  } catch (const InputError& e) {
+    const std::string first = e.diagnostics().empty() ? e.what() : e.diagnostics().front().to_string();
+    const bool json = first.find("invalid JSON") == std::string::npos;
+    refuse(json ? bounded("cannot paste: " + first) : not_nodes);
+  }
+  std::set<std::pair<std::string, std::string>> known;  // (pointer, message) of problems already there
+  for (const auto& d : validate_graph(g, *library_)) known.insert({d.pointer, d.message});
+
+  IdPool ids(g);
+  const bool has_output = !g.output.empty() && g.find(g.output);
+  std::map<std::string, std::string> renamed;
+  std::set<std::string> left_out;  // a pasted output node when the graph has one
+  std::set<std::string> pasted;
+  for (size_t i = 0; i < clip.nodes.size(); ++i) {
+    Node n = std::move(clip.nodes[i]);
+    const NodeDef* def = library_->find(n.type);
+    if (def && def->output == PortType::None && has_output) {
+      left_out.insert(n.id);
+      continue;
+    }
+    if (renamed.count(n.id) || left_out.count(n.id)) refuse(bounded("cannot paste: two clipboard nodes have the id '" + n.id + "'"));
+    const std::string id = ids.take(n.id.empty() ? n.type : n.id);
+    renamed[n.id] = id;
+    n.id = id;
+    n.position = {n.position[0] + c.offset[0], n.position[1] + c.offset[1]};
+    if (def && def->output == PortType::None) g.output = id;
+    pasted.insert(id);
+    g.nodes.push_back(std::move(n));
+  }
+  for (size_t k = 0; k < clip.links.size(); ++k) {
+    Link l = clip.links[k];
+    if (left_out.count(l.from.node) || left_out.count(l.to.node)) continue;  // into the output left out
+    auto from = renamed.find(l.from.node), to = renamed.find(l.to.node);
+    if (from == renamed.end() || to == renamed.end())
+      refuse(bounded("cannot paste: clipboard link /links/" + std::to_string(k) + " names node '" +
+                     (from == renamed.end() ? l.from.node : l.to.node) + "', which the clipboard does not hold"));
+    g.links.push_back({{from->second, l.from.port}, {to->second, l.to.port}});
+  }
+  if (pasted.empty()) refuse("nothing to paste");
+  for (const auto& d : validate_graph(g, *library_))
+    if (!known.count({d.pointer, d.message})) refuse(bounded("cannot paste: " + d.to_string()));
+  selection = pasted;
+  return Change::Topology;
+}
+
 namespace {
 std::string merge_key(const Command& command) {
   if (auto* s = std::get_if<SetParam>(&command)) return "param:" + s->node + "." + s->param;
   if (auto* m = std::get_if<MoveNodes>(&command)) return "move:" + join(m->ids);
+  if (std::holds_alternative<SetCamera>(command)) return "camera";
   return "";
 }
 }  // namespace
@@ -357,6 +422,7 @@ Change EditorDocument::apply(const Command& command, bool merge) {
     selection = selection_before;
     throw;
   }
+  if (change == Change::None) return change;
   Step step{command_label(command), merge ? merge_key(command) : "", graph_, g, change, {}, 0};
   graph_ = std::move(g);
   push(std::move(step), merge);

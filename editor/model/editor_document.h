@@ -52,18 +52,26 @@ struct Paste {
   std::string clipboard;  // text from copy_selection()
   std::array<double, 2> offset{40.0, 40.0};
 };
+// The view: the render node's camera_position / camera_target. The viewer sends one when a camera
+// gesture (an orbit drag, a fly, wheel steps) ends, with merge, so a burst of moves is one step.
+struct SetCamera {
+  std::array<double, 3> position{0.0, 0.0, 0.0};
+  std::array<double, 3> target{0.0, 0.0, 0.0};
+  bool operator==(const SetCamera&) const = default;
+};
 struct ReplaceGraph {  // hot reload of an external edit, open: undoable like any edit
   Graph graph;
   std::string label = "reload";
 };
 using Command = std::variant<AddNode, DeleteNodes, MoveNodes, Connect, Disconnect, SetParam, ResetParam,
-                             DuplicateNodes, Paste, ReplaceGraph>;
+                             DuplicateNodes, Paste, SetCamera, ReplaceGraph>;
 
 std::string command_label(const Command& command);
 
 // What an edit changed, so the viewer does the least work: a param only sets a uniform, a
-// topology change regenerates the shader, a layout change redraws the canvas.
-enum class Change { None = 0, Layout = 1, Params = 2, Topology = 4 };
+// topology change regenerates the shader, a layout change redraws the canvas, a camera change
+// only moves the view. None: the edit changed nothing and made no undo step.
+enum class Change { None = 0, Layout = 1, Params = 2, Topology = 4, Camera = 8 };
 inline Change operator|(Change a, Change b) { return Change(int(a) | int(b)); }
 inline bool has(Change set, Change bit) { return (int(set) & int(bit)) != 0; }
 
@@ -86,7 +94,8 @@ class EditorDocument {
 
   // Applies one edit as one undo step. Throws std::invalid_argument with a message for the user
   // (unknown node, refused link, bad clipboard) and leaves the graph unchanged. `merge` folds the
-  // edit into the previous step when both have the same target (a slider or node drag in progress).
+  // edit into the previous step when both have the same target (a slider or node drag in progress,
+  // camera moves). Paste refuses anything that would add a problem validate_graph reports.
   Change apply(const Command& command, bool merge = false);
   // Several edits as ONE undo step (drop a link on empty space: add node + connect).
   Change apply_group(const std::vector<Command>& commands, const std::string& label);
@@ -102,6 +111,8 @@ class EditorDocument {
 
   // Unsaved changes since open/save.
   bool dirty() const { return revision_ != saved_revision_; }
+  // Names the current state: equal revisions, equal graphs (the autosave writes each once).
+  long revision() const { return revision_; }
   void mark_saved() { saved_revision_ = revision_; }
   // Writes the file atomically; a new path becomes the document's path (Save As).
   void save(const std::filesystem::path& path = {});
@@ -113,12 +124,13 @@ class EditorDocument {
 
   // Selection (not part of undo).
   std::set<std::string> selection;
+  // A param the inspector should focus once (a problem about it was clicked); the viewer clears it.
+  std::string focused_param;
   void select_only(const std::string& id);
   std::string copy_selection() const;  // clipboard text (JSON): the nodes and the links among them
 
-  // The camera written back into the render node on save (not an undo step: a camera move is
-  // navigation, not an edit). Marks the document dirty when it differs.
-  void set_camera(const std::array<double, 3>& position, const std::array<double, 3>& target);
+  // The render node's camera (its params or their defaults); nullopt when the output node has none.
+  std::optional<SetCamera> camera() const;
 
   // A fresh id from a type name: "box_fold", "box_fold_2", ...
   std::string fresh_id(const std::string& base) const;
@@ -141,6 +153,7 @@ class EditorDocument {
   bool sealed_ = true;
 
   Change apply_one(Graph& g, const Command& command);
+  Change paste_into(Graph& g, const Paste& paste);
   void push(Step step, bool merge);
 };
 
@@ -148,6 +161,11 @@ class EditorDocument {
 std::optional<PortType> param_port_type(const ParamDef& def);
 // The first input port or drivable param of `def` that takes a link of type `type` ("" = none).
 std::string first_input_for(const NodeDef& def, PortType type);
+
+// The camera in the output node of `graph` (params or defaults); nullopt when it has none.
+std::optional<SetCamera> graph_camera(const Graph& graph, const NodeLibrary& library);
+// Writes `camera` into the output node's params (no checks: for a graph about to be applied).
+void put_camera(Graph& graph, const SetCamera& camera);
 
 // Param value helpers for the inspector.
 Value param_value(const Node& node, const ParamDef& def);  // the node's value or the default

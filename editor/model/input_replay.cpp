@@ -16,6 +16,8 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
     state.screenshot.clear();
     state.wait_for_file.clear();
     state.sleep_seconds = 0;
+    state.set_clipboard = false;
+    state.clipboard.clear();
   };
   std::istringstream lines(text);
   std::string line;
@@ -85,6 +87,10 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
       std::string rest;
       std::getline(in >> std::ws, rest);
       state.text = rest;
+      emit();
+    } else if (op == "clipboard") {
+      std::getline(in >> std::ws, state.clipboard);
+      state.set_clipboard = true;
       emit();
     } else if (op == "screenshot") {
       if (!(in >> state.screenshot)) fail("screenshot needs a path");

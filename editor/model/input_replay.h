@@ -14,6 +14,7 @@
 //   screenshot PATH         write a screenshot of the window at this frame
 //   wait-file PATH          keep drawing frames (same input) until PATH exists (test sync)
 //   sleep SECONDS           keep drawing frames for SECONDS of wall time
+//   clipboard TEXT          put TEXT (the rest of the line) on the system clipboard
 #include <array>
 #include <set>
 #include <string>
@@ -31,6 +32,8 @@ struct ReplayFrame {
   std::string screenshot;  // "" = none
   std::string wait_for_file;  // hold this frame until the file exists
   double sleep_seconds = 0;   // hold this frame for this long
+  bool set_clipboard = false;
+  std::string clipboard;
 };
 
 // Throws std::invalid_argument naming the line on a malformed command.

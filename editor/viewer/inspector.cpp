@@ -54,6 +54,7 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc) {
     bool changed = false;
     Value next = current;
     const char* label = p.name.c_str();
+    if (p.name == doc.focused_param) ImGui::SetKeyboardFocusHere();  // a problem about it was clicked
     switch (p.type) {
       case ParamType::Float:
         changed = p.has_range ? ImGui::SliderFloat(label, f, lo, hi, "%.4g") : ImGui::DragFloat(label, f, drag_speed(p, v));

@@ -254,12 +254,14 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
   // ---- keys (canvas focused, not typing)
   if (focused && !io.WantTextInput) {
     std::vector<std::string> sel(doc.selection.begin(), doc.selection.end());
-    if (!sel.empty() && (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) ||
-                         ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Backspace)) || (!io.KeyCtrl && ImGui::IsKeyPressed('X'))))
+    // Edits fire on the press only: a held key does not repeat them.
+    if (!sel.empty() && (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false) ||
+                         ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Backspace), false) ||
+                         (!io.KeyCtrl && ImGui::IsKeyPressed('X', false))))
       result.commands.push_back(editor::DeleteNodes{sel});
-    if (io.KeyCtrl && ImGui::IsKeyPressed('D') && !sel.empty()) result.commands.push_back(editor::DuplicateNodes{sel});
-    if (io.KeyCtrl && ImGui::IsKeyPressed('C') && !sel.empty()) result.copy = true;
-    if (io.KeyCtrl && ImGui::IsKeyPressed('V'))
+    if (io.KeyCtrl && ImGui::IsKeyPressed('D', false) && !sel.empty()) result.commands.push_back(editor::DuplicateNodes{sel});
+    if (io.KeyCtrl && ImGui::IsKeyPressed('C', false) && !sel.empty()) result.copy = true;
+    if (io.KeyCtrl && ImGui::IsKeyPressed('V', false))
       if (const char* clip = ImGui::GetClipboardText()) result.commands.push_back(editor::Paste{clip});
     if (io.KeyCtrl && ImGui::IsKeyPressed('A'))
       for (const auto& n : g.nodes) doc.selection.insert(n.id);

@@ -9,6 +9,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // ErrorCheckEndFrameRecover: the frame's exception boundary
 
 #include <algorithm>
 #include <chrono>
@@ -30,9 +31,11 @@
 #include "model/camera.h"
 #include "model/editor_document.h"
 #include "model/input_replay.h"
+#include "model/recovery.h"
 #include "viewer/distance_probe.h"
 #include "viewer/inspector.h"
 #include "viewer/node_canvas.h"
+#include "viewer/problems_panel.h"
 
 namespace fx::viewer {
 
@@ -89,6 +92,23 @@ std::string node_dirs_stamp(const std::vector<fs::path>& dirs) {
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
+// Camera moves less than this apart (wheel notches, key taps) are one undo step.
+constexpr double kCameraMergeSeconds = 0.6;
+// An error on the status line fades after this long; the problems panel keeps the current ones.
+constexpr double kStatusErrorSeconds = 8.0;
+
+// `text` cut with "..." to fit `width` pixels of the current font.
+std::string fit_width(const std::string& text, float width) {
+  if (ImGui::CalcTextSize(text.c_str()).x <= width) return text;
+  size_t lo = 0, hi = text.size();
+  while (lo < hi) {
+    size_t mid = (lo + hi + 1) / 2;
+    if (ImGui::CalcTextSize((text.substr(0, mid) + "...").c_str()).x <= width) lo = mid;
+    else hi = mid - 1;
+  }
+  return text.substr(0, lo) + "...";
+}
+
 class Viewer {
  public:
   explicit Viewer(const ViewerOptions& options) : options_(options) {}
@@ -105,10 +125,30 @@ class Viewer {
   editor::Camera camera_;
   GeneratedShader shader_;  // the last good one (what is on screen)
   bool has_shader_ = false;
-  std::map<std::string, std::string> node_errors_;
+  ProblemList problems_;
+  std::map<std::string, std::string> node_errors_;  // problems_.by_node(), for the canvas
   std::string status_;
   bool status_is_error_ = false;
+  Clock::time_point status_time_ = Clock::now();
   std::string title_;
+
+  // The live camera goes into the document when a gesture ends (commit_camera).
+  bool camera_gesture_ = false;
+  Clock::time_point last_camera_commit_{};
+  std::optional<editor::SetCamera> file_camera_;  // the camera the graph file holds
+
+  // What waits on the unsaved-changes prompt, and whether a Save As goes on with it.
+  enum class Pending { None, Close, Open };
+  Pending pending_ = Pending::None;
+  fs::path pending_path_;
+  bool want_unsaved_prompt_ = false, continue_after_save_as_ = false;
+
+  // Autosave and recovery.
+  std::optional<editor::RecoveryFile> recovery_;
+  long autosaved_revision_ = -1;
+  Clock::time_point last_autosave_{};
+  std::optional<editor::Recovery> offered_recovery_;
+  bool want_recovery_prompt_ = false;
 
   // progressive display
   bool restart_ = true;
@@ -127,8 +167,8 @@ class Viewer {
   std::vector<std::string> recent_;
 
   // panels
-  bool show_nodes_ = true, show_inspector_ = true, show_status_ = true;
-  bool want_close_prompt_ = false, want_open_ = false, want_save_as_ = false, want_shot_ = false, want_export_ = false;
+  bool show_nodes_ = true, show_inspector_ = true, show_status_ = true, show_problems_ = false;
+  bool want_open_ = false, want_save_as_ = false, want_shot_ = false, want_export_ = false;
   char path_buf_[512] = "";
   int shot_size_[2] = {1920, 1080};
   int shot_samples_ = 16;
@@ -144,10 +184,21 @@ class Viewer {
   void set_status(const std::string& s, bool error) {
     status_ = s;
     status_is_error_ = error;
+    status_time_ = Clock::now();
     if (error || options_.frames > 0 || !options_.replay.empty()) std::cerr << "fxplorer view: " << s << '\n';
   }
   void open_document(Graph graph, const fs::path& path);
   bool open_file(const fs::path& path);
+  void request_open(const fs::path& path);
+  void continue_pending();
+  void commit_camera();
+  void reload_node_library();
+  void autosave();
+  void offer_recovery();
+  void recover(const editor::Recovery& r);
+  void draw_unsaved_prompt();
+  void draw_recovery_prompt();
+  void draw_status_line(float height);
   void add_recent(const fs::path& path);
   void rebuild();
   void push_params();
@@ -192,15 +243,10 @@ void Viewer::add_recent(const fs::path& path) {
 void Viewer::open_document(Graph graph, const fs::path& path) {
   doc_ = std::make_unique<editor::EditorDocument>(library_, std::move(graph), path);
   graph_mtime_ = path.empty() ? std::nullopt : mtime(path);
-  const Node* render = doc_->graph().find(doc_->graph().output);
-  const NodeDef* def = render ? library_.find(render->type) : nullptr;
-  if (render && def) {
-    auto get = [&](const char* name) {
-      auto v = value_components(editor::param_value(*render, *def->find_param(name)));
-      return editor::Vec3{v.size() > 0 ? v[0] : 0, v.size() > 1 ? v[1] : 0, v.size() > 2 ? v[2] : 0};
-    };
-    camera_.set(get("camera_position"), get("camera_target"));
-  }
+  camera_gesture_ = false;
+  file_camera_ = doc_->camera();
+  if (file_camera_) camera_.set(file_camera_->position, file_camera_->target);
+  problems_.clear("reload");
   if (!path.empty()) add_recent(path);
   canvas_.fit_on_next_draw();
   rebuild();
@@ -242,23 +288,24 @@ void Viewer::update_title() {
 // Topology changed: validate, generate, check with glslang, compile. Any failure names nodes and
 // keeps the last good shader (and image) on screen.
 void Viewer::rebuild() {
-  node_errors_.clear();
   restart_ = true;
   const std::string file = doc_->path().string();
-  auto fail = [&](const std::vector<Diagnostic>& ds, const std::string& what) {
-    for (const auto& d : ds)
-      if (!d.node_id.empty() && !node_errors_.count(d.node_id)) node_errors_[d.node_id] = d.message;
+  for (const char* source : {"graph", "glslang", "GL driver"}) problems_.clear(source);
+  node_errors_ = problems_.by_node();
+  auto fail = [&](const char* source, const std::vector<Diagnostic>& ds, const std::string& what) {
+    problems_.set(source, ds);
+    node_errors_ = problems_.by_node();
     set_status(what + (ds.empty() ? "" : ": " + ds.front().to_string()) + (has_shader_ ? " (showing the last good image)" : ""), true);
   };
   auto problems = validate_graph(doc_->graph(), library_, file);
-  if (!problems.empty()) return fail(problems, "graph not valid");
+  if (!problems.empty()) return fail("graph", problems, "graph not valid");
   try {
     GeneratedShader shader = generate_shader(doc_->graph(), library_);
     ValidationResult checked = validate_generated(shader, GlslDialect::Desktop450);
     if (!checked.ok) {
       std::vector<Diagnostic> ds;
       for (const auto& e : checked.errors) ds.push_back(shader_error_diagnostic(shader, e.line, e.message, file));
-      return fail(ds, "shader does not compile");
+      return fail("glslang", ds, "shader does not compile");
     }
     renderer_->set_shader(shader);
     shader_ = std::move(shader);
@@ -267,8 +314,10 @@ void Viewer::rebuild() {
     push_params();
     push_camera();
     if (status_is_error_) set_status("ok", false);
+  } catch (const ShaderBuildError& e) {
+    fail("GL driver", e.diagnostics(), "the GL driver refused the shader");
   } catch (const InputError& e) {
-    fail(e.diagnostics(), "cannot generate the shader");
+    fail("graph", e.diagnostics(), "cannot generate the shader");
   }
 }
 
@@ -309,40 +358,47 @@ void Viewer::push_camera() {
 void Viewer::on_change(Change change) {
   if (editor::has(change, Change::Topology)) rebuild();
   else if (editor::has(change, Change::Params)) push_params();
-  // An edit of the render node's camera params moves the view.
-  const Graph& g = doc_->graph();
-  if (const Node* render = g.find(g.output); render && (editor::has(change, Change::Params) || editor::has(change, Change::Topology))) {
-    const NodeDef* def = library_.find(render->type);
-    auto get = [&](const char* name) {
-      auto v = value_components(editor::param_value(*render, *def->find_param(name)));
-      return editor::Vec3{v.size() > 0 ? v[0] : 0, v.size() > 1 ? v[1] : 0, v.size() > 2 ? v[2] : 0};
-    };
-    if (def && def->find_param("camera_position") && (get("camera_position") != camera_.position() || get("camera_target") != camera_.target())) {
-      camera_.set(get("camera_position"), get("camera_target"));
-      push_camera();
-    }
+  // The document's camera is the view (the live camera was committed before the edit), so only
+  // an edit of the camera itself moves it: undo, redo, a reload, the inspector.
+  if (auto c = doc_->camera(); c && change != Change::None && (c->position != camera_.position() || c->target != camera_.target())) {
+    camera_.set(c->position, c->target);
+    push_camera();
   }
   update_title();
 }
 
+void Viewer::commit_camera() {
+  if (!camera_gesture_) return;
+  camera_gesture_ = false;
+  if (!doc_->camera()) return;
+  if (seconds_since(last_camera_commit_) > kCameraMergeSeconds) doc_->seal();
+  last_camera_commit_ = Clock::now();
+  apply({editor::SetCamera{camera_.position(), camera_.target()}}, true, "");
+}
+
 void Viewer::apply(const std::vector<editor::Command>& commands, bool merge, const std::string& group) {
   if (commands.empty()) return;
+  commit_camera();  // an edit starts from the view on screen
   try {
     if (!group.empty() && commands.size() > 1) on_change(doc_->apply_group(commands, group));
     else
       for (const auto& c : commands) on_change(doc_->apply(c, merge));
   } catch (const std::invalid_argument& e) {
-    set_status(e.what(), true);
+    set_status(e.what(), true);  // refused: the document is as it was
+  } catch (const std::exception& e) {
+    set_status(std::string("edit failed: ") + e.what(), true);
   }
 }
 
 void Viewer::undo() {
+  commit_camera();
   if (!doc_->can_undo()) return;
   std::string label = doc_->undo_label();
   on_change(doc_->undo());
   set_status("undo " + label, false);
 }
 void Viewer::redo() {
+  commit_camera();
   if (!doc_->can_redo()) return;
   std::string label = doc_->redo_label();
   on_change(doc_->redo());
@@ -356,20 +412,7 @@ void Viewer::watch_files() {
   last_poll_ = Clock::now();
   if (!watched_dirs_.empty()) {
     std::string stamp = node_dirs_stamp(watched_dirs_);
-    if (!node_stamp_.empty() && stamp != node_stamp_) {
-      // The document holds a pointer to library_: replace its contents in place.
-      std::vector<Diagnostic> problems;
-      if (options_.source_node_dir.empty()) {
-        library_ = options_.load_library();
-      } else {
-        library_ = NodeLibrary{};
-        library_.add_directory(options_.source_node_dir, problems);
-        for (const auto& dir : options_.user_node_dirs) library_.add_directory(dir, problems);
-      }
-      if (!problems.empty()) set_status("node file skipped: " + problems.front().to_string(), true);
-      else set_status("node library reloaded", false);
-      rebuild();
-    }
+    if (!node_stamp_.empty() && stamp != node_stamp_) reload_node_library();
     node_stamp_ = stamp;
   }
   if (doc_->path().empty()) return;
@@ -378,18 +421,26 @@ void Viewer::watch_files() {
   graph_mtime_ = t;
   try {
     Graph g = load_graph_file(doc_->path(), library_);
+    problems_.clear("reload");
+    node_errors_ = problems_.by_node();
+    commit_camera();
+    // An external edit that leaves the file's camera alone keeps the view the user has.
+    const auto in_file = editor::graph_camera(g, library_);
+    const auto view = doc_->camera();
+    const bool keep_view = in_file && view && in_file == file_camera_ && in_file != view;
+    file_camera_ = in_file;
+    if (keep_view) editor::put_camera(g, *view);
     if (serialize_graph(g) == serialize_graph(doc_->graph())) {
       if (status_is_error_) rebuild();
       return;
     }
     on_change(doc_->apply(editor::ReplaceGraph{g, "reload " + doc_->path().filename().string()}));
-    doc_->mark_saved();  // the document is what the file says now
+    if (!keep_view) doc_->mark_saved();  // the document is what the file says now
     update_title();
     if (!status_is_error_) set_status("reloaded " + doc_->path().string() + " (Ctrl+Z undoes the reload)", false);
   } catch (const InputError& e) {
-    node_errors_.clear();
-    for (const auto& d : e.diagnostics())
-      if (!d.node_id.empty()) node_errors_[d.node_id] = d.message;
+    problems_.set("reload", e.diagnostics());
+    node_errors_ = problems_.by_node();
     set_status("reload failed, keeping the last good graph: " +
                    (e.diagnostics().empty() ? std::string(e.what()) : e.diagnostics().front().to_string()),
                true);
@@ -398,10 +449,42 @@ void Viewer::watch_files() {
   }
 }
 
+// A node file changed: the library is rebuilt aside and replaces the old one only when whole, so
+// a broken node file (or a throw from its metadata) keeps the last good library and shader.
+void Viewer::reload_node_library() {
+  std::vector<Diagnostic> problems;
+  try {
+    NodeLibrary fresh;
+    if (options_.source_node_dir.empty()) {
+      fresh = options_.load_library();
+    } else {
+      fresh.add_directory(options_.source_node_dir, problems);
+      for (const auto& dir : options_.user_node_dirs) fresh.add_directory(dir, problems);
+    }
+    library_ = std::move(fresh);  // in place: the document holds a pointer to library_
+  } catch (const InputError& e) {
+    problems_.set("node files", e.diagnostics());
+    node_errors_ = problems_.by_node();
+    return set_status("node library reload failed, keeping the last good one: " +
+                          (e.diagnostics().empty() ? std::string(e.what()) : e.diagnostics().front().to_string()),
+                      true);
+  } catch (const std::exception& e) {
+    problems_.set("node files", {{"", 0, 0, "", "", e.what()}});
+    node_errors_ = problems_.by_node();
+    return set_status(std::string("node library reload failed, keeping the last good one: ") + e.what(), true);
+  }
+  problems_.set("node files", problems);
+  if (!problems.empty()) set_status("node file skipped: " + problems.front().to_string(), true);
+  else set_status("node library reloaded", false);
+  rebuild();
+}
+
 void Viewer::save(const fs::path& path) {
   try {
-    doc_->set_camera(camera_.position(), camera_.target());
+    commit_camera();
     doc_->save(path);
+    file_camera_ = doc_->camera();
+    if (recovery_) recovery_->remove();
     graph_mtime_ = mtime(doc_->path());
     add_recent(doc_->path());
     set_status("saved " + doc_->path().string(), false);
@@ -440,6 +523,9 @@ void Viewer::frame_fractal() {
   camera_.mode = editor::Camera::Mode::Orbit;
   camera_.frame(radius, fov);
   push_camera();
+  camera_gesture_ = true;  // one undo step of its own
+  last_camera_commit_ = {};
+  commit_camera();
   set_status("framed a radius of " + std::to_string(radius).substr(0, 5), false);
 }
 
@@ -487,7 +573,11 @@ bool Viewer::camera_input(double dt) {
       set_status(camera_.mode == editor::Camera::Mode::Orbit ? "orbit camera" : "fly camera: drag to look, WASD/QE to fly", false);
     }
   }
-  if (options_.orbit_demo) {
+  // A gesture (drag, fly, zoom keys, wheel notches) becomes one document edit when it ends.
+  if (moved) camera_gesture_ = true;
+  const bool held = ImGui::IsMouseDown(ImGuiMouseButton_Left) || ImGui::IsMouseDown(ImGuiMouseButton_Right);
+  if (camera_gesture_ && !moved && !held) commit_camera();
+  if (options_.orbit_demo) {  // a measurement, not an edit
     camera_.orbit(4.0, 0.0);
     moved = true;
   }
@@ -560,7 +650,7 @@ void Viewer::write_window_screenshot(const fs::path& path) {
 void Viewer::screenshot(const fs::path& path, int w, int h, int samples) {
   if (!has_shader_) return set_status("no image to save", true);
   try {
-    doc_->set_camera(camera_.position(), camera_.target());
+    commit_camera();
     RenderSettings settings;
     settings.width = w;
     settings.height = h;
@@ -581,7 +671,7 @@ void Viewer::screenshot(const fs::path& path, int w, int h, int samples) {
 
 void Viewer::export_shader(const fs::path& path, bool shadertoy, bool bake) {
   try {
-    doc_->set_camera(camera_.position(), camera_.target());
+    commit_camera();
     GeneratedShader s = generate_shader(doc_->graph(), library_, {shadertoy ? Target::Shadertoy : Target::Glsl, bake});
     ValidationResult checked = validate_generated(s, shadertoy ? GlslDialect::ShadertoyEs300 : GlslDialect::Desktop450);
     if (!checked.ok) throw std::runtime_error("glslang: " + (checked.errors.empty() ? checked.log : checked.errors.front().message));
@@ -601,7 +691,7 @@ void Viewer::draw_menu() {
     if (ImGui::MenuItem("Open...", "Ctrl+O")) want_open_ = true;
     if (ImGui::BeginMenu("Open Recent", !recent_.empty())) {
       for (const auto& r : recent_)
-        if (ImGui::MenuItem(r.c_str())) open_file(r);
+        if (ImGui::MenuItem(r.c_str())) request_open(r);
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Save", "Ctrl+S")) doc_->path().empty() ? void(want_save_as_ = true) : save({});
@@ -624,6 +714,7 @@ void Viewer::draw_menu() {
     ImGui::MenuItem("Node editor", nullptr, &show_nodes_);
     ImGui::MenuItem("Inspector", nullptr, &show_inspector_);
     ImGui::MenuItem("Status line", nullptr, &show_status_);
+    ImGui::MenuItem("Problems", nullptr, &show_problems_);
     ImGui::Separator();
     if (ImGui::MenuItem("Frame the fractal", "F")) frame_fractal();
     bool fly = camera_.mode == editor::Camera::Mode::Fly;
@@ -659,8 +750,25 @@ void Viewer::draw_popups() {
     }
     return false;
   };
-  if (path_popup(want_open_, "Open", "Open", [] {})) open_file(path_buf_);
-  if (path_popup(want_save_as_, "Save As", "Save", [] {})) save(path_buf_);
+  // Prompts asked for during the last frame open now, so the key that asked does not answer them.
+  if (want_unsaved_prompt_) {
+    ImGui::OpenPopup("Unsaved changes");
+    want_unsaved_prompt_ = false;
+  }
+  if (want_recovery_prompt_) {
+    ImGui::OpenPopup("Recover");
+    want_recovery_prompt_ = false;
+  }
+  if (path_popup(want_open_, "Open", "Open", [] {})) request_open(path_buf_);
+  if (path_popup(want_save_as_, "Save As", "Save", [] {})) {
+    save(path_buf_);
+    if (continue_after_save_as_ && !doc_->dirty()) continue_pending();
+    continue_after_save_as_ = false;
+  }
+  if (continue_after_save_as_ && !want_save_as_ && !ImGui::IsPopupOpen("Save As")) {
+    continue_after_save_as_ = false;  // Save As was cancelled: so is what waited on it
+    pending_ = Pending::None;
+  }
   if (path_popup(want_shot_, "Screenshot", "Render", [&] {
         ImGui::InputInt2("size", shot_size_);
         ImGui::InputInt("samples", &shot_samples_);
@@ -672,30 +780,96 @@ void Viewer::draw_popups() {
       }))
     export_shader(path_buf_, export_target_ == 1, export_bake_);
 
-  if (want_close_prompt_) {
-    ImGui::OpenPopup("Unsaved changes");
-    want_close_prompt_ = false;
+  draw_unsaved_prompt();
+  draw_recovery_prompt();
+}
+
+void Viewer::request_open(const fs::path& path) {
+  commit_camera();
+  if (!doc_->dirty()) {
+    open_file(path);
+    return;
   }
-  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("Save the changes to %s before closing?", doc_->path().empty() ? "the graph" : doc_->path().filename().string().c_str());
-    if (ImGui::Button("Save")) {
-      if (doc_->path().empty()) want_save_as_ = true;
-      else {
-        save({});
-        if (!doc_->dirty()) glfwSetWindowShouldClose(window_, GLFW_TRUE);
-      }
-      ImGui::CloseCurrentPopup();
+  pending_ = Pending::Open;
+  pending_path_ = path;
+  want_unsaved_prompt_ = true;
+}
+
+// What waited on the unsaved-changes prompt, now that the changes are saved or discarded.
+void Viewer::continue_pending() {
+  const Pending what = pending_;
+  pending_ = Pending::None;
+  if (what == Pending::Close) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+  if (what == Pending::Open) open_file(pending_path_);
+}
+
+// Save / Discard / Cancel before anything replaces the document (open, open recent, a dropped
+// file, closing). Cancel keeps the edits and their undo history.
+void Viewer::draw_unsaved_prompt() {
+  if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  const std::string name = doc_->path().empty() ? "the graph" : doc_->path().filename().string();
+  if (pending_ == Pending::Open)
+    ImGui::Text("Save the changes to %s before opening %s?", name.c_str(), pending_path_.filename().string().c_str());
+  else
+    ImGui::Text("Save the changes to %s before closing?", name.c_str());
+  const bool keys = !ImGui::GetIO().WantTextInput;
+  if (ImGui::Button("Save (Enter)") || (keys && ImGui::IsKeyPressed(GLFW_KEY_ENTER, false))) {
+    ImGui::CloseCurrentPopup();
+    if (doc_->path().empty()) {
+      want_save_as_ = true;
+      continue_after_save_as_ = true;
+    } else {
+      save({});
+      if (!doc_->dirty()) continue_pending();
+      else pending_ = Pending::None;  // the save failed (the status says why): stay
     }
-    ImGui::SameLine();
-    if (ImGui::Button("Discard")) {
-      doc_->mark_saved();
-      glfwSetWindowShouldClose(window_, GLFW_TRUE);
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
   }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard (D)") || (keys && ImGui::IsKeyPressed(GLFW_KEY_D, false))) {
+    ImGui::CloseCurrentPopup();
+    if (recovery_) recovery_->remove();
+    if (pending_ == Pending::Close) doc_->mark_saved();
+    set_status("discarded the unsaved changes", false);
+    continue_pending();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel (Esc)") || (keys && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false))) {
+    ImGui::CloseCurrentPopup();
+    pending_ = Pending::None;
+    set_status("kept the unsaved changes", false);
+  }
+  ImGui::EndPopup();
+}
+
+// Samples, size, fps, saved state, the problem count (a button to the panel) and the last message:
+// an error fades after a while (current problems stay in the panel), a long one is cut to fit.
+void Viewer::draw_status_line(float height) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos({0, display.y - height});
+  ImGui::SetNextWindowSize({display.x, height});
+  ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  int samples = has_shader_ ? renderer_->accumulated_samples() : 0;
+  ImGui::Text("%s  %dx%d  samples %d/%d  %.1f fps  %s |", camera_.mode == editor::Camera::Mode::Orbit ? "orbit" : "fly",
+              std::max(1, static_cast<int>(target_w_ * scale_)), std::max(1, static_cast<int>(target_h_ * scale_)), samples,
+              scale_ < 1.0 ? 1 : options_.max_samples, fps_, doc_->dirty() ? "modified" : "saved");
+  if (!problems_.empty()) {
+    ImGui::SameLine();
+    const std::string count = std::to_string(problems_.items().size()) + (problems_.items().size() == 1 ? " problem" : " problems");
+    ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.55f, 0.15f, 0.15f, 1.0f));
+    if (ImGui::SmallButton(count.c_str())) show_problems_ = !show_problems_;
+    ImGui::PopStyleColor();
+  }
+  if (status_is_error_ && seconds_since(status_time_) > kStatusErrorSeconds) {
+    status_.clear();
+    status_is_error_ = false;
+  }
+  ImGui::SameLine();
+  const std::string line = first_line(status_);
+  const std::string shown = fit_width(line, ImGui::GetContentRegionAvail().x);
+  if (status_is_error_) ImGui::TextColored({1.0f, 0.4f, 0.4f, 1.0f}, "%s", shown.c_str());
+  else ImGui::TextDisabled("%s", shown.c_str());
+  if (shown != status_ && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", status_.substr(0, 2000).c_str());
+  ImGui::End();
 }
 
 void Viewer::draw_ui() {
@@ -731,6 +905,7 @@ void Viewer::draw_ui() {
     ImGui::SetNextWindowBgAlpha(0.85f);
     if (ImGui::Begin("Inspector", &show_inspector_)) {
       InspectorResult r = draw_inspector(*doc_);
+      doc_->focused_param.clear();  // focused once
       apply(r.commands, r.merge, "");
       if (r.seal) doc_->seal();
       if (doc_->selection.size() == 1)
@@ -743,19 +918,19 @@ void Viewer::draw_ui() {
     }
     ImGui::End();
   }
-  if (show_status_) {
-    ImGui::SetNextWindowPos({0, display.y - status_h});
-    ImGui::SetNextWindowSize({display.x, status_h});
-    ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
-    int samples = has_shader_ ? renderer_->accumulated_samples() : 0;
-    ImGui::Text("%s  %dx%d  samples %d/%d  %.1f fps  %s |", camera_.mode == editor::Camera::Mode::Orbit ? "orbit" : "fly",
-                std::max(1, static_cast<int>(target_w_ * scale_)), std::max(1, static_cast<int>(target_h_ * scale_)), samples,
-                scale_ < 1.0 ? 1 : options_.max_samples, fps_, doc_->dirty() ? "modified" : "saved");
-    ImGui::SameLine();
-    if (status_is_error_) ImGui::TextColored({1.0f, 0.4f, 0.4f, 1.0f}, "%s", first_line(status_).c_str());
-    else ImGui::TextDisabled("%s", first_line(status_).c_str());
+  if (show_problems_) {
+    ImGui::SetNextWindowPos({10, menu_h + 10}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize({std::min(560.0f, display.x * 0.5f), std::min(240.0f, display.y * 0.35f)}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.9f);
+    if (ImGui::Begin("Problems", &show_problems_))
+      if (auto target = draw_problems(problems_); target && doc_->graph().find(target->node)) {
+        doc_->select_only(target->node);
+        doc_->focused_param = target->param;
+        show_inspector_ = true;
+      }
     ImGui::End();
   }
+  if (show_status_) draw_status_line(status_h);
   draw_popups();
 
   // Global shortcuts.
@@ -770,6 +945,89 @@ void Viewer::draw_ui() {
   }
 }
 
+// While the document has unsaved changes, its current state is written to this process's
+// recovery file at most every autosave_seconds; once it is clean again the file goes.
+void Viewer::autosave() {
+  if (!recovery_) return;
+  if (!doc_->dirty()) {
+    if (recovery_->written()) recovery_->remove();
+    autosaved_revision_ = -1;
+    return;
+  }
+  if (doc_->revision() == autosaved_revision_ || seconds_since(last_autosave_) < options_.autosave_seconds) return;
+  last_autosave_ = Clock::now();
+  autosaved_revision_ = doc_->revision();
+  try {
+    recovery_->write(doc_->path(), serialize_graph(doc_->graph()));
+  } catch (const std::exception& e) {
+    set_status(std::string("autosave failed: ") + e.what(), true);
+  }
+}
+
+// On start: the newest recovery file a crashed viewer left is offered.
+void Viewer::offer_recovery() {
+  const fs::path dir = editor::recovery_dir();
+  if (dir.empty()) return;
+  recovery_.emplace(dir);
+  auto orphans = editor::orphaned_recoveries(dir);
+  if (orphans.empty()) return;
+  offered_recovery_ = std::move(orphans.front());
+  want_recovery_prompt_ = true;
+}
+
+// The recovered graph replaces the document as one undoable step over the file it belongs to, so
+// it is unsaved (Ctrl+S writes it there) and Ctrl+Z shows the file as it was.
+void Viewer::recover(const editor::Recovery& r) {
+  const std::string name = r.document.empty() ? std::string("untitled") : r.document.string();
+  Graph recovered = parse_graph(r.graph_text, name + " (recovered)", library_);
+  std::error_code ec;
+  if (!r.document.empty() && fs::exists(r.document, ec)) {
+    try {
+      open_document(load_graph_file(r.document, library_), r.document);
+    } catch (const InputError&) {
+      open_document(recovered, r.document);  // the file itself broke since: the recovery is all there is
+    }
+  } else {
+    open_document(recovered, r.document);
+  }
+  on_change(doc_->apply(editor::ReplaceGraph{std::move(recovered), "recover unsaved changes"}));
+  fs::remove(r.file, ec);
+  last_autosave_ = {};  // this process's own recovery file takes over at once
+  set_status("recovered the unsaved changes to " + name + " (Ctrl+S saves them, Ctrl+Z shows the file)", false);
+}
+
+void Viewer::draw_recovery_prompt() {
+  if (!ImGui::BeginPopupModal("Recover", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  if (!offered_recovery_) {
+    ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    return;
+  }
+  const auto& r = *offered_recovery_;
+  const std::string name = r.document.empty() ? std::string("an untitled graph") : r.document.filename().string();
+  ImGui::Text("Recover unsaved changes to %s from %s?", name.c_str(), editor::describe_time(r.saved_at).c_str());
+  if (!r.document.empty()) ImGui::TextDisabled("%s", r.document.string().c_str());
+  const bool keys = !ImGui::GetIO().WantTextInput;
+  if (ImGui::Button("Recover (Enter)") || (keys && ImGui::IsKeyPressed(GLFW_KEY_ENTER, false))) {
+    ImGui::CloseCurrentPopup();
+    try {
+      recover(r);
+    } catch (const InputError& e) {
+      set_status("cannot recover: " + (e.diagnostics().empty() ? std::string(e.what()) : e.diagnostics().front().to_string()), true);
+    }
+    offered_recovery_.reset();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard (D)") || (keys && ImGui::IsKeyPressed(GLFW_KEY_D, false))) {
+    ImGui::CloseCurrentPopup();
+    std::error_code ec;
+    fs::remove(r.file, ec);
+    set_status("discarded the recovered changes", false);
+    offered_recovery_.reset();
+  }
+  ImGui::EndPopup();
+}
+
 void Viewer::apply_replay(const editor::ReplayFrame& f) {
   ImGuiIO& io = ImGui::GetIO();
   io.MousePos = {static_cast<float>(f.mouse_x), static_cast<float>(f.mouse_y)};
@@ -782,6 +1040,7 @@ void Viewer::apply_replay(const editor::ReplayFrame& f) {
   io.KeyShift = f.shift;
   io.KeyAlt = io.KeySuper = false;
   if (!f.text.empty()) io.AddInputCharactersUTF8(f.text.c_str());
+  if (f.set_clipboard) ImGui::SetClipboardText(f.clipboard.c_str());
 }
 
 int Viewer::run() {
@@ -835,6 +1094,7 @@ int Viewer::run() {
     }
     open_document(std::move(first), options_.graph_file);
     node_stamp_ = node_dirs_stamp(watched_dirs_);
+    offer_recovery();
 
     const int total_frames = options_.frames > 0 ? options_.frames : (replay.empty() ? 0 : static_cast<int>(replay.size()) + 2);
     size_t replay_at = 0;
@@ -848,16 +1108,29 @@ int Viewer::run() {
     while (true) {
       glfwPollEvents();
       if (glfwWindowShouldClose(window_)) {
+        commit_camera();
         if (doc_->dirty() && total_frames == 0) {
           glfwSetWindowShouldClose(window_, GLFW_FALSE);
-          want_close_prompt_ = true;
+          pending_ = Pending::Close;
+          want_unsaved_prompt_ = true;
         } else {
           break;
         }
       }
-      for (const auto& f : dropped_files) open_file(f);
-      dropped_files.clear();
-      watch_files();
+      // The exception boundary: nothing from an edit, a reload, a paste or a menu action ends the
+      // viewer; it becomes a status line and the last good graph and image stay.
+      auto survive = [&](const std::exception& e) {
+        set_status(std::string("internal error (kept the last good state): ") + e.what(), true);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      };
+      try {
+        if (!dropped_files.empty()) request_open(dropped_files.back());  // one document at a time
+        dropped_files.clear();
+        watch_files();
+        autosave();
+      } catch (const std::exception& e) {
+        survive(e);
+      }
 
       const double dt = seconds_since(last);
       last = Clock::now();
@@ -867,10 +1140,17 @@ int Viewer::run() {
       const editor::ReplayFrame* step = replay_at < replay.size() ? &replay[replay_at] : nullptr;
       if (step) apply_replay(*step);
       ImGui::NewFrame();
-      draw_ui();
-      bool moving = camera_input(dt) || restart_;
+      bool moving = false;
       auto t0 = Clock::now();
-      render_fractal(moving);
+      try {
+        draw_ui();
+        moving = camera_input(dt) || restart_;
+        t0 = Clock::now();
+        render_fractal(moving);
+      } catch (const std::exception& e) {
+        ImGui::ErrorCheckEndFrameRecover(nullptr);  // End() the windows and popups the throw left open
+        survive(e);
+      }
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       if (moving) {
@@ -915,6 +1195,7 @@ int Viewer::run() {
                 << static_cast<int>(target_w_ * moving_scale_) << "x" << static_cast<int>(target_h_ * moving_scale_) << " of "
                 << target_w_ << "x" << target_h_ << "); " << (has_shader_ ? renderer_->gl_renderer() : "") << '\n';
     }
+    if (recovery_) recovery_->remove();  // a clean exit: nothing to recover
     probe_.reset();
     renderer_.reset();
   }

@@ -20,6 +20,8 @@ struct ViewerOptions {
   std::filesystem::path screenshot;
   std::filesystem::path replay;
   bool orbit_demo = false;
+  // Unsaved changes are autosaved this often to a recovery file (editor/model/recovery.h).
+  double autosave_seconds = 20.0;
   std::function<NodeLibrary()> load_library;         // built-in + user folders
   // Hot-reloaded node folders: the source tree's nodes/ of a development build (on a change it
   // replaces the built-in library, prelude included) and the user's --nodes folders.

@@ -162,7 +162,8 @@ void migrate_v0_to_v1(json& root) {
 
 class GraphReader {
  public:
-  GraphReader(const std::string& filename) : filename_(filename) {}
+  // A fragment (clipboard text) may leave out the header; a graph file may not.
+  GraphReader(const std::string& filename, bool fragment = false) : filename_(filename), fragment_(fragment) {}
 
   Graph read(json& root) {
     Graph g;
@@ -208,6 +209,7 @@ class GraphReader {
   }
 
   void read_header(json& root) {
+    if (fragment_ && !root.contains("format") && !root.contains("version")) return;
     if (!root.contains("format")) {
       error("", "/format", "missing \"format\": expected \"fxplorer-graph\"");
     } else if (root["format"] != "fxplorer-graph") {
@@ -300,6 +302,7 @@ class GraphReader {
   }
 
   std::string filename_;
+  bool fragment_ = false;
   DiagnosticSink sink_;
 };
 
@@ -432,7 +435,10 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
   return out;
 }
 
-Graph parse_graph(std::string_view text, const std::string& filename, const NodeLibrary& library) {
+namespace {
+
+// JSON text -> Graph with every reader problem reported; no semantic checks.
+Graph read_graph_text(std::string_view text, const std::string& filename, bool fragment) {
   auto fail = [&](int line, int column, const std::string& message) {
     throw InputError({{filename, line, column, "", "", message}});
   };
@@ -482,7 +488,7 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
     }
     fail(line, column, "invalid JSON: " + what);
   }
-  GraphReader reader(filename);
+  GraphReader reader(filename, fragment);
   Graph g;
   try {
     g = reader.read(root);
@@ -518,6 +524,17 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
     throw InputError(std::move(kept));
   }
   reader.sink().throw_if_any();
+  return g;
+}
+
+}  // namespace
+
+Graph parse_graph_fragment(std::string_view text, const std::string& filename) {
+  return read_graph_text(text, filename, true);
+}
+
+Graph parse_graph(std::string_view text, const std::string& filename, const NodeLibrary& library) {
+  Graph g = read_graph_text(text, filename, false);
   if (g.output.empty()) {
     // Default: the single output node. validate_graph reports none or several.
     const Node* sink = nullptr;

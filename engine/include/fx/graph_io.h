@@ -15,6 +15,9 @@ inline constexpr std::uintmax_t kMaxGraphFileBytes = 64ull * 1024 * 1024;
 // Parses and validates a graph against the library: every problem found is reported, each
 // naming `filename`, the node and the JSON pointer. Throws InputError.
 Graph parse_graph(std::string_view text, const std::string& filename, const NodeLibrary& library);
+// The same reader for a piece of a graph (the editor's clipboard): the header is optional and
+// nothing semantic is checked (no output node needed); validate the graph it is merged into.
+Graph parse_graph_fragment(std::string_view text, const std::string& filename);
 Graph load_graph_file(const std::filesystem::path& path, const NodeLibrary& library);
 
 // Canonical JSON: stable key order and formatting, so equal graphs give equal bytes.

@@ -392,4 +392,41 @@ TEST(ViewerWindow, ReplayRecoversAnEditAfterSigkill) {
   fs::remove_all(dir);
 }
 
+// The problems panel (Ctrl+Shift+M) lists a reload error; a click selects the node it names. A
+// node file whose metadata throws while the library reloads keeps the last good library and
+// image, and the viewer goes on.
+TEST(ViewerWindow, ReplayProblemsPanelSelectsTheNodeAndANodeFileErrorIsSurvived) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch_with_mandelbulb("problems");
+  fs::create_directories(dir / "nodes");
+  std::ofstream(dir / "problems.replay") << "wait 3\nscreenshot before.png\nwait-file go\nsleep 1.2\nkey m ctrl shift\nwait 2\n"
+                                            "move 150 62\ndown left\nup left\nwait 2\nscreenshot selected.png\n"
+                                            "wait-file go_nodes\nsleep 1.2\nscreenshot after_nodes.png\n";
+  std::string log;
+  int rc = -1;
+  std::thread viewer([&] { rc = run_viewer(dir, "g.json --size 960x540 --nodes nodes --replay problems.replay", log); });
+  auto wait_for = [&](const fs::path& p) {
+    for (int i = 0; i < 1200 && !fs::exists(p); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    return fs::exists(p);
+  };
+  const std::string good = read_text(dir / "g.json");
+  if (wait_for(dir / "before.png")) {
+    std::string bad = good;
+    bad.replace(bad.find("\"power\": 8.0"), 7, "\"powr\"");
+    std::ofstream(dir / "g.json", std::ios::trunc) << bad;
+  }
+  std::ofstream(dir / "go") << "";
+  if (wait_for(dir / "selected.png")) std::ofstream(dir / "nodes" / "bad.glsl") << "/* fxnode{\"inputs\":[0]}*/\n";
+  std::ofstream(dir / "go_nodes") << "";
+  viewer.join();
+  ASSERT_EQ(rc, 0) << "the viewer survived the broken node file:\n" << log;
+  EXPECT_NE(log.find("reload failed"), std::string::npos) << log;
+  EXPECT_NE(log.find("selected bulb.powr"), std::string::npos) << "the click on the problem selected its node and param:\n" << log;
+  EXPECT_TRUE(log.find("node library reload failed") != std::string::npos || log.find("node file skipped") != std::string::npos) << log;
+  const fx::Image a = fx::read_image(dir / "selected.png"), b = fx::read_image(dir / "after_nodes.png");
+  EXPECT_LT(mean_abs_diff(a, b, 500, 40, 640, 290), 0.03) << "the last good image stays";
+  fs::remove_all(dir);
+}
+
 }  // namespace

@@ -308,6 +308,11 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
     ImU32 border = err != errors.end() ? IM_COL32(255, 60, 60, 255) : selected ? IM_COL32(255, 200, 80, 255) : IM_COL32(90, 90, 100, 255);
     dl->AddRect(b.min, b.max, border, 5.0f * zoom, 0, err != errors.end() || selected ? 2.5f : 1.0f);
     if (err != errors.end()) {
+      // A badge on the header's corner, readable at any zoom (the problems panel lists it).
+      const ImVec2 badge{b.max.x - 2 * zoom, b.min.y + 2 * zoom};
+      dl->AddCircleFilled(badge, std::max(5.0f, 7.0f * zoom), IM_COL32(230, 40, 40, 255));
+      dl->AddText(font, std::max(9.0f, text_size), {badge.x - 2.5f * std::max(1.0f, zoom), badge.y - 6.0f * std::max(1.0f, zoom)},
+                  IM_COL32(255, 255, 255, 255), "!");
       std::string msg = err->second.size() > 90 ? err->second.substr(0, 87) + "..." : err->second;
       dl->AddText(font, text_size * 0.9f, {b.min.x, b.max.y + 3 * zoom}, IM_COL32(255, 110, 110, 255), msg.c_str());
     }

@@ -714,7 +714,7 @@ void Viewer::draw_menu() {
     ImGui::MenuItem("Node editor", nullptr, &show_nodes_);
     ImGui::MenuItem("Inspector", nullptr, &show_inspector_);
     ImGui::MenuItem("Status line", nullptr, &show_status_);
-    ImGui::MenuItem("Problems", nullptr, &show_problems_);
+    ImGui::MenuItem("Problems", "Ctrl+Shift+M", &show_problems_);
     ImGui::Separator();
     if (ImGui::MenuItem("Frame the fractal", "F")) frame_fractal();
     bool fly = camera_.mode == editor::Camera::Mode::Fly;
@@ -927,6 +927,7 @@ void Viewer::draw_ui() {
         doc_->select_only(target->node);
         doc_->focused_param = target->param;
         show_inspector_ = true;
+        set_status("selected " + target->node + (target->param.empty() ? "" : "." + target->param), false);
       }
     ImGui::End();
   }
@@ -941,6 +942,7 @@ void Viewer::draw_ui() {
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) (shift || doc_->path().empty()) ? void(want_save_as_ = true) : save({});
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) want_open_ = true;
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    if (ctrl && shift && ImGui::IsKeyPressed(GLFW_KEY_M, false)) show_problems_ = !show_problems_;
     if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) want_shot_ = true;
   }
 }

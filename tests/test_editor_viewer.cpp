@@ -316,7 +316,8 @@ TEST(ViewerWindow, ReplayParamEditKeepsTheOrbitedCamera) {
 }
 
 // Bad clipboard content through Ctrl+V: each is a status message, the viewer keeps running and
-// the graph (embedded in the window screenshot) is unchanged; a good paste afterwards works.
+// the graph (embedded in the window screenshot) is unchanged; so does an exception thrown
+// mid-frame inside a panel; a good paste afterwards works.
 TEST(ViewerWindow, ReplayBadPasteLeavesTheGraphAndTheViewer) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   fs::path dir = scratch_with_mandelbulb("bad_paste");
@@ -331,6 +332,8 @@ TEST(ViewerWindow, ReplayBadPasteLeavesTheGraphAndTheViewer) {
   std::ofstream replay(dir / "paste.replay");
   replay << "wait 3\nmove 600 480\ndown left\nup left\n";
   for (const auto& clip : bad) replay << "clipboard " << clip << "\nkey v ctrl\nwait 2\n";
+  // An exception mid-frame, inside the Nodes panel; then a click gives the canvas the focus again.
+  replay << "throw injected by the test\nwait 2\nmove 600 480\ndown left\nup left\n";
   replay << "screenshot after_bad.png\n"
          << "clipboard {\"nodes\":[{\"id\":\"ball\",\"type\":\"sphere\",\"params\":{\"radius\":0.5}}]}\n"
          << "key v ctrl\nwait 2\nkey s ctrl\nwait 3\n";
@@ -343,6 +346,7 @@ TEST(ViewerWindow, ReplayBadPasteLeavesTheGraphAndTheViewer) {
   EXPECT_NE(log.find("radius"), std::string::npos) << log;
   EXPECT_NE(log.find("unknown param 'nope'"), std::string::npos) << log;
   EXPECT_NE(log.find("nested deeper"), std::string::npos) << log;
+  EXPECT_NE(log.find("internal error (kept the last good state): injected by the test"), std::string::npos) << log;
   auto embedded = fx::read_embedded_graph(dir / "after_bad.png");
   ASSERT_TRUE(embedded.has_value());
   EXPECT_EQ(nlohmann::json::parse(*embedded)["nodes"].size(), 5u) << "no bad paste changed the graph:\n" << *embedded;

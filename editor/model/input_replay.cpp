@@ -18,6 +18,7 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
     state.sleep_seconds = 0;
     state.set_clipboard = false;
     state.clipboard.clear();
+    state.throw_message.clear();
   };
   std::istringstream lines(text);
   std::string line;
@@ -91,6 +92,10 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
     } else if (op == "clipboard") {
       std::getline(in >> std::ws, state.clipboard);
       state.set_clipboard = true;
+      emit();
+    } else if (op == "throw") {
+      std::getline(in >> std::ws, state.throw_message);
+      if (state.throw_message.empty()) fail("throw needs a message");
       emit();
     } else if (op == "screenshot") {
       if (!(in >> state.screenshot)) fail("screenshot needs a path");

@@ -15,6 +15,8 @@
 //   wait-file PATH          keep drawing frames (same input) until PATH exists (test sync)
 //   sleep SECONDS           keep drawing frames for SECONDS of wall time
 //   clipboard TEXT          put TEXT (the rest of the line) on the system clipboard
+//   throw TEXT              the viewer throws std::runtime_error(TEXT) mid-frame, inside a panel
+//                           (tests the frame's exception boundary)
 #include <array>
 #include <set>
 #include <string>
@@ -34,6 +36,7 @@ struct ReplayFrame {
   double sleep_seconds = 0;   // hold this frame for this long
   bool set_clipboard = false;
   std::string clipboard;
+  std::string throw_message;  // "" = none
 };
 
 // Throws std::invalid_argument naming the line on a malformed command.

@@ -22,6 +22,7 @@
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include "fx/codegen.h"
 #include "fx/glsl_validator.h"
@@ -149,6 +150,7 @@ class Viewer {
   Clock::time_point last_autosave_{};
   std::optional<editor::Recovery> offered_recovery_;
   bool want_recovery_prompt_ = false;
+  std::string injected_throw_;  // replay `throw`: tests the exception boundary
 
   // progressive display
   bool restart_ = true;
@@ -895,6 +897,7 @@ void Viewer::draw_ui() {
       }
       apply(r.commands, r.merge, r.group_label);
       if (r.seal) doc_->seal();
+      if (!injected_throw_.empty()) throw std::runtime_error(std::exchange(injected_throw_, {}));
     }
     ImGui::End();
     ImGui::PopStyleVar();
@@ -1043,6 +1046,7 @@ void Viewer::apply_replay(const editor::ReplayFrame& f) {
   io.KeyAlt = io.KeySuper = false;
   if (!f.text.empty()) io.AddInputCharactersUTF8(f.text.c_str());
   if (f.set_clipboard) ImGui::SetClipboardText(f.clipboard.c_str());
+  if (!f.throw_message.empty()) injected_throw_ = f.throw_message;
 }
 
 int Viewer::run() {

@@ -29,6 +29,13 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
+// Waits up to 2 minutes for a file the viewer writes (a screenshot: renamed into place whole).
+bool wait_for_file(const fs::path& p) {
+  for (int i = 0; i < 1200 && !fs::exists(p); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  return fs::exists(p);
+}
+
 // Runs `fxplorer view ARGS` under Xvfb in `dir`; returns the exit code, stderr in `log`. The
 // viewer's config (recent files) and state (recovery files) live in `dir`, not the user's home.
 int run_viewer(const fs::path& dir, const std::string& args, std::string& log) {
@@ -116,11 +123,6 @@ TEST(ViewerWindow, HotReloadShowsEditsAndKeepsLastGoodOnBrokenFile) {
   std::thread viewer([&] {
     rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/hot_reload.replay'", log);
   });
-  auto wait_for = [&](const fs::path& p) {
-    for (int i = 0; i < 1200 && !fs::exists(p); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the PNG is renamed into place whole
-    return fs::exists(p);
-  };
   auto rewrite = [&](const std::string& from, const std::string& to) {
     std::ifstream in(dir / "g.json");
     std::stringstream s;
@@ -131,10 +133,10 @@ TEST(ViewerWindow, HotReloadShowsEditsAndKeepsLastGoodOnBrokenFile) {
     text.replace(at, from.size(), to);
     std::ofstream(dir / "g.json", std::ios::trunc) << text;
   };
-  bool before = wait_for(dir / "before.png");
+  bool before = wait_for_file(dir / "before.png");
   if (before) rewrite("\"power\": 8.0", "\"power\": 2.0");
   std::ofstream(dir / "go_edit") << "";
-  bool edited = wait_for(dir / "edited.png");
+  bool edited = wait_for_file(dir / "edited.png");
   if (edited) rewrite("\"links\"", "\"links\" [[[");  // a half-written, broken file
   std::ofstream(dir / "go_break") << "";
   viewer.join();
@@ -292,26 +294,43 @@ std::array<double, 3> saved_camera(const std::string& graph_json) {
   return {0, 0, 0};
 }
 
+double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  double d = 0;
+  for (int i = 0; i < 3; ++i) d += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(d);
+}
+
 // Orbit, then a param edit, then save: the saved camera is the orbited one (the edit used to
-// snap the view back to the file's camera).
-TEST(ViewerWindow, ReplayParamEditKeepsTheOrbitedCamera) {
+// snap the view back to the file's camera). Orbit again, let an external edit of the file hot
+// reload, save: the second orbit is saved along with the external edit.
+TEST(ViewerWindow, ReplayParamEditAndReloadKeepTheOrbitedCamera) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   fs::path dir = scratch_with_mandelbulb("orbit_param");
-  const auto before = saved_camera(read_text(dir / "g.json"));
+  const auto original = saved_camera(read_text(dir / "g.json"));
   std::string log;
-  int rc = run_viewer(dir, replay_args("orbit_param_save.replay"), log);
-  ASSERT_EQ(rc, 0) << log;
-  const std::string saved = read_text(dir / "g.json");
-  EXPECT_EQ(saved.find("\"power\": 8"), std::string::npos) << "the slider click changed the power:\n" << saved;
-  const auto after = saved_camera(saved);
-  double moved = 0, r0 = 0, r1 = 0;
-  for (int i = 0; i < 3; ++i) {
-    moved += (after[i] - before[i]) * (after[i] - before[i]);
-    r0 += before[i] * before[i];
-    r1 += after[i] * after[i];
+  int rc = -1;
+  std::thread viewer([&] { rc = run_viewer(dir, replay_args("orbit_param_save.replay"), log); });
+  std::string first_save;
+  if (wait_for_file(dir / "saved_once.png")) first_save = read_text(dir / "g.json");
+  if (wait_for_file(dir / "orbited_again.png")) {
+    std::string text = read_text(dir / "g.json");
+    const std::string from = "\"iterations\": 10";
+    if (auto at = text.find(from); at != std::string::npos) text.replace(at, from.size(), "\"iterations\": 9");
+    std::ofstream(dir / "g.json", std::ios::trunc) << text;
   }
-  EXPECT_GT(std::sqrt(moved), 0.2) << "the saved camera is the orbited one, not the file's:\n" << saved;
-  EXPECT_NEAR(std::sqrt(r1), std::sqrt(r0), 0.05) << "an orbit keeps the distance to the target";
+  std::ofstream(dir / "go_reload") << "";
+  viewer.join();
+  ASSERT_EQ(rc, 0) << log;
+  ASSERT_FALSE(first_save.empty()) << log;
+  EXPECT_EQ(first_save.find("\"power\": 8"), std::string::npos) << "the slider click changed the power:\n" << first_save;
+  const auto once = saved_camera(first_save);
+  EXPECT_GT(distance(once, original), 0.2) << "the saved camera is the orbited one, not the file's:\n" << first_save;
+  const std::array<double, 3> origin{0, 0, 0};
+  EXPECT_NEAR(distance(once, origin), distance(original, origin), 0.05) << "an orbit keeps the distance to the target";
+  EXPECT_NE(log.find("reloaded"), std::string::npos) << log;
+  const std::string second_save = read_text(dir / "g.json");
+  EXPECT_NE(second_save.find("\"iterations\": 9"), std::string::npos) << "the external edit was reloaded:\n" << second_save;
+  EXPECT_GT(distance(saved_camera(second_save), once), 0.2) << "the reload kept the second orbit:\n" << second_save;
   fs::remove_all(dir);
 }
 
@@ -409,19 +428,14 @@ TEST(ViewerWindow, ReplayProblemsPanelSelectsTheNodeAndANodeFileErrorIsSurvived)
   std::string log;
   int rc = -1;
   std::thread viewer([&] { rc = run_viewer(dir, "g.json --size 960x540 --nodes nodes --replay problems.replay", log); });
-  auto wait_for = [&](const fs::path& p) {
-    for (int i = 0; i < 1200 && !fs::exists(p); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    return fs::exists(p);
-  };
   const std::string good = read_text(dir / "g.json");
-  if (wait_for(dir / "before.png")) {
+  if (wait_for_file(dir / "before.png")) {
     std::string bad = good;
     bad.replace(bad.find("\"power\": 8.0"), 7, "\"powr\"");
     std::ofstream(dir / "g.json", std::ios::trunc) << bad;
   }
   std::ofstream(dir / "go") << "";
-  if (wait_for(dir / "selected.png")) std::ofstream(dir / "nodes" / "bad.glsl") << "/* fxnode{\"inputs\":[0]}*/\n";
+  if (wait_for_file(dir / "selected.png")) std::ofstream(dir / "nodes" / "bad.glsl") << "/* fxnode{\"inputs\":[0]}*/\n";
   std::ofstream(dir / "go_nodes") << "";
   viewer.join();
   ASSERT_EQ(rc, 0) << "the viewer survived the broken node file:\n" << log;

@@ -280,6 +280,7 @@ TEST(EditorReplay, ParsesCommandsIntoFrames) {
   EXPECT_EQ(clip[0].clipboard, "{\"nodes\": [1]}");
   EXPECT_FALSE(clip[1].set_clipboard);
   EXPECT_EQ(fx::editor::parse_replay("throw boom now\n", "t.replay")[0].throw_message, "boom now");
+  EXPECT_EQ(fx::editor::parse_replay("drop a.json\n", "t.replay")[0].dropped, "a.json");
 }
 
 }  // namespace

@@ -263,7 +263,7 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-// Open, Open Recent and drag-and-drop of a modified graph ask first (the replay drives Open):
+// Open, Open Recent and drag-and-drop of a modified graph ask first (the replay drives Open and a drop):
 // Cancel keeps the edit and the undo history; Discard opens the file without the edit; Save
 // writes the edit and then opens.
 TEST(ViewerWindow, ReplayOpenWithUnsavedChangesAsksFirst) {
@@ -281,6 +281,8 @@ TEST(ViewerWindow, ReplayOpenWithUnsavedChangesAsksFirst) {
   EXPECT_NE(saved.find("\"type\": \"sphere_fold\""), std::string::npos) << "the edit kept by Cancel was saved:\n" << saved;
   EXPECT_EQ(saved.find("\"type\": \"box_fold\""), std::string::npos) << "the discarded edit is gone:\n" << saved;
   EXPECT_NE(saved.find("\"type\": \"torus\""), std::string::npos) << "Save on the prompt wrote the edit:\n" << saved;
+  EXPECT_NE(saved.find("\"type\": \"cylinder\""), std::string::npos) << "Cancel on a dropped file kept the edit:\n" << saved;
+  EXPECT_NE(log.find("kept the unsaved changes", kept + 1), std::string::npos) << "a dropped file asked too:\n" << log;
   fs::remove_all(dir);
 }
 

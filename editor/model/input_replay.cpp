@@ -19,6 +19,7 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
     state.set_clipboard = false;
     state.clipboard.clear();
     state.throw_message.clear();
+    state.dropped.clear();
   };
   std::istringstream lines(text);
   std::string line;
@@ -92,6 +93,9 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
     } else if (op == "clipboard") {
       std::getline(in >> std::ws, state.clipboard);
       state.set_clipboard = true;
+      emit();
+    } else if (op == "drop") {
+      if (!(in >> state.dropped)) fail("drop needs a path");
       emit();
     } else if (op == "throw") {
       std::getline(in >> std::ws, state.throw_message);

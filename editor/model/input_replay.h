@@ -15,6 +15,7 @@
 //   wait-file PATH          keep drawing frames (same input) until PATH exists (test sync)
 //   sleep SECONDS           keep drawing frames for SECONDS of wall time
 //   clipboard TEXT          put TEXT (the rest of the line) on the system clipboard
+//   drop PATH               PATH dropped onto the window (as from a file manager)
 //   throw TEXT              the viewer throws std::runtime_error(TEXT) mid-frame, inside a panel
 //                           (tests the frame's exception boundary)
 #include <array>
@@ -37,6 +38,7 @@ struct ReplayFrame {
   bool set_clipboard = false;
   std::string clipboard;
   std::string throw_message;  // "" = none
+  std::string dropped;        // a file dropped onto the window ("" = none)
 };
 
 // Throws std::invalid_argument naming the line on a malformed command.

@@ -1047,6 +1047,7 @@ void Viewer::apply_replay(const editor::ReplayFrame& f) {
   if (!f.text.empty()) io.AddInputCharactersUTF8(f.text.c_str());
   if (f.set_clipboard) ImGui::SetClipboardText(f.clipboard.c_str());
   if (!f.throw_message.empty()) injected_throw_ = f.throw_message;
+  if (!f.dropped.empty()) dropped_files.push_back(f.dropped);
 }
 
 int Viewer::run() {

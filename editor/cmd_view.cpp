@@ -25,6 +25,7 @@ struct ViewCliOptions {
   std::string shot_size = "1920x1080";
   int shot_samples = 16;
   bool until_still = false;
+  double autosave_seconds = 20.0;
 };
 
 std::pair<int, int> parse_window_size(const std::string& option, const std::string& text) {
@@ -75,6 +76,9 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
   cmd->add_flag("--until-still", o->until_still,
                 "Exit once the still picture has all its samples and no screenshot renders (--frames caps it)")
       ->group(test);
+  cmd->add_option("--autosave-seconds", o->autosave_seconds, "Seconds between autosaves of unsaved changes (default 20)")
+      ->group(test)
+      ->check(CLI::Range(0.1, 3600.0));
   cmd->callback([&run, &global, o] {
     run = [&global, o] {
       viewer::ViewerOptions v;
@@ -99,6 +103,7 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       v.screenshot = o->screenshot;
       v.replay = o->replay;
       v.orbit_demo = o->orbit_demo;
+      v.autosave_seconds = o->autosave_seconds;
       v.load_library = [&global] { return load_node_library(global); };
       // A development build watches its source nodes/ folder, so editing a node file hot-reloads.
       if (fs::path nodes = find_in_source("nodes/core/prelude.glsl"); !nodes.empty()) v.source_node_dir = nodes.parent_path().parent_path();

@@ -14,6 +14,10 @@
 //   screenshot PATH         write a screenshot of the window at this frame
 //   wait-file PATH          keep drawing frames (same input) until PATH exists (test sync)
 //   sleep SECONDS           keep drawing frames for SECONDS of wall time
+//   clipboard TEXT          put TEXT (the rest of the line) on the system clipboard
+//   drop PATH               PATH dropped onto the window (as from a file manager)
+//   throw TEXT              the viewer throws std::runtime_error(TEXT) mid-frame, inside a panel
+//                           (tests the frame's exception boundary)
 #include <array>
 #include <set>
 #include <string>
@@ -31,6 +35,10 @@ struct ReplayFrame {
   std::string screenshot;  // "" = none
   std::string wait_for_file;  // hold this frame until the file exists
   double sleep_seconds = 0;   // hold this frame for this long
+  bool set_clipboard = false;
+  std::string clipboard;
+  std::string throw_message;  // "" = none
+  std::string dropped;        // a file dropped onto the window ("" = none)
 };
 
 // Throws std::invalid_argument naming the line on a malformed command.

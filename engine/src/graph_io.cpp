@@ -63,7 +63,8 @@ void migrate_v0_to_v1(json& root) {
 
 class GraphReader {
  public:
-  GraphReader(const std::string& filename) : filename_(filename) {}
+  // A fragment (clipboard text) may leave out the header; a graph file may not.
+  GraphReader(const std::string& filename, bool fragment = false) : filename_(filename), fragment_(fragment) {}
 
   Graph read(json& root) {
     Graph g;
@@ -109,6 +110,7 @@ class GraphReader {
   }
 
   void read_header(json& root) {
+    if (fragment_ && !root.contains("format") && !root.contains("version")) return;
     if (!root.contains("format")) {
       error("", "/format", "missing \"format\": expected \"fxplorer-graph\"");
     } else if (root["format"] != "fxplorer-graph") {
@@ -201,6 +203,7 @@ class GraphReader {
   }
 
   std::string filename_;
+  bool fragment_ = false;
   DiagnosticSink sink_;
 };
 
@@ -396,9 +399,10 @@ bool is_param_or_position(std::string_view pointer) {
   return false;
 }
 
-}  // namespace
-
-Graph parse_graph(std::string_view text, const std::string& filename, const NodeLibrary& library) {
+// JSON text -> Graph with every reader problem reported. `structure_sound` says whether the
+// graph is the one the file means (so its semantic problems are worth reporting with these).
+Graph read_graph_text(std::string_view text, const std::string& filename, bool fragment,
+                      std::vector<Diagnostic>& problems, size_t& omitted, bool& structure_sound) {
   auto fail = [&](const std::string& message) { throw InputError({{filename, 0, 0, "", "", message}}); };
   if (text.size() > kMaxGraphFileBytes)
     fail("file is " + std::to_string(text.size() / (1024 * 1024)) + " MiB; graph files are limited to " +
@@ -408,7 +412,7 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
   // problem in the file is still found in the same run.
   std::vector<NonFiniteNumber> non_finite;
   json root = parse_json_bounded(text, filename, {"JSON", &non_finite});
-  GraphReader reader(filename);
+  GraphReader reader(filename, fragment);
   Graph g;
   bool read_whole = true;
   try {
@@ -416,9 +420,9 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
   } catch (const InputError&) {
     read_whole = false;  // the header was wrong; the rest was not read
   }
-  std::vector<Diagnostic> problems = reader.sink().items();
-  size_t omitted = reader.sink().omitted();
-  bool structure_sound = problems.empty();
+  problems = reader.sink().items();
+  omitted = reader.sink().omitted();
+  structure_sound = problems.empty();
   if (!non_finite.empty()) {
     bool only_numbers = false;
     problems = merge_non_finite(problems, non_finite, filename, only_numbers);
@@ -429,6 +433,25 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
                                   [](const NonFiniteNumber& n) { return is_param_or_position(n.pointer); });
   }
   if (!structure_sound) throw InputError(std::move(problems), omitted);
+  return g;
+}
+
+}  // namespace
+
+Graph parse_graph_fragment(std::string_view text, const std::string& filename) {
+  std::vector<Diagnostic> problems;
+  size_t omitted = 0;
+  bool structure_sound = true;
+  Graph g = read_graph_text(text, filename, true, problems, omitted, structure_sound);
+  if (!problems.empty()) throw InputError(std::move(problems), omitted);
+  return g;
+}
+
+Graph parse_graph(std::string_view text, const std::string& filename, const NodeLibrary& library) {
+  std::vector<Diagnostic> problems;
+  size_t omitted = 0;
+  bool structure_sound = true;
+  Graph g = read_graph_text(text, filename, false, problems, omitted, structure_sound);
   if (g.output.empty()) {
     // Default: the single output node. validate_graph reports none or several.
     const Node* sink = nullptr;

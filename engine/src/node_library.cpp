@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "embedded_nodes.h"
-#include "fx/json_reader.h"
 #include "fx/graph.h"
+#include "fx/json_reader.h"
 #include "json_util.h"
 #include "text_util.h"
 

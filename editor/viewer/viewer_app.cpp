@@ -123,6 +123,7 @@ class Viewer {
     std::string graph_json;
     Clock::time_point started;
     long long frames = 0;  // UI frames drawn while it rendered
+    long long turns = 0;   // frames it was offered: it takes two in three
   };
   std::unique_ptr<ScreenshotJob> shot_;
   long long shot_frames_total_ = 0;
@@ -508,16 +509,17 @@ bool Viewer::camera_input(double dt) {
 }
 
 // The progressive display (ProgressiveView) gets the frame's render budget, unless a menu or
-// popup is open (the UI comes first) or an F12 job is rendering (it takes the budget; a moving
-// camera still gets its low-resolution pass).
+// popup is open (the UI comes first). An F12 job takes the budget two frames in three, so the
+// view still sharpens meanwhile; a moving camera still gets its low-resolution pass.
 void Viewer::render_fractal(bool moving) {
   int fw = 0, fh = 0;
   glfwGetFramebufferSize(window_, &fw, &fh);
   if (fw <= 0 || fh <= 0 || !has_shader_) return;
   const bool popup_open = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
-  progressive_->frame({fw, fh, moving, popup_open, shot_ != nullptr && !moving, last_frame_seconds_, glfwGetTime()});
+  const bool job_turn = shot_ != nullptr && (moving || shot_->turns++ % 3 != 2);
+  progressive_->frame({fw, fh, moving, popup_open, job_turn && !moving, last_frame_seconds_, glfwGetTime()});
   restart_ = false;
-  if (shot_ && !popup_open) step_screenshot(progressive_->budget());
+  if (job_turn && !popup_open) step_screenshot(progressive_->budget());
 }
 
 void Viewer::write_window_screenshot(const fs::path& path) {

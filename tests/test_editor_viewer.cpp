@@ -110,7 +110,9 @@ TEST(ViewerWindow, HotReloadShowsEditsAndKeepsLastGoodOnBrokenFile) {
   std::string log;
   int rc = -1;
   std::thread viewer([&] {
-    rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/hot_reload.replay'", log);
+    // Full resolution from the first frame after each reload: the screenshots compare pictures,
+    // not how far the budgeted refinement got in the time between them.
+    rc = run_viewer(dir, "g.json --size 960x540 --moving-scale 1 --replay '" FX_SOURCE_DIR "/tests/viewer/hot_reload.replay'", log);
   });
   auto wait_for = [&](const fs::path& p) {
     for (int i = 0; i < 1200 && !fs::exists(p); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));

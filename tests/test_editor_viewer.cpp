@@ -449,4 +449,16 @@ TEST(ViewerWindow, ReplayProblemsPanelSelectsTheNodeAndANodeFileErrorIsSurvived)
   fs::remove_all(dir);
 }
 
+// Holding an editing key does not repeat its command (key repeat fires on every slow frame).
+TEST(ViewerWindow, ReplayHeldDuplicateKeyActsOnce) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch_with_mandelbulb("held_keys");
+  std::string log;
+  int rc = run_viewer(dir, replay_args("held_keys.replay"), log);
+  ASSERT_EQ(rc, 0) << log;
+  const auto saved = nlohmann::json::parse(read_text(dir / "g.json"));
+  EXPECT_EQ(saved["nodes"].size(), 6u) << "one duplicate of the bulb:\n" << saved.dump(1);
+  fs::remove_all(dir);
+}
+
 }  // namespace

@@ -11,7 +11,7 @@
 namespace fx::viewer {
 
 struct Problem {
-  std::string source;  // "graph", "glslang", "GL driver", "reload", "node files"
+  std::string source;  // "load", "graph", "glslang", "GL driver", "reload", "node files"
   Diagnostic diagnostic;
 };
 

@@ -249,6 +249,7 @@ void Viewer::open_document(Graph graph, const fs::path& path) {
   file_camera_ = doc_->camera();
   if (file_camera_) camera_.set(file_camera_->position, file_camera_->target);
   problems_.clear("reload");
+  problems_.clear("load");
   if (!path.empty()) add_recent(path);
   canvas_.fit_on_next_draw();
   rebuild();
@@ -271,8 +272,10 @@ bool Viewer::open_file(const fs::path& path) {
     }
     return true;
   } catch (const InputError& e) {
+    problems_.set("load", e.diagnostics());  // listed until an open succeeds
     set_status(e.diagnostics().empty() ? e.what() : e.diagnostics().front().to_string(), true);
   } catch (const std::exception& e) {
+    problems_.set("load", {{path.string(), 0, 0, "", "", e.what()}});
     set_status(e.what(), true);
   }
   return false;

@@ -251,9 +251,10 @@ fs::path scratch_with_mandelbulb(const std::string& name) {
   return dir;
 }
 
-// Arguments that replay tests/viewer/NAME on g.json at 960x540.
+// Arguments that replay tests/viewer/NAME on g.json at 960x540. Two samples: once they are in,
+// frames stop drawing the fractal, so long replays stay quick on a loaded machine.
 std::string replay_args(const std::string& name, const std::string& extra = "") {
-  return "g.json --size 960x540 " + extra + " --replay '" FX_SOURCE_DIR "/tests/viewer/" + name + "'";
+  return "g.json --size 960x540 --samples 2 " + extra + " --replay '" FX_SOURCE_DIR "/tests/viewer/" + name + "'";
 }
 
 std::string read_text(const fs::path& p) {
@@ -360,7 +361,7 @@ TEST(ViewerWindow, ReplayBadPasteLeavesTheGraphAndTheViewer) {
          << "key v ctrl\nwait 2\nkey s ctrl\nwait 3\n";
   replay.close();
   std::string log;
-  int rc = run_viewer(dir, "g.json --size 960x540 --replay paste.replay", log);
+  int rc = run_viewer(dir, "g.json --size 960x540 --samples 2 --replay paste.replay", log);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("/nodes/0: a node must be an object"), std::string::npos) << log;
   EXPECT_NE(log.find("/position"), std::string::npos) << log;
@@ -429,7 +430,7 @@ TEST(ViewerWindow, ReplayProblemsPanelSelectsTheNodeAndANodeFileErrorIsSurvived)
                                             "wait-file go_nodes\nsleep 1.2\nscreenshot after_nodes.png\n";
   std::string log;
   int rc = -1;
-  std::thread viewer([&] { rc = run_viewer(dir, "g.json --size 960x540 --nodes nodes --replay problems.replay", log); });
+  std::thread viewer([&] { rc = run_viewer(dir, "g.json --size 960x540 --samples 2 --nodes nodes --replay problems.replay", log); });
   const std::string good = read_text(dir / "g.json");
   if (wait_for_file(dir / "before.png")) {
     std::string bad = good;

@@ -1159,6 +1159,9 @@ int Viewer::run() {
         render_fractal(moving);
       } catch (const std::exception& e) {
         ImGui::ErrorCheckEndFrameRecover(nullptr);  // End() the windows and popups the throw left open
+        // ...and what was pushed outside any window (the Nodes panel's padding).
+        for (ImGuiContext& g = *ImGui::GetCurrentContext(); g.StyleVarStack.Size > 0;) ImGui::PopStyleVar();
+        for (ImGuiContext& g = *ImGui::GetCurrentContext(); g.ColorStack.Size > 0;) ImGui::PopStyleColor();
         survive(e);
       }
       ImGui::Render();

@@ -253,9 +253,10 @@ fs::path scratch_with_mandelbulb(const std::string& name) {
   return dir;
 }
 
-// Arguments that replay tests/viewer/NAME on g.json at 960x540.
+// Arguments that replay tests/viewer/NAME on g.json at 960x540. Two samples: once they are in,
+// frames stop drawing the fractal, so long replays stay quick on a loaded machine.
 std::string replay_args(const std::string& name, const std::string& extra = "") {
-  return "g.json --size 960x540 " + extra + " --replay '" FX_SOURCE_DIR "/tests/viewer/" + name + "'";
+  return "g.json --size 960x540 --samples 2 " + extra + " --replay '" FX_SOURCE_DIR "/tests/viewer/" + name + "'";
 }
 
 std::string read_text(const fs::path& p) {
@@ -362,7 +363,7 @@ TEST(ViewerWindow, ReplayBadPasteLeavesTheGraphAndTheViewer) {
          << "key v ctrl\nwait 2\nkey s ctrl\nwait 3\n";
   replay.close();
   std::string log;
-  int rc = run_viewer(dir, "g.json --size 960x540 --replay paste.replay", log);
+  int rc = run_viewer(dir, "g.json --size 960x540 --samples 2 --replay paste.replay", log);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("/nodes/0: a node must be an object"), std::string::npos) << log;
   EXPECT_NE(log.find("/position"), std::string::npos) << log;
@@ -431,7 +432,7 @@ TEST(ViewerWindow, ReplayProblemsPanelSelectsTheNodeAndANodeFileErrorIsSurvived)
                                             "wait-file go_nodes\nsleep 1.2\nscreenshot after_nodes.png\n";
   std::string log;
   int rc = -1;
-  std::thread viewer([&] { rc = run_viewer(dir, "g.json --size 960x540 --nodes nodes --replay problems.replay", log); });
+  std::thread viewer([&] { rc = run_viewer(dir, "g.json --size 960x540 --samples 2 --nodes nodes --replay problems.replay", log); });
   const std::string good = read_text(dir / "g.json");
   if (wait_for_file(dir / "before.png")) {
     std::string bad = good;
@@ -448,6 +449,18 @@ TEST(ViewerWindow, ReplayProblemsPanelSelectsTheNodeAndANodeFileErrorIsSurvived)
   EXPECT_TRUE(log.find("node library reload failed") != std::string::npos || log.find("node file skipped") != std::string::npos) << log;
   const fx::Image a = fx::read_image(dir / "selected.png"), b = fx::read_image(dir / "after_nodes.png");
   EXPECT_LT(mean_abs_diff(a, b, 500, 40, 640, 290), 0.03) << "the last good image stays";
+  fs::remove_all(dir);
+}
+
+// Holding an editing key does not repeat its command (key repeat fires on every slow frame).
+TEST(ViewerWindow, ReplayHeldDuplicateKeyActsOnce) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch_with_mandelbulb("held_keys");
+  std::string log;
+  int rc = run_viewer(dir, replay_args("held_keys.replay"), log);
+  ASSERT_EQ(rc, 0) << log;
+  const auto saved = nlohmann::json::parse(read_text(dir / "g.json"));
+  EXPECT_EQ(saved["nodes"].size(), 6u) << "one duplicate of the bulb:\n" << saved.dump(1);
   fs::remove_all(dir);
 }
 

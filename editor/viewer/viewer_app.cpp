@@ -262,6 +262,7 @@ void Viewer::open_document(Graph graph, const fs::path& path) {
   file_camera_ = doc_->camera();
   if (file_camera_) camera_.set(file_camera_->position, file_camera_->target);
   problems_.clear("reload");
+  problems_.clear("load");
   if (!path.empty()) add_recent(path);
   canvas_.fit_on_next_draw();
   rebuild();
@@ -284,8 +285,10 @@ bool Viewer::open_file(const fs::path& path) {
     }
     return true;
   } catch (const InputError& e) {
+    problems_.set("load", e.diagnostics());  // listed until an open succeeds
     set_status(e.diagnostics().empty() ? e.what() : e.diagnostics().front().to_string(), true);
   } catch (const std::exception& e) {
+    problems_.set("load", {{path.string(), 0, 0, "", "", e.what()}});
     set_status(e.what(), true);
   }
   return false;
@@ -1203,6 +1206,9 @@ int Viewer::run() {
         render_fractal(moving);
       } catch (const std::exception& e) {
         ImGui::ErrorCheckEndFrameRecover(nullptr);  // End() the windows and popups the throw left open
+        // ...and what was pushed outside any window (the Nodes panel's padding).
+        for (ImGuiContext& g = *ImGui::GetCurrentContext(); g.StyleVarStack.Size > 0;) ImGui::PopStyleVar();
+        for (ImGuiContext& g = *ImGui::GetCurrentContext(); g.ColorStack.Size > 0;) ImGui::PopStyleColor();
         survive(e);
       }
       ImGui::Render();

@@ -178,3 +178,34 @@ TEST_F(UserNodeFolder, CheckWarnsAboutTheFileAndExitsTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(NodeFileFormat, SoftRangeAndLogScale) {
+  std::string text = kGoodNode;
+  const std::string range = "\"min\": 0.1, \"max\": 10.0,";
+  text.replace(text.find(range), range.size(), range + " \"soft_min\": 0.5, \"soft_max\": 4.0, \"scale\": \"log\",");
+  fx::NodeDef def = fx::parse_node_file(text, "shell.glsl");
+  const fx::ParamDef& r = *def.find_param("radius");
+  EXPECT_TRUE(r.has_soft_range);
+  EXPECT_DOUBLE_EQ(r.soft_min, 0.5);
+  EXPECT_DOUBLE_EQ(r.soft_max, 4.0);
+  EXPECT_TRUE(r.logarithmic);
+  EXPECT_FALSE(def.find_param("mode")->logarithmic);
+  for (const auto& [bad, message] : std::vector<std::pair<std::string, std::string>>{
+           {"\"soft_min\": 0.5, \"soft_max\": 40.0,", "soft_min < soft_max must lie within min and max"},
+           {"\"soft_min\": 0.5,", "needs both \"soft_min\" and \"soft_max\""},
+           {"\"scale\": \"cubic\",", "\"scale\" is \"linear\" or \"log\""}}) {
+    std::string t = kGoodNode;
+    t.replace(t.find(range), range.size(), range + " " + bad);
+    try {
+      fx::parse_node_file(t, "shell.glsl");
+      ADD_FAILURE() << "expected an error for " << bad;
+    } catch (const fx::InputError& e) {
+      EXPECT_NE(first_message(e).find(message), std::string::npos) << first_message(e);
+      EXPECT_NE(first_message(e).find("radius"), std::string::npos) << first_message(e);
+    }
+  }
+}
+
+}  // namespace

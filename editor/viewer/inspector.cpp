@@ -4,6 +4,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
+
+#include "model/param_range.h"
 
 namespace fx::viewer {
 
@@ -32,8 +35,13 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc) {
   ImGui::TextDisabled("%s / %s", def->category.c_str(), def->name.c_str());
   ImGui::PushTextWrapPos(0.0f);
   ImGui::TextDisabled("%s", def->doc.c_str());
+  ImGui::TextDisabled("Ctrl+click a slider to type a value (past the slider's span, up to the param's limits); right-click resets.");
   ImGui::PopTextWrapPos();
   ImGui::Separator();
+  // Widgets leave room for the longest label, so none is cut off ("shadow_footprint").
+  float label_width = 0.0f;
+  for (const ParamDef& p : def->params) label_width = std::max(label_width, ImGui::CalcTextSize(p.name.c_str()).x);
+  ImGui::PushItemWidth(-(label_width + ImGui::GetStyle().ItemInnerSpacing.x + 2.0f));
   for (const ParamDef& p : def->params) {
     ImGui::PushID(p.name.c_str());
     const Link* driver = nullptr;
@@ -55,15 +63,26 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc) {
     Value next = current;
     const char* label = p.name.c_str();
     switch (p.type) {
-      case ParamType::Float:
-        changed = p.has_range ? ImGui::SliderFloat(label, f, lo, hi, "%.4g") : ImGui::DragFloat(label, f, drag_speed(p, v));
-        next = static_cast<double>(f[0]);
+      case ParamType::Float: {
+        // Sliders span the soft range; a value typed past it (Ctrl+click) is kept up to the hard range.
+        if (auto r = editor::slider_range(p, f[0])) {
+          changed = ImGui::SliderFloat(label, f, static_cast<float>(r->lo), static_cast<float>(r->hi), "%.4g",
+                                       r->logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+        } else {
+          changed = ImGui::DragFloat(label, f, drag_speed(p, v));
+        }
+        next = editor::clamp_to_hard_range(p, f[0]);
         break;
+      }
       case ParamType::Int: {
         int i = static_cast<int>(v.empty() ? 0 : v[0]);
-        changed = p.has_range && p.max - p.min <= 256 ? ImGui::SliderInt(label, &i, static_cast<int>(p.min), static_cast<int>(p.max))
-                                                      : ImGui::DragInt(label, &i, 1.0f, static_cast<int>(p.min), static_cast<int>(p.max));
-        next = static_cast<double>(i);
+        auto r = editor::slider_range(p, i);
+        if (r && (r->logarithmic || r->soft || r->hi - r->lo <= 256))
+          changed = ImGui::SliderInt(label, &i, static_cast<int>(r->lo), static_cast<int>(r->hi), "%d",
+                                     r->logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+        else
+          changed = ImGui::DragInt(label, &i, 1.0f, static_cast<int>(p.min), static_cast<int>(p.max));
+        next = std::round(editor::clamp_to_hard_range(p, i));
         break;
       }
       case ParamType::Bool: {
@@ -110,6 +129,7 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc) {
     if (ImGui::IsItemDeactivatedAfterEdit()) result.seal = true;
     ImGui::PopID();
   }
+  ImGui::PopItemWidth();
   return result;
 }
 

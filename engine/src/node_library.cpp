@@ -99,6 +99,22 @@ ParamDef parse_param(const json& j, const std::string& where, std::vector<std::s
       p.has_range = true;
     }
   }
+  if (j.contains("soft_min") || j.contains("soft_max")) {
+    if (!j.value("soft_min", json()).is_number() || !j.value("soft_max", json()).is_number()) {
+      errors.push_back(where + ": param '" + p.name + "' needs both \"soft_min\" and \"soft_max\" as numbers");
+    } else {
+      p.soft_min = j["soft_min"].get<double>();
+      p.soft_max = j["soft_max"].get<double>();
+      p.has_soft_range = true;
+      if (!(p.soft_min < p.soft_max) || (p.has_range && (p.soft_min < p.min || p.soft_max > p.max)))
+        errors.push_back(where + ": param '" + p.name + "': soft_min < soft_max must lie within min and max");
+    }
+  }
+  if (j.contains("scale")) {
+    const std::string scale = j["scale"].is_string() ? j["scale"].get<std::string>() : "";
+    if (scale == "log") p.logarithmic = true;
+    else if (scale != "linear") errors.push_back(where + ": param '" + p.name + "': \"scale\" is \"linear\" or \"log\"");
+  }
   if (!j.contains("default")) {
     errors.push_back(where + ": param '" + p.name + "' has no \"default\"");
     return p;

@@ -34,6 +34,11 @@ struct ParamDef {
   Value default_value;
   double min = 0.0, max = 0.0;       // inclusive range, per component
   bool has_range = false;
+  // The span an inspector slider covers when the hard range is far wider than useful values
+  // ("soft_min"/"soft_max"); a typed value may still go to min/max.
+  double soft_min = 0.0, soft_max = 0.0;
+  bool has_soft_range = false;
+  bool logarithmic = false;          // "scale": "log": the slider moves in ratios
   std::vector<std::string> options;  // enum options, in index order
   std::string doc;
 };

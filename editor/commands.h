@@ -50,5 +50,6 @@ void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& ru
 void register_extract(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_mesh(CLI::App& app, const GlobalOptions& global, CommandBody& run);
+void register_tidy(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 
 }  // namespace fx::cli

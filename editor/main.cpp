@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   register_extract(app, global, run);
   register_view(app, global, run);
   register_mesh(app, global, run);
+  register_tidy(app, global, run);
 
   try {
     app.parse(argc, argv);

@@ -13,6 +13,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # headless and windowed rendering without a GPU (Mesa llvmpipe, Xvfb)
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev mesa-utils xvfb xauth
+  # the viewer's TrueType UI and canvas text (DejaVu Sans)
+  fonts-dejavu-core
 )
 
 missing=()

@@ -333,3 +333,40 @@ TEST_F(Cli, UsageErrorsExit2) {
 }
 
 }  // namespace
+
+namespace {
+
+// fxplorer tidy: only positions change, in the file's own formatting; --check reports; a bad file
+// among several leaves every file untouched.
+TEST_F(Cli, TidyMovesOnlyPositions) {
+  std::string text = fx::test::read_file_bytes(FX_SOURCE_DIR "/graphs/composed/mandelbox-from-folds.json");
+  auto scrambled = nlohmann::json::parse(text);
+  for (auto& n : scrambled["nodes"]) n["position"] = {0, 0};
+  std::ofstream(dir_ / "work" / "g.json") << scrambled.dump(2);
+  Result r = fxplorer("tidy --check g.json");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.out, "g.json: not tidy\n");
+  r = fxplorer("tidy g.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto lib = fx::NodeLibrary::builtin();
+  fx::Graph before = fx::parse_graph(scrambled.dump(), "g.json", lib);
+  fx::Graph after = fx::load_graph_file(dir_ / "work" / "g.json", lib);
+  ASSERT_EQ(after.nodes.size(), before.nodes.size());
+  std::set<std::array<double, 2>> spots;
+  for (size_t i = 0; i < after.nodes.size(); ++i) {
+    spots.insert(after.nodes[i].position);
+    after.nodes[i].position = before.nodes[i].position;
+  }
+  EXPECT_EQ(spots.size(), after.nodes.size()) << "every node has its own place";
+  EXPECT_EQ(fx::serialize_graph(after), fx::serialize_graph(before)) << "nothing but positions changed";
+  EXPECT_EQ(fxplorer("tidy --check g.json").code, 0);
+  // A bad file: exit 2, the good one beside it is not rewritten.
+  std::ofstream(dir_ / "work" / "h.json") << scrambled.dump(2);
+  std::ofstream(dir_ / "work" / "bad.json") << "{ not json";
+  r = fxplorer("tidy h.json bad.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+  EXPECT_EQ(fx::test::read_file_bytes(dir_ / "work" / "h.json"), scrambled.dump(2));
+}
+
+}  // namespace

@@ -139,19 +139,20 @@ TEST(EditorDocument, SliderDragIsOneUndoStep) {
 
 TEST(EditorDocument, NodeDragMergesAndPositionsAreSaved) {
   EditorDocument doc(library(), mandelbulb());
+  const auto bulb = doc.graph().find("bulb")->position, sky = doc.graph().find("sky")->position;
   for (int i = 0; i < 5; ++i) doc.apply(MoveNodes{{"bulb", "sky"}, {10, -5}}, true);
   doc.seal();
-  EXPECT_EQ(doc.graph().find("bulb")->position[0], 50.0);
-  EXPECT_EQ(doc.graph().find("sky")->position[1], 600.0 - 25.0);
+  EXPECT_EQ(doc.graph().find("bulb")->position[0], bulb[0] + 50.0);
+  EXPECT_EQ(doc.graph().find("sky")->position[1], sky[1] - 25.0);
   auto dir = std::filesystem::temp_directory_path() / "fx_editor_doc_test";
   std::filesystem::create_directories(dir);
   doc.save(dir / "moved.json");
   EXPECT_FALSE(doc.dirty());
   Graph back = load_graph_file(dir / "moved.json", library());
-  EXPECT_EQ(back.find("bulb")->position[0], 50.0);
+  EXPECT_EQ(back.find("bulb")->position[0], bulb[0] + 50.0);
   doc.undo();
   EXPECT_TRUE(doc.dirty());
-  EXPECT_EQ(doc.graph().find("bulb")->position[0], 0.0);
+  EXPECT_EQ(doc.graph().find("bulb")->position[0], bulb[0]);
   std::filesystem::remove_all(dir);
 }
 
@@ -181,11 +182,12 @@ TEST(EditorDocument, CopyPasteBetweenGraphsRenamesAndKeepsInnerLinks) {
 
 TEST(EditorDocument, DuplicateCopiesSelection) {
   EditorDocument doc(library(), mandelbulb());
+  const double paint_y = doc.graph().find("paint")->position[1];
   doc.apply(DuplicateNodes{{"bulb", "paint"}, {30, 30}});
   EXPECT_NE(doc.graph().find("bulb_2"), nullptr);
   EXPECT_NE(doc.graph().find("paint_2"), nullptr);
   EXPECT_EQ(doc.selection, (std::set<std::string>{"bulb_2", "paint_2"}));
-  EXPECT_EQ(doc.graph().find("paint_2")->position[1], 230.0);
+  EXPECT_EQ(doc.graph().find("paint_2")->position[1], paint_y + 30.0);
 }
 
 TEST(EditorDocument, GroupIsOneStepAndRollsBackOnFailure) {

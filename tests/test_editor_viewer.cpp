@@ -235,3 +235,62 @@ TEST(ViewerWindow, ReplayFliesTowardsTheSurfaceAndSavesTheCamera) {
 }
 
 }  // namespace
+
+namespace {
+
+// The radius in the viewer's "framed a radius of R" status line (F over the fractal); -1 if none.
+double framed_radius(const std::string& log) {
+  auto at = log.find("framed a radius of ");
+  return at == std::string::npos ? -1.0 : std::atof(log.c_str() + at + 19);
+}
+
+// Home, F over the canvas and over the fractal, right-click on a link and a Ctrl+right-drag cut,
+// all through the real UI (tests/viewer/canvas_navigation.replay).
+TEST(ViewerWindow, ReplayCanvasNavigationDisconnectAndCut) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch("canvas");
+  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
+  std::string log;
+  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/canvas_navigation.replay'", log);
+  ASSERT_EQ(rc, 0) << log;
+  // The unit sphere, measured through the GPU distance probe.
+  EXPECT_NEAR(framed_radius(log), 1.0, 0.05) << log;
+  const fx::Image fitted = fx::read_image(dir / "fitted.png"), moved = fx::read_image(dir / "moved.png"),
+                  home = fx::read_image(dir / "home.png"), selected = fx::read_image(dir / "selected.png");
+  const int cx0 = 4, cy0 = 320, cx1 = 640, cy1 = 505;  // the node canvas
+  EXPECT_GT(mean_abs_diff(fitted, moved, cx0, cy0, cx1, cy1), 0.01) << "the wheel and the pan moved the canvas";
+  EXPECT_LT(mean_abs_diff(fitted, home, cx0, cy0, cx1, cy1), 0.002) << "Home frames all nodes as on opening";
+  EXPECT_GT(mean_abs_diff(home, selected, cx0, cy0, cx1, cy1), 0.01) << "F over the canvas framed the selection";
+  EXPECT_LT(mean_abs_diff(home, selected, 200, 40, 640, 280), 0.03) << "F over the canvas left the camera alone";
+  // The saved file: the right-clicked link and the cut one are gone.
+  std::ifstream in(dir / "g.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  const auto saved = nlohmann::json::parse(s.str());
+  EXPECT_TRUE(saved["links"].empty()) << s.str();
+  // Undo: first the cut (a one-link cut is a plain disconnect), then the connect it undid.
+  const auto cut = log.find("undo disconnect paint -> render.color");
+  EXPECT_NE(cut, std::string::npos) << log;
+  EXPECT_NE(log.find("undo connect paint -> render.color", cut), std::string::npos) << "the cut link had been made: " << log;
+  fs::remove_all(dir);
+}
+
+// The issue's F test: framing the example Mandelbulb gives a radius within 20% of its real extent
+// (1.10 for the example power-8 bulb: tests/test_framing.cpp measures it by scanning the same
+// estimate), and the picture shows the bulb, not a flat colour.
+TEST(ViewerWindow, FramingTheMandelbulbFindsItsExtent) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch("frame");
+  std::ofstream(dir / "f.replay") << "wait 3\nmove 300 150\nkey f\nwait 6\nscreenshot framed.png\n";
+  std::string log;
+  int rc = run_viewer(dir, "'" FX_SOURCE_DIR "/graphs/examples/mandelbulb.json' --size 960x540 --replay f.replay", log);
+  ASSERT_EQ(rc, 0) << log;
+  const double radius = framed_radius(log);
+  EXPECT_NEAR(radius, 1.10, 0.2 * 1.10) << log;
+  const fx::Image img = fx::read_image(dir / "framed.png");
+  RegionStats view = stats(img, 60, 60, 580, 290);  // the part left of the inspector, above the canvas
+  EXPECT_GT(view.stddev, 0.05) << "the framed bulb fills the free part of the window with detail";
+  fs::remove_all(dir);
+}
+
+}  // namespace

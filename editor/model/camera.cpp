@@ -4,20 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/vec3_math.h"
+
 namespace fx::editor {
 
 namespace {
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 mul(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double len(const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
-Vec3 norm(const Vec3& a) {
-  double l = len(a);
-  return l > 0 ? mul(a, 1.0 / l) : Vec3{0, 0, 1};
-}
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 constexpr double kMaxPitch = 1.55;  // just short of straight up/down, where the basis flips
 
 // Direction (unit) from yaw/pitch and back.

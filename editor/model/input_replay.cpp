@@ -48,21 +48,28 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
       emit();
     } else if (op == "drag") {
       double x0, y0, x1, y1;
-      int steps = 8;
+      int steps = 8, b = 0;
       if (!(in >> x0 >> y0 >> x1 >> y1)) fail("drag needs X0 Y0 X1 Y1");
-      in >> steps;
+      for (std::string word; in >> word;) {
+        if (word == "ctrl") state.ctrl = true;
+        else if (word == "shift") state.shift = true;
+        else if (word == "left" || word == "right" || word == "middle") b = button(word);
+        else if (word.find_first_not_of("0123456789") == std::string::npos) steps = std::stoi(word);
+        else fail("unknown drag option '" + word + "'");
+      }
       state.mouse_x = x0;
       state.mouse_y = y0;
       emit();
-      state.buttons[0] = true;
+      state.buttons[b] = true;
       emit();
       for (int i = 1; i <= std::max(1, steps); ++i) {
         state.mouse_x = x0 + (x1 - x0) * i / std::max(1, steps);
         state.mouse_y = y0 + (y1 - y0) * i / std::max(1, steps);
         emit();
       }
-      state.buttons[0] = false;
+      state.buttons[b] = false;
       emit();
+      state.ctrl = state.shift = false;
     } else if (op == "wheel") {
       if (!(in >> state.wheel)) fail("wheel needs DY");
       emit();

@@ -5,10 +5,13 @@
 //   wait N                  N frames with no change
 //   move X Y                mouse to window pixel (X, Y)
 //   down BUTTON / up BUTTON left | right | middle
-//   drag X0 Y0 X1 Y1 [N]    move, press left, N moves (default 8), release
+//   drag X0 Y0 X1 Y1 [N] [left|right|middle] [ctrl] [shift]
+//                           move, press the button (left), N moves (default 8), release; the
+//                           modifiers are held for the whole drag
 //   wheel DY                one wheel step of DY notches (positive = away from the user)
 //   key NAME [ctrl] [shift] press on this frame, release on the next: a..z, 0..9, delete,
-//                           backspace, tab, enter, escape, space, f1..f12, up/down/left/right
+//                           backspace, tab, enter, escape, space, f1..f12, up/down/left/right,
+//                           home, end
 //   hold NAME N [shift]     hold a key for N frames (fly with w, a, s, d, q, e)
 //   text STRING             typed characters (search boxes)
 //   screenshot PATH         write a screenshot of the window at this frame

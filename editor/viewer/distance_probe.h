@@ -13,7 +13,7 @@ namespace fx::viewer {
 
 class DistanceProbe {
  public:
-  static constexpr int kPoints = 8;
+  static constexpr int kPoints = 256;  // per draw; more points take more draws
   DistanceProbe() = default;
   ~DistanceProbe();
   DistanceProbe(const DistanceProbe&) = delete;
@@ -22,13 +22,14 @@ class DistanceProbe {
   // Rebuilds for a new shader; false (and the probe unusable) if it fails to compile.
   bool set_shader(const GeneratedShader& shader);
   void set_param(const std::string& uniform, const std::vector<double>& value);
-  // Distances at up to kPoints points; empty when the probe is unusable.
+  // Distances at the points, in order; empty when the probe is unusable.
   std::vector<float> distances(const std::vector<std::array<double, 3>>& points);
 
  private:
-  unsigned program_ = 0, framebuffer_ = 0, texture_ = 0, vertex_array_ = 0;
+  unsigned program_ = 0, framebuffer_ = 0, texture_ = 0, points_texture_ = 0, vertex_array_ = 0;
   std::map<std::string, std::pair<ParamType, std::vector<double>>> params_;
   void release_program();
+  void draw_batch(const std::array<double, 3>* points, int n, std::vector<float>& out);
 };
 
 }  // namespace fx::viewer

@@ -11,31 +11,21 @@ namespace fx::viewer {
 using editor::Command;
 
 namespace {
-constexpr float kNodeWidth = 190.0f, kHeader = 22.0f, kRow = 17.0f, kPortRadius = 5.0f;
+constexpr float kNodeWidth = static_cast<float>(editor::kNodeWidth), kHeader = static_cast<float>(editor::kNodeHeader),
+                kRow = static_cast<float>(editor::kNodeRow), kPortRadius = 5.0f;
+constexpr float kTextSize = 13.0f;     // canvas text at zoom 1, in pixels
+constexpr float kLinkHitPixels = 7.0f; // how near the mouse must be to a link to pick it
 
 ImVec2 operator+(ImVec2 a, ImVec2 b) { return {a.x + b.x, a.y + b.y}; }
 ImVec2 operator-(ImVec2 a, ImVec2 b) { return {a.x - b.x, a.y - b.y}; }
 ImVec2 operator*(ImVec2 a, float s) { return {a.x * s, a.y * s}; }
 float dist2(ImVec2 a, ImVec2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y); }
+editor::Point point(ImVec2 v) { return {v.x, v.y}; }
+ImVec2 vec(editor::Point p) { return {static_cast<float>(p.x), static_cast<float>(p.y)}; }
 
-ImVec2 bezier(ImVec2 p0, ImVec2 p1, ImVec2 p2, ImVec2 p3, float t) {
-  float u = 1 - t;
-  return p0 * (u * u * u) + p1 * (3 * u * u * t) + p2 * (3 * u * t * t) + p3 * (t * t * t);
-}
-
-// A link leaves an output to the right and enters an input from the left.
-void link_curve(ImVec2 a, ImVec2 b, float zoom, ImVec2& c1, ImVec2& c2) {
-  float dx = std::max(40.0f * zoom, std::abs(b.x - a.x) * 0.5f);
-  c1 = {a.x + dx, a.y};
-  c2 = {b.x - dx, b.y};
-}
-
-bool near_link(ImVec2 a, ImVec2 b, float zoom, ImVec2 m, float radius) {
-  ImVec2 c1, c2;
-  link_curve(a, b, zoom, c1, c2);
-  for (int i = 0; i <= 24; ++i)
-    if (dist2(bezier(a, c1, c2, b, i / 24.0f), m) < radius * radius) return true;
-  return false;
+editor::LinkCurve curve(ImVec2 a, ImVec2 b, float zoom) { return editor::link_curve(point(a), point(b), zoom); }
+void draw_curve(ImDrawList* dl, const editor::LinkCurve& c, ImU32 color, float thickness) {
+  dl->AddBezierCubic(vec(c.p0), vec(c.c1), vec(c.c2), vec(c.p3), color, thickness);
 }
 }  // namespace
 
@@ -57,9 +47,28 @@ ImVec2 NodeCanvas::to_screen(ImVec2 origin, const std::array<double, 2>& p) cons
 }
 ImVec2 NodeCanvas::to_canvas(ImVec2 origin, ImVec2 s) const { return (s - origin - scroll) * (1.0f / zoom); }
 
+std::pair<ImFont*, float> NodeCanvas::font(float pixels) const {
+  if (fonts_) return fonts_->nearest(pixels * zoom);
+  return {ImGui::GetFont(), ImGui::GetFontSize() * std::clamp(zoom, 0.5f, 1.6f) * pixels / kTextSize};
+}
+
+void NodeCanvas::apply_fit(const editor::EditorDocument& doc, ImVec2 size) {
+  const bool selected = fit_ == Fit::Selected && !doc.selection.empty();
+  fit_ = Fit::None;
+  auto box = editor::nodes_bounds(doc.graph(), doc.library(), selected ? doc.selection : std::set<std::string>{}, collapsed);
+  if (!box) return;
+  box->y1 += 20.0;  // room for an error line under the lowest node
+  auto view = editor::frame_rect(*box, point(size), 16.0, kMinZoom, selected ? 1.6 : 1.25);
+  zoom = static_cast<float>(view.zoom);
+  scroll = vec(view.scroll);
+}
+
 void NodeCanvas::layout(const editor::EditorDocument& doc, ImVec2 origin, std::vector<Box>& boxes,
                         std::vector<Port>& ports) const {
   const Graph& g = doc.graph();
+  // A value link in hand shows every param it could drive.
+  const bool all_params = show_param_ports ||
+                          (drag_ == Drag::Link && (link_start_.type == PortType::Float || link_start_.type == PortType::Vec3));
   auto linked = [&](const std::string& node, const std::string& port) {
     return std::any_of(g.links.begin(), g.links.end(), [&](const Link& l) { return l.to.node == node && l.to.port == port; });
   };
@@ -68,21 +77,28 @@ void NodeCanvas::layout(const editor::EditorDocument& doc, ImVec2 origin, std::v
     b.node = &n;
     b.def = doc.library().find(n.type);
     b.min = to_screen(origin, n.position);
+    const bool folded = collapsed.count(n.id) > 0;
+    const float title_y = b.min.y + kHeader * zoom * 0.5f;
+    // A collapsed node keeps every port, all on its title bar, so its links stay drawn.
     float y = b.min.y + kHeader * zoom + kRow * zoom * 0.5f;
+    auto next_row = [&] {
+      float at = folded ? title_y : y;
+      y += kRow * zoom;
+      return at;
+    };
+    const auto rows = editor::node_row_ports(n, b.def, g, all_params);
     if (b.def) {
       if (b.def->output != PortType::None)
-        ports.push_back({n.id, "out", b.def->output, true, false, false, {b.min.x + kNodeWidth * zoom, b.min.y + kHeader * zoom * 0.5f}});
-      for (const auto& in : b.def->inputs) {
-        ports.push_back({n.id, in.name, in.type, false, false, linked(n.id, in.name), {b.min.x, y}});
-        y += kRow * zoom;
-      }
-      for (const auto& p : b.def->params)
-        if (auto t = editor::param_port_type(p)) {
-          ports.push_back({n.id, p.name, *t, false, true, linked(n.id, p.name), {b.min.x, y}});
-          y += kRow * zoom;
+        ports.push_back({n.id, "out", b.def->output, true, false, false, {b.min.x + kNodeWidth * zoom, title_y}});
+      for (const auto& name : rows) {
+        if (const PortDef* in = b.def->find_input(name)) {
+          ports.push_back({n.id, name, in->type, false, false, linked(n.id, name), {b.min.x, next_row()}});
+        } else if (const ParamDef* p = b.def->find_param(name)) {
+          ports.push_back({n.id, name, *editor::param_port_type(*p), false, true, linked(n.id, name), {b.min.x, next_row()}});
         }
+      }
     }
-    b.max = {b.min.x + kNodeWidth * zoom, y - kRow * zoom * 0.5f + 4.0f * zoom};
+    b.max = {b.min.x + kNodeWidth * zoom, b.min.y + static_cast<float>(editor::node_height(rows.size(), folded)) * zoom};
     boxes.push_back(b);
   }
 }
@@ -97,21 +113,11 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
   ImGui::InvisibleButton("canvas", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                                              ImGuiButtonFlags_MouseButtonMiddle);
   const bool hovered = ImGui::IsItemHovered();
+  hovered_ = hovered;
   const bool focused = ImGui::IsWindowFocused();
   const ImVec2 mouse = io.MousePos;
 
-  if (fit_ && !doc.graph().nodes.empty()) {
-    fit_ = false;
-    float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
-    for (const auto& n : doc.graph().nodes) {
-      x0 = std::min(x0, float(n.position[0]));
-      y0 = std::min(y0, float(n.position[1]));
-      x1 = std::max(x1, float(n.position[0]) + kNodeWidth);
-      y1 = std::max(y1, float(n.position[1]) + 140.0f);
-    }
-    zoom = std::clamp(std::min((size.x - 40) / (x1 - x0), (size.y - 30) / (y1 - y0)), 0.3f, 1.0f);
-    scroll = {20.0f - x0 * zoom + std::max(0.0f, (size.x - 40 - (x1 - x0) * zoom) * 0.5f), 12.0f - y0 * zoom};
-  }
+  if (fit_ != Fit::None) apply_fit(doc, size);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(origin, origin + size, true);
   dl->AddRectFilled(origin, origin + size, IM_COL32(28, 28, 34, 230));
@@ -137,13 +143,20 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
   const Box* box_under = nullptr;
   for (const auto& b : boxes)
     if (mouse.x >= b.min.x && mouse.x <= b.max.x && mouse.y >= b.min.y && mouse.y <= b.max.y) box_under = &b;
+  auto link_ends = [&](const Link& l) -> std::optional<editor::LinkCurve> {
+    const Port* a = find_port(l.from.node, "out", true);
+    const Port* b = find_port(l.to.node, l.to.port, false);
+    if (!a || !b) return std::nullopt;
+    return curve(a->pos, b->pos, zoom);
+  };
   const Link* link_under = nullptr;
-  if (!port_under && !box_under)
-    for (const auto& l : g.links) {
-      const Port* a = find_port(l.from.node, "out", true);
-      const Port* b = find_port(l.to.node, l.to.port, false);
-      if (a && b && near_link(a->pos, b->pos, zoom, mouse, 6.0f)) link_under = &l;
-    }
+  if (!port_under && !box_under && hovered) {
+    double nearest = kLinkHitPixels;
+    for (const auto& l : g.links)
+      if (auto c = link_ends(l))
+        if (double d = editor::distance_to_curve(*c, point(mouse)); d < nearest) nearest = d, link_under = &l;
+  }
+  const bool on_collapse_toggle = box_under && mouse.y < box_under->min.y + kHeader * zoom && mouse.x < box_under->min.x + 16 * zoom;
 
   // ---- mouse
   if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
@@ -169,6 +182,9 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
         }
         checks_[key(p)] = doc.check_connect(from, to);
       }
+    } else if (on_collapse_toggle) {
+      if (!collapsed.erase(box_under->node->id)) collapsed.insert(box_under->node->id);
+      drag_ = Drag::None;
     } else if (box_under) {
       const std::string& id = box_under->node->id;
       if (io.KeyShift) {
@@ -187,7 +203,19 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
                                                 {io.MouseDelta.x / zoom, io.MouseDelta.y / zoom}});
     result.merge = true;
   }
-  if ((ImGui::IsItemActive() || drag_ == Drag::Pan) &&
+  bool cut_released = false;
+  if (hovered && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+    drag_ = Drag::Cut;  // Ctrl+right-drag: a knife stroke across links
+    press_ = mouse;
+  }
+  if (drag_ == Drag::Cut && !ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+    for (const auto& l : g.links)
+      if (auto c = link_ends(l); c && editor::segment_crosses_curve(*c, point(press_), point(mouse))) result.commands.push_back(editor::Disconnect{l});
+    if (!result.commands.empty()) result.group_label = "cut " + std::to_string(result.commands.size()) + " link(s)";
+    drag_ = Drag::None;
+    cut_released = true;
+  }
+  if (drag_ != Drag::Cut && (ImGui::IsItemActive() || drag_ == Drag::Pan) &&
       (ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Right, 4.0f))) {
     scroll = scroll + io.MouseDelta;
     drag_ = Drag::Pan;
@@ -224,7 +252,12 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
         result.commands.push_back(editor::Disconnect{*detaching_});
       } else if (hovered && !port_under) {
         add_from_ = link_start_;
-        add_at_ = to_canvas(origin, mouse);
+        if (link_start_.output) {  // the new node's first input row under the mouse
+          add_at_ = to_canvas(origin, mouse) - ImVec2{0.0f, kHeader + kRow * 0.5f};
+        } else {                   // it feeds the input the drag began at: put it upstream, to the left
+          editor::Point at = editor::place_left_of_input(point(to_canvas(origin, link_start_.pos)));
+          add_at_ = vec(at);
+        }
         request_add_menu_ = true;
       }
     }
@@ -236,7 +269,7 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
     if (drag_ != Drag::Pan) drag_ = Drag::None;
     detaching_.reset();
   }
-  if (hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Right) && drag_ != Drag::Pan &&
+  if (hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Right) && drag_ != Drag::Pan && !cut_released &&
       dist2(io.MouseClickedPos[ImGuiMouseButton_Right], mouse) < 16.0f) {
     if (box_under) {
       context_node_ = box_under->node->id;
@@ -254,8 +287,8 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
   // ---- keys (canvas focused, not typing)
   if (focused && !io.WantTextInput) {
     std::vector<std::string> sel(doc.selection.begin(), doc.selection.end());
-    if (!sel.empty() && (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) ||
-                         ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Backspace)) || (!io.KeyCtrl && ImGui::IsKeyPressed('X'))))
+    if (!sel.empty() && (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false) ||
+                         ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Backspace), false) || (!io.KeyCtrl && ImGui::IsKeyPressed('X', false))))
       result.commands.push_back(editor::DeleteNodes{sel});
     if (io.KeyCtrl && ImGui::IsKeyPressed('D') && !sel.empty()) result.commands.push_back(editor::DuplicateNodes{sel});
     if (io.KeyCtrl && ImGui::IsKeyPressed('C') && !sel.empty()) result.copy = true;
@@ -263,6 +296,8 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
       if (const char* clip = ImGui::GetClipboardText()) result.commands.push_back(editor::Paste{clip});
     if (io.KeyCtrl && ImGui::IsKeyPressed('A'))
       for (const auto& n : g.nodes) doc.selection.insert(n.id);
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home), false)) fit_ = Fit::All;
+    if (!io.KeyCtrl && hovered && ImGui::IsKeyPressed('F', false)) fit_ = Fit::Selected;
     if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space)) && hovered) {
       add_from_.reset();
       add_at_ = to_canvas(origin, mouse);
@@ -278,36 +313,44 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
     const Port* b = find_port(l.to.node, l.to.port, false);
     if (!a || !b) continue;
     if (detaching_ && *detaching_ == l && drag_ == Drag::Link) continue;
-    ImVec2 c1, c2;
-    link_curve(a->pos, b->pos, zoom, c1, c2);
+    const editor::LinkCurve c = curve(a->pos, b->pos, zoom);
     ImU32 col = port_color(a->type);
     if (&l == link_under) col = IM_COL32(255, 255, 255, 255);
-    dl->AddBezierCubic(a->pos, c1, c2, b->pos, col, 2.5f * zoom);
+    if (drag_ == Drag::Cut && editor::segment_crosses_curve(c, point(press_), point(mouse))) col = IM_COL32(255, 80, 80, 255);
+    draw_curve(dl, c, col, std::max(1.5f, 2.5f * zoom));
   }
   if (drag_ == Drag::Link) {
     ImVec2 a = link_start_.output ? link_start_.pos : mouse, b = link_start_.output ? mouse : link_start_.pos;
-    ImVec2 c1, c2;
-    link_curve(a, b, zoom, c1, c2);
-    dl->AddBezierCubic(a, c1, c2, b, port_color(link_start_.type), 2.5f * zoom);
+    draw_curve(dl, curve(a, b, zoom), port_color(link_start_.type), std::max(1.5f, 2.5f * zoom));
   }
+  if (drag_ == Drag::Cut) dl->AddLine(press_, mouse, IM_COL32(255, 80, 80, 255), 1.5f);
 
   dl->ChannelsSetCurrent(1);
-  ImFont* font = ImGui::GetFont();
-  const float text_size = ImGui::GetFontSize() * std::clamp(zoom, 0.5f, 1.6f);
+  const auto [title_font, title_size] = font(kTextSize);
+  const auto [label_font, label_size] = font(kTextSize * 0.9f);
   for (const auto& b : boxes) {
     const bool selected = doc.selection.count(b.node->id) > 0;
     auto err = errors.find(b.node->id);
     dl->AddRectFilled(b.min, b.max, IM_COL32(52, 54, 62, 240), 5.0f * zoom);
     ImU32 header = b.def ? (b.def->output == PortType::None ? IM_COL32(120, 60, 60, 255) : port_color(b.def->output)) : IM_COL32(200, 0, 0, 255);
     ImU32 header_dim = (header & 0x00FFFFFF) | (150u << 24);
-    dl->AddRectFilled(b.min, {b.max.x, b.min.y + kHeader * zoom}, header_dim, 5.0f * zoom, ImDrawFlags_RoundCornersTop);
+    const bool folded = collapsed.count(b.node->id) > 0;
+    dl->AddRectFilled(b.min, {b.max.x, b.min.y + kHeader * zoom}, header_dim, 5.0f * zoom,
+                      folded ? ImDrawFlags_RoundCornersAll : ImDrawFlags_RoundCornersTop);
+    // The collapse toggle: a triangle pointing down (open) or right (collapsed).
+    const ImVec2 t{b.min.x + 8 * zoom, b.min.y + kHeader * zoom * 0.5f};
+    const float r = 3.5f * zoom;
+    if (folded) dl->AddTriangleFilled({t.x - r * 0.6f, t.y - r}, {t.x - r * 0.6f, t.y + r}, {t.x + r, t.y}, IM_COL32(255, 255, 255, 200));
+    else dl->AddTriangleFilled({t.x - r, t.y - r * 0.6f}, {t.x + r, t.y - r * 0.6f}, {t.x, t.y + r}, IM_COL32(255, 255, 255, 200));
     std::string title = b.node->id + (b.def && b.node->id != b.def->name ? "  (" + b.def->name + ")" : "");
-    dl->AddText(font, text_size, {b.min.x + 6 * zoom, b.min.y + 3 * zoom}, IM_COL32(255, 255, 255, 255), title.c_str());
+    const ImVec4 title_clip{b.min.x, b.min.y, b.max.x - 4 * zoom, b.min.y + kHeader * zoom};
+    dl->AddText(title_font, title_size, {b.min.x + 16 * zoom, b.min.y + (kHeader * zoom - title_size) * 0.5f}, IM_COL32(255, 255, 255, 255),
+                title.c_str(), nullptr, 0.0f, &title_clip);
     ImU32 border = err != errors.end() ? IM_COL32(255, 60, 60, 255) : selected ? IM_COL32(255, 200, 80, 255) : IM_COL32(90, 90, 100, 255);
     dl->AddRect(b.min, b.max, border, 5.0f * zoom, 0, err != errors.end() || selected ? 2.5f : 1.0f);
     if (err != errors.end()) {
       std::string msg = err->second.size() > 90 ? err->second.substr(0, 87) + "..." : err->second;
-      dl->AddText(font, text_size * 0.9f, {b.min.x, b.max.y + 3 * zoom}, IM_COL32(255, 110, 110, 255), msg.c_str());
+      dl->AddText(label_font, label_size, {b.min.x, b.max.y + 3 * zoom}, IM_COL32(255, 110, 110, 255), msg.c_str());
     }
   }
   for (const auto& p : ports) {
@@ -326,9 +369,9 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
     }
     if (p.linked || p.output) dl->AddCircleFilled(p.pos, r, col);
     else dl->AddCircle(p.pos, r, col, 12, 2.0f);
-    if (!p.output) {
+    if (!p.output && !collapsed.count(p.node)) {
       ImU32 text_col = p.param ? IM_COL32(170, 170, 170, 255) : IM_COL32(230, 230, 230, 255);
-      dl->AddText(font, text_size * 0.9f, {p.pos.x + 10 * zoom, p.pos.y - text_size * 0.5f}, text_col, p.name.c_str());
+      dl->AddText(label_font, label_size, {p.pos.x + 10 * zoom, p.pos.y - label_size * 0.5f}, text_col, p.name.c_str());
     }
   }
   if (drag_ == Drag::Box)
@@ -368,6 +411,7 @@ void NodeCanvas::add_menu(editor::EditorDocument& doc, CanvasResult& result) {
   if (request_add_menu_) {
     ImGui::OpenPopup("add_node");
     search_[0] = '\0';
+    highlight_ = 0;
     request_add_menu_ = false;
   }
   if (!ImGui::BeginPopup("add_node")) return;
@@ -380,27 +424,46 @@ void NodeCanvas::add_menu(editor::EditorDocument& doc, CanvasResult& result) {
     defs = doc.library().all();
     ImGui::TextDisabled("add node");
   }
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-  ImGui::InputTextWithHint("##search", "search name or category", search_, sizeof search_);
+  ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsWindowAppearing()) {
+    // The search box takes the keyboard only from the next frame: keep what was typed on this one
+    // (the key that opened the menu, Space, is not part of a name).
+    size_t len = std::strlen(search_);
+    for (ImWchar c : io.InputQueueCharacters)
+      if (c > ' ' && c < 127 && len + 1 < sizeof search_) search_[len++] = static_cast<char>(c);
+    search_[len] = '\0';
+    ImGui::SetKeyboardFocusHere();
+  }
+  if (ImGui::InputTextWithHint("##search", "type to search; arrows + Enter pick", search_, sizeof search_)) highlight_ = 0;
   std::string filter = search_;
   std::transform(filter.begin(), filter.end(), filter.begin(), ::tolower);
-  std::string category;
-  const NodeDef* chosen = nullptr;
-  const NodeDef* first = nullptr;
-  ImGui::BeginChild("##list", {300, 320});
+  std::vector<const NodeDef*> shown;
   for (const NodeDef* def : defs) {
     if (def->output == PortType::None) continue;
     if (!filter.empty() && def->name.find(filter) == std::string::npos && def->category.find(filter) == std::string::npos) continue;
-    if (!first) first = def;
+    shown.push_back(def);
+  }
+  const int count = static_cast<int>(shown.size());
+  bool moved = false;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_DownArrow))) highlight_ = std::min(highlight_ + 1, count - 1), moved = true;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_UpArrow))) highlight_ = std::max(highlight_ - 1, 0), moved = true;
+  highlight_ = std::clamp(highlight_, 0, std::max(0, count - 1));
+  std::string category;
+  const NodeDef* chosen = nullptr;
+  ImGui::BeginChild("##list", {300, 320});
+  for (int i = 0; i < count; ++i) {
+    const NodeDef* def = shown[i];
     if (def->category != category) {
       category = def->category;
       ImGui::TextColored({0.6f, 0.7f, 1.0f, 1.0f}, "%s", category.c_str());
     }
-    if (ImGui::Selectable(("  " + def->name).c_str())) chosen = def;
+    if (ImGui::Selectable(("  " + def->name).c_str(), i == highlight_)) chosen = def;
+    if (i == highlight_ && moved) ImGui::SetScrollHereY();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", def->doc.c_str());
   }
   ImGui::EndChild();
-  if (!chosen && first && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) chosen = first;
+  if (!chosen && count > 0 && (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter))))
+    chosen = shown[highlight_];
   if (chosen) {
     std::string id = doc.fresh_id(chosen->name);
     editor::AddNode add{chosen->name, {add_at_.x, add_at_.y}, id};
@@ -417,5 +480,7 @@ void NodeCanvas::add_menu(editor::EditorDocument& doc, CanvasResult& result) {
   }
   ImGui::EndPopup();
 }
+
+bool NodeCanvas::hovered() const { return hovered_; }
 
 }  // namespace fx::viewer

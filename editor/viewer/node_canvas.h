@@ -5,10 +5,13 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "model/canvas_geometry.h"
 #include "model/editor_document.h"
+#include "viewer/fonts.h"
 
 namespace fx::viewer {
 
@@ -27,13 +30,24 @@ class NodeCanvas {
   // the message shown on them (validation, glslang or driver errors).
   CanvasResult draw(editor::EditorDocument& doc, const std::map<std::string, std::string>& errors);
   void open_add_menu() { request_add_menu_ = true; }
-  void fit_on_next_draw() { fit_ = true; }
+  // Home / View > Frame all nodes, and F over the canvas: the selection (all when none).
+  void fit_on_next_draw() { fit_ = Fit::All; }
+  void frame_selected_on_next_draw() { fit_ = Fit::Selected; }
+  void set_fonts(const CanvasFonts* fonts) { fonts_ = fonts; }
+  // The mouse was over the canvas on the last draw (F frames nodes there, the fractal elsewhere).
+  bool hovered() const;
+  // Collapsed nodes show their title bar only (canvas state, not saved in the graph).
+  std::set<std::string> collapsed;
+  // Every drivable param as a port row, linked or not (View > Param ports).
+  bool show_param_ports = false;
 
   ImVec2 scroll{40.0f, 40.0f};
   float zoom = 0.8f;
+  static constexpr float kMinZoom = 0.3f, kMaxZoom = 2.5f;
 
  private:
-  enum class Drag { None, Nodes, Link, Box, Pan };
+  enum class Drag { None, Nodes, Link, Box, Pan, Cut };
+  enum class Fit { None, All, Selected };
   struct Port {
     std::string node, name;
     PortType type = PortType::Sdf;
@@ -51,7 +65,10 @@ class NodeCanvas {
   std::map<std::string, editor::ConnectCheck> checks_;  // per "node.port", for the current drag
   ImVec2 press_;
   bool request_add_menu_ = false;
-  bool fit_ = true;  // frame every node on the next draw (a new document)
+  Fit fit_ = Fit::All;  // a new document shows every node
+  const CanvasFonts* fonts_ = nullptr;
+  int highlight_ = 0;                   // the add menu's keyboard choice
+  bool hovered_ = false;
   ImVec2 add_at_;                       // canvas coordinates of the new node
   std::optional<Port> add_from_;        // link dropped on empty space: filter + connect
   char search_[64] = "";
@@ -62,6 +79,8 @@ class NodeCanvas {
   void layout(const editor::EditorDocument& doc, ImVec2 origin, std::vector<Box>& boxes, std::vector<Port>& ports) const;
   static std::string key(const Port& p) { return p.node + "." + p.name; }
   void add_menu(editor::EditorDocument& doc, CanvasResult& result);
+  void apply_fit(const editor::EditorDocument& doc, ImVec2 size);
+  std::pair<ImFont*, float> font(float pixels_at_zoom_1) const;
 };
 
 ImU32 port_color(PortType type);

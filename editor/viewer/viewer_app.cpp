@@ -27,10 +27,15 @@
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
 #include "fx/renderer.h"
+#include "model/auto_layout.h"
 #include "model/camera.h"
 #include "model/editor_document.h"
+#include "model/framing.h"
+#include "model/vec3_math.h"
 #include "model/input_replay.h"
 #include "viewer/distance_probe.h"
+#include "viewer/file_browser.h"
+#include "viewer/fonts.h"
 #include "viewer/inspector.h"
 #include "viewer/node_canvas.h"
 
@@ -57,7 +62,7 @@ int glfw_key(const std::string& name) {
       {"delete", GLFW_KEY_DELETE}, {"backspace", GLFW_KEY_BACKSPACE}, {"tab", GLFW_KEY_TAB}, {"enter", GLFW_KEY_ENTER},
       {"escape", GLFW_KEY_ESCAPE}, {"space", GLFW_KEY_SPACE}, {"up", GLFW_KEY_UP}, {"down", GLFW_KEY_DOWN},
       {"left", GLFW_KEY_LEFT}, {"right", GLFW_KEY_RIGHT}, {"pageup", GLFW_KEY_PAGE_UP}, {"pagedown", GLFW_KEY_PAGE_DOWN},
-      {"plus", GLFW_KEY_EQUAL}, {"minus", GLFW_KEY_MINUS}};
+      {"plus", GLFW_KEY_EQUAL}, {"minus", GLFW_KEY_MINUS}, {"home", GLFW_KEY_HOME}, {"end", GLFW_KEY_END}};
   auto it = named.find(name);
   return it == named.end() ? -1 : it->second;
 }
@@ -102,6 +107,9 @@ class Viewer {
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<DistanceProbe> probe_;
   NodeCanvas canvas_;
+  CanvasFonts fonts_;
+  FileBrowser browser_;
+  bool browser_took_ = false;  // a double-click in the browser confirms the popup
   editor::Camera camera_;
   GeneratedShader shader_;  // the last good one (what is on screen)
   bool has_shader_ = false;
@@ -128,6 +136,8 @@ class Viewer {
 
   // panels
   bool show_nodes_ = true, show_inspector_ = true, show_status_ = true;
+  std::vector<std::array<float, 4>> panel_rects_;  // x0 y0 x1 y1 of the panels drawn this frame
+  ImVec2 last_display_{0, 0};
   bool want_close_prompt_ = false, want_open_ = false, want_save_as_ = false, want_shot_ = false, want_export_ = false;
   char path_buf_[512] = "";
   int shot_size_[2] = {1920, 1080};
@@ -164,6 +174,7 @@ class Viewer {
   bool camera_input(double dt);
   double surface_distance();
   void frame_fractal();
+  editor::Viewport visible_viewport() const;
   void render_fractal(bool moving);
   void write_window_screenshot(const fs::path& path);
   void screenshot(const fs::path& path, int w, int h, int samples);
@@ -417,30 +428,57 @@ double Viewer::surface_distance() {
   return std::max(1e-5, static_cast<double>(std::abs(d[0])));
 }
 
-// F: a sphere around the origin that holds the surface, estimated from the distance field at six
-// points on the axes (a distance estimate is a lower bound, so the frame errs on the loose side).
-void Viewer::frame_fractal() {
-  const double r0 = 20.0;
-  std::vector<std::array<double, 3>> points = {{r0, 0, 0}, {-r0, 0, 0}, {0, r0, 0}, {0, -r0, 0}, {0, 0, r0}, {0, 0, -r0}};
-  auto d = probe_->distances(points);
-  double radius = 1.5;
-  if (!d.empty()) {
-    radius = 0.0;
-    for (float x : d) radius = std::max(radius, r0 - static_cast<double>(x));
-    radius = std::clamp(radius, 0.05, r0);
+// The part of the window the panels leave uncovered: for each panel, keep the larger of the parts
+// left, right, above and below it.
+editor::Viewport Viewer::visible_viewport() const {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  editor::Viewport view;
+  view.width = std::max(1.0f, display.x);
+  view.height = std::max(1.0f, display.y);
+  view.x0 = 0, view.y0 = ImGui::GetFrameHeight(), view.x1 = view.width, view.y1 = view.height;
+  for (const auto& r : panel_rects_) {
+    if (r[2] <= view.x0 || r[0] >= view.x1 || r[3] <= view.y0 || r[1] >= view.y1) continue;
+    const double left = r[0] - view.x0, right = view.x1 - r[2], above = r[1] - view.y0, below = view.y1 - r[3];
+    const double w = view.x1 - view.x0, h = view.y1 - view.y0;
+    const double best = std::max({left * h, right * h, above * w, below * w});
+    if (best == left * h) view.x1 = r[0];
+    else if (best == right * h) view.x0 = r[2];
+    else if (best == above * w) view.y1 = r[1];
+    else view.y0 = r[3];
   }
-  double fov = 60.0;
+  if (view.x1 - view.x0 < 64 || view.y1 - view.y0 < 64) view.x0 = 0, view.y0 = 0, view.x1 = view.width, view.y1 = view.height;
+  return view;
+}
+
+// F over the fractal: sphere-trace rays from a sphere of directions about the camera target through
+// the distance probe to find the surface's extent (editor/model/framing.h), then frame it in the
+// part of the window the panels leave visible, keeping the viewing direction.
+void Viewer::frame_fractal() {
+  editor::DistanceBatch probe = [&](const std::vector<editor::Vec3>& points) {
+    std::vector<float> d = probe_->distances(points);
+    return std::vector<double>(d.begin(), d.end());
+  };
+  editor::ExtentOptions options;
+  options.around = camera_.target();
+  options.start_radius = std::max(100.0, 4.0 * (camera_.distance() + editor::len(camera_.target())));
+  const auto extent = editor::measure_surface(probe, options);
+  if (!extent) return set_status("F: no surface found within " + std::to_string(int(options.start_radius)) + " of the target", false);
+  editor::Viewport view = visible_viewport();
   const Graph& g = doc_->graph();
   if (const Node* render = g.find(g.output))
-    if (const ParamSlot* s = shader_.find_param(render->id, "fov"); s && !s->value.empty()) {
-      const NodeDef* def = library_.find(render->type);
+    if (const NodeDef* def = library_.find(render->type); def && def->find_param("fov")) {
       auto v = value_components(editor::param_value(*render, *def->find_param("fov")));
-      fov = v.empty() ? s->value[0] : v[0];
+      if (!v.empty()) view.fov_degrees = v[0];
     }
+  const editor::CameraPose pose =
+      editor::frame_sphere(extent->centre, extent->radius, editor::sub(camera_.target(), camera_.position()), view);
   camera_.mode = editor::Camera::Mode::Orbit;
-  camera_.frame(radius, fov);
+  camera_.set(pose.position, pose.target);
   push_camera();
-  set_status("framed a radius of " + std::to_string(radius).substr(0, 5), false);
+  char text[160];
+  std::snprintf(text, sizeof text, "framed a radius of %.3f about (%.2f, %.2f, %.2f): %d of %d rays hit", extent->radius,
+                extent->centre[0], extent->centre[1], extent->centre[2], extent->hits, extent->rays);
+  set_status(text, false);
 }
 
 // Mouse and keys on the fractal (not over a panel). Returns whether the camera moved.
@@ -481,7 +519,7 @@ bool Viewer::camera_input(double dt) {
       camera_.zoom((zoom_in ? 3.0 : -3.0) * std::min(dt, 0.1));
       moved = true;
     }
-    if (ImGui::IsKeyPressed(GLFW_KEY_F, false) && !ImGui::IsAnyItemActive()) frame_fractal();
+    if (ImGui::IsKeyPressed(GLFW_KEY_F, false) && !ImGui::IsAnyItemActive() && !canvas_.hovered()) frame_fractal();
     if (ImGui::IsKeyPressed(GLFW_KEY_V, false)) {
       camera_.mode = camera_.mode == editor::Camera::Mode::Orbit ? editor::Camera::Mode::Fly : editor::Camera::Mode::Orbit;
       set_status(camera_.mode == editor::Camera::Mode::Orbit ? "orbit camera" : "fly camera: drag to look, WASD/QE to fly", false);
@@ -618,6 +656,12 @@ void Viewer::draw_menu() {
     if (ImGui::MenuItem(("Redo " + doc_->redo_label()).c_str(), "Ctrl+Shift+Z", false, doc_->can_redo())) redo();
     ImGui::Separator();
     if (ImGui::MenuItem("Add node...", "Space")) canvas_.open_add_menu();
+    if (ImGui::MenuItem("Tidy layout")) {
+      auto moves = editor::tidy_layout_commands(doc_->graph(), library_);
+      if (moves.empty()) set_status("the layout is already tidy", false);
+      apply(moves, false, "tidy layout");
+      doc_->seal();
+    }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -626,6 +670,9 @@ void Viewer::draw_menu() {
     ImGui::MenuItem("Status line", nullptr, &show_status_);
     ImGui::Separator();
     if (ImGui::MenuItem("Frame the fractal", "F")) frame_fractal();
+    if (ImGui::MenuItem("Frame all nodes", "Home")) canvas_.fit_on_next_draw();
+    ImGui::MenuItem("Param ports on nodes", nullptr, &canvas_.show_param_ports);
+    if (ImGui::MenuItem("Frame selected nodes", "F (over the canvas)")) canvas_.frame_selected_on_next_draw();
     bool fly = camera_.mode == editor::Camera::Mode::Fly;
     if (ImGui::MenuItem("Fly camera", "V", &fly)) camera_.mode = fly ? editor::Camera::Mode::Fly : editor::Camera::Mode::Orbit;
     ImGui::EndMenu();
@@ -647,8 +694,9 @@ void Viewer::draw_popups() {
     if (ImGui::BeginPopupModal(id, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
       ImGui::SetNextItemWidth(420);
       ImGui::InputText("path", path_buf_, sizeof path_buf_);
+      browser_took_ = false;
       action();
-      if (ImGui::Button(button) || ImGui::IsKeyPressed(GLFW_KEY_ENTER)) {
+      if (ImGui::Button(button) || ImGui::IsKeyPressed(GLFW_KEY_ENTER) || browser_took_) {
         ImGui::CloseCurrentPopup();
         ImGui::EndPopup();
         return true;
@@ -659,8 +707,9 @@ void Viewer::draw_popups() {
     }
     return false;
   };
-  if (path_popup(want_open_, "Open", "Open", [] {})) open_file(path_buf_);
-  if (path_popup(want_save_as_, "Save As", "Save", [] {})) save(path_buf_);
+  auto browse = [&] { browser_took_ = browser_.draw(path_buf_, sizeof path_buf_); };
+  if (path_popup(want_open_, "Open", "Open", browse)) open_file(path_buf_);
+  if (path_popup(want_save_as_, "Save As", "Save", browse)) save(path_buf_);
   if (path_popup(want_shot_, "Screenshot", "Render", [&] {
         ImGui::InputInt2("size", shot_size_);
         ImGui::InputInt("samples", &shot_samples_);
@@ -706,13 +755,22 @@ void Viewer::draw_ui() {
   const float status_h = show_status_ ? ImGui::GetFrameHeight() + 8 : 0;
   const float inspector_w = std::min(340.0f, display.x * 0.32f);
   const float nodes_h = std::floor(display.y * 0.40f);
+  // A new window size lays the panels out again on the edges they belong to.
+  const ImGuiCond layout = display.x != last_display_.x || display.y != last_display_.y ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  last_display_ = display;
+  panel_rects_.clear();
+  auto record_panel = [&] {
+    const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
+    panel_rects_.push_back({p.x, p.y, p.x + sz.x, p.y + sz.y});
+  };
 
   if (show_nodes_) {
-    ImGui::SetNextWindowPos({0, display.y - status_h - nodes_h}, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize({display.x - (show_inspector_ ? inspector_w : 0), nodes_h}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos({0, display.y - status_h - nodes_h}, layout);
+    ImGui::SetNextWindowSize({display.x - (show_inspector_ ? inspector_w : 0), nodes_h}, layout);
     ImGui::SetNextWindowBgAlpha(0.85f);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {2, 2});
     if (ImGui::Begin("Nodes", &show_nodes_, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+      record_panel();
       CanvasResult r = canvas_.draw(*doc_, node_errors_);
       if (!r.message.empty()) set_status(r.message, true);
       if (r.copy) {
@@ -726,10 +784,11 @@ void Viewer::draw_ui() {
     ImGui::PopStyleVar();
   }
   if (show_inspector_) {
-    ImGui::SetNextWindowPos({display.x - inspector_w, menu_h}, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize({inspector_w, display.y - menu_h - status_h}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos({display.x - inspector_w, menu_h}, layout);
+    ImGui::SetNextWindowSize({inspector_w, display.y - menu_h - status_h}, layout);
     ImGui::SetNextWindowBgAlpha(0.85f);
     if (ImGui::Begin("Inspector", &show_inspector_)) {
+      record_panel();
       InspectorResult r = draw_inspector(*doc_);
       apply(r.commands, r.merge, "");
       if (r.seal) doc_->seal();
@@ -747,6 +806,7 @@ void Viewer::draw_ui() {
     ImGui::SetNextWindowPos({0, display.y - status_h});
     ImGui::SetNextWindowSize({display.x, status_h});
     ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+    record_panel();
     int samples = has_shader_ ? renderer_->accumulated_samples() : 0;
     ImGui::Text("%s  %dx%d  samples %d/%d  %.1f fps  %s |", camera_.mode == editor::Camera::Mode::Orbit ? "orbit" : "fly",
                 std::max(1, static_cast<int>(target_w_ * scale_)), std::max(1, static_cast<int>(target_h_ * scale_)), samples,
@@ -820,6 +880,8 @@ int Viewer::run() {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // layout comes from the window size, not a file in the cwd
   ImGui::StyleColorsDark();
+  fonts_.load(15.0f);
+  canvas_.set_fonts(&fonts_);
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init("#version 450 core");
 
@@ -834,6 +896,7 @@ int Viewer::run() {
         if (!line.empty()) recent_.push_back(line);
     }
     open_document(std::move(first), options_.graph_file);
+    if (!fonts_.message().empty()) set_status(fonts_.message(), false);
     node_stamp_ = node_dirs_stamp(watched_dirs_);
 
     const int total_frames = options_.frames > 0 ? options_.frames : (replay.empty() ? 0 : static_cast<int>(replay.size()) + 2);

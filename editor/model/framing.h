@@ -1,0 +1,55 @@
+#pragma once
+// Framing the fractal without a window: find the surface's extent by sphere tracing rays through a
+// distance field given as a batched callback (the viewer's GPU distance probe; a CPU estimate in
+// tests), then place the camera so that extent fills the part of the viewport the panels leave.
+#include <array>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace fx::editor {
+
+using Vec3 = std::array<double, 3>;
+
+// Distances of the scene at many points in one call (one GPU round trip in the viewer).
+using DistanceBatch = std::function<std::vector<double>(const std::vector<Vec3>& points)>;
+
+struct SurfaceExtent {
+  Vec3 centre{0, 0, 0};  // middle of the box holding every surface hit
+  double radius = 0;     // of the sphere about `centre` holding every hit
+  int hits = 0, rays = 0;
+};
+
+struct ExtentOptions {
+  Vec3 around{0, 0, 0};     // rays aim at this point (the camera target)
+  double start_radius = 100.0;  // from a sphere this far out
+  int directions = 192;
+  int max_iterations = 400;
+};
+
+// Rays from a sphere of directions about `around`, each marched inwards towards it. A distance
+// estimate far from a fractal is not a bound (a Mandelbulb's reads ~30 at |p| = 20), so a step never
+// exceeds a quarter of the remaining way to `around`; near the surface it is the estimate itself.
+// A ray that reaches `around` without a hit counts as a miss. Empty when nothing is hit.
+std::optional<SurfaceExtent> measure_surface(const DistanceBatch& distances, const ExtentOptions& options = {});
+
+// Where the visible part of the viewport lies, in window pixels (y down).
+struct Viewport {
+  double width = 1, height = 1;               // the whole rendered image
+  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;      // the part not covered by panels
+  double fov_degrees = 60;                    // vertical, as the render node's camera
+};
+
+struct CameraPose {
+  Vec3 position, target;
+};
+
+// A camera looking along `forward` (the current view direction) that shows the sphere
+// (centre, radius) whole, centred in the visible rectangle, with a small margin. The target is the
+// point on the view axis level with the centre, so orbiting keeps the sphere at the same depth.
+CameraPose frame_sphere(const Vec3& centre, double radius, const Vec3& forward, const Viewport& view);
+
+// Where a window pixel looks for a camera at `pose` (the render node's pinhole model, y up).
+Vec3 pixel_ray(const CameraPose& pose, const Viewport& view, double px, double py);
+
+}  // namespace fx::editor

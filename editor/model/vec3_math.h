@@ -1,0 +1,23 @@
+#pragma once
+// The few vector operations the camera and the framing need (doubles, no GLM in the model).
+#include <array>
+#include <cmath>
+
+namespace fx::editor {
+
+using Vec3 = std::array<double, 3>;
+
+inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline Vec3 mul(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline double len(const Vec3& a) { return std::sqrt(dot(a, a)); }
+inline Vec3 norm(const Vec3& a) {
+  double l = len(a);
+  return l > 0 ? mul(a, 1.0 / l) : Vec3{0, 0, 1};
+}
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+}  // namespace fx::editor

@@ -294,3 +294,34 @@ TEST(ViewerWindow, FramingTheMandelbulbFindsItsExtent) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ViewerWindow, ReplayAddMenuFromAnInputByKeyboardPlacesTheNodeUpstream) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch("add_from_input");
+  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
+  std::string log;
+  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/add_from_input.replay'", log);
+  ASSERT_EQ(rc, 0) << log;
+  std::ifstream in(dir / "g.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  const auto saved = nlohmann::json::parse(s.str());
+  const nlohmann::json* added = nullptr;
+  const nlohmann::json* render = nullptr;
+  for (const auto& n : saved["nodes"]) {
+    if (n["type"] == "trap_mix") added = &n;
+    if (n["id"] == "render") render = &n;
+  }
+  ASSERT_NE(added, nullptr) << "Down then Enter picked the second match:\n" << s.str();
+  ASSERT_NE(render, nullptr);
+  bool linked = false;
+  for (const auto& l : saved["links"]) linked |= l["from"] == (*added)["id"].get<std::string>() + ".out" && l["to"] == "render.color";
+  EXPECT_TRUE(linked) << s.str();
+  EXPECT_LT((*added)["position"][0].get<double>() + 190.0, (*render)["position"][0].get<double>())
+      << "the new node sits left of the input it feeds, not where the link was dropped (right of it)";
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -145,3 +145,23 @@ TEST(Framing, SphereFillsAndIsCentredInTheVisibleRectangle) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Framing, UncoveredPartIsLeftOfTheInspectorAboveTheCanvas) {
+  // The default layout at 1920x1080: menu 20 px, inspector on the right, node canvas at the bottom
+  // left of it, status line along the bottom.
+  const std::vector<std::array<double, 4>> panels = {
+      {1580, 20, 1920, 1050}, {0, 620, 1580, 1050}, {0, 1050, 1920, 1080}};
+  Viewport v = uncovered_part(1920, 1080, 20, panels);
+  EXPECT_DOUBLE_EQ(v.x0, 0);
+  EXPECT_DOUBLE_EQ(v.y0, 20);
+  EXPECT_DOUBLE_EQ(v.x1, 1580);
+  EXPECT_DOUBLE_EQ(v.y1, 620);
+  EXPECT_DOUBLE_EQ(v.width, 1920);
+  // A panel covering nearly everything: frame into the whole window instead.
+  Viewport whole = uncovered_part(800, 600, 20, {{0, 0, 790, 600}});
+  EXPECT_DOUBLE_EQ(whole.x1 - whole.x0, 800);
+}
+
+}  // namespace

@@ -40,6 +40,11 @@ struct Viewport {
   double fov_degrees = 60;                    // vertical, as the render node's camera
 };
 
+// The part of a width x height window below `top` (the menu bar) that the panels (x0, y0, x1, y1)
+// leave uncovered: for each panel, the larger of the parts left, right, above and below it. The
+// whole window when what is left is too small to frame into.
+Viewport uncovered_part(double width, double height, double top, const std::vector<std::array<double, 4>>& panels);
+
 struct CameraPose {
   Vec3 position, target;
 };

@@ -428,26 +428,11 @@ double Viewer::surface_distance() {
   return std::max(1e-5, static_cast<double>(std::abs(d[0])));
 }
 
-// The part of the window the panels leave uncovered: for each panel, keep the larger of the parts
-// left, right, above and below it.
 editor::Viewport Viewer::visible_viewport() const {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  editor::Viewport view;
-  view.width = std::max(1.0f, display.x);
-  view.height = std::max(1.0f, display.y);
-  view.x0 = 0, view.y0 = ImGui::GetFrameHeight(), view.x1 = view.width, view.y1 = view.height;
-  for (const auto& r : panel_rects_) {
-    if (r[2] <= view.x0 || r[0] >= view.x1 || r[3] <= view.y0 || r[1] >= view.y1) continue;
-    const double left = r[0] - view.x0, right = view.x1 - r[2], above = r[1] - view.y0, below = view.y1 - r[3];
-    const double w = view.x1 - view.x0, h = view.y1 - view.y0;
-    const double best = std::max({left * h, right * h, above * w, below * w});
-    if (best == left * h) view.x1 = r[0];
-    else if (best == right * h) view.x0 = r[2];
-    else if (best == above * w) view.y1 = r[1];
-    else view.y0 = r[3];
-  }
-  if (view.x1 - view.x0 < 64 || view.y1 - view.y0 < 64) view.x0 = 0, view.y0 = 0, view.x1 = view.width, view.y1 = view.height;
-  return view;
+  std::vector<std::array<double, 4>> panels;
+  for (const auto& r : panel_rects_) panels.push_back({r[0], r[1], r[2], r[3]});
+  return editor::uncovered_part(display.x, display.y, ImGui::GetFrameHeight(), panels);
 }
 
 // F over the fractal: sphere-trace rays from a sphere of directions about the camera target through

@@ -325,3 +325,30 @@ TEST(ViewerWindow, ReplayAddMenuFromAnInputByKeyboardPlacesTheNodeUpstream) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ViewerWindow, ReplayClickAfterTravelDoesNotMoveTheNode) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch("click_travel");
+  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
+  std::string log;
+  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/click_after_travel.replay'", log);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("saved"), std::string::npos) << log;
+  std::ifstream in(dir / "g.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  const auto saved = nlohmann::json::parse(s.str());
+  int found = 0;
+  for (const auto& n : saved["nodes"])
+    if (n["id"] == "paint") {
+      ++found;
+      EXPECT_EQ(n["position"][0].get<double>(), 0.0) << s.str();
+      EXPECT_EQ(n["position"][1].get<double>(), 160.0) << s.str();
+    }
+  EXPECT_EQ(found, 1) << s.str();
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -44,6 +44,8 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
     } else if (op == "down" || op == "up") {
       std::string b;
       in >> b;
+      double x, y;
+      if (in >> x >> y) state.mouse_x = x, state.mouse_y = y;  // moved and pressed within one frame
       state.buttons[button(b)] = op == "down";
       emit();
     } else if (op == "drag") {

@@ -4,7 +4,8 @@
 // One command per line (one frame each unless said); '#' starts a comment:
 //   wait N                  N frames with no change
 //   move X Y                mouse to window pixel (X, Y)
-//   down BUTTON / up BUTTON left | right | middle
+//   down BUTTON [X Y] / up BUTTON [X Y]   left | right | middle; with X Y the mouse also moves
+//                           there on that frame (a press after travel, as a slow frame sees it)
 //   drag X0 Y0 X1 Y1 [N] [left|right|middle] [ctrl] [shift]
 //                           move, press the button (left), N moves (default 8), release; the
 //                           modifiers are held for the whole drag

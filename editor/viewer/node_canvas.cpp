@@ -198,7 +198,10 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
       drag_ = Drag::Box;
     }
   }
-  if (drag_ == Drag::Nodes && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+  // Not on the press frame: its mouse delta is the travel before the click (the whole way to the
+  // node when frames are slow), not a drag.
+  if (drag_ == Drag::Nodes && ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseClicked(ImGuiMouseButton_Left) &&
+      (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
     result.commands.push_back(editor::MoveNodes{{doc.selection.begin(), doc.selection.end()},
                                                 {io.MouseDelta.x / zoom, io.MouseDelta.y / zoom}});
     result.merge = true;

@@ -157,3 +157,26 @@ TEST(FileListing, FoldersFirstThenGraphsAndPngsSorted) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CanvasGeometry, OverviewShowsNodesAndViewWhenZoomedIn) {
+  using namespace fx::editor;
+  Rect nodes{-500, 0, 900, 400};
+  EXPECT_FALSE(overview(nodes, {-600, -50, 1000, 500}, {800, 300}, {180, 120}).has_value()) << "all in view: no overview";
+  Rect view{100, 100, 300, 175};  // zoomed in on a corner of the graph
+  auto o = overview(nodes, view, {800, 300}, {180, 120});
+  ASSERT_TRUE(o.has_value());
+  EXPECT_LE(o->screen.x1 - o->screen.x0, 180.0 + 1e-9);
+  EXPECT_LE(o->screen.y1 - o->screen.y0, 120.0 + 1e-9);
+  EXPECT_NEAR(o->screen.x1, 792.0, 1e-9) << "in the bottom-right corner";
+  EXPECT_NEAR(o->screen.y1, 292.0, 1e-9);
+  Point a = o->to_screen({nodes.x0, nodes.y0}), b = o->to_screen({nodes.x1, nodes.y1});
+  EXPECT_NEAR(a.x, o->screen.x0, 1e-9);
+  EXPECT_NEAR(b.x, o->screen.x1, 1e-9);
+  Point back = o->to_canvas(o->to_screen({123, 45}));
+  EXPECT_NEAR(back.x, 123, 1e-9);
+  EXPECT_NEAR(back.y, 45, 1e-9);
+}
+
+}  // namespace

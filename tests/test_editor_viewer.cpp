@@ -244,7 +244,7 @@ double framed_radius(const std::string& log) {
   return at == std::string::npos ? -1.0 : std::atof(log.c_str() + at + 19);
 }
 
-// Home, F over the canvas and over the fractal, right-click on a link and a Ctrl+right-drag cut,
+// Home, F over the canvas and over the fractal, the overview, right-click on a link and a Ctrl+right-drag cut,
 // all through the real UI (tests/viewer/canvas_navigation.replay).
 TEST(ViewerWindow, ReplayCanvasNavigationDisconnectAndCut) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
@@ -256,12 +256,14 @@ TEST(ViewerWindow, ReplayCanvasNavigationDisconnectAndCut) {
   // The unit sphere, measured through the GPU distance probe.
   EXPECT_NEAR(framed_radius(log), 1.0, 0.05) << log;
   const fx::Image fitted = fx::read_image(dir / "fitted.png"), moved = fx::read_image(dir / "moved.png"),
-                  home = fx::read_image(dir / "home.png"), selected = fx::read_image(dir / "selected.png");
+                  home = fx::read_image(dir / "home.png"), selected = fx::read_image(dir / "selected.png"),
+                  overview = fx::read_image(dir / "overview.png");
   const int cx0 = 4, cy0 = 320, cx1 = 640, cy1 = 505;  // the node canvas
   EXPECT_GT(mean_abs_diff(fitted, moved, cx0, cy0, cx1, cy1), 0.01) << "the wheel and the pan moved the canvas";
   EXPECT_LT(mean_abs_diff(fitted, home, cx0, cy0, cx1, cy1), 0.002) << "Home frames all nodes as on opening";
   EXPECT_GT(mean_abs_diff(home, selected, cx0, cy0, cx1, cy1), 0.01) << "F over the canvas framed the selection";
   EXPECT_LT(mean_abs_diff(home, selected, 200, 40, 640, 280), 0.03) << "F over the canvas left the camera alone";
+  EXPECT_GT(mean_abs_diff(selected, overview, cx0, cy0, 560, cy1), 0.01) << "a click on the overview moved the view";
   // The saved file: the right-clicked link and the cut one are gone.
   std::ifstream in(dir / "g.json");
   std::stringstream s;

@@ -118,6 +118,17 @@ CanvasView frame_rect(const Rect& box, Point size, double margin, double min_zoo
   return v;
 }
 
+std::optional<Overview> overview(const Rect& nodes, const Rect& view, Point canvas_size, Point max_size, double margin) {
+  if (nodes.x0 >= view.x0 && nodes.y0 >= view.y0 && nodes.x1 <= view.x1 && nodes.y1 <= view.y1) return std::nullopt;
+  Overview o;
+  o.world = {std::min(nodes.x0, view.x0), std::min(nodes.y0, view.y0), std::max(nodes.x1, view.x1), std::max(nodes.y1, view.y1)};
+  const double w = std::max(1.0, o.world.x1 - o.world.x0), h = std::max(1.0, o.world.y1 - o.world.y0);
+  o.scale = std::min(max_size.x / w, max_size.y / h);
+  const double sw = w * o.scale, sh = h * o.scale;
+  o.screen = {canvas_size.x - margin - sw, canvas_size.y - margin - sh, canvas_size.x - margin, canvas_size.y - margin};
+  return o;
+}
+
 Point place_left_of_input(Point port, double gap) { return {port.x - gap - kNodeWidth, port.y - 0.5 * kNodeHeader}; }
 
 }  // namespace fx::editor

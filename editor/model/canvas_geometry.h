@@ -54,6 +54,17 @@ struct CanvasView {
 // each side, zoom clamped to [min_zoom, max_zoom].
 CanvasView frame_rect(const Rect& box, Point size, double margin, double min_zoom, double max_zoom);
 
+// The overview (minimap) in the canvas's bottom-right corner while zoomed in: the nodes and the
+// visible area together, scaled to fit `max_size` pixels. None when every node is in view.
+struct Overview {
+  Rect world;    // canvas units covered
+  Rect screen;   // pixels, relative to the canvas's top left
+  double scale = 1;  // pixels per canvas unit
+  Point to_screen(Point p) const { return {screen.x0 + (p.x - world.x0) * scale, screen.y0 + (p.y - world.y0) * scale}; }
+  Point to_canvas(Point s) const { return {world.x0 + (s.x - screen.x0) / scale, world.y0 + (s.y - screen.y0) / scale}; }
+};
+std::optional<Overview> overview(const Rect& nodes, const Rect& view, Point canvas_size, Point max_size, double margin = 8.0);
+
 // Where a new node goes when a link dragged from an input port is dropped: to the LEFT of that
 // port (its output, on the right edge, level with the port), so the new link runs forwards.
 Point place_left_of_input(Point input_port_canvas, double gap = 60.0);

@@ -158,8 +158,27 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
   }
   const bool on_collapse_toggle = box_under && mouse.y < box_under->min.y + kHeader * zoom && mouse.x < box_under->min.x + 16 * zoom;
 
+  // The overview while zoomed in: a click or drag on it centres the view there.
+  std::optional<editor::Overview> overview;
+  if (auto all = editor::nodes_bounds(g, doc.library(), {}, collapsed))
+    overview = editor::overview(*all, {to_canvas(origin, origin).x, to_canvas(origin, origin).y, to_canvas(origin, origin + size).x,
+                                       to_canvas(origin, origin + size).y},
+                                point(size), {std::min(200.0f, size.x * 0.3f), std::min(130.0f, size.y * 0.4f)});
+  const ImVec2 local = mouse - origin;
+  const bool on_overview = overview && local.x >= overview->screen.x0 && local.x <= overview->screen.x1 &&
+                           local.y >= overview->screen.y0 && local.y <= overview->screen.y1;
+  if (hovered && on_overview && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) drag_ = Drag::Overview;
+  if (drag_ == Drag::Overview) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && overview) {
+      editor::Point c = overview->to_canvas(point(local));
+      scroll = size * 0.5f - vec(c) * zoom;
+    } else {
+      drag_ = Drag::None;
+    }
+  }
+
   // ---- mouse
-  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+  if (hovered && !on_overview && drag_ != Drag::Overview && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     press_ = mouse;
     if (port_under) {
       drag_ = Drag::Link;
@@ -380,6 +399,17 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
   if (drag_ == Drag::Box)
     dl->AddRect(press_, mouse, IM_COL32(255, 200, 80, 200)), dl->AddRectFilled(press_, mouse, IM_COL32(255, 200, 80, 30));
   dl->ChannelsMerge();
+  if (overview) {
+    const ImVec2 o0 = origin + vec({overview->screen.x0, overview->screen.y0}), o1 = origin + vec({overview->screen.x1, overview->screen.y1});
+    dl->AddRectFilled(o0 - ImVec2{3, 3}, o1 + ImVec2{3, 3}, IM_COL32(10, 10, 14, 220), 3.0f);
+    for (const auto& b : boxes) {
+      const auto p0 = overview->to_screen(point(to_canvas(origin, b.min))), p1 = overview->to_screen(point(to_canvas(origin, b.max)));
+      ImU32 col = b.def ? (b.def->output == PortType::None ? IM_COL32(160, 80, 80, 255) : port_color(b.def->output)) : IM_COL32(200, 0, 0, 255);
+      dl->AddRectFilled(origin + vec(p0), origin + vec(p1), (col & 0x00FFFFFF) | (200u << 24));
+    }
+    const auto v0 = overview->to_screen(point(to_canvas(origin, origin))), v1 = overview->to_screen(point(to_canvas(origin, origin + size)));
+    dl->AddRect(origin + vec(v0), origin + vec(v1), IM_COL32(255, 255, 255, 200), 0.0f, 0, 1.5f);
+  }
   dl->PopClipRect();
 
   // Tooltips: why a port refuses the link in hand; a node's error and doc.

@@ -46,7 +46,7 @@ class NodeCanvas {
   static constexpr float kMinZoom = 0.3f, kMaxZoom = 2.5f;
 
  private:
-  enum class Drag { None, Nodes, Link, Box, Pan, Cut };
+  enum class Drag { None, Nodes, Link, Box, Pan, Cut, Overview };
   enum class Fit { None, All, Selected };
   struct Port {
     std::string node, name;

@@ -439,7 +439,10 @@ editor::Viewport Viewer::visible_viewport() const {
 // the distance probe to find the surface's extent (editor/model/framing.h), then frame it in the
 // part of the window the panels leave visible, keeping the viewing direction.
 void Viewer::frame_fractal() {
+  const auto t0 = Clock::now();
+  int queries = 0;
   editor::DistanceBatch probe = [&](const std::vector<editor::Vec3>& points) {
+    ++queries;
     std::vector<float> d = probe_->distances(points);
     return std::vector<double>(d.begin(), d.end());
   };
@@ -460,9 +463,10 @@ void Viewer::frame_fractal() {
   camera_.mode = editor::Camera::Mode::Orbit;
   camera_.set(pose.position, pose.target);
   push_camera();
-  char text[160];
-  std::snprintf(text, sizeof text, "framed a radius of %.3f about (%.2f, %.2f, %.2f): %d of %d rays hit", extent->radius,
-                extent->centre[0], extent->centre[1], extent->centre[2], extent->hits, extent->rays);
+  char text[200];
+  std::snprintf(text, sizeof text, "framed a radius of %.3f about (%.2f, %.2f, %.2f): %d of %d rays hit (%d probe queries, %.0f ms)",
+                extent->radius, extent->centre[0], extent->centre[1], extent->centre[2], extent->hits, extent->rays, queries,
+                1000.0 * seconds_since(t0));
   set_status(text, false);
 }
 

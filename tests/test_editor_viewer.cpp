@@ -2,6 +2,7 @@
 // scripted input (replay files in tests/viewer/) through the real UI.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -350,6 +351,28 @@ TEST(ViewerWindow, ReplayClickAfterTravelDoesNotMoveTheNode) {
       EXPECT_EQ(n["position"][1].get<double>(), 160.0) << s.str();
     }
   EXPECT_EQ(found, 1) << s.str();
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ViewerWindow, ReplayTypingOnTheFrameTheAddMenuOpensIsKept) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch("type_on_open");
+  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
+  std::string log;
+  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/type_on_menu_open.replay'", log);
+  ASSERT_EQ(rc, 0) << log;
+  std::ifstream in(dir / "g.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  const auto saved = nlohmann::json::parse(s.str());
+  std::vector<std::string> types;
+  for (const auto& n : saved["nodes"]) types.push_back(n["type"]);
+  EXPECT_EQ(types.size(), 4u) << s.str();
+  EXPECT_NE(std::find(types.begin(), types.end(), "sphere_fold"), types.end()) << "the search kept what was typed:\n" << s.str();
   fs::remove_all(dir);
 }
 

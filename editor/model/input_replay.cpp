@@ -90,6 +90,15 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
       state.keys.erase(name);
       state.ctrl = state.shift = false;
       emit();
+    } else if (op == "key-text") {
+      std::string name, rest;
+      if (!(in >> name)) fail("key-text needs a key name and text");
+      std::getline(in >> std::ws, rest);
+      state.keys.insert(name);
+      state.text = rest;
+      emit();
+      state.keys.erase(name);
+      emit();
     } else if (op == "text") {
       std::string rest;
       std::getline(in >> std::ws, rest);

@@ -15,6 +15,8 @@
 //                           home, end
 //   hold NAME N [shift]     hold a key for N frames (fly with w, a, s, d, q, e)
 //   text STRING             typed characters (search boxes)
+//   key-text NAME STRING    press NAME and type STRING on the same frame (a slow frame that
+//                           caught a key and the typing after it), release on the next
 //   screenshot PATH         write a screenshot of the window at this frame
 //   wait-file PATH          keep drawing frames (same input) until PATH exists (test sync)
 //   sleep SECONDS           keep drawing frames for SECONDS of wall time

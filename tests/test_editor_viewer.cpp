@@ -377,3 +377,21 @@ TEST(ViewerWindow, ReplayTypingOnTheFrameTheAddMenuOpensIsKept) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ViewerWindow, ReplayOpenBrowserEntersFoldersAndOpensOnDoubleClick) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch("browser");
+  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
+  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "other.json");
+  fs::create_directories(dir / "sub");
+  std::string log;
+  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/file_browser.replay'", log);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find((dir / "sub" / "g.json").string()), std::string::npos) << "a click on sub/ entered it:\n" << log;
+  EXPECT_NE(log.find("opened " + (dir / "other.json").string()), std::string::npos) << "a double-click opened other.json:\n" << log;
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -2,12 +2,12 @@
 // scripted input (replay files in tests/viewer/) through the real UI.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -239,26 +239,56 @@ TEST(ViewerWindow, ReplayFliesTowardsTheSurfaceAndSavesTheCamera) {
 
 namespace {
 
+// One replayed session: the viewer on g.json (a copy of `graph`) in a fresh folder, driven by
+// `replay` (relative to that folder or absolute); `prepare` adds files first.
+struct ReplayRun {
+  fs::path dir;
+  int rc = -1;
+  std::string log;
+};
+ReplayRun replay_session(const std::string& name, const std::string& graph, const std::string& replay,
+                         const std::function<void(const fs::path&)>& prepare = {}) {
+  ReplayRun run;
+  run.dir = scratch(name);
+  fs::copy_file(graph, run.dir / "g.json");
+  if (prepare) prepare(run.dir);
+  run.rc = run_viewer(run.dir, "g.json --size 960x540 --replay '" + replay + "'", run.log);
+  return run;
+}
+
+const std::string kConnectGraph = FX_SOURCE_DIR "/tests/viewer/connect.json";
+std::string replay_file(const std::string& name) { return FX_SOURCE_DIR "/tests/viewer/" + name; }
+
+nlohmann::json saved_graph(const fs::path& dir) {
+  std::ifstream in(dir / "g.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  return nlohmann::json::parse(s.str());
+}
+
+const nlohmann::json* node_of(const nlohmann::json& graph, const std::string& key, const std::string& value) {
+  for (const auto& n : graph["nodes"])
+    if (n[key] == value) return &n;
+  return nullptr;
+}
+
 // The radius in the viewer's "framed a radius of R" status line (F over the fractal); -1 if none.
 double framed_radius(const std::string& log) {
   auto at = log.find("framed a radius of ");
   return at == std::string::npos ? -1.0 : std::atof(log.c_str() + at + 19);
 }
 
-// Home, F over the canvas and over the fractal, the overview, right-click on a link and a Ctrl+right-drag cut,
-// all through the real UI (tests/viewer/canvas_navigation.replay).
+// Home, F over the canvas and over the fractal, the overview, right-click on a link and a
+// Ctrl+right-drag cut, all through the real UI (tests/viewer/canvas_navigation.replay).
 TEST(ViewerWindow, ReplayCanvasNavigationDisconnectAndCut) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
-  fs::path dir = scratch("canvas");
-  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
-  std::string log;
-  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/canvas_navigation.replay'", log);
-  ASSERT_EQ(rc, 0) << log;
+  ReplayRun run = replay_session("canvas", kConnectGraph, replay_file("canvas_navigation.replay"));
+  ASSERT_EQ(run.rc, 0) << run.log;
   // The unit sphere, measured through the GPU distance probe.
-  EXPECT_NEAR(framed_radius(log), 1.0, 0.05) << log;
-  const fx::Image fitted = fx::read_image(dir / "fitted.png"), moved = fx::read_image(dir / "moved.png"),
-                  home = fx::read_image(dir / "home.png"), selected = fx::read_image(dir / "selected.png"),
-                  overview = fx::read_image(dir / "overview.png");
+  EXPECT_NEAR(framed_radius(run.log), 1.0, 0.05) << run.log;
+  auto shot = [&](const char* name) { return fx::read_image(run.dir / name); };
+  const fx::Image fitted = shot("fitted.png"), moved = shot("moved.png"), home = shot("home.png"), selected = shot("selected.png"),
+                  overview = shot("overview.png");
   const int cx0 = 4, cy0 = 320, cx1 = 640, cy1 = 505;  // the node canvas
   EXPECT_GT(mean_abs_diff(fitted, moved, cx0, cy0, cx1, cy1), 0.01) << "the wheel and the pan moved the canvas";
   EXPECT_LT(mean_abs_diff(fitted, home, cx0, cy0, cx1, cy1), 0.002) << "Home frames all nodes as on opening";
@@ -266,16 +296,13 @@ TEST(ViewerWindow, ReplayCanvasNavigationDisconnectAndCut) {
   EXPECT_LT(mean_abs_diff(home, selected, 200, 40, 640, 280), 0.03) << "F over the canvas left the camera alone";
   EXPECT_GT(mean_abs_diff(selected, overview, cx0, cy0, 560, cy1), 0.01) << "a click on the overview moved the view";
   // The saved file: the right-clicked link and the cut one are gone.
-  std::ifstream in(dir / "g.json");
-  std::stringstream s;
-  s << in.rdbuf();
-  const auto saved = nlohmann::json::parse(s.str());
-  EXPECT_TRUE(saved["links"].empty()) << s.str();
+  const auto saved = saved_graph(run.dir);
+  EXPECT_TRUE(saved["links"].empty()) << saved.dump(2);
   // Undo: first the cut (a one-link cut is a plain disconnect), then the connect it undid.
-  const auto cut = log.find("undo disconnect paint -> render.color");
-  EXPECT_NE(cut, std::string::npos) << log;
-  EXPECT_NE(log.find("undo connect paint -> render.color", cut), std::string::npos) << "the cut link had been made: " << log;
-  fs::remove_all(dir);
+  const auto cut = run.log.find("undo disconnect paint -> render.color");
+  EXPECT_NE(cut, std::string::npos) << run.log;
+  EXPECT_NE(run.log.find("undo connect paint -> render.color", cut), std::string::npos) << "the cut link had been made: " << run.log;
+  fs::remove_all(run.dir);
 }
 
 // The issue's F test: framing the example Mandelbulb gives a radius within 20% of its real extent
@@ -283,115 +310,67 @@ TEST(ViewerWindow, ReplayCanvasNavigationDisconnectAndCut) {
 // estimate), and the picture shows the bulb, not a flat colour.
 TEST(ViewerWindow, FramingTheMandelbulbFindsItsExtent) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
-  fs::path dir = scratch("frame");
-  std::ofstream(dir / "f.replay") << "wait 3\nmove 300 150\nkey f\nwait 6\nscreenshot framed.png\n";
-  std::string log;
-  int rc = run_viewer(dir, "'" FX_SOURCE_DIR "/graphs/examples/mandelbulb.json' --size 960x540 --replay f.replay", log);
-  ASSERT_EQ(rc, 0) << log;
-  const double radius = framed_radius(log);
-  EXPECT_NEAR(radius, 1.10, 0.2 * 1.10) << log;
-  const fx::Image img = fx::read_image(dir / "framed.png");
+  ReplayRun run = replay_session("frame", FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", "f.replay", [](const fs::path& dir) {
+    std::ofstream(dir / "f.replay") << "wait 3\nmove 300 150\nkey f\nwait 6\nscreenshot framed.png\n";
+  });
+  ASSERT_EQ(run.rc, 0) << run.log;
+  EXPECT_NEAR(framed_radius(run.log), 1.10, 0.2 * 1.10) << run.log;
+  const fx::Image img = fx::read_image(run.dir / "framed.png");
   RegionStats view = stats(img, 60, 60, 580, 290);  // the part left of the inspector, above the canvas
   EXPECT_GT(view.stddev, 0.05) << "the framed bulb fills the free part of the window with detail";
-  fs::remove_all(dir);
+  fs::remove_all(run.dir);
 }
-
-}  // namespace
-
-namespace {
 
 TEST(ViewerWindow, ReplayAddMenuFromAnInputByKeyboardPlacesTheNodeUpstream) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
-  fs::path dir = scratch("add_from_input");
-  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
-  std::string log;
-  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/add_from_input.replay'", log);
-  ASSERT_EQ(rc, 0) << log;
-  std::ifstream in(dir / "g.json");
-  std::stringstream s;
-  s << in.rdbuf();
-  const auto saved = nlohmann::json::parse(s.str());
-  const nlohmann::json* added = nullptr;
-  const nlohmann::json* render = nullptr;
-  for (const auto& n : saved["nodes"]) {
-    if (n["type"] == "trap_mix") added = &n;
-    if (n["id"] == "render") render = &n;
-  }
-  ASSERT_NE(added, nullptr) << "Down then Enter picked the second match:\n" << s.str();
+  ReplayRun run = replay_session("add_from_input", kConnectGraph, replay_file("add_from_input.replay"));
+  ASSERT_EQ(run.rc, 0) << run.log;
+  const auto saved = saved_graph(run.dir);
+  const nlohmann::json* added = node_of(saved, "type", "trap_mix");
+  const nlohmann::json* render = node_of(saved, "id", "render");
+  ASSERT_NE(added, nullptr) << "Down then Enter picked the second match:\n" << saved.dump(2);
   ASSERT_NE(render, nullptr);
   bool linked = false;
   for (const auto& l : saved["links"]) linked |= l["from"] == (*added)["id"].get<std::string>() + ".out" && l["to"] == "render.color";
-  EXPECT_TRUE(linked) << s.str();
+  EXPECT_TRUE(linked) << saved.dump(2);
   EXPECT_LT((*added)["position"][0].get<double>() + 190.0, (*render)["position"][0].get<double>())
       << "the new node sits left of the input it feeds, not where the link was dropped (right of it)";
-  fs::remove_all(dir);
+  fs::remove_all(run.dir);
 }
-
-}  // namespace
-
-namespace {
 
 TEST(ViewerWindow, ReplayClickAfterTravelDoesNotMoveTheNode) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
-  fs::path dir = scratch("click_travel");
-  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
-  std::string log;
-  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/click_after_travel.replay'", log);
-  ASSERT_EQ(rc, 0) << log;
-  EXPECT_NE(log.find("saved"), std::string::npos) << log;
-  std::ifstream in(dir / "g.json");
-  std::stringstream s;
-  s << in.rdbuf();
-  const auto saved = nlohmann::json::parse(s.str());
-  int found = 0;
-  for (const auto& n : saved["nodes"])
-    if (n["id"] == "paint") {
-      ++found;
-      EXPECT_EQ(n["position"][0].get<double>(), 0.0) << s.str();
-      EXPECT_EQ(n["position"][1].get<double>(), 160.0) << s.str();
-    }
-  EXPECT_EQ(found, 1) << s.str();
-  fs::remove_all(dir);
+  ReplayRun run = replay_session("click_travel", kConnectGraph, replay_file("click_after_travel.replay"));
+  ASSERT_EQ(run.rc, 0) << run.log;
+  EXPECT_NE(run.log.find("saved"), std::string::npos) << run.log;
+  const auto saved = saved_graph(run.dir);
+  const nlohmann::json* paint = node_of(saved, "id", "paint");
+  ASSERT_NE(paint, nullptr) << saved.dump(2);
+  EXPECT_EQ((*paint)["position"][0].get<double>(), 0.0) << saved.dump(2);
+  EXPECT_EQ((*paint)["position"][1].get<double>(), 160.0) << saved.dump(2);
+  fs::remove_all(run.dir);
 }
-
-}  // namespace
-
-namespace {
 
 TEST(ViewerWindow, ReplayTypingOnTheFrameTheAddMenuOpensIsKept) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
-  fs::path dir = scratch("type_on_open");
-  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
-  std::string log;
-  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/type_on_menu_open.replay'", log);
-  ASSERT_EQ(rc, 0) << log;
-  std::ifstream in(dir / "g.json");
-  std::stringstream s;
-  s << in.rdbuf();
-  const auto saved = nlohmann::json::parse(s.str());
-  std::vector<std::string> types;
-  for (const auto& n : saved["nodes"]) types.push_back(n["type"]);
-  EXPECT_EQ(types.size(), 4u) << s.str();
-  EXPECT_NE(std::find(types.begin(), types.end(), "sphere_fold"), types.end()) << "the search kept what was typed:\n" << s.str();
-  fs::remove_all(dir);
+  ReplayRun run = replay_session("type_on_open", kConnectGraph, replay_file("type_on_menu_open.replay"));
+  ASSERT_EQ(run.rc, 0) << run.log;
+  const auto saved = saved_graph(run.dir);
+  EXPECT_EQ(saved["nodes"].size(), 4u) << saved.dump(2);
+  EXPECT_NE(node_of(saved, "type", "sphere_fold"), nullptr) << "the search kept what was typed:\n" << saved.dump(2);
+  fs::remove_all(run.dir);
 }
-
-}  // namespace
-
-namespace {
 
 TEST(ViewerWindow, ReplayOpenBrowserEntersFoldersAndOpensOnDoubleClick) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
-  fs::path dir = scratch("browser");
-  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
-  fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "other.json");
-  fs::create_directories(dir / "sub");
-  std::string log;
-  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/file_browser.replay'", log);
-  ASSERT_EQ(rc, 0) << log;
-  EXPECT_NE(log.find((dir / "sub" / "g.json").string()), std::string::npos) << "a click on sub/ entered it:\n" << log;
-  EXPECT_NE(log.find("opened " + (dir / "other.json").string()), std::string::npos) << "a double-click opened other.json:\n" << log;
-  fs::remove_all(dir);
+  ReplayRun run = replay_session("browser", kConnectGraph, replay_file("file_browser.replay"), [](const fs::path& dir) {
+    fs::copy_file(kConnectGraph, dir / "other.json");
+    fs::create_directories(dir / "sub");
+  });
+  ASSERT_EQ(run.rc, 0) << run.log;
+  EXPECT_NE(run.log.find((run.dir / "sub" / "g.json").string()), std::string::npos) << "a click on sub/ entered it:\n" << run.log;
+  EXPECT_NE(run.log.find("opened " + (run.dir / "other.json").string()), std::string::npos) << "a double-click opened it:\n" << run.log;
+  fs::remove_all(run.dir);
 }
 
 }  // namespace

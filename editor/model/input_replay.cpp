@@ -48,25 +48,34 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
     } else if (op == "down" || op == "up") {
       std::string b;
       in >> b;
+      double x, y;
+      if (in >> x >> y) state.mouse_x = x, state.mouse_y = y;  // moved and pressed within one frame
       state.buttons[button(b)] = op == "down";
       emit();
     } else if (op == "drag") {
       double x0, y0, x1, y1;
-      int steps = 8;
+      int steps = 8, b = 0;
       if (!(in >> x0 >> y0 >> x1 >> y1)) fail("drag needs X0 Y0 X1 Y1");
-      in >> steps;
+      for (std::string word; in >> word;) {
+        if (word == "ctrl") state.ctrl = true;
+        else if (word == "shift") state.shift = true;
+        else if (word == "left" || word == "right" || word == "middle") b = button(word);
+        else if (word.find_first_not_of("0123456789") == std::string::npos) steps = std::stoi(word);
+        else fail("unknown drag option '" + word + "'");
+      }
       state.mouse_x = x0;
       state.mouse_y = y0;
       emit();
-      state.buttons[0] = true;
+      state.buttons[b] = true;
       emit();
       for (int i = 1; i <= std::max(1, steps); ++i) {
         state.mouse_x = x0 + (x1 - x0) * i / std::max(1, steps);
         state.mouse_y = y0 + (y1 - y0) * i / std::max(1, steps);
         emit();
       }
-      state.buttons[0] = false;
+      state.buttons[b] = false;
       emit();
+      state.ctrl = state.shift = false;
     } else if (op == "wheel") {
       if (!(in >> state.wheel)) fail("wheel needs DY");
       emit();
@@ -84,6 +93,15 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
       for (int i = 0; i < n; ++i) emit();
       state.keys.erase(name);
       state.ctrl = state.shift = false;
+      emit();
+    } else if (op == "key-text") {
+      std::string name, rest;
+      if (!(in >> name)) fail("key-text needs a key name and text");
+      std::getline(in >> std::ws, rest);
+      state.keys.insert(name);
+      state.text = rest;
+      emit();
+      state.keys.erase(name);
       emit();
     } else if (op == "text") {
       std::string rest;

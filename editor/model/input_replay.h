@@ -4,13 +4,19 @@
 // One command per line (one frame each unless said); '#' starts a comment:
 //   wait N                  N frames with no change
 //   move X Y                mouse to window pixel (X, Y)
-//   down BUTTON / up BUTTON left | right | middle
-//   drag X0 Y0 X1 Y1 [N]    move, press left, N moves (default 8), release
+//   down BUTTON [X Y] / up BUTTON [X Y]   left | right | middle; with X Y the mouse also moves
+//                           there on that frame (a press after travel, as a slow frame sees it)
+//   drag X0 Y0 X1 Y1 [N] [left|right|middle] [ctrl] [shift]
+//                           move, press the button (left), N moves (default 8), release; the
+//                           modifiers are held for the whole drag
 //   wheel DY                one wheel step of DY notches (positive = away from the user)
 //   key NAME [ctrl] [shift] press on this frame, release on the next: a..z, 0..9, delete,
-//                           backspace, tab, enter, escape, space, f1..f12, up/down/left/right
+//                           backspace, tab, enter, escape, space, f1..f12, up/down/left/right,
+//                           home, end
 //   hold NAME N [shift]     hold a key for N frames (fly with w, a, s, d, q, e)
 //   text STRING             typed characters (search boxes)
+//   key-text NAME STRING    press NAME and type STRING on the same frame (a slow frame that
+//                           caught a key and the typing after it), release on the next
 //   screenshot PATH         write a screenshot of the window at this frame
 //   wait-file PATH          keep drawing frames (same input) until PATH exists (test sync)
 //   sleep SECONDS           keep drawing frames for SECONDS of wall time

@@ -376,8 +376,8 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
       // A badge on the header's corner, readable at any zoom (the problems panel lists it).
       const ImVec2 badge{b.max.x - 2 * zoom, b.min.y + 2 * zoom};
       dl->AddCircleFilled(badge, std::max(5.0f, 7.0f * zoom), IM_COL32(230, 40, 40, 255));
-      dl->AddText(font, std::max(9.0f, text_size), {badge.x - 2.5f * std::max(1.0f, zoom), badge.y - 6.0f * std::max(1.0f, zoom)},
-                  IM_COL32(255, 255, 255, 255), "!");
+      const float bang = std::max(9.0f, title_size);
+      dl->AddText(title_font, bang, {badge.x - bang * 0.2f, badge.y - bang * 0.5f}, IM_COL32(255, 255, 255, 255), "!");
       std::string msg = err->second.size() > 90 ? err->second.substr(0, 87) + "..." : err->second;
       dl->AddText(label_font, label_size, {b.min.x, b.max.y + 3 * zoom}, IM_COL32(255, 110, 110, 255), msg.c_str());
     }

@@ -358,7 +358,7 @@ TEST(EditorDocument, PasteRefusesWhatTheLoaderWouldRefuseAndLeavesTheGraph) {
        "does not hold"},
       {"{\"nodes\":[{\"id\":\"a\",\"type\":\"box_fold\"},{\"id\":\"a\",\"type\":\"box_fold\"}]}", "two clipboard nodes"},
       {"{\"nodes\":[{\"id\":\"" + long_id + "\",\"type\":\"" + long_id + "\"}]}", "unknown node type"},
-      {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"radius\":" + deep + "}}]}", "nested deeper"},
+      {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"radius\":" + deep + "}}]}", "nested more than"},
       {"{\"nodes\":[]}", "nothing to paste"},
   };
   for (const auto& [clipboard, expected] : bad) {

@@ -370,7 +370,7 @@ TEST(ViewerWindow, ReplayBadPasteLeavesTheGraphAndTheViewer) {
   EXPECT_NE(log.find("/position"), std::string::npos) << log;
   EXPECT_NE(log.find("radius"), std::string::npos) << log;
   EXPECT_NE(log.find("unknown param 'nope'"), std::string::npos) << log;
-  EXPECT_NE(log.find("nested deeper"), std::string::npos) << log;
+  EXPECT_NE(log.find("nested more than"), std::string::npos) << log;
   EXPECT_NE(log.find("internal error (kept the last good state): injected by the test"), std::string::npos) << log;
   auto embedded = fx::read_embedded_graph(dir / "after_bad.png");
   ASSERT_TRUE(embedded.has_value());

@@ -38,29 +38,6 @@ bool has_cycle(const std::vector<Diagnostic>& ds) {
   return std::any_of(ds.begin(), ds.end(), [](const Diagnostic& d) { return d.message.rfind("cycle", 0) == 0; });
 }
 
-// Clipboard text is anyone's text: nesting deeper than nodes need (a param array inside params
-// inside a node inside nodes is 4) is refused before a parser sees it, so no reader recurses on
-// untrusted depth.
-constexpr int kMaxClipboardDepth = 32;
-bool nests_deeper_than(std::string_view text, int limit) {
-  int depth = 0;
-  bool in_string = false, escaped = false;
-  for (char c : text) {
-    if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > limit) return true;
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-  return false;
-}
-
 // Messages quote user text (ids, types); a status line holds one short line.
 std::string bounded(std::string s, size_t limit = 200) {
   s = s.substr(0, s.find('\n'));
@@ -329,13 +306,12 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
       command);
 }
 
-// The clipboard goes through the graph reader (every shape problem named by its pointer) and the
+// The clipboard goes through the graph reader (every shape problem named by its pointer; nesting
+// past kMaxJsonDepth refused while parsing, so nothing recurses on anyone's text) and the
 // merged graph through validate_graph: a paste that would add any problem is refused whole.
 Change EditorDocument::paste_into(Graph& g, const Paste& c) {
   const std::string not_nodes = "the clipboard does not hold fxplorer nodes";
   if (c.clipboard.size() > kMaxGraphFileBytes) refuse(not_nodes + " (it is larger than a graph file may be)");
-  if (nests_deeper_than(c.clipboard, kMaxClipboardDepth))
-    refuse(not_nodes + " (JSON nested deeper than " + std::to_string(kMaxClipboardDepth) + " levels)");
   Graph clip;
   try {
     clip = parse_graph_fragment(c.clipboard, "clipboard");

@@ -33,7 +33,9 @@ for ((i = 0; i < ${#FUZZ_HARNESSES[@]}; i += 2)); do
     else
       failed+=("$harness")
       echo "fuzz-smoke: $harness FAILED; its report:" >&2
-      tail -n 40 "$work/$harness/log" >&2
+      # The exception's message or the sanitizer's verdict first: the stack below can be long.
+      grep -E "what\(\)|ERROR: |SUMMARY: |runtime error" "$work/$harness/log" | head -n 5 >&2 || true
+      tail -n 25 "$work/$harness/log" >&2
       for input in "$work/$harness/artifacts/"*; do
         [ -e "$input" ] || continue
         mkdir -p "$FUZZ_BUILD/smoke-artifacts/$harness"

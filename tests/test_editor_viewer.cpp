@@ -23,9 +23,14 @@ namespace fs = std::filesystem;
 
 bool have_xvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
 
+// The viewer's XDG config and state folders for a test run in `dir`: beside it, not inside, so
+// a test that lists `dir` (the file browser) sees only its own files.
+fs::path xdg_home(const fs::path& dir) { return dir.string() + "-xdg"; }
+
 fs::path scratch(const std::string& name) {
   fs::path dir = fs::temp_directory_path() / ("fx_viewer_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
+  fs::remove_all(xdg_home(dir));
   fs::create_directories(dir);
   return dir;
 }
@@ -40,8 +45,8 @@ bool wait_for_file(const fs::path& p) {
 // Runs `fxplorer view ARGS` under Xvfb in `dir`; returns the exit code, stderr in `log`. The
 // viewer's config (recent files) and state (recovery files) live in `dir`, not the user's home.
 int run_viewer(const fs::path& dir, const std::string& args, std::string& log) {
-  std::string cmd = "cd '" + dir.string() + "' && XDG_CONFIG_HOME='" + (dir / "config").string() + "' XDG_STATE_HOME='" +
-                    (dir / "state").string() + "' timeout 240 xvfb-run -a -s '-screen 0 1280x800x24' '" FX_BINARY "' view " + args +
+  std::string cmd = "cd '" + dir.string() + "' && XDG_CONFIG_HOME='" + (xdg_home(dir) / "config").string() +
+                    "' XDG_STATE_HOME='" + (xdg_home(dir) / "state").string() + "' timeout 240 xvfb-run -a -s '-screen 0 1280x800x24' '" FX_BINARY "' view " + args +
                     " > stdout.txt 2> stderr.txt";
   int rc = std::system(cmd.c_str());
   std::ifstream in(dir / "stderr.txt");
@@ -387,7 +392,7 @@ TEST(ViewerWindow, ReplayBadPasteLeavesTheGraphAndTheViewer) {
 TEST(ViewerWindow, ReplayRecoversAnEditAfterSigkill) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   fs::path dir = scratch_with_mandelbulb("recover");
-  const fs::path recovery_dir = dir / "state" / "fxplorer" / "recovery";
+  const fs::path recovery_dir = xdg_home(dir) / "state" / "fxplorer" / "recovery";
   std::string log;
   int rc = 0;
   std::thread first([&] {
@@ -433,7 +438,7 @@ TEST(ViewerWindow, ReplayProblemsPanelSelectsTheNodeAndANodeFileErrorIsSurvived)
                                             "wait-file go_nodes\nsleep 1.2\nscreenshot after_nodes.png\n";
   std::string log;
   int rc = -1;
-  std::thread viewer([&] { rc = run_viewer(dir, "g.json --size 960x540 --samples 2 --nodes nodes --replay problems.replay", log); });
+  std::thread viewer([&] { rc = run_viewer(dir, "g.json --size 960x540 --samples 2 --moving-scale 1 --nodes nodes --replay problems.replay", log); });
   const std::string good = read_text(dir / "g.json");
   if (wait_for_file(dir / "before.png")) {
     std::string bad = good;

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # CI's fuzz smoke run: builds the fuzz preset (clang-14, ASan + UBSan) and runs every harness
-# for FX_FUZZ_SMOKE_SECONDS (default 20) from its seeds, two at a time; fails on any crash,
+# for FX_FUZZ_SMOKE_SECONDS (default 20) from its seeds, two at a time, with a fixed random seed
+# (FX_FUZZ_SEED, default 1) so that CI replays the same mutations; fails on any crash,
 # timeout or leak, printing the input's path and the harness's report. See docs/fuzzing.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +15,7 @@ run_one() {
   local harness=$1
   mkdir -p "$work/$harness/corpus" "$work/$harness/artifacts"
   # shellcheck disable=SC2046,SC2086
-  "$FUZZ_BIN/fuzz_$harness" $(fuzz_flags "$harness") -max_total_time="$seconds" \
+  "$FUZZ_BIN/fuzz_$harness" $(fuzz_flags "$harness") -seed="${FX_FUZZ_SEED:-1}" -max_total_time="$seconds" \
     -artifact_prefix="$work/$harness/artifacts/" "$work/$harness/corpus" $(fuzz_seeds "$harness") \
     >"$work/$harness/log" 2>&1
 }

@@ -14,13 +14,6 @@ struct ExtractOptions {
   std::string output = "-";
 };
 
-[[noreturn]] void bad_input(const std::string& file, const std::string& message) {
-  Diagnostic d;
-  d.file = file;
-  d.message = message;
-  throw InputError({d});
-}
-
 int extract_command(const ExtractOptions& o) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(o.image, ec)) bad_input(o.image, "no such file");
@@ -29,7 +22,10 @@ int extract_command(const ExtractOptions& o) {
   try {
     graph = read_embedded_graph(o.image);
   } catch (const std::exception& e) {
-    bad_input(o.image, e.what());
+    // The image reader's messages already start with the path; say it once.
+    std::string message = e.what();
+    if (message.starts_with(o.image + ": ")) message.erase(0, o.image.size() + 2);
+    bad_input(o.image, message);
   }
   if (!graph) bad_input(o.image, "the image carries no fxplorer graph");
   if (o.output == "-") {

@@ -62,7 +62,7 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
   cmd->add_option("graph", o->file, "Graph file (default: graphs/examples/mandelbulb.json)")->type_name("GRAPH.json");
   cmd->add_option("--size", o->size, "Window size")->type_name("WxH");
   cmd->add_option("--samples", o->samples, "Samples accumulated when the view is still")->check(CLI::Range(1, 4096));
-  cmd->add_option("--moving-scale", o->moving_scale, "Resolution scale while moving (default: adapt to ~25 fps)")
+  cmd->add_option("--moving-scale", o->moving_scale, "Resolution scale while moving (default: adapt to ~30 fps)")
       ->check(CLI::Range(0.0, 1.0));
   auto* test = "Testing";
   cmd->add_option("--frames", o->frames, "Run this many frames, then exit")->group(test);

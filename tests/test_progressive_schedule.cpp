@@ -21,10 +21,13 @@ TEST(ProgressiveSchedule, StillBudgetIsWhatTheRestOfAThirtiethLeaves) {
 }
 
 TEST(ProgressiveSchedule, MovingScaleFitsThePassToTheFrame) {
-  // A pass at scale 0.25 took 40 ms with nothing else in the frame: 40 ms fits, the scale stays.
-  EXPECT_DOUBLE_EQ(adapted_moving_scale(0.25, 0.040, 0.040, 0.040), 0.25);
+  // A pass at scale 0.25 took a whole 30 fps frame with nothing else in it: it fits, the scale stays.
+  const double frame = kTargetFrameSeconds;
+  EXPECT_DOUBLE_EQ(adapted_moving_scale(0.25, frame, frame, frame), 0.25);
   // Four times over: half the side.
-  EXPECT_DOUBLE_EQ(adapted_moving_scale(0.25, 0.160, 0.160, 0.160), 0.125);
+  EXPECT_DOUBLE_EQ(adapted_moving_scale(0.25, 4 * frame, 4 * frame, 4 * frame), 0.125);
+  // The old 40 ms (25 fps) pass is now too slow: the scale shrinks.
+  EXPECT_LT(adapted_moving_scale(0.25, 0.040, 0.040, 0.040), 0.25);
   // Never below 1/16 nor above 1/2.
   EXPECT_DOUBLE_EQ(adapted_moving_scale(0.25, 10.0, 10.0, 10.0), 1.0 / 16.0);
   EXPECT_DOUBLE_EQ(adapted_moving_scale(0.25, 0.0001, 0.0001, 0.0001), 0.5);

@@ -185,6 +185,22 @@ TEST(RenderCommand, BadInputExitsTwoAndLeavesNoFile) {
   EXPECT_EQ(dir.entries(), 2u) << "only the two input files";
 }
 
+// A damaged image (a PNG signature and nothing after it): exit 2, the path said once
+// (the image reader's own message starts with it, and extract used to add it again).
+TEST(RenderCommand, ExtractFromADamagedImageNamesItOnce) {
+  TempFolder dir;
+  const fs::path png = dir.path() / "damaged.png";
+  std::ofstream(png, std::ios::binary) << std::string("\x89PNG\r\n\x1a\n", 8) << "not really";
+  std::string err;
+  EXPECT_EQ(run_fxplorer("extract \"" + png.string() + "\" -o \"" + (dir.path() / "g.json").string() + "\"", &err), 2) << err;
+  // libpng itself may print a "libpng error: ..." line of its own first; fxplorer's is one line.
+  const auto first = err.find(png.string());
+  ASSERT_NE(first, std::string::npos) << err;
+  EXPECT_EQ(err.find(png.string(), first + 1), std::string::npos) << "the path once: " << err;
+  EXPECT_EQ(err.find('\n', first), err.size() - 1) << "fxplorer's message is the last line, and one line: " << err;
+  EXPECT_FALSE(fs::exists(dir.path() / "g.json"));
+}
+
 TEST(RenderCommand, NoGlContextExitsOneWithOneLine) {
   TempFolder dir;
   const std::string out = (dir.path() / "out.png").string();

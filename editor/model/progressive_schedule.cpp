@@ -16,7 +16,9 @@ double still_frame_budget(double last_frame_seconds, double last_render_seconds)
 
 double adapted_moving_scale(double scale, double pass_seconds, double last_frame_seconds, double previous_pass_seconds) {
   const double rest_of_frame = std::max(0.0, last_frame_seconds - previous_pass_seconds);
-  const double budget = std::clamp(0.040 - rest_of_frame, 0.008, 0.040), cost = std::max(1e-4, pass_seconds);
+  // The same 30 fps a still frame aims at: an orbit should feel as fluid as the UI.
+  const double budget = std::clamp(kTargetFrameSeconds - rest_of_frame, 0.008, kTargetFrameSeconds);
+  const double cost = std::max(1e-4, pass_seconds);
   const double fitted = std::clamp(scale * std::sqrt(budget / cost), 1.0 / 16.0, 0.5);
   return std::round(fitted * 64.0) / 64.0;
 }

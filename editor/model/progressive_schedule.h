@@ -15,7 +15,7 @@ inline constexpr double kMaxFrameBudget = 0.012;
 double still_frame_budget(double last_frame_seconds, double last_render_seconds);
 
 // While moving, one whole pass at a reduced scale per frame: the pass gets what the rest of a
-// 40 ms frame leaves; pixels per second measured at `scale` give the scale that fits, rounded to
+// 30 fps frame leaves; pixels per second measured at `scale` give the scale that fits, rounded to
 // 1/64 within [1/16, 1/2].
 double adapted_moving_scale(double scale, double pass_seconds, double last_frame_seconds, double previous_pass_seconds);
 

@@ -16,7 +16,7 @@ namespace fx::viewer {
 
 class ProgressiveView {
  public:
-  // `moving_scale` > 0 fixes the moving resolution; 0 adapts it to ~25 fps.
+  // `moving_scale` > 0 fixes the moving resolution; 0 adapts it to ~30 fps.
   ProgressiveView(Renderer& renderer, int max_samples, double moving_scale);
   ~ProgressiveView();
   ProgressiveView(const ProgressiveView&) = delete;

@@ -13,7 +13,7 @@ struct ViewerOptions {
   std::filesystem::path graph_file;
   int width = 1280, height = 720;
   int max_samples = 64;             // accumulation cap when still
-  double moving_scale = 0.0;        // resolution scale while moving; 0 = adapt to ~25 fps
+  double moving_scale = 0.0;        // resolution scale while moving; 0 = adapt to ~30 fps
   // Test-only: run N frames (0 = until closed), write a screenshot of the window at the end,
   // feed input from a replay file, turn the camera every frame (frame-rate measurement).
   int frames = 0;

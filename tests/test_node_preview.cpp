@@ -1,0 +1,119 @@
+// Node previews (editor/model/node_preview.h): every previewable node of the example graphs
+// gets a preview graph that validates, generates and passes glslang; the cache key follows the
+// node's upstream params and ignores the rest of the graph; the bulb's preview draws a picture.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "fx/codegen.h"
+#include "fx/glsl_validator.h"
+#include "fx/graph_io.h"
+#include "model/node_preview.h"
+#include "render_test_support.h"
+#include "test_support.h"
+
+namespace {
+
+using fx::editor::build_node_preview;
+
+const fx::NodeLibrary& library() { return fx::test::builtin_library(); }
+
+fx::Graph example(const std::string& relative) {
+  return fx::load_graph_file(std::filesystem::path(FX_SOURCE_DIR) / "graphs" / relative, library());
+}
+
+TEST(NodePreview, EveryPreviewableNodeOfTheExamplesValidatesAndGenerates) {
+  std::set<fx::PortType> kinds;
+  std::set<std::uint64_t> validated;
+  for (const auto& path : fx::test::example_graph_files()) {
+    const fx::Graph graph = fx::load_graph_file(path, library());
+    for (const fx::Node& node : graph.nodes) {
+      SCOPED_TRACE(path.filename().string() + ": " + node.id);
+      const fx::NodeDef* def = library().find(node.type);
+      ASSERT_NE(def, nullptr);
+      const auto preview = build_node_preview(graph, library(), node.id);
+      const bool previewable =
+          def->output == fx::PortType::Sdf || def->output == fx::PortType::Color || def->output == fx::PortType::Fold;
+      ASSERT_EQ(preview.has_value(), previewable);
+      if (!preview) continue;
+      kinds.insert(def->output);
+      EXPECT_TRUE(fx::validate_graph(preview->graph, library()).empty()) << fx::serialize_graph(preview->graph);
+      // Equal previews share one shader: glslang once per key keeps the test short.
+      if (!validated.insert(preview->hash).second) continue;
+      const fx::GeneratedShader shader = fx::generate_shader(preview->graph, library(), {fx::Target::Glsl, false});
+      EXPECT_TRUE(fx::validate_generated(shader, fx::GlslDialect::Desktop450).ok);
+    }
+  }
+  EXPECT_EQ(kinds.size(), 3u) << "the examples hold sdf, colour and fold nodes";
+}
+
+TEST(NodePreview, NodesWithoutAPictureHaveNoPreview) {
+  const fx::Graph graph = example("examples/mandelbulb.json");
+  EXPECT_FALSE(build_node_preview(graph, library(), "render"));  // the output itself
+  EXPECT_FALSE(build_node_preview(graph, library(), "sun"));     // a light
+  EXPECT_FALSE(build_node_preview(graph, library(), "nowhere"));
+}
+
+TEST(NodePreview, TheKeyFollowsUpstreamParamsOnly) {
+  fx::Graph graph = example("composed/mandelbox-from-folds.json");
+  // A fold step with a step before it: its key must see that step, not the rest.
+  std::string step, before;
+  for (const fx::Link& l : graph.links) {
+    const fx::Node* to = graph.find(l.to.node);
+    if (to && to->type != "iterate" && l.to.port == "prev") step = l.to.node, before = l.from.node;
+  }
+  ASSERT_FALSE(step.empty());
+  const auto base = build_node_preview(graph, library(), step);
+  ASSERT_TRUE(base);
+
+  fx::Graph upstream_edit = graph;
+  const fx::NodeDef* def = library().find(upstream_edit.find(before)->type);
+  ASSERT_FALSE(def->params.empty());
+  const fx::ParamDef& p = def->params.front();
+  std::vector<double> c = fx::value_components(p.default_value, p.options);
+  c[0] = c[0] + (p.has_range && c[0] + 0.25 > p.max ? -0.25 : 0.25);
+  upstream_edit.find(before)->params[p.name] = c.size() == 1 ? fx::Value(c[0]) : fx::Value(c);
+  EXPECT_NE(build_node_preview(upstream_edit, library(), step)->hash, base->hash) << before << "." << p.name;
+
+  fx::Graph unrelated_edit = graph;
+  unrelated_edit.find(graph.output)->params["fov"] = 33.0;
+  unrelated_edit.find(step)->position = {999.0, -5.0};  // moving a node is not a change either
+  EXPECT_EQ(build_node_preview(unrelated_edit, library(), step)->hash, base->hash);
+}
+
+TEST(NodePreview, AFoldStepRunsThroughTheIterateItFeeds) {
+  const fx::Graph graph = example("composed/mandelbox-from-folds.json");
+  const fx::Node* iterate = nullptr;
+  std::string last_step;
+  for (const fx::Link& l : graph.links)
+    if (const fx::Node* to = graph.find(l.to.node); to && to->type == "iterate") iterate = to, last_step = l.from.node;
+  ASSERT_NE(iterate, nullptr);
+  const auto preview = build_node_preview(graph, library(), last_step);
+  ASSERT_TRUE(preview);
+  const fx::Node* copy = preview->graph.find("preview_iterate");
+  ASSERT_NE(copy, nullptr);
+  EXPECT_EQ(copy->params, iterate->params);
+}
+
+TEST(NodePreview, TheBulbPreviewIsALitSilhouette) {
+  const fx::Graph graph = example("examples/mandelbulb.json");
+  const auto preview = build_node_preview(graph, library(), "bulb");
+  ASSERT_TRUE(preview);
+  fx::test::gl_context();
+  const fx::Image image = fx::test::render_shader(fx::generate_shader(preview->graph, library()), 96, 64, 1);
+  double sum = 0, sum2 = 0;
+  const double n = image.width * image.height;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const float* px = image.pixel(x, y);
+      const double l = (px[0] + px[1] + px[2]) / 3.0;
+      sum += l, sum2 += l * l;
+    }
+  const double variance = sum2 / n - (sum / n) * (sum / n);
+  EXPECT_GT(variance, 0.002) << "flat thumbnail";
+  // The bulb is in the frame: the centre is the surface, the corner the background.
+  EXPECT_NE(image.pixel(48, 32)[0], image.pixel(1, 1)[0]);
+}
+
+}  // namespace

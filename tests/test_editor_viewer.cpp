@@ -193,7 +193,8 @@ TEST(ViewerWindow, ReplayDragConnectsPortsAndUndoRemovesTheLink) {
   fs::path dir = scratch("connect");
   fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
   std::string log;
-  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/connect.replay'", log);
+  // The replay clicks where the canvas frames the nodes without room for thumbnails.
+  int rc = run_viewer(dir, "g.json --size 960x540 --no-previews --replay '" FX_SOURCE_DIR "/tests/viewer/connect.replay'", log);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("undo connect paint -> render.color"), std::string::npos) << log;
   std::ifstream in(dir / "g.json");
@@ -483,7 +484,8 @@ ReplayRun replay_session(const std::string& name, const std::string& graph, cons
   run.dir = scratch(name);
   fs::copy_file(graph, run.dir / "g.json");
   if (prepare) prepare(run.dir);
-  run.rc = run_viewer(run.dir, "g.json --size 960x540 --replay '" + replay + "'", run.log);
+  // The replays click where the canvas frames the nodes without room for thumbnails.
+  run.rc = run_viewer(run.dir, "g.json --size 960x540 --no-previews --replay '" + replay + "'", run.log);
   return run;
 }
 
@@ -605,3 +607,30 @@ TEST(ViewerWindow, ReplayOpenBrowserEntersFoldersAndOpensOnDoubleClick) {
 }
 
 }  // namespace
+
+// View > Node previews (on by default): left of the bulb's title, a thumbnail rendered while the
+// view is still; the same-sized patch of canvas further left is the flat canvas.
+TEST(ViewerWindow, ReplayStillViewShowsTheBulbsPreviewThumbnail) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch("previews");
+  fs::copy_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", dir / "g.json");
+  std::string log;
+  int rc = run_viewer(dir, "g.json --size 960x540 --samples 2 --replay '" FX_SOURCE_DIR "/tests/viewer/node_previews.replay'", log);
+  ASSERT_EQ(rc, 0) << log;
+  fx::Image img = fx::read_image(dir / "previews.png");
+  ASSERT_EQ(img.width, kW);
+  // The bulb's title bar is the canvas's only sdf-blue header; its thumbnail sits left of it.
+  int hx = -1, hy = -1;
+  for (int y = 320; y < 500 && hy < 0; ++y)
+    for (int x = 0; x < 640; ++x)
+      if (const float* p = img.pixel(x, y); p[2] > 0.55f && p[2] > p[0] + 0.3f && p[2] > p[1] + 0.15f) {
+        hx = x, hy = y;
+        break;
+      }
+  ASSERT_GE(hx, 60) << "no bulb title bar on the canvas";
+  RegionStats thumbnail = stats(img, hx - 40, hy + 4, hx - 10, hy + 24);
+  RegionStats canvas = stats(img, hx - 40, hy - 30, hx - 10, hy - 10);
+  EXPECT_GT(thumbnail.stddev, 0.05) << "the bulb's thumbnail area is flat: no preview drawn";
+  EXPECT_LT(canvas.stddev, 0.02);
+  fs::remove_all(dir);
+}

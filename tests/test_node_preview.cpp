@@ -96,9 +96,39 @@ TEST(NodePreview, AFoldStepRunsThroughTheIterateItFeeds) {
   EXPECT_EQ(copy->params, iterate->params);
 }
 
-TEST(NodePreview, TheBulbPreviewIsALitSilhouette) {
-  const fx::Graph graph = example("examples/mandelbulb.json");
-  const auto preview = build_node_preview(graph, library(), "bulb");
+double camera_distance(const fx::Graph& preview) {
+  const auto& p = std::get<std::vector<double>>(preview.find(preview.output)->params.at("camera_position"));
+  return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+}
+
+// The preview camera stands as far as the document's (in steps): orbiting keeps every key, a
+// big scene is viewed from further away.
+TEST(NodePreview, TheCameraFollowsTheDocumentsViewingDistanceOnly) {
+  fx::Graph graph = example("examples/mandelbulb.json");
+  const auto base = build_node_preview(graph, library(), "bulb");
+  ASSERT_TRUE(base);
+  auto& render = graph.find("render")->params;
+  const auto& from = std::get<std::vector<double>>(render.at("camera_position"));
+  const double r = std::sqrt(from[0] * from[0] + from[1] * from[1] + from[2] * from[2]);
+  render["camera_position"] = std::vector<double>{0.0, 0.0, -r};  // orbited
+  EXPECT_EQ(build_node_preview(graph, library(), "bulb")->hash, base->hash);
+  const fx::Graph box = example("composed/mandelbox-node.json");
+  std::string fractal;
+  for (const fx::Link& l : box.links)
+    if (l.to.port == "scene") fractal = l.from.node;
+  EXPECT_GT(camera_distance(build_node_preview(box, library(), fractal)->graph), 2.0 * camera_distance(base->graph));
+}
+
+class PreviewPicture : public ::testing::TestWithParam<const char*> {};
+
+// The scene's sdf previews as a lit shape in the frame, not a flat colour (camera inside the
+// fractal, or missing it), for a small and a large fractal.
+TEST_P(PreviewPicture, TheScenesPreviewIsALitSilhouette) {
+  const fx::Graph graph = example(GetParam());
+  std::string scene;
+  for (const fx::Link& l : graph.links)
+    if (l.to.port == "scene") scene = l.from.node;
+  const auto preview = build_node_preview(graph, library(), scene);
   ASSERT_TRUE(preview);
   fx::test::gl_context();
   const fx::Image image = fx::test::render_shader(fx::generate_shader(preview->graph, library()), 96, 64, 1);
@@ -112,8 +142,13 @@ TEST(NodePreview, TheBulbPreviewIsALitSilhouette) {
     }
   const double variance = sum2 / n - (sum / n) * (sum / n);
   EXPECT_GT(variance, 0.002) << "flat thumbnail";
-  // The bulb is in the frame: the centre is the surface, the corner the background.
-  EXPECT_NE(image.pixel(48, 32)[0], image.pixel(1, 1)[0]);
+  // The corner is the background: the shape sits inside the frame.
+  const float* corner = image.pixel(1, 1);
+  EXPECT_NEAR(corner[0], image.pixel(94, 62)[0], 0.02);
+  EXPECT_NE(image.pixel(48, 32)[0], corner[0]);
 }
+
+INSTANTIATE_TEST_SUITE_P(Graphs, PreviewPicture,
+                         ::testing::Values("examples/mandelbulb.json", "composed/mandelbox-from-folds.json"));
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "model/node_preview.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <vector>
 
@@ -48,6 +49,30 @@ const Node* downstream_iterate(const Graph& graph, const NodeLibrary& library, c
   return nullptr;
 }
 
+// How far the preview camera stands: far enough for a unit-sized scene, and as far as the
+// document's own camera from its target when that is further (a Mandelbox ~6 across is viewed
+// from ~16). Rounded up to steps of sqrt(2), so zooming the main view re-renders thumbnails only
+// when it crosses a step, and orbiting never does.
+double camera_distance(const Graph& graph, const NodeLibrary& library) {
+  constexpr double kNearest = 2.9;
+  const Node* render = graph.find(graph.output);
+  const NodeDef* def = render ? library.find(render->type) : nullptr;
+  if (!def) return kNearest;
+  auto vec = [&](const char* name) {
+    auto it = render->params.find(name);
+    const ParamDef* p = def->find_param(name);
+    std::vector<double> v = it != render->params.end() ? value_components(it->second) : p ? value_components(p->default_value)
+                                                                                             : std::vector<double>{};
+    v.resize(3, 0.0);
+    return v;
+  };
+  const auto from = vec("camera_position"), to = vec("camera_target");
+  const double d = std::sqrt((from[0] - to[0]) * (from[0] - to[0]) + (from[1] - to[1]) * (from[1] - to[1]) +
+                             (from[2] - to[2]) * (from[2] - to[2]));
+  if (!(d > kNearest)) return kNearest;
+  return kNearest * std::pow(std::sqrt(2.0), std::ceil(std::log(d / kNearest) / std::log(std::sqrt(2.0))));
+}
+
 std::uint64_t fnv1a(const std::string& bytes) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
@@ -92,14 +117,16 @@ std::optional<NodePreview> build_node_preview(const Graph& graph, const NodeLibr
              {{"direction", std::vector<double>{0.5, 0.8, -0.6}}, {"shadows", std::string("none")}}, {0.0, 0.0}};
   Node background{fresh_id(graph, "preview_background"), "background_solid",
                   {{"color", std::vector<double>{0.16, 0.17, 0.2}}}, {0.0, 0.0}};
-  // A camera that holds the unit-sized fractals of the examples (bulbs, boxes after their
-  // scale, Julia sets) and a step budget a thumbnail can afford.
+  // One viewing direction for every thumbnail, at the origin the examples centre their scenes on;
+  // a colour's sphere at the nearest distance, and a step budget a thumbnail can afford.
+  const double distance = def->output == PortType::Color ? camera_distance({}, library) : camera_distance(graph, library);
+  const double unit = distance / std::sqrt(1.7 * 1.7 + 1.1 * 1.1 + 2.2 * 2.2);
   Node render{fresh_id(graph, "preview_render"), "render",
-              {{"camera_position", std::vector<double>{1.7, 1.1, -2.2}},
+              {{"camera_position", std::vector<double>{1.7 * unit, 1.1 * unit, -2.2 * unit}},
                {"camera_target", std::vector<double>{0.0, 0.0, 0.0}},
                {"fov", 55.0},
                {"max_steps", 96.0},
-               {"max_distance", 20.0}},
+               {"max_distance", distance * 3.0 + 10.0}},
               {0.0, 0.0}};
   g.links.push_back({{scene, "out"}, {render.id, "scene"}});
   if (def->output == PortType::Color) g.links.push_back({{node_id, "out"}, {render.id, "color"}});

@@ -58,6 +58,7 @@ void NodeCanvas::apply_fit(const editor::EditorDocument& doc, ImVec2 size) {
   auto box = editor::nodes_bounds(doc.graph(), doc.library(), selected ? doc.selection : std::set<std::string>{}, collapsed);
   if (!box) return;
   box->y1 += 20.0;  // room for an error line under the lowest node
+  if (thumbnail) box->x0 -= kThumbnailWidth + kThumbnailGap;
   auto view = editor::frame_rect(*box, point(size), 16.0, kMinZoom, selected ? 1.6 : 1.25);
   zoom = static_cast<float>(view.zoom);
   scroll = vec(view.scroll);
@@ -370,6 +371,11 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
     const ImVec4 title_clip{b.min.x, b.min.y, b.max.x - 4 * zoom, b.min.y + kHeader * zoom};
     dl->AddText(title_font, title_size, {b.min.x + 16 * zoom, b.min.y + (kHeader * zoom - title_size) * 0.5f}, IM_COL32(255, 255, 255, 255),
                 title.c_str(), nullptr, 0.0f, &title_clip);
+    if (ImTextureID image = thumbnail && !folded ? thumbnail(b.node->id) : nullptr) {
+      const ImVec2 t1{b.min.x - kThumbnailGap * zoom, b.min.y + kThumbnailHeight * zoom};
+      dl->AddImage(image, {t1.x - kThumbnailWidth * zoom, b.min.y}, t1);
+      dl->AddRect({t1.x - kThumbnailWidth * zoom, b.min.y}, t1, IM_COL32(90, 90, 100, 255));
+    }
     ImU32 border = err != errors.end() ? IM_COL32(255, 60, 60, 255) : selected ? IM_COL32(255, 200, 80, 255) : IM_COL32(90, 90, 100, 255);
     dl->AddRect(b.min, b.max, border, 5.0f * zoom, 0, err != errors.end() || selected ? 2.5f : 1.0f);
     if (err != errors.end()) {

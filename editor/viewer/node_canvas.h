@@ -3,6 +3,7 @@
 // commands (imnodes-style: the canvas owns no graph state; the caller applies what it returns).
 #include <imgui.h>
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -40,6 +41,9 @@ class NodeCanvas {
   std::set<std::string> collapsed;
   // Every drivable param as a port row, linked or not (View > Param ports).
   bool show_param_ports = false;
+  // A node's thumbnail (View > Node previews), drawn left of its title; 0 = none. Unset = off.
+  std::function<ImTextureID(const std::string& node_id)> thumbnail;
+  static constexpr float kThumbnailWidth = 72.0f, kThumbnailHeight = 48.0f, kThumbnailGap = 6.0f;
 
   ImVec2 scroll{40.0f, 40.0f};
   float zoom = 0.8f;

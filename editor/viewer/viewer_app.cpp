@@ -41,6 +41,7 @@
 #include "viewer/fonts.h"
 #include "viewer/inspector.h"
 #include "viewer/node_canvas.h"
+#include "viewer/node_previews.h"
 #include "viewer/progressive_view.h"
 #include "viewer/problems_panel.h"
 
@@ -163,6 +164,8 @@ class Viewer {
 
   // progressive display
   std::unique_ptr<ProgressiveView> progressive_;
+  std::unique_ptr<NodePreviews> previews_;  // thumbnails on the canvas, rendered when idle
+  bool show_previews_ = options_.node_previews;
   bool restart_ = true;
   double last_frame_seconds_ = 0.0;  // the whole previous frame: events, UI, render, present
 
@@ -641,6 +644,8 @@ void Viewer::render_fractal(bool moving) {
   const bool job_turn = shot_ != nullptr && (moving || shot_->turns++ % 3 != 2);
   progressive_->frame({fw, fh, moving, popup_open, job_turn && !moving, last_frame_seconds_, glfwGetTime()});
   restart_ = false;
+  if (show_previews_)
+    previews_->update(doc_->graph(), doc_->library(), !moving && !shot_ && !popup_open && progressive_->scale() >= 1.0);
   if (job_turn && !popup_open) step_screenshot(progressive_->budget());
 }
 
@@ -798,6 +803,7 @@ void Viewer::draw_menu() {
     if (ImGui::MenuItem("Frame the fractal", "F")) frame_fractal();
     if (ImGui::MenuItem("Frame all nodes", "Home")) canvas_.fit_on_next_draw();
     ImGui::MenuItem("Param ports on nodes", nullptr, &canvas_.show_param_ports);
+    ImGui::MenuItem("Node previews", nullptr, &show_previews_);
     if (ImGui::MenuItem("Frame selected nodes", "F (over the canvas)")) canvas_.frame_selected_on_next_draw();
     bool fly = camera_.mode == editor::Camera::Mode::Fly;
     if (ImGui::MenuItem("Fly camera", "V", &fly)) camera_.mode = fly ? editor::Camera::Mode::Fly : editor::Camera::Mode::Orbit;
@@ -982,6 +988,9 @@ void Viewer::draw_ui() {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {2, 2});
     if (ImGui::Begin("Nodes", &show_nodes_, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
       record_panel();
+      canvas_.thumbnail = nullptr;
+      if (show_previews_)
+        canvas_.thumbnail = [this](const std::string& id) { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(previews_->texture(id))); };
       CanvasResult r = canvas_.draw(*doc_, node_errors_);
       if (!r.message.empty()) set_status(r.message, true);
       if (r.copy) {
@@ -1193,6 +1202,7 @@ int Viewer::run() {
     renderer_ = std::make_unique<Renderer>();
     probe_ = std::make_unique<DistanceProbe>();
     progressive_ = std::make_unique<ProgressiveView>(*renderer_, options_.max_samples, options_.moving_scale);
+    previews_ = std::make_unique<NodePreviews>();
     shot_size_[0] = options_.shot_width;
     shot_size_[1] = options_.shot_height;
     shot_samples_ = options_.shot_samples;
@@ -1320,6 +1330,7 @@ int Viewer::run() {
     }
     shot_.reset();
     progressive_.reset();
+    previews_.reset();
     if (recovery_) recovery_->remove();  // a clean exit: nothing to recover
     probe_.reset();
     renderer_.reset();

@@ -24,6 +24,7 @@ struct ViewerOptions {
   int shot_width = 1920, shot_height = 1080, shot_samples = 16;  // what the F12 dialog starts with
   // Unsaved changes are autosaved this often to a recovery file (editor/model/recovery.h).
   double autosave_seconds = 20.0;
+  bool node_previews = true;        // View > Node previews at start
   std::function<NodeLibrary()> load_library;         // built-in + user folders
   // Hot-reloaded node folders: the source tree's nodes/ of a development build (on a change it
   // replaces the built-in library, prelude included) and the user's --nodes folders.

@@ -1,6 +1,19 @@
-# One GoogleTest executable; every TEST becomes a CTest test (gtest_discover_tests).
+# GoogleTest executables, one per set of libraries; every TEST becomes a CTest test
+# (gtest_discover_tests). tests/core/*.cpp: fx_core_tests, linked with fx_core alone (the graph
+# model, graph files, node library and code generator build without GL, glslang or OpenImageIO).
+# tests/*.cpp: fx_tests, the rest (renderer, viewer, CLI).
 find_package(GTest REQUIRED)
 include(GoogleTest)
+file(GLOB FX_CORE_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp")
+add_executable(fx_core_tests ${FX_CORE_TEST_SOURCES})
+target_include_directories(fx_core_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(fx_core_tests PRIVATE fx_core fx_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(fx_core_tests PRIVATE
+  FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(fx_core_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300)
+
 file(GLOB FX_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 # The fuzz harnesses' checks (tests/fuzz), to replay their regression inputs in every build.
 add_executable(fx_tests ${FX_TEST_SOURCES} fuzz/fuzz_checks.cpp)

@@ -61,3 +61,76 @@ TEST(ProgressiveSchedule, PresentedFramesPerKind) {
 }
 
 }  // namespace
+
+// The progressive display's state machine, driven frame by frame with a made-up clock.
+TEST(ProgressiveState, MovingThenStillClimbsToFullResolutionAndStopsAtTheCap) {
+  ProgressiveState state(4, 0.25);
+  using Work = ProgressiveStep::Work;
+  // Moving: every frame starts again, one whole pass at the moving scale; nothing to keep yet.
+  ProgressiveStep s = state.plan({960, 540, true, false, false, 0.03, 10.0, 0});
+  EXPECT_TRUE(s.restart);
+  EXPECT_FALSE(s.keep_picture);
+  EXPECT_DOUBLE_EQ(s.scale, 0.25);
+  EXPECT_EQ(s.work, Work::WholePass);
+  s = state.plan({960, 540, true, false, false, 0.03, 10.03, 1});
+  EXPECT_TRUE(s.restart);
+  EXPECT_FALSE(s.keep_picture) << "a whole pass ends this frame: nothing to keep";
+  // Just stopped (within the settle time): still whole passes, no restart at the same scale.
+  s = state.plan({960, 540, false, false, false, 0.03, 10.03 + ProgressiveState::kSettleSeconds / 2, 1});
+  EXPECT_FALSE(s.restart);
+  EXPECT_EQ(s.work, Work::None) << "the moving scale's cap is one pass";
+  // Settled with a pass: doubling, keeping the picture while the first bigger pass is drawn in pieces.
+  s = state.plan({960, 540, false, false, false, 0.03, 11.0, 1});
+  EXPECT_TRUE(s.restart);
+  EXPECT_TRUE(s.keep_picture);
+  EXPECT_DOUBLE_EQ(s.scale, 0.5);
+  EXPECT_EQ(s.work, Work::Budgeted);
+  // No pass yet at 0.5: it stays there.
+  s = state.plan({960, 540, false, false, false, 0.03, 11.1, 0});
+  EXPECT_FALSE(s.restart);
+  EXPECT_EQ(s.work, Work::Budgeted);
+  s = state.plan({960, 540, false, false, false, 0.03, 11.2, 1});
+  EXPECT_TRUE(s.restart);
+  EXPECT_DOUBLE_EQ(s.scale, 1.0);
+  EXPECT_EQ(state.sample_cap(), 4);
+  s = state.plan({960, 540, false, false, false, 0.03, 11.3, 3});
+  EXPECT_FALSE(s.restart);
+  EXPECT_EQ(s.work, Work::Budgeted);
+  EXPECT_FALSE(state.still_done(3));
+  s = state.plan({960, 540, false, false, false, 0.03, 11.4, 4});
+  EXPECT_EQ(s.work, Work::None);
+  EXPECT_TRUE(state.still_done(4));
+  // A new window size starts again at the same scale.
+  s = state.plan({1920, 1080, false, false, false, 0.03, 11.5, 4});
+  EXPECT_TRUE(s.restart);
+  EXPECT_TRUE(s.keep_picture);
+  EXPECT_EQ(state.target_width(), 1920);
+}
+
+TEST(ProgressiveState, AMenuOrAJobPausesTheWorkAndAMoveUnderAMenuKeepsThePicture) {
+  ProgressiveState state(8, 0.25);
+  using Work = ProgressiveStep::Work;
+  state.plan({960, 540, false, false, false, 0.03, 5.0, 0});
+  ProgressiveStep s = state.plan({960, 540, false, true, false, 0.03, 5.1, 2});
+  EXPECT_EQ(s.work, Work::None);
+  s = state.plan({960, 540, false, false, true, 0.03, 5.2, 2});
+  EXPECT_EQ(s.work, Work::None) << "an F12 job has the budget";
+  s = state.plan({960, 540, true, true, false, 0.03, 5.3, 2});
+  EXPECT_TRUE(s.restart);
+  EXPECT_TRUE(s.keep_picture) << "no pass will run under the menu: the old picture stays up";
+  EXPECT_EQ(s.work, Work::None);
+}
+
+TEST(ProgressiveState, BudgetCountsTheLastFramesWorkAndTheMovingScaleAdapts) {
+  ProgressiveState state(8, 0.0);
+  state.plan({960, 540, false, false, false, 0.030, 1.0, 0});
+  state.add_work(0.010);
+  ProgressiveStep s = state.plan({960, 540, false, false, false, 0.035, 1.1, 0});
+  EXPECT_NEAR(s.budget, still_frame_budget(0.035, 0.010), 1e-12);
+  s = state.plan({960, 540, true, false, false, 0.030, 1.2, 0});
+  EXPECT_DOUBLE_EQ(s.scale, 0.25);
+  // A pass four times over its share shrinks the next moving scale.
+  state.pass_done(0.100, 0.110);
+  EXPECT_LT(state.moving_scale(), 0.25);
+  EXPECT_DOUBLE_EQ(state.moving_scale(), adapted_moving_scale(0.25, 0.100, 0.110, 0.0));
+}

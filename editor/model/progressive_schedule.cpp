@@ -23,6 +23,47 @@ double adapted_moving_scale(double scale, double pass_seconds, double last_frame
   return std::round(fitted * 64.0) / 64.0;
 }
 
+ProgressiveState::ProgressiveState(int max_samples, double moving_scale)
+    : max_samples_(std::max(1, max_samples)), fixed_moving_scale_(moving_scale > 0.0) {
+  if (fixed_moving_scale_) moving_scale_ = moving_scale;
+}
+
+ProgressiveStep ProgressiveState::plan(const ProgressiveInput& in) {
+  ProgressiveStep step;
+  if (in.width <= 0 || in.height <= 0) return step;
+  budget_ = still_frame_budget(in.last_frame_seconds, last_work_seconds_);
+  last_work_seconds_ = 0.0;
+  if (in.moving) last_motion_ = in.now;
+  const bool settling = in.now - last_motion_ < kSettleSeconds;
+  double want = scale_;
+  if (in.moving || settling) want = moving_scale_;
+  else if (scale_ < 1.0 && in.samples >= 1) want = std::min(1.0, scale_ * 2.0);
+  int samples = in.samples;
+  if (!started_ || in.moving || want != scale_ || in.width != target_w_ || in.height != target_h_) {
+    // A first pass that will not end this frame would leave nothing to show: keep the picture.
+    const bool paused = in.menu_open || in.yield_to_job;
+    const bool whole_pass_now = (in.moving || settling) && !paused;
+    step.keep_picture = started_ && in.samples >= 1 && !whole_pass_now;
+    step.restart = true;
+    scale_ = want;
+    target_w_ = in.width;
+    target_h_ = in.height;
+    started_ = true;
+    samples = 0;
+  }
+  step.scale = scale_;
+  step.budget = budget_;
+  if (!in.menu_open && !in.yield_to_job && samples < sample_cap())
+    step.work = in.moving || settling ? ProgressiveStep::Work::WholePass : ProgressiveStep::Work::Budgeted;
+  return step;
+}
+
+void ProgressiveState::pass_done(double pass_seconds, double last_frame_seconds) {
+  const double previous = last_pass_seconds_;
+  last_pass_seconds_ = pass_seconds;
+  if (!fixed_moving_scale_) moving_scale_ = adapted_moving_scale(scale_, last_pass_seconds_, last_frame_seconds, previous);
+}
+
 void ProgressiveStats::record_still(double work_seconds, double budget_seconds) {
   ++still_frames;
   max_still_work = std::max(max_still_work, work_seconds);

@@ -19,6 +19,62 @@ double still_frame_budget(double last_frame_seconds, double last_render_seconds)
 // 1/64 within [1/16, 1/2].
 double adapted_moving_scale(double scale, double pass_seconds, double last_frame_seconds, double previous_pass_seconds);
 
+// The progressive display's state, with no GL (ProgressiveView carries it out on the renderer):
+// while the camera moves, one whole pass at a reduced scale per frame; when still, back to full
+// resolution in doublings (each pass drawn a budget at a time), up to the sample cap.
+struct ProgressiveFrame {
+  int width = 0, height = 0;        // the window's framebuffer
+  bool moving = false;              // the camera or a param changed: start again
+  bool menu_open = false;           // a menu or popup is open: the UI comes first
+  bool yield_to_job = false;        // an F12 job has the frame's budget
+  double last_frame_seconds = 0.0;  // the whole previous frame
+};
+struct ProgressiveInput : ProgressiveFrame {
+  double now = 0.0;                 // seconds on a steady clock
+  int samples = 0;                  // passes accumulated so far at the current scale
+};
+struct ProgressiveStep {
+  enum class Work { None, WholePass, Budgeted };
+  bool restart = false;       // begin a new accumulation at `scale` of the window
+  bool keep_picture = false;  // ...first keeping the current picture on screen (its first pass will not end now)
+  double scale = 1.0;
+  Work work = Work::None;
+  double budget = 0.0;        // seconds of render work this frame may spend (Budgeted)
+};
+class ProgressiveState {
+ public:
+  // Motion this recent still counts as moving: a drag's pauses between events are not a stop.
+  static constexpr double kSettleSeconds = 0.12;
+  // `moving_scale` > 0 fixes the moving resolution; 0 adapts it to ~30 fps.
+  ProgressiveState(int max_samples, double moving_scale);
+  ProgressiveStep plan(const ProgressiveInput& in);
+  // After a whole pass: the moving scale adapts to what the pass cost.
+  void pass_done(double pass_seconds, double last_frame_seconds);
+  // Render work done in the frame (the view's own, an F12 job step), so the next budget counts it.
+  void add_work(double seconds) { last_work_seconds_ += seconds; }
+
+  double scale() const { return scale_; }
+  double moving_scale() const { return moving_scale_; }
+  double budget() const { return budget_; }
+  int sample_cap() const { return scale_ < 1.0 ? 1 : max_samples_; }
+  int max_samples() const { return max_samples_; }
+  int target_width() const { return target_w_; }
+  int target_height() const { return target_h_; }
+  bool still_done(int samples) const { return scale_ >= 1.0 && samples >= max_samples_; }
+
+ private:
+  int max_samples_;
+  bool fixed_moving_scale_;
+  double scale_ = 1.0;
+  double moving_scale_ = 0.25;
+  double budget_ = kMaxFrameBudget;
+  double last_work_seconds_ = 0.0;
+  double last_pass_seconds_ = 0.0;
+  double last_motion_ = -1e9;
+  int target_w_ = 0, target_h_ = 0;
+  bool started_ = false;
+};
+
 // What still frames did, for the test-mode report.
 struct ProgressiveStats {
   long long still_frames = 0;       // frames with still render work

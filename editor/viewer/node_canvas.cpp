@@ -104,95 +104,127 @@ void NodeCanvas::layout(const editor::EditorDocument& doc, ImVec2 origin, std::v
   }
 }
 
+// One frame of the canvas, in steps: what is under the mouse, the overview, mouse and keys (which
+// make the commands), then drawing (links under nodes, nodes, ports, overview), tooltips and menus.
 CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::string, std::string>& errors) {
   CanvasResult result;
-  ImGuiIO& io = ImGui::GetIO();
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  ImVec2 size = ImGui::GetContentRegionAvail();
-  size.x = std::max(size.x, 50.0f);
-  size.y = std::max(size.y, 50.0f);
-  ImGui::InvisibleButton("canvas", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                                             ImGuiButtonFlags_MouseButtonMiddle);
-  const bool hovered = ImGui::IsItemHovered();
-  hovered_ = hovered;
-  const bool focused = ImGui::IsWindowFocused();
-  const ImVec2 mouse = io.MousePos;
+  Frame f = begin_frame(doc);
+  overview_input(f);
+  mouse_input(doc, f, result);
+  key_input(doc, f, result);
+  f.dl->ChannelsSplit(2);
+  f.dl->ChannelsSetCurrent(0);
+  draw_links(doc.graph(), f);
+  f.dl->ChannelsSetCurrent(1);
+  draw_nodes(doc, f, errors);
+  draw_ports(f);
+  f.dl->ChannelsMerge();
+  draw_overview(f);
+  f.dl->PopClipRect();
+  tooltips(f, errors);
+  node_menu(doc, result);
+  add_menu(doc, result);
+  return result;
+}
 
-  if (fit_ != Fit::None) apply_fit(doc, size);
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->PushClipRect(origin, origin + size, true);
-  dl->AddRectFilled(origin, origin + size, IM_COL32(28, 28, 34, 230));
-  const float grid = 32.0f * zoom;
-  for (float x = std::fmod(scroll.x, grid); x < size.x; x += grid)
-    dl->AddLine({origin.x + x, origin.y}, {origin.x + x, origin.y + size.y}, IM_COL32(200, 200, 200, 20));
-  for (float y = std::fmod(scroll.y, grid); y < size.y; y += grid)
-    dl->AddLine({origin.x, origin.y + y}, {origin.x + size.x, origin.y + y}, IM_COL32(200, 200, 200, 20));
-
-  std::vector<Box> boxes;
-  std::vector<Port> ports;
-  layout(doc, origin, boxes, ports);
-  const Graph& g = doc.graph();
-  auto find_port = [&](const std::string& node, const std::string& name, bool output) -> const Port* {
-    for (const auto& p : ports)
-      if (p.node == node && p.name == name && p.output == output) return &p;
-    return nullptr;
-  };
-  const float hit = (kPortRadius + 4.0f) * zoom;
-  const Port* port_under = nullptr;
+const NodeCanvas::Port* NodeCanvas::Frame::find_port(const std::string& node, const std::string& name, bool output) const {
   for (const auto& p : ports)
-    if (dist2(p.pos, mouse) < hit * hit) port_under = &p;
-  const Box* box_under = nullptr;
-  for (const auto& b : boxes)
-    if (mouse.x >= b.min.x && mouse.x <= b.max.x && mouse.y >= b.min.y && mouse.y <= b.max.y) box_under = &b;
-  auto link_ends = [&](const Link& l) -> std::optional<editor::LinkCurve> {
-    const Port* a = find_port(l.from.node, "out", true);
-    const Port* b = find_port(l.to.node, l.to.port, false);
-    if (!a || !b) return std::nullopt;
-    return curve(a->pos, b->pos, zoom);
-  };
-  const Link* link_under = nullptr;
-  if (!port_under && !box_under && hovered) {
+    if (p.node == node && p.name == name && p.output == output) return &p;
+  return nullptr;
+}
+
+std::optional<editor::LinkCurve> NodeCanvas::Frame::link_ends(const Link& l, float zoom) const {
+  const Port* a = find_port(l.from.node, "out", true);
+  const Port* b = find_port(l.to.node, l.to.port, false);
+  if (!a || !b) return std::nullopt;
+  return curve(a->pos, b->pos, zoom);
+}
+
+// The canvas item filling the window, the fit, the background grid, the node layout and what lies
+// under the mouse (a port, a node, a link, the collapse toggle, the overview).
+NodeCanvas::Frame NodeCanvas::begin_frame(const editor::EditorDocument& doc) {
+  Frame f;
+  const ImGuiIO& io = ImGui::GetIO();
+  f.origin = ImGui::GetCursorScreenPos();
+  f.size = ImGui::GetContentRegionAvail();
+  f.size.x = std::max(f.size.x, 50.0f);
+  f.size.y = std::max(f.size.y, 50.0f);
+  ImGui::InvisibleButton("canvas", f.size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                                               ImGuiButtonFlags_MouseButtonMiddle);
+  f.hovered = ImGui::IsItemHovered();
+  hovered_ = f.hovered;
+  f.focused = ImGui::IsWindowFocused();
+  f.mouse = io.MousePos;
+
+  if (fit_ != Fit::None) apply_fit(doc, f.size);
+  f.dl = ImGui::GetWindowDrawList();
+  f.dl->PushClipRect(f.origin, f.origin + f.size, true);
+  f.dl->AddRectFilled(f.origin, f.origin + f.size, IM_COL32(28, 28, 34, 230));
+  const float grid = 32.0f * zoom;
+  for (float x = std::fmod(scroll.x, grid); x < f.size.x; x += grid)
+    f.dl->AddLine({f.origin.x + x, f.origin.y}, {f.origin.x + x, f.origin.y + f.size.y}, IM_COL32(200, 200, 200, 20));
+  for (float y = std::fmod(scroll.y, grid); y < f.size.y; y += grid)
+    f.dl->AddLine({f.origin.x, f.origin.y + y}, {f.origin.x + f.size.x, f.origin.y + y}, IM_COL32(200, 200, 200, 20));
+
+  layout(doc, f.origin, f.boxes, f.ports);
+  const Graph& g = doc.graph();
+  const float hit = (kPortRadius + 4.0f) * zoom;
+  for (const auto& p : f.ports)
+    if (dist2(p.pos, f.mouse) < hit * hit) f.port_under = &p;
+  for (const auto& b : f.boxes)
+    if (f.mouse.x >= b.min.x && f.mouse.x <= b.max.x && f.mouse.y >= b.min.y && f.mouse.y <= b.max.y) f.box_under = &b;
+  if (!f.port_under && !f.box_under && f.hovered) {
     double nearest = kLinkHitPixels;
     for (const auto& l : g.links)
-      if (auto c = link_ends(l))
-        if (double d = editor::distance_to_curve(*c, point(mouse)); d < nearest) nearest = d, link_under = &l;
+      if (auto c = f.link_ends(l, zoom))
+        if (double d = editor::distance_to_curve(*c, point(f.mouse)); d < nearest) nearest = d, f.link_under = &l;
   }
-  const bool on_collapse_toggle = box_under && mouse.y < box_under->min.y + kHeader * zoom && mouse.x < box_under->min.x + 16 * zoom;
+  f.on_collapse_toggle = f.box_under && f.mouse.y < f.box_under->min.y + kHeader * zoom && f.mouse.x < f.box_under->min.x + 16 * zoom;
 
-  // The overview while zoomed in: a click or drag on it centres the view there.
-  std::optional<editor::Overview> overview;
+  // The overview while zoomed in (overview_input: a click or drag on it centres the view there).
   if (auto all = editor::nodes_bounds(g, doc.library(), {}, collapsed))
-    overview = editor::overview(*all, {to_canvas(origin, origin).x, to_canvas(origin, origin).y, to_canvas(origin, origin + size).x,
-                                       to_canvas(origin, origin + size).y},
-                                point(size), {std::min(200.0f, size.x * 0.3f), std::min(130.0f, size.y * 0.4f)});
-  const ImVec2 local = mouse - origin;
-  const bool on_overview = overview && local.x >= overview->screen.x0 && local.x <= overview->screen.x1 &&
-                           local.y >= overview->screen.y0 && local.y <= overview->screen.y1;
-  if (hovered && on_overview && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) drag_ = Drag::Overview;
+    f.overview = editor::overview(*all, {to_canvas(f.origin, f.origin).x, to_canvas(f.origin, f.origin).y, to_canvas(f.origin, f.origin + f.size).x,
+                                       to_canvas(f.origin, f.origin + f.size).y},
+                                point(f.size), {std::min(200.0f, f.size.x * 0.3f), std::min(130.0f, f.size.y * 0.4f)});
+  const ImVec2 local = f.mouse - f.origin;
+  f.on_overview = f.overview && local.x >= f.overview->screen.x0 && local.x <= f.overview->screen.x1 &&
+                           local.y >= f.overview->screen.y0 && local.y <= f.overview->screen.y1;
+  return f;
+}
+
+// A click or drag on the overview centres the view there.
+void NodeCanvas::overview_input(Frame& f) {
+  const ImVec2 local = f.mouse - f.origin;
+  if (f.hovered && f.on_overview && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) drag_ = Drag::Overview;
   if (drag_ == Drag::Overview) {
-    if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && overview) {
-      editor::Point c = overview->to_canvas(point(local));
-      scroll = size * 0.5f - vec(c) * zoom;
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && f.overview) {
+      editor::Point c = f.overview->to_canvas(point(local));
+      scroll = f.size * 0.5f - vec(c) * zoom;
     } else {
       drag_ = Drag::None;
     }
   }
+}
 
-  // ---- mouse
-  if (hovered && !on_overview && drag_ != Drag::Overview && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    press_ = mouse;
-    if (port_under) {
+// Mouse on the canvas: presses pick ports (a link drag), toggles, nodes (selection, a move) or empty
+// space (a box); drags move, link, pan or cut; releases connect, select or open menus.
+void NodeCanvas::mouse_input(editor::EditorDocument& doc, Frame& f, CanvasResult& result) {
+  ImGuiIO& io = ImGui::GetIO();
+  const Graph& g = doc.graph();
+  if (f.hovered && !f.on_overview && drag_ != Drag::Overview && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    press_ = f.mouse;
+    if (f.port_under) {
       drag_ = Drag::Link;
       detaching_.reset();
-      link_start_ = *port_under;
-      if (!port_under->output && port_under->linked)
+      link_start_ = *f.port_under;
+      if (!f.port_under->output && f.port_under->linked)
         for (const auto& l : g.links)
-          if (l.to.node == port_under->node && l.to.port == port_under->name) {
+          if (l.to.node == f.port_under->node && l.to.port == f.port_under->name) {
             detaching_ = l;  // lift the link off this input and carry it from its source
-            if (const Port* src = find_port(l.from.node, "out", true)) link_start_ = *src;
+            if (const Port* src = f.find_port(l.from.node, "out", true)) link_start_ = *src;
           }
       checks_.clear();
-      for (const auto& p : ports) {
+      for (const auto& p : f.ports) {
         if (p.output == link_start_.output || p.node == link_start_.node) continue;
         Endpoint from = link_start_.output ? Endpoint{link_start_.node, "out"} : Endpoint{p.node, "out"};
         Endpoint to = link_start_.output ? Endpoint{p.node, p.name} : Endpoint{link_start_.node, link_start_.name};
@@ -202,11 +234,11 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
         }
         checks_[key(p)] = doc.check_connect(from, to);
       }
-    } else if (on_collapse_toggle) {
-      if (!collapsed.erase(box_under->node->id)) collapsed.insert(box_under->node->id);
+    } else if (f.on_collapse_toggle) {
+      if (!collapsed.erase(f.box_under->node->id)) collapsed.insert(f.box_under->node->id);
       drag_ = Drag::None;
-    } else if (box_under) {
-      const std::string& id = box_under->node->id;
+    } else if (f.box_under) {
+      const std::string& id = f.box_under->node->id;
       if (io.KeyShift) {
         if (!doc.selection.erase(id)) doc.selection.insert(id);
       } else if (!doc.selection.count(id)) {
@@ -226,17 +258,16 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
                                                 {io.MouseDelta.x / zoom, io.MouseDelta.y / zoom}});
     result.merge = true;
   }
-  bool cut_released = false;
-  if (hovered && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+  if (f.hovered && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
     drag_ = Drag::Cut;  // Ctrl+right-drag: a knife stroke across links
-    press_ = mouse;
+    press_ = f.mouse;
   }
   if (drag_ == Drag::Cut && !ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
     for (const auto& l : g.links)
-      if (auto c = link_ends(l); c && editor::segment_crosses_curve(*c, point(press_), point(mouse))) result.commands.push_back(editor::Disconnect{l});
+      if (auto c = f.link_ends(l, zoom); c && editor::segment_crosses_curve(*c, point(press_), point(f.mouse))) result.commands.push_back(editor::Disconnect{l});
     if (!result.commands.empty()) result.group_label = "cut " + std::to_string(result.commands.size()) + " link(s)";
     drag_ = Drag::None;
-    cut_released = true;
+    f.cut_released = true;
   }
   if (drag_ != Drag::Cut && (ImGui::IsItemActive() || drag_ == Drag::Pan) &&
       (ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Right, 4.0f))) {
@@ -245,15 +276,15 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
   }
   if (drag_ == Drag::Pan && !ImGui::IsMouseDown(ImGuiMouseButton_Middle) && !ImGui::IsMouseDown(ImGuiMouseButton_Right))
     drag_ = Drag::None;
-  if (hovered && io.MouseWheel != 0.0f) {
-    ImVec2 at = to_canvas(origin, mouse);
+  if (f.hovered && io.MouseWheel != 0.0f) {
+    ImVec2 at = to_canvas(f.origin, f.mouse);
     zoom = std::clamp(zoom * std::pow(1.1f, io.MouseWheel), 0.3f, 2.5f);
-    scroll = mouse - origin - at * zoom;
+    scroll = f.mouse - f.origin - at * zoom;
   }
   if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
     if (drag_ == Drag::Nodes) result.seal = true;
     if (drag_ == Drag::Link) {
-      const Port* target = port_under && port_under->output != link_start_.output ? port_under : nullptr;
+      const Port* target = f.port_under && f.port_under->output != link_start_.output ? f.port_under : nullptr;
       if (target) {
         auto it = checks_.find(key(*target));
         Endpoint from = link_start_.output ? Endpoint{link_start_.node, "out"} : Endpoint{target->node, "out"};
@@ -273,42 +304,47 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
         }
       } else if (detaching_) {
         result.commands.push_back(editor::Disconnect{*detaching_});
-      } else if (hovered && !port_under) {
+      } else if (f.hovered && !f.port_under) {
         add_from_ = link_start_;
         if (link_start_.output) {  // the new node's first input row under the mouse
-          add_at_ = to_canvas(origin, mouse) - ImVec2{0.0f, kHeader + kRow * 0.5f};
+          add_at_ = to_canvas(f.origin, f.mouse) - ImVec2{0.0f, kHeader + kRow * 0.5f};
         } else {                   // it feeds the input the drag began at: put it upstream, to the left
-          editor::Point at = editor::place_left_of_input(point(to_canvas(origin, link_start_.pos)));
+          editor::Point at = editor::place_left_of_input(point(to_canvas(f.origin, link_start_.pos)));
           add_at_ = vec(at);
         }
         request_add_menu_ = true;
       }
     }
     if (drag_ == Drag::Box) {
-      ImVec2 a{std::min(press_.x, mouse.x), std::min(press_.y, mouse.y)}, b{std::max(press_.x, mouse.x), std::max(press_.y, mouse.y)};
-      for (const auto& box : boxes)
+      ImVec2 a{std::min(press_.x, f.mouse.x), std::min(press_.y, f.mouse.y)}, b{std::max(press_.x, f.mouse.x), std::max(press_.y, f.mouse.y)};
+      for (const auto& box : f.boxes)
         if (box.max.x >= a.x && box.min.x <= b.x && box.max.y >= a.y && box.min.y <= b.y) doc.selection.insert(box.node->id);
     }
     if (drag_ != Drag::Pan) drag_ = Drag::None;
     detaching_.reset();
   }
-  if (hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Right) && drag_ != Drag::Pan && !cut_released &&
-      dist2(io.MouseClickedPos[ImGuiMouseButton_Right], mouse) < 16.0f) {
-    if (box_under) {
-      context_node_ = box_under->node->id;
+  if (f.hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Right) && drag_ != Drag::Pan && !f.cut_released &&
+      dist2(io.MouseClickedPos[ImGuiMouseButton_Right], f.mouse) < 16.0f) {
+    if (f.box_under) {
+      context_node_ = f.box_under->node->id;
       if (!doc.selection.count(context_node_)) doc.select_only(context_node_);
       ImGui::OpenPopup("node_menu");
-    } else if (link_under) {
-      result.commands.push_back(editor::Disconnect{*link_under});
+    } else if (f.link_under) {
+      result.commands.push_back(editor::Disconnect{*f.link_under});
     } else {
       add_from_.reset();
-      add_at_ = to_canvas(origin, mouse);
+      add_at_ = to_canvas(f.origin, f.mouse);
       request_add_menu_ = true;
     }
   }
 
-  // ---- keys (canvas focused, not typing)
-  if (focused && !io.WantTextInput) {
+}
+
+// Keys while the canvas is focused and nothing takes text.
+void NodeCanvas::key_input(editor::EditorDocument& doc, const Frame& f, CanvasResult& result) {
+  ImGuiIO& io = ImGui::GetIO();
+  const Graph& g = doc.graph();
+  if (f.focused && !io.WantTextInput) {
     std::vector<std::string> sel(doc.selection.begin(), doc.selection.end());
     // Edits fire on the press only: a held key does not repeat them.
     if (!sel.empty() && (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false) ||
@@ -322,121 +358,136 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
     if (io.KeyCtrl && ImGui::IsKeyPressed('A'))
       for (const auto& n : g.nodes) doc.selection.insert(n.id);
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home), false)) fit_ = Fit::All;
-    if (!io.KeyCtrl && hovered && ImGui::IsKeyPressed('F', false)) fit_ = Fit::Selected;
-    if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space)) && hovered) {
+    if (!io.KeyCtrl && f.hovered && ImGui::IsKeyPressed('F', false)) fit_ = Fit::Selected;
+    if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space)) && f.hovered) {
       add_from_.reset();
-      add_at_ = to_canvas(origin, mouse);
+      add_at_ = to_canvas(f.origin, f.mouse);
       request_add_menu_ = true;
     }
   }
 
-  // ---- draw: links under nodes
-  dl->ChannelsSplit(2);
-  dl->ChannelsSetCurrent(0);
+}
+
+// Links under the nodes; the one under the mouse lit, those a cut stroke crosses red.
+void NodeCanvas::draw_links(const Graph& g, const Frame& f) const {
   for (const auto& l : g.links) {
-    const Port* a = find_port(l.from.node, "out", true);
-    const Port* b = find_port(l.to.node, l.to.port, false);
+    const Port* a = f.find_port(l.from.node, "out", true);
+    const Port* b = f.find_port(l.to.node, l.to.port, false);
     if (!a || !b) continue;
     if (detaching_ && *detaching_ == l && drag_ == Drag::Link) continue;
     const editor::LinkCurve c = curve(a->pos, b->pos, zoom);
     ImU32 col = port_color(a->type);
-    if (&l == link_under) col = IM_COL32(255, 255, 255, 255);
-    if (drag_ == Drag::Cut && editor::segment_crosses_curve(c, point(press_), point(mouse))) col = IM_COL32(255, 80, 80, 255);
-    draw_curve(dl, c, col, std::max(1.5f, 2.5f * zoom));
+    if (&l == f.link_under) col = IM_COL32(255, 255, 255, 255);
+    if (drag_ == Drag::Cut && editor::segment_crosses_curve(c, point(press_), point(f.mouse))) col = IM_COL32(255, 80, 80, 255);
+    draw_curve(f.dl, c, col, std::max(1.5f, 2.5f * zoom));
   }
   if (drag_ == Drag::Link) {
-    ImVec2 a = link_start_.output ? link_start_.pos : mouse, b = link_start_.output ? mouse : link_start_.pos;
-    draw_curve(dl, curve(a, b, zoom), port_color(link_start_.type), std::max(1.5f, 2.5f * zoom));
+    ImVec2 a = link_start_.output ? link_start_.pos : f.mouse, b = link_start_.output ? f.mouse : link_start_.pos;
+    draw_curve(f.dl, curve(a, b, zoom), port_color(link_start_.type), std::max(1.5f, 2.5f * zoom));
   }
-  if (drag_ == Drag::Cut) dl->AddLine(press_, mouse, IM_COL32(255, 80, 80, 255), 1.5f);
+  if (drag_ == Drag::Cut) f.dl->AddLine(press_, f.mouse, IM_COL32(255, 80, 80, 255), 1.5f);
 
-  dl->ChannelsSetCurrent(1);
+}
+
+void NodeCanvas::draw_nodes(const editor::EditorDocument& doc, const Frame& f, const std::map<std::string, std::string>& errors) const {
   const auto [title_font, title_size] = font(kTextSize);
   const auto [label_font, label_size] = font(kTextSize * 0.9f);
-  for (const auto& b : boxes) {
+  for (const auto& b : f.boxes) {
     const bool selected = doc.selection.count(b.node->id) > 0;
     auto err = errors.find(b.node->id);
-    dl->AddRectFilled(b.min, b.max, IM_COL32(52, 54, 62, 240), 5.0f * zoom);
+    f.dl->AddRectFilled(b.min, b.max, IM_COL32(52, 54, 62, 240), 5.0f * zoom);
     ImU32 header = b.def ? (b.def->output == PortType::None ? IM_COL32(120, 60, 60, 255) : port_color(b.def->output)) : IM_COL32(200, 0, 0, 255);
     ImU32 header_dim = (header & 0x00FFFFFF) | (150u << 24);
     const bool folded = collapsed.count(b.node->id) > 0;
-    dl->AddRectFilled(b.min, {b.max.x, b.min.y + kHeader * zoom}, header_dim, 5.0f * zoom,
+    f.dl->AddRectFilled(b.min, {b.max.x, b.min.y + kHeader * zoom}, header_dim, 5.0f * zoom,
                       folded ? ImDrawFlags_RoundCornersAll : ImDrawFlags_RoundCornersTop);
     // The collapse toggle: a triangle pointing down (open) or right (collapsed).
     const ImVec2 t{b.min.x + 8 * zoom, b.min.y + kHeader * zoom * 0.5f};
     const float r = 3.5f * zoom;
-    if (folded) dl->AddTriangleFilled({t.x - r * 0.6f, t.y - r}, {t.x - r * 0.6f, t.y + r}, {t.x + r, t.y}, IM_COL32(255, 255, 255, 200));
-    else dl->AddTriangleFilled({t.x - r, t.y - r * 0.6f}, {t.x + r, t.y - r * 0.6f}, {t.x, t.y + r}, IM_COL32(255, 255, 255, 200));
+    if (folded) f.dl->AddTriangleFilled({t.x - r * 0.6f, t.y - r}, {t.x - r * 0.6f, t.y + r}, {t.x + r, t.y}, IM_COL32(255, 255, 255, 200));
+    else f.dl->AddTriangleFilled({t.x - r, t.y - r * 0.6f}, {t.x + r, t.y - r * 0.6f}, {t.x, t.y + r}, IM_COL32(255, 255, 255, 200));
     std::string title = b.node->id + (b.def && b.node->id != b.def->name ? "  (" + b.def->name + ")" : "");
     const ImVec4 title_clip{b.min.x, b.min.y, b.max.x - 4 * zoom, b.min.y + kHeader * zoom};
-    dl->AddText(title_font, title_size, {b.min.x + 16 * zoom, b.min.y + (kHeader * zoom - title_size) * 0.5f}, IM_COL32(255, 255, 255, 255),
+    f.dl->AddText(title_font, title_size, {b.min.x + 16 * zoom, b.min.y + (kHeader * zoom - title_size) * 0.5f}, IM_COL32(255, 255, 255, 255),
                 title.c_str(), nullptr, 0.0f, &title_clip);
     if (ImTextureID image = thumbnail && !folded ? thumbnail(b.node->id) : nullptr) {
       const ImVec2 t1{b.min.x - kThumbnailGap * zoom, b.min.y + kThumbnailHeight * zoom};
-      dl->AddImage(image, {t1.x - kThumbnailWidth * zoom, b.min.y}, t1);
-      dl->AddRect({t1.x - kThumbnailWidth * zoom, b.min.y}, t1, IM_COL32(90, 90, 100, 255));
+      f.dl->AddImage(image, {t1.x - kThumbnailWidth * zoom, b.min.y}, t1);
+      f.dl->AddRect({t1.x - kThumbnailWidth * zoom, b.min.y}, t1, IM_COL32(90, 90, 100, 255));
     }
     ImU32 border = err != errors.end() ? IM_COL32(255, 60, 60, 255) : selected ? IM_COL32(255, 200, 80, 255) : IM_COL32(90, 90, 100, 255);
-    dl->AddRect(b.min, b.max, border, 5.0f * zoom, 0, err != errors.end() || selected ? 2.5f : 1.0f);
+    f.dl->AddRect(b.min, b.max, border, 5.0f * zoom, 0, err != errors.end() || selected ? 2.5f : 1.0f);
     if (err != errors.end()) {
       // A badge on the header's corner, readable at any zoom (the problems panel lists it).
       const ImVec2 badge{b.max.x - 2 * zoom, b.min.y + 2 * zoom};
-      dl->AddCircleFilled(badge, std::max(5.0f, 7.0f * zoom), IM_COL32(230, 40, 40, 255));
+      f.dl->AddCircleFilled(badge, std::max(5.0f, 7.0f * zoom), IM_COL32(230, 40, 40, 255));
       const float bang = std::max(9.0f, title_size);
-      dl->AddText(title_font, bang, {badge.x - bang * 0.2f, badge.y - bang * 0.5f}, IM_COL32(255, 255, 255, 255), "!");
+      f.dl->AddText(title_font, bang, {badge.x - bang * 0.2f, badge.y - bang * 0.5f}, IM_COL32(255, 255, 255, 255), "!");
       std::string msg = err->second.size() > 90 ? err->second.substr(0, 87) + "..." : err->second;
-      dl->AddText(label_font, label_size, {b.min.x, b.max.y + 3 * zoom}, IM_COL32(255, 110, 110, 255), msg.c_str());
+      f.dl->AddText(label_font, label_size, {b.min.x, b.max.y + 3 * zoom}, IM_COL32(255, 110, 110, 255), msg.c_str());
     }
   }
-  for (const auto& p : ports) {
+}
+
+// Ports (those that accept the link in hand ringed green, the others dimmed), input labels, the
+// selection box.
+void NodeCanvas::draw_ports(const Frame& f) const {
+  const auto [label_font, label_size] = font(kTextSize * 0.9f);
+  for (const auto& p : f.ports) {
     ImU32 col = port_color(p.type);
     float r = kPortRadius * zoom;
     if (drag_ == Drag::Link && p.output != link_start_.output) {
       auto it = checks_.find(key(p));
       if (it != checks_.end()) {
         if (it->second.ok) {
-          dl->AddCircle(p.pos, r + 4 * zoom, IM_COL32(120, 255, 120, 255), 12, 2.0f);
+          f.dl->AddCircle(p.pos, r + 4 * zoom, IM_COL32(120, 255, 120, 255), 12, 2.0f);
           r *= 1.3f;
         } else {
           col = (col & 0x00FFFFFF) | (70u << 24);
         }
       }
     }
-    if (p.linked || p.output) dl->AddCircleFilled(p.pos, r, col);
-    else dl->AddCircle(p.pos, r, col, 12, 2.0f);
+    if (p.linked || p.output) f.dl->AddCircleFilled(p.pos, r, col);
+    else f.dl->AddCircle(p.pos, r, col, 12, 2.0f);
     if (!p.output && !collapsed.count(p.node)) {
       ImU32 text_col = p.param ? IM_COL32(170, 170, 170, 255) : IM_COL32(230, 230, 230, 255);
-      dl->AddText(label_font, label_size, {p.pos.x + 10 * zoom, p.pos.y - label_size * 0.5f}, text_col, p.name.c_str());
+      f.dl->AddText(label_font, label_size, {p.pos.x + 10 * zoom, p.pos.y - label_size * 0.5f}, text_col, p.name.c_str());
     }
   }
   if (drag_ == Drag::Box)
-    dl->AddRect(press_, mouse, IM_COL32(255, 200, 80, 200)), dl->AddRectFilled(press_, mouse, IM_COL32(255, 200, 80, 30));
-  dl->ChannelsMerge();
-  if (overview) {
-    const ImVec2 o0 = origin + vec({overview->screen.x0, overview->screen.y0}), o1 = origin + vec({overview->screen.x1, overview->screen.y1});
-    dl->AddRectFilled(o0 - ImVec2{3, 3}, o1 + ImVec2{3, 3}, IM_COL32(10, 10, 14, 220), 3.0f);
-    for (const auto& b : boxes) {
-      const auto p0 = overview->to_screen(point(to_canvas(origin, b.min))), p1 = overview->to_screen(point(to_canvas(origin, b.max)));
+    f.dl->AddRect(press_, f.mouse, IM_COL32(255, 200, 80, 200)), f.dl->AddRectFilled(press_, f.mouse, IM_COL32(255, 200, 80, 30));
+}
+
+void NodeCanvas::draw_overview(const Frame& f) const {
+  if (f.overview) {
+    const ImVec2 o0 = f.origin + vec({f.overview->screen.x0, f.overview->screen.y0}), o1 = f.origin + vec({f.overview->screen.x1, f.overview->screen.y1});
+    f.dl->AddRectFilled(o0 - ImVec2{3, 3}, o1 + ImVec2{3, 3}, IM_COL32(10, 10, 14, 220), 3.0f);
+    for (const auto& b : f.boxes) {
+      const auto p0 = f.overview->to_screen(point(to_canvas(f.origin, b.min))), p1 = f.overview->to_screen(point(to_canvas(f.origin, b.max)));
       ImU32 col = b.def ? (b.def->output == PortType::None ? IM_COL32(160, 80, 80, 255) : port_color(b.def->output)) : IM_COL32(200, 0, 0, 255);
-      dl->AddRectFilled(origin + vec(p0), origin + vec(p1), (col & 0x00FFFFFF) | (200u << 24));
+      f.dl->AddRectFilled(f.origin + vec(p0), f.origin + vec(p1), (col & 0x00FFFFFF) | (200u << 24));
     }
-    const auto v0 = overview->to_screen(point(to_canvas(origin, origin))), v1 = overview->to_screen(point(to_canvas(origin, origin + size)));
-    dl->AddRect(origin + vec(v0), origin + vec(v1), IM_COL32(255, 255, 255, 200), 0.0f, 0, 1.5f);
+    const auto v0 = f.overview->to_screen(point(to_canvas(f.origin, f.origin))), v1 = f.overview->to_screen(point(to_canvas(f.origin, f.origin + f.size)));
+    f.dl->AddRect(f.origin + vec(v0), f.origin + vec(v1), IM_COL32(255, 255, 255, 200), 0.0f, 0, 1.5f);
   }
-  dl->PopClipRect();
+}
 
-  // Tooltips: why a port refuses the link in hand; a node's error and doc.
-  if (drag_ == Drag::Link && port_under) {
-    auto it = checks_.find(key(*port_under));
+// Tooltips: why a port refuses the link in hand; a node's error and doc.
+void NodeCanvas::tooltips(const Frame& f, const std::map<std::string, std::string>& errors) const {
+  if (drag_ == Drag::Link && f.port_under) {
+    auto it = checks_.find(key(*f.port_under));
     if (it != checks_.end() && !it->second.ok) ImGui::SetTooltip("%s", it->second.reason.c_str());
-  } else if (port_under && drag_ == Drag::None) {
-    ImGui::SetTooltip("%s.%s : %s", port_under->node.c_str(), port_under->name.c_str(),
-                      std::string(port_type_name(port_under->type)).c_str());
-  } else if (box_under && drag_ == Drag::None && box_under->def) {
-    auto err = errors.find(box_under->node->id);
-    if (err != errors.end()) ImGui::SetTooltip("%s\n\n%s", box_under->def->doc.c_str(), err->second.c_str());
+  } else if (f.port_under && drag_ == Drag::None) {
+    ImGui::SetTooltip("%s.%s : %s", f.port_under->node.c_str(), f.port_under->name.c_str(),
+                      std::string(port_type_name(f.port_under->type)).c_str());
+  } else if (f.box_under && drag_ == Drag::None && f.box_under->def) {
+    auto err = errors.find(f.box_under->node->id);
+    if (err != errors.end()) ImGui::SetTooltip("%s\n\n%s", f.box_under->def->doc.c_str(), err->second.c_str());
   }
+}
 
+void NodeCanvas::node_menu(editor::EditorDocument& doc, CanvasResult& result) {
+  const Graph& g = doc.graph();
   if (ImGui::BeginPopup("node_menu")) {
     std::vector<std::string> sel(doc.selection.begin(), doc.selection.end());
     if (ImGui::MenuItem("Duplicate", "Ctrl+D")) result.commands.push_back(editor::DuplicateNodes{sel});
@@ -449,8 +500,6 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
     }
     ImGui::EndPopup();
   }
-  add_menu(doc, result);
-  return result;
 }
 
 void NodeCanvas::add_menu(editor::EditorDocument& doc, CanvasResult& result) {

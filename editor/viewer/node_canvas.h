@@ -63,6 +63,23 @@ class NodeCanvas {
     const NodeDef* def = nullptr;
     ImVec2 min, max;
   };
+  // What one draw works from, built by begin_frame.
+  struct Frame {
+    ImVec2 origin, size, mouse;
+    bool hovered = false, focused = false;
+    ImDrawList* dl = nullptr;
+    std::vector<Box> boxes;
+    std::vector<Port> ports;
+    const Port* port_under = nullptr;
+    const Box* box_under = nullptr;
+    const Link* link_under = nullptr;
+    bool on_collapse_toggle = false;
+    std::optional<editor::Overview> overview;
+    bool on_overview = false;
+    bool cut_released = false;  // a Ctrl+right cut ended this frame (its release opens no menu)
+    const Port* find_port(const std::string& node, const std::string& name, bool output) const;
+    std::optional<editor::LinkCurve> link_ends(const Link& l, float zoom) const;
+  };
   Drag drag_ = Drag::None;
   Port link_start_;                     // where a link drag began (output, or input when reversed)
   std::optional<Link> detaching_;       // the link lifted off an input
@@ -82,6 +99,16 @@ class NodeCanvas {
   ImVec2 to_canvas(ImVec2 origin, ImVec2 screen) const;
   void layout(const editor::EditorDocument& doc, ImVec2 origin, std::vector<Box>& boxes, std::vector<Port>& ports) const;
   static std::string key(const Port& p) { return p.node + "." + p.name; }
+  Frame begin_frame(const editor::EditorDocument& doc);
+  void overview_input(Frame& f);
+  void mouse_input(editor::EditorDocument& doc, Frame& f, CanvasResult& result);
+  void key_input(editor::EditorDocument& doc, const Frame& f, CanvasResult& result);
+  void draw_links(const Graph& g, const Frame& f) const;
+  void draw_nodes(const editor::EditorDocument& doc, const Frame& f, const std::map<std::string, std::string>& errors) const;
+  void draw_ports(const Frame& f) const;
+  void draw_overview(const Frame& f) const;
+  void tooltips(const Frame& f, const std::map<std::string, std::string>& errors) const;
+  void node_menu(editor::EditorDocument& doc, CanvasResult& result);
   void add_menu(editor::EditorDocument& doc, CanvasResult& result);
   void apply_fit(const editor::EditorDocument& doc, ImVec2 size);
   std::pair<ImFont*, float> font(float pixels_at_zoom_1) const;

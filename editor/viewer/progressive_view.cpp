@@ -11,16 +11,12 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// Motion this recent still counts as moving: a drag's pauses between events are not a stop.
-constexpr double kSettleSeconds = 0.12;
 constexpr double kResolveInterval = 0.2;
 
 }  // namespace
 
 ProgressiveView::ProgressiveView(Renderer& renderer, int max_samples, double moving_scale)
-    : renderer_(renderer), max_samples_(std::max(1, max_samples)), fixed_moving_scale_(moving_scale > 0.0) {
-  if (fixed_moving_scale_) moving_scale_ = moving_scale;
-}
+    : renderer_(renderer), state_(max_samples, moving_scale) {}
 
 ProgressiveView::~ProgressiveView() {
   if (kept_framebuffer_ != 0) glDeleteFramebuffers(1, &kept_framebuffer_);
@@ -29,42 +25,29 @@ ProgressiveView::~ProgressiveView() {
 
 void ProgressiveView::frame(const Frame& f) {
   if (f.width <= 0 || f.height <= 0) return;
-  budget_ = editor::still_frame_budget(f.last_frame_seconds, last_work_seconds_);
-  last_work_seconds_ = 0.0;
-  if (f.moving) last_motion_ = Clock::now();
-  const bool settling = seconds_since(last_motion_) < kSettleSeconds;
-  double want = scale_;
-  if (f.moving || settling) want = moving_scale_;
-  else if (scale_ < 1.0 && samples() >= 1) want = std::min(1.0, scale_ * 2.0);
-  if (!started_ || f.moving || want != scale_ || f.width != target_w_ || f.height != target_h_) {
-    // A first pass that will not end this frame would leave nothing to show: keep the picture.
-    const bool paused = f.menu_open || f.yield_to_job;
-    const bool whole_pass_now = (f.moving || settling) && !paused;
-    if (started_ && samples() >= 1 && !whole_pass_now) keep_picture(f.width, f.height);
-    scale_ = want;
-    target_w_ = f.width;
-    target_h_ = f.height;
-    renderer_.begin_accumulation(std::max(1, static_cast<int>(f.width * scale_)),
-                                 std::max(1, static_cast<int>(f.height * scale_)), f.time);
-    started_ = true;
+  const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+  const editor::ProgressiveStep step =
+      state_.plan({f, now, samples()});
+  if (step.restart) {
+    if (step.keep_picture) keep_picture(f.width, f.height);
+    renderer_.begin_accumulation(std::max(1, static_cast<int>(f.width * step.scale)),
+                                 std::max(1, static_cast<int>(f.height * step.scale)), f.time);
     resolved_samples_ = -1;
-    full_start_frames_ = scale_ >= 1.0 ? 0 : -1;
+    full_start_frames_ = step.scale >= 1.0 ? 0 : -1;
   }
   if (f.menu_open) ++stats_.paused_frames;
-  if (!f.menu_open && !f.yield_to_job && samples() < sample_cap()) {
+  if (step.work != editor::ProgressiveStep::Work::None) {
     const auto t0 = Clock::now();
-    if (f.moving || settling) {
+    if (step.work == editor::ProgressiveStep::Work::WholePass) {
       // A whole pass: the scale is chosen so that it fits the frame.
       renderer_.add_sample();
       glFinish();
-      const double previous = last_pass_seconds_;
-      last_pass_seconds_ = seconds_since(t0);
-      if (!fixed_moving_scale_) moving_scale_ = editor::adapted_moving_scale(scale_, last_pass_seconds_, f.last_frame_seconds, previous);
+      state_.pass_done(seconds_since(t0), f.last_frame_seconds);
     } else {
       // Draws sized to the whole budget: each draw waits for the GPU to be timed, and on a CPU
       // rasteriser that wait costs more than the pixels of a small piece.
-      renderer_.advance_accumulation(budget_, budget_, sample_cap());
-      stats_.record_still(seconds_since(t0), budget_);
+      renderer_.advance_accumulation(step.budget, step.budget, sample_cap());
+      stats_.record_still(seconds_since(t0), step.budget);
       if (full_start_frames_ >= 0) {
         ++full_start_frames_;
         if (samples() >= 1) {
@@ -72,9 +55,9 @@ void ProgressiveView::frame(const Frame& f) {
           full_start_frames_ = -1;
         }
       }
-      if (scale_ >= 1.0) stats_.full_samples = std::max(stats_.full_samples, samples());
+      if (step.scale >= 1.0) stats_.full_samples = std::max(stats_.full_samples, samples());
     }
-    last_work_seconds_ += seconds_since(t0);
+    state_.add_work(seconds_since(t0));
     needs_resolve_ = true;
   }
   present(f.width, f.height);

@@ -14,6 +14,8 @@
 
 namespace fx::viewer {
 
+// Carries out editor::ProgressiveState's plan on the renderer. A specialised (baked) shader for the
+// still picture would swap in where a still full-resolution accumulation restarts (frame()).
 class ProgressiveView {
  public:
   // `moving_scale` > 0 fixes the moving resolution; 0 adapts it to ~30 fps.
@@ -22,27 +24,22 @@ class ProgressiveView {
   ProgressiveView(const ProgressiveView&) = delete;
   ProgressiveView& operator=(const ProgressiveView&) = delete;
 
-  struct Frame {
-    int width = 0, height = 0;        // the window's framebuffer
-    bool moving = false;              // the camera or a param changed: start again
-    bool menu_open = false;           // a menu or popup is open: the UI comes first
-    bool yield_to_job = false;        // an F12 job has the frame's budget
-    double last_frame_seconds = 0.0;  // the whole previous frame
-    double time = 0.0;                // fx_time
+  struct Frame : editor::ProgressiveFrame {
+    double time = 0.0;  // fx_time
   };
   // Renders what fits this frame's budget, then draws the picture into framebuffer 0.
   void frame(const Frame& f);
   // Render work done for the frame outside the view (an F12 job step), so the next budget counts it.
-  void add_work(double seconds) { last_work_seconds_ += seconds; }
-  double budget() const { return budget_; }  // this frame's, for whoever else renders in it
+  void add_work(double seconds) { state_.add_work(seconds); }
+  double budget() const { return state_.budget(); }  // this frame's, for whoever else renders in it
 
   int samples() const { return renderer_.accumulated_samples(); }
-  int sample_cap() const { return scale_ < 1.0 ? 1 : max_samples_; }
-  int target_width() const { return target_w_; }
-  int target_height() const { return target_h_; }
-  double scale() const { return scale_; }
-  double moving_scale() const { return moving_scale_; }
-  bool still_done() const { return scale_ >= 1.0 && samples() >= max_samples_; }
+  int sample_cap() const { return state_.sample_cap(); }
+  int target_width() const { return state_.target_width(); }
+  int target_height() const { return state_.target_height(); }
+  double scale() const { return state_.scale(); }
+  double moving_scale() const { return state_.moving_scale(); }
+  bool still_done() const { return state_.still_done(samples()); }
   const editor::ProgressiveStats& stats() const { return stats_; }
 
  private:
@@ -51,16 +48,7 @@ class ProgressiveView {
   void present(int width, int height);
 
   Renderer& renderer_;
-  int max_samples_;
-  bool fixed_moving_scale_;
-  double scale_ = 1.0;
-  double moving_scale_ = 0.25;
-  double budget_ = editor::kMaxFrameBudget;
-  double last_work_seconds_ = 0.0;
-  double last_pass_seconds_ = 0.0;
-  Clock::time_point last_motion_ = Clock::now();
-  int target_w_ = 0, target_h_ = 0;
-  bool started_ = false;
+  editor::ProgressiveState state_;
   bool needs_resolve_ = false;
   long long full_start_frames_ = -1;  // still frames since the full-resolution start, -1 when not counting
   editor::ProgressiveStats stats_;

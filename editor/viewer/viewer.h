@@ -1,0 +1,203 @@
+#pragma once
+// The viewer's state and its jobs, one file each (private to editor/viewer):
+//   viewer_app.cpp       run_viewer and the frame loop (events, UI, camera, render, present)
+//   viewer_window.*      GLFW window, GL context, ImGui context and backends, dropped files
+//   viewer_document.cpp  the document: open, save, rebuild the shader, params, camera, undo/redo
+//   viewer_files.cpp     recent files, file watching and hot reload, autosave and recovery
+//   viewer_camera.cpp    mouse and keys on the fractal, F (frame the fractal)
+//   viewer_render.cpp    the progressive picture each frame, F12 jobs, window screenshots, export
+//   viewer_menus.cpp     the main menu, path popups, the unsaved-changes and recovery prompts
+//   viewer_panels.cpp    layout and the panels drawn each frame, status line, global shortcuts
+//   replay_driver.*      replayed input for tests
+//   progressive_view.*   the accumulation shown behind the panels (its schedule has no GL:
+//                        editor/model/progressive_schedule.h)
+#include <imgui.h>
+
+#include <array>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fx/codegen.h"
+#include "fx/renderer.h"
+#include "model/camera.h"
+#include "model/editor_document.h"
+#include "model/framing.h"
+#include "model/progressive_schedule.h"
+#include "model/recovery.h"
+#include "viewer/distance_probe.h"
+#include "viewer/file_browser.h"
+#include "viewer/fonts.h"
+#include "viewer/node_canvas.h"
+#include "viewer/node_previews.h"
+#include "viewer/problems_panel.h"
+#include "viewer/progressive_view.h"
+#include "viewer/replay_driver.h"
+#include "viewer/viewer_app.h"
+
+struct GLFWwindow;
+
+namespace fx::viewer {
+
+namespace fs = std::filesystem;
+using editor::Change;
+using Clock = std::chrono::steady_clock;
+
+inline double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+// The file's modification time; none when it cannot be read (viewer_files.cpp).
+std::optional<fs::file_time_type> mtime(const fs::path& p);
+// The user's fxplorer config folder ($XDG_CONFIG_HOME/fxplorer or ~/.config/fxplorer).
+fs::path config_dir();
+// A fingerprint of every node file in the watched folders (paths + mtimes).
+std::string node_dirs_stamp(const std::vector<fs::path>& dirs);
+
+class Viewer {
+ public:
+  explicit Viewer(const ViewerOptions& options) : options_(options) {}
+  int run();
+
+ private:
+  const ViewerOptions& options_;
+  GLFWwindow* window_ = nullptr;
+  NodeLibrary library_;
+  std::unique_ptr<editor::EditorDocument> doc_;
+  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<DistanceProbe> probe_;
+  NodeCanvas canvas_;
+  CanvasFonts fonts_;
+  FileBrowser browser_;
+  bool browser_took_ = false;  // a double-click in the browser confirms the popup
+  editor::Camera camera_;
+  GeneratedShader shader_;  // the last good one (what is on screen)
+  bool has_shader_ = false;
+  ProblemList problems_;
+  std::map<std::string, std::string> node_errors_;  // problems_.by_node(), for the canvas
+  std::string status_;
+  bool status_is_error_ = false;
+  Clock::time_point status_time_ = Clock::now();
+  std::string title_;
+
+  // The live camera goes into the document when a gesture ends (commit_camera).
+  bool camera_gesture_ = false;
+  Clock::time_point last_camera_commit_{};
+  std::optional<editor::SetCamera> file_camera_;  // the camera the graph file holds
+
+  // What waits on the unsaved-changes prompt, and whether a Save As goes on with it.
+  enum class Pending { None, Close, Open };
+  Pending pending_ = Pending::None;
+  fs::path pending_path_;
+  bool want_unsaved_prompt_ = false, continue_after_save_as_ = false;
+
+  // Autosave and recovery.
+  std::optional<editor::RecoveryFile> recovery_;
+  long autosaved_revision_ = -1;
+  Clock::time_point last_autosave_{};
+  std::optional<editor::Recovery> offered_recovery_;
+  bool want_recovery_prompt_ = false;
+  std::string injected_throw_;  // replay `throw`: tests the exception boundary
+  ReplayDriver replay_;
+
+  // progressive display
+  std::unique_ptr<ProgressiveView> progressive_;
+  std::unique_ptr<NodePreviews> previews_;  // thumbnails on the canvas, rendered when idle
+  bool show_previews_ = options_.node_previews;
+  bool restart_ = true;
+  double last_frame_seconds_ = 0.0;  // the whole previous frame: events, UI, render, present
+
+  // F12: a render job stepped a frame budget at a time
+  struct ScreenshotJob {
+    std::unique_ptr<RenderJob> job;
+    fs::path path;
+    std::string graph_json;
+    Clock::time_point started;
+    long long frames = 0;  // UI frames drawn while it rendered
+    long long turns = 0;   // frames it was offered: it takes two in three
+  };
+  std::unique_ptr<ScreenshotJob> shot_;
+  long long shot_frames_total_ = 0;
+  editor::PresentedFrames presented_;
+
+  // files
+  std::optional<fs::file_time_type> graph_mtime_;
+  std::string node_stamp_;
+  std::vector<fs::path> watched_dirs_;
+  Clock::time_point last_poll_ = Clock::now();
+  std::vector<std::string> recent_;
+
+  // panels
+  bool show_nodes_ = true, show_inspector_ = true, show_status_ = true, show_problems_ = false;
+  std::vector<std::array<float, 4>> panel_rects_;  // x0 y0 x1 y1 of the panels drawn this frame
+  ImVec2 last_display_{0, 0};
+  bool want_open_ = false, want_save_as_ = false, want_shot_ = false, want_export_ = false;
+  char path_buf_[512] = "";
+  int shot_size_[2] = {1920, 1080};
+  int shot_samples_ = 16;
+  int export_target_ = 0;
+  bool export_bake_ = true;
+
+  // fps
+  int frames_ = 0;
+  Clock::time_point fps_start_ = Clock::now();
+  double fps_ = 0.0;
+  int fps_frames_ = 0;
+
+  void set_status(const std::string& s, bool error) {
+    status_ = s;
+    status_is_error_ = error;
+    status_time_ = Clock::now();
+    if (error || options_.frames > 0 || !options_.replay.empty()) std::cerr << "fxplorer view: " << s << '\n';
+  }
+  void open_document(Graph graph, const fs::path& path);
+  bool open_file(const fs::path& path);
+  void request_open(const fs::path& path);
+  void continue_pending();
+  void commit_camera();
+  void reload_node_library();
+  void autosave();
+  void offer_recovery();
+  void recover(const editor::Recovery& r);
+  void draw_unsaved_prompt();
+  void draw_recovery_prompt();
+  void draw_status_line(float height);
+  void add_recent(const fs::path& path);
+  void rebuild();
+  void push_params();
+  void push_camera();
+  void on_change(Change change);
+  void apply(const std::vector<editor::Command>& commands, bool merge, const std::string& group);
+  void watch_files();
+  void save(const fs::path& path);
+  void undo();
+  void redo();
+  void draw_ui();
+  void draw_menu();
+  void draw_popups();
+  bool camera_input(double dt);
+  double surface_distance();
+  void frame_fractal();
+  editor::Viewport visible_viewport() const;
+  void render_fractal(bool moving);
+  void write_window_screenshot(const fs::path& path);
+  void screenshot(const fs::path& path, int w, int h, int samples);
+  void step_screenshot(double budget_seconds);
+  void cancel_screenshot();
+  void draw_screenshot_progress();
+  void export_shader(const fs::path& path, bool shadertoy, bool bake);
+  void apply_replay(const editor::ReplayFrame& frame);
+  void load_recent();
+  // The panels drawn each frame, in this order (draw_ui); a new panel adds a flag above and a
+  // line there.
+  void draw_nodes_panel(ImGuiCond layout, float status_h, float inspector_w, float nodes_h);
+  void draw_inspector_panel(ImGuiCond layout, float menu_h, float status_h, float inspector_w);
+  void draw_problems_panel(float menu_h);
+  void record_panel();
+  void global_shortcuts();
+  void update_title();
+};
+
+}  // namespace fx::viewer

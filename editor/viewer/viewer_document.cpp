@@ -1,0 +1,208 @@
+// The viewer's document: open and save, the shader rebuilt on topology changes (keeping the last
+// good one on errors), params and camera pushed to the renderer, edits, undo and redo.
+#include "viewer/viewer.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <iostream>
+#include <stdexcept>
+
+#include "fx/glsl_validator.h"
+#include "fx/graph_io.h"
+#include "fx/image_io.h"
+
+namespace fx::viewer {
+
+namespace {
+
+// Camera moves less than this apart (wheel notches, key taps) are one undo step.
+constexpr double kCameraMergeSeconds = 0.6;
+
+}  // namespace
+
+void Viewer::open_document(Graph graph, const fs::path& path) {
+  doc_ = std::make_unique<editor::EditorDocument>(library_, std::move(graph), path);
+  graph_mtime_ = path.empty() ? std::nullopt : mtime(path);
+  camera_gesture_ = false;
+  file_camera_ = doc_->camera();
+  if (file_camera_) camera_.set(file_camera_->position, file_camera_->target);
+  problems_.clear("reload");
+  problems_.clear("load");
+  if (!path.empty()) add_recent(path);
+  canvas_.fit_on_next_draw();
+  rebuild();
+  update_title();
+}
+
+bool Viewer::open_file(const fs::path& path) {
+  try {
+    Graph g;
+    if (looks_like_image_file(path)) {
+      auto json = read_embedded_graph(path);
+      if (!json) throw std::runtime_error(path.string() + ": the image carries no fxplorer graph");
+      g = parse_graph(*json, path.string(), library_);
+      open_document(std::move(g), {});
+      set_status("opened the graph embedded in " + path.string() + " (Save As to keep it)", false);
+    } else {
+      g = load_graph_file(path, library_);
+      open_document(std::move(g), path);
+      set_status("opened " + path.string(), false);
+    }
+    return true;
+  } catch (const InputError& e) {
+    problems_.set("load", e.diagnostics());  // listed until an open succeeds
+    set_status(e.diagnostics().empty() ? e.what() : e.diagnostics().front().to_string(), true);
+  } catch (const std::exception& e) {
+    problems_.set("load", {{path.string(), 0, 0, "", "", e.what()}});
+    set_status(e.what(), true);
+  }
+  return false;
+}
+
+void Viewer::update_title() {
+  std::string name = doc_->path().empty() ? "untitled" : doc_->path().filename().string();
+  std::string title = "fxplorer - " + name + (doc_->dirty() ? " *" : "");
+  if (title != title_) {
+    glfwSetWindowTitle(window_, title.c_str());
+    title_ = title;
+  }
+}
+
+// Topology changed: validate, generate, check with glslang, compile. Any failure names nodes and
+// keeps the last good shader (and image) on screen.
+void Viewer::rebuild() {
+  restart_ = true;
+  const std::string file = doc_->path().string();
+  for (const char* source : {"graph", "glslang", "GL driver"}) problems_.clear(source);
+  node_errors_ = problems_.by_node();
+  auto fail = [&](const char* source, const std::vector<Diagnostic>& ds, const std::string& what) {
+    problems_.set(source, ds);
+    node_errors_ = problems_.by_node();
+    set_status(what + (ds.empty() ? "" : ": " + ds.front().to_string()) + (has_shader_ ? " (showing the last good image)" : ""), true);
+  };
+  auto problems = validate_graph(doc_->graph(), library_, file);
+  if (!problems.empty()) return fail("graph", problems, "graph not valid");
+  try {
+    GeneratedShader shader = generate_shader(doc_->graph(), library_);
+    ValidationResult checked = validate_generated(shader, GlslDialect::Desktop450);
+    if (!checked.ok) {
+      std::vector<Diagnostic> ds;
+      for (const auto& e : checked.errors) ds.push_back(shader_error_diagnostic(shader, e.line, e.message, file));
+      return fail("glslang", ds, "shader does not compile");
+    }
+    renderer_->set_shader(shader);
+    shader_ = std::move(shader);
+    has_shader_ = true;
+    if (!probe_->set_shader(shader_)) std::cerr << "fxplorer view: the distance probe did not build; fly speed follows the target distance\n";
+    push_params();
+    push_camera();
+    if (status_is_error_) set_status("ok", false);
+  } catch (const ShaderBuildError& e) {
+    fail("GL driver", e.diagnostics(), "the GL driver refused the shader");
+  } catch (const InputError& e) {
+    fail("graph", e.diagnostics(), "cannot generate the shader");
+  }
+}
+
+void Viewer::push_params() {
+  if (!has_shader_) return;
+  const Graph& g = doc_->graph();
+  for (const ParamSlot& slot : shader_.params) {
+    const Node* node = g.find(slot.node_id);
+    const NodeDef* def = node ? library_.find(node->type) : nullptr;
+    const ParamDef* p = def ? def->find_param(slot.param) : nullptr;
+    if (!p || (slot.node_id == g.output && slot.param.rfind("camera_", 0) == 0)) continue;
+    auto v = value_components(editor::param_value(*node, *p), p->options);
+    try {
+      renderer_->set_param(slot.uniform, v);
+      probe_->set_param(slot.uniform, v);
+    } catch (const std::exception& e) {
+      set_status(slot.uniform + ": " + e.what(), true);
+    }
+  }
+  restart_ = true;
+}
+
+void Viewer::push_camera() {
+  if (!has_shader_) return;
+  const std::string& out = doc_->graph().output;
+  auto set = [&](const char* param, const editor::Vec3& v) {
+    if (const ParamSlot* s = shader_.find_param(out, param)) {
+      std::vector<double> c(v.begin(), v.end());
+      renderer_->set_param(s->uniform, c);
+      probe_->set_param(s->uniform, c);
+    }
+  };
+  set("camera_position", camera_.position());
+  set("camera_target", camera_.target());
+  restart_ = true;
+}
+
+void Viewer::on_change(Change change) {
+  if (editor::has(change, Change::Topology)) rebuild();
+  else if (editor::has(change, Change::Params)) push_params();
+  // The document's camera is the view (the live camera was committed before the edit), so only
+  // an edit of the camera itself moves it: undo, redo, a reload, the inspector.
+  if (auto c = doc_->camera(); c && change != Change::None && (c->position != camera_.position() || c->target != camera_.target())) {
+    camera_.set(c->position, c->target);
+    push_camera();
+  }
+  update_title();
+}
+
+void Viewer::commit_camera() {
+  if (!camera_gesture_) return;
+  camera_gesture_ = false;
+  if (!doc_->camera()) return;
+  if (seconds_since(last_camera_commit_) > kCameraMergeSeconds) doc_->seal();
+  last_camera_commit_ = Clock::now();
+  apply({editor::SetCamera{camera_.position(), camera_.target()}}, true, "");
+}
+
+void Viewer::apply(const std::vector<editor::Command>& commands, bool merge, const std::string& group) {
+  if (commands.empty()) return;
+  commit_camera();  // an edit starts from the view on screen
+  try {
+    if (!group.empty() && commands.size() > 1) on_change(doc_->apply_group(commands, group));
+    else
+      for (const auto& c : commands) on_change(doc_->apply(c, merge));
+  } catch (const std::invalid_argument& e) {
+    set_status(e.what(), true);  // refused: the document is as it was
+  } catch (const std::exception& e) {
+    set_status(std::string("edit failed: ") + e.what(), true);
+  }
+}
+
+void Viewer::undo() {
+  commit_camera();
+  if (!doc_->can_undo()) return;
+  std::string label = doc_->undo_label();
+  on_change(doc_->undo());
+  set_status("undo " + label, false);
+}
+
+void Viewer::redo() {
+  commit_camera();
+  if (!doc_->can_redo()) return;
+  std::string label = doc_->redo_label();
+  on_change(doc_->redo());
+  set_status("redo " + label, false);
+}
+
+void Viewer::save(const fs::path& path) {
+  try {
+    commit_camera();
+    doc_->save(path);
+    file_camera_ = doc_->camera();
+    if (recovery_) recovery_->remove();
+    graph_mtime_ = mtime(doc_->path());
+    add_recent(doc_->path());
+    set_status("saved " + doc_->path().string(), false);
+  } catch (const std::exception& e) {
+    set_status(std::string("save failed: ") + e.what(), true);
+  }
+  update_title();
+}
+
+}  // namespace fx::viewer

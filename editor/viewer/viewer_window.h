@@ -1,0 +1,33 @@
+#pragma once
+// The viewer's window: GLFW with an OpenGL 4.5 core context, the ImGui context and its GLFW and
+// OpenGL backends, and the files dropped on the window. One per process (GLFW's callbacks are
+// global); everything GL is made after it and destroyed before it.
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace fx::viewer {
+
+class ViewerWindow {
+ public:
+  // Throws std::runtime_error when no window or context can be made. `no_vsync`: frames as fast
+  // as they come (tests, replays, measurements) instead of the display's rate.
+  ViewerWindow(int width, int height, bool no_vsync);
+  ~ViewerWindow();
+  ViewerWindow(const ViewerWindow&) = delete;
+  ViewerWindow& operator=(const ViewerWindow&) = delete;
+
+  // After the fonts are in ImGui's atlas: the backends build their GL objects from it.
+  void start_backends();
+  GLFWwindow* get() const { return window_; }
+  // Paths dropped on the window since the last call (and those a replay queued).
+  std::vector<std::string> take_dropped();
+  static void queue_dropped(const std::string& path);
+
+ private:
+  GLFWwindow* window_ = nullptr;
+  bool backends_ = false;
+};
+
+}  // namespace fx::viewer

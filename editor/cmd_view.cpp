@@ -22,6 +22,7 @@ struct ViewCliOptions {
   int samples = 64;
   double moving_scale = 0.0;
   bool no_previews = false;
+  bool no_ui_cache = false;
   bool orbit_demo = false;
   std::string shot_size = "1920x1080";
   int shot_samples = 16;
@@ -78,6 +79,7 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
                 "Exit once the still picture has all its samples and no screenshot renders (--frames caps it)")
       ->group(test);
   cmd->add_flag("--no-previews", o->no_previews, "Start with View > Node previews off (no thumbnails on the canvas)");
+  cmd->add_flag("--no-ui-cache", o->no_ui_cache, "Rasterise the panels every frame, even when unchanged (for comparison)");
   cmd->add_option("--autosave-seconds", o->autosave_seconds, "Seconds between autosaves of unsaved changes (default 20)")
       ->group(test)
       ->check(CLI::Range(0.1, 3600.0));
@@ -107,6 +109,7 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       v.orbit_demo = o->orbit_demo;
       v.autosave_seconds = o->autosave_seconds;
       v.node_previews = !o->no_previews;
+      v.ui_cache = !o->no_ui_cache;
       v.load_library = [&global] { return load_node_library(global); };
       // A development build watches its source nodes/ folder, so editing a node file hot-reloads.
       if (fs::path nodes = find_in_source("nodes/core/prelude.glsl"); !nodes.empty()) v.source_node_dir = nodes.parent_path().parent_path();

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -632,5 +633,55 @@ TEST(ViewerWindow, ReplayStillViewShowsTheBulbsPreviewThumbnail) {
   RegionStats canvas = stats(img, hx - 40, hy - 30, hx - 10, hy - 10);
   EXPECT_GT(thumbnail.stddev, 0.05) << "the bulb's thumbnail area is flat: no preview drawn";
   EXPECT_LT(canvas.stddev, 0.02);
+  fs::remove_all(dir);
+}
+
+// The UI layer cache draws the same window as drawing the panels every frame, at each step of an
+// input sequence that begins after an idle stretch (which reused the layer): a hover, a click that
+// opens a menu, a key tap that opens a panel, each shown on the frame right after it.
+TEST(ViewerWindow, ReplayCachedPanelsMatchPanelsDrawnEveryFrame) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed";
+  const fs::path dir = scratch("ui_layer");
+  const std::string graph = "'" FX_SOURCE_DIR "/tests/viewer/connect.json'";
+  const std::string replay = " --replay '" FX_SOURCE_DIR "/tests/viewer/ui_layer.replay' --size 640x400 --samples 1 --no-previews";
+  std::string cached_log, plain_log;
+  fs::create_directories(dir / "cached");
+  fs::create_directories(dir / "plain");
+  ASSERT_EQ(run_viewer(dir / "cached", graph + replay, cached_log), 0) << cached_log;
+  ASSERT_EQ(run_viewer(dir / "plain", graph + replay + " --no-ui-cache", plain_log), 0) << plain_log;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(cached_log, m, std::regex("ui layer: ([0-9]+) frames rasterised the panels, ([0-9]+) reused")))
+      << cached_log;
+  EXPECT_GT(std::stoi(m[2].str()), 10) << "an idle stretch should reuse the layer";
+  EXPECT_GE(std::stoi(m[1].str()), 4) << "hover, menu, key and the first frame each redraw";
+  for (const char* shot : {"idle.png", "hover.png", "menu.png", "key.png"}) {
+    const fx::Image a = fx::read_image(dir / "cached" / shot), b = fx::read_image(dir / "plain" / shot);
+    ASSERT_EQ(a.width, b.width);
+    ASSERT_EQ(a.height, b.height);
+    // The status line (its fps differs run to run) is left out.
+    const int rows = a.height - 32;
+    double worst = 0.0;
+    long long off = 0;
+    for (int y = 0; y < rows; ++y)
+      for (int x = 0; x < a.width; ++x)
+        for (int c = 0; c < 3; ++c) {
+          const double d = std::abs(a.pixel(x, y)[c] - b.pixel(x, y)[c]);
+          worst = std::max(worst, d);
+          off += d > 3.0 / 255.0;
+        }
+    EXPECT_LT(off, a.width * rows / 1000) << shot << ": cached and plain panels differ (worst channel difference " << worst << ")";
+  }
+  // The steps did change the window: the menu and the Problems panel are on screen.
+  const fx::Image idle = fx::read_image(dir / "cached" / "idle.png"), menu = fx::read_image(dir / "cached" / "menu.png"),
+                  key = fx::read_image(dir / "cached" / "key.png");
+  auto differs = [](const fx::Image& a, const fx::Image& b, int x0, int y0, int x1, int y1) {
+    double sum = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x)
+        for (int c = 0; c < 3; ++c) sum += std::abs(a.pixel(x, y)[c] - b.pixel(x, y)[c]);
+    return sum / ((x1 - x0) * (y1 - y0) * 3);
+  };
+  EXPECT_GT(differs(idle, menu, 0, 22, 150, 120), 0.05) << "File menu not open on the frame after the click";
+  EXPECT_GT(differs(idle, key, 10, 30, 300, 120), 0.05) << "Problems panel not open on the frame after Ctrl+Shift+M";
   fs::remove_all(dir);
 }

@@ -9,6 +9,7 @@
 //   viewer_menus.cpp     the main menu, path popups, the unsaved-changes and recovery prompts
 //   viewer_panels.cpp    layout and the panels drawn each frame, status line, global shortcuts
 //   replay_driver.*      replayed input for tests
+//   ui_layer.*           the panels' pixels, kept while they do not change
 //   progressive_view.*   the accumulation shown behind the panels (its schedule has no GL:
 //                        editor/model/progressive_schedule.h)
 #include <imgui.h>
@@ -38,6 +39,7 @@
 #include "viewer/problems_panel.h"
 #include "viewer/progressive_view.h"
 #include "viewer/replay_driver.h"
+#include "viewer/ui_layer.h"
 #include "viewer/viewer_app.h"
 
 struct GLFWwindow;
@@ -104,7 +106,8 @@ class Viewer {
 
   // progressive display
   std::unique_ptr<ProgressiveView> progressive_;
-  std::unique_ptr<NodePreviews> previews_;  // thumbnails on the canvas, rendered when idle
+  std::unique_ptr<NodePreviews> previews_;
+  std::unique_ptr<UiLayer> ui_layer_;  // thumbnails on the canvas, rendered when idle
   bool show_previews_ = options_.node_previews;
   bool restart_ = true;
   double last_frame_seconds_ = 0.0;  // the whole previous frame: events, UI, render, present

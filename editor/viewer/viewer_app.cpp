@@ -41,6 +41,7 @@ int Viewer::run() {
     Viewer& v;
     ~ReleaseGl() {
       v.shot_.reset();
+      v.ui_layer_.reset();
       v.progressive_.reset();
       v.previews_.reset();
       v.probe_.reset();
@@ -54,6 +55,7 @@ int Viewer::run() {
     probe_ = std::make_unique<DistanceProbe>();
     progressive_ = std::make_unique<ProgressiveView>(*renderer_, options_.max_samples, options_.moving_scale);
     previews_ = std::make_unique<NodePreviews>();
+    ui_layer_ = std::make_unique<UiLayer>();
     shot_size_[0] = options_.shot_width;
     shot_size_[1] = options_.shot_height;
     shot_samples_ = options_.shot_samples;
@@ -118,7 +120,7 @@ int Viewer::run() {
         survive(e);
       }
       ImGui::Render();
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      ui_layer_->draw(ImGui::GetDrawData(), options_.ui_cache);
       if (moving) {
         glFinish();
         ++moving_frames;
@@ -155,6 +157,8 @@ int Viewer::run() {
       std::cerr << "fxplorer view: " << progressive_->stats().report(renderer_->accumulation_stats().slowest_draw_seconds)
                 << "; " << shot_frames_total_ << " UI frames while screenshot jobs rendered\n";
       std::cerr << "fxplorer view: " << presented_.report() << '\n';
+      std::cerr << "fxplorer view: ui layer: " << ui_layer_->redraws() << " frames rasterised the panels, "
+                << ui_layer_->reuses() << " reused them\n";
     }
     if (recovery_) recovery_->remove();  // a clean exit: nothing to recover
   }

@@ -1,0 +1,169 @@
+#include "viewer/ui_layer.h"
+
+#include <backends/imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace fx::viewer {
+
+namespace {
+
+// 64-bit FNV-1a over whole words (a frame's draw data is a few MB at most: well under a millisecond).
+struct Hasher {
+  std::uint64_t h = 1469598103934665603ull;
+  void bytes(const void* data, size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, p + i, 8);
+      h = (h ^ w) * 1099511628211ull;
+    }
+    for (; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  }
+  template <class T>
+  void value(const T& v) {
+    bytes(&v, sizeof v);
+  }
+};
+
+// Premultiplied alpha over the picture: the layer was drawn with ImGui's blending into a clear
+// target, so its colour is already multiplied by its alpha.
+void premultiplied_blend(const ImDrawList*, const ImDrawCmd*) { glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA); }
+
+bool overlap(const ImVec4& a, const ImVec4& b) { return a.x < b.z && b.x < a.z && a.y < b.w && b.y < a.w; }
+
+}  // namespace
+
+UiLayer::~UiLayer() { release(); }
+
+void UiLayer::release() {
+  if (framebuffer_ != 0) glDeleteFramebuffers(1, &framebuffer_);
+  if (texture_ != 0) glDeleteTextures(1, &texture_);
+  framebuffer_ = texture_ = 0;
+  width_ = height_ = 0;
+  valid_ = false;
+}
+
+void UiLayer::resize(int width, int height) {
+  if (width == width_ && height == height_) return;
+  release();
+  glCreateTextures(GL_TEXTURE_2D, 1, &texture_);
+  glTextureStorage2D(texture_, 1, GL_RGBA8, width, height);
+  // Texel for pixel: the composite's quads sit exactly on the layer's pixels.
+  glTextureParameteri(texture_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(texture_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glCreateFramebuffers(1, &framebuffer_);
+  glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT0, texture_, 0);
+  width_ = width;
+  height_ = height;
+}
+
+std::uint64_t UiLayer::fingerprint(const ImDrawData& data) {
+  Hasher h;
+  h.value(data.DisplayPos);
+  h.value(data.DisplaySize);
+  h.value(data.FramebufferScale);
+  h.value(data.CmdListsCount);
+  for (int i = 0; i < data.CmdListsCount; ++i) {
+    const ImDrawList* list = data.CmdLists[i];
+    h.bytes(list->VtxBuffer.Data, static_cast<size_t>(list->VtxBuffer.Size) * sizeof(ImDrawVert));
+    h.bytes(list->IdxBuffer.Data, static_cast<size_t>(list->IdxBuffer.Size) * sizeof(ImDrawIdx));
+    for (const ImDrawCmd& cmd : list->CmdBuffer) {
+      h.value(cmd.ClipRect);
+      h.value(cmd.TextureId);
+      h.value(cmd.VtxOffset);
+      h.value(cmd.IdxOffset);
+      h.value(cmd.ElemCount);
+      h.value(cmd.UserCallback);
+      h.value(cmd.UserCallbackData);
+    }
+  }
+  return h.h;
+}
+
+std::vector<ImVec4> UiLayer::covered_rects(const ImDrawData& data) {
+  const ImVec4 display{data.DisplayPos.x, data.DisplayPos.y, data.DisplayPos.x + data.DisplaySize.x,
+                       data.DisplayPos.y + data.DisplaySize.y};
+  std::vector<ImVec4> rects;
+  for (int i = 0; i < data.CmdListsCount; ++i) {
+    ImVec4 r{display.z, display.w, display.x, display.y};
+    for (const ImDrawCmd& cmd : data.CmdLists[i]->CmdBuffer) {
+      if (cmd.ElemCount == 0 || cmd.UserCallback) continue;
+      r = {std::min(r.x, cmd.ClipRect.x), std::min(r.y, cmd.ClipRect.y), std::max(r.z, cmd.ClipRect.z), std::max(r.w, cmd.ClipRect.w)};
+    }
+    // Whole pixels, inside the window.
+    r = {std::max(display.x, std::floor(r.x)), std::max(display.y, std::floor(r.y)), std::min(display.z, std::ceil(r.z)),
+         std::min(display.w, std::ceil(r.w))};
+    if (r.x < r.z && r.y < r.w) rects.push_back(r);
+  }
+  // Overlapping rects become their bounding box until none overlap (a tooltip over a panel).
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (size_t a = 0; a < rects.size() && !merged; ++a)
+      for (size_t b = a + 1; b < rects.size() && !merged; ++b)
+        if (overlap(rects[a], rects[b])) {
+          rects[a] = {std::min(rects[a].x, rects[b].x), std::min(rects[a].y, rects[b].y), std::max(rects[a].z, rects[b].z),
+                      std::max(rects[a].w, rects[b].w)};
+          rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(b));
+          merged = true;
+        }
+  }
+  return rects;
+}
+
+void UiLayer::draw(ImDrawData* data, bool enabled) {
+  const int fw = static_cast<int>(data->DisplaySize.x * data->FramebufferScale.x);
+  const int fh = static_cast<int>(data->DisplaySize.y * data->FramebufferScale.y);
+  if (!enabled || fw <= 0 || fh <= 0) {
+    if (texture_ != 0) release();
+    ImGui_ImplOpenGL3_RenderDrawData(data);
+    return;
+  }
+  resize(fw, fh);
+  const std::uint64_t print = fingerprint(*data);
+  if (!valid_ || print != fingerprint_) {
+    GLint previous = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    const float clear[4] = {0, 0, 0, 0};
+    glClearBufferfv(GL_COLOR, 0, clear);
+    ImGui_ImplOpenGL3_RenderDrawData(data);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    fingerprint_ = print;
+    rects_ = covered_rects(*data);
+    valid_ = true;
+    ++redraws_;
+  } else {
+    ++reuses_;
+  }
+  // The composite goes through ImGui's own backend: one textured quad per covered rect, with a
+  // callback that switches its blending to premultiplied alpha.
+  ImDrawList list(ImGui::GetDrawListSharedData());
+  list._ResetForNewFrame();
+  list.PushClipRectFullScreen();
+  list.PushTextureID(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)));
+  list.AddCallback(premultiplied_blend, nullptr);
+  const float sx = 1.0f / data->DisplaySize.x, sy = 1.0f / data->DisplaySize.y;
+  const ImVec2 o = data->DisplayPos;
+  for (const ImVec4& r : rects_)
+    // The layer's rows run bottom-up (a GL framebuffer), the screen's top-down.
+    list.AddImage(list._CmdHeader.TextureId, {r.x, r.y}, {r.z, r.w}, {(r.x - o.x) * sx, 1.0f - (r.y - o.y) * sy},
+                  {(r.z - o.x) * sx, 1.0f - (r.w - o.y) * sy});
+  list.AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+  ImDrawList* lists[] = {&list};
+  ImDrawData composite;
+  composite.Valid = true;
+  composite.CmdLists = lists;
+  composite.CmdListsCount = 1;
+  composite.TotalVtxCount = list.VtxBuffer.Size;
+  composite.TotalIdxCount = list.IdxBuffer.Size;
+  composite.DisplayPos = data->DisplayPos;
+  composite.DisplaySize = data->DisplaySize;
+  composite.FramebufferScale = data->FramebufferScale;
+  ImGui_ImplOpenGL3_RenderDrawData(&composite);
+}
+
+}  // namespace fx::viewer

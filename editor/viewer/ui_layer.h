@@ -1,0 +1,47 @@
+#pragma once
+// The panels drawn over the fractal, rasterised only when they change. ImGui still runs every
+// frame (input, widgets, tessellation), so no click or key is ever skipped; what is skipped is
+// llvmpipe filling the panels' pixels again when the frame's draw data is the same as the last
+// one (same vertices, indices, commands, textures and window size). The panels then come from a
+// window-sized layer, composited over the picture as a few textured quads.
+#include <epoxy/gl.h>
+#include <imgui.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace fx::viewer {
+
+class UiLayer {
+ public:
+  UiLayer() = default;  // GL objects are made on the first draw, with the context current
+  ~UiLayer();
+  UiLayer(const UiLayer&) = delete;
+  UiLayer& operator=(const UiLayer&) = delete;
+
+  // Draws `data` into framebuffer 0 (the picture already there). `enabled` false: straight
+  // through ImGui's backend every frame (the cache is dropped).
+  void draw(ImDrawData* data, bool enabled = true);
+
+  long long redraws() const { return redraws_; }  // frames whose panels were rasterised
+  long long reuses() const { return reuses_; }    // frames that composited the layer as it was
+
+  // A hash of everything that decides the draw data's pixels (exposed for tests).
+  static std::uint64_t fingerprint(const ImDrawData& data);
+  // The screen rects (x0, y0, x1, y1) of the draw lists, merged until none overlap, so the
+  // composite blends each pixel once.
+  static std::vector<ImVec4> covered_rects(const ImDrawData& data);
+
+ private:
+  void resize(int width, int height);
+  void release();
+
+  GLuint texture_ = 0, framebuffer_ = 0;
+  int width_ = 0, height_ = 0;
+  bool valid_ = false;
+  std::uint64_t fingerprint_ = 0;
+  std::vector<ImVec4> rects_;
+  long long redraws_ = 0, reuses_ = 0;
+};
+
+}  // namespace fx::viewer

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "frame_sequence.h"
 #include "progress_line.h"
 #include "fx/codegen.h"
 #include "fx/gl_context.h"
@@ -54,6 +55,8 @@ struct RenderOptions {
   double checkpoint_every = 60.0;
   std::string resume;
   int stop_after_tiles = 0;  // test flag: write the checkpoint and stop, as a crash would
+  std::string frames, shard, video;  // a frame sequence (frame_sequence.h)
+  bool resume_frames = false;        // --resume without a FILE: skip the complete frames
 };
 
 std::pair<int, int> parse_size(const std::string& text) {
@@ -241,6 +244,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   std::optional<ImageFormat> format;
   if (!o.output.empty()) {
     format = choose_format(o);
+    make_sequence_folder(o.output);
     check_output_writable(o.output);
   }
 
@@ -252,6 +256,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   // A final render never changes a param, so bake them: constants let the GLSL compiler fold
   // and unroll the fractal loops (0.6 -> 0.4 of a hand-written shader's time; PERFORMANCE.md).
   const GeneratedShader shader = naming_file(o.input, [&] { return generate_shader(graph, library, {Target::Glsl, !o.uniforms}); });
+  std::optional<SequenceOptions> sequence = plan_sequence(graph, o.output, o.frames, o.shard, o.resume_frames, o.video);
 
   auto context = std::make_unique<HeadlessGlContext>();
   Renderer renderer;
@@ -274,6 +279,13 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   if (o.bench > 0) {
     run_bench(renderer, settings, o.bench);
     if (o.output.empty()) return kExitOk;
+  }
+
+  if (sequence) {
+    sequence->format = *format;
+    sequence->quiet = o.quiet;
+    sequence->generator = std::string("fxplorer ") + FX_VERSION + " (" + kGeneratorVersion + ")";
+    return render_sequence(renderer, graph, shader, settings, *sequence);
   }
 
   ProgressLine bar;
@@ -339,12 +351,21 @@ void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& ru
       ->type_name("FILE");
   cmd->add_option("--checkpoint-every", options->checkpoint_every, "Seconds between checkpoint writes")
       ->capture_default_str();
-  cmd->add_option("--resume", options->resume, "Continue the render a checkpoint FILE holds")->type_name("FILE");
+  CLI::Option* resume = cmd->add_option("--resume", options->resume,
+                                        "Continue the render a checkpoint FILE holds; alone, skip a sequence's complete frames")
+                            ->type_name("[FILE]")
+                            ->expected(0, 1);
+  cmd->add_option("--frames", options->frames, "Frames of the animation to render (default: all when -o has a %04d pattern)")
+      ->type_name("A-B[:STEP]|N");
+  cmd->add_option("--shard", options->shard, "Render every N-th of those frames, starting at the I-th (job arrays)")
+      ->type_name("I/N");
+  cmd->add_option("--video", options->video, "Encode the frames into this video afterwards (ffmpeg, H.264)")->type_name("OUT.mp4");
   cmd->add_option("--stop-after-tiles", options->stop_after_tiles,
                   "Testing: stop after N tiles, as a crash would, leaving the checkpoint")
       ->type_name("N");
   cmd->add_flag("--gpu", options->list_gpus, "List the headless GL devices and the one render would use");
-  cmd->callback([&run, &global, options] {
+  cmd->callback([&run, &global, options, resume] {
+    options->resume_frames = resume->count() > 0 && options->resume.empty();
     run = [&global, options] { return render_command(global, *options); };
   });
 }

@@ -76,5 +76,6 @@ void register_extract(CLI::App& app, const GlobalOptions& global, CommandBody& r
 void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_mesh(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_tidy(CLI::App& app, const GlobalOptions& global, CommandBody& run);
+void register_video(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 
 }  // namespace fx::cli

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   register_view(app, global, run);
   register_mesh(app, global, run);
   register_tidy(app, global, run);
+  register_video(app, global, run);
 
   try {
     app.parse(argc, argv);

@@ -170,7 +170,12 @@ TEST(GraphSchema, BadDocumentsFail) {
   };
   const std::vector<Case> cases{
       {"wrong format", json::json_pointer("/format"), "shadertoy", "/format: expected \"fxplorer-graph\""},
-      {"newer version", json::json_pointer("/version"), 2, "/version: expected 1"},
+      {"newer version", json::json_pointer("/version"), 3, "/version: not one of [1,2]"},
+      {"animation key without a value", json::json_pointer("/animation"),
+       json::parse(R"({"tracks": [{"param": "ball.radius", "keys": [{"time": 0}]}]})"), "/animation/tracks/0/keys/0: missing \"value\""},
+      {"unknown interpolation", json::json_pointer("/animation"),
+       json::parse(R"({"tracks": [{"param": "ball.radius", "keys": [{"time": 0, "value": 1, "interpolation": "cubic"}]}]})"),
+       "/animation/tracks/0/keys/0/interpolation: not one of [\"step\",\"linear\",\"smooth\",\"ease\"]"},
       {"version as text", json::json_pointer("/version"), "1", "/version: expected type \"integer\", got string"},
       {"unknown top-level key", json::json_pointer("/titel"), "x", "/titel: not allowed"},
       {"unsafe id", json::json_pointer("/nodes/0/id"), "3d-ball",

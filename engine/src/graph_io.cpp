@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "animation_io.h"
 #include "fx/json_reader.h"
 #include "graph_order.h"
 #include "json_util.h"
@@ -75,7 +76,7 @@ class GraphReader {
     read_header(root);
     sink_.throw_if_any();  // a wrong format or version makes everything else noise
     static const std::set<std::string> kTopKeys{"format", "version", "title", "description",
-                                                "author", "output", "nodes", "links"};
+                                                "author", "output", "nodes", "links", "animation"};
     for (const auto& [key, _] : root.items())
       if (!kTopKeys.count(key))
         error("", "/" + key, "unknown field '" + key + "' (expected " + join_choices({kTopKeys.begin(), kTopKeys.end()}) + ")");
@@ -99,6 +100,8 @@ class GraphReader {
         for (size_t k = 0; k < root["links"].size(); ++k) g.links.push_back(read_link(root["links"][k], k));
       }
     }
+    if (root.contains("animation"))
+      g.animation = read_animation(root["animation"], [this](auto& node, auto& at, auto& what) { error(node, at, what); });
     return g;
   }
 
@@ -134,6 +137,7 @@ class GraphReader {
     } else if (version == 0) {
       migrate_v0_to_v1(root);
     }
+    if (root["version"] == 1) root["version"] = 2;  // v1 -> v2 added "animation" and changed nothing else
   }
 
   std::string optional_string(const json& obj, const char* key) {
@@ -343,6 +347,7 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
     if (sinks.empty()) error("", "/nodes", "no output node: add a 'render' node and link the scene to it");
     else if (sinks.size() > 1) error("", "/output", "several output nodes (" + join_choices(sinks, " and ") + "); name one in \"output\"");
   }
+  validate_animation(g, library, error);
   return out;
 }
 
@@ -490,7 +495,7 @@ std::string serialize_graph(const Graph& g) {
   using ojson = nlohmann::ordered_json;
   ojson root;
   root["format"] = "fxplorer-graph";
-  root["version"] = kGraphFormatVersion;
+  root["version"] = g.animation ? kGraphFormatVersion : 1;
   root["title"] = g.title;
   root["description"] = g.description;
   root["author"] = g.author;
@@ -515,6 +520,7 @@ std::string serialize_graph(const Graph& g) {
     links.push_back(std::move(link));
   }
   root["links"] = std::move(links);
+  if (g.animation) root["animation"] = animation_to_json(*g.animation);
   // Text edited in memory may hold invalid UTF-8 (file text never does: the reader checks it);
   // it is written as U+FFFD rather than failing the save.
   return root.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";

@@ -157,6 +157,7 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
   if (format_carries_graph(format)) {
     if (!metadata.graph_json.empty()) spec.attribute(kGraphAttribute, metadata.graph_json);
     if (!metadata.generator.empty()) spec.attribute(kGeneratorAttribute, metadata.generator);
+    if (metadata.frame >= 0) spec.attribute(kFrameAttribute, std::to_string(metadata.frame));
   }
   if (!metadata.generator.empty()) spec.attribute("Software", metadata.generator);
   if (format == ImageFormat::Jpeg) spec.attribute("Compression", "jpeg:95");

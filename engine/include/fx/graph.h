@@ -2,9 +2,11 @@
 // The graph model: nodes with typed params, links between ports, one output node.
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "fx/animation.h"
 #include "fx/value.h"
 
 namespace fx {
@@ -28,7 +30,9 @@ struct Link {
   bool operator==(const Link&) const = default;
 };
 
-inline constexpr int kGraphFormatVersion = 1;
+// Version 2 added "animation"; a graph without one is still written as version 1, so files
+// that need nothing new stay readable by older builds.
+inline constexpr int kGraphFormatVersion = 2;
 
 struct Graph {
   std::string title;
@@ -37,6 +41,7 @@ struct Graph {
   std::string output;  // id of the output node that roots the scene
   std::vector<Node> nodes;
   std::vector<Link> links;
+  std::optional<Animation> animation;  // keyframe tracks (fx/animation.h), version 2
 
   const Node* find(std::string_view id) const;
   Node* find(std::string_view id);

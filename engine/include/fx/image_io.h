@@ -15,6 +15,7 @@ enum class ImageFormat { Png, Png16, Exr, Tiff, Jpeg };
 // The metadata keys (PNG: tEXt/iTXt chunks; EXR: string header attributes).
 inline constexpr const char* kGraphAttribute = "fxplorer:graph";
 inline constexpr const char* kGeneratorAttribute = "fxplorer:generator";
+inline constexpr const char* kFrameAttribute = "fxplorer:frame";  // a sequence frame's number
 
 // "png", "png16", "exr", "tif"/"tiff", "jpg"/"jpeg"; nullopt for anything else.
 std::optional<ImageFormat> image_format_from_name(std::string_view name);
@@ -27,6 +28,7 @@ bool format_carries_graph(ImageFormat format);
 struct ImageMetadata {
   std::string graph_json;  // written under kGraphAttribute when not empty
   std::string generator;   // written under kGeneratorAttribute when not empty
+  long long frame = -1;    // written under kFrameAttribute when >= 0 (render --frames)
 };
 
 // Writes atomically: a temporary file in the same folder, renamed over `path` at the end, so

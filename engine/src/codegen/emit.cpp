@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "fx/codegen_passes.h"
+#include "tracks.h"
 #include "text_util.h"
 
 namespace fx::passes {
@@ -181,10 +182,14 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
       auto it = node.params.find(p.name);
       std::vector<double> value = value_components(it == node.params.end() ? p.default_value : it->second, p.options);
       std::string uniform = "u_" + names[i] + "_" + p.name;
-      std::string decl = (bake ? "const " : "uniform ") + glsl_type(p.type) + " " + uniform + " = " +
-                         glsl_literal(p.type, value) + ";";
-      out.line(decl, {node.id, def.source_path, 0});
-      if (!bake) result.params.push_back({uniform, node.id, p.name, p.type, value, p.min, p.max, p.has_range});
+      // An animated param stays a uniform the host sets per frame; Shadertoy evaluates its track.
+      const AnimationTrack* track = animated_track(graph, node.id, p.name);
+      const bool as_uniform = !bake || (track && !shadertoy);
+      std::string decl = track && shadertoy ? shadertoy_track_glsl(*graph.animation, *track, p, uniform)
+                                            : (as_uniform ? "uniform " : "const ") + glsl_type(p.type) + " " + uniform +
+                                                  " = " + glsl_literal(p.type, value) + ";";
+      out.block(decl, {node.id, def.source_path, 0});
+      if (as_uniform) result.params.push_back({uniform, node.id, p.name, p.type, value, p.min, p.max, p.has_range});
     }
   }
   out.line("");

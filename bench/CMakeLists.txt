@@ -8,3 +8,4 @@ foreach(src IN LISTS FX_BENCH_SOURCES)
   target_compile_definitions(${name} PRIVATE FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 target_link_libraries(bench_editor PRIVATE fx_editor_model)
+target_link_libraries(bench_scenes PRIVATE PkgConfig::EPOXY)  # its own Shadertoy-style GL host

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.h"
 #include "fx/codegen.h"
 #include "fx/gl_context.h"
 #include "fx/graph_io.h"
@@ -34,13 +35,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using fx::bench::median;
+using fx::bench::read_text;
 
 fx::GeneratedShader contract_shader(std::string source) {
   fx::GeneratedShader shader;
@@ -56,12 +52,6 @@ std::string with_hitmask(std::string source) {
   const size_t eol = source.find('\n');
   source.insert(eol + 1, "#define HW_HITMASK 1\n");
   return source;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // One way of drawing a scene: a shader plus render-node param overrides.
@@ -90,13 +80,7 @@ int main(int argc, char** argv) {
   double footprint_arg = 0.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+    auto next = [&] { return fx::bench::next_arg(argc, argv, i); };
     if (a == "--frames") frames = std::stoi(next());
     else if (a == "--size") std::sscanf(next().c_str(), "%dx%d", &width, &height);
     else if (a == "--scene") only = next();

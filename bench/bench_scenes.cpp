@@ -1,0 +1,228 @@
+// Render defaults vs a hand-written shader (issue 12). For each scene in bench/scenes/ (graphs
+// whose render nodes are left at their defaults: only the camera is set), the graph is exported
+// for the Shadertoy target (params baked) and the hand-written seed-style shader of the same
+// scene (bench/scenes/handwritten/: common.glsl + <scene>.glsl + main.glsl) is taken as it is; both are
+// wrapped the way Shadertoy wraps a mainImage body (fx::wrap_shadertoy, GLSL ES 3.00) and drawn
+// by the small Shadertoy-style host below, interleaved frame by frame in one process so machine
+// load hits them alike. Prints per scene the median ms, generated / hand-written, the hit-mask
+// agreement (share of pixels where both hit or both miss) and the geometric mean of the ratios.
+// Results and the command: docs/PERFORMANCE.md.
+//
+//   build/release/bench/bench_scenes [--frames N] [--size WxH] [--scene NAME] [--images DIR]
+//
+// A plain main (not Google Benchmark), for the same reason as bench_raymarch.
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bench_util.h"
+#include "fx/codegen.h"
+#include "fx/gl_context.h"
+#include "fx/glsl_validator.h"
+#include "fx/graph_io.h"
+#include "fx/image.h"
+#include "fx/image_io.h"
+#include "fx/node_library.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using fx::bench::median;
+using fx::bench::read_text;
+
+GLuint compile(GLenum stage, const std::string& source, const std::string& what) {
+  GLuint shader = glCreateShader(stage);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw std::runtime_error(what + ": " + log);
+  }
+  return shader;
+}
+
+// A Shadertoy-style host: one full-screen triangle into an RGBA8 target of the frame's size,
+// mainImage called per pixel at the pixel centre with iResolution, iTime, iFrame, iMouse set.
+class ShadertoyHost {
+ public:
+  ShadertoyHost(int width, int height) : width_(width), height_(height) {
+    glGenFramebuffers(1, &fbo_);
+    glGenTextures(1, &texture_);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+    glGenVertexArrays(1, &vao_);
+    vertex_ = compile(GL_VERTEX_SHADER,
+                      "#version 300 es\n"
+                      "void main() {\n"
+                      "  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));\n"
+                      "  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);\n"
+                      "}\n",
+                      "vertex shader");
+  }
+
+  GLuint program(const std::string& body, const std::string& what) {
+    GLuint fragment = compile(GL_FRAGMENT_SHADER, fx::wrap_shadertoy(body), what);
+    GLuint program = glCreateProgram();
+    glAttachShader(program, vertex_);
+    glAttachShader(program, fragment);
+    glLinkProgram(program);
+    glDeleteShader(fragment);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) throw std::runtime_error(what + ": link failed");
+    return program;
+  }
+
+  // Draws one frame and reads it back (so the draw is finished when this returns).
+  std::vector<unsigned char> draw(GLuint program) {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, width_, height_);
+    glUseProgram(program);
+    glUniform3f(glGetUniformLocation(program, "iResolution"), float(width_), float(height_), 1.0f);
+    glUniform1f(glGetUniformLocation(program, "iTime"), 0.0f);
+    glUniform1i(glGetUniformLocation(program, "iFrame"), 0);
+    glUniform4f(glGetUniformLocation(program, "iMouse"), 0.0f, 0.0f, 0.0f, 0.0f);
+    glBindVertexArray(vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    std::vector<unsigned char> pixels(size_t(width_) * height_ * 4);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    return pixels;
+  }
+
+ private:
+  int width_, height_;
+  GLuint fbo_ = 0, texture_ = 0, vao_ = 0, vertex_ = 0;
+};
+
+struct Side {
+  GLuint program = 0, mask_program = 0;
+  std::vector<double> ms;
+  std::vector<unsigned char> image, mask;
+};
+
+struct Scene {
+  std::string name;
+  Side hand, gen;
+};
+
+void write_png(const std::vector<unsigned char>& rgba, int w, int h, const fs::path& path) {
+  fx::Image image(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int k = 0; k < 4; ++k) image.pixel(x, h - 1 - y)[k] = rgba[(size_t(y) * w + x) * 4 + k] / 255.0f;
+  fx::write_image(image, path, fx::ImageFormat::Png);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 5;
+  int width = 640, height = 360;
+  std::string only, images_dir;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&] { return fx::bench::next_arg(argc, argv, i); };
+    if (a == "--frames") frames = std::max(1, std::stoi(next()));
+    else if (a == "--size") std::sscanf(next().c_str(), "%dx%d", &width, &height);
+    else if (a == "--scene") only = next();
+    else if (a == "--images") images_dir = next();
+    else {
+      std::fprintf(stderr, "usage: %s [--frames N] [--size WxH] [--scene NAME] [--images DIR]\n", argv[0]);
+      return 2;
+    }
+  }
+
+  const fs::path root = FX_SOURCE_DIR;
+  const fs::path dir = root / "bench" / "scenes";
+  const fx::NodeLibrary library = fx::NodeLibrary::builtin();
+  fx::HeadlessGlContext context;
+  std::printf("GL_RENDERER: %s\n", context.renderer().c_str());
+  std::printf("%dx%d, Shadertoy wrapper, %d interleaved frames per shader after a warm-up\n\n", width, height, frames);
+  ShadertoyHost host(width, height);
+
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  std::vector<Scene> scenes;
+  for (const std::string& name : names) {
+    if (!only.empty() && name != only) continue;
+    Scene scene;
+    scene.name = name;
+    const std::string hand = read_text(dir / "handwritten" / "common.glsl") + "\n" +
+                             read_text(dir / "handwritten" / (name + ".glsl")) + "\n" +
+                             read_text(dir / "handwritten" / "main.glsl");
+    scene.hand.program = host.program(hand, name + " (hand-written)");
+    scene.hand.mask_program = host.program("#define HW_HITMASK 1\n" + hand, name + " (hand-written mask)");
+    fx::Graph graph = fx::load_graph_file(dir / (name + ".json"), library);
+    scene.gen.program = host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source,
+                                     name + " (generated)");
+    graph.find(graph.output)->params["debug"] = std::string("hit");
+    scene.gen.mask_program = host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source,
+                                          name + " (generated mask)");
+    scenes.push_back(std::move(scene));
+  }
+  // Warm-up (the driver compiles lazily), pictures and hit masks.
+  for (Scene& s : scenes)
+    for (Side* side : {&s.hand, &s.gen}) {
+      side->image = host.draw(side->program);
+      side->mask = host.draw(side->mask_program);
+    }
+  for (int f = 0; f < frames; ++f)
+    for (Scene& s : scenes)
+      for (Side* side : {&s.hand, &s.gen}) {
+        const auto start = std::chrono::steady_clock::now();
+        host.draw(side->program);
+        side->ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      }
+
+  std::printf("%-18s %10s %10s %8s %10s %8s %8s %8s\n", "scene", "hand ms", "gen ms", "ratio", "hit agree", "hits hw",
+              "hits gen", "col diff");
+  double log_sum = 0.0, worst = 0.0, worst_agree = 100.0;
+  const size_t n = size_t(width) * height;
+  for (const Scene& s : scenes) {
+    size_t agree = 0, hits_hand = 0, hits_gen = 0;
+    double diff = 0.0;
+    for (size_t p = 0; p < n; ++p) {
+      const bool a = s.hand.mask[p * 4] > 127, b = s.gen.mask[p * 4] > 127;
+      agree += a == b;
+      hits_hand += a;
+      hits_gen += b;
+      for (int k = 0; k < 3; ++k) diff += std::abs(int(s.hand.image[p * 4 + k]) - int(s.gen.image[p * 4 + k]));
+    }
+    const double hand_ms = median(s.hand.ms), gen_ms = median(s.gen.ms), ratio = gen_ms / hand_ms;
+    const double agree_pct = 100.0 * double(agree) / double(n);
+    log_sum += std::log(ratio);
+    worst = std::max(worst, ratio);
+    worst_agree = std::min(worst_agree, agree_pct);
+    std::printf("%-18s %10.1f %10.1f %8.3f %9.2f%% %7.1f%% %7.1f%% %8.2f\n", s.name.c_str(), hand_ms, gen_ms, ratio,
+                agree_pct, 100.0 * double(hits_hand) / double(n), 100.0 * double(hits_gen) / double(n),
+                diff / double(3 * n));
+    if (!images_dir.empty()) {
+      fs::create_directories(images_dir);
+      write_png(s.hand.image, width, height, fs::path(images_dir) / (s.name + "_hand.png"));
+      write_png(s.gen.image, width, height, fs::path(images_dir) / (s.name + "_generated.png"));
+    }
+  }
+  if (!scenes.empty())
+    std::printf("\ngeometric mean ratio %.3f, worst %.3f, least hit agreement %.2f%% (%zu scenes)\n",
+                std::exp(log_sum / double(scenes.size())), worst, worst_agree, scenes.size());
+  return 0;
+}

@@ -10,15 +10,38 @@ endif()
 target_include_directories(fx_editor_model INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
 if(FX_EDITOR_MODEL_SOURCES)
   target_include_directories(fx_editor_model PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(fx_editor_model PUBLIC fx_engine PRIVATE fx_warnings nlohmann_json::nlohmann_json)
+  target_link_libraries(fx_editor_model PUBLIC fx_core PRIVATE fx_warnings nlohmann_json::nlohmann_json)
 endif()
 
 if(NOT FX_BUILD_APP)
   return()
 endif()
-file(GLOB FX_EDITOR_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+# Two executables, split by what the commands link (docs/architecture.md, "Libraries and what
+# they link"): fxplorer runs check, compile, nodes and tidy with fx_core and fx_glsl only, so it
+# starts in milliseconds; it execs fxplorer-gl, next to it, for render, extract, view and mesh
+# (gl_forward.cpp). fxplorer-gl is the whole CLI with GL, OpenImageIO, GLFW and the viewer.
+# editor/*.cpp build into fx_cli (the light commands and what they share) unless listed here.
+set(FX_GL_COMMAND_SOURCES cmd_render.cpp cmd_extract.cpp cmd_mesh.cpp cmd_view.cpp progress_line.cpp)
+list(TRANSFORM FX_GL_COMMAND_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
+file(GLOB FX_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+list(REMOVE_ITEM FX_CLI_SOURCES ${FX_GL_COMMAND_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/main.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/gl_forward.cpp")
+add_library(fx_cli STATIC ${FX_CLI_SOURCES})
+target_include_directories(fx_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(fx_cli PUBLIC FX_VERSION="${PROJECT_VERSION}")
+target_link_libraries(fx_cli PUBLIC fx_core fx_glsl fx_editor_model CLI11::CLI11 nlohmann_json::nlohmann_json
+                      PRIVATE fx_warnings)
+
+add_executable(fxplorer main.cpp gl_forward.cpp)
+target_link_libraries(fxplorer PRIVATE fx_cli fx_warnings)
+
 file(GLOB_RECURSE FX_VIEWER_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp")
-add_executable(fxplorer ${FX_EDITOR_SOURCES} ${FX_VIEWER_SOURCES})
-target_compile_definitions(fxplorer PRIVATE FX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(fxplorer PRIVATE fx_engine fx_editor_model fx_warnings CLI11::CLI11
-                      nlohmann_json::nlohmann_json glfw PkgConfig::IMGUI PkgConfig::EPOXY)
+# main.cpp alone differs between the two (FX_CLI_GL: no forwarding), so the other sources keep
+# the flags and ccache entries they had.
+add_library(fxplorer_gl_main OBJECT main.cpp)
+target_compile_definitions(fxplorer_gl_main PRIVATE FX_CLI_GL)
+target_link_libraries(fxplorer_gl_main PRIVATE fx_cli fx_warnings)
+add_executable(fxplorer-gl ${FX_GL_COMMAND_SOURCES} ${FX_VIEWER_SOURCES})
+target_link_libraries(fxplorer-gl PRIVATE fxplorer_gl_main fx_cli fx_engine fx_editor_model fx_warnings glfw
+                      PkgConfig::IMGUI PkgConfig::EPOXY)
+add_dependencies(fxplorer fxplorer-gl)  # fxplorer is not whole without it

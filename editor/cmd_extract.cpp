@@ -40,7 +40,7 @@ int extract_command(const ExtractOptions& o) {
 
 void register_extract(CLI::App& app, const GlobalOptions& /*global*/, CommandBody& run) {
   auto options = std::make_shared<ExtractOptions>();
-  CLI::App* cmd = app.add_subcommand("extract", "Write the graph a PNG or EXR render carries");
+  CLI::App* cmd = app.add_subcommand("extract", kExtractAbout);
   cmd->add_option("image", options->image, "A render made by fxplorer")->required()->type_name("IMAGE.png");
   cmd->add_option("-o,--output", options->output, "Graph file to write, or - for stdout")->type_name("GRAPH.json");
   cmd->callback([&run, options] {

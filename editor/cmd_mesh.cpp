@@ -145,7 +145,7 @@ int mesh_command(const GlobalOptions& global, const MeshOptions& o) {
 
 void register_mesh(CLI::App& app, const GlobalOptions& global, CommandBody& run) {
   auto options = std::make_shared<MeshOptions>();
-  CLI::App* cmd = app.add_subcommand("mesh", "Mesh a graph's distance field to glTF 2.0 (headless; llvmpipe without a GPU)");
+  CLI::App* cmd = app.add_subcommand("mesh", kMeshAbout);
   cmd->add_option("input", options->input, "Graph file")->type_name("GRAPH.json");
   cmd->add_option("-o,--output", options->output, "Mesh to write: .glb, or .gltf (+ .bin) with --gltf")->type_name("OUT.glb");
   cmd->add_option("--resolution", options->resolution, "Cells along the longest side of the box")->capture_default_str();

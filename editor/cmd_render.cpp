@@ -317,7 +317,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
 
 void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& run) {
   auto options = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand("render", "Render a graph to an image file, headless (EGL; llvmpipe without a GPU)");
+  CLI::App* cmd = app.add_subcommand("render", kRenderAbout);
   cmd->add_option("input", options->input, "Graph file, or a PNG/EXR render carrying its graph")->type_name("GRAPH.json|IMAGE.png");
   cmd->add_option("-o,--output", options->output, "Image to write; the extension picks the format")->type_name("OUT.png");
   cmd->add_option("--size", options->size, "Image size")->type_name("WxH")->capture_default_str();

@@ -59,7 +59,7 @@ fs::path find_in_source(const fs::path& relative) {
 
 void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run) {
   auto o = std::make_shared<ViewCliOptions>();
-  CLI::App* cmd = app.add_subcommand("view", "Open the viewer and node editor (hot-reloads the graph file)");
+  CLI::App* cmd = app.add_subcommand("view", kViewAbout);
   cmd->add_option("graph", o->file, "Graph file (default: graphs/examples/mandelbulb.json)")->type_name("GRAPH.json");
   cmd->add_option("--size", o->size, "Window size")->type_name("WxH");
   cmd->add_option("--samples", o->samples, "Samples accumulated when the view is still")->check(CLI::Range(1, 4096));

@@ -68,6 +68,18 @@ void check_output_writable(const std::string& output);
 // "1.5, -2,3" -> {1.5, -2, 3}; a non-number is bad input naming the option and the item.
 std::vector<double> parse_number_list(const std::string& option, const std::string& text);
 
+// The commands that need GL, OpenImageIO or a window run in the sibling executable fxplorer-gl
+// (fxplorer execs it; docs/architecture.md). Their one-line descriptions are here so that the
+// light fxplorer lists them in its help without linking them.
+inline constexpr const char* kRenderAbout = "Render a graph to an image file, headless (EGL; llvmpipe without a GPU)";
+inline constexpr const char* kExtractAbout = "Write the graph a PNG or EXR render carries";
+inline constexpr const char* kViewAbout = "Open the viewer and node editor (hot-reloads the graph file)";
+inline constexpr const char* kMeshAbout = "Mesh a graph's distance field to glTF 2.0 (headless; llvmpipe without a GPU)";
+
+// In the light fxplorer: when the command line names render, extract, view or mesh, replaces
+// this process with fxplorer-gl next to it (same arguments); returns otherwise.
+void run_gl_command_if_named(int argc, char** argv);
+
 void register_check(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_compile(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_nodes(CLI::App& app, const GlobalOptions& global, CommandBody& run);

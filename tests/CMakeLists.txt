@@ -24,6 +24,6 @@ target_compile_definitions(fx_tests PRIVATE
   FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FX_BINARY="$<TARGET_FILE:fxplorer>")
-add_dependencies(fx_tests fxplorer)
+add_dependencies(fx_tests fxplorer fxplorer-gl)
 gtest_discover_tests(fx_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300)

@@ -1,0 +1,70 @@
+// The light fxplorer's side of the executable split: check, compile, nodes and tidy run here
+// (JSON, the code generator and glslang only, so it starts in milliseconds); render, extract,
+// view and mesh run in fxplorer-gl, which links GL, OpenImageIO, GLFW and the viewer. This file
+// stands in for their cmd_<name>.cpp: the same subcommand names and descriptions, so help and
+// errors read as before, and any command line that names one is handed to fxplorer-gl whole.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string_view>
+
+#include "commands.h"
+
+namespace fx::cli {
+namespace {
+
+constexpr std::string_view kGlCommands[] = {"render", "extract", "view", "mesh"};
+
+[[noreturn]] void exec_gl_binary(char** argv) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path gl = (ec ? std::filesystem::path(argv[0]) : self).parent_path() / "fxplorer-gl";
+  // argv[0] stays as the user typed it: CLI11 names the program after it in usage lines.
+  ::execv(gl.c_str(), argv);
+  print_failure("cannot start " + gl.string() + ": " + std::strerror(errno));
+  std::exit(kExitFailure);
+}
+
+char** g_argv = nullptr;  // the command line, kept by run_gl_command_if_named
+
+// A subcommand that only forwards. It is never chosen when run_gl_command_if_named ran first;
+// the callback keeps it right if it ever is.
+void register_forward(CLI::App& app, const char* name, const char* about, CommandBody& run) {
+  CLI::App* cmd = app.add_subcommand(name, about);
+  cmd->allow_extras();
+  cmd->callback([&run] {
+    run = []() -> int { exec_gl_binary(g_argv); };
+  });
+}
+
+}  // namespace
+
+void run_gl_command_if_named(int argc, char** argv) {
+  g_argv = argv;
+  // CLI11 takes a token that equals a subcommand name as that subcommand wherever it stands (an
+  // option value included), so any such token before "--" means fxplorer-gl must parse the line.
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--") break;
+    for (std::string_view name : kGlCommands)
+      if (arg == name) exec_gl_binary(argv);
+  }
+}
+
+void register_render(CLI::App& app, const GlobalOptions&, CommandBody& run) {
+  register_forward(app, "render", kRenderAbout, run);
+}
+void register_extract(CLI::App& app, const GlobalOptions&, CommandBody& run) {
+  register_forward(app, "extract", kExtractAbout, run);
+}
+void register_view(CLI::App& app, const GlobalOptions&, CommandBody& run) {
+  register_forward(app, "view", kViewAbout, run);
+}
+void register_mesh(CLI::App& app, const GlobalOptions&, CommandBody& run) {
+  register_forward(app, "mesh", kMeshAbout, run);
+}
+
+}  // namespace fx::cli

@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "fx/codegen.h"
-#include "fx/graph_io.h"
 #include "model/node_preview.h"
 
 namespace fx::viewer {
@@ -23,11 +22,19 @@ GLuint NodePreviews::texture(const std::string& node_id) const {
   return it == textures_.end() ? 0 : it->second;
 }
 
-void NodePreviews::update(const Graph& graph, const NodeLibrary& library, bool idle) {
+void NodePreviews::library_changed() {
+  job_.reset();
+  for (const auto& [key, texture] : textures_) glDeleteTextures(1, &texture);
+  textures_.clear();
+  failed_.clear();
+  keyed_ = false;
+}
+
+void NodePreviews::update(const Graph& graph, const NodeLibrary& library, long revision, bool idle) {
   // Keys are found again only when the document changed: the canvas asks every frame.
-  std::string bytes = serialize_graph(graph);
-  if (bytes != last_graph_) {
-    last_graph_ = std::move(bytes);
+  if (!keyed_ || revision != last_revision_) {
+    keyed_ = true;
+    last_revision_ = revision;
     node_keys_.clear();
     pending_.clear();
     for (const Node& n : graph.nodes) {

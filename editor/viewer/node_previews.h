@@ -32,7 +32,14 @@ class NodePreviews {
   // Once per UI frame: finds the document's preview keys and, when `idle` (the main view still,
   // no F12 job, no popup), draws one step of the thumbnail that is missing. Leaves the bound
   // framebuffer and the viewport as they were.
-  void update(const Graph& graph, const NodeLibrary& library, bool idle);
+  // The keys are found again only when `revision` (EditorDocument::revision: equal revisions,
+  // equal graphs) differs from the last update's.
+  void update(const Graph& graph, const NodeLibrary& library, long revision, bool idle);
+  // Another document was opened: its revisions say nothing about the last one's.
+  void document_replaced() { keyed_ = false; }
+  // The node files were reloaded: every thumbnail is drawn again and failed ones are retried (a
+  // fixed node file may build now; a changed one may draw differently under the same graph).
+  void library_changed();
   // The node's finished thumbnail, 0 when there is none (yet).
   GLuint texture(const std::string& node_id) const;
   int rendered() const { return static_cast<int>(textures_.size()); }
@@ -50,7 +57,8 @@ class NodePreviews {
   std::set<std::uint64_t> failed_;                     // graphs that did not build (shown bare)
   std::unique_ptr<RenderJob> job_;
   std::uint64_t job_key_ = 0;
-  std::string last_graph_;                             // serialize_graph of the last update
+  long last_revision_ = 0;                             // of the last update's graph
+  bool keyed_ = false;                                 // node_keys_ hold last_revision_'s
 };
 
 }  // namespace fx::viewer

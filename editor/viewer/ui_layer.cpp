@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 namespace fx::viewer {
 
@@ -34,6 +35,21 @@ struct Hasher {
 void premultiplied_blend(const ImDrawList*, const ImDrawCmd*) { glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA); }
 
 bool overlap(const ImVec4& a, const ImVec4& b) { return a.x < b.z && b.x < a.z && a.y < b.w && b.y < a.w; }
+ImVec4 unite(const ImVec4& a, const ImVec4& b) { return {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.z, b.z), std::max(a.w, b.w)}; }
+ImVec4 intersect(const ImVec4& a, const ImVec4& b) { return {std::max(a.x, b.x), std::max(a.y, b.y), std::min(a.z, b.z), std::min(a.w, b.w)}; }
+bool empty(const ImVec4& r) { return r.x >= r.z || r.y >= r.w; }
+
+// The whole pixels a draw list's commands may cover, inside the display; empty when none.
+ImVec4 list_rect(const ImDrawList& list, const ImVec4& display) {
+  ImVec4 r{display.z, display.w, display.x, display.y};
+  for (const ImDrawCmd& cmd : list.CmdBuffer)
+    if (cmd.ElemCount != 0 && !cmd.UserCallback) r = unite(r, cmd.ClipRect);
+  return intersect({std::floor(r.x), std::floor(r.y), std::ceil(r.z), std::ceil(r.w)}, display);
+}
+
+ImVec4 display_rect(const ImDrawData& data) {
+  return {data.DisplayPos.x, data.DisplayPos.y, data.DisplayPos.x + data.DisplaySize.x, data.DisplayPos.y + data.DisplaySize.y};
+}
 
 }  // namespace
 
@@ -61,57 +77,76 @@ void UiLayer::resize(int width, int height) {
   height_ = height;
 }
 
-std::uint64_t UiLayer::fingerprint(const ImDrawData& data) {
+std::uint64_t UiLayer::fingerprint(const ImDrawList& list) {
   Hasher h;
-  h.value(data.DisplayPos);
-  h.value(data.DisplaySize);
-  h.value(data.FramebufferScale);
-  h.value(data.CmdListsCount);
-  for (int i = 0; i < data.CmdListsCount; ++i) {
-    const ImDrawList* list = data.CmdLists[i];
-    h.bytes(list->VtxBuffer.Data, static_cast<size_t>(list->VtxBuffer.Size) * sizeof(ImDrawVert));
-    h.bytes(list->IdxBuffer.Data, static_cast<size_t>(list->IdxBuffer.Size) * sizeof(ImDrawIdx));
-    for (const ImDrawCmd& cmd : list->CmdBuffer) {
-      h.value(cmd.ClipRect);
-      h.value(cmd.TextureId);
-      h.value(cmd.VtxOffset);
-      h.value(cmd.IdxOffset);
-      h.value(cmd.ElemCount);
-      h.value(cmd.UserCallback);
-      h.value(cmd.UserCallbackData);
-    }
+  h.bytes(list.VtxBuffer.Data, static_cast<size_t>(list.VtxBuffer.Size) * sizeof(ImDrawVert));
+  h.bytes(list.IdxBuffer.Data, static_cast<size_t>(list.IdxBuffer.Size) * sizeof(ImDrawIdx));
+  for (const ImDrawCmd& cmd : list.CmdBuffer) {
+    h.value(cmd.ClipRect);
+    h.value(cmd.TextureId);
+    h.value(cmd.VtxOffset);
+    h.value(cmd.IdxOffset);
+    h.value(cmd.ElemCount);
+    h.value(cmd.UserCallback);
+    h.value(cmd.UserCallbackData);
   }
   return h.h;
 }
 
 std::vector<ImVec4> UiLayer::covered_rects(const ImDrawData& data) {
-  const ImVec4 display{data.DisplayPos.x, data.DisplayPos.y, data.DisplayPos.x + data.DisplaySize.x,
-                       data.DisplayPos.y + data.DisplaySize.y};
+  const ImVec4 display = display_rect(data);
   std::vector<ImVec4> rects;
-  for (int i = 0; i < data.CmdListsCount; ++i) {
-    ImVec4 r{display.z, display.w, display.x, display.y};
-    for (const ImDrawCmd& cmd : data.CmdLists[i]->CmdBuffer) {
-      if (cmd.ElemCount == 0 || cmd.UserCallback) continue;
-      r = {std::min(r.x, cmd.ClipRect.x), std::min(r.y, cmd.ClipRect.y), std::max(r.z, cmd.ClipRect.z), std::max(r.w, cmd.ClipRect.w)};
-    }
-    // Whole pixels, inside the window.
-    r = {std::max(display.x, std::floor(r.x)), std::max(display.y, std::floor(r.y)), std::min(display.z, std::ceil(r.z)),
-         std::min(display.w, std::ceil(r.w))};
-    if (r.x < r.z && r.y < r.w) rects.push_back(r);
-  }
+  for (int i = 0; i < data.CmdListsCount; ++i)
+    if (ImVec4 r = list_rect(*data.CmdLists[i], display); !empty(r)) rects.push_back(r);
   // Overlapping rects become their bounding box until none overlap (a tooltip over a panel).
   for (bool merged = true; merged;) {
     merged = false;
     for (size_t a = 0; a < rects.size() && !merged; ++a)
       for (size_t b = a + 1; b < rects.size() && !merged; ++b)
         if (overlap(rects[a], rects[b])) {
-          rects[a] = {std::min(rects[a].x, rects[b].x), std::min(rects[a].y, rects[b].y), std::max(rects[a].z, rects[b].z),
-                      std::max(rects[a].w, rects[b].w)};
+          rects[a] = unite(rects[a], rects[b]);
           rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(b));
           merged = true;
         }
   }
   return rects;
+}
+
+// Draws `data` into the layer: all of it, or only what falls in `dirty` (the rest of the layer
+// stays as it was).
+void UiLayer::rasterise(ImDrawData* data, const ImVec4* dirty) {
+  GLint previous = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+  const float clear[4] = {0, 0, 0, 0};
+  if (!dirty) {
+    glClearBufferfv(GL_COLOR, 0, clear);
+    ImGui_ImplOpenGL3_RenderDrawData(data);
+  } else {
+    // The backend sets its own scissor per command, so the copies' clip rects carry the limit.
+    const float sx = data->FramebufferScale.x, sy = data->FramebufferScale.y;
+    const ImVec2 o = data->DisplayPos;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(static_cast<GLint>((dirty->x - o.x) * sx), static_cast<GLint>(height_ - (dirty->w - o.y) * sy),
+              static_cast<GLsizei>((dirty->z - dirty->x) * sx), static_cast<GLsizei>((dirty->w - dirty->y) * sy));
+    glClearBufferfv(GL_COLOR, 0, clear);
+    glDisable(GL_SCISSOR_TEST);
+    std::vector<ImDrawList*> copies;
+    for (int i = 0; i < data->CmdListsCount; ++i) {
+      ImDrawList* copy = data->CmdLists[i]->CloneOutput();
+      for (ImDrawCmd& cmd : copy->CmdBuffer)
+        if (!cmd.UserCallback) {
+          cmd.ClipRect = intersect(cmd.ClipRect, *dirty);
+          if (empty(cmd.ClipRect)) cmd.ClipRect = {0, 0, 0, 0};  // the backend skips it
+        }
+      copies.push_back(copy);
+    }
+    ImDrawData part = *data;
+    part.CmdLists = copies.data();
+    ImGui_ImplOpenGL3_RenderDrawData(&part);
+    for (ImDrawList* copy : copies) IM_DELETE(copy);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
 }
 
 void UiLayer::draw(ImDrawData* data, bool enabled) {
@@ -123,22 +158,35 @@ void UiLayer::draw(ImDrawData* data, bool enabled) {
     return;
   }
   resize(fw, fh);
-  const std::uint64_t print = fingerprint(*data);
-  if (!valid_ || print != fingerprint_) {
-    GLint previous = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    const float clear[4] = {0, 0, 0, 0};
-    glClearBufferfv(GL_COLOR, 0, clear);
-    ImGui_ImplOpenGL3_RenderDrawData(data);
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
-    fingerprint_ = print;
+  const ImVec4 display = display_rect(*data);
+  std::vector<ListPrint> prints;
+  for (int i = 0; i < data->CmdListsCount; ++i)
+    prints.push_back({data->CmdLists[i]->_OwnerName, fingerprint(*data->CmdLists[i]), list_rect(*data->CmdLists[i], display)});
+  // The same windows in the same order: only the changed ones' old and new rects are drawn again.
+  bool same_windows = valid_ && prints.size() == prints_.size() && display_.x == data->DisplaySize.x && display_.y == data->DisplaySize.y;
+  for (size_t i = 0; same_windows && i < prints.size(); ++i) same_windows = prints[i].owner == prints_[i].owner;
+  std::optional<ImVec4> dirty;
+  bool changed = !same_windows;
+  for (size_t i = 0; same_windows && i < prints.size(); ++i)
+    if (prints[i].hash != prints_[i].hash) {
+      changed = true;
+      const ImVec4 r = unite(prints[i].rect, prints_[i].rect);
+      dirty = dirty ? unite(*dirty, r) : r;
+    }
+  if (changed) {
+    // A change over much of the window is drawn whole: the copies would cost more than they save.
+    const bool partial = dirty && !empty(*dirty) &&
+                         (dirty->z - dirty->x) * (dirty->w - dirty->y) < 0.5f * data->DisplaySize.x * data->DisplaySize.y;
+    rasterise(data, partial ? &*dirty : nullptr);
     rects_ = covered_rects(*data);
     valid_ = true;
     ++redraws_;
+    partial_redraws_ += partial;
   } else {
     ++reuses_;
   }
+  prints_ = std::move(prints);
+  display_ = data->DisplaySize;
   // The composite goes through ImGui's own backend: one textured quad per covered rect, with a
   // callback that switches its blending to premultiplied alpha.
   ImDrawList list(ImGui::GetDrawListSharedData());

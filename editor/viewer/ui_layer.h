@@ -3,7 +3,9 @@
 // frame (input, widgets, tessellation), so no click or key is ever skipped; what is skipped is
 // llvmpipe filling the panels' pixels again when the frame's draw data is the same as the last
 // one (same vertices, indices, commands, textures and window size). The panels then come from a
-// window-sized layer, composited over the picture as a few textured quads.
+// window-sized layer, composited over the picture as a few textured quads. When only some windows
+// changed (the status line's fps, an F12 progress bar, a hover), only their part of the layer is
+// drawn again.
 #include <epoxy/gl.h>
 #include <imgui.h>
 
@@ -23,25 +25,33 @@ class UiLayer {
   // through ImGui's backend every frame (the cache is dropped).
   void draw(ImDrawData* data, bool enabled = true);
 
-  long long redraws() const { return redraws_; }  // frames whose panels were rasterised
-  long long reuses() const { return reuses_; }    // frames that composited the layer as it was
+  long long redraws() const { return redraws_; }                  // frames whose panels were rasterised
+  long long partial_redraws() const { return partial_redraws_; }  // ...of which only a changed part
+  long long reuses() const { return reuses_; }                    // frames that composited the layer as it was
 
-  // A hash of everything that decides the draw data's pixels (exposed for tests).
-  static std::uint64_t fingerprint(const ImDrawData& data);
+  // A hash of everything in one draw list that decides its pixels.
+  static std::uint64_t fingerprint(const ImDrawList& list);
   // The screen rects (x0, y0, x1, y1) of the draw lists, merged until none overlap, so the
   // composite blends each pixel once.
   static std::vector<ImVec4> covered_rects(const ImDrawData& data);
 
  private:
+  struct ListPrint {
+    const void* owner = nullptr;  // the ImGui window's name (a stable pointer while it lives)
+    std::uint64_t hash = 0;
+    ImVec4 rect;                  // what its commands may cover
+  };
   void resize(int width, int height);
   void release();
+  void rasterise(ImDrawData* data, const ImVec4* dirty);
 
   GLuint texture_ = 0, framebuffer_ = 0;
   int width_ = 0, height_ = 0;
   bool valid_ = false;
-  std::uint64_t fingerprint_ = 0;
+  ImVec2 display_{0, 0};
+  std::vector<ListPrint> prints_;
   std::vector<ImVec4> rects_;
-  long long redraws_ = 0, reuses_ = 0;
+  long long redraws_ = 0, partial_redraws_ = 0, reuses_ = 0;
 };
 
 }  // namespace fx::viewer

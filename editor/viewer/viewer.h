@@ -17,6 +17,7 @@
 #include <array>
 #include <chrono>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -122,6 +123,8 @@ class Viewer {
     long long turns = 0;   // frames it was offered: it takes two in three
   };
   std::unique_ptr<ScreenshotJob> shot_;
+  std::future<void> shot_write_;    // the finished picture being written, off the UI thread
+  std::string shot_write_message_;  // the status once it is written
   long long shot_frames_total_ = 0;
   editor::PresentedFrames presented_;
 
@@ -189,6 +192,7 @@ class Viewer {
   void screenshot(const fs::path& path, int w, int h, int samples);
   void step_screenshot(double budget_seconds);
   void cancel_screenshot();
+  void poll_screenshot_write();
   void draw_screenshot_progress();
   void export_shader(const fs::path& path, bool shadertoy, bool bake);
   void apply_replay(const editor::ReplayFrame& frame);

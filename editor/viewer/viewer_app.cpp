@@ -92,6 +92,7 @@ int Viewer::run() {
         if (auto dropped = window.take_dropped(); !dropped.empty()) request_open(dropped.back());  // one document at a time
         watch_files();
         autosave();
+        poll_screenshot_write();
       } catch (const std::exception& e) {
         survive(e);
       }
@@ -144,7 +145,7 @@ int Viewer::run() {
       // A held replay step (wait-file, sleep) repeats and does not count towards --frames.
       if (step && replay_.end_frame() && total_frames > 0) --frames_;
       if (total_frames > 0 && frames_ >= total_frames) break;
-      if (options_.until_still && replay_.done() && !shot_ && progressive_->still_done()) break;
+      if (options_.until_still && replay_.done() && !shot_ && !shot_write_.valid() && progressive_->still_done()) break;
     }
     if (total_frames > 0) {
       std::cerr << "fxplorer view: " << frames_ << " frames; " << moving_frames << " moving frames at "
@@ -158,7 +159,7 @@ int Viewer::run() {
                 << "; " << shot_frames_total_ << " UI frames while screenshot jobs rendered\n";
       std::cerr << "fxplorer view: " << presented_.report() << '\n';
       std::cerr << "fxplorer view: ui layer: " << ui_layer_->redraws() << " frames rasterised the panels, "
-                << ui_layer_->reuses() << " reused them\n";
+                << ui_layer_->reuses() << " reused them, " << ui_layer_->partial_redraws() << " redrew only a changed part\n";
     }
     if (recovery_) recovery_->remove();  // a clean exit: nothing to recover
   }

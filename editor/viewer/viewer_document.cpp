@@ -23,6 +23,7 @@ constexpr double kCameraMergeSeconds = 0.6;
 
 void Viewer::open_document(Graph graph, const fs::path& path) {
   doc_ = std::make_unique<editor::EditorDocument>(library_, std::move(graph), path);
+  if (previews_) previews_->document_replaced();
   graph_mtime_ = path.empty() ? std::nullopt : mtime(path);
   camera_gesture_ = false;
   file_camera_ = doc_->camera();

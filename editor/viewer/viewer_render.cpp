@@ -7,6 +7,8 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <future>
+#include <memory>
 #include <stdexcept>
 
 #include "fx/glsl_validator.h"
@@ -27,7 +29,7 @@ void Viewer::render_fractal(bool moving) {
   progressive_->frame({{fw, fh, moving, popup_open, job_turn && !moving, last_frame_seconds_}, glfwGetTime()});
   restart_ = false;
   if (show_previews_)
-    previews_->update(doc_->graph(), doc_->library(), !moving && !shot_ && !popup_open && progressive_->scale() >= 1.0);
+    previews_->update(doc_->graph(), doc_->library(), doc_->revision(), !moving && !shot_ && !popup_open && progressive_->scale() >= 1.0);
   if (job_turn && !popup_open) step_screenshot(progressive_->budget());
 }
 
@@ -88,18 +90,31 @@ void Viewer::step_screenshot(double budget_seconds) {
     const bool done = shot_->job->step(budget_seconds);
     progressive_->add_work(seconds_since(t0));
     if (!done) return;
-    const Image image = shot_->job->take_image();
+    // The file is encoded and written off the UI thread (a 1920x1080 PNG takes a good part of a
+    // second); poll_screenshot_write reports it.
+    auto image = std::make_shared<const Image>(shot_->job->take_image());
     auto format = image_format_from_path(shot_->path).value_or(ImageFormat::Png);
-    write_image(image, shot_->path, format, {shot_->graph_json, std::string("fxplorer view")});
-    set_status("saved " + shot_->path.string() + " (" + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                   ", " + std::to_string(seconds_since(shot_->started)).substr(0, 4) + " s, " +
-                   std::to_string(shot_->frames) + " UI frames meanwhile)",
-               false);
+    shot_write_message_ = "saved " + shot_->path.string() + " (" + std::to_string(image->width) + "x" +
+                          std::to_string(image->height) + ", " + std::to_string(seconds_since(shot_->started)).substr(0, 4) +
+                          " s, " + std::to_string(shot_->frames) + " UI frames meanwhile)";
+    shot_write_ = std::async(std::launch::async, [image, path = shot_->path, format, json = shot_->graph_json] {
+      write_image(*image, path, format, {json, std::string("fxplorer view")});
+    });
   } catch (const std::exception& e) {
     set_status(std::string("screenshot failed: ") + e.what(), true);
   }
   shot_.reset();
   update_title();
+}
+
+void Viewer::poll_screenshot_write() {
+  if (!shot_write_.valid() || shot_write_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  try {
+    shot_write_.get();
+    set_status(shot_write_message_, false);
+  } catch (const std::exception& e) {
+    set_status(std::string("screenshot failed: ") + e.what(), true);
+  }
 }
 
 void Viewer::cancel_screenshot() {

@@ -57,6 +57,7 @@ struct RenderOptions {
   int stop_after_tiles = 0;  // test flag: write the checkpoint and stop, as a crash would
   std::string frames, shard, video;  // a frame sequence (frame_sequence.h)
   bool resume_frames = false;        // --resume without a FILE: skip the complete frames
+  bool list_frames = false;          // print the sequence's frame numbers and stop (scripts/slurm-render.sh)
 };
 
 std::pair<int, int> parse_size(const std::string& text) {
@@ -257,6 +258,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   // and unroll the fractal loops (0.6 -> 0.4 of a hand-written shader's time; PERFORMANCE.md).
   const GeneratedShader shader = naming_file(o.input, [&] { return generate_shader(graph, library, {Target::Glsl, !o.uniforms}); });
   std::optional<SequenceOptions> sequence = plan_sequence(graph, o.output, o.frames, o.shard, o.resume_frames, o.video);
+  if (o.list_frames) return list_sequence_frames(sequence);
 
   auto context = std::make_unique<HeadlessGlContext>();
   Renderer renderer;
@@ -288,6 +290,8 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
     return render_sequence(renderer, graph, shader, settings, *sequence);
   }
 
+  // One picture of an animated graph shows its tracks at --time.
+  AnimatedUniforms(graph, shader).apply(renderer, graph.animation ? graph.animation->wrap_time(o.time) : o.time);
   ProgressLine bar;
   if (!o.quiet && ::isatty(STDERR_FILENO)) settings.progress = [&bar](const RenderProgress& p) {
       bar.update(p.passes_done, p.passes_total,
@@ -359,6 +363,7 @@ void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& ru
       ->type_name("A-B[:STEP]|N");
   cmd->add_option("--shard", options->shard, "Render every N-th of those frames, starting at the I-th (job arrays)")
       ->type_name("I/N");
+  cmd->add_flag("--list-frames", options->list_frames, "Print the frame numbers the sequence would render, one a line");
   cmd->add_option("--video", options->video, "Encode the frames into this video afterwards (ffmpeg, H.264)")->type_name("OUT.mp4");
   cmd->add_option("--stop-after-tiles", options->stop_after_tiles,
                   "Testing: stop after N tiles, as a crash would, leaving the checkpoint")

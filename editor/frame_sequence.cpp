@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -64,6 +65,10 @@ bool frame_complete(const std::string& path) {
   std::error_code ec;
   return std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > 0 && !ec &&
          looks_like_image_file(path);
+}
+
+std::string ffmpeg_missing(const std::string& output) {
+  return "ffmpeg not found on PATH: install Debian's ffmpeg (apt-get install ffmpeg, or scripts/install-deps.sh) to encode " + output;
 }
 
 }  // namespace
@@ -201,6 +206,7 @@ std::optional<SequenceOptions> plan_sequence(const Graph& graph, const std::stri
     if (resume) bad_input("", "--resume without a FILE skips complete frames of a sequence; one picture resumes from --resume CHECKPOINT");
     return std::nullopt;
   }
+  if (output.empty()) bad_input("", "--frames renders files: give -o, e.g. -o frames/f_%04d.png");
   if (!pattern && frames.find_first_of("-:") != std::string::npos)
     bad_input(output, "--frames " + frames + " renders several frames: the output needs a %04d pattern, e.g. frames/f_%04d.png");
   if (frames.empty() && !graph.animation)
@@ -209,6 +215,7 @@ std::optional<SequenceOptions> plan_sequence(const Graph& graph, const std::stri
     bad_input("", "--video with --shard: each shard has only some frames; encode once every shard is done (fxplorer video)");
   if (!video.empty() && !pattern) bad_input("", "--video encodes a frame sequence: give -o with a %04d pattern");
   frame_file(output, 0);  // refuses patterns with other % fields before anything renders
+  if (!video.empty() && find_in_path("ffmpeg").empty()) throw std::runtime_error(ffmpeg_missing(video));
   SequenceOptions o;
   o.pattern = output;
   o.frames = parse_frame_list(frames, graph.animation ? graph.animation->frame_count() : 1);
@@ -221,6 +228,12 @@ std::optional<SequenceOptions> plan_sequence(const Graph& graph, const std::stri
   return o;
 }
 
+int list_sequence_frames(const std::optional<SequenceOptions>& sequence) {
+  if (!sequence) bad_input("", "--list-frames lists a frame sequence: give -o with a %04d pattern or --frames");
+  for (long long f : sequence->frames) std::cout << f << '\n';
+  return kExitOk;
+}
+
 void make_sequence_folder(const std::string& output) {
   const std::filesystem::path parent = std::filesystem::path(output).parent_path();
   std::error_code ec;
@@ -229,8 +242,7 @@ void make_sequence_folder(const std::string& output) {
 
 void encode_video(const std::string& pattern, long long first_frame, double fps, const std::string& output, bool quiet) {
   const std::string ffmpeg = find_in_path("ffmpeg");
-  if (ffmpeg.empty())
-    throw std::runtime_error("ffmpeg not found on PATH: install Debian's ffmpeg (apt-get install ffmpeg, or scripts/install-deps.sh) to encode " + output);
+  if (ffmpeg.empty()) throw std::runtime_error(ffmpeg_missing(output));
   namespace fs = std::filesystem;
   const fs::path out(output);
   const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();

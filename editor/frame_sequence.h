@@ -73,6 +73,8 @@ namespace fx::cli {
 // and --resume without a FILE need one. Bad input (exit 2) otherwise.
 std::optional<SequenceOptions> plan_sequence(const Graph& graph, const std::string& output, const std::string& frames,
                                              const std::string& shard, bool resume, const std::string& video);
+// render --list-frames: the frame numbers, one a line, on stdout.
+int list_sequence_frames(const std::optional<SequenceOptions>& sequence);
 // Makes the folder of a frame pattern's files, so `-o frames/f_%04d.png` needs no mkdir.
 void make_sequence_folder(const std::string& output);
 

@@ -17,6 +17,8 @@ packages=(
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev mesa-utils xvfb xauth
   # the viewer's TrueType UI and canvas text (DejaVu Sans)
   fonts-dejavu-core
+  # animation: video encoding (render --video, fxplorer video) and the Slurm farm test
+  ffmpeg slurm-wlm munge
 )
 
 missing=()

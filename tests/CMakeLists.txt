@@ -14,3 +14,9 @@ target_compile_definitions(fx_tests PRIVATE
 add_dependencies(fx_tests fxplorer)
 gtest_discover_tests(fx_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300)
+
+# The render farm for real (ctest -L slurm runs it alone): a single-node Slurm started by the
+# script from a temporary slurm.conf (root: munged, slurmctld, slurmd), scripts/slurm-render.sh.
+add_test(NAME slurm_render
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_render.sh" "$<TARGET_FILE:fxplorer>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(slurm_render PROPERTIES LABELS slurm TIMEOUT 180)

@@ -171,10 +171,11 @@ TEST(Animation, BadTracksGetOneLineEachWithTheirPointer) {
             "a.json: node 'bulb' at /animation/tracks/0/keys/1/time: key at 1 s is not after the previous key (1 s): "
             "keys go in time order, one per time");
   EXPECT_EQ(problem(track("bulb.power", R"([{"time": 0, "value": [1, 2, 3]}])")),
-            "a.json: node 'bulb' at /animation/tracks/0/keys/0/value: key value for bulb.power: expected float, got "
-            "array of 3 numbers");
+            "a.json: node 'bulb' at /animation/tracks/0/keys/0/value: key value for bulb.power: expected a number, "
+            "not an array of 3 numbers");
   EXPECT_EQ(problem(track("bulb.power", R"([{"time": 0, "value": 99}])")),
-            "a.json: node 'bulb' at /animation/tracks/0/keys/0/value: key value for bulb.power: 99 is outside [1, 16]");
+            "a.json: node 'bulb' at /animation/tracks/0/keys/0/value: key value for bulb.power: 99.0 is out of "
+            "range [1.0, 16.0]");
   EXPECT_EQ(problem(track("bulb.power", R"([{"time": 9, "value": 2}])")),
             "a.json: node 'bulb' at /animation/tracks/0/keys/0/time: key at 9 s is outside the animation (0 to 4 s)");
   EXPECT_EQ(problem(track("bulb.power", R"([{"time": 0, "value": 2, "interpolation": "smoth"}])")),

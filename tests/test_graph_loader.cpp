@@ -289,7 +289,7 @@ TEST(GraphLoader, StructuralProblemsAreAllReported) {
       R"({"format": "fxplorer-graph", "version": 1, "titel": "x", "author": 3, "nodes": [7, {"type": "sphere", "pos": [0, 0]},
           {"id": "r", "type": "render", "position": [1], "params": []}], "links": {}})");
   EXPECT_EQ(errors, (Lines{
-                        "g.json: at /titel: unknown field 'titel' (expected author, description, format, links, nodes, "
+                        "g.json: at /titel: unknown field 'titel' (expected animation, author, description, format, links, nodes, "
                         "output, title or version)",
                         "g.json: at /author: \"author\" must be a string",
                         "g.json: at /nodes/0: a node must be an object with \"id\" and \"type\", not a number",

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "fx/animation.h"
 #include "fx/graph_io.h"
 #include "image_compare.h"
 #include "render_test_support.h"
@@ -70,6 +71,50 @@ TEST(RenderShadertoy, ExportRunByAShadertoyHostMatchesTheNativeRender) {
 
   // Baked constants and uniforms may round differently in the driver; the picture must agree.
   EXPECT_TRUE(fx::test::images_similar(actual, expected, "shadertoy_vs_native", {0.005, 0.1, 0.005}));
+}
+
+// An animation exported to Shadertoy evaluates its tracks in GLSL from iTime; at any frame it
+// must draw what the renderer draws with the host's evaluation of the same tracks.
+TEST(RenderShadertoy, ExportedTracksAtITimeMatchTheHostsEvaluation) {
+  constexpr int kWidth = 96, kHeight = 54;
+  const fx::Graph graph = fx::load_graph_file(std::string(FX_SOURCE_DIR) + "/graphs/animations/mandelbulb-power-morph.json",
+                                              fx::test::builtin_library());
+  ASSERT_TRUE(graph.animation);
+  const fx::GeneratedShader native = fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, true});
+  const fx::GeneratedShader exported = fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Shadertoy, true});
+  fx::test::gl_context();
+  fx::Renderer renderer;
+  fx::RenderSettings settings;
+  settings.width = kWidth;
+  settings.height = kHeight;
+  settings.samples = 1;
+  const auto host_frame = [&](double t) {
+    renderer.set_shader(native);
+    for (const fx::AnimationTrack& track : graph.animation->tracks) {
+      const fx::ParamSlot* slot = native.find_param(track.node, track.param);
+      EXPECT_NE(slot, nullptr) << track.node << "." << track.param << " stays a uniform when baked";
+      if (slot) renderer.set_param(slot->uniform, fx::evaluate_track(track, slot->type, t));
+    }
+    settings.time = t;
+    return renderer.render(settings);
+  };
+  const auto shadertoy_frame = [&](double t) {
+    renderer.set_shader(shadertoy_host(exported.source));
+    renderer.set_param("iResolution", {double(kWidth), double(kHeight), 1.0});
+    renderer.set_param("iTime", {t});
+    renderer.set_param("iFrame", {0.0});
+    renderer.set_param("iMouse", {0.0, 0.0, 0.0, 0.0});
+    return renderer.render(settings);
+  };
+  // Frames in the ease segment and between the camera's smooth keys, and the ends.
+  for (double t : {0.0, 1.3, 4.0, 6.1, 8.0}) {
+    SCOPED_TRACE(t);
+    EXPECT_TRUE(fx::test::images_similar(shadertoy_frame(t), host_frame(t), "shadertoy_track_t" + std::to_string(int(t * 10)),
+                                         {0.005, 0.1, 0.005}));
+  }
+  // The comparison can tell frames apart: half a second later is a different picture.
+  const fx::test::ImageDifference apart = fx::test::measure_difference(shadertoy_frame(4.5), host_frame(4.0), 0.1);
+  EXPECT_GT(apart.fraction_off, 0.05);
 }
 
 }  // namespace

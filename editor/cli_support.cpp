@@ -10,6 +10,12 @@
 #include <unordered_map>
 
 #include "commands.h"
+#include "fx/atomic_write.h"
+#include "fx/codegen.h"
+
+#ifndef FX_VERSION
+#define FX_VERSION "unknown"
+#endif
 
 namespace fx::cli {
 
@@ -73,10 +79,11 @@ void print_failure(std::string_view what) {
   std::cerr << "fxplorer: " << one_line(what) << '\n';
 }
 
-void bad_input(const std::string& file, const std::string& message) {
+void bad_input(const std::string& file, const std::string& message, DiagnosticKind kind) {
   Diagnostic d;
   d.file = file;
   d.message = message;
+  d.kind = file.empty() && kind == DiagnosticKind::Other ? DiagnosticKind::Option : kind;
   throw InputError({d});
 }
 
@@ -85,11 +92,19 @@ void check_output_writable(const std::string& output) {
   const fs::path path(output);
   const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   std::error_code ec;
-  if (fs::is_directory(path, ec)) bad_input(output, "the output is a folder, not a file");
-  if (!fs::is_directory(dir, ec)) bad_input(output, "cannot write: folder " + dir.string() + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) bad_input(output, "cannot write: folder " + dir.string() + " is not writable");
-  if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0) bad_input(output, "cannot write: file is read-only");
+  constexpr DiagnosticKind io = DiagnosticKind::Io;
+  if (fs::is_directory(path, ec)) bad_input(output, "the output is a folder, not a file", io);
+  if (!fs::is_directory(dir, ec)) bad_input(output, "cannot write: folder " + dir.string() + " does not exist", io);
+  if (::access(dir.c_str(), W_OK) != 0) bad_input(output, "cannot write: folder " + dir.string() + " is not writable", io);
+  if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0) bad_input(output, "cannot write: file is read-only", io);
 }
+
+void write_output(const std::string& output, std::string_view bytes) {
+  check_output_writable(output);
+  write_file_atomically(output, bytes);
+}
+
+std::string version_line() { return std::string("fxplorer ") + FX_VERSION + " (" + kGeneratorVersion + ")"; }
 
 std::vector<double> parse_number_list(const std::string& option, const std::string& text) {
   std::vector<double> values;

@@ -30,19 +30,14 @@ std::vector<Diagnostic> check_graph(const std::string& file, const NodeLibrary& 
                              Variant{Target::Shadertoy, GlslDialect::ShadertoyEs300, "shadertoy"}}) {
       GeneratedShader shader = generate_shader(graph, library, {v.target, false});
       node_count = shader.node_count;
-      ValidationResult result = validate_generated(shader, v.dialect);
-      for (const auto& e : result.errors) {
-        Diagnostic d = shader_error_diagnostic(shader, e.line, e.message, file);
-        d.message = std::string("[") + v.name + "] " + d.message;
-        problems.push_back(std::move(d));
-      }
+      auto errors = shader_error_diagnostics(shader, validate_generated(shader, v.dialect), file,
+                                             std::string("[") + v.name + "] ");
+      problems.insert(problems.end(), errors.begin(), errors.end());
     }
   } catch (const InputError& e) {
     omitted = e.omitted();
-    for (Diagnostic d : e.diagnostics()) {
-      if (d.file.empty()) d.file = file;
-      problems.push_back(std::move(d));
-    }
+    auto named = with_file(e.diagnostics(), file);
+    problems.insert(problems.end(), named.begin(), named.end());
   }
   return problems;
 }

@@ -37,11 +37,7 @@ void register_compile(CLI::App& app, const GlobalOptions& global, CommandBody& r
       });
       ValidationResult result =
           validate_generated(shader, shadertoy ? GlslDialect::ShadertoyEs300 : GlslDialect::Desktop450);
-      if (!result.ok) {
-        std::vector<Diagnostic> problems;
-        for (const auto& e : result.errors) problems.push_back(shader_error_diagnostic(shader, e.line, e.message, options->file));
-        throw InputError(std::move(problems));
-      }
+      if (!result.ok) throw InputError(shader_error_diagnostics(shader, result, options->file));
       if (options->print_params)
         for (const auto& p : shader.params) {
           std::cerr << p.uniform << "  " << p.node_id << "." << p.param << " =";
@@ -51,7 +47,7 @@ void register_compile(CLI::App& app, const GlobalOptions& global, CommandBody& r
       if (options->output == "-") {
         std::cout << shader.source;
       } else {
-        write_file_atomically(options->output, shader.source);
+        write_output(options->output, shader.source);
       }
       return kExitOk;
     };

@@ -16,7 +16,7 @@ struct ExtractOptions {
 
 int extract_command(const ExtractOptions& o) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(o.image, ec)) bad_input(o.image, "no such file");
+  if (!std::filesystem::is_regular_file(o.image, ec)) bad_input(o.image, "no such file", DiagnosticKind::Io);
   if (!looks_like_image_file(o.image)) bad_input(o.image, "not a PNG or EXR image (only those carry a graph)");
   std::optional<std::string> graph;
   try {
@@ -31,7 +31,7 @@ int extract_command(const ExtractOptions& o) {
   if (o.output == "-") {
     std::cout << *graph;
   } else {
-    write_file_atomically(o.output, *graph);
+    write_output(o.output, *graph);
   }
   return kExitOk;
 }

@@ -16,9 +16,6 @@
 #include "fx/mesh.h"
 #include "fx/renderer.h"
 
-#ifndef FX_VERSION
-#define FX_VERSION "unknown"
-#endif
 
 namespace fx::cli {
 namespace {
@@ -99,7 +96,7 @@ int mesh_command(const GlobalOptions& global, const MeshOptions& o) {
   // Everything about the input is checked before a GL context is made.
   NodeLibrary library = load_node_library(global);
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(o.input, ec)) bad_input(o.input, "no such file");
+  if (!std::filesystem::is_regular_file(o.input, ec)) bad_input(o.input, "no such file", DiagnosticKind::Io);
   const Graph graph = load_graph_file(o.input, library);
   generate_shader(graph, library, {Target::Field, true});  // graph problems are exit 2 before GL
 
@@ -122,14 +119,14 @@ int mesh_command(const GlobalOptions& global, const MeshOptions& o) {
   }
   bar.finish();
 
-  const std::string generator = std::string("fxplorer ") + FX_VERSION + " (" + kGeneratorVersion + ")";
+  const std::string generator = version_line();
   try {
     if (o.gltf) write_mesh_gltf(result.mesh, output, generator);
     else write_mesh_glb(result.mesh, output, generator);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    bad_input(o.output, std::string("cannot write: ") + e.what());
+    bad_input(o.output, std::string("cannot write: ") + e.what(), DiagnosticKind::Io);
   }
   if (!o.quiet) {
     const Box3& b = result.bounds;

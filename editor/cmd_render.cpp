@@ -23,9 +23,6 @@
 #include "fx/render_checkpoint.h"
 #include "fx/renderer.h"
 
-#ifndef FX_VERSION
-#define FX_VERSION "unknown"
-#endif
 
 namespace fx::cli {
 namespace {
@@ -102,7 +99,7 @@ ImageFormat choose_format(const RenderOptions& o) {
 
 Graph load_input(const std::string& input, const NodeLibrary& library) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(input, ec)) bad_input(input, "no such file");
+  if (!std::filesystem::is_regular_file(input, ec)) bad_input(input, "no such file", DiagnosticKind::Io);
   if (!looks_like_image_file(input)) return load_graph_file(input, library);
   std::optional<std::string> embedded;
   try {
@@ -177,7 +174,7 @@ void run_bench(Renderer& renderer, const RenderSettings& settings, int frames) {
 
 std::optional<RenderCheckpoint> read_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) bad_input(path, "cannot open the checkpoint");
+  if (!in) bad_input(path, "cannot open the checkpoint", DiagnosticKind::Io);
   std::stringstream bytes;
   bytes << in.rdbuf();
   try {
@@ -301,7 +298,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
 
   ImageMetadata metadata;
   metadata.graph_json = serialize_graph(graph);
-  metadata.generator = std::string("fxplorer ") + FX_VERSION + " (" + kGeneratorVersion + ")";
+  metadata.generator = version_line();
   write_image(image, o.output, *format, metadata);
   if (!o.checkpoint.empty()) {
     std::error_code ec;

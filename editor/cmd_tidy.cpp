@@ -52,6 +52,7 @@ void register_tidy(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       std::vector<std::string> texts;
       for (const auto& file : options->files) {
         graphs.push_back(load_graph_file(file, library));
+        if (!options->check) check_output_writable(file);  // a read-only file or folder: exit 2, nothing written
         std::ifstream in(file);
         std::stringstream s;
         s << in.rdbuf();

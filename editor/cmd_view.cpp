@@ -32,7 +32,7 @@ struct ViewCliOptions {
 std::pair<int, int> parse_window_size(const std::string& option, const std::string& text) {
   std::smatch m;
   if (!std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))")))
-    throw InputError({{"", 0, 0, "", "", option + " must be WxH, e.g. 1280x720 (got '" + text + "')"}});
+    throw InputError({{"", 0, 0, "", "", option + " must be WxH, e.g. 1280x720 (got '" + text + "')", DiagnosticKind::Option}});
   return {std::stoi(m[1]), std::stoi(m[2])};
 }
 
@@ -88,7 +88,7 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       v.width = std::max(64, width);
       v.height = std::max(64, height);
       const auto [shot_width, shot_height] = parse_window_size("--shot-size", o->shot_size);
-      if (shot_width < 1 || shot_height < 1) throw InputError({{"", 0, 0, "", "", "--shot-size must be at least 1x1"}});
+      if (shot_width < 1 || shot_height < 1) throw InputError({{"", 0, 0, "", "", "--shot-size must be at least 1x1", DiagnosticKind::Option}});
       v.shot_width = shot_width;
       v.shot_height = shot_height;
       v.shot_samples = o->shot_samples;
@@ -97,7 +97,7 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       if (v.graph_file.empty()) {
         v.graph_file = find_in_source("graphs/examples/mandelbulb.json");
         if (v.graph_file.empty())
-          throw InputError({{"", 0, 0, "", "", "no graph given and graphs/examples/mandelbulb.json not found; pass a graph file"}});
+          throw InputError({{"", 0, 0, "", "", "no graph given and graphs/examples/mandelbulb.json not found; pass a graph file", DiagnosticKind::Io}});
       }
       v.max_samples = o->samples;
       v.moving_scale = o->moving_scale;

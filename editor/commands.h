@@ -45,25 +45,31 @@ void print_diagnostics(const std::vector<Diagnostic>& diagnostics, size_t omitte
 void print_failure(std::string_view what);
 
 // Runs `body`; an InputError from it comes out with `file` on every diagnostic that names no
-// file (the generator's passes know nodes, not files).
+// file (fx::with_file: the generator's passes know nodes, not files).
 template <class Body>
 auto naming_file(const std::string& file, Body&& body) -> decltype(body()) {
   try {
     return body();
   } catch (const InputError& e) {
-    std::vector<Diagnostic> diagnostics = e.diagnostics();
-    for (Diagnostic& d : diagnostics)
-      if (d.file.empty()) d.file = file;
-    throw InputError(std::move(diagnostics), e.omitted());
+    throw InputError(with_file(e.diagnostics(), file), e.omitted());
   }
 }
 
-// Throws an InputError (exit 2) with one diagnostic about `file` ("" for an option).
-[[noreturn]] void bad_input(const std::string& file, const std::string& message);
+// "fxplorer 0.1.0 (generator version)": --version, and the generator written into renders and meshes.
+std::string version_line();
+
+// Throws an InputError (exit 2) with one diagnostic about `file` ("" for an option: kind Option
+// unless told otherwise).
+[[noreturn]] void bad_input(const std::string& file, const std::string& message,
+                            DiagnosticKind kind = DiagnosticKind::Other);
 
 // Refuses an output that cannot be written before any work is spent on it: a folder, a
-// missing or read-only folder, a read-only file.
+// missing or read-only folder, a read-only file. The one rule for every command that writes
+// (README "Use"): such an output is bad input, exit 2.
 void check_output_writable(const std::string& output);
+
+// Writes a command's text output: check_output_writable (exit 2), then atomically.
+void write_output(const std::string& output, std::string_view bytes);
 
 // "1.5, -2,3" -> {1.5, -2, 3}; a non-number is bad input naming the option and the item.
 std::vector<double> parse_number_list(const std::string& option, const std::string& text);

@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   using namespace fx::cli;
   CLI::App app{"fxplorer: a node-graph fractal composer. Graphs of fractal, fold, shading and effect nodes\n"
                "become one GLSL fragment shader, rendered by sphere tracing."};
-  app.set_version_flag("--version", std::string("fxplorer ") + FX_VERSION + " (" + fx::kGeneratorVersion + ")");
+  app.set_version_flag("--version", version_line());
   app.require_subcommand(1);
   app.fallthrough();
   GlobalOptions global;

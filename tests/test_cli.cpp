@@ -269,12 +269,54 @@ TEST_F(Cli, CompileOfABadGraphExits2AndWritesNothing) {
   EXPECT_EQ(files_in_work(), std::vector<std::string>{"out.frag"});
 }
 
-TEST_F(Cli, CompileToAnUnwritablePathFailsWithCode1) {
-  Result r = fxplorer("compile " + quoted(std::string(FX_SOURCE_DIR) + "/graphs/examples/mandelbulb.json") +
-                      " -o no/such/folder/out.frag");
-  EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.out, "");
-  EXPECT_TRUE(r.err.starts_with("fxplorer: no/such/folder/out.frag: cannot write")) << r.err;
+// One rule for every command that writes (README "Use"): an output in a missing or read-only
+// folder is bad input, exit 2, one line naming the output, and nothing written.
+TEST_F(Cli, EveryCommandRefusesAnUnwritableOutputWithCode2) {
+  const std::string graph = quoted(std::string(FX_SOURCE_DIR) + "/graphs/examples/mandelbulb.json");
+  // A render carrying a graph, for extract (made in a folder of its own so work/ stays empty).
+  fs::create_directories(dir_ / "src");
+  const std::string image = quoted((dir_ / "src" / "in.png").string());
+  ASSERT_EQ(fxplorer("render " + graph + " -o " + image + " --size 8x8 --samples 1 -q").code, 0);
+  fs::create_directories(dir_ / "work" / "locked");
+  fs::permissions(dir_ / "work" / "locked", fs::perms::owner_read | fs::perms::owner_exec);
+  const bool root = ::geteuid() == 0;  // root writes into read-only folders: only the missing folder holds there
+  struct Case {
+    std::string command, output;
+  };
+  for (const char* folder : {"no/such/folder", "locked"}) {
+    if (root && std::string(folder) == "locked") continue;
+    const std::string f = folder;
+    for (const Case& c : {Case{"compile " + graph + " -o " + f + "/out.frag", f + "/out.frag"},
+                          Case{"compile " + graph + " --target shadertoy -o " + f + "/out.frag", f + "/out.frag"},
+                          Case{"extract " + image + " -o " + f + "/g.json", f + "/g.json"},
+                          Case{"render " + graph + " -o " + f + "/out.png --size 8x8", f + "/out.png"},
+                          Case{"mesh " + graph + " -o " + f + "/out.glb --resolution 16", f + "/out.glb"}}) {
+      SCOPED_TRACE(c.command);
+      Result r = fxplorer(c.command);
+      EXPECT_EQ(r.code, 2) << r.err;
+      EXPECT_EQ(r.out, "");
+      EXPECT_TRUE(r.err.starts_with(c.output + ": cannot write: folder " + f)) << r.err;
+      EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+    }
+  }
+  // tidy rewrites its inputs in place: a graph in a read-only folder is refused before any is written.
+  if (!root) {
+    fs::permissions(dir_ / "work" / "locked", fs::perms::owner_all);
+    const fs::path untidy = dir_ / "work" / "locked" / "g.json";
+    fs::copy_file(std::string(FX_SOURCE_DIR) + "/graphs/examples/mandelbulb.json", untidy);
+    // Move one node far away so the file is not tidy.
+    fx::Graph g = fx::load_graph_file(untidy, fx::NodeLibrary::builtin());
+    g.nodes.front().position = {5000, 5000};
+    fx::save_graph_file(g, untidy);
+    const std::string before = fx::test::read_file_bytes(untidy);
+    fs::permissions(dir_ / "work" / "locked", fs::perms::owner_read | fs::perms::owner_exec);
+    Result r = fxplorer("tidy locked/g.json");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_TRUE(r.err.starts_with("locked/g.json: cannot write: folder locked is not writable")) << r.err;
+    EXPECT_EQ(fx::test::read_file_bytes(untidy), before);
+  }
+  fs::permissions(dir_ / "work" / "locked", fs::perms::owner_all);
+  fs::remove_all(dir_ / "work" / "locked");
   EXPECT_TRUE(files_in_work().empty());
 }
 

@@ -91,8 +91,10 @@ TEST_F(Codegen, ScheduleOrdersDependenciesFirst) {
   EXPECT_EQ(order, (std::vector<int>{2, 3, 1, 0}));
 }
 
-TEST_F(Codegen, ScheduleReportsTheNodesOnACycle) {
-  // Built in memory (as the editor would) so the loader's own cycle check does not run first.
+TEST_F(Codegen, GenerateReportsACycleInAnInMemoryGraphThroughValidation) {
+  // Built in memory (as the editor would), so no loader ran: generate_shader's own validation
+  // (index_graph) reports the cycle, as a Cycle diagnostic. schedule never sees one
+  // (test_diagnostics.cpp: Schedule).
   fx::Graph g;
   g.output = "render";
   g.nodes = {{"render", "render", {}, {}}, {"t1", "translate", {}, {}}, {"t2", "translate", {}, {}}};
@@ -101,7 +103,9 @@ TEST_F(Codegen, ScheduleReportsTheNodesOnACycle) {
     fx::generate_shader(g, library);
     FAIL() << "expected an error";
   } catch (const fx::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cycle: t1 -> t2 -> t1"), std::string::npos) << e.what();
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].kind, fx::DiagnosticKind::Cycle);
+    EXPECT_EQ(e.diagnostics()[0].to_string(), "node 't1' at /nodes/1: cycle: t1 -> t2 -> t1");
   }
 }
 

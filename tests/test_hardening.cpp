@@ -99,7 +99,7 @@ TEST(HardeningDepth, NodeFileMinNestedDeepIsReportedAndSkipped) {
                            " \"params\": [{\"name\": \"a\", \"type\": \"float\", \"default\": 1, \"max\": 2, \"min\": " +
                            nested(200'000) + "}]}\n*/\n//--- instance\nreturn $a;\n";
   EXPECT_EQ(node_file_errors(text, "deep.glsl"),
-            Lines{"deep.glsl:3: at /params/0/min/0/0/0/0/0/...: arrays and objects nested more than 100 levels deep"});
+            Lines{"deep.glsl:3:172: at /params/0/min/0/0/0/0/0/...: arrays and objects nested more than 100 levels deep"});
 }
 
 TEST(HardeningDepth, BoundedReaderAcceptsTheLimitAndRefusesOneMore) {
@@ -148,16 +148,16 @@ TEST(HardeningNodeFiles, InputThatIsNotAnObjectIsReported) {
   const std::string path = data_file("input_not_an_object.glsl");
   const Lines errors = node_file_errors(fx::test::read_file_bytes(path), path);
   ASSERT_FALSE(errors.empty());
-  EXPECT_EQ(errors.back(), path + ":1: metadata at /inputs/0: must be an object with \"name\" and \"type\", not a number");
+  EXPECT_EQ(errors.back(), path + ":1:21: at /inputs/0: must be an object with \"name\" and \"type\", not a number");
 }
 
 TEST(HardeningNodeFiles, FieldsOfTheWrongTypeAreEachReported) {
   // Was [json.exception.type_error.302] from j.value("doc", "") and in.value("optional", false).
   const std::string path = data_file("param_doc_not_a_string.glsl");
   EXPECT_EQ(node_file_errors(fx::test::read_file_bytes(path), path),
-            (Lines{path + ":1: metadata at /inputs/0: \"optional\" must be true or false, not a string",
-                   path + ":1: metadata at /inputs/0: \"doc\" must be a string, not a number",
-                   path + ":1: metadata at /params/0: \"doc\" must be a string, not a number"}));
+            (Lines{path + ":7:59: at /inputs/0/optional: \"optional\" must be true or false, not a string",
+                   path + ":7:73: at /inputs/0/doc: \"doc\" must be a string, not a number",
+                   path + ":8:73: at /params/0/doc: \"doc\" must be a string, not a number"}));
 }
 
 TEST(HardeningNodeFiles, OneBadFileIsSkippedAndTheRestOfTheFolderLoads) {
@@ -210,7 +210,7 @@ TEST(HardeningInts, IntParamRangeBeyondThirtyTwoBitsIsRefusedInTheNodeFile) {
   std::string text = kCountNode;
   text.replace(text.find("\"default\": 1,"), 13, "\"default\": 1, \"min\": 0, \"max\": 1e12,");
   EXPECT_EQ(node_file_errors(text, "count.glsl"),
-            Lines{"count.glsl:1: metadata at /params/0: int param 'n' has a range beyond a 32-bit GLSL int"});
+            Lines{"count.glsl:3:73: at /params/0/max: int param 'n' has a range beyond a 32-bit GLSL int"});
 }
 
 // ---- 4. Naming and hints stay linear
@@ -464,7 +464,11 @@ TEST_F(HardeningCli, BadNodeFilesAreWarningsNamingTheFileNeverRawExceptions) {
   const Lines lines = split_lines(r.err);
   ASSERT_FALSE(lines.empty());
   for (const auto& line : lines)
-    EXPECT_TRUE(line.starts_with("warning: " + (dir_ / "nodes" / "bad.glsl").string() + ":1: metadata")) << line;
+    EXPECT_TRUE(line.starts_with("warning: " + (dir_ / "nodes" / "bad.glsl").string() + ":1:")) << line;
+  // Each at the value it is about: the object missing its fields, the entry that is not an object.
+  EXPECT_EQ(lines.front(), "warning: " + (dir_ / "nodes" / "bad.glsl").string() + ":1:10: missing \"name\" (node file skipped)");
+  EXPECT_EQ(lines.back(), "warning: " + (dir_ / "nodes" / "bad.glsl").string() +
+                              ":1:21: at /inputs/0: must be an object with \"name\" and \"type\", not a number (node file skipped)");
 }
 
 TEST_F(HardeningCli, NamesWithNewlinesStayOnOneLine) {

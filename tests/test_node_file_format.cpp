@@ -88,7 +88,7 @@ TEST(NodeFileFormat, UnknownPlaceholderNamesItsLine) {
     fx::parse_node_file(text, "shell.glsl");
     FAIL() << "expected an error";
   } catch (const fx::InputError& e) {
-    EXPECT_EQ(first_message(e), "shell.glsl:17: '$radios' is not a param of node type 'shell'");
+    EXPECT_EQ(first_message(e), "shell.glsl:17: '$radios' is not a param of node type 'shell' (did you mean 'radius'?)");
   }
 }
 
@@ -174,7 +174,7 @@ TEST_F(UserNodeFolder, CheckWarnsAboutTheFileAndExitsTwo) {
   std::ifstream err(dir / "err.txt");
   std::string line;
   std::getline(err, line);
-  EXPECT_EQ(line.rfind("warning: " + (dir / "mine/broken.glsl").string() + ":3: invalid metadata JSON", 0), 0u) << line;
+  EXPECT_EQ(line.rfind("warning: " + (dir / "mine/broken.glsl").string() + ":3:18: invalid metadata JSON", 0), 0u) << line;
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ std::string join(const std::vector<std::string>& ids) {
 }
 
 bool has_cycle(const std::vector<Diagnostic>& ds) {
-  return std::any_of(ds.begin(), ds.end(), [](const Diagnostic& d) { return d.message.rfind("cycle", 0) == 0; });
+  return std::any_of(ds.begin(), ds.end(), [](const Diagnostic& d) { return d.kind == DiagnosticKind::Cycle; });
 }
 
 // Messages quote user text (ids, types); a status line holds one short line.
@@ -173,7 +173,7 @@ ConnectCheck EditorDocument::check_connect(const Endpoint& from, const Endpoint&
     }
   if (has_cycle(problems) && !has_cycle(validate_graph(graph_, *library_))) {
     for (const auto& d : problems)
-      if (d.message.rfind("cycle", 0) == 0) result.reason = "would make a " + d.message;
+      if (d.kind == DiagnosticKind::Cycle) result.reason = "would make a " + d.message;
     return result;
   }
   result.ok = true;

@@ -334,11 +334,7 @@ void Viewer::rebuild() {
   try {
     GeneratedShader shader = generate_shader(doc_->graph(), library_);
     ValidationResult checked = validate_generated(shader, GlslDialect::Desktop450);
-    if (!checked.ok) {
-      std::vector<Diagnostic> ds;
-      for (const auto& e : checked.errors) ds.push_back(shader_error_diagnostic(shader, e.line, e.message, file));
-      return fail("glslang", ds, "shader does not compile");
-    }
+    if (!checked.ok) return fail("glslang", shader_error_diagnostics(shader, checked, file), "shader does not compile");
     renderer_->set_shader(shader);
     shader_ = std::move(shader);
     has_shader_ = true;

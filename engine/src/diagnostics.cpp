@@ -2,6 +2,35 @@
 
 namespace fx {
 
+std::string_view diagnostic_kind_name(DiagnosticKind kind) {
+  switch (kind) {
+    case DiagnosticKind::Other: return "other";
+    case DiagnosticKind::Io: return "io";
+    case DiagnosticKind::Syntax: return "syntax";
+    case DiagnosticKind::Structure: return "structure";
+    case DiagnosticKind::BadId: return "bad_id";
+    case DiagnosticKind::UnknownNodeType: return "unknown_node_type";
+    case DiagnosticKind::UnknownParam: return "unknown_param";
+    case DiagnosticKind::BadValue: return "bad_value";
+    case DiagnosticKind::Range: return "range";
+    case DiagnosticKind::BadLink: return "bad_link";
+    case DiagnosticKind::TypeMismatch: return "type_mismatch";
+    case DiagnosticKind::Cycle: return "cycle";
+    case DiagnosticKind::MissingInput: return "missing_input";
+    case DiagnosticKind::Output: return "output";
+    case DiagnosticKind::NodeFile: return "node_file";
+    case DiagnosticKind::Shader: return "shader";
+    case DiagnosticKind::Option: return "option";
+  }
+  return "other";
+}
+
+std::vector<Diagnostic> with_file(std::vector<Diagnostic> diagnostics, const std::string& file) {
+  for (Diagnostic& d : diagnostics)
+    if (d.file.empty()) d.file = file;
+  return diagnostics;
+}
+
 std::string Diagnostic::to_string() const {
   std::string out;
   if (!file.empty()) {

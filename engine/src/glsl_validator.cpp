@@ -108,7 +108,19 @@ Diagnostic shader_error_diagnostic(const GeneratedShader& shader, int line, cons
     where = origin->file + (origin->line > 0 ? ":" + std::to_string(origin->line) : "") + ", " + where;
   }
   d.message = "GLSL error (" + where + "): " + message;
+  d.kind = DiagnosticKind::Shader;
   return d;
+}
+
+std::vector<Diagnostic> shader_error_diagnostics(const GeneratedShader& shader, const ValidationResult& result,
+                                                 const std::string& graph_file, const std::string& tag) {
+  std::vector<Diagnostic> out;
+  out.reserve(result.errors.size());
+  for (const ShaderMessage& e : result.errors) {
+    out.push_back(shader_error_diagnostic(shader, e.line, e.message, graph_file));
+    out.back().message.insert(0, tag);
+  }
+  return out;
 }
 
 ValidationResult validate_generated(const GeneratedShader& shader, GlslDialect dialect) {

@@ -1,13 +1,13 @@
 #include "fx/image_io.h"
 
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <fstream>
 #include <stdexcept>
+
+#include "fx/atomic_write.h"
 
 namespace fx {
 namespace {
@@ -33,14 +33,6 @@ FormatInfo format_info(ImageFormat format) {
     case ImageFormat::Jpeg: return {"jpeg", OIIO::TypeDesc::UINT8, 3};
   }
   return {"png", OIIO::TypeDesc::UINT8, 3};
-}
-
-// A name no concurrent writer in this or another process picks: pid plus a counter.
-std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
-  static std::atomic<unsigned> counter{0};
-  const std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-  return dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" +
-                std::to_string(counter++));
 }
 
 enum class CarrierKind { None, Png, Exr };
@@ -137,20 +129,12 @@ bool format_carries_graph(ImageFormat format) {
   return format == ImageFormat::Png || format == ImageFormat::Png16 || format == ImageFormat::Exr;
 }
 
-void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
-                 const ImageMetadata& metadata) {
-  if (image.width < 1 || image.height < 1 ||
-      image.rgba.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4) {
-    throw std::invalid_argument(path.string() + ": cannot write an empty or malformed image");
-  }
-  const FormatInfo info = format_info(format);
-  const std::filesystem::path tmp = temporary_sibling(path);
-  auto fail = [&](const std::string& what) {
-    std::error_code ignore;
-    std::filesystem::remove(tmp, ignore);
-    throw std::runtime_error(path.string() + ": cannot write image: " + what);
-  };
+namespace {
 
+// OpenImageIO writes the file at `tmp` itself; messages name the file the user asked for.
+void write_image_to(const Image& image, const std::filesystem::path& tmp, const std::filesystem::path& path,
+                    ImageFormat format, const FormatInfo& info, const ImageMetadata& metadata) {
+  auto fail = [&](const std::string& what) { throw std::runtime_error(path.string() + ": cannot write image: " + what); };
   auto out = OIIO::ImageOutput::create(info.oiio_name);
   if (!out) fail("no OpenImageIO writer for " + std::string(info.oiio_name) + " (" + OIIO::geterror() + ")");
   OIIO::ImageSpec spec(image.width, image.height, info.channels, info.pixel_type);
@@ -174,10 +158,18 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
     fail(error);
   }
   if (!out->close()) fail(out->geterror());
-  out.reset();
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) fail(ec.message());
+}
+
+}  // namespace
+
+void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
+                 const ImageMetadata& metadata) {
+  if (image.width < 1 || image.height < 1 ||
+      image.rgba.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4) {
+    throw std::invalid_argument(path.string() + ": cannot write an empty or malformed image");
+  }
+  const FormatInfo info = format_info(format);
+  write_atomically(path, [&](const std::filesystem::path& tmp) { write_image_to(image, tmp, path, format, info, metadata); });
 }
 
 Image read_image(const std::filesystem::path& path) {

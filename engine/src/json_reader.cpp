@@ -135,13 +135,114 @@ class TrackingSax : public nlohmann::detail::json_sax_dom_parser<json> {
   }
 };
 
+// Records where every value of `text` starts, by JSON pointer. Only called on text that parsed
+// (no more than kMaxJsonDepth deep), so the walk needs no error handling: an explicit stack of
+// open containers, no recursion.
+void record_positions(std::string_view text, JsonPositions& out) {
+  size_t i = 0;
+  int line = 1, column = 1;
+  auto advance = [&] {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    ++i;
+  };
+  auto blank = [&] {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r')) advance();
+  };
+  auto skip_string = [&] {  // at the opening quote; returns the raw token with its quotes
+    const size_t start = i;
+    advance();
+    while (i < text.size() && text[i] != '"') {
+      if (text[i] == '\\') advance();
+      advance();
+    }
+    advance();
+    return text.substr(start, i - start);
+  };
+  struct Open {
+    bool array;
+    size_t index;
+    size_t pointer_size;  // the container's own pointer is pointer[0, pointer_size)
+  };
+  std::vector<Open> open;
+  std::string pointer;
+  // A key as the parser decoded it (escapes resolved), as a pointer token.
+  auto member = [&] {
+    std::string_view raw = skip_string();
+    std::string key = raw.find('\\') == std::string_view::npos ? std::string(raw.substr(1, raw.size() - 2))
+                                                                : json::parse(raw).get<std::string>();
+    pointer.resize(open.back().pointer_size);
+    pointer += "/" + escape_pointer_token(key);
+    blank();
+    advance();  // ':'
+  };
+  for (;;) {
+    blank();
+    out[pointer] = {line, column};
+    const char c = i < text.size() ? text[i] : '\0';
+    if (c == '{' || c == '[') {
+      advance();
+      open.push_back({c == '[', 0, pointer.size()});
+      blank();
+      if (text[i] == '}' || text[i] == ']') {
+        advance();
+        open.pop_back();
+      } else if (c == '{') {
+        member();
+        continue;
+      } else {
+        pointer += "/0";
+        continue;
+      }
+    } else if (c == '"') {
+      skip_string();
+    } else {
+      while (i < text.size() && text[i] != ',' && text[i] != ']' && text[i] != '}' && text[i] != ' ' &&
+             text[i] != '\t' && text[i] != '\n' && text[i] != '\r')
+        advance();
+    }
+    // After a value: close containers until one goes on with a next element.
+    for (;;) {
+      if (open.empty()) return;
+      blank();
+      if (text[i] == ',') {
+        advance();
+        blank();
+        if (open.back().array) {
+          pointer.resize(open.back().pointer_size);
+          pointer += "/" + std::to_string(++open.back().index);
+        } else {
+          member();
+        }
+        break;
+      }
+      advance();  // '}' or ']'
+      pointer.resize(open.back().pointer_size);
+      open.pop_back();
+    }
+  }
+}
+
 }  // namespace
+
+JsonPosition position_of(const JsonPositions& positions, std::string_view pointer) {
+  for (std::string p(pointer);;) {
+    if (auto it = positions.find(p); it != positions.end()) return it->second;
+    if (p.empty()) return {};
+    const size_t slash = p.rfind('/');
+    p.resize(slash == std::string::npos ? 0 : slash);
+  }
+}
 
 json parse_json_bounded(std::string_view text, const std::string& source_name, const JsonReadOptions& options) {
   auto fail = [&](std::string_view in, size_t byte, const std::string& pointer, const std::string& message) {
     int line = 0, column = 0;
     line_and_column(in, byte, line, column);
-    throw InputError({{source_name, line, column, "", pointer, message}});
+    throw InputError({{source_name, line, column, "", pointer, message, DiagnosticKind::Syntax}});
   };
   // A number beyond double range is a parse error to nlohmann. When the caller wants to go on,
   // it is recorded, overwritten in a copy of the text by a null padded to the same length (so
@@ -151,7 +252,10 @@ json parse_json_bounded(std::string_view text, const std::string& source_name, c
   for (;;) {
     json root;
     TrackingSax sax(root);
-    if (json::sax_parse(input, &sax)) return root;
+    if (json::sax_parse(input, &sax)) {
+      if (options.positions) record_positions(input, *options.positions);
+      return root;
+    }
     if (sax.too_deep)
       fail(input, offset_of_depth(input, kMaxJsonDepth), sax.error_pointer,
            "arrays and objects nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");

@@ -8,23 +8,6 @@ namespace fx::json_util {
 
 using nlohmann::json;
 
-std::string get_string(const json& j, const char* key, const std::string& where, std::vector<std::string>& errors) {
-  if (!j.is_object() || !j.contains(key)) {
-    errors.push_back(where + ": missing \"" + key + "\"");
-    return "";
-  }
-  if (!j[key].is_string()) {
-    errors.push_back(where + ": \"" + key + "\" must be a string, not " + describe_json(j[key]));
-    return "";
-  }
-  return j[key].get<std::string>();
-}
-
-std::string optional_string(const json& j, const char* key, const std::string& where, std::vector<std::string>& errors) {
-  if (!j.is_object() || !j.contains(key)) return "";
-  return get_string(j, key, where, errors);
-}
-
 std::string describe_json(const json& j) {
   switch (j.type()) {
     case json::value_t::null: return "null";
@@ -86,7 +69,11 @@ std::string describe_value(const Value& v) {
 }
 }  // namespace
 
-bool check_value(const Value& v, const ParamDef& p, std::string& problem) {
+bool check_value(const Value& v, const ParamDef& p, std::string& problem, DiagnosticKind* kind) {
+  auto set_kind = [&](DiagnosticKind k) {
+    if (kind) *kind = k;
+  };
+  set_kind(DiagnosticKind::BadValue);
   auto wrong = [&]() {
     problem = "expected " + expected_shape(p) + ", not " + describe_value(v);
     return false;
@@ -100,6 +87,7 @@ bool check_value(const Value& v, const ParamDef& p, std::string& problem) {
         if (std::floor(d) != d) return wrong();
         // GLSL ints are 32-bit; a larger value would be cut (or undefined) on its way to the shader.
         if (d < -2147483648.0 || d > 2147483647.0) {
+          set_kind(DiagnosticKind::Range);
           problem = glsl_float(d) + " does not fit a 32-bit int (GLSL int params hold -2147483648 to 2147483647)";
           return false;
         }
@@ -131,6 +119,7 @@ bool check_value(const Value& v, const ParamDef& p, std::string& problem) {
   if (p.has_range) {
     for (double c : value_components(v)) {
       if (c < p.min || c > p.max) {
+        set_kind(DiagnosticKind::Range);
         problem = glsl_float(c) + " is out of range [" + glsl_float(p.min) + ", " + glsl_float(p.max) + "]";
         return false;
       }
@@ -139,10 +128,14 @@ bool check_value(const Value& v, const ParamDef& p, std::string& problem) {
   return true;
 }
 
-std::optional<Value> value_for_param(const json& j, const ParamDef& param, std::string& problem) {
+std::optional<Value> value_for_param(const json& j, const ParamDef& param, std::string& problem,
+                                     DiagnosticKind* kind) {
   auto v = json_to_value(j, problem);
-  if (!v) return std::nullopt;
-  if (!check_value(*v, param, problem)) return std::nullopt;
+  if (!v) {
+    if (kind) *kind = DiagnosticKind::BadValue;
+    return std::nullopt;
+  }
+  if (!check_value(*v, param, problem, kind)) return std::nullopt;
   return v;
 }
 

@@ -38,6 +38,14 @@ constexpr std::array<PortTypeName, 8> kPortTypes{{
     {PortType::None, "none"},
 }};
 
+// The port types an input may have (every one but none), for "did you mean".
+std::vector<std::string> input_type_names() {
+  std::vector<std::string> names;
+  for (const auto& e : kPortTypes)
+    if (e.type != PortType::None) names.emplace_back(e.name);
+  return names;
+}
+
 int line_of_offset(std::string_view text, size_t offset) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + std::min(offset, text.size()), '\n'));
 }
@@ -46,6 +54,24 @@ size_t skip_blank(std::string_view text, size_t pos = 0) {
   while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\t' || text[pos] == '\n' || text[pos] == '\r'))
     ++pos;
   return pos;
+}
+
+// " (did you mean 'x'?)" when `name` is a plausible typo of one of `names`.
+std::string did_you_mean(std::string_view name, const std::vector<std::string>& names) {
+  const std::string hint = nearest_name(name, names);
+  return hint.empty() ? "" : " (did you mean '" + hint + "'?)";
+}
+
+std::vector<std::string> param_names(const NodeDef& def) {
+  std::vector<std::string> names;
+  for (const auto& p : def.params) names.push_back(p.name);
+  return names;
+}
+
+std::vector<std::string> input_names(const NodeDef& def) {
+  std::vector<std::string> names;
+  for (const auto& p : def.inputs) names.push_back(p.name);
+  return names;
 }
 
 // Checks that every $param and @input( placeholder in GLSL names something the node declares.
@@ -60,13 +86,18 @@ void check_placeholders(const NodeDef& def, std::string_view glsl, int first_lin
     int line = first_line + line_of_offset(glsl, i) - 1;
     if (sigil == '$' && !def.find_param(name)) {
       problems.push_back({def.source_path, line, 0, "", "",
-                          "'$" + name + "' is not a param of node type '" + def.name + "'"});
+                          "'$" + name + "' is not a param of node type '" + def.name + "'" +
+                              did_you_mean(name, param_names(def)),
+                          DiagnosticKind::NodeFile});
     } else if (sigil == '@' && !def.find_input(name)) {
       problems.push_back({def.source_path, line, 0, "", "",
-                          "'@" + name + "' is not an input of node type '" + def.name + "'"});
+                          "'@" + name + "' is not an input of node type '" + def.name + "'" +
+                              did_you_mean(name, input_names(def)),
+                          DiagnosticKind::NodeFile});
     } else if (sigil == '@' && (j >= glsl.size() || glsl[j] != '(')) {
       problems.push_back({def.source_path, line, 0, "", "",
-                          "'@" + name + "' must be called like a function: @" + name + "(...)"});
+                          "'@" + name + "' must be called like a function: @" + name + "(...)",
+                          DiagnosticKind::NodeFile});
     }
     i = j - 1;
   }
@@ -75,85 +106,149 @@ void check_placeholders(const NodeDef& def, std::string_view glsl, int first_lin
 // An int param's values become GLSL ints, which are 32-bit.
 bool fits_glsl_int(double v) { return v >= -2147483648.0 && v <= 2147483647.0; }
 
-// Reads one param of the metadata block (`where` names it: "metadata at /params/2"), checking
-// its default against its own type and range.
-ParamDef parse_param(const json& j, const std::string& where, std::vector<std::string>& errors) {
+
+// The problems of a metadata block, each at the file line and column of the value its JSON
+// pointer names (or of the nearest enclosing value, for a member that is missing), so a bad
+// "min" is reported where it stands, the way the graph reader reports positions.
+class MetadataProblems {
+ public:
+  // `first_line`/`first_column`: where the metadata JSON text starts in the node file.
+  MetadataProblems(const std::string& path, const JsonPositions& positions, int first_line, int first_column)
+      : path_(path), positions_(positions), first_line_(first_line), first_column_(first_column) {}
+
+  void add(const std::string& pointer, std::string message) {
+    const JsonPosition at = position_of(positions_, pointer);
+    const int line = at.line > 0 ? first_line_ + at.line - 1 : first_line_;
+    const int column = at.line == 1 ? first_column_ + at.column - 1 : at.column;
+    items_.push_back({path_, line, column, "", pointer, std::move(message), DiagnosticKind::NodeFile});
+  }
+  // Reports every member of `object` not in `known`, with the nearest known name as a hint.
+  void unknown_fields(const json& object, const std::string& pointer, const std::vector<std::string>& known) {
+    for (const auto& [key, _] : object.items())
+      if (std::find(known.begin(), known.end(), key) == known.end())
+        add(pointer + "/" + key, "unknown field '" + key + "'" + did_you_mean(key, known) + "; expected " + join_choices(known));
+  }
+  // The string member `key` of `object` at `pointer`; "" and a problem when absent (if
+  // `required`) or not a string.
+  std::string string(const json& object, const char* key, const std::string& pointer, bool required = true) {
+    if (!object.contains(key)) {
+      if (required) add(pointer, std::string("missing \"") + key + "\"");
+      return "";
+    }
+    if (!object[key].is_string()) {
+      add(pointer + "/" + key, std::string("\"") + key + "\" must be a string, not " + json_util::describe_json(object[key]));
+      return "";
+    }
+    return object[key].get<std::string>();
+  }
+  bool empty() const { return items_.empty(); }
+  std::vector<Diagnostic>& items() { return items_; }
+
+ private:
+  std::string path_;
+  const JsonPositions& positions_;
+  int first_line_, first_column_;
+  std::vector<Diagnostic> items_;
+};
+
+// Reads one param of the metadata block at `at` ("/params/2"), checking its default against its
+// own type and range.
+ParamDef parse_param(const json& j, const std::string& at, MetadataProblems& problems) {
+  static const std::vector<std::string> kKeys{"name", "type", "doc", "default", "min", "max",
+                                              "soft_min", "soft_max", "scale", "options"};
+  problems.unknown_fields(j, at, kKeys);
   ParamDef p;
-  p.name = json_util::get_string(j, "name", where, errors);
-  std::string type = json_util::get_string(j, "type", where, errors);
+  p.name = problems.string(j, "name", at);
+  std::string type = problems.string(j, "type", at);
   if (auto t = param_type_from_name(type)) {
     p.type = *t;
   } else if (!type.empty()) {
-    errors.push_back(where + ": unknown param type '" + type +
-                     "' (expected float, int, bool, vec2, vec3, vec4, color or enum)");
+    static const std::vector<std::string> kTypes{"float", "int", "bool", "vec2", "vec3", "vec4", "color", "enum"};
+    problems.add(at + "/type", "unknown param type '" + type + "'" + did_you_mean(type, kTypes) + " (expected " +
+                                   join_choices(kTypes) + ")");
   }
-  p.doc = json_util::optional_string(j, "doc", where, errors);
+  p.doc = problems.string(j, "doc", at, false);
   if (p.type == ParamType::Enum) {
     if (!j.contains("options") || !j["options"].is_array() || j["options"].empty()) {
-      errors.push_back(where + ": enum param '" + p.name + "' needs a non-empty \"options\" array");
+      problems.add(j.contains("options") ? at + "/options" : at, "enum param '" + p.name + "' needs a non-empty \"options\" array");
     } else {
-      for (const auto& o : j["options"]) {
-        if (!o.is_string()) errors.push_back(where + ": enum param '" + p.name + "': options must be strings, not " + json_util::describe_json(o));
+      for (size_t k = 0; k < j["options"].size(); ++k) {
+        const json& o = j["options"][k];
+        if (!o.is_string())
+          problems.add(at + "/options/" + std::to_string(k),
+                       "enum param '" + p.name + "': options must be strings, not " + json_util::describe_json(o));
         p.options.push_back(o.is_string() ? o.get<std::string>() : "?");
       }
     }
   }
+  // A pair of bounds: both present and numbers; the problem points at the first one that is not.
+  auto bounds = [&](const char* low, const char* high, double& low_value, double& high_value) {
+    for (const char* key : {low, high})
+      if (!j.contains(key) || !j[key].is_number()) {
+        problems.add(j.contains(key) ? at + "/" + key : at,
+                     "param '" + p.name + "' needs both \"" + low + "\" and \"" + high + "\" as numbers" +
+                         (j.contains(key) ? std::string(", not ") + json_util::describe_json(j[key]) + " as \"" + key + "\"" : ""));
+        return false;
+      }
+    low_value = j[low].get<double>();
+    high_value = j[high].get<double>();
+    return true;
+  };
   if (j.contains("min") || j.contains("max")) {
-    if (!j.contains("min") || !j["min"].is_number() || !j.contains("max") || !j["max"].is_number()) {
-      errors.push_back(where + ": param '" + p.name + "' needs both \"min\" and \"max\" as numbers");
-    } else {
-      p.min = j["min"].get<double>();
-      p.max = j["max"].get<double>();
+    if (bounds("min", "max", p.min, p.max)) {
       p.has_range = true;
       if (p.type == ParamType::Int && (!fits_glsl_int(p.min) || !fits_glsl_int(p.max)))
-        errors.push_back(where + ": int param '" + p.name + "' has a range beyond a 32-bit GLSL int");
+        problems.add(at + (fits_glsl_int(p.min) ? "/max" : "/min"),
+                     "int param '" + p.name + "' has a range beyond a 32-bit GLSL int");
     }
   }
   if (j.contains("soft_min") || j.contains("soft_max")) {
-    if (!j.value("soft_min", json()).is_number() || !j.value("soft_max", json()).is_number()) {
-      errors.push_back(where + ": param '" + p.name + "' needs both \"soft_min\" and \"soft_max\" as numbers");
-    } else {
-      p.soft_min = j["soft_min"].get<double>();
-      p.soft_max = j["soft_max"].get<double>();
+    if (bounds("soft_min", "soft_max", p.soft_min, p.soft_max)) {
       p.has_soft_range = true;
       if (!(p.soft_min < p.soft_max) || (p.has_range && (p.soft_min < p.min || p.soft_max > p.max)))
-        errors.push_back(where + ": param '" + p.name + "': soft_min < soft_max must lie within min and max");
+        problems.add(at + "/soft_min", "param '" + p.name + "': soft_min < soft_max must lie within min and max");
     }
   }
   if (j.contains("scale")) {
     const std::string scale = j["scale"].is_string() ? j["scale"].get<std::string>() : "";
     if (scale == "log") p.logarithmic = true;
-    else if (scale != "linear") errors.push_back(where + ": param '" + p.name + "': \"scale\" is \"linear\" or \"log\"");
+    else if (scale != "linear") problems.add(at + "/scale", "param '" + p.name + "': \"scale\" is \"linear\" or \"log\"");
   }
   if (!j.contains("default")) {
-    errors.push_back(where + ": param '" + p.name + "' has no \"default\"");
+    problems.add(at, "param '" + p.name + "' has no \"default\"");
     return p;
   }
   std::string problem;
   if (auto v = json_util::value_for_param(j["default"], p, problem)) {
     p.default_value = *v;
   } else {
-    errors.push_back(where + ": default of param '" + p.name + "': " + problem);
+    problems.add(at + "/default", "default of param '" + p.name + "': " + problem);
   }
   return p;
 }
 
-// Reads one input of the metadata block (`where` names it: "metadata at /inputs/0").
-PortDef parse_input(const json& j, const std::string& where, std::vector<std::string>& errors) {
+// Reads one input of the metadata block at `at` ("/inputs/0").
+PortDef parse_input(const json& j, const std::string& at, MetadataProblems& problems) {
+  static const std::vector<std::string> kKeys{"name", "type", "optional", "default", "doc"};
+  problems.unknown_fields(j, at, kKeys);
   PortDef port;
-  port.name = json_util::get_string(j, "name", where, errors);
-  std::string type = json_util::get_string(j, "type", where, errors);
+  port.name = problems.string(j, "name", at);
+  std::string type = problems.string(j, "type", at);
   auto t = port_type_from_name(type);
-  if (!t || *t == PortType::None) errors.push_back(where + ": input '" + port.name + "' has unknown type '" + type + "'");
-  else port.type = *t;
+  if (!t || *t == PortType::None) {
+    if (j.contains("type") && j["type"].is_string())
+      problems.add(at + "/type", "input '" + port.name + "' has unknown type '" + type + "'" + did_you_mean(type, input_type_names()));
+  } else {
+    port.type = *t;
+  }
   if (j.contains("optional")) {
     if (j["optional"].is_boolean()) port.optional = j["optional"].get<bool>();
-    else errors.push_back(where + ": \"optional\" must be true or false, not " + json_util::describe_json(j["optional"]));
+    else problems.add(at + "/optional", "\"optional\" must be true or false, not " + json_util::describe_json(j["optional"]));
   }
-  port.default_function = json_util::optional_string(j, "default", where, errors);
+  port.default_function = problems.string(j, "default", at, false);
   if (!port.default_function.empty() && !is_identifier_safe(port.default_function))
-    errors.push_back(where + ": input '" + port.name + "' default must name a GLSL function");
-  port.doc = json_util::optional_string(j, "doc", where, errors);
+    problems.add(at + "/default", "input '" + port.name + "' default must name a GLSL function");
+  port.doc = problems.string(j, "doc", at, false);
   return port;
 }
 
@@ -189,7 +284,7 @@ bool is_node_file(std::string_view text) {
 
 NodeDef parse_node_file(std::string_view text, const std::string& path) {
   auto fail = [&](int line, std::string message) {
-    throw InputError({{path, line, 0, "", "", std::move(message)}});
+    throw InputError({{path, line, 0, "", "", std::move(message), DiagnosticKind::NodeFile}});
   };
   size_t open = skip_blank(text);
   if (!text.substr(open).starts_with(kMetadataOpen))
@@ -198,72 +293,81 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
   size_t close = text.find(kMetadataClose, json_begin);
   if (close == std::string_view::npos) fail(line_of_offset(text, open), "metadata block is not closed with '*/'");
 
+  // Positions in the metadata text become positions in the file: its first line starts at the
+  // column after "/* fxnode".
+  const int json_line = line_of_offset(text, json_begin);
+  const size_t line_start = text.rfind('\n', json_begin == 0 ? 0 : json_begin - 1);
+  const int json_column = static_cast<int>(json_begin - (line_start == std::string_view::npos ? 0 : line_start + 1)) + 1;
   std::string_view meta_text = text.substr(json_begin, close - json_begin);
   json meta;
+  JsonPositions positions;
   try {
-    meta = parse_json_bounded(meta_text, path, {"metadata JSON", nullptr});
+    meta = parse_json_bounded(meta_text, path, {"metadata JSON", nullptr, &positions});
   } catch (const InputError& e) {
-    // Positions in the metadata text become lines of the file (node-file messages name lines).
-    const Diagnostic& d = e.diagnostics().front();
-    std::string message = d.pointer.empty() ? d.message : "at " + d.pointer + ": " + d.message;
-    fail(line_of_offset(text, json_begin) + std::max(d.line, 1) - 1, message);
+    Diagnostic d = e.diagnostics().front();
+    const int line = std::max(d.line, 1);
+    d.column = line == 1 && d.column > 0 ? json_column + d.column - 1 : d.column;
+    d.line = json_line + line - 1;
+    throw InputError({d});
   }
-  int meta_line = line_of_offset(text, open);
-  if (!meta.is_object()) fail(meta_line, "metadata must be a JSON object");
+  MetadataProblems problems(path, positions, json_line, json_column);
+  if (!meta.is_object()) {
+    problems.add("", "metadata must be a JSON object, not " + json_util::describe_json(meta));
+    throw InputError(std::move(problems.items()));
+  }
 
-  std::vector<std::string> errors;
-  const std::string where = "metadata";
   NodeDef def;
   def.source_path = path;
-  def.name = json_util::get_string(meta, "name", where, errors);
-  def.category = json_util::get_string(meta, "category", where, errors);
-  def.doc = json_util::get_string(meta, "doc", where, errors);
-  std::string output = json_util::get_string(meta, "output", where, errors);
+  def.name = problems.string(meta, "name", "");
+  def.category = problems.string(meta, "category", "");
+  def.doc = problems.string(meta, "doc", "");
+  std::string output = problems.string(meta, "output", "");
   if (auto t = port_type_from_name(output)) {
     def.output = *t;
   } else if (!output.empty()) {
-    errors.push_back("metadata: unknown output type '" + output + "'");
+    std::vector<std::string> outputs = input_type_names();
+    outputs.emplace_back("none");
+    problems.add("/output", "unknown output type '" + output + "'" + did_you_mean(output, outputs) + " (expected " +
+                                join_choices(outputs) + ")");
   }
   if (!def.name.empty() && !is_identifier_safe(def.name))
-    errors.push_back("metadata: node name '" + def.name + "' is not identifier-safe");
-  static const std::set<std::string> kKnownKeys{"name", "category", "doc", "output", "inputs", "params"};
-  for (const auto& [key, _] : meta.items())
-    if (!kKnownKeys.count(key)) errors.push_back("metadata: unknown field '" + key + "'");
+    problems.add("/name", "node name '" + def.name + "' is not identifier-safe");
+  problems.unknown_fields(meta, "", {"name", "category", "doc", "output", "inputs", "params"});
 
   std::set<std::string> names;
-  auto claim = [&](const std::string& name, const char* what) {
-    if (!is_identifier_safe(name)) errors.push_back(std::string("metadata: ") + what + " name '" + name + "' is not identifier-safe");
-    if (!names.insert(name).second) errors.push_back("metadata: '" + name + "' is declared twice (inputs and params share one namespace)");
+  auto claim = [&](const std::string& name, const char* what, const std::string& at) {
+    if (!is_identifier_safe(name))
+      problems.add(at + "/name", std::string(what) + " name '" + name + "' is not identifier-safe");
+    if (!names.insert(name).second)
+      problems.add(at + "/name", "'" + name + "' is declared twice (inputs and params share one namespace)");
   };
   // Each entry of "inputs" and "params" must be an object; anything else is reported and left out.
   auto entries = [&](const char* key, auto read_one) {
     if (!meta.contains(key)) return;
     const json& list = meta[key];
+    const std::string list_at = std::string("/") + key;
     if (!list.is_array()) {
-      errors.push_back(std::string("metadata: \"") + key + "\" must be an array, not " + json_util::describe_json(list));
+      problems.add(list_at, std::string("\"") + key + "\" must be an array, not " + json_util::describe_json(list));
       return;
     }
     for (size_t i = 0; i < list.size(); ++i) {
-      const std::string at = std::string("metadata at /") + key + "/" + std::to_string(i);
-      if (!list[i].is_object()) errors.push_back(at + ": must be an object with \"name\" and \"type\", not " + json_util::describe_json(list[i]));
+      const std::string at = list_at + "/" + std::to_string(i);
+      if (!list[i].is_object())
+        problems.add(at, "must be an object with \"name\" and \"type\", not " + json_util::describe_json(list[i]));
       else read_one(list[i], at);
     }
   };
   entries("inputs", [&](const json& j, const std::string& at) {
-    PortDef port = parse_input(j, at, errors);
-    claim(port.name, "input");
+    PortDef port = parse_input(j, at, problems);
+    claim(port.name, "input", at);
     def.inputs.push_back(std::move(port));
   });
   entries("params", [&](const json& j, const std::string& at) {
-    ParamDef p = parse_param(j, at, errors);
-    claim(p.name, "param");
+    ParamDef p = parse_param(j, at, problems);
+    claim(p.name, "param", at);
     def.params.push_back(std::move(p));
   });
-  if (!errors.empty()) {
-    std::vector<Diagnostic> diags;
-    for (auto& e : errors) diags.push_back({path, meta_line, 0, "", "", e});
-    throw InputError(std::move(diags));
-  }
+  if (!problems.empty()) throw InputError(std::move(problems.items()));
 
   size_t code_begin = close + kMetadataClose.size();
   size_t marker = text.find(kInstanceMarker, code_begin);
@@ -276,13 +380,14 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
   def.instance_glsl = std::string(text.substr(body_begin));
   def.instance_line = line_of_offset(text, body_begin);
 
-  std::vector<Diagnostic> problems;
-  check_placeholders(def, def.instance_glsl, def.instance_line, problems);
+  std::vector<Diagnostic> code_problems;
+  check_placeholders(def, def.instance_glsl, def.instance_line, code_problems);
   for (size_t i = 0; i < def.library_glsl.size(); ++i)
     if (def.library_glsl[i] == '$' || def.library_glsl[i] == '@')
-      problems.push_back({path, def.library_line + line_of_offset(def.library_glsl, i) - 1, 0, "", "",
-                          "placeholders ($param, @input) belong in the instance body, not the library code"});
-  if (!problems.empty()) throw InputError(std::move(problems));
+      code_problems.push_back({path, def.library_line + line_of_offset(def.library_glsl, i) - 1, 0, "", "",
+                               "placeholders ($param, @input) belong in the instance body, not the library code",
+                               DiagnosticKind::NodeFile});
+  if (!code_problems.empty()) throw InputError(std::move(code_problems));
   return def;
 }
 
@@ -300,7 +405,7 @@ void NodeLibrary::add_file(std::string_view text, const std::string& path, bool 
     problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
   } catch (const std::exception& e) {
     // Not expected (every field is checked), but one bad file must never stop the library loading.
-    problems.push_back({path, 0, 0, "", "", std::string("cannot read the node file: ") + e.what()});
+    problems.push_back({path, 0, 0, "", "", std::string("cannot read the node file: ") + e.what(), DiagnosticKind::NodeFile});
   }
 }
 
@@ -321,7 +426,7 @@ void NodeLibrary::add_directory(const std::filesystem::path& dir, std::vector<Di
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
-    problems.push_back({dir.string(), 0, 0, "", "", "node folder does not exist or is not a folder"});
+    problems.push_back({dir.string(), 0, 0, "", "", "node folder does not exist or is not a folder", DiagnosticKind::Io});
     return;
   }
   std::vector<fs::path> files;
@@ -334,7 +439,7 @@ void NodeLibrary::add_directory(const std::filesystem::path& dir, std::vector<Di
     std::stringstream buffer;
     buffer << in.rdbuf();
     if (!in && !in.eof()) {
-      problems.push_back({path.string(), 0, 0, "", "", "cannot read node file"});
+      problems.push_back({path.string(), 0, 0, "", "", "cannot read node file", DiagnosticKind::Io});
       continue;
     }
     std::string text = buffer.str();

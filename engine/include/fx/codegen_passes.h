@@ -28,7 +28,8 @@ std::vector<bool> reachable_from_output(const GraphIndex& index);
 // Every required input of a reachable node is connected. Throws InputError naming each.
 void type_check(const GraphIndex& index, const std::vector<bool>& reachable);
 
-// Reachable nodes, dependencies first. Throws InputError naming the nodes on a cycle.
+// Reachable nodes, dependencies first, ties by file order. index_graph has reported any cycle
+// (validate_graph); one in an index built some other way is a std::logic_error.
 std::vector<int> schedule(const GraphIndex& index, const std::vector<bool>& reachable);
 
 // A GLSL-safe base name per scheduled node (indexed like graph.nodes, "" for pruned ones):

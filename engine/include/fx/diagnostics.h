@@ -2,9 +2,35 @@
 // Problems found in user input (graph files, node files), reported one line each.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fx {
+
+// What kind of problem a Diagnostic reports, so that code reacts to the kind (the editor refuses
+// a link that would close a cycle) and never to the wording of a message.
+enum class DiagnosticKind {
+  Other,            // nothing more specific applies
+  Io,               // a file missing, unreadable, too large, empty or unwritable
+  Syntax,           // not JSON: syntax, nesting too deep, a number beyond double range
+  Structure,        // JSON of the wrong shape: format/version, a missing or unknown field, a wrong JSON type
+  BadId,            // an id that is not identifier-safe or is used twice
+  UnknownNodeType,  // a node type the library does not have
+  UnknownParam,     // a param its node type does not declare
+  BadValue,         // a param value of the wrong type or shape, or not one of its enum options
+  Range,            // a value outside its param's range (or a 32-bit GLSL int)
+  BadLink,          // a link to a missing node or port, from an output node, or a second link into an input
+  TypeMismatch,     // a link between ports (or into a param) of incompatible types
+  Cycle,            // links that form a cycle
+  MissingInput,     // a required input of a node the output reaches is not connected
+  Output,           // no output node, several, or one that is not an output node
+  NodeFile,         // a node file's metadata block, sections or placeholders
+  Shader,           // a glslang or GL driver error in the generated shader
+  Option,           // a bad command-line option value
+};
+
+// "cycle", "bad_link", ... (stable names, for tests and tools).
+std::string_view diagnostic_kind_name(DiagnosticKind kind);
 
 struct Diagnostic {
   std::string file;     // the file the problem is in ("" when not from a file)
@@ -13,6 +39,7 @@ struct Diagnostic {
   std::string node_id;  // the node concerned, "" when none
   std::string pointer;  // JSON pointer into the graph, e.g. "/nodes/3/params/power"
   std::string message;  // what is wrong and what was expected
+  DiagnosticKind kind = DiagnosticKind::Other;
 
   // "file:line:col: node 'id' at /nodes/3/params/power: message" (absent parts left out).
   std::string to_string() const;
@@ -40,6 +67,10 @@ class InputError : public std::runtime_error {
 
 // Collects diagnostics while a pass runs (the first kMaxDiagnostics, then only a count); throws
 // them all at once at the end.
+// The same diagnostics with `file` on each that names none (the generator's passes know nodes,
+// not files); the one place a command or the viewer adds the graph file to them.
+std::vector<Diagnostic> with_file(std::vector<Diagnostic> diagnostics, const std::string& file);
+
 class DiagnosticSink {
  public:
   void add(Diagnostic d) {

@@ -33,6 +33,10 @@ ValidationResult validate_generated(const GeneratedShader& shader, GlslDialect d
 // file line that produced it. Used for glslang's errors and for the GL driver's.
 Diagnostic shader_error_diagnostic(const GeneratedShader& shader, int line, const std::string& message,
                                    const std::string& graph_file);
+// Every error of a validation that way (kind Shader), each message after `tag` (e.g. "[shadertoy] "):
+// the one conversion the commands and the viewer use.
+std::vector<Diagnostic> shader_error_diagnostics(const GeneratedShader& shader, const ValidationResult& result,
+                                                 const std::string& graph_file, const std::string& tag = "");
 
 // The Shadertoy wrapper placed around a mainImage body (shared with the test host).
 std::string wrap_shadertoy(const std::string& body);

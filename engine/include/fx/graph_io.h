@@ -1,10 +1,14 @@
 #pragma once
-// Reading and writing graph files (docs/graph-format.md).
+// Reading and writing graph files (docs/graph-format.md): the reader is graph_reader.cpp, the
+// writer graph_writer.cpp. The semantic checks have their own header (graph_validation.h,
+// included here for the loader's callers); write_file_atomically is atomic_write.h.
 #include <filesystem>
 #include <string>
 #include <string_view>
 
+#include "fx/atomic_write.h"
 #include "fx/graph.h"
+#include "fx/graph_validation.h"
 #include "fx/node_library.h"
 
 namespace fx {
@@ -22,21 +26,7 @@ Graph load_graph_file(const std::filesystem::path& path, const NodeLibrary& libr
 
 // Canonical JSON: stable key order and formatting, so equal graphs give equal bytes.
 std::string serialize_graph(const Graph& graph);
-// Writes atomically (temporary file in the same folder, then rename). Throws std::runtime_error.
+// Writes atomically (write_file_atomically). Throws std::runtime_error.
 void save_graph_file(const Graph& graph, const std::filesystem::path& path);
-// Writes any bytes atomically; shared by every writer of user files.
-void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
-
-}  // namespace fx
-
-namespace fx {
-
-// Semantic checks shared by the loader and the code generator (so graphs built in memory, by
-// the editor, get the same messages): unique identifier-safe ids, known node types, known params
-// of the right type and range, links between existing ports of compatible types, one link per
-// input, exactly one output node. Pointers assume nodes[i] <-> /nodes/i, links[k] <-> /links/k.
-// With `omitted` given, at most kMaxDiagnostics are returned and the others counted there.
-std::vector<Diagnostic> validate_graph(const Graph& graph, const NodeLibrary& library,
-                                       const std::string& filename = "", size_t* omitted = nullptr);
 
 }  // namespace fx

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "fx/diagnostics.h"
@@ -23,6 +24,13 @@ struct NonFiniteNumber {
   int line = 0, column = 0;
 };
 
+// Where a value starts in the text (1-based; the column counts bytes, as in syntax errors).
+struct JsonPosition {
+  int line = 0, column = 0;
+};
+// Every value's position by its JSON pointer ("" is the root, "/params/2/min" a member).
+using JsonPositions = std::unordered_map<std::string, JsonPosition>;
+
 // How parse_json_bounded reports and recovers.
 struct JsonReadOptions {
   // "invalid <what>: ..." in syntax-error messages, e.g. "metadata JSON".
@@ -31,7 +39,14 @@ struct JsonReadOptions {
   // next one is an error), so that the caller can report every problem of a file at once.
   // When null, the first such number is an error.
   std::vector<NonFiniteNumber>* non_finite = nullptr;
+  // When set, receives the position of every value of a text that parsed, so that a reader's
+  // later problems ("min" is not a number) name the line and column of what they are about.
+  JsonPositions* positions = nullptr;
 };
+
+// The position recorded for `pointer`, or for its nearest recorded ancestor (a missing member is
+// reported at the object that lacks it); {0, 0} when none.
+JsonPosition position_of(const JsonPositions& positions, std::string_view pointer);
 
 // Parses `text` as one JSON value. Nesting deeper than kMaxJsonDepth is refused as soon as the
 // parser reaches it, before the tree below is built. Throws InputError with one diagnostic

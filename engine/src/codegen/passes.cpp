@@ -1,9 +1,11 @@
 // The analysis passes of the code generator: index, reachability, type check, schedule, naming.
+#include <algorithm>
+#include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "fx/codegen_passes.h"
-#include "fx/graph_io.h"
+#include "fx/graph_validation.h"
 #include "graph_order.h"
 
 namespace fx::passes {
@@ -57,7 +59,8 @@ void type_check(const GraphIndex& index, const std::vector<bool>& reachable) {
       if (!in.optional && !index.feeds[i].count(in.name))
         sink.add({"", 0, 0, node.id, "/nodes/" + std::to_string(i),
                   "required input '" + in.name + "' (" + std::string(port_type_name(in.type)) +
-                      ") of node type '" + node.type + "' is not connected"});
+                      ") of node type '" + node.type + "' is not connected",
+                  DiagnosticKind::MissingInput});
   }
   sink.throw_if_any();
 }
@@ -66,15 +69,11 @@ std::vector<int> schedule(const GraphIndex& index, const std::vector<bool>& reac
   std::vector<std::vector<int>> deps(index.defs.size());
   for (size_t i = 0; i < index.defs.size(); ++i)
     for (const auto& [_, source] : index.feeds[i]) deps[i].push_back(source);
-  std::vector<int> cycle;
-  std::vector<int> order = topological_order(deps, reachable, &cycle);
-  if (!cycle.empty()) {
-    std::string path;
-    for (int i : cycle) path += index.graph->nodes[i].id + " -> ";
-    path += index.graph->nodes[cycle.front()].id;
-    throw InputError({{"", 0, 0, index.graph->nodes[cycle.front()].id, "/nodes/" + std::to_string(cycle.front()),
-                       "cycle: " + path}});
-  }
+  std::vector<int> order = topological_order(deps, reachable, nullptr);
+  // index_graph ran validate_graph, which reports every cycle to the user (Cycle diagnostics);
+  // a cycle here means a GraphIndex built some other way, a bug in the caller.
+  if (order.size() != static_cast<size_t>(std::count(reachable.begin(), reachable.end(), true)))
+    throw std::logic_error("schedule: the graph index has a cycle (index_graph validates the graph first)");
   return order;
 }
 

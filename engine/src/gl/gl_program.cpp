@@ -82,12 +82,14 @@ std::vector<Diagnostic> driver_log_diagnostics(std::string_view log, const Gener
       if (d.node_id.empty()) d.node_id = shader.node_at_line(generated_line);
     } else {
       d.message = "GL driver: " + line;
+      d.kind = DiagnosticKind::Shader;
     }
     out.push_back(std::move(d));
   }
   if (out.empty()) {
     Diagnostic d;
     d.message = log.empty() ? "GL driver rejected the shader without a message" : "GL driver: " + std::string(log);
+    d.kind = DiagnosticKind::Shader;
     out.push_back(std::move(d));
   }
   return out;
@@ -152,6 +154,7 @@ Program::Program(const GeneratedShader& shader) : source_(shader.source) {
     Diagnostic d;
     d.message = "the shader does not follow the renderer contract: it never reads fx_mode and fx_accum "
                 "(mode 1 must resolve texelFetch(fx_accum, ...))";
+    d.kind = DiagnosticKind::Shader;
     throw ShaderBuildError({d}, "");
   }
 }

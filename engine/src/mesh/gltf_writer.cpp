@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "fx/graph_io.h"
+#include "fx/atomic_write.h"
 #include "fx/mesh.h"
 
 namespace fx {

@@ -1,17 +1,16 @@
-#include "fx/graph_io.h"
-
-#include <unistd.h>
-
-#include <cerrno>
+// The graph reader: JSON text -> Graph (format check, migration of old versions, every reader
+// problem with its pointer), graph files and clipboard fragments. The semantic checks are
+// graph_validation.cpp, the writer graph_writer.cpp.
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <unordered_map>
 
+#include "fx/graph_io.h"
 #include "fx/json_reader.h"
-#include "graph_order.h"
 #include "json_util.h"
 #include "text_util.h"
 
@@ -105,8 +104,10 @@ class GraphReader {
   DiagnosticSink& sink() { return sink_; }
 
  private:
-  void error(const std::string& node, const std::string& pointer, const std::string& message) {
-    sink_.add({filename_, 0, 0, node, pointer, message});
+  // Reader problems are about the shape of the JSON, except a param value that no param can hold.
+  void error(const std::string& node, const std::string& pointer, const std::string& message,
+             DiagnosticKind kind = DiagnosticKind::Structure) {
+    sink_.add({filename_, 0, 0, node, pointer, message, kind});
   }
 
   void read_header(json& root) {
@@ -178,7 +179,7 @@ class GraphReader {
         for (const auto& [name, value] : j["params"].items()) {
           std::string problem;
           if (auto v = json_util::json_to_value(value, problem)) n.params.emplace(name, std::move(*v));
-          else error(n.id, at + "/params/" + name, "param '" + name + "' " + problem);
+          else error(n.id, at + "/params/" + name, "param '" + name + "' " + problem, DiagnosticKind::BadValue);
         }
       }
     }
@@ -209,143 +210,6 @@ class GraphReader {
 
 }  // namespace
 
-std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& library, const std::string& filename,
-                                       size_t* omitted) {
-  std::vector<Diagnostic> out;
-  auto error = [&](const std::string& node, const std::string& pointer, const std::string& message) {
-    if (omitted && out.size() >= kMaxDiagnostics) ++*omitted;
-    else out.push_back({filename, 0, 0, node, pointer, message});
-  };
-  const int n = static_cast<int>(g.nodes.size());
-  std::unordered_map<std::string, int> index_of;
-  index_of.reserve(g.nodes.size());
-  std::vector<const NodeDef*> defs(n, nullptr);
-  for (int i = 0; i < n; ++i) {
-    const Node& node = g.nodes[i];
-    const std::string at = "/nodes/" + std::to_string(i);
-    if (!is_identifier_safe(node.id))
-      error(node.id, at + "/id",
-            "id '" + node.id + "' is not identifier-safe (1-64 letters, digits or _, not starting with a digit)");
-    // Unsafe ids are still indexed, so links to them do not add "missing node" noise.
-    if (auto [it, fresh] = index_of.emplace(node.id, i); !fresh) {
-      error(node.id, at + "/id", "duplicate id '" + node.id + "' (first used at /nodes/" + std::to_string(it->second) + ")");
-    }
-    defs[i] = library.find(node.type);
-    if (!defs[i]) {
-      std::string hint = library.nearest(node.type);
-      error(node.id, at + "/type", "unknown node type '" + node.type + "'" +
-                                       (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
-      continue;
-    }
-    for (const auto& [name, value] : node.params) {
-      const ParamDef* p = defs[i]->find_param(name);
-      if (!p) {
-        std::vector<std::string> names;
-        for (const auto& pd : defs[i]->params) names.push_back(pd.name);
-        std::string hint = nearest_name(name, names);
-        error(node.id, at + "/params/" + name,
-              "unknown param '" + name + "' of node type '" + node.type + "'" +
-                  (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
-                  (names.empty() ? "; it has no params" : "; expected " + join_choices(names)));
-        continue;
-      }
-      std::string problem;
-      if (!json_util::check_value(value, *p, problem))
-        error(node.id, at + "/params/" + name, "param '" + name + "': " + problem);
-    }
-  }
-
-  // Links: both ends exist, types agree, one link per input.
-  std::vector<std::vector<int>> deps(n);
-  std::unordered_map<std::string, int> link_into;  // "node.port" -> link index
-  for (size_t k = 0; k < g.links.size(); ++k) {
-    const Link& l = g.links[k];
-    const std::string at = "/links/" + std::to_string(k);
-    // The reader reports a malformed end of a file's link and stops there; a graph built in
-    // memory gets the same message here.
-    bool ends_named = true;
-    for (const auto& [end, name] : {std::pair{&l.from, "from"}, std::pair{&l.to, "to"}})
-      if (end->node.empty() || end->port.empty()) {
-        error("", at + "/" + name, std::string("\"") + name + "\" must be a string \"node.port\"");
-        ends_named = false;
-      }
-    if (!ends_named) continue;
-    auto from_it = index_of.find(l.from.node);
-    auto to_it = index_of.find(l.to.node);
-    if (from_it == index_of.end()) error("", at + "/from", "link from missing node '" + l.from.node + "'");
-    if (to_it == index_of.end()) error("", at + "/to", "link to missing node '" + l.to.node + "'");
-    if (from_it == index_of.end() || to_it == index_of.end()) continue;
-    const NodeDef* src = defs[from_it->second];
-    const NodeDef* dst = defs[to_it->second];
-    if (!src || !dst) continue;  // unknown type, already reported
-    if (src->output == PortType::None) {
-      error(l.from.node, at + "/from", "node '" + l.from.node + "' (" + src->name + ") is an output node and has no output port");
-      continue;
-    }
-    if (l.from.port != "out") {
-      error(l.from.node, at + "/from", "node '" + l.from.node + "' has no output port '" + l.from.port + "' (its output is 'out')");
-      continue;
-    }
-    std::string src_type(port_type_name(src->output));
-    if (const PortDef* in = dst->find_input(l.to.port)) {
-      if (in->type != src->output) {
-        error(l.to.node, at, "cannot link " + l.from.node + ".out (" + src_type + ") to " + l.to.node + "." +
-                                 l.to.port + " (" + std::string(port_type_name(in->type)) + ")");
-        continue;
-      }
-    } else if (const ParamDef* p = dst->find_param(l.to.port)) {
-      bool scalar = p->type == ParamType::Float || p->type == ParamType::Int || p->type == ParamType::Bool;
-      bool vector = p->type == ParamType::Vec3 || p->type == ParamType::Color;
-      if (!((scalar && src->output == PortType::Float) || (vector && src->output == PortType::Vec3))) {
-        error(l.to.node, at, "cannot drive param " + l.to.node + "." + l.to.port + " (" +
-                                 std::string(param_type_name(p->type)) + ") from " + l.from.node + ".out (" + src_type +
-                                 "); float params take float nodes, vec3 and colour params take vec3 nodes");
-        continue;
-      }
-    } else {
-      std::vector<std::string> names;
-      for (const auto& in : dst->inputs) names.push_back(in.name);
-      for (const auto& pd : dst->params) names.push_back(pd.name);
-      std::string hint = nearest_name(l.to.port, names);
-      error(l.to.node, at + "/to", "node type '" + dst->name + "' has no input or param '" + l.to.port + "'" +
-                                       (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
-      continue;
-    }
-    auto [it, fresh] = link_into.emplace(l.to.node + "." + l.to.port, static_cast<int>(k));
-    if (!fresh) {
-      error(l.to.node, at, "input " + l.to.node + "." + l.to.port + " has two links: /links/" +
-                               std::to_string(it->second) + " and " + at);
-      continue;
-    }
-    deps[to_it->second].push_back(from_it->second);
-  }
-
-  // Cycles anywhere in the graph, named by their nodes.
-  std::vector<int> cycle;
-  std::vector<bool> all(n, true);
-  if (topological_order(deps, all, &cycle).size() < static_cast<size_t>(n) && !cycle.empty()) {
-    std::string path;
-    for (int i : cycle) path += g.nodes[i].id + " -> ";
-    path += g.nodes[cycle.front()].id;
-    error(g.nodes[cycle.front()].id, "/nodes/" + std::to_string(cycle.front()), "cycle: " + path);
-  }
-
-  // The output node.
-  if (!g.output.empty()) {
-    auto it = index_of.find(g.output);
-    if (it == index_of.end()) error("", "/output", "output node '" + g.output + "' does not exist");
-    else if (defs[it->second] && defs[it->second]->output != PortType::None)
-      error(g.output, "/output", "node '" + g.output + "' (" + g.nodes[it->second].type + ") is not an output node; use a 'render' node");
-  } else {
-    std::vector<std::string> sinks;
-    for (int i = 0; i < n; ++i)
-      if (defs[i] && defs[i]->output == PortType::None) sinks.push_back(g.nodes[i].id);
-    if (sinks.empty()) error("", "/nodes", "no output node: add a 'render' node and link the scene to it");
-    else if (sinks.size() > 1) error("", "/output", "several output nodes (" + join_choices(sinks, " and ") + "); name one in \"output\"");
-  }
-  return out;
-}
-
 namespace {
 
 std::string non_finite_message(const NonFiniteNumber& number) {
@@ -371,7 +235,9 @@ std::vector<Diagnostic> merge_non_finite(const std::vector<Diagnostic>& reader_p
                            number.pointer.find('/', d.pointer.size() + 1) == std::string::npos);
       if (!inside) continue;
       replaced = true;
-      if (!used[i]) merged.push_back({filename, number.line, number.column, d.node_id, number.pointer, non_finite_message(number)});
+      if (!used[i])
+        merged.push_back({filename, number.line, number.column, d.node_id, number.pointer, non_finite_message(number),
+                          DiagnosticKind::Syntax});
       used[i] = true;
     }
     if (!replaced) {
@@ -380,7 +246,9 @@ std::vector<Diagnostic> merge_non_finite(const std::vector<Diagnostic>& reader_p
     }
   }
   for (size_t i = 0; i < numbers.size(); ++i)
-    if (!used[i]) merged.push_back({filename, numbers[i].line, numbers[i].column, "", numbers[i].pointer, non_finite_message(numbers[i])});
+    if (!used[i])
+      merged.push_back({filename, numbers[i].line, numbers[i].column, "", numbers[i].pointer,
+                        non_finite_message(numbers[i]), DiagnosticKind::Syntax});
   return merged;
 }
 
@@ -403,7 +271,9 @@ bool is_param_or_position(std::string_view pointer) {
 // graph is the one the file means (so its semantic problems are worth reporting with these).
 Graph read_graph_text(std::string_view text, const std::string& filename, bool fragment,
                       std::vector<Diagnostic>& problems, size_t& omitted, bool& structure_sound) {
-  auto fail = [&](const std::string& message) { throw InputError({{filename, 0, 0, "", "", message}}); };
+  auto fail = [&](const std::string& message) {
+    throw InputError({{filename, 0, 0, "", "", message, DiagnosticKind::Io}});
+  };
   if (text.size() > kMaxGraphFileBytes)
     fail("file is " + std::to_string(text.size() / (1024 * 1024)) + " MiB; graph files are limited to " +
          std::to_string(kMaxGraphFileBytes / (1024 * 1024)) + " MiB");
@@ -472,77 +342,18 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
 Graph load_graph_file(const std::filesystem::path& path, const NodeLibrary& library) {
   std::error_code ec;
   const std::string name = path.string();
-  if (!std::filesystem::exists(path, ec)) throw InputError({{name, 0, 0, "", "", "no such file"}});
-  if (std::filesystem::is_directory(path, ec)) throw InputError({{name, 0, 0, "", "", "is a folder, not a graph file"}});
+  auto fail = [&](const std::string& message) { throw InputError({{name, 0, 0, "", "", message, DiagnosticKind::Io}}); };
+  if (!std::filesystem::exists(path, ec)) fail("no such file");
+  if (std::filesystem::is_directory(path, ec)) fail("is a folder, not a graph file");
   auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxGraphFileBytes)
-    throw InputError({{name, 0, 0, "", "", "file is " + std::to_string(size / (1024 * 1024)) +
-                                               " MiB; graph files are limited to " +
-                                               std::to_string(kMaxGraphFileBytes / (1024 * 1024)) + " MiB"}});
+    fail("file is " + std::to_string(size / (1024 * 1024)) + " MiB; graph files are limited to " +
+         std::to_string(kMaxGraphFileBytes / (1024 * 1024)) + " MiB");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({{name, 0, 0, "", "", std::string("cannot open: ") + std::strerror(errno)}});
+  if (!in) fail(std::string("cannot open: ") + std::strerror(errno));
   std::stringstream buffer;
   buffer << in.rdbuf();
   return parse_graph(buffer.str(), name, library);
-}
-
-std::string serialize_graph(const Graph& g) {
-  using ojson = nlohmann::ordered_json;
-  ojson root;
-  root["format"] = "fxplorer-graph";
-  root["version"] = kGraphFormatVersion;
-  root["title"] = g.title;
-  root["description"] = g.description;
-  root["author"] = g.author;
-  root["output"] = g.output;
-  ojson nodes = ojson::array();
-  for (const auto& n : g.nodes) {
-    ojson node;
-    node["id"] = n.id;
-    node["type"] = n.type;
-    node["position"] = json_util::value_to_json(std::vector<double>{n.position[0], n.position[1]});
-    ojson params = ojson::object();
-    for (const auto& [name, value] : n.params) params[name] = json_util::value_to_json(value);  // std::map: sorted
-    node["params"] = std::move(params);
-    nodes.push_back(std::move(node));
-  }
-  root["nodes"] = std::move(nodes);
-  ojson links = ojson::array();
-  for (const auto& l : g.links) {
-    ojson link;
-    link["from"] = l.from.node + "." + l.from.port;
-    link["to"] = l.to.node + "." + l.to.port;
-    links.push_back(std::move(link));
-  }
-  root["links"] = std::move(links);
-  // Text edited in memory may hold invalid UTF-8 (file text never does: the reader checks it);
-  // it is written as U+FFFD rather than failing the save.
-  return root.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
-}
-
-void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
-  namespace fs = std::filesystem;
-  fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
-  auto fail = [&](const std::string& what) {
-    std::error_code ignore;
-    fs::remove(tmp, ignore);
-    throw std::runtime_error(path.string() + ": cannot write: " + what);
-  };
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) fail(std::strerror(errno));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) fail(std::strerror(errno));
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) fail(ec.message());
-}
-
-void save_graph_file(const Graph& graph, const std::filesystem::path& path) {
-  write_file_atomically(path, serialize_graph(graph));
 }
 
 }  // namespace fx

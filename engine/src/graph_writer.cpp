@@ -1,0 +1,47 @@
+// Graph -> canonical JSON, saved atomically.
+#include "fx/graph_io.h"
+
+#include "fx/atomic_write.h"
+#include "json_util.h"
+
+namespace fx {
+
+std::string serialize_graph(const Graph& g) {
+  using ojson = nlohmann::ordered_json;
+  ojson root;
+  root["format"] = "fxplorer-graph";
+  root["version"] = kGraphFormatVersion;
+  root["title"] = g.title;
+  root["description"] = g.description;
+  root["author"] = g.author;
+  root["output"] = g.output;
+  ojson nodes = ojson::array();
+  for (const auto& n : g.nodes) {
+    ojson node;
+    node["id"] = n.id;
+    node["type"] = n.type;
+    node["position"] = json_util::value_to_json(std::vector<double>{n.position[0], n.position[1]});
+    ojson params = ojson::object();
+    for (const auto& [name, value] : n.params) params[name] = json_util::value_to_json(value);  // std::map: sorted
+    node["params"] = std::move(params);
+    nodes.push_back(std::move(node));
+  }
+  root["nodes"] = std::move(nodes);
+  ojson links = ojson::array();
+  for (const auto& l : g.links) {
+    ojson link;
+    link["from"] = l.from.node + "." + l.from.port;
+    link["to"] = l.to.node + "." + l.to.port;
+    links.push_back(std::move(link));
+  }
+  root["links"] = std::move(links);
+  // Text edited in memory may hold invalid UTF-8 (file text never does: the reader checks it);
+  // it is written as U+FFFD rather than failing the save.
+  return root.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
+}
+
+void save_graph_file(const Graph& graph, const std::filesystem::path& path) {
+  write_file_atomically(path, serialize_graph(graph));
+}
+
+}  // namespace fx

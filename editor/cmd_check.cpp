@@ -15,25 +15,20 @@ struct CheckOptions {
   bool quiet = false;
 };
 
-// Checks one graph for both targets; returns the problems found (`omitted` counts those left out).
+// Checks one graph for every exported target; returns the problems found (`omitted` counts those left out).
 std::vector<Diagnostic> check_graph(const std::string& file, const NodeLibrary& library, int& node_count,
                                     size_t& omitted) {
   std::vector<Diagnostic> problems;
   try {
     Graph graph = load_graph_file(file, library);
-    struct Variant {
-      Target target;
-      GlslDialect dialect;
-      const char* name;
-    };
-    for (const Variant& v : {Variant{Target::Glsl, GlslDialect::Desktop450, "glsl"},
-                             Variant{Target::Shadertoy, GlslDialect::ShadertoyEs300, "shadertoy"}}) {
-      GeneratedShader shader = generate_shader(graph, library, {v.target, false});
+    for (const TargetInfo& t : codegen_targets()) {
+      if (!t.exported) continue;  // the field and probe targets reuse the renderer's scene code
+      GeneratedShader shader = generate_shader(graph, library, {t.target, false});
       node_count = shader.node_count;
-      ValidationResult result = validate_generated(shader, v.dialect);
+      ValidationResult result = validate_generated(shader);
       for (const auto& e : result.errors) {
         Diagnostic d = shader_error_diagnostic(shader, e.line, e.message, file);
-        d.message = std::string("[") + v.name + "] " + d.message;
+        d.message = "[" + std::string(t.name) + "] " + d.message;
         problems.push_back(std::move(d));
       }
     }
@@ -51,7 +46,7 @@ std::vector<Diagnostic> check_graph(const std::string& file, const NodeLibrary& 
 
 void register_check(CLI::App& app, const GlobalOptions& global, CommandBody& run) {
   auto options = std::make_shared<CheckOptions>();
-  CLI::App* cmd = app.add_subcommand("check", "Parse, type-check, generate and validate graphs with glslang (both targets)");
+  CLI::App* cmd = app.add_subcommand("check", "Parse, type-check, generate and validate graphs with glslang (every exported target)");
   cmd->add_option("graphs", options->files, "Graph files")->required()->type_name("GRAPH.json");
   cmd->add_flag("-q,--quiet", options->quiet, "Print only problems");
   cmd->callback([&run, &global, options] {

@@ -1,4 +1,4 @@
-// fxplorer compile: write the generated shader (GL 4.5 core or Shadertoy) for a graph.
+// fxplorer compile: write the generated shader of a graph for one of the codegen's targets.
 #include <iostream>
 
 #include "commands.h"
@@ -23,20 +23,23 @@ void register_compile(CLI::App& app, const GlobalOptions& global, CommandBody& r
   CLI::App* cmd = app.add_subcommand("compile", "Generate the GLSL fragment shader of a graph (validated before it is written)");
   cmd->add_option("graph", options->file, "Graph file")->required()->type_name("GRAPH.json");
   cmd->add_option("-o,--output", options->output, "Output file, or - for stdout")->type_name("OUT.frag");
-  cmd->add_option("--target", options->target, "glsl: GL 4.5 core with uniforms; shadertoy: mainImage, all baked")
-      ->check(CLI::IsMember({"glsl", "shadertoy"}));
+  std::string targets_help;  // from the codegen's table of targets (fx/codegen_targets.h)
+  std::vector<std::string> target_choices;
+  for (const TargetInfo& t : codegen_targets()) {
+    targets_help += (targets_help.empty() ? "" : "; ") + std::string(t.name) + ": " + std::string(t.summary);
+    target_choices.emplace_back(t.name);
+  }
+  cmd->add_option("--target", options->target, targets_help)->check(CLI::IsMember(target_choices));
   cmd->add_flag("--bake", options->bake, "Turn params into constants (final renders, export)");
   cmd->add_flag("--params", options->print_params, "Print the parameter table (uniform, node, param, value) to stderr");
   cmd->callback([&run, &global, options] {
     run = [&global, options] {
       NodeLibrary library = load_node_library(global);
       Graph graph = load_graph_file(options->file, library);
-      const bool shadertoy = options->target == "shadertoy";
-      GeneratedShader shader = naming_file(options->file, [&] {
-        return generate_shader(graph, library, {shadertoy ? Target::Shadertoy : Target::Glsl, options->bake});
-      });
-      ValidationResult result =
-          validate_generated(shader, shadertoy ? GlslDialect::ShadertoyEs300 : GlslDialect::Desktop450);
+      const Target target = find_target(options->target)->target;  // CLI11 checked the name
+      GeneratedShader shader =
+          naming_file(options->file, [&] { return generate_shader(graph, library, {target, options->bake}); });
+      ValidationResult result = validate_generated(shader);
       if (!result.ok) {
         std::vector<Diagnostic> problems;
         for (const auto& e : result.errors) problems.push_back(shader_error_diagnostic(shader, e.line, e.message, options->file));

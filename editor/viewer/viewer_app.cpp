@@ -25,6 +25,7 @@
 #include <utility>
 
 #include "fx/codegen.h"
+#include "fx/distance_probe.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
@@ -36,7 +37,6 @@
 #include "model/vec3_math.h"
 #include "model/input_replay.h"
 #include "model/recovery.h"
-#include "viewer/distance_probe.h"
 #include "viewer/file_browser.h"
 #include "viewer/fonts.h"
 #include "viewer/inspector.h"
@@ -247,7 +247,7 @@ class Viewer {
   void step_screenshot(double budget_seconds);
   void cancel_screenshot();
   void draw_screenshot_progress();
-  void export_shader(const fs::path& path, bool shadertoy, bool bake);
+  void export_shader(const fs::path& path, Target target, bool bake);
   void apply_replay(const editor::ReplayFrame& frame);
   void update_title();
 };
@@ -342,7 +342,7 @@ void Viewer::rebuild() {
     renderer_->set_shader(shader);
     shader_ = std::move(shader);
     has_shader_ = true;
-    if (!probe_->set_shader(shader_)) std::cerr << "fxplorer view: the distance probe did not build; fly speed follows the target distance\n";
+    if (!probe_->set_graph(doc_->graph(), library_)) std::cerr << "fxplorer view: the distance probe did not build; fly speed follows the target distance\n";
     push_params();
     push_camera();
     if (status_is_error_) set_status("ok", false);
@@ -747,11 +747,11 @@ void Viewer::draw_screenshot_progress() {
   if (shot_ && !popup_open && !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) cancel_screenshot();
 }
 
-void Viewer::export_shader(const fs::path& path, bool shadertoy, bool bake) {
+void Viewer::export_shader(const fs::path& path, Target target, bool bake) {
   try {
     commit_camera();
-    GeneratedShader s = generate_shader(doc_->graph(), library_, {shadertoy ? Target::Shadertoy : Target::Glsl, bake});
-    ValidationResult checked = validate_generated(s, shadertoy ? GlslDialect::ShadertoyEs300 : GlslDialect::Desktop450);
+    GeneratedShader s = generate_shader(doc_->graph(), library_, {target, bake});
+    ValidationResult checked = validate_generated(s);
     if (!checked.ok) throw std::runtime_error("glslang: " + (checked.errors.empty() ? checked.log : checked.errors.front().message));
     write_file_atomically(path, s.source);
     set_status("exported " + path.string(), false);
@@ -864,11 +864,16 @@ void Viewer::draw_popups() {
         ImGui::InputInt("samples", &shot_samples_);
       }))
     screenshot(path_buf_, std::max(1, shot_size_[0]), std::max(1, shot_size_[1]), std::max(1, shot_samples_));
+  // The exported targets of the codegen's table (fx/codegen_targets.h), as ImGui's "a\0b\0\0".
+  std::vector<Target> exported;
+  std::string choices;
+  for (const TargetInfo& t : codegen_targets())
+    if (t.exported) exported.push_back(t.target), choices += std::string(t.name) + '\0';
   if (path_popup(want_export_, "Export shader", "Export", [&] {
-        ImGui::Combo("target", &export_target_, "glsl (GL 4.5 core)\0shadertoy\0");
+        ImGui::Combo("target", &export_target_, choices.c_str());
         ImGui::Checkbox("bake params into constants", &export_bake_);
       }))
-    export_shader(path_buf_, export_target_ == 1, export_bake_);
+    export_shader(path_buf_, exported.at(static_cast<size_t>(std::clamp(export_target_, 0, int(exported.size()) - 1))), export_bake_);
 
   draw_unsaved_prompt();
   draw_recovery_prompt();

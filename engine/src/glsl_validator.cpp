@@ -117,4 +117,8 @@ ValidationResult validate_generated(const GeneratedShader& shader, GlslDialect d
   return result;
 }
 
+ValidationResult validate_generated(const GeneratedShader& shader) {
+  return validate_generated(shader, target_info(shader.target).dialect);
+}
+
 }  // namespace fx

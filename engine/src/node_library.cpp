@@ -292,6 +292,7 @@ void NodeLibrary::add_file(std::string_view text, const std::string& path, bool 
     prelude_ += "// ---- " + path + "\n";
     prelude_ += text;
     if (!prelude_.ends_with('\n')) prelude_ += '\n';
+    prelude_fragments_.push_back({path, std::string(text)});
     return;
   }
   try {

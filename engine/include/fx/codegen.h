@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "fx/codegen_targets.h"
 #include "fx/graph.h"
 #include "fx/node_library.h"
 
@@ -11,16 +12,9 @@ namespace fx {
 
 inline constexpr const char* kGeneratorVersion = "fxplorer-codegen 1";
 
-enum class Target {
-  Glsl,       // #version 450 core, params as uniforms u_<node>_<param>, accumulation main()
-  Shadertoy,  // mainImage(out vec4, in vec2) with everything baked; GLSL ES 3.00 compatible
-  Field,      // #version 450 core field sampler for meshing (fx/mesh.h): mode 0 writes fx_scene(p).d
-              // at the grid points of one slice, mode 1 the normal (and albedo) at listed points
-};
-
 struct CodegenOptions {
   Target target = Target::Glsl;
-  bool bake = false;  // params become constants (always for Shadertoy)
+  bool bake = false;  // params become constants (always for targets that bake, see TargetInfo)
 };
 
 // One uniform the renderer or editor sets without recompiling.
@@ -46,6 +40,7 @@ struct GeneratedShader {
   std::vector<LineOrigin> line_origins;
   std::uint64_t hash = 0;  // of the source less uniform defaults: keys the program cache
   int node_count = 0;      // nodes reachable from the output
+  Target target = Target::Glsl;  // what it was generated for (target_info(target): its dialect)
 
   const ParamSlot* find_param(std::string_view node_id, std::string_view param) const;
   // The node that produced a 1-based line, "" if none.

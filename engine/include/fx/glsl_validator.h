@@ -8,11 +8,6 @@
 
 namespace fx {
 
-enum class GlslDialect {
-  Desktop450,     // the source carries its own #version 450 core
-  ShadertoyEs300  // a Shadertoy body, wrapped the way Shadertoy wraps it (#version 300 es)
-};
-
 struct ShaderMessage {
   int line = 0;          // 1-based line in the source given (not the wrapper)
   std::string node_id;   // the node that produced that line, "" if none
@@ -28,6 +23,8 @@ struct ValidationResult {
 ValidationResult validate_glsl(const std::string& source, GlslDialect dialect);
 // Validates generated code and names the producing node on each error.
 ValidationResult validate_generated(const GeneratedShader& shader, GlslDialect dialect);
+// The same in the dialect of the target the shader was generated for (fx/codegen_targets.h).
+ValidationResult validate_generated(const GeneratedShader& shader);
 
 // A shader error on generated line `line` as a Diagnostic naming the node, its type and the node
 // file line that produced it. Used for glslang's errors and for the GL driver's.

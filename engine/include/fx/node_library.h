@@ -78,6 +78,13 @@ class NodeLibrary {
   const NodeDef* find(std::string_view name) const;
   std::vector<const NodeDef*> all() const;  // sorted by category, then name
   const std::string& prelude() const { return prelude_; }
+  // The prelude fragments (files without an fxnode block), prelude.glsl first: the emitter cuts
+  // each into declarations and writes the ones a shader uses.
+  struct PreludeFragment {
+    std::string path;  // "nodes/core/folds.glsl"
+    std::string text;
+  };
+  const std::vector<PreludeFragment>& prelude_fragments() const { return prelude_fragments_; }
   // Problems met while loading the built-in library (malformed files are skipped).
   const std::vector<Diagnostic>& problems() const { return problems_; }
 
@@ -87,6 +94,7 @@ class NodeLibrary {
  private:
   std::map<std::string, NodeDef, std::less<>> defs_;
   std::string prelude_;
+  std::vector<PreludeFragment> prelude_fragments_;
   std::vector<Diagnostic> problems_;
 
   void add_file(std::string_view text, const std::string& path, bool is_prelude_fragment,

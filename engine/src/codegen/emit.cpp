@@ -2,7 +2,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <set>
 
+#include "fx/codegen_fragments.h"
 #include "fx/codegen_passes.h"
 #include "text_util.h"
 
@@ -124,54 +127,206 @@ std::uint64_t structure_hash(std::string_view source) {
   return h;
 }
 
+
+// A number in a comment: short ("0.5", "1e-06", "100").
+std::string comment_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+// The trailing comment of a param's line: its range, or its enum options by index.
+std::string param_comment(const ParamDef& p) {
+  if (p.type == ParamType::Enum) {
+    std::string s;
+    for (size_t k = 0; k < p.options.size(); ++k) s += (k ? ", " : "") + std::to_string(k) + " " + p.options[k];
+    return s.empty() ? "" : "  // " + s;
+  }
+  if (p.has_range && p.type != ParamType::Bool)
+    return "  // " + comment_number(p.min) + " .. " + comment_number(p.max);
+  return "";
+}
+
+// A node's instance body with its placeholders replaced: $param by the uniform (or the value
+// node's call, clamped to the param's range), @input by the feeding node's function.
+std::string substitute(const NodeDef& def, const std::map<std::string, int>& feeds, const std::vector<std::string>& names,
+                       int i) {
+  std::string body;
+  const std::string& text = def.instance_glsl;
+  for (size_t k = 0; k < text.size(); ++k) {
+    char sigil = text[k];
+    if (sigil != '$' && sigil != '@') {
+      body += sigil;
+      continue;
+    }
+    size_t j = k + 1;
+    while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
+    std::string name = text.substr(k + 1, j - k - 1);
+    k = j - 1;
+    auto fed = feeds.find(name);
+    if (sigil == '@') {
+      const PortDef* port = def.find_input(name);
+      if (fed != feeds.end()) body += "n_" + names[fed->second];
+      else if (!port->default_function.empty()) body += port->default_function;
+      else body += "fx_none_" + std::string(port_type_name(port->type));
+      continue;
+    }
+    const ParamDef* p = def.find_param(name);
+    if (fed == feeds.end()) {
+      body += "u_" + names[i] + "_" + name;
+    } else {
+      std::string call = "n_" + names[fed->second] + "()";
+      // A driven param keeps its range, as a set one does: node code may rely on it (a negative
+      // Phong exponent made Inf pixels; found by tests/test_random_graphs.cpp).
+      if (p->has_range && p->type != ParamType::Bool)
+        call = "clamp(" + call + ", " + glsl_float(p->min) + ", " + glsl_float(p->max) + ")";
+      if (p->type == ParamType::Int) body += "int(" + call + ")";
+      else if (p->type == ParamType::Bool) body += "(" + call + " > 0.5)";
+      else body += call;
+    }
+  }
+  return body;
+}
+
+std::vector<std::string_view> split_lines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  for (size_t start = 0; start < text.size();) {
+    size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    lines.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  while (!lines.empty() && lines.back().find_first_not_of(" \t\r") == std::string_view::npos) lines.pop_back();
+  return lines;
+}
+
+// One piece of the shader between the params and the entry point, in emission order. A fixed
+// piece (a node's function) is written whole; a cut piece (a prelude file, a node type's
+// library code, the output node's functions) only with the declarations something reaches.
+struct Piece {
+  std::vector<std::pair<std::string, LineOrigin>> fixed;  // lines of a fixed piece
+  bool cut = false;
+  std::string heading;  // of a cut piece
+  std::string text;
+  LineOrigin origin;    // of the text's first line
+  std::vector<Declaration> decls;
+  std::vector<char> keep;
+};
+
+Piece cut_piece(std::string heading, std::string text, LineOrigin origin) {
+  Piece piece;
+  piece.cut = true;
+  piece.heading = std::move(heading);
+  piece.text = std::move(text);
+  piece.origin = std::move(origin);
+  piece.decls = split_declarations(piece.text);
+  piece.keep.assign(piece.decls.size(), 0);
+  return piece;
+}
+
+// A node's function: signature, the body indented, or one line when the body is one short line.
+Piece node_function(const std::string& heading, const std::string& signature, std::string_view body,
+                    const LineOrigin& origin) {
+  Piece piece;
+  piece.fixed.emplace_back(heading, origin);
+  std::vector<std::string_view> lines = split_lines(body);
+  size_t first = 0;
+  while (first < lines.size() && lines[first].find_first_not_of(" \t\r") == std::string_view::npos) ++first;
+  LineOrigin at = origin;
+  if (lines.size() == first + 1) {
+    std::string_view only = lines[first].substr(lines[first].find_first_not_of(" \t"));
+    if (signature.size() + only.size() + 5 <= 110) {
+      if (at.line > 0) at.line += static_cast<int>(first);
+      piece.fixed.emplace_back(signature + " { " + std::string(only) + " }", at);
+      return piece;
+    }
+  }
+  piece.fixed.emplace_back(signature + " {", origin);
+  for (std::string_view line : lines) {
+    bool empty = line.find_first_not_of(" \t\r") == std::string_view::npos;
+    piece.fixed.emplace_back(empty ? std::string() : "  " + std::string(line), at);
+    if (at.line > 0) ++at.line;
+  }
+  piece.fixed.emplace_back("}", origin);
+  return piece;
+}
+
+// Marks the declarations of the cut pieces that `roots` reach, directly or through what the
+// kept declarations use in turn (every declaration of a name: a prototype and its definition).
+void keep_reachable(std::vector<Piece>& pieces, std::set<std::string> roots) {
+  std::map<std::string, std::vector<std::pair<size_t, size_t>>, std::less<>> declared_by;
+  std::vector<std::string> work(roots.begin(), roots.end());
+  for (size_t p = 0; p < pieces.size(); ++p)
+    for (size_t d = 0; d < pieces[p].decls.size(); ++d) {
+      const Declaration& decl = pieces[p].decls[d];
+      for (const std::string& name : decl.names) declared_by[name].emplace_back(p, d);
+      if (decl.always) {
+        pieces[p].keep[d] = 1;
+        work.insert(work.end(), decl.uses.begin(), decl.uses.end());
+      }
+    }
+  std::set<std::string> seen;
+  while (!work.empty()) {
+    std::string name = std::move(work.back());
+    work.pop_back();
+    if (!seen.insert(name).second) continue;
+    auto it = declared_by.find(name);
+    if (it == declared_by.end()) continue;
+    for (auto [p, d] : it->second) {
+      if (pieces[p].keep[d]) continue;
+      pieces[p].keep[d] = 1;
+      const auto& uses = pieces[p].decls[d].uses;
+      work.insert(work.end(), uses.begin(), uses.end());
+    }
+  }
+}
+
+void write_piece(SourceWriter& out, const Piece& piece) {
+  if (!piece.cut) {
+    for (const auto& [text, origin] : piece.fixed) out.line(text, origin);
+    return;
+  }
+  if (std::find(piece.keep.begin(), piece.keep.end(), 1) == piece.keep.end()) return;
+  std::vector<std::string_view> lines = split_lines(piece.text);
+  out.line("");
+  out.line(piece.heading, {piece.origin.node_id, piece.origin.file, 0});
+  bool first = true;
+  for (size_t d = 0; d < piece.decls.size(); ++d) {
+    if (!piece.keep[d]) continue;
+    const Declaration& decl = piece.decls[d];
+    if (decl.blank_before && !first) out.line("");
+    first = false;
+    for (int k = 0; k < decl.line_count; ++k) {
+      const size_t at = static_cast<size_t>(decl.first_line + k);
+      LineOrigin origin = piece.origin;
+      if (origin.line > 0) origin.line += static_cast<int>(at);
+      out.line(at < lines.size() ? lines[at] : std::string_view(), origin);
+    }
+  }
+}
+
 }  // namespace
 
 GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, const std::vector<std::string>& names,
                      const NodeLibrary& library, const CodegenOptions& options) {
   const Graph& graph = *index.graph;
-  const bool shadertoy = options.target == Target::Shadertoy;
-  const bool field = options.target == Target::Field;
-  const bool bake = options.bake || shadertoy;
+  const TargetInfo& target = target_info(options.target);
+  const bool bake = options.bake || target.bakes;
   SourceWriter out;
   GeneratedShader result;
+  result.target = options.target;
   result.node_count = static_cast<int>(order.size());
 
-  if (!shadertoy) out.line("#version 450 core");
+  if (!target.version.empty()) out.line(target.version);
   out.line("// Generated by " + std::string(kGeneratorVersion) + " from \"" + comment_safe(graph.title) + "\" (" +
-           std::to_string(order.size()) + " nodes), target " + (shadertoy ? "shadertoy" : field ? "field" : "glsl") +
+           std::to_string(order.size()) + " nodes), target " + std::string(target.name) +
            (bake ? ", params baked." : ", params as uniforms."));
   out.line("// Edit the graph, not this file: each node's code is marked // [<id>] <type>.");
   out.line("");
-  if (shadertoy) {
-    out.line("// Shadertoy provides iTime, iFrame, iResolution; the renderer's names map onto them.");
-    out.line("#define fx_time iTime");
-    out.line("#define fx_frame iFrame");
-  } else if (field) {
-    out.line("// ---- field sampler interface (fxplorer mesh, see fx/mesh.h)");
-    out.line("uniform float fx_time;           // seconds, for animated params");
-    out.line("uniform int fx_frame;            // always 0");
-    out.line("uniform int fx_field_mode;       // 0: distance at the grid points of one slice; 1: normal, albedo at points");
-    out.line("uniform vec3 fx_field_origin;    // the grid's first point");
-    out.line("uniform vec3 fx_field_step;      // grid spacing per axis");
-    out.line("uniform float fx_field_z;        // slice index (mode 0)");
-    out.line("uniform float fx_field_h;        // normal difference step (mode 1)");
-    out.line("uniform int fx_field_colors;     // mode 1: also write the albedo");
-    out.line("uniform sampler2D fx_field_points;  // mode 1: one point per texel, xyz");
-    out.line("layout(location = 0) out vec4 fx_out;");
-    out.line("layout(location = 1) out vec4 fx_out_albedo;");
-  } else {
-    out.line("// ---- renderer interface (see docs/architecture.md)");
-    out.line("uniform vec2 fx_resolution;  // full image size in pixels");
-    out.line("uniform vec2 fx_offset;      // tile origin in the image + sub-pixel jitter");
-    out.line("uniform float fx_time;       // seconds, for animated params");
-    out.line("uniform int fx_frame;        // sample index");
-    out.line("uniform int fx_mode;         // 0: trace one sample; 1: resolve the accumulated mean");
-    out.line("uniform sampler2D fx_accum;  // sum of samples, alpha = count (mode 1)");
-    out.line("layout(location = 0) out vec4 fx_out;");
-  }
+  out.block(target.interface, {});
   out.line("");
 
-  // Params: uniforms (or constants), in schedule order.
+  // Params: uniforms (or constants), in schedule order, each with its range or options.
   out.line(bake ? "// ---- params (baked)" : "// ---- params");
   for (int i : order) {
     const Node& node = graph.nodes[i];
@@ -182,109 +337,51 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
       std::vector<double> value = value_components(it == node.params.end() ? p.default_value : it->second, p.options);
       std::string uniform = "u_" + names[i] + "_" + p.name;
       std::string decl = (bake ? "const " : "uniform ") + glsl_type(p.type) + " " + uniform + " = " +
-                         glsl_literal(p.type, value) + ";";
+                         glsl_literal(p.type, value) + ";" + param_comment(p);
       out.line(decl, {node.id, def.source_path, 0});
       if (!bake) result.params.push_back({uniform, node.id, p.name, p.type, value, p.min, p.max, p.has_range});
     }
   }
-  out.line("");
 
-  out.line("// ---- prelude");
-  out.block(library.prelude(), {"", "nodes/core", 0});
-
+  // Everything between the params and the entry point, then only what is reached of it.
+  std::vector<Piece> pieces;
+  for (const auto& fragment : library.prelude_fragments())
+    pieces.push_back(cut_piece("// ---- " + fragment.path, fragment.text, {"", fragment.path, 1}));
   // Library code, once per node type, in order of first use.
   std::vector<const NodeDef*> emitted;
   for (int i : order) {
     const NodeDef* def = index.defs[i];
     if (std::find(emitted.begin(), emitted.end(), def) != emitted.end()) continue;
     emitted.push_back(def);
-    if (def->library_glsl.find_first_not_of(" \t\r\n") == std::string::npos) continue;
-    out.line("// ---- library: " + def->name);
-    out.block(def->library_glsl, {graph.nodes[i].id, def->source_path, def->library_line});
+    pieces.push_back(cut_piece("// ---- library: " + def->name, def->library_glsl,
+                               {graph.nodes[i].id, def->source_path, def->library_line}));
   }
-  out.line("");
-
   // One function per node instance (global code for the output node), dependencies first.
-  out.line("// ---- nodes");
+  const size_t first_node = pieces.size();
   for (int i : order) {
     const Node& node = graph.nodes[i];
     const NodeDef& def = *index.defs[i];
-    const auto& feeds = index.feeds[i];
-    std::string body;
-    const std::string& text = def.instance_glsl;
-    for (size_t k = 0; k < text.size(); ++k) {
-      char sigil = text[k];
-      if (sigil != '$' && sigil != '@') {
-        body += sigil;
-        continue;
-      }
-      size_t j = k + 1;
-      while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
-      std::string name = text.substr(k + 1, j - k - 1);
-      k = j - 1;
-      auto fed = feeds.find(name);
-      if (sigil == '@') {
-        const PortDef* port = def.find_input(name);
-        if (fed != feeds.end()) body += "n_" + names[fed->second];
-        else if (!port->default_function.empty()) body += port->default_function;
-        else body += "fx_none_" + std::string(port_type_name(port->type));
-        continue;
-      }
-      const ParamDef* p = def.find_param(name);
-      if (fed == feeds.end()) {
-        body += "u_" + names[i] + "_" + name;
-      } else {
-        std::string call = "n_" + names[fed->second] + "()";
-        // A driven param keeps its range, as a set one does: node code may rely on it (a negative
-        // Phong exponent made Inf pixels; found by tests/test_random_graphs.cpp).
-        if (p->has_range && p->type != ParamType::Bool)
-          call = "clamp(" + call + ", " + glsl_float(p->min) + ", " + glsl_float(p->max) + ")";
-        if (p->type == ParamType::Int) body += "int(" + call + ")";
-        else if (p->type == ParamType::Bool) body += "(" + call + " > 0.5)";
-        else body += call;
-      }
+    const std::string body = substitute(def, index.feeds[i], names, i);
+    const LineOrigin origin{node.id, def.source_path, def.instance_line};
+    const std::string heading = "// [" + node.id + "] " + def.name;
+    if (def.output == PortType::None) pieces.push_back(cut_piece(heading, body, origin));
+    else pieces.push_back(node_function(heading, instance_signature(def.output, "n_" + names[i]), body, origin));
+  }
+  std::set<std::string> roots;
+  collect_identifiers(target.entry, roots);
+  for (const Piece& piece : pieces)
+    for (const auto& line : piece.fixed) collect_identifiers(line.first, roots);
+  keep_reachable(pieces, std::move(roots));
+
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    if (k == first_node) {
+      out.line("");
+      out.line("// ---- nodes");
     }
-    LineOrigin origin{node.id, def.source_path, def.instance_line};
-    out.line("// [" + node.id + "] " + def.name, origin);
-    if (def.output == PortType::None) {
-      out.block(body, origin);
-    } else {
-      out.line(instance_signature(def.output, "n_" + names[i]) + " {", origin);
-      out.block(body, origin);
-      out.line("}", origin);
-    }
+    write_piece(out, pieces[k]);
   }
   out.line("");
-
-  out.line("// ---- entry point");
-  if (shadertoy) {
-    out.line("void mainImage(out vec4 fragColor, in vec2 fragCoord) {");
-    out.line("  fragColor = vec4(fx_display(fx_render_pixel(fragCoord, iResolution.xy)), 1.0);");
-    out.line("}");
-  } else if (field) {
-    out.line("void main() {");
-    out.line("  ivec2 texel = ivec2(gl_FragCoord.xy);");
-    out.line("  if (fx_field_mode == 0) {");
-    out.line("    vec3 p = fx_field_origin + fx_field_step * vec3(vec2(texel), fx_field_z);");
-    out.line("    fx_out = vec4(fx_scene(p).d, 0.0, 0.0, 1.0);");
-    out.line("    fx_out_albedo = vec4(0.0);");
-    out.line("    return;");
-    out.line("  }");
-    out.line("  vec3 p = texelFetch(fx_field_points, texel, 0).xyz;");
-    out.line("  vec3 n = fx_normal(p, fx_field_h);");
-    out.line("  fx_out = vec4(n, 1.0);");
-    out.line("  fx_out_albedo = fx_field_colors != 0 ? vec4(fx_albedo_at(p, n), 1.0) : vec4(0.0);");
-    out.line("}");
-  } else {
-    out.line("void main() {");
-    out.line("  if (fx_mode == 1) {");
-    out.line("    vec4 sum = texelFetch(fx_accum, ivec2(gl_FragCoord.xy), 0);");
-    out.line("    fx_out = vec4(fx_display(sum.rgb / max(sum.a, 1.0)), 1.0);");
-    out.line("    return;");
-    out.line("  }");
-    out.line("  fx_out = vec4(fx_render_pixel(gl_FragCoord.xy + fx_offset, fx_resolution), 1.0);");
-    out.line("}");
-  }
+  out.block(target.entry, {});
 
   result.source = out.take_source();
   result.line_origins = out.take_origins();

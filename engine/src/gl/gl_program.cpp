@@ -1,6 +1,8 @@
 #include "gl/gl_program.h"
 
+#include <cmath>
 #include <regex>
+#include <stdexcept>
 
 #include "fx/gl_context.h"
 #include "fx/glsl_validator.h"
@@ -120,22 +122,58 @@ GLuint link_full_screen_program(const GeneratedShader& shader) {
   return id;
 }
 
-Program::Program(const GeneratedShader& shader) : source_(shader.source) {
-  id_ = link_full_screen_program(shader);
-
+std::map<std::string, UniformInfo, std::less<>> active_uniforms(GLuint program) {
+  std::map<std::string, UniformInfo, std::less<>> uniforms;
   GLint count = 0, max_name = 0;
-  glGetProgramiv(id_, GL_ACTIVE_UNIFORMS, &count);
-  glGetProgramiv(id_, GL_ACTIVE_UNIFORM_MAX_LENGTH, &max_name);
+  glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+  glGetProgramiv(program, GL_ACTIVE_UNIFORM_MAX_LENGTH, &max_name);
   std::string name(static_cast<size_t>(max_name > 0 ? max_name : 1), '\0');
   for (GLint i = 0; i < count; ++i) {
     GLsizei length = 0;
     GLint size = 0;
     GLenum type = 0;
-    glGetActiveUniform(id_, static_cast<GLuint>(i), max_name, &length, &size, &type, name.data());
+    glGetActiveUniform(program, static_cast<GLuint>(i), max_name, &length, &size, &type, name.data());
     std::string uniform_name(name.data(), static_cast<size_t>(length));
-    const GLint location = glGetUniformLocation(id_, uniform_name.c_str());
-    if (location >= 0) uniforms_[uniform_name] = UniformInfo{location, type};
+    const GLint location = glGetUniformLocation(program, uniform_name.c_str());
+    if (location >= 0) uniforms[uniform_name] = UniformInfo{location, type};
   }
+  return uniforms;
+}
+
+void write_uniform(GLuint program, const UniformInfo& info, std::string_view name, const std::vector<double>& value) {
+  const int components = uniform_components(info.type);
+  if (components == 0 || static_cast<int>(value.size()) != components) {
+    throw std::invalid_argument("parameter " + std::string(name) + " takes " + std::to_string(components) +
+                                " component(s), got " + std::to_string(value.size()));
+  }
+  const bool is_float = info.type == GL_FLOAT || info.type == GL_FLOAT_VEC2 || info.type == GL_FLOAT_VEC3 ||
+                        info.type == GL_FLOAT_VEC4;
+  if (is_float) {
+    float v[4] = {0, 0, 0, 0};
+    for (int i = 0; i < components; ++i) v[i] = static_cast<float>(value[static_cast<size_t>(i)]);
+    switch (components) {
+      case 1: glProgramUniform1fv(program, info.location, 1, v); break;
+      case 2: glProgramUniform2fv(program, info.location, 1, v); break;
+      case 3: glProgramUniform3fv(program, info.location, 1, v); break;
+      default: glProgramUniform4fv(program, info.location, 1, v); break;
+    }
+  } else {
+    // int, enum index and bool uniforms are all set through the integer entry points.
+    GLint v[4] = {0, 0, 0, 0};
+    for (int i = 0; i < components; ++i) v[i] = static_cast<GLint>(std::lround(value[static_cast<size_t>(i)]));
+    switch (components) {
+      case 1: glProgramUniform1iv(program, info.location, 1, v); break;
+      case 2: glProgramUniform2iv(program, info.location, 1, v); break;
+      case 3: glProgramUniform3iv(program, info.location, 1, v); break;
+      default: glProgramUniform4iv(program, info.location, 1, v); break;
+    }
+  }
+}
+
+Program::Program(const GeneratedShader& shader) : source_(shader.source) {
+  id_ = link_full_screen_program(shader);
+
+  uniforms_ = active_uniforms(id_);
   const auto location_of = [&](std::string_view n) {
     const UniformInfo* u = find_uniform(n);
     return u != nullptr ? u->location : -1;

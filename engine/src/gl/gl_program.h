@@ -29,6 +29,13 @@ struct UniformInfo {
   GLenum type = 0;  // GL_FLOAT, GL_FLOAT_VEC3, GL_INT, GL_BOOL, ...
 };
 
+// The active uniforms of a linked program by name (those the driver did not optimise away).
+std::map<std::string, UniformInfo, std::less<>> active_uniforms(GLuint program);
+
+// Sets one param uniform of `program` from its components (floats, or ints for int, enum and
+// bool uniforms). Throws std::invalid_argument when the count does not fit the uniform's type.
+void write_uniform(GLuint program, const UniformInfo& info, std::string_view name, const std::vector<double>& value);
+
 // Compiles the full-screen vertex shader and `shader`'s fragment code and links them; returns
 // the program id (the caller owns it). Throws ShaderBuildError naming the failing lines' nodes.
 GLuint link_full_screen_program(const GeneratedShader& shader);

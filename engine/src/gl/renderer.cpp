@@ -115,33 +115,7 @@ bool Renderer::State::write_param(const gl::Program& target, std::string_view un
                                   const std::vector<double>& value) const {
   const gl::UniformInfo* info = target.find_uniform(uniform);
   if (info == nullptr || uniform.starts_with("fx_")) return false;
-  const int components = gl::uniform_components(info->type);
-  if (components == 0 || static_cast<int>(value.size()) != components) {
-    throw std::invalid_argument("parameter " + std::string(uniform) + " takes " + std::to_string(components) +
-                                " component(s), got " + std::to_string(value.size()));
-  }
-  const bool is_float = info->type == GL_FLOAT || info->type == GL_FLOAT_VEC2 || info->type == GL_FLOAT_VEC3 ||
-                        info->type == GL_FLOAT_VEC4;
-  if (is_float) {
-    float v[4] = {0, 0, 0, 0};
-    for (int i = 0; i < components; ++i) v[i] = static_cast<float>(value[static_cast<size_t>(i)]);
-    switch (components) {
-      case 1: glProgramUniform1fv(target.id(), info->location, 1, v); break;
-      case 2: glProgramUniform2fv(target.id(), info->location, 1, v); break;
-      case 3: glProgramUniform3fv(target.id(), info->location, 1, v); break;
-      default: glProgramUniform4fv(target.id(), info->location, 1, v); break;
-    }
-  } else {
-    // int, enum index and bool uniforms are all set through the integer entry points.
-    GLint v[4] = {0, 0, 0, 0};
-    for (int i = 0; i < components; ++i) v[i] = static_cast<GLint>(std::lround(value[static_cast<size_t>(i)]));
-    switch (components) {
-      case 1: glProgramUniform1iv(target.id(), info->location, 1, v); break;
-      case 2: glProgramUniform2iv(target.id(), info->location, 1, v); break;
-      case 3: glProgramUniform3iv(target.id(), info->location, 1, v); break;
-      default: glProgramUniform4iv(target.id(), info->location, 1, v); break;
-    }
-  }
+  gl::write_uniform(target.id(), *info, uniform, value);
   return true;
 }
 

@@ -1,0 +1,52 @@
+#pragma once
+// The code generator's targets, one row each in one table (engine/src/codegen/targets.cpp): the
+// name, the GLSL dialect glslang validates it as, the interface it declares (renderer or sampler
+// uniforms, mode switches, outputs), whether it bakes every param, and its entry point. The
+// emitter, `fxplorer compile --target`, `fxplorer check`, the validator and the viewer's export
+// combo all read this table, so a new target is one row plus its enum value (docs/architecture.md,
+// "How to add a target").
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace fx {
+
+enum class Target {
+  Glsl,       // #version 450 core, params as uniforms u_<node>_<param>, accumulation main()
+  Shadertoy,  // mainImage(out vec4, in vec2) with everything baked; GLSL ES 3.00 compatible
+  Field,      // #version 450 core field sampler for meshing (fx/mesh.h): mode 0 writes fx_scene(p).d
+              // at the grid points of one slice, mode 1 the normal (and albedo) at listed points
+  Probe,      // #version 450 core distance probe for the viewer (fx/distance_probe.h): fx_scene(p).d
+              // at the points of a one-row texture
+};
+
+// How glslang checks a target's source.
+enum class GlslDialect {
+  Desktop450,     // the source carries its own #version 450 core
+  ShadertoyEs300  // a Shadertoy body, wrapped the way Shadertoy wraps it (#version 300 es)
+};
+
+struct TargetInfo {
+  Target target;
+  std::string_view name;     // `compile --target NAME`, the generated header comment
+  std::string_view summary;  // one line for --help and the viewer's export combo
+  GlslDialect dialect;
+  bool bakes;                // every param a constant, whatever CodegenOptions::bake says
+  bool exported;             // offered for export (viewer) and checked by `fxplorer check`
+  std::string_view version;  // the first line ("#version 450 core"), empty for a bare body
+  // Generator-written lines before the params: the uniforms and outputs the caller sets and reads.
+  std::string_view interface;
+  // The entry point, written after every node's code. The prelude fragments and the output
+  // node's functions it does not reach (directly or through the nodes) are left out.
+  std::string_view entry;
+};
+
+// Every target, in the order the CLI lists them.
+std::span<const TargetInfo> codegen_targets();
+const TargetInfo& target_info(Target target);
+// nullptr when no target has that name.
+const TargetInfo* find_target(std::string_view name);
+// "glsl, shadertoy, ..." (exported_only: those with `exported`), for messages and help.
+std::string target_names(bool exported_only = false);
+
+}  // namespace fx

@@ -1,0 +1,136 @@
+// The table of codegen targets (fx/codegen_targets.h). Each row is everything that differs
+// between targets: the emitter writes version, interface, params, used prelude, nodes, entry.
+#include "fx/codegen_targets.h"
+
+#include <array>
+#include <stdexcept>
+
+namespace fx {
+
+namespace {
+
+constexpr std::string_view kRendererInterface = R"(// ---- renderer interface (see docs/architecture.md)
+uniform vec2 fx_resolution;  // full image size in pixels
+uniform vec2 fx_offset;      // tile origin in the image + sub-pixel jitter
+uniform float fx_time;       // seconds, for animated params
+uniform int fx_frame;        // sample index
+uniform int fx_mode;         // 0: trace one sample; 1: resolve the accumulated mean
+uniform sampler2D fx_accum;  // sum of samples, alpha = count (mode 1)
+layout(location = 0) out vec4 fx_out;
+)";
+
+constexpr std::string_view kRendererEntry = R"(// ---- entry point
+void main() {
+  if (fx_mode == 1) {
+    vec4 sum = texelFetch(fx_accum, ivec2(gl_FragCoord.xy), 0);
+    fx_out = vec4(fx_display(sum.rgb / max(sum.a, 1.0)), 1.0);
+    return;
+  }
+  fx_out = vec4(fx_render_pixel(gl_FragCoord.xy + fx_offset, fx_resolution), 1.0);
+}
+)";
+
+constexpr std::string_view kShadertoyInterface = R"(// Shadertoy provides iTime, iFrame, iResolution; the renderer's names map onto them.
+#define fx_time iTime
+#define fx_frame iFrame
+)";
+
+constexpr std::string_view kShadertoyEntry = R"(// ---- entry point
+void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+  fragColor = vec4(fx_display(fx_render_pixel(fragCoord, iResolution.xy)), 1.0);
+}
+)";
+
+constexpr std::string_view kFieldInterface = R"(// ---- field sampler interface (fxplorer mesh, see fx/mesh.h)
+uniform float fx_time;           // seconds, for animated params
+uniform int fx_frame;            // always 0
+uniform int fx_field_mode;       // 0: distance at the grid points of one slice; 1: normal, albedo at points
+uniform vec3 fx_field_origin;    // the grid's first point
+uniform vec3 fx_field_step;      // grid spacing per axis
+uniform float fx_field_z;        // slice index (mode 0)
+uniform float fx_field_h;        // normal difference step (mode 1)
+uniform int fx_field_colors;     // mode 1: also write the albedo
+uniform sampler2D fx_field_points;  // mode 1: one point per texel, xyz
+layout(location = 0) out vec4 fx_out;
+layout(location = 1) out vec4 fx_out_albedo;
+)";
+
+constexpr std::string_view kFieldEntry = R"(// ---- entry point
+void main() {
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  if (fx_field_mode == 0) {
+    vec3 p = fx_field_origin + fx_field_step * vec3(vec2(texel), fx_field_z);
+    fx_out = vec4(fx_scene(p).d, 0.0, 0.0, 1.0);
+    fx_out_albedo = vec4(0.0);
+    return;
+  }
+  vec3 p = texelFetch(fx_field_points, texel, 0).xyz;
+  vec3 n = fx_normal(p, fx_field_h);
+  fx_out = vec4(n, 1.0);
+  fx_out_albedo = fx_field_colors != 0 ? vec4(fx_albedo_at(p, n), 1.0) : vec4(0.0);
+}
+)";
+
+// The points come in a texture: a uniform array that large would crowd the scene's uniforms.
+constexpr std::string_view kProbeInterface = R"(// ---- distance probe interface (the viewer's fly speed and F framing, see fx/distance_probe.h)
+uniform float fx_time;             // seconds, for animated params
+uniform int fx_frame;              // always 0
+uniform sampler2D fx_probe_points;  // one point per texel of a one-row texture, xyz
+layout(location = 0) out vec4 fx_out;
+)";
+
+constexpr std::string_view kProbeEntry = R"(// ---- entry point
+void main() {
+  vec3 p = texelFetch(fx_probe_points, ivec2(int(gl_FragCoord.x), 0), 0).xyz;
+  fx_out = vec4(fx_scene(p).d, 0.0, 0.0, 1.0);
+}
+)";
+
+constexpr std::string_view kCore450 = "#version 450 core";
+
+// Rows in enum order (target_info indexes by it).
+constexpr std::array kTargets{
+    TargetInfo{Target::Glsl, "glsl", "GL 4.5 core, params as uniforms, the renderer's accumulation main()",
+               GlslDialect::Desktop450, false, true, kCore450, kRendererInterface, kRendererEntry},
+    TargetInfo{Target::Shadertoy, "shadertoy", "a Shadertoy mainImage, every param and the camera baked",
+               GlslDialect::ShadertoyEs300, true, true, "", kShadertoyInterface, kShadertoyEntry},
+    TargetInfo{Target::Field, "field", "GL 4.5 core field sampler of fxplorer mesh (distance, normal, albedo)",
+               GlslDialect::Desktop450, false, false, kCore450, kFieldInterface, kFieldEntry},
+    TargetInfo{Target::Probe, "probe", "GL 4.5 core distance probe of the viewer (distance at listed points)",
+               GlslDialect::Desktop450, false, false, kCore450, kProbeInterface, kProbeEntry},
+};
+
+constexpr bool rows_in_enum_order() {
+  for (size_t i = 0; i < kTargets.size(); ++i)
+    if (static_cast<size_t>(kTargets[i].target) != i) return false;
+  return true;
+}
+static_assert(rows_in_enum_order(), "kTargets rows must follow the Target enum");
+
+}  // namespace
+
+std::span<const TargetInfo> codegen_targets() { return kTargets; }
+
+const TargetInfo& target_info(Target target) {
+  const auto i = static_cast<size_t>(target);
+  if (i >= kTargets.size()) throw std::out_of_range("no codegen target " + std::to_string(i));
+  return kTargets[i];
+}
+
+const TargetInfo* find_target(std::string_view name) {
+  for (const TargetInfo& t : kTargets)
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+std::string target_names(bool exported_only) {
+  std::string out;
+  for (const TargetInfo& t : kTargets) {
+    if (exported_only && !t.exported) continue;
+    if (!out.empty()) out += ", ";
+    out += t.name;
+  }
+  return out;
+}
+
+}  // namespace fx

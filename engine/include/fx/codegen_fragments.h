@@ -25,6 +25,9 @@ struct Declaration {
 // blank line such as a file's header) belong to none.
 std::vector<Declaration> split_declarations(std::string_view glsl);
 
+// The lines of `text`, without their '\n' (no empty last line for a final newline).
+std::vector<std::string_view> split_lines(std::string_view text);
+
 // Adds the identifiers of `glsl` to `out`, comments and .members (swizzles, fields) excluded.
 void collect_identifiers(std::string_view glsl, std::set<std::string>& out);
 

@@ -188,14 +188,9 @@ std::string substitute(const NodeDef& def, const std::map<std::string, int>& fee
   return body;
 }
 
-std::vector<std::string_view> split_lines(std::string_view text) {
-  std::vector<std::string_view> lines;
-  for (size_t start = 0; start < text.size();) {
-    size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    lines.push_back(text.substr(start, end - start));
-    start = end + 1;
-  }
+// The lines of a node body, trailing blank lines dropped.
+std::vector<std::string_view> body_lines(std::string_view text) {
+  std::vector<std::string_view> lines = split_lines(text);
   while (!lines.empty() && lines.back().find_first_not_of(" \t\r") == std::string_view::npos) lines.pop_back();
   return lines;
 }
@@ -229,7 +224,7 @@ Piece node_function(const std::string& heading, const std::string& signature, st
                     const LineOrigin& origin) {
   Piece piece;
   piece.fixed.emplace_back(heading, origin);
-  std::vector<std::string_view> lines = split_lines(body);
+  std::vector<std::string_view> lines = body_lines(body);
   size_t first = 0;
   while (first < lines.size() && lines[first].find_first_not_of(" \t\r") == std::string_view::npos) ++first;
   LineOrigin at = origin;

@@ -100,24 +100,24 @@ bool blank(std::string_view line) { return line.find_first_not_of(" \t\r") == st
 
 void collect_identifiers(std::string_view glsl, std::set<std::string>& out) {
   bool in_block = false;
-  size_t start = 0;
-  while (start <= glsl.size()) {
-    size_t end = glsl.find('\n', start);
-    if (end == std::string_view::npos) end = glsl.size();
-    for (const Token& t : tokenize(strip_comments(glsl.substr(start, end - start), in_block)))
+  for (std::string_view line : split_lines(glsl))
+    for (const Token& t : tokenize(strip_comments(line, in_block)))
       if (t.ident && !t.member) out.insert(t.text);
+}
+
+std::vector<std::string_view> split_lines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  for (size_t start = 0; start < text.size();) {
+    size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    lines.push_back(text.substr(start, end - start));
     start = end + 1;
   }
+  return lines;
 }
 
 std::vector<Declaration> split_declarations(std::string_view glsl) {
-  std::vector<std::string_view> lines;
-  for (size_t start = 0; start < glsl.size();) {
-    size_t end = glsl.find('\n', start);
-    if (end == std::string_view::npos) end = glsl.size();
-    lines.push_back(glsl.substr(start, end - start));
-    start = end + 1;
-  }
+  const std::vector<std::string_view> lines = split_lines(glsl);
   std::vector<Declaration> out;
   bool in_block = false;
   int comment_start = -1;  // first of the comment lines right above, -1 if none

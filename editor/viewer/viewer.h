@@ -26,13 +26,13 @@
 #include <vector>
 
 #include "fx/codegen.h"
+#include "fx/distance_probe.h"
 #include "fx/renderer.h"
 #include "model/camera.h"
 #include "model/editor_document.h"
 #include "model/framing.h"
 #include "model/progressive_schedule.h"
 #include "model/recovery.h"
-#include "viewer/distance_probe.h"
 #include "viewer/file_browser.h"
 #include "viewer/fonts.h"
 #include "viewer/node_canvas.h"
@@ -194,7 +194,7 @@ class Viewer {
   void cancel_screenshot();
   void poll_screenshot_write();
   void draw_screenshot_progress();
-  void export_shader(const fs::path& path, bool shadertoy, bool bake);
+  void export_shader(const fs::path& path, Target target, bool bake);
   void apply_replay(const editor::ReplayFrame& frame);
   void load_recent();
   // The panels drawn each frame, in this order (draw_ui); a new panel adds a flag above and a

@@ -86,12 +86,12 @@ void Viewer::rebuild() {
   if (!problems.empty()) return fail("graph", problems, "graph not valid");
   try {
     GeneratedShader shader = generate_shader(doc_->graph(), library_);
-    ValidationResult checked = validate_generated(shader, GlslDialect::Desktop450);
+    ValidationResult checked = validate_generated(shader);
     if (!checked.ok) return fail("glslang", shader_error_diagnostics(shader, checked, file), "shader does not compile");
     renderer_->set_shader(shader);
     shader_ = std::move(shader);
     has_shader_ = true;
-    if (!probe_->set_shader(shader_)) std::cerr << "fxplorer view: the distance probe did not build; fly speed follows the target distance\n";
+    if (!probe_->set_graph(doc_->graph(), library_)) std::cerr << "fxplorer view: the distance probe did not build; fly speed follows the target distance\n";
     push_params();
     push_camera();
     if (status_is_error_) set_status("ok", false);

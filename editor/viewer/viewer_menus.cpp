@@ -113,11 +113,16 @@ void Viewer::draw_popups() {
         ImGui::InputInt("samples", &shot_samples_);
       }))
     screenshot(path_buf_, std::max(1, shot_size_[0]), std::max(1, shot_size_[1]), std::max(1, shot_samples_));
+  // The exported targets of the codegen's table (fx/codegen_targets.h), as ImGui's "a\0b\0\0".
+  std::vector<Target> exported;
+  std::string choices;
+  for (const TargetInfo& t : codegen_targets())
+    if (t.exported) exported.push_back(t.target), choices += std::string(t.name) + '\0';
   if (path_popup(want_export_, "Export shader", "Export", [&] {
-        ImGui::Combo("target", &export_target_, "glsl (GL 4.5 core)\0shadertoy\0");
+        ImGui::Combo("target", &export_target_, choices.c_str());
         ImGui::Checkbox("bake params into constants", &export_bake_);
       }))
-    export_shader(path_buf_, export_target_ == 1, export_bake_);
+    export_shader(path_buf_, exported.at(static_cast<size_t>(std::clamp(export_target_, 0, int(exported.size()) - 1))), export_bake_);
 
   draw_unsaved_prompt();
   draw_recovery_prompt();

@@ -144,11 +144,11 @@ void Viewer::draw_screenshot_progress() {
   if (shot_ && !popup_open && !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) cancel_screenshot();
 }
 
-void Viewer::export_shader(const fs::path& path, bool shadertoy, bool bake) {
+void Viewer::export_shader(const fs::path& path, Target target, bool bake) {
   try {
     commit_camera();
-    GeneratedShader s = generate_shader(doc_->graph(), library_, {shadertoy ? Target::Shadertoy : Target::Glsl, bake});
-    ValidationResult checked = validate_generated(s, shadertoy ? GlslDialect::ShadertoyEs300 : GlslDialect::Desktop450);
+    GeneratedShader s = generate_shader(doc_->graph(), library_, {target, bake});
+    ValidationResult checked = validate_generated(s);
     if (!checked.ok) throw std::runtime_error("glslang: " + (checked.errors.empty() ? checked.log : checked.errors.front().message));
     write_file_atomically(path, s.source);
     set_status("exported " + path.string(), false);

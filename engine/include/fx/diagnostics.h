@@ -27,6 +27,7 @@ enum class DiagnosticKind {
   NodeFile,         // a node file's metadata block, sections or placeholders
   Shader,           // a glslang or GL driver error in the generated shader
   Option,           // a bad command-line option value
+  Animation,        // an animation track: unknown node or param, keys out of order, a bad key value
 };
 
 // "cycle", "bad_link", ... (stable names, for tests and tools).

@@ -21,6 +21,7 @@ std::string_view diagnostic_kind_name(DiagnosticKind kind) {
     case DiagnosticKind::NodeFile: return "node_file";
     case DiagnosticKind::Shader: return "shader";
     case DiagnosticKind::Option: return "option";
+    case DiagnosticKind::Animation: return "animation";
   }
   return "other";
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "fx/graph_io.h"
+#include "animation_io.h"
 #include "fx/json_reader.h"
 #include "json_util.h"
 #include "text_util.h"
@@ -74,7 +75,7 @@ class GraphReader {
     read_header(root);
     sink_.throw_if_any();  // a wrong format or version makes everything else noise
     static const std::set<std::string> kTopKeys{"format", "version", "title", "description",
-                                                "author", "output", "nodes", "links"};
+                                                "author", "output", "nodes", "links", "animation"};
     for (const auto& [key, _] : root.items())
       if (!kTopKeys.count(key))
         error("", "/" + key, "unknown field '" + key + "' (expected " + join_choices({kTopKeys.begin(), kTopKeys.end()}) + ")");
@@ -98,6 +99,8 @@ class GraphReader {
         for (size_t k = 0; k < root["links"].size(); ++k) g.links.push_back(read_link(root["links"][k], k));
       }
     }
+    if (root.contains("animation"))
+      g.animation = read_animation(root["animation"], [this](auto& node, auto& at, auto& what) { error(node, at, what, DiagnosticKind::Animation); });
     return g;
   }
 
@@ -135,6 +138,7 @@ class GraphReader {
     } else if (version == 0) {
       migrate_v0_to_v1(root);
     }
+    if (root["version"] == 1) root["version"] = 2;  // v1 -> v2 added "animation" and changed nothing else
   }
 
   std::string optional_string(const json& obj, const char* key) {

@@ -3,6 +3,7 @@
 
 #include <unordered_map>
 
+#include "animation_io.h"
 #include "graph_order.h"
 #include "json_util.h"
 #include "text_util.h"
@@ -146,6 +147,9 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
     if (sinks.empty()) error(K::Output, "", "/nodes", "no output node: add a 'render' node and link the scene to it");
     else if (sinks.size() > 1) error(K::Output, "", "/output", "several output nodes (" + join_choices(sinks, " and ") + "); name one in \"output\"");
   }
+  validate_animation(g, library, [&](const std::string& node, const std::string& at, const std::string& what) {
+    error(K::Animation, node, at, what);
+  });
   return out;
 }
 

@@ -1,6 +1,7 @@
 // Graph -> canonical JSON, saved atomically.
 #include "fx/graph_io.h"
 
+#include "animation_io.h"
 #include "fx/atomic_write.h"
 #include "json_util.h"
 
@@ -10,7 +11,7 @@ std::string serialize_graph(const Graph& g) {
   using ojson = nlohmann::ordered_json;
   ojson root;
   root["format"] = "fxplorer-graph";
-  root["version"] = kGraphFormatVersion;
+  root["version"] = g.animation ? kGraphFormatVersion : 1;
   root["title"] = g.title;
   root["description"] = g.description;
   root["author"] = g.author;
@@ -35,6 +36,7 @@ std::string serialize_graph(const Graph& g) {
     links.push_back(std::move(link));
   }
   root["links"] = std::move(links);
+  if (g.animation) root["animation"] = animation_to_json(*g.animation);
   // Text edited in memory may hold invalid UTF-8 (file text never does: the reader checks it);
   // it is written as U+FFFD rather than failing the save.
   return root.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";

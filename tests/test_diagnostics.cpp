@@ -292,6 +292,13 @@ TEST(JsonPositions, EveryValueHasItsPosition) {
   EXPECT_EQ(fx::position_of(positions, "/nothing/here").column, 1);
 }
 
+TEST(JsonPositions, AByteOrderMarkCountsAsColumnsLikeSyntaxErrors) {
+  fx::JsonPositions positions;
+  fx::parse_json_bounded("\xEF\xBB\xBF{\"a\": 1}", "t.json", {"JSON", nullptr, &positions});
+  ASSERT_TRUE(positions.count("/a"));
+  EXPECT_EQ(positions["/a"].column, 10);
+}
+
 // ---- the generator's schedule
 
 TEST(Schedule, ACycleInAHandMadeIndexIsABugNotAnInputError) {
@@ -322,12 +329,7 @@ class AtomicWrite : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
-  std::vector<std::string> files() const {
-    std::vector<std::string> out;
-    for (const auto& e : fs::directory_iterator(dir_)) out.push_back(e.path().filename().string());
-    std::sort(out.begin(), out.end());
-    return out;
-  }
+  std::vector<std::string> files() const { return fx::test::file_names_in(dir_); }
   fs::path dir_;
 };
 

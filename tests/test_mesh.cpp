@@ -16,6 +16,7 @@
 
 #include "fx/mesh.h"
 #include "render_test_support.h"
+#include "test_support.h"
 
 namespace {
 
@@ -344,12 +345,7 @@ class MeshCli : public ::testing::Test {
     err_ = read_bytes(dir_ / "err.txt");
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
-  std::vector<std::string> files() const {
-    std::vector<std::string> out;
-    for (const auto& e : fs::directory_iterator(dir_)) out.push_back(e.path().filename().string());
-    std::sort(out.begin(), out.end());
-    return out;
-  }
+  std::vector<std::string> files() const { return fx::test::file_names_in(dir_); }
   fs::path dir_;
   std::string err_;
 };

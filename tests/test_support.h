@@ -21,6 +21,14 @@ inline std::vector<std::filesystem::path> example_graph_files() {
   return out;
 }
 
+// The names of what a folder holds, sorted (to check that nothing, a temporary included, is left).
+inline std::vector<std::string> file_names_in(const std::filesystem::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 inline std::string read_file_bytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;

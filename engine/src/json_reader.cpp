@@ -136,12 +136,15 @@ class TrackingSax : public nlohmann::detail::json_sax_dom_parser<json> {
 };
 
 // Records where every value of `text` starts, by JSON pointer. Only called on text that parsed
-// (no more than kMaxJsonDepth deep), so the walk needs no error handling: an explicit stack of
-// open containers, no recursion.
+// (no more than kMaxJsonDepth deep), so the walk needs no error reporting: an explicit stack of
+// open containers, no recursion. Every read is bounds-checked all the same (`peek`), so text it
+// misjudges can only give wrong positions.
 void record_positions(std::string_view text, JsonPositions& out) {
   size_t i = 0;
   int line = 1, column = 1;
+  auto peek = [&] { return i < text.size() ? text[i] : '\0'; };
   auto advance = [&] {
+    if (i >= text.size()) return;
     if (text[i] == '\n') {
       ++line;
       column = 1;
@@ -151,7 +154,7 @@ void record_positions(std::string_view text, JsonPositions& out) {
     ++i;
   };
   auto blank = [&] {
-    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r')) advance();
+    while (peek() == ' ' || peek() == '\t' || peek() == '\n' || peek() == '\r') advance();
   };
   auto skip_string = [&] {  // at the opening quote; returns the raw token with its quotes
     const size_t start = i;
@@ -161,7 +164,7 @@ void record_positions(std::string_view text, JsonPositions& out) {
       advance();
     }
     advance();
-    return text.substr(start, i - start);
+    return text.substr(start, std::min(i, text.size()) - start);
   };
   struct Open {
     bool array;
@@ -173,22 +176,28 @@ void record_positions(std::string_view text, JsonPositions& out) {
   // A key as the parser decoded it (escapes resolved), as a pointer token.
   auto member = [&] {
     std::string_view raw = skip_string();
-    std::string key = raw.find('\\') == std::string_view::npos ? std::string(raw.substr(1, raw.size() - 2))
-                                                                : json::parse(raw).get<std::string>();
+    std::string key;
+    if (raw.find('\\') == std::string_view::npos) {
+      key = raw.size() >= 2 ? std::string(raw.substr(1, raw.size() - 2)) : std::string();
+    } else if (const json decoded = json::parse(raw, nullptr, false); decoded.is_string()) {
+      key = decoded.get<std::string>();
+    }
     pointer.resize(open.back().pointer_size);
     pointer += "/" + escape_pointer_token(key);
     blank();
     advance();  // ':'
   };
+  // nlohmann skips a UTF-8 byte order mark; columns still count its bytes, as syntax errors do.
+  if (text.starts_with("\xEF\xBB\xBF")) advance(), advance(), advance();
   for (;;) {
     blank();
     out[pointer] = {line, column};
-    const char c = i < text.size() ? text[i] : '\0';
+    const char c = peek();
     if (c == '{' || c == '[') {
       advance();
       open.push_back({c == '[', 0, pointer.size()});
       blank();
-      if (text[i] == '}' || text[i] == ']') {
+      if (peek() == '}' || peek() == ']') {
         advance();
         open.pop_back();
       } else if (c == '{') {
@@ -204,12 +213,13 @@ void record_positions(std::string_view text, JsonPositions& out) {
       while (i < text.size() && text[i] != ',' && text[i] != ']' && text[i] != '}' && text[i] != ' ' &&
              text[i] != '\t' && text[i] != '\n' && text[i] != '\r')
         advance();
+      if (i >= text.size()) return;
     }
     // After a value: close containers until one goes on with a next element.
     for (;;) {
-      if (open.empty()) return;
+      if (open.empty() || i >= text.size()) return;
       blank();
-      if (text[i] == ',') {
+      if (peek() == ',') {
         advance();
         blank();
         if (open.back().array) {

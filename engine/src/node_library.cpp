@@ -11,6 +11,7 @@
 #include "fx/graph.h"
 #include "fx/json_reader.h"
 #include "json_util.h"
+#include "name_table.h"
 #include "text_util.h"
 
 namespace fx {
@@ -254,17 +255,9 @@ PortDef parse_input(const json& j, const std::string& at, MetadataProblems& prob
 
 }  // namespace
 
-std::string_view port_type_name(PortType t) {
-  for (const auto& e : kPortTypes)
-    if (e.type == t) return e.name;
-  return "?";
-}
+std::string_view port_type_name(PortType t) { return table_name(kPortTypes, t); }
 
-std::optional<PortType> port_type_from_name(std::string_view name) {
-  for (const auto& e : kPortTypes)
-    if (e.name == name) return e.type;
-  return std::nullopt;
-}
+std::optional<PortType> port_type_from_name(std::string_view name) { return table_type<PortType>(kPortTypes, name); }
 
 const PortDef* NodeDef::find_input(std::string_view port) const {
   for (const auto& p : inputs)

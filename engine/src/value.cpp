@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "name_table.h"
+
 namespace fx {
 
 namespace {
@@ -23,17 +25,9 @@ constexpr std::array<ParamTypeName, 8> kParamTypes{{
 }};
 }  // namespace
 
-std::string_view param_type_name(ParamType t) {
-  for (const auto& e : kParamTypes)
-    if (e.type == t) return e.name;
-  return "?";
-}
+std::string_view param_type_name(ParamType t) { return table_name(kParamTypes, t); }
 
-std::optional<ParamType> param_type_from_name(std::string_view name) {
-  for (const auto& e : kParamTypes)
-    if (e.name == name) return e.type;
-  return std::nullopt;
-}
+std::optional<ParamType> param_type_from_name(std::string_view name) { return table_type<ParamType>(kParamTypes, name); }
 
 int component_count(ParamType t) {
   for (const auto& e : kParamTypes)

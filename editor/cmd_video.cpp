@@ -89,7 +89,7 @@ int video_command(const VideoOptions& o) {
 
 void register_video(CLI::App& app, const GlobalOptions&, CommandBody& run) {
   auto options = std::make_shared<VideoOptions>();
-  CLI::App* cmd = app.add_subcommand("video", "Encode a folder of rendered frames as an H.264 video (Debian's ffmpeg)");
+  CLI::App* cmd = app.add_subcommand("video", kVideoAbout);
   cmd->add_option("folder", options->folder, "Folder of numbered PNG frames (render -o DIR/f_%04d.png --frames ...)")
       ->required()->type_name("DIR");
   cmd->add_option("-o,--output", options->output, "Video to write (.mp4, .mkv, .mov)")->type_name("OUT.mp4");

@@ -1,6 +1,6 @@
 // The light fxplorer's side of the executable split: check, compile, nodes and tidy run here
 // (JSON, the code generator and glslang only, so it starts in milliseconds); render, extract,
-// view and mesh run in fxplorer-gl, which links GL, OpenImageIO, GLFW and the viewer. This file
+// view, mesh and video run in fxplorer-gl, which links GL, OpenImageIO, GLFW and the viewer. This file
 // stands in for their cmd_<name>.cpp: the same subcommand names and descriptions, so help and
 // errors read as before, and any command line that names one is handed to fxplorer-gl whole.
 #include <unistd.h>
@@ -16,7 +16,7 @@
 namespace fx::cli {
 namespace {
 
-constexpr std::string_view kGlCommands[] = {"render", "extract", "view", "mesh"};
+constexpr std::string_view kGlCommands[] = {"render", "extract", "view", "mesh", "video"};
 
 [[noreturn]] void exec_gl_binary(char** argv) {
   std::error_code ec;
@@ -65,6 +65,9 @@ void register_view(CLI::App& app, const GlobalOptions&, CommandBody& run) {
 }
 void register_mesh(CLI::App& app, const GlobalOptions&, CommandBody& run) {
   register_forward(app, "mesh", kMeshAbout, run);
+}
+void register_video(CLI::App& app, const GlobalOptions&, CommandBody& run) {
+  register_forward(app, "video", kVideoAbout, run);
 }
 
 }  // namespace fx::cli

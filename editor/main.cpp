@@ -11,7 +11,7 @@
 int main(int argc, char** argv) {
   using namespace fx::cli;
 #ifndef FX_CLI_GL
-  run_gl_command_if_named(argc, argv);  // render, extract, view, mesh: fxplorer-gl (gl_forward.cpp)
+  run_gl_command_if_named(argc, argv);  // render, extract, view, mesh, video: fxplorer-gl (gl_forward.cpp)
 #endif
   CLI::App app{"fxplorer: a node-graph fractal composer. Graphs of fractal, fold, shading and effect nodes\n"
                "become one GLSL fragment shader, rendered by sphere tracing."};

@@ -25,5 +25,7 @@ target_compile_definitions(fx_tests PRIVATE
   FX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FX_BINARY="$<TARGET_FILE:fxplorer>")
 add_dependencies(fx_tests fxplorer fxplorer-gl)
+# The record of shaders glslang accepted (engine/src/glsl/validation_cache.h) goes to the build
+# folder, not the user's ~/.cache.
 gtest_discover_tests(fx_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 300)
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "FXPLORER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache")

@@ -10,6 +10,8 @@
 #include <regex>
 #include <sstream>
 
+#include "validation_cache.h"
+
 namespace fx {
 
 namespace {
@@ -63,9 +65,12 @@ int shadertoy_wrapper_lines() {
 }
 
 ValidationResult validate_glsl(const std::string& source, GlslDialect dialect) {
-  initialise_glslang_once();
   const bool es = dialect == GlslDialect::ShadertoyEs300;
   const std::string text = es ? wrap_shadertoy(source) : source;
+  // A shader this user's glslang accepted before is not parsed again (validation_cache.h).
+  const auto record = validation_cache::entry_for(es ? "shadertoy-es300" : "desktop-450", text);
+  if (record && validation_cache::known_valid(*record)) return ValidationResult{true, {}, ""};
+  initialise_glslang_once();
   const int line_offset = es ? shadertoy_wrapper_lines() : 0;
 
   glslang::TShader shader(EShLangFragment);
@@ -94,6 +99,7 @@ ValidationResult validate_glsl(const std::string& source, GlslDialect dialect) {
     if (result.errors.empty()) result.errors.push_back({0, "", "parse failed"});
   }
   result.ok = result.errors.empty();
+  if (result.ok && record) validation_cache::remember_valid(*record);
   return result;
 }
 

@@ -35,9 +35,7 @@ char** g_argv = nullptr;  // the command line, kept by run_gl_command_if_named
 void register_forward(CLI::App& app, const char* name, const char* about, CommandBody& run) {
   CLI::App* cmd = app.add_subcommand(name, about);
   cmd->allow_extras();
-  cmd->callback([&run] {
-    run = []() -> int { exec_gl_binary(g_argv); };
-  });
+  cmd->callback([&run] { run = []() -> int { exec_gl_binary(g_argv); }; });
 }
 
 }  // namespace

@@ -8,6 +8,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   # the fuzz preset: clang with libFuzzer and the sanitizer runtimes (docs/fuzzing.md)
   clang-14 libclang-rt-14-dev
+  # scripts/check-format.sh (.clang-format)
+  clang-format-14
   # libraries named by the product card and DESIGN.md
   glslang-dev glslang-tools
   libglfw3-dev libglm-dev libtinygltf-dev libopenimageio-dev

@@ -53,16 +53,17 @@ TEST(Startup, LightExecutableLoadsNeitherGlNorImageLibraries) {
 TEST(Startup, CheckLoadsNoLibraryAtRunTime) {
   // epoxy and GLFW open libEGL and libGL with dlopen, which ldd cannot see: the loader's own
   // log (LD_DEBUG=files) lists every file mapped, at start-up or later.
-  const Output out = run("LD_DEBUG=files " + shell_quoted(kLight) + " check " FX_SOURCE_DIR
-                         "/graphs/examples/mandelbulb.json");
+  const Output out =
+      run("LD_DEBUG=files " + shell_quoted(kLight) + " check " FX_SOURCE_DIR "/graphs/examples/mandelbulb.json");
   EXPECT_EQ(out.code, 0) << out.text;
   ASSERT_NE(out.text.find("file=libc.so"), std::string::npos) << out.text;  // the log is there
   for (const char* heavy : kHeavyLibraries)
     EXPECT_EQ(out.text.find(std::string("file=") + heavy), std::string::npos) << heavy << " in\n" << out.text;
   // The same log of a render, forwarded to fxplorer-gl, does show them.
   const fs::path image = fs::temp_directory_path() / ("fx_startup_" + std::to_string(::getpid()) + ".png");
-  const Output render = run("LD_DEBUG=files " + shell_quoted(kLight) + " render " FX_SOURCE_DIR
-                            "/graphs/examples/mandelbulb.json --size 16x9 --samples 1 -q -o " + shell_quoted(image));
+  const Output render = run("LD_DEBUG=files " + shell_quoted(kLight) +
+                            " render " FX_SOURCE_DIR "/graphs/examples/mandelbulb.json --size 16x9 --samples 1 -q -o " +
+                            shell_quoted(image));
   fs::remove(image);
   EXPECT_EQ(render.code, 0) << render.text;
   for (const char* heavy : {"file=libEGL", "file=libOpenImageIO", "file=libepoxy"})

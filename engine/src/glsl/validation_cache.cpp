@@ -26,8 +26,7 @@ std::optional<std::filesystem::path> folder() {
     return std::filesystem::path(dir);
   }
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "fxplorer";
-  if (const char* home = std::getenv("HOME"); home && *home)
-    return std::filesystem::path(home) / ".cache" / "fxplorer";
+  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "fxplorer";
   return std::nullopt;
 }
 

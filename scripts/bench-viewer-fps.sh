@@ -5,9 +5,10 @@
 # stderr: "presented fps: still ..., moving ..., while a screenshot renders ...").
 #   scripts/bench-viewer-fps.sh [graph.json] [seconds per run]
 # Needs a release build (scripts/build.sh) and xvfb-run. Results go to docs/PERFORMANCE.md.
+# FXPLORER=path/to/fxplorer measures another build; VIEW_ARGS="--no-ui-cache" adds viewer flags.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-fxplorer="$root/build/release/editor/fxplorer"
+fxplorer="${FXPLORER:-$root/build/release/editor/fxplorer}"
 graph="${1:-$root/graphs/examples/mandelbulb.json}"
 seconds="${2:-12}"
 [ -x "$fxplorer" ] || { echo "bench-viewer-fps: build first (scripts/build.sh)" >&2; exit 2; }
@@ -22,7 +23,7 @@ printf 'wait 3\nkey f12\nwait 2\nkey enter\nsleep %s\n' "$seconds" > "$work/shot
 
 # view ARGS -> the viewer's "presented fps" line
 view() {
-  (cd "$work" && XDG_CONFIG_HOME="$work/config" xvfb-run -a -s '-screen 0 1920x1080x24' "$fxplorer" view g.json "$@" \
+  (cd "$work" && XDG_CONFIG_HOME="$work/config" xvfb-run -a -s '-screen 0 1920x1080x24' "$fxplorer" view g.json ${VIEW_ARGS:-} "$@" \
      2>&1 >/dev/null | grep 'presented fps' | sed 's/^fxplorer view: //')
 }
 field() { sed -n "s/.*$1 \([0-9.]*\) .*/\1/p"; }

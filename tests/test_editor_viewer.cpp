@@ -654,6 +654,8 @@ TEST(ViewerWindow, ReplayCachedPanelsMatchPanelsDrawnEveryFrame) {
       << cached_log;
   EXPECT_GT(std::stoi(m[2].str()), 10) << "an idle stretch should reuse the layer";
   EXPECT_GE(std::stoi(m[1].str()), 4) << "hover, menu, key and the first frame each redraw";
+  ASSERT_TRUE(std::regex_search(cached_log, m, std::regex("([0-9]+) redrew only a changed part"))) << cached_log;
+  EXPECT_GT(std::stoi(m[1].str()), 0) << "the status line's changes should redraw only its strip";
   for (const char* shot : {"idle.png", "hover.png", "menu.png", "key.png"}) {
     const fx::Image a = fx::read_image(dir / "cached" / shot), b = fx::read_image(dir / "plain" / shot);
     ASSERT_EQ(a.width, b.width);

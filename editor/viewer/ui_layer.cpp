@@ -39,11 +39,15 @@ ImVec4 unite(const ImVec4& a, const ImVec4& b) { return {std::min(a.x, b.x), std
 ImVec4 intersect(const ImVec4& a, const ImVec4& b) { return {std::max(a.x, b.x), std::max(a.y, b.y), std::min(a.z, b.z), std::min(a.w, b.w)}; }
 bool empty(const ImVec4& r) { return r.x >= r.z || r.y >= r.w; }
 
-// The whole pixels a draw list's commands may cover, inside the display; empty when none.
+// The whole pixels a draw list may cover, inside the display; empty when none. Its vertices bound
+// it (a window's first commands clip to the whole screen, not to the window).
 ImVec4 list_rect(const ImDrawList& list, const ImVec4& display) {
-  ImVec4 r{display.z, display.w, display.x, display.y};
+  ImVec4 clip{display.z, display.w, display.x, display.y};
   for (const ImDrawCmd& cmd : list.CmdBuffer)
-    if (cmd.ElemCount != 0 && !cmd.UserCallback) r = unite(r, cmd.ClipRect);
+    if (cmd.ElemCount != 0 && !cmd.UserCallback) clip = unite(clip, cmd.ClipRect);
+  ImVec4 r{display.z, display.w, display.x, display.y};
+  for (const ImDrawVert& v : list.VtxBuffer) r = {std::min(r.x, v.pos.x), std::min(r.y, v.pos.y), std::max(r.z, v.pos.x), std::max(r.w, v.pos.y)};
+  r = intersect(r, clip);
   return intersect({std::floor(r.x), std::floor(r.y), std::ceil(r.z), std::ceil(r.w)}, display);
 }
 

@@ -24,7 +24,10 @@ ProgressiveView::~ProgressiveView() {
 }
 
 void ProgressiveView::frame(const Frame& f) {
-  if (f.width <= 0 || f.height <= 0) return;
+  if (f.width <= 0 || f.height <= 0) {
+    present_w_ = present_h_ = 0;
+    return;
+  }
   const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
   const editor::ProgressiveStep step =
       state_.plan({f, now, samples()});
@@ -60,7 +63,7 @@ void ProgressiveView::frame(const Frame& f) {
     state_.add_work(seconds_since(t0));
     needs_resolve_ = true;
   }
-  present(f.width, f.height);
+  plan_present(f.width, f.height);
 }
 
 void ProgressiveView::keep_picture(int width, int height) {
@@ -81,25 +84,47 @@ void ProgressiveView::keep_picture(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   needs_resolve_ = false;
   kept_valid_ = true;
+  kept_changed_ = true;
 }
 
-void ProgressiveView::present(int width, int height) {
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, width, height);
+// What present() will show, decided once per frame: the picture's serial moves when that differs
+// from the last frame's (a resolve is due, the source or the size changed), so an unchanged
+// picture need not be drawn again.
+void ProgressiveView::plan_present(int width, int height) {
+  Source source = Source::Black;
+  resolve_due_ = false;
   if (samples() >= 1) {
+    source = Source::Display;
     // Each pixel's mean moves little between frames once it has samples: resolving a few times a
     // second (and when a pass ends) is enough, and a full-resolution resolve costs on a CPU.
     const bool pass_ended = samples() != resolved_samples_;
-    if (needs_resolve_ && (pass_ended || seconds_since(last_resolve_) >= kResolveInterval)) {
+    resolve_due_ = needs_resolve_ && (pass_ended || seconds_since(last_resolve_) >= kResolveInterval);
+  } else if (kept_valid_ && kept_w_ == width && kept_h_ == height) {
+    source = Source::Kept;
+  }
+  if (resolve_due_ || source != source_ || width != present_w_ || height != present_h_ || kept_changed_) ++serial_;
+  source_ = source;
+  present_w_ = width;
+  present_h_ = height;
+  kept_changed_ = false;
+}
+
+void ProgressiveView::present(GLuint target) {
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glViewport(0, 0, present_w_, present_h_);
+  if (source_ == Source::Display) {
+    if (resolve_due_) {
       renderer_.resolve_to_bound_framebuffer();
       needs_resolve_ = false;
       resolved_samples_ = samples();
       last_resolve_ = Clock::now();
+      resolve_due_ = false;
     } else {
       renderer_.show_to_bound_framebuffer();
     }
-  } else if (kept_valid_ && kept_w_ == width && kept_h_ == height) {
-    glBlitNamedFramebuffer(kept_framebuffer_, 0, 0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  } else if (source_ == Source::Kept) {
+    glBlitNamedFramebuffer(kept_framebuffer_, target, 0, 0, present_w_, present_h_, 0, 0, present_w_, present_h_,
+                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
   } else {
     const float black[4] = {0, 0, 0, 1};
     glClearBufferfv(GL_COLOR, 0, black);

@@ -8,6 +8,7 @@
 #include <epoxy/gl.h>
 
 #include <chrono>
+#include <cstdint>
 
 #include "fx/renderer.h"
 #include "model/progressive_schedule.h"
@@ -27,8 +28,13 @@ class ProgressiveView {
   struct Frame : editor::ProgressiveFrame {
     double time = 0.0;  // fx_time
   };
-  // Renders what fits this frame's budget, then draws the picture into framebuffer 0.
+  // Renders what fits this frame's budget and decides what present() shows.
   void frame(const Frame& f);
+  // Draws the picture into `target` (window-sized). Once per frame, after frame(), unless the
+  // serial says the picture is the one the caller already has.
+  void present(GLuint target);
+  std::uint64_t picture_serial() const { return serial_; }
+  bool has_picture() const { return present_w_ > 0 && present_h_ > 0; }
   // Render work done for the frame outside the view (an F12 job step), so the next budget counts it.
   void add_work(double seconds) { state_.add_work(seconds); }
   double budget() const { return state_.budget(); }  // this frame's, for whoever else renders in it
@@ -44,8 +50,9 @@ class ProgressiveView {
 
  private:
   using Clock = std::chrono::steady_clock;
+  enum class Source { Black, Display, Kept };
   void keep_picture(int width, int height);
-  void present(int width, int height);
+  void plan_present(int width, int height);
 
   Renderer& renderer_;
   editor::ProgressiveState state_;
@@ -58,6 +65,12 @@ class ProgressiveView {
   int kept_w_ = 0, kept_h_ = 0;
   bool kept_valid_ = false;
   int resolved_samples_ = -1;
+  bool kept_changed_ = false;
+  // What present() shows this frame.
+  Source source_ = Source::Black;
+  bool resolve_due_ = false;
+  int present_w_ = 0, present_h_ = 0;
+  std::uint64_t serial_ = 0;
   Clock::time_point last_resolve_ = Clock::now();
 };
 

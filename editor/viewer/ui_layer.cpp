@@ -60,9 +60,12 @@ ImVec4 display_rect(const ImDrawData& data) {
 UiLayer::~UiLayer() { release(); }
 
 void UiLayer::release() {
-  if (framebuffer_ != 0) glDeleteFramebuffers(1, &framebuffer_);
-  if (texture_ != 0) glDeleteTextures(1, &texture_);
-  framebuffer_ = texture_ = 0;
+  for (GLuint* fb : {&framebuffer_, &frame_framebuffer_})
+    if (*fb != 0) glDeleteFramebuffers(1, fb);
+  for (GLuint* t : {&texture_, &frame_texture_})
+    if (*t != 0) glDeleteTextures(1, t);
+  framebuffer_ = texture_ = frame_framebuffer_ = frame_texture_ = 0;
+  frame_valid_ = false;
   width_ = height_ = 0;
   valid_ = false;
 }
@@ -77,6 +80,10 @@ void UiLayer::resize(int width, int height) {
   glTextureParameteri(texture_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glCreateFramebuffers(1, &framebuffer_);
   glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT0, texture_, 0);
+  glCreateTextures(GL_TEXTURE_2D, 1, &frame_texture_);
+  glTextureStorage2D(frame_texture_, 1, GL_RGBA8, width, height);
+  glCreateFramebuffers(1, &frame_framebuffer_);
+  glNamedFramebufferTexture(frame_framebuffer_, GL_COLOR_ATTACHMENT0, frame_texture_, 0);
   width_ = width;
   height_ = height;
 }
@@ -153,15 +160,37 @@ void UiLayer::rasterise(ImDrawData* data, const ImVec4* dirty) {
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
 }
 
-void UiLayer::draw(ImDrawData* data, bool enabled) {
+void UiLayer::present(ImDrawData* data, bool enabled, bool cache_frame, std::uint64_t picture_serial,
+                      const std::function<void(GLuint)>& draw_picture) {
   const int fw = static_cast<int>(data->DisplaySize.x * data->FramebufferScale.x);
   const int fh = static_cast<int>(data->DisplaySize.y * data->FramebufferScale.y);
   if (!enabled || fw <= 0 || fh <= 0) {
     if (texture_ != 0) release();
+    draw_picture(0);
     ImGui_ImplOpenGL3_RenderDrawData(data);
     return;
   }
   resize(fw, fh);
+  const bool ui_changed = update(data);
+  if (!cache_frame) {
+    frame_valid_ = false;
+    draw_picture(0);
+    composite(data);
+    return;
+  }
+  if (!frame_valid_ || ui_changed || picture_serial != frame_serial_) {
+    draw_picture(frame_framebuffer_);
+    composite(data);
+    frame_valid_ = true;
+    frame_serial_ = picture_serial;
+    ++frames_composed_;
+  }
+  glBlitNamedFramebuffer(frame_framebuffer_, 0, 0, 0, fw, fh, 0, 0, fw, fh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+// Rasterises what changed into the layer; returns whether anything did.
+bool UiLayer::update(ImDrawData* data) {
   const ImVec4 display = display_rect(*data);
   std::vector<ListPrint> prints;
   for (int i = 0; i < data->CmdListsCount; ++i)
@@ -191,6 +220,11 @@ void UiLayer::draw(ImDrawData* data, bool enabled) {
   }
   prints_ = std::move(prints);
   display_ = data->DisplaySize;
+  return changed;
+}
+
+// The layer over the bound framebuffer.
+void UiLayer::composite(ImDrawData* data) {
   // The composite goes through ImGui's own backend: one textured quad per covered rect, with a
   // callback that switches its blending to premultiplied alpha.
   ImDrawList list(ImGui::GetDrawListSharedData());

@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace fx::viewer {
@@ -21,13 +22,17 @@ class UiLayer {
   UiLayer(const UiLayer&) = delete;
   UiLayer& operator=(const UiLayer&) = delete;
 
-  // Draws `data` into framebuffer 0 (the picture already there). `enabled` false: straight
-  // through ImGui's backend every frame (the cache is dropped).
-  void draw(ImDrawData* data, bool enabled = true);
+  // Draws the frame into framebuffer 0: the picture (`draw_picture(framebuffer)` draws it into
+  // the framebuffer it is given), then the panels over it. `cache_frame` (a still picture): the
+  // composed frame is kept and only copied while neither `picture_serial` nor the panels change.
+  // `enabled` false: the picture and ImGui's backend every frame, nothing kept.
+  void present(ImDrawData* data, bool enabled, bool cache_frame, std::uint64_t picture_serial,
+               const std::function<void(GLuint)>& draw_picture);
 
   long long redraws() const { return redraws_; }                  // frames whose panels were rasterised
   long long partial_redraws() const { return partial_redraws_; }  // ...of which only a changed part
   long long reuses() const { return reuses_; }                    // frames that composited the layer as it was
+  long long frames_composed() const { return frames_composed_; }  // still frames composed (the others: a copy)
 
   // A hash of everything in one draw list that decides its pixels.
   static std::uint64_t fingerprint(const ImDrawList& list);
@@ -44,6 +49,8 @@ class UiLayer {
   void resize(int width, int height);
   void release();
   void rasterise(ImDrawData* data, const ImVec4* dirty);
+  bool update(ImDrawData* data);
+  void composite(ImDrawData* data);
 
   GLuint texture_ = 0, framebuffer_ = 0;
   int width_ = 0, height_ = 0;
@@ -51,7 +58,11 @@ class UiLayer {
   ImVec2 display_{0, 0};
   std::vector<ListPrint> prints_;
   std::vector<ImVec4> rects_;
-  long long redraws_ = 0, partial_redraws_ = 0, reuses_ = 0;
+  long long redraws_ = 0, partial_redraws_ = 0, reuses_ = 0, frames_composed_ = 0;
+  // The last composed still frame.
+  GLuint frame_texture_ = 0, frame_framebuffer_ = 0;
+  bool frame_valid_ = false;
+  std::uint64_t frame_serial_ = 0;
 };
 
 }  // namespace fx::viewer

@@ -121,7 +121,14 @@ int Viewer::run() {
         survive(e);
       }
       ImGui::Render();
-      ui_layer_->draw(ImGui::GetDrawData(), options_.ui_cache);
+      // A still picture's frame is kept whole and copied while nothing in it changes.
+      const bool still_picture = !moving && progressive_->has_picture() && has_shader_;
+      ui_layer_->present(ImGui::GetDrawData(), options_.ui_cache, still_picture, progressive_->picture_serial(), [&](GLuint target) {
+        if (progressive_->has_picture() && has_shader_) return progressive_->present(target);
+        const float black[4] = {0, 0, 0, 1};
+        glBindFramebuffer(GL_FRAMEBUFFER, target);
+        glClearBufferfv(GL_COLOR, 0, black);
+      });
       if (moving) {
         glFinish();
         ++moving_frames;
@@ -159,7 +166,8 @@ int Viewer::run() {
                 << "; " << shot_frames_total_ << " UI frames while screenshot jobs rendered\n";
       std::cerr << "fxplorer view: " << presented_.report() << '\n';
       std::cerr << "fxplorer view: ui layer: " << ui_layer_->redraws() << " frames rasterised the panels, "
-                << ui_layer_->reuses() << " reused them, " << ui_layer_->partial_redraws() << " redrew only a changed part\n";
+                << ui_layer_->reuses() << " reused them, " << ui_layer_->partial_redraws() << " redrew only a changed part; " << ui_layer_->frames_composed()
+                << " still frames composed, the others copied\n";
     }
     if (recovery_) recovery_->remove();  // a clean exit: nothing to recover
   }

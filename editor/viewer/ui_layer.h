@@ -5,7 +5,8 @@
 // one (same vertices, indices, commands, textures and window size). The panels then come from a
 // window-sized layer, composited over the picture as a few textured quads. When only some windows
 // changed (the status line's fps, an F12 progress bar, a hover), only their part of the layer is
-// drawn again.
+// drawn again. A still frame (picture + panels) is kept whole and only copied to the window while
+// neither changes.
 #include <epoxy/gl.h>
 #include <imgui.h>
 

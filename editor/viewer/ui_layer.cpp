@@ -39,11 +39,15 @@ ImVec4 unite(const ImVec4& a, const ImVec4& b) { return {std::min(a.x, b.x), std
 ImVec4 intersect(const ImVec4& a, const ImVec4& b) { return {std::max(a.x, b.x), std::max(a.y, b.y), std::min(a.z, b.z), std::min(a.w, b.w)}; }
 bool empty(const ImVec4& r) { return r.x >= r.z || r.y >= r.w; }
 
-// The whole pixels a draw list's commands may cover, inside the display; empty when none.
+// The whole pixels a draw list may cover, inside the display; empty when none. Its vertices bound
+// it (a window's first commands clip to the whole screen, not to the window).
 ImVec4 list_rect(const ImDrawList& list, const ImVec4& display) {
-  ImVec4 r{display.z, display.w, display.x, display.y};
+  ImVec4 clip{display.z, display.w, display.x, display.y};
   for (const ImDrawCmd& cmd : list.CmdBuffer)
-    if (cmd.ElemCount != 0 && !cmd.UserCallback) r = unite(r, cmd.ClipRect);
+    if (cmd.ElemCount != 0 && !cmd.UserCallback) clip = unite(clip, cmd.ClipRect);
+  ImVec4 r{display.z, display.w, display.x, display.y};
+  for (const ImDrawVert& v : list.VtxBuffer) r = {std::min(r.x, v.pos.x), std::min(r.y, v.pos.y), std::max(r.z, v.pos.x), std::max(r.w, v.pos.y)};
+  r = intersect(r, clip);
   return intersect({std::floor(r.x), std::floor(r.y), std::ceil(r.z), std::ceil(r.w)}, display);
 }
 
@@ -56,9 +60,12 @@ ImVec4 display_rect(const ImDrawData& data) {
 UiLayer::~UiLayer() { release(); }
 
 void UiLayer::release() {
-  if (framebuffer_ != 0) glDeleteFramebuffers(1, &framebuffer_);
-  if (texture_ != 0) glDeleteTextures(1, &texture_);
-  framebuffer_ = texture_ = 0;
+  for (GLuint* fb : {&framebuffer_, &frame_framebuffer_})
+    if (*fb != 0) glDeleteFramebuffers(1, fb);
+  for (GLuint* t : {&texture_, &frame_texture_})
+    if (*t != 0) glDeleteTextures(1, t);
+  framebuffer_ = texture_ = frame_framebuffer_ = frame_texture_ = 0;
+  frame_valid_ = false;
   width_ = height_ = 0;
   valid_ = false;
 }
@@ -73,6 +80,10 @@ void UiLayer::resize(int width, int height) {
   glTextureParameteri(texture_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glCreateFramebuffers(1, &framebuffer_);
   glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT0, texture_, 0);
+  glCreateTextures(GL_TEXTURE_2D, 1, &frame_texture_);
+  glTextureStorage2D(frame_texture_, 1, GL_RGBA8, width, height);
+  glCreateFramebuffers(1, &frame_framebuffer_);
+  glNamedFramebufferTexture(frame_framebuffer_, GL_COLOR_ATTACHMENT0, frame_texture_, 0);
   width_ = width;
   height_ = height;
 }
@@ -149,15 +160,37 @@ void UiLayer::rasterise(ImDrawData* data, const ImVec4* dirty) {
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
 }
 
-void UiLayer::draw(ImDrawData* data, bool enabled) {
+void UiLayer::present(ImDrawData* data, bool enabled, bool cache_frame, std::uint64_t picture_serial,
+                      const std::function<void(GLuint)>& draw_picture) {
   const int fw = static_cast<int>(data->DisplaySize.x * data->FramebufferScale.x);
   const int fh = static_cast<int>(data->DisplaySize.y * data->FramebufferScale.y);
   if (!enabled || fw <= 0 || fh <= 0) {
     if (texture_ != 0) release();
+    draw_picture(0);
     ImGui_ImplOpenGL3_RenderDrawData(data);
     return;
   }
   resize(fw, fh);
+  const bool ui_changed = update(data);
+  if (!cache_frame) {
+    frame_valid_ = false;
+    draw_picture(0);
+    composite(data);
+    return;
+  }
+  if (!frame_valid_ || ui_changed || picture_serial != frame_serial_) {
+    draw_picture(frame_framebuffer_);
+    composite(data);
+    frame_valid_ = true;
+    frame_serial_ = picture_serial;
+    ++frames_composed_;
+  }
+  glBlitNamedFramebuffer(frame_framebuffer_, 0, 0, 0, fw, fh, 0, 0, fw, fh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+// Rasterises what changed into the layer; returns whether anything did.
+bool UiLayer::update(ImDrawData* data) {
   const ImVec4 display = display_rect(*data);
   std::vector<ListPrint> prints;
   for (int i = 0; i < data->CmdListsCount; ++i)
@@ -187,6 +220,11 @@ void UiLayer::draw(ImDrawData* data, bool enabled) {
   }
   prints_ = std::move(prints);
   display_ = data->DisplaySize;
+  return changed;
+}
+
+// The layer over the bound framebuffer.
+void UiLayer::composite(ImDrawData* data) {
   // The composite goes through ImGui's own backend: one textured quad per covered rect, with a
   // callback that switches its blending to premultiplied alpha.
   ImDrawList list(ImGui::GetDrawListSharedData());

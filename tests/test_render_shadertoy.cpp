@@ -43,6 +43,15 @@ void main() {
   return host;
 }
 
+// One sample per pixel at the pixel centre, as Shadertoy draws.
+fx::RenderSettings one_sample(int width, int height) {
+  fx::RenderSettings settings;
+  settings.width = width;
+  settings.height = height;
+  settings.samples = 1;
+  return settings;
+}
+
 TEST(RenderShadertoy, ExportRunByAShadertoyHostMatchesTheNativeRender) {
   constexpr int kWidth = 128, kHeight = 72;
   const fx::Graph graph =
@@ -54,10 +63,7 @@ TEST(RenderShadertoy, ExportRunByAShadertoyHostMatchesTheNativeRender) {
 
   fx::test::gl_context();
   fx::Renderer renderer;
-  fx::RenderSettings settings;
-  settings.width = kWidth;
-  settings.height = kHeight;
-  settings.samples = 1;
+  fx::RenderSettings settings = one_sample(kWidth, kHeight);
 
   renderer.set_shader(native);
   const fx::Image expected = renderer.render(settings);
@@ -84,10 +90,7 @@ TEST(RenderShadertoy, ExportedTracksAtITimeMatchTheHostsEvaluation) {
   const fx::GeneratedShader exported = fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Shadertoy, true});
   fx::test::gl_context();
   fx::Renderer renderer;
-  fx::RenderSettings settings;
-  settings.width = kWidth;
-  settings.height = kHeight;
-  settings.samples = 1;
+  fx::RenderSettings settings = one_sample(kWidth, kHeight);
   const auto host_frame = [&](double t) {
     renderer.set_shader(native);
     for (const fx::AnimationTrack& track : graph.animation->tracks) {

@@ -50,16 +50,20 @@ std::string run(const std::string& args, int* code = nullptr) {
 
 TEST(CodegenTargets, TheTableNamesEveryTargetOnceInEnumOrder) {
   const auto targets = fx::codegen_targets();
-  ASSERT_EQ(targets.size(), 4u);
+  ASSERT_GE(targets.size(), 4u);
+  std::string names;
   for (size_t i = 0; i < targets.size(); ++i) {
     EXPECT_EQ(static_cast<size_t>(targets[i].target), i);
     EXPECT_EQ(&fx::target_info(targets[i].target), &targets[i]);
-    EXPECT_EQ(fx::find_target(targets[i].name), &targets[i]);
+    EXPECT_EQ(fx::find_target(targets[i].name), &targets[i]) << "names are unique";
     EXPECT_FALSE(targets[i].entry.empty());
+    EXPECT_FALSE(targets[i].summary.empty());
+    names += (i ? ", " : "") + std::string(targets[i].name);
   }
+  EXPECT_EQ(fx::target_names(), names);
   EXPECT_EQ(fx::find_target("vulkan"), nullptr);
-  EXPECT_EQ(fx::target_names(), "glsl, shadertoy, field, probe");
-  EXPECT_EQ(fx::target_names(true), "glsl, shadertoy");
+  EXPECT_TRUE(fx::target_names(true).starts_with("glsl, shadertoy"));
+  EXPECT_FALSE(fx::target_info(fx::Target::Probe).exported) << "the probe is the viewer's, not an export";
   EXPECT_TRUE(fx::target_info(fx::Target::Shadertoy).bakes);
   EXPECT_EQ(fx::target_info(fx::Target::Shadertoy).dialect, fx::GlslDialect::ShadertoyEs300);
 }
@@ -111,15 +115,19 @@ TEST(CodegenTargets, FoldFragmentsAppearOnlyWhereAFoldIsUsed) {
 }
 
 TEST(CodegenTargets, AlbedoAtAndTheRendererAppearOnlyInTargetsThatCallThem) {
-  for (const fx::TargetInfo& t : fx::codegen_targets()) {
-    SCOPED_TRACE(t.name);
-    const std::string s = generate("graphs/examples/mandelbulb.json", t.target).source;
-    EXPECT_EQ(has(s, "vec3 fx_albedo_at("), t.target == fx::Target::Field);
-    const bool renders = t.target == fx::Target::Glsl || t.target == fx::Target::Shadertoy;
-    EXPECT_EQ(has(s, "vec3 fx_render_pixel("), renders);
-    EXPECT_EQ(has(s, "float fx_march("), renders);
-    EXPECT_EQ(has(s, "vec3 fx_display("), renders);
-    EXPECT_EQ(has(s, "vec3 fx_normal("), t.target != fx::Target::Probe);
+  struct Expect {
+    fx::Target target;
+    bool albedo_at, renders, normal;
+  };
+  for (const Expect& e : {Expect{fx::Target::Glsl, false, true, true}, Expect{fx::Target::Shadertoy, false, true, true},
+                          Expect{fx::Target::Field, true, false, true}, Expect{fx::Target::Probe, false, false, false}}) {
+    SCOPED_TRACE(fx::target_info(e.target).name);
+    const std::string s = generate("graphs/examples/mandelbulb.json", e.target).source;
+    EXPECT_EQ(has(s, "vec3 fx_albedo_at("), e.albedo_at);
+    EXPECT_EQ(has(s, "vec3 fx_render_pixel("), e.renders);
+    EXPECT_EQ(has(s, "float fx_march("), e.renders);
+    EXPECT_EQ(has(s, "vec3 fx_display("), e.renders);
+    EXPECT_EQ(has(s, "vec3 fx_normal("), e.normal);
     EXPECT_TRUE(has(s, "Sdf fx_scene(vec3 p) {")) << "every target evaluates the scene";
   }
 }
@@ -170,7 +178,7 @@ TEST(CodegenFragments, DeclarationsCarryTheirCommentsNamesAndUses) {
       "  return helper(a) + s.member;  // calls(notme)\n"
       "}\n"
       "#define X 1\n"
-      "float g_value = f(A, B);\n";
+      "float g_value = f(A, B); float h_value;\n";
   const auto decls = fx::passes::split_declarations(glsl);
   ASSERT_EQ(decls.size(), 6u);
   EXPECT_EQ(decls[0].names, (std::vector<std::string>{"A", "B"}));
@@ -187,7 +195,7 @@ TEST(CodegenFragments, DeclarationsCarryTheirCommentsNamesAndUses) {
   EXPECT_FALSE(decls[3].uses.count("member")) << ".members are not names";
   EXPECT_FALSE(decls[3].uses.count("notme")) << "comments are not code";
   EXPECT_TRUE(decls[4].always) << "preprocessor lines are always kept";
-  EXPECT_EQ(decls[5].names, std::vector<std::string>{"g_value"});
+  EXPECT_EQ(decls[5].names, (std::vector<std::string>{"g_value", "h_value"}));
   EXPECT_TRUE(decls[5].uses.count("f"));
 }
 

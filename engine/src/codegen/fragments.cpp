@@ -89,7 +89,7 @@ std::vector<std::string> declared_names(const std::vector<Token>& t) {
     const bool ends_declarator = s == "=" || s == "," || s == ";" || s == "[";
     if (ends_declarator && !in_init && i > 0 && t[i - 1].ident) names.push_back(t[i - 1].text);
     if (s == "=") in_init = true;
-    if (s == ",") in_init = false;
+    if (s == "," || s == ";") in_init = false;
   }
   return names;
 }

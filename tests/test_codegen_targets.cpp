@@ -129,6 +129,12 @@ TEST(CodegenTargets, AlbedoAtAndTheRendererAppearOnlyInTargetsThatCallThem) {
     EXPECT_EQ(has(s, "vec3 fx_display("), e.renders);
     EXPECT_EQ(has(s, "vec3 fx_normal("), e.normal);
     EXPECT_TRUE(has(s, "Sdf fx_scene(vec3 p) {")) << "every target evaluates the scene";
+    // Node functions are declarations too: the light and sky only where pixels are shaded, the
+    // colour node also where the field target writes vertex albedo.
+    EXPECT_EQ(has(s, "vec3 n_sun(Surface s, vec3 albedo)"), e.renders);
+    EXPECT_EQ(has(s, "vec3 n_sky(Surface s)"), e.renders);
+    EXPECT_EQ(has(s, "vec3 n_paint(Surface s)"), e.renders || e.albedo_at);
+    EXPECT_EQ(has(s, "fx_light_visibility"), e.renders);
   }
 }
 

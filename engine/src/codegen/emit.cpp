@@ -196,10 +196,11 @@ std::vector<std::string_view> body_lines(std::string_view text) {
 }
 
 // One piece of the shader between the params and the entry point, in emission order. A fixed
-// piece (a node's function) is written whole; a cut piece (a prelude file, a node type's
-// library code, the output node's functions) only with the declarations something reaches.
+// piece (a node's function) is one declaration, written whole if reached; a cut piece (a
+// prelude file, a node type's library code, the output node's functions) is written with the
+// declarations something reaches. (So the probe target carries no colour or light node.)
 struct Piece {
-  std::vector<std::pair<std::string, LineOrigin>> fixed;  // lines of a fixed piece
+  std::vector<std::pair<std::string, LineOrigin>> fixed;  // lines of a fixed piece, heading first
   bool cut = false;
   std::string heading;  // of a cut piece
   std::string text;
@@ -220,8 +221,8 @@ Piece cut_piece(std::string heading, std::string text, LineOrigin origin) {
 }
 
 // A node's function: signature, the body indented, or one line when the body is one short line.
-Piece node_function(const std::string& heading, const std::string& signature, std::string_view body,
-                    const LineOrigin& origin) {
+Piece node_lines(const std::string& heading, const std::string& signature, std::string_view body,
+                 const LineOrigin& origin) {
   Piece piece;
   piece.fixed.emplace_back(heading, origin);
   std::vector<std::string_view> lines = body_lines(body);
@@ -246,7 +247,18 @@ Piece node_function(const std::string& heading, const std::string& signature, st
   return piece;
 }
 
-// Marks the declarations of the cut pieces that `roots` reach, directly or through what the
+Piece node_function(const std::string& heading, const std::string& function, const std::string& signature,
+                    std::string_view body, const LineOrigin& origin) {
+  Piece piece = node_lines(heading, signature, body, origin);
+  Declaration decl;
+  decl.names = {function};
+  for (size_t k = 1; k < piece.fixed.size(); ++k) collect_identifiers(piece.fixed[k].first, decl.uses);
+  piece.decls.push_back(std::move(decl));
+  piece.keep.assign(1, 0);
+  return piece;
+}
+
+// Marks the declarations of the pieces that `roots` reach, directly or through what the
 // kept declarations use in turn (every declaration of a name: a prototype and its definition).
 void keep_reachable(std::vector<Piece>& pieces, std::set<std::string> roots) {
   std::map<std::string, std::vector<std::pair<size_t, size_t>>, std::less<>> declared_by;
@@ -278,7 +290,8 @@ void keep_reachable(std::vector<Piece>& pieces, std::set<std::string> roots) {
 
 void write_piece(SourceWriter& out, const Piece& piece) {
   if (!piece.cut) {
-    for (const auto& [text, origin] : piece.fixed) out.line(text, origin);
+    if (piece.keep.empty() || piece.keep[0])
+      for (const auto& [text, origin] : piece.fixed) out.line(text, origin);
     return;
   }
   if (std::find(piece.keep.begin(), piece.keep.end(), 1) == piece.keep.end()) return;
@@ -360,12 +373,10 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
     const LineOrigin origin{node.id, def.source_path, def.instance_line};
     const std::string heading = "// [" + node.id + "] " + def.name;
     if (def.output == PortType::None) pieces.push_back(cut_piece(heading, body, origin));
-    else pieces.push_back(node_function(heading, instance_signature(def.output, "n_" + names[i]), body, origin));
+    else pieces.push_back(node_function(heading, "n_" + names[i], instance_signature(def.output, "n_" + names[i]), body, origin));
   }
   std::set<std::string> roots;
   collect_identifiers(target.entry, roots);
-  for (const Piece& piece : pieces)
-    for (const auto& line : piece.fixed) collect_identifiers(line.first, roots);
   keep_reachable(pieces, std::move(roots));
 
   for (size_t k = 0; k < pieces.size(); ++k) {

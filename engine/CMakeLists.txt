@@ -19,11 +19,7 @@ function(fx_engine_sources out)
 endfunction()
 
 fx_engine_sources(FX_CORE_SOURCES core)
-# Files added at the pre-split places (src/*.cpp, src/codegen/) by branches started before the
-# split build into core until they are moved to src/core/.
-file(GLOB FX_CORE_STRAY_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-file(GLOB_RECURSE FX_CORE_STRAY_CODEGEN CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/codegen/*.cpp")
-add_library(fx_core STATIC ${FX_CORE_SOURCES} ${FX_CORE_STRAY_SOURCES} ${FX_CORE_STRAY_CODEGEN})
+add_library(fx_core STATIC ${FX_CORE_SOURCES})
 target_include_directories(fx_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
                                    PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src/core")
 target_link_libraries(fx_core

@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
 
     // The naive march (what the hand-written shader does), then each technique on top.
     using P = std::map<std::string, std::vector<double>>;
-    const P naive = {{"threshold", {0}}, {"normals", {1}}, {"bound_radius", {0}}, {"relaxation", {1}}, {"shadow_footprint", {0}}};
+    const P naive = {{"threshold", {0}}, {"normals", {1}}, {"bound_radius", {-1}}, {"relaxation", {1}}, {"shadow_footprint", {0}}};
     P footprint = naive;
     footprint["threshold"] = {1};
     footprint["footprint"] = {footprint_px};

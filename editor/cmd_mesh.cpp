@@ -150,7 +150,7 @@ void register_mesh(CLI::App& app, const GlobalOptions& global, CommandBody& run)
   cmd->add_option("-o,--output", options->output, "Mesh to write: .glb, or .gltf (+ .bin) with --gltf")->type_name("OUT.glb");
   cmd->add_option("--resolution", options->resolution, "Cells along the longest side of the box")->capture_default_str();
   cmd->add_option("--bounds", options->bounds,
-                  "Box to mesh; auto: the output node's bounding sphere (bound_radius) or [-2,2]^3, shrunk to the surface")
+                  "Box to mesh; auto: the scene's bounding sphere (the nodes' automatic bound, or bound_radius) or [-2,2]^3, shrunk to the surface")
       ->type_name("auto|xmin,ymin,zmin,xmax,ymax,zmax")
       ->capture_default_str();
   cmd->add_flag("--colors", options->colors, "Vertex colours (COLOR_0) from the output node's colour input");

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "render_test_support.h"
 
@@ -89,7 +90,7 @@ TEST(MarchSettings, BoundingSphereKeepsTheHitMask) {
     r.set_shader(s.shader);
     ASSERT_TRUE(r.set_param(s.uniform("debug"), {3.0}));  // hit mask
     const fx::Image bounded = draw(r);
-    ASSERT_TRUE(r.set_param(s.uniform("bound_radius"), {0.0}));
+    ASSERT_TRUE(r.set_param(s.uniform("bound_radius"), {-1.0}));  // off
     const fx::Image unbounded = draw(r);
     EXPECT_GT(hit_fraction(unbounded), 0.1);
     EXPECT_GE(mask_agreement(bounded, unbounded), 0.99);
@@ -148,7 +149,7 @@ TEST(MarchSettings, StepViewIsAHeatMapOfTheMarch) {
   r.set_shader(s.shader);
   ASSERT_TRUE(r.set_param(s.uniform("debug"), {1.0}));
   const fx::Image bounded = draw(r);
-  ASSERT_TRUE(r.set_param(s.uniform("bound_radius"), {0.0}));
+  ASSERT_TRUE(r.set_param(s.uniform("bound_radius"), {-1.0}));  // off
   const fx::Image unbounded = draw(r);
   // A corner ray misses the bounding sphere: no steps, black. Unbounded it marches a few steps.
   const float* corner_b = bounded.pixel(0, 0);
@@ -158,6 +159,112 @@ TEST(MarchSettings, StepViewIsAHeatMapOfTheMarch) {
   // The centre hits the bulb after some steps: not black.
   const float* centre = bounded.pixel(kW / 2, kH / 2);
   EXPECT_GT(centre[0] + centre[1] + centre[2], 0.0f);
+}
+
+// ---- Automatic scene bounds (issue 12): bound_radius 0 clips the march to the sphere the scene's
+// nodes declare (engine/src/codegen/bounds.cpp), -1 turns it off.
+
+fx::Graph graph_from_json(const std::string& json) {
+  return fx::parse_graph(json, "bounds.json", fx::test::builtin_library());
+}
+
+// A scene's hit mask (or step map) with the automatic bound and with none.
+struct BoundPair {
+  fx::Image automatic, off;
+};
+
+BoundPair render_bound_pair(const fx::Graph& graph, double debug) {
+  const fx::GeneratedShader shader = fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, false});
+  fx::test::gl_context();
+  fx::Renderer r;
+  r.set_shader(shader);
+  const std::string bound = shader.find_param(graph.output, "bound_radius")->uniform;
+  EXPECT_TRUE(r.set_param(shader.find_param(graph.output, "debug")->uniform, {debug}));
+  BoundPair out;
+  out.automatic = draw(r);
+  EXPECT_TRUE(r.set_param(bound, {-1.0}));
+  out.off = draw(r);
+  return out;
+}
+
+TEST(SceneBounds, AutomaticBoundKeepsTheHitMaskOfEveryScene) {
+  std::vector<fs::path> files;
+  for (const char* dir : {"bench/scenes", "graphs/seed"})
+    for (const auto& e : fs::directory_iterator(fs::path(FX_SOURCE_DIR) / dir))
+      if (e.path().extension() == ".json") files.push_back(e.path());
+  ASSERT_GE(files.size(), 25u);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.string());
+    const fx::Graph graph = fx::load_graph_file(file, fx::test::builtin_library());
+    const BoundPair masks = render_bound_pair(graph, 3.0);
+    EXPECT_GE(mask_agreement(masks.automatic, masks.off), 0.995);
+  }
+}
+
+TEST(SceneBounds, CornerRaysMissTheBoundOfAFractalAndTakeNoSteps) {
+  const fx::Graph graph = fx::load_graph_file(fs::path(FX_SOURCE_DIR) / "bench/scenes/bulb_glow_fog.json",
+                                              fx::test::builtin_library());
+  const BoundPair steps = render_bound_pair(graph, 1.0);
+  const float* a = steps.automatic.pixel(0, 0);
+  const float* o = steps.off.pixel(0, 0);
+  EXPECT_EQ(a[0] + a[1] + a[2], 0.0f);
+  EXPECT_GT(o[0] + o[1] + o[2], 0.0f);
+}
+
+// The bound is computed in the shader from the params: moving a node with a slider (a uniform,
+// no recompile) moves its bound with it, so the moved sphere is not clipped away.
+TEST(SceneBounds, TheBoundFollowsAParamWithoutARecompile) {
+  const fx::Graph graph = graph_from_json(R"({"format": "fxplorer-graph", "version": 1, "output": "render",
+    "nodes": [{"id": "ball", "type": "sphere", "params": {"radius": 0.5}},
+              {"id": "move", "type": "translate", "params": {"offset": [0.0, 0.0, 0.0]}},
+              {"id": "render", "type": "render", "params": {"camera_position": [0.0, 0.0, -5.0], "debug": "hit"}}],
+    "links": [{"from": "ball.out", "to": "move.in"}, {"from": "move.out", "to": "render.scene"}]})");
+  const fx::GeneratedShader shader = fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, false});
+  fx::test::gl_context();
+  fx::Renderer r;
+  r.set_shader(shader);
+  const size_t programs = r.cached_programs();
+  const fx::Image centred = draw(r);
+  EXPECT_GT(centred.pixel(kW / 2, kH / 2)[0], 0.5f);
+  ASSERT_TRUE(r.set_param(shader.find_param("move", "offset")->uniform, {1.5, 0.0, 0.0}));
+  const fx::Image moved = draw(r);
+  EXPECT_LT(moved.pixel(kW / 2, kH / 2)[0], 0.5f);
+  ASSERT_TRUE(r.set_param(shader.find_param("render", "bound_radius")->uniform, {-1.0}));
+  const fx::Image moved_unbounded = draw(r);
+  EXPECT_GT(hit_fraction(moved), 0.005);
+  // Marching from the sphere's entry instead of the camera samples a grazing ray at other
+  // points, so a silhouette pixel or two may differ; a stale bound would lose the whole ball.
+  EXPECT_GE(mask_agreement(moved, moved_unbounded), 0.998);
+  EXPECT_EQ(r.cached_programs(), programs);
+}
+
+// Both halves of a union far apart are inside its bound; a plane makes the scene unbounded.
+TEST(SceneBounds, UnionsHoldBothSidesAndAPlaneIsUnbounded) {
+  const std::string two_balls = R"({"format": "fxplorer-graph", "version": 1, "output": "render",
+    "nodes": [{"id": "a", "type": "sphere", "params": {"radius": 0.4}},
+              {"id": "b", "type": "sphere", "params": {"radius": 0.3}},
+              {"id": "left", "type": "translate", "params": {"offset": [-1.6, 0.3, 0.0]}},
+              {"id": "right", "type": "translate", "params": {"offset": [1.4, -0.2, 1.0]}},
+              {"id": "both", "type": "union"},
+              {"id": "render", "type": "render", "params": {"camera_position": [0.0, 0.0, -5.0]}}],
+    "links": [{"from": "a.out", "to": "left.in"}, {"from": "b.out", "to": "right.in"},
+              {"from": "left.out", "to": "both.a"}, {"from": "right.out", "to": "both.b"},
+              {"from": "both.out", "to": "render.scene"}]})";
+  fx::Graph graph = graph_from_json(two_balls);
+  BoundPair masks = render_bound_pair(graph, 3.0);
+  EXPECT_GT(hit_fraction(masks.off), 0.02);
+  EXPECT_GE(mask_agreement(masks.automatic, masks.off), 0.998);
+  // The corner ray misses the union's sphere: no steps.
+  BoundPair steps = render_bound_pair(graph, 1.0);
+  const float* corner = steps.automatic.pixel(0, 0);
+  EXPECT_EQ(corner[0] + corner[1] + corner[2], 0.0f);
+
+  graph.find("b")->type = "plane";
+  graph.find("b")->params.clear();
+  steps = render_bound_pair(graph, 1.0);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      for (int k = 0; k < 3; ++k) ASSERT_EQ(steps.automatic.pixel(x, y)[k], steps.off.pixel(x, y)[k]);
 }
 
 }  // namespace

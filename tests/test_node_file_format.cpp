@@ -92,6 +92,28 @@ TEST(NodeFileFormat, UnknownPlaceholderNamesItsLine) {
   }
 }
 
+// A bound (codegen/bounds.cpp) names params and the bounds of sdf inputs, never a field call.
+TEST(NodeFileFormat, BoundExpressionsAreChecked) {
+  auto with_bound = [](const std::string& bound, const char* output = "sdf") {
+    std::string text = kGoodNode;
+    text.replace(text.find("\"output\": \"sdf\","), 16, std::string("\"output\": \"") + output + "\", \"bound\": \"" + bound + "\",");
+    return text;
+  };
+  const fx::NodeDef def = fx::parse_node_file(with_bound("fx_bound_grow(@inner.bound, $radius)"), "shell.glsl");
+  EXPECT_EQ(def.bound_glsl, "fx_bound_grow(@inner.bound, $radius)");
+  auto message = [](const std::string& text) {
+    try {
+      fx::parse_node_file(text, "shell.glsl");
+    } catch (const fx::InputError& e) {
+      return first_message(e);
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(with_bound("@inner(p).trap")), "shell.glsl:1: '@inner' in a bound: write @inner.bound");
+  EXPECT_EQ(message(with_bound("vec4($radios)")), "shell.glsl:1: '$radios' is not a param of node type 'shell'");
+  EXPECT_EQ(message(with_bound("vec4(1.0)", "color")), "shell.glsl:1: metadata: \"bound\" belongs to sdf nodes only");
+}
+
 TEST(NodeFileFormat, MissingInstanceMarkerIsReported) {
   std::string text = kGoodNode;
   text.erase(text.find("//--- instance"), 14);

@@ -48,9 +48,10 @@ size_t skip_blank(std::string_view text, size_t pos = 0) {
   return pos;
 }
 
-// Checks that every $param and @input( placeholder in GLSL names something the node declares.
+// Checks that every $param, @input( and @input.bound placeholder in GLSL names something the
+// node declares. A bound expression has no point to call an input at: only @input.bound.
 void check_placeholders(const NodeDef& def, std::string_view glsl, int first_line,
-                        std::vector<Diagnostic>& problems) {
+                        std::vector<Diagnostic>& problems, bool bound_expression = false) {
   for (size_t i = 0; i < glsl.size(); ++i) {
     char sigil = glsl[i];
     if (sigil != '$' && sigil != '@') continue;
@@ -64,9 +65,16 @@ void check_placeholders(const NodeDef& def, std::string_view glsl, int first_lin
     } else if (sigil == '@' && !def.find_input(name)) {
       problems.push_back({def.source_path, line, 0, "", "",
                           "'@" + name + "' is not an input of node type '" + def.name + "'"});
-    } else if (sigil == '@' && (j >= glsl.size() || glsl[j] != '(')) {
+    } else if (sigil == '@' && glsl.substr(j).starts_with(".bound")) {
+      // The input's scene bound (codegen/bounds.cpp): only sdf inputs have one.
+      if (def.find_input(name)->type != PortType::Sdf)
+        problems.push_back({def.source_path, line, 0, "", "",
+                            "'@" + name + ".bound': only sdf inputs have a bound"});
+      j += 6;
+    } else if (sigil == '@' && (bound_expression || j >= glsl.size() || glsl[j] != '(')) {
       problems.push_back({def.source_path, line, 0, "", "",
-                          "'@" + name + "' must be called like a function: @" + name + "(...)"});
+                          bound_expression ? "'@" + name + "' in a bound: write @" + name + ".bound"
+                                           : "'@" + name + "' must be called like a function: @" + name + "(...)"});
     }
     i = j - 1;
   }
@@ -226,7 +234,7 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
   }
   if (!def.name.empty() && !is_identifier_safe(def.name))
     errors.push_back("metadata: node name '" + def.name + "' is not identifier-safe");
-  static const std::set<std::string> kKnownKeys{"name", "category", "doc", "output", "inputs", "params"};
+  static const std::set<std::string> kKnownKeys{"name", "category", "doc", "output", "inputs", "params", "bound"};
   for (const auto& [key, _] : meta.items())
     if (!kKnownKeys.count(key)) errors.push_back("metadata: unknown field '" + key + "'");
 
@@ -259,6 +267,9 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
     claim(p.name, "param");
     def.params.push_back(std::move(p));
   });
+  def.bound_glsl = json_util::optional_string(meta, "bound", where, errors);
+  if (!def.bound_glsl.empty() && def.output != PortType::Sdf)
+    errors.push_back("metadata: \"bound\" belongs to sdf nodes only");
   if (!errors.empty()) {
     std::vector<Diagnostic> diags;
     for (auto& e : errors) diags.push_back({path, meta_line, 0, "", "", e});
@@ -278,6 +289,7 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
 
   std::vector<Diagnostic> problems;
   check_placeholders(def, def.instance_glsl, def.instance_line, problems);
+  check_placeholders(def, def.bound_glsl, meta_line, problems, true);
   for (size_t i = 0; i < def.library_glsl.size(); ++i)
     if (def.library_glsl[i] == '$' || def.library_glsl[i] == '@')
       problems.push_back({path, def.library_line + line_of_offset(def.library_glsl, i) - 1, 0, "", "",

@@ -3,6 +3,7 @@
   "name": "half_space_cut",
   "category": "combine",
   "output": "sdf",
+  "bound": "@in.bound",
   "doc": "Cuts a field with a plane, keeping the side behind the normal (the seed's Julia cut at z = 0, Figure 18).",
   "inputs": [
     {"name": "in", "type": "sdf", "doc": "The field to cut."}

@@ -3,6 +3,7 @@
   "name": "intersection",
   "category": "combine",
   "output": "sdf",
+  "bound": "fx_bound_intersect(@a.bound, @b.bound)",
   "doc": "The intersection of two fields: where both are solid; the trap comes from the farther surface.",
   "inputs": [
     {"name": "a", "type": "sdf", "doc": "First field."},

@@ -3,6 +3,7 @@
   "name": "smooth_subtraction",
   "category": "combine",
   "output": "sdf",
+  "bound": "@a.bound",
   "doc": "Field a with field b carved out, the cut edge rounded over a distance k.",
   "inputs": [
     {"name": "a", "type": "sdf", "doc": "The field to carve."},

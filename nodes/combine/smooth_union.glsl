@@ -3,6 +3,7 @@
   "name": "smooth_union",
   "category": "combine",
   "output": "sdf",
+  "bound": "fx_bound_grow(fx_bound_union(@a.bound, @b.bound), 0.25 * $k)",
   "doc": "A union that blends the two surfaces together over a distance k (polynomial smooth minimum); traps blend too.",
   "inputs": [
     {"name": "a", "type": "sdf", "doc": "First field."},

@@ -3,6 +3,7 @@
   "name": "subtraction",
   "category": "combine",
   "output": "sdf",
+  "bound": "@a.bound",
   "doc": "Field a with field b carved out of it (a minus b).",
   "inputs": [
     {"name": "a", "type": "sdf", "doc": "The field to carve."},

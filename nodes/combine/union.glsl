@@ -3,6 +3,7 @@
   "name": "union",
   "category": "combine",
   "output": "sdf",
+  "bound": "fx_bound_union(@a.bound, @b.bound)",
   "doc": "The union of two fields: the nearer surface, with its orbit trap.",
   "inputs": [
     {"name": "a", "type": "sdf", "doc": "First field."},

@@ -112,6 +112,12 @@ void fx_fold_rotate(inout FoldState s, mat3 m) { s.z = m * s.z; }
 // Mandelbulb power step (triplex z^n, no "+ c": follow it with scale_offset add-c).
 void fx_fold_bulb(inout FoldState s, float power) {
   float r = length(s.z);
+  if (power == 8.0) {  // core/bulb_pow8.glsl: the same z^8 without trigonometry
+    float r2 = r * r;
+    s.dr = 8.0 * r2 * r2 * r2 * r * s.dr;
+    s.z = fx_triplex_pow8(s.z);
+    return;
+  }
   float theta = acos(clamp(s.z.z / max(r, 1e-12), -1.0, 1.0)) * power;
   float phi = atan(s.z.y, s.z.x) * power;
   s.dr = power * pow(r, power - 1.0) * s.dr;

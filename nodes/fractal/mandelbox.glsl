@@ -3,6 +3,7 @@
   "name": "mandelbox",
   "category": "fractal",
   "output": "sdf",
+  "bound": "vec4(0.0, 0.0, 0.0, fx_mandelbox_bound($scale, $fixed_radius2, $fold_limit))",
   "doc": "The Mandelbox (Lowe): box fold, sphere fold, z = scale z + p, with the linear estimate |z|/|dr|.",
   "params": [
     {"name": "scale", "type": "float", "default": 2.8, "min": -4.0, "max": 4.0, "doc": "Scale factor (the seed: 2.8; classic 2 or -1.5)."},
@@ -29,6 +30,15 @@ Sdf fx_mandelbox(vec3 p, float scale, float min_r2, float fixed_r2, float limit,
     if (bail2 > 0.0 && dot(s.z, s.z) + s.w * s.w > bail2) break;
   }
   return Sdf(fx_fold_de(s, 0, 1.0), s.trap);
+}
+
+// The scene bound ("bound" above): for |scale| > 1 the Mandelbox lies in the cube of half side
+// 2 (|s| + 1) / (|s| - 1) (6 for the classic scale 2), scaled by the fold limit and the fixed
+// radius where they exceed 1; the sphere around that cube. |scale| near 1 or below: unbounded.
+float fx_mandelbox_bound(float scale, float fixed_r2, float limit) {
+  float s = abs(scale);
+  if (s < 1.05) return -1.0;
+  return 1.7320508 * 2.0 * max(limit, 1.0) * max(sqrt(fixed_r2), 1.0) * (s + 1.0) / (s - 1.0);
 }
 
 //--- instance

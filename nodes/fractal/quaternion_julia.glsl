@@ -3,6 +3,7 @@
   "name": "quaternion_julia",
   "category": "fractal",
   "output": "sdf",
+  "bound": "vec4(0.0, 0.0, 0.0, fx_quaternion_julia_bound($c))",
   "doc": "A quaternion Julia set q = q^2 + c, sliced at a fixed w, with the estimate 0.25 sqrt(|q|^2/md2) ln |q|^2.",
   "params": [
     {"name": "c", "type": "vec4", "default": [0.3, 0.3, 0.3, 0.3], "min": -2.0, "max": 2.0, "doc": "The Julia constant (the seed: 0.3 in all four components)."},
@@ -28,6 +29,11 @@ Sdf fx_quaternion_julia(vec3 p, vec4 c, int iterations, float w, float bailout, 
   }
   return Sdf(0.25 * sqrt(mq2 / md2) * log(max(mq2, 1e-12)), tr);
 }
+
+// The scene bound ("bound" above): once |q| > R = (1 + sqrt(1 + 4 |c|)) / 2, |q^2 + c| > |q| and
+// the orbit escapes, so the set lies inside R (for every w slice); 5% more holds the surface of
+// finitely many iterations.
+float fx_quaternion_julia_bound(vec4 c) { return 1.05 * 0.5 * (1.0 + sqrt(1.0 + 4.0 * length(c))) + 0.02; }
 
 //--- instance
 return fx_quaternion_julia(p, $c, $iterations, $w, $bailout, $trap, $trap_shape);

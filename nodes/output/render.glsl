@@ -22,8 +22,8 @@
     {"name": "max_distance", "type": "float", "default": 50.0, "min": 0.1, "max": 10000.0, "soft_min": 1.0, "soft_max": 500.0, "scale": "log", "doc": "Rays that travel this far miss."},
     {"name": "normals", "type": "enum", "options": ["tetrahedral", "central"], "default": "tetrahedral", "doc": "Surface normal from 4 field evaluations (tetrahedral) or 6 (central differences)."},
     {"name": "relaxation", "type": "float", "default": 1.0, "min": 1.0, "max": 2.0, "doc": "Over-relaxed sphere tracing (Keinert et al. 2014): steps of relaxation * d, falling back to plain steps when one overshoots; 1 = plain."},
-    {"name": "bound_radius", "type": "float", "default": 0.0, "min": 0.0, "max": 1000.0, "doc": "Radius of a sphere holding the whole scene: rays march only inside it, shadow rays stop at its exit; 0 = no bound."},
-    {"name": "bound_center", "type": "vec3", "default": [0.0, 0.0, 0.0], "min": -100, "max": 100, "doc": "Centre of the bounding sphere."},
+    {"name": "bound_radius", "type": "float", "default": 0.0, "min": -1.0, "max": 1000.0, "doc": "Radius of a sphere holding the whole scene: rays march only inside it, shadow rays stop at its exit; 0 = automatic (the scene nodes' own bounds), -1 = off."},
+    {"name": "bound_center", "type": "vec3", "default": [0.0, 0.0, 0.0], "min": -100, "max": 100, "doc": "Centre of the bounding sphere (when bound_radius > 0)."},
     {"name": "shadow_footprint", "type": "float", "default": 0.0, "min": 0.0, "max": 4.0, "doc": "Shadow rays count an occluder hit below this many pixel footprints at the shaded point (detail finer than a pixel casts no visible shadow); 0 = the light's absolute threshold only."},
     {"name": "debug", "type": "enum", "options": ["off", "steps", "normals", "hit"], "default": "off", "doc": "Debug view: off; march steps / max_steps as a heat map (where the time goes); normals; hit mask (white hit, black miss)."},
     {"name": "exposure", "type": "float", "default": 1.0, "min": 0.0, "max": 16.0, "doc": "Linear scale before tone mapping."},
@@ -43,17 +43,29 @@ float fx_hit_threshold(float t, float pixel_angle) {
   return max($epsilon, $footprint * t * pixel_angle);
 }
 
-// The ray's interval inside the bounding sphere: (t_near, t_far), t_far < t_near when it misses.
-// Without a bound (bound_radius 0) the whole ray. Shadow rays clip to it too (core/shading.glsl).
-vec2 fx_scene_bounds(vec3 ro, vec3 rd) {
-  if ($bound_radius <= 0.0) return vec2(0.0, FX_FAR);
-  vec3 oc = ro - $bound_center;
+// The scene's bounding sphere (centre, radius; nodes/core/bounds.glsl): bound_radius > 0 sets
+// it; 0 takes the scene's automatic bound (each node's "bound" metadata,
+// engine/src/codegen/bounds.cpp); < 0 turns it off (unbounded). The mesh export reads it too.
+vec4 fx_scene_bound() {
+  if ($bound_radius > 0.0) return vec4($bound_center, $bound_radius);
+  return $bound_radius < 0.0 ? FX_BOUND_ALL : @scene.bound;
+}
+
+// The ray's interval inside a bound: (t_near, t_far), t_far < t_near when it misses; the whole
+// ray when unbounded.
+vec2 fx_bound_interval(vec4 bound, vec3 ro, vec3 rd) {
+  if (fx_bound_is_none(bound)) return vec2(1.0, -1.0);
+  if (bound.w < 0.0) return vec2(0.0, FX_FAR);
+  vec3 oc = ro - bound.xyz;
   float b = dot(oc, rd);
-  float h = b * b - (dot(oc, oc) - $bound_radius * $bound_radius);
+  float h = b * b - (dot(oc, oc) - bound.w * bound.w);
   if (h < 0.0) return vec2(1.0, -1.0);
   h = sqrt(h);
   return vec2(max(-b - h, 0.0), -b + h);
 }
+
+// The ray's interval inside the scene's bounding sphere. Shadow rays clip to it (core/shading.glsl).
+vec2 fx_scene_bounds(vec3 ro, vec3 rd) { return fx_bound_interval(fx_scene_bound(), ro, rd); }
 
 // Sphere tracing from ro along rd inside the bounding sphere, over-relaxed when relaxation > 1:
 // a step of omega * d that overshoots (the unbounding spheres of two points do not overlap) is
@@ -61,7 +73,11 @@ vec2 fx_scene_bounds(vec3 ro, vec3 rd) {
 // (0..1 of max_steps) and hit by out.
 float fx_march(vec3 ro, vec3 rd, float pixel_angle, out float steps, out bool hit) {
   hit = false;
-  vec2 range = fx_scene_bounds(ro, rd);
+  // A ray that passes the surface within the hit threshold is a hit: grow the sphere by the
+  // threshold at its far side, so that the silhouette stays where the unbounded march puts it.
+  vec4 bound = fx_scene_bound();
+  if (bound.w >= 0.0) bound.w += fx_hit_threshold(length(ro - bound.xyz) + bound.w, pixel_angle);
+  vec2 range = fx_bound_interval(bound, ro, rd);
   float tmax = min($max_distance, range.y);
   if (range.y < range.x) {
     steps = 0.0;

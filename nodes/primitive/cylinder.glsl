@@ -3,6 +3,7 @@
   "name": "cylinder",
   "category": "primitive",
   "output": "sdf",
+  "bound": "vec4(0.0, 0.0, 0.0, length(vec2($radius, $half_height)))",
   "doc": "A capped cylinder along the y axis: exact distance.",
   "params": [
     {"name": "radius", "type": "float", "default": 0.5, "min": 0.001, "max": 100.0, "doc": "Radius."},

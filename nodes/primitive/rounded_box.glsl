@@ -3,6 +3,7 @@
   "name": "rounded_box",
   "category": "primitive",
   "output": "sdf",
+  "bound": "vec4(0.0, 0.0, 0.0, length($size))",
   "doc": "A box with rounded edges about the origin: exact distance.",
   "params": [
     {"name": "size", "type": "vec3", "default": [0.5, 0.5, 0.5], "min": 0.001, "max": 100.0, "doc": "Half extents, rounding included."},

@@ -3,6 +3,7 @@
   "name": "torus",
   "category": "primitive",
   "output": "sdf",
+  "bound": "vec4(0.0, 0.0, 0.0, $major_radius + $minor_radius)",
   "doc": "A torus about the y axis: exact distance.",
   "params": [
     {"name": "major_radius", "type": "float", "default": 0.8, "min": 0.001, "max": 100.0, "doc": "Radius of the ring's centre line."},

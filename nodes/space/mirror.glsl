@@ -3,6 +3,7 @@
   "name": "mirror",
   "category": "space",
   "output": "sdf",
+  "bound": "fx_bound_about_origin(fx_bound_translate(@in.bound, $offset))",
   "doc": "Mirrors space across the chosen coordinate planes (abs), so one octant is copied to the others.",
   "inputs": [
     {"name": "in", "type": "sdf", "doc": "The field to mirror."}

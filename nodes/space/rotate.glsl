@@ -3,6 +3,7 @@
   "name": "rotate",
   "category": "space",
   "output": "sdf",
+  "bound": "fx_bound_about_origin(@in.bound)",
   "doc": "Rotates a field about an axis through the origin (evaluates the input at the inversely rotated point).",
   "inputs": [
     {"name": "in", "type": "sdf", "doc": "The field to rotate."}

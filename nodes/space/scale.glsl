@@ -3,6 +3,7 @@
   "name": "scale",
   "category": "space",
   "output": "sdf",
+  "bound": "fx_bound_scale(@in.bound, $factor)",
   "doc": "Scales a field uniformly about the origin, correcting the distance so it stays a distance.",
   "inputs": [
     {"name": "in", "type": "sdf", "doc": "The field to scale."}

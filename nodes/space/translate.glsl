@@ -3,6 +3,7 @@
   "name": "translate",
   "category": "space",
   "output": "sdf",
+  "bound": "fx_bound_translate(@in.bound, $offset)",
   "doc": "Moves a field by an offset (evaluates the input at p - offset).",
   "inputs": [
     {"name": "in", "type": "sdf", "doc": "The field to move."}

@@ -3,6 +3,7 @@
   "name": "twist",
   "category": "space",
   "output": "sdf",
+  "bound": "fx_bound_about_origin(@in.bound)",
   "doc": "Twists space about the y axis in proportion to height (the distance is scaled down to stay safe).",
   "inputs": [
     {"name": "in", "type": "sdf", "doc": "The field to twist."}

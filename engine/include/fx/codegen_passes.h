@@ -36,6 +36,14 @@ std::vector<int> schedule(const GraphIndex& index, const std::vector<bool>& reac
 // uniform names u_<name>_<param> it implies.
 std::vector<std::string> assign_names(const GraphIndex& index, const std::vector<int>& order);
 
+// Scene bounds (codegen/bounds.cpp). Every sdf node n gets `vec4 nb_<n>()`: a sphere
+// (centre xyz, radius w) holding its surface, from its metadata's "bound" expression (params
+// substituted), or unbounded (w = -1) without one; FX_BOUND_NONE (w = -2) is empty.
+std::string bound_function(const std::string& name, const std::string& substituted_bound);
+// What `@port.bound` becomes: the bound of the node that feeds it (fed_name), or for an
+// unconnected input the bound of its default (fx_none_sdf is empty; a custom default, unbounded).
+std::string input_bound_glsl(const PortDef& port, const std::string* fed_name);
+
 // Writes the shader. Identifiers come only from assign_names; graph text reaches the source
 // only inside a sanitised header comment.
 GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, const std::vector<std::string>& names,

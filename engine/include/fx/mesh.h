@@ -84,8 +84,10 @@ struct MeshResult {
   MeshGrid grid;
 };
 
-// The automatic box: the output node's bounding sphere (render: bound_center, bound_radius > 0)
-// when it has one, else kDefaultMeshBox. Needs no GL.
+// The box of the output node's hand-set bounding sphere (render: bound_center, bound_radius > 0)
+// when it has one, else kDefaultMeshBox. Needs no GL. mesh_graph's automatic bounds start from
+// the scene's sphere as the field shader computes it (the render node's fx_scene_bound: this
+// hand-set one, or the nodes' automatic bound), then shrink to the surface.
 Box3 graph_bounding_box(const Graph& graph, const NodeLibrary& library);
 
 // Samples `graph`'s field (generated as Target::Field) and meshes it. A GL 4.5 core context must

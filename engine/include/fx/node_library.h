@@ -55,6 +55,9 @@ struct NodeDef {
   std::string source_path;   // where the definition came from, for messages
   int library_line = 1;      // 1-based line of library_glsl in the file
   int instance_line = 1;     // 1-based line of instance_glsl in the file
+  // sdf nodes: GLSL vec4 expression of the params and the inputs' bounds (@in.bound): a sphere
+  // (centre, radius) holding the surface; "" = unbounded (codegen/bounds.cpp, node-format.md).
+  std::string bound_glsl;
 
   const PortDef* find_input(std::string_view port) const;
   const ParamDef* find_param(std::string_view param) const;

@@ -150,7 +150,7 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
     out.line("// ---- field sampler interface (fxplorer mesh, see fx/mesh.h)");
     out.line("uniform float fx_time;           // seconds, for animated params");
     out.line("uniform int fx_frame;            // always 0");
-    out.line("uniform int fx_field_mode;       // 0: distance at the grid points of one slice; 1: normal, albedo at points");
+    out.line("uniform int fx_field_mode;       // 0: distance at the grid points of one slice; 1: normal, albedo at points; 2: bound");
     out.line("uniform vec3 fx_field_origin;    // the grid's first point");
     out.line("uniform vec3 fx_field_step;      // grid spacing per axis");
     out.line("uniform float fx_field_z;        // slice index (mode 0)");
@@ -210,8 +210,9 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
     const Node& node = graph.nodes[i];
     const NodeDef& def = *index.defs[i];
     const auto& feeds = index.feeds[i];
+    // Placeholders of the instance body and of the bound expression (codegen/bounds.cpp).
+    auto substitute = [&](const std::string& text) {
     std::string body;
-    const std::string& text = def.instance_glsl;
     for (size_t k = 0; k < text.size(); ++k) {
       char sigil = text[k];
       if (sigil != '$' && sigil != '@') {
@@ -223,6 +224,11 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
       std::string name = text.substr(k + 1, j - k - 1);
       k = j - 1;
       auto fed = feeds.find(name);
+      if (sigil == '@' && text.compare(j, 6, ".bound") == 0) {
+        k += 6;
+        body += input_bound_glsl(*def.find_input(name), fed == feeds.end() ? nullptr : &names[fed->second]);
+        continue;
+      }
       if (sigil == '@') {
         const PortDef* port = def.find_input(name);
         if (fed != feeds.end()) body += "n_" + names[fed->second];
@@ -244,6 +250,9 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
         else body += call;
       }
     }
+    return body;
+    };
+    const std::string body = substitute(def.instance_glsl);
     LineOrigin origin{node.id, def.source_path, def.instance_line};
     out.line("// [" + node.id + "] " + def.name, origin);
     if (def.output == PortType::None) {
@@ -252,6 +261,7 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
       out.line(instance_signature(def.output, "n_" + names[i]) + " {", origin);
       out.block(body, origin);
       out.line("}", origin);
+      if (def.output == PortType::Sdf) out.line(bound_function(names[i], substitute(def.bound_glsl)), origin);
     }
   }
   out.line("");
@@ -267,6 +277,11 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
     out.line("  if (fx_field_mode == 0) {");
     out.line("    vec3 p = fx_field_origin + fx_field_step * vec3(vec2(texel), fx_field_z);");
     out.line("    fx_out = vec4(fx_scene(p).d, 0.0, 0.0, 1.0);");
+    out.line("    fx_out_albedo = vec4(0.0);");
+    out.line("    return;");
+    out.line("  }");
+    out.line("  if (fx_field_mode == 2) {  // the scene's bound, as the renderer clips to it");
+    out.line("    fx_out = fx_scene_bound();");
     out.line("    fx_out_albedo = vec4(0.0);");
     out.line("    return;");
     out.line("  }");

@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -140,6 +141,21 @@ class FieldSampler {
     glBindTextureUnit(0, 0);
   }
 
+  // The scene's bounding sphere (mode 2: centre xyz, radius w, negative when unbounded): the
+  // sphere the renderer's march clips to (nodes/output/render.glsl, fx_scene_bound).
+  std::array<float, 4> scene_bound() {
+    ensure_targets(1, 1, 2);
+    glProgramUniform1i(program_, location("fx_field_mode"), 2);
+    draw(1, 1);
+    std::array<float, 4> bound{};
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glNamedFramebufferReadBuffer(framebuffer_, GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, bound.data());
+    check_gl("reading the scene's bound");
+    return bound;
+  }
+
  private:
   GLint location(const char* name) const { return glGetUniformLocation(program_, name); }
 
@@ -229,6 +245,19 @@ std::optional<Box3> shrink_to_surface(FieldSampler& sampler, const Box3& box) {
   return out;
 }
 
+// Where the automatic mesh bounds look: the cube around the scene's bounding sphere, the same
+// one the renderer marches in (automatic, or the render node's bound_radius), else kDefaultMeshBox.
+Box3 search_box(FieldSampler& sampler) {
+  const std::array<float, 4> b = sampler.scene_bound();
+  if (!(b[3] > 0.0f) || !std::isfinite(b[3]) || !std::isfinite(b[0] + b[1] + b[2])) return kDefaultMeshBox;
+  Box3 box;
+  // A sphere that fits the surface exactly (a sphere node) would put the surface on the box's
+  // faces, where marching cubes cannot close it: 10% more.
+  const double r = 1.1 * b[3];
+  for (size_t a = 0; a < 3; ++a) box.min[a] = b[a] - r, box.max[a] = b[a] + r;
+  return box;
+}
+
 }  // namespace
 
 Box3 graph_bounding_box(const Graph& graph, const NodeLibrary& library) {
@@ -261,7 +290,7 @@ MeshResult mesh_graph(const Graph& graph, const NodeLibrary& library, const Mesh
   if (settings.bounds) {
     result.bounds = *settings.bounds;
   } else {
-    const Box3 search = graph_bounding_box(graph, library);
+    const Box3 search = search_box(sampler);
     const std::optional<Box3> shrunk = shrink_to_surface(sampler, search);
     if (!shrunk) no_surface(search);
     result.bounds = *shrunk;

@@ -138,8 +138,13 @@ TEST_P(ComposedPair, FromFoldsMatchesTheMonolithicNode) {
   EXPECT_TRUE(has_iterate);
 
   // The same picture, within a tight tolerance (both run the same fold arithmetic in the same order).
-  const fx::Image a = render_graph(node, 128, 72, 1);
-  const fx::Image b = render_graph(folds, 128, 72, 1);
+  // The monolithic node declares a scene bound and `iterate` does not (codegen/bounds.cpp): with
+  // the bound off on both the march is the same too.
+  fx::Graph node_unbounded = node, folds_unbounded = folds;
+  node_unbounded.find(node.output)->params["bound_radius"] = -1.0;
+  folds_unbounded.find(folds.output)->params["bound_radius"] = -1.0;
+  const fx::Image a = render_graph(node_unbounded, 128, 72, 1);
+  const fx::Image b = render_graph(folds_unbounded, 128, 72, 1);
   fx::test::ImageTolerance tight;
   tight.max_mean_abs_error = 0.002;
   tight.pixel_threshold = 0.05;

@@ -75,9 +75,10 @@ std::vector<std::string> input_names(const NodeDef& def) {
   return names;
 }
 
-// Checks that every $param and @input( placeholder in GLSL names something the node declares.
+// Checks that every $param, @input( and @input.bound placeholder in GLSL names something the
+// node declares. A bound expression has no point to call an input at: only @input.bound.
 void check_placeholders(const NodeDef& def, std::string_view glsl, int first_line,
-                        std::vector<Diagnostic>& problems) {
+                        std::vector<Diagnostic>& problems, bool bound_expression = false) {
   for (size_t i = 0; i < glsl.size(); ++i) {
     char sigil = glsl[i];
     if (sigil != '$' && sigil != '@') continue;
@@ -95,9 +96,16 @@ void check_placeholders(const NodeDef& def, std::string_view glsl, int first_lin
                           "'@" + name + "' is not an input of node type '" + def.name + "'" +
                               did_you_mean(name, input_names(def)),
                           DiagnosticKind::NodeFile});
-    } else if (sigil == '@' && (j >= glsl.size() || glsl[j] != '(')) {
+    } else if (sigil == '@' && glsl.substr(j).starts_with(".bound")) {
+      // The input's scene bound (codegen/bounds.cpp): only sdf inputs have one.
+      if (def.find_input(name)->type != PortType::Sdf)
+        problems.push_back({def.source_path, line, 0, "", "", "'@" + name + ".bound': only sdf inputs have a bound",
+                            DiagnosticKind::NodeFile});
+      j += 6;
+    } else if (sigil == '@' && (bound_expression || j >= glsl.size() || glsl[j] != '(')) {
       problems.push_back({def.source_path, line, 0, "", "",
-                          "'@" + name + "' must be called like a function: @" + name + "(...)",
+                          bound_expression ? "'@" + name + "' in a bound: write @" + name + ".bound"
+                                           : "'@" + name + "' must be called like a function: @" + name + "(...)",
                           DiagnosticKind::NodeFile});
     }
     i = j - 1;
@@ -325,7 +333,7 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
   }
   if (!def.name.empty() && !is_identifier_safe(def.name))
     problems.add("/name", "node name '" + def.name + "' is not identifier-safe");
-  problems.unknown_fields(meta, "", {"name", "category", "doc", "output", "inputs", "params"});
+  problems.unknown_fields(meta, "", {"name", "category", "doc", "output", "inputs", "params", "bound"});
 
   std::set<std::string> names;
   auto claim = [&](const std::string& name, const char* what, const std::string& at) {
@@ -360,6 +368,9 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
     claim(p.name, "param", at);
     def.params.push_back(std::move(p));
   });
+  def.bound_glsl = problems.string(meta, "bound", "");
+  if (!def.bound_glsl.empty() && def.output != PortType::Sdf)
+    problems.add("/bound", "\"bound\" belongs to sdf nodes only");
   if (!problems.empty()) throw InputError(std::move(problems.items()));
 
   size_t code_begin = close + kMetadataClose.size();
@@ -375,6 +386,7 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
 
   std::vector<Diagnostic> code_problems;
   check_placeholders(def, def.instance_glsl, def.instance_line, code_problems);
+  check_placeholders(def, def.bound_glsl, json_line, code_problems, true);
   for (size_t i = 0; i < def.library_glsl.size(); ++i)
     if (def.library_glsl[i] == '$' || def.library_glsl[i] == '@')
       code_problems.push_back({path, def.library_line + line_of_offset(def.library_glsl, i) - 1, 0, "", "",

@@ -148,12 +148,12 @@ std::string param_comment(const ParamDef& p) {
   return "";
 }
 
-// A node's instance body with its placeholders replaced: $param by the uniform (or the value
-// node's call, clamped to the param's range), @input by the feeding node's function.
-std::string substitute(const NodeDef& def, const std::map<std::string, int>& feeds, const std::vector<std::string>& names,
-                       int i) {
+// A node's instance body (or its bound expression) with its placeholders replaced: $param by
+// the uniform (or the value node's call, clamped to the param's range), @input by the feeding
+// node's function, @input.bound by the feeding node's bound (codegen/bounds.cpp).
+std::string substitute(const NodeDef& def, const std::string& text, const std::map<std::string, int>& feeds,
+                       const std::vector<std::string>& names, int i) {
   std::string body;
-  const std::string& text = def.instance_glsl;
   for (size_t k = 0; k < text.size(); ++k) {
     char sigil = text[k];
     if (sigil != '$' && sigil != '@') {
@@ -165,6 +165,11 @@ std::string substitute(const NodeDef& def, const std::map<std::string, int>& fee
     std::string name = text.substr(k + 1, j - k - 1);
     k = j - 1;
     auto fed = feeds.find(name);
+    if (sigil == '@' && text.compare(j, 6, ".bound") == 0) {
+      k += 6;
+      body += input_bound_glsl(*def.find_input(name), fed == feeds.end() ? nullptr : &names[fed->second]);
+      continue;
+    }
     if (sigil == '@') {
       const PortDef* port = def.find_input(name);
       if (fed != feeds.end()) body += "n_" + names[fed->second];
@@ -254,6 +259,18 @@ Piece node_function(const std::string& heading, const std::string& function, con
   Declaration decl;
   decl.names = {function};
   for (size_t k = 1; k < piece.fixed.size(); ++k) collect_identifiers(piece.fixed[k].first, decl.uses);
+  piece.decls.push_back(std::move(decl));
+  piece.keep.assign(1, 0);
+  return piece;
+}
+
+// A one-line function (a node's scene bound, nb_<name>), kept when something calls it.
+Piece one_line_function(const std::string& function, const std::string& line, const LineOrigin& origin) {
+  Piece piece;
+  piece.fixed.emplace_back(line, origin);
+  Declaration decl;
+  decl.names = {function};
+  collect_identifiers(line, decl.uses);
   piece.decls.push_back(std::move(decl));
   piece.keep.assign(1, 0);
   return piece;
@@ -379,11 +396,14 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
   for (int i : order) {
     const Node& node = graph.nodes[i];
     const NodeDef& def = *index.defs[i];
-    const std::string body = substitute(def, index.feeds[i], names, i);
+    const std::string body = substitute(def, def.instance_glsl, index.feeds[i], names, i);
     const LineOrigin origin{node.id, def.source_path, def.instance_line};
     const std::string heading = "// [" + node.id + "] " + def.name;
     if (def.output == PortType::None) pieces.push_back(cut_piece(heading, body, origin));
     else pieces.push_back(node_function(heading, "n_" + names[i], instance_signature(def.output, "n_" + names[i]), body, origin));
+    if (def.output == PortType::Sdf)
+      pieces.push_back(one_line_function(
+          "nb_" + names[i], bound_function(names[i], substitute(def, def.bound_glsl, index.feeds[i], names, i)), origin));
   }
   std::set<std::string> roots;
   collect_identifiers(target.entry, roots);

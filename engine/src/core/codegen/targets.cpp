@@ -44,7 +44,7 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
 constexpr std::string_view kFieldInterface = R"(// ---- field sampler interface (fxplorer mesh, see fx/mesh.h)
 uniform float fx_time;           // seconds, for animated params
 uniform int fx_frame;            // always 0
-uniform int fx_field_mode;       // 0: distance at the grid points of one slice; 1: normal, albedo at points
+uniform int fx_field_mode;       // 0: distance at the grid points of one slice; 1: normal, albedo at points; 2: bound
 uniform vec3 fx_field_origin;    // the grid's first point
 uniform vec3 fx_field_step;      // grid spacing per axis
 uniform float fx_field_z;        // slice index (mode 0)
@@ -61,6 +61,11 @@ void main() {
   if (fx_field_mode == 0) {
     vec3 p = fx_field_origin + fx_field_step * vec3(vec2(texel), fx_field_z);
     fx_out = vec4(fx_scene(p).d, 0.0, 0.0, 1.0);
+    fx_out_albedo = vec4(0.0);
+    return;
+  }
+  if (fx_field_mode == 2) {  // the scene's bound, as the renderer clips to it
+    fx_out = fx_scene_bound();
     fx_out_albedo = vec4(0.0);
     return;
   }

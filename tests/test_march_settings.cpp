@@ -162,7 +162,7 @@ TEST(MarchSettings, StepViewIsAHeatMapOfTheMarch) {
 }
 
 // ---- Automatic scene bounds (issue 12): bound_radius 0 clips the march to the sphere the scene's
-// nodes declare (engine/src/codegen/bounds.cpp), -1 turns it off.
+// nodes declare (engine/src/core/codegen/bounds.cpp), -1 turns it off.
 
 fx::Graph graph_from_json(const std::string& json) {
   return fx::parse_graph(json, "bounds.json", fx::test::builtin_library());

@@ -109,9 +109,11 @@ TEST(NodeFileFormat, BoundExpressionsAreChecked) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(with_bound("@inner(p).trap")), "shell.glsl:1: '@inner' in a bound: write @inner.bound");
-  EXPECT_EQ(message(with_bound("vec4($radios)")), "shell.glsl:1: '$radios' is not a param of node type 'shell'");
-  EXPECT_EQ(message(with_bound("vec4(1.0)", "color")), "shell.glsl:1: metadata: \"bound\" belongs to sdf nodes only");
+  // The metadata's "output" (and the bound after it) stands on line 5 of kGoodNode.
+  EXPECT_EQ(message(with_bound("@inner(p).trap")), "shell.glsl:5: '@inner' in a bound: write @inner.bound");
+  EXPECT_EQ(message(with_bound("vec4($radios)")),
+            "shell.glsl:5: '$radios' is not a param of node type 'shell' (did you mean 'radius'?)");
+  EXPECT_EQ(message(with_bound("vec4(1.0)", "color")), "shell.glsl:5:31: at /bound: \"bound\" belongs to sdf nodes only");
 }
 
 TEST(NodeFileFormat, MissingInstanceMarkerIsReported) {

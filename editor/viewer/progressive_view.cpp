@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "viewer/color_target.h"
+
 namespace fx::viewer {
 
 namespace {
@@ -70,10 +72,7 @@ void ProgressiveView::keep_picture(int width, int height) {
   if (kept_w_ != width || kept_h_ != height) {
     if (kept_framebuffer_ != 0) glDeleteFramebuffers(1, &kept_framebuffer_);
     if (kept_texture_ != 0) glDeleteTextures(1, &kept_texture_);
-    glCreateTextures(GL_TEXTURE_2D, 1, &kept_texture_);
-    glTextureStorage2D(kept_texture_, 1, GL_RGBA8, width, height);
-    glCreateFramebuffers(1, &kept_framebuffer_);
-    glNamedFramebufferTexture(kept_framebuffer_, GL_COLOR_ATTACHMENT0, kept_texture_, 0);
+    create_color_target(width, height, kept_texture_, kept_framebuffer_);
     kept_w_ = width;
     kept_h_ = height;
   }

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <optional>
 
+#include "viewer/color_target.h"
+
 namespace fx::viewer {
 
 namespace {
@@ -73,17 +75,11 @@ void UiLayer::release() {
 void UiLayer::resize(int width, int height) {
   if (width == width_ && height == height_) return;
   release();
-  glCreateTextures(GL_TEXTURE_2D, 1, &texture_);
-  glTextureStorage2D(texture_, 1, GL_RGBA8, width, height);
+  create_color_target(width, height, texture_, framebuffer_);
   // Texel for pixel: the composite's quads sit exactly on the layer's pixels.
   glTextureParameteri(texture_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(texture_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glCreateFramebuffers(1, &framebuffer_);
-  glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT0, texture_, 0);
-  glCreateTextures(GL_TEXTURE_2D, 1, &frame_texture_);
-  glTextureStorage2D(frame_texture_, 1, GL_RGBA8, width, height);
-  glCreateFramebuffers(1, &frame_framebuffer_);
-  glNamedFramebufferTexture(frame_framebuffer_, GL_COLOR_ATTACHMENT0, frame_texture_, 0);
+  create_color_target(width, height, frame_texture_, frame_framebuffer_);
   width_ = width;
   height_ = height;
 }

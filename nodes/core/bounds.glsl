@@ -1,4 +1,4 @@
-// Scene bounds (a prelude fragment: no metadata block; engine/src/codegen/bounds.cpp): a bound
+// Scene bounds (a prelude fragment: no metadata block; engine/src/core/codegen/bounds.cpp): a bound
 // is vec4(centre, radius), a sphere that holds every point where the node's field can fall
 // below a hit threshold. Radius -1: unbounded (anywhere); -2: empty (a field that is far
 // everywhere, an unconnected input). Nodes' "bound" metadata combines them with these helpers.

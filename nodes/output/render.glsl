@@ -45,7 +45,7 @@ float fx_hit_threshold(float t, float pixel_angle) {
 
 // The scene's bounding sphere (centre, radius; nodes/core/bounds.glsl): bound_radius > 0 sets
 // it; 0 takes the scene's automatic bound (each node's "bound" metadata,
-// engine/src/codegen/bounds.cpp); < 0 turns it off (unbounded). The mesh export reads it too.
+// engine/src/core/codegen/bounds.cpp); < 0 turns it off (unbounded). The mesh export reads it too.
 vec4 fx_scene_bound() {
   if ($bound_radius > 0.0) return vec4($bound_center, $bound_radius);
   return $bound_radius < 0.0 ? FX_BOUND_ALL : @scene.bound;

@@ -1,5 +1,5 @@
 #pragma once
-// The code generator's targets, one row each in one table (engine/src/codegen/targets.cpp): the
+// The code generator's targets, one row each in one table (engine/src/core/codegen/targets.cpp): the
 // name, the GLSL dialect glslang validates it as, the interface it declares (renderer or sampler
 // uniforms, mode switches, outputs), whether it bakes every param, and its entry point. The
 // emitter, `fxplorer compile --target`, `fxplorer check`, the validator and the viewer's export

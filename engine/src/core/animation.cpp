@@ -7,6 +7,7 @@
 
 #include "animation_io.h"
 #include "json_util.h"
+#include "name_table.h"
 #include "text_util.h"
 
 namespace fx {
@@ -17,8 +18,8 @@ constexpr double kMaxDuration = 24 * 3600.0;  // a day of animation; more is a t
 constexpr double kMaxFps = 1000.0;
 
 struct InterpolationName {
-  Interpolation interpolation;
-  const char* name;
+  Interpolation type;
+  std::string_view name;
 };
 constexpr InterpolationName kInterpolations[] = {
     {Interpolation::Step, "step"},
@@ -29,7 +30,7 @@ constexpr InterpolationName kInterpolations[] = {
 
 std::vector<std::string> interpolation_names() {
   std::vector<std::string> names;
-  for (const auto& i : kInterpolations) names.push_back(i.name);
+  for (const auto& i : kInterpolations) names.emplace_back(i.name);
   return names;
 }
 
@@ -83,16 +84,10 @@ std::string seconds_text(double s) {
 
 }  // namespace
 
-std::string_view interpolation_name(Interpolation i) {
-  for (const auto& entry : kInterpolations)
-    if (entry.interpolation == i) return entry.name;
-  return "linear";
-}
+std::string_view interpolation_name(Interpolation i) { return table_name(kInterpolations, i); }
 
 std::optional<Interpolation> interpolation_from_name(std::string_view name) {
-  for (const auto& entry : kInterpolations)
-    if (name == entry.name) return entry.interpolation;
-  return std::nullopt;
+  return table_type<Interpolation>(kInterpolations, name);
 }
 
 const AnimationTrack* Animation::find(std::string_view node, std::string_view param) const {

@@ -368,7 +368,7 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
     claim(p.name, "param", at);
     def.params.push_back(std::move(p));
   });
-  def.bound_glsl = problems.string(meta, "bound", "");
+  def.bound_glsl = problems.string(meta, "bound", "", false);
   if (!def.bound_glsl.empty() && def.output != PortType::Sdf)
     problems.add("/bound", "\"bound\" belongs to sdf nodes only");
   if (!problems.empty()) throw InputError(std::move(problems.items()));
@@ -386,7 +386,10 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
 
   std::vector<Diagnostic> code_problems;
   check_placeholders(def, def.instance_glsl, def.instance_line, code_problems);
-  check_placeholders(def, def.bound_glsl, json_line, code_problems, true);
+  // The bound is one JSON string: its placeholders are reported at the line it stands on.
+  const JsonPosition bound_at = position_of(positions, "/bound");
+  check_placeholders(def, def.bound_glsl, bound_at.line > 0 ? json_line + bound_at.line - 1 : json_line, code_problems,
+                     true);
   for (size_t i = 0; i < def.library_glsl.size(); ++i)
     if (def.library_glsl[i] == '$' || def.library_glsl[i] == '@')
       code_problems.push_back({path, def.library_line + line_of_offset(def.library_glsl, i) - 1, 0, "", "",

@@ -17,7 +17,8 @@ void BM_PasteCollidingIds(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   fx::Graph clip;
   for (int i = 0; i < n; ++i)
-    clip.nodes.push_back({i == 0 ? std::string("box_fold") : "box_fold_" + std::to_string(i + 1), "box_fold", {}, {0, 0}});
+    clip.nodes.push_back(
+        {i == 0 ? std::string("box_fold") : "box_fold_" + std::to_string(i + 1), "box_fold", {}, {0, 0}});
   const std::string text = fx::serialize_graph(clip);
   fx::Graph graph = fx::load_graph_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", library());
   graph.nodes.insert(graph.nodes.end(), clip.nodes.begin(), clip.nodes.end());

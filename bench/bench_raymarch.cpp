@@ -58,7 +58,7 @@ std::string with_hitmask(std::string source) {
 struct Config {
   std::string label;
   const fx::GeneratedShader* shader = nullptr;
-  const fx::GeneratedShader* mask_shader = nullptr;  // hand-written hit mask; null: debug = hit
+  const fx::GeneratedShader* mask_shader = nullptr;   // hand-written hit mask; null: debug = hit
   std::map<std::string, std::vector<double>> params;  // render-node param -> value
   std::vector<double> ms;
   fx::Image image, mask;
@@ -88,7 +88,10 @@ int main(int argc, char** argv) {
     else if (a == "--images") images_dir = next();
     else if (a == "--footprint") footprint_arg = std::stod(next());
     else {
-      std::fprintf(stderr, "usage: %s [--frames N] [--size WxH] [--scene NAME] [--relaxation W] [--footprint PX] [--images DIR]\n", argv[0]);
+      std::fprintf(
+          stderr,
+          "usage: %s [--frames N] [--size WxH] [--scene NAME] [--relaxation W] [--footprint PX] [--images DIR]\n",
+          argv[0]);
       return 2;
     }
   }
@@ -117,7 +120,8 @@ int main(int argc, char** argv) {
 
     // The naive march (what the hand-written shader does), then each technique on top.
     using P = std::map<std::string, std::vector<double>>;
-    const P naive = {{"threshold", {0}}, {"normals", {1}}, {"bound_radius", {-1}}, {"relaxation", {1}}, {"shadow_footprint", {0}}};
+    const P naive = {
+        {"threshold", {0}}, {"normals", {1}}, {"bound_radius", {-1}}, {"relaxation", {1}}, {"shadow_footprint", {0}}};
     P footprint = naive;
     footprint["threshold"] = {1};
     footprint["footprint"] = {footprint_px};
@@ -201,11 +205,12 @@ int main(int argc, char** argv) {
     const Config& ref = configs.front();
     const double ref_ms = median(ref.ms);
     const long long n = static_cast<long long>(width) * height;
-    std::printf("== %s (graphs/bench/%s.json vs bench/handwritten/%s.frag)\n", scene.name.c_str(),
-                scene.name.c_str(), scene.name.c_str());
+    std::printf("== %s (graphs/bench/%s.json vs bench/handwritten/%s.frag)\n", scene.name.c_str(), scene.name.c_str(),
+                scene.name.c_str());
     std::printf("   footprint %g px, bound radius %g, shadow footprint %g, relaxation %g\n", footprint_px,
                 scene.bound_radius, shadow_footprint, relaxation);
-    std::printf("%-34s %10s %8s %8s %10s %10s\n", "configuration", "median ms", "min ms", "ratio", "hit agree", "colour diff");
+    std::printf("%-34s %10s %8s %8s %10s %10s\n", "configuration", "median ms", "min ms", "ratio", "hit agree",
+                "colour diff");
     for (Config& c : configs) {
       long long agree = 0, hits = 0;
       double diff = 0.0;

@@ -172,8 +172,8 @@ int main(int argc, char** argv) {
     scene.hand.program = host.program(hand, name + " (hand-written)");
     scene.hand.mask_program = host.program("#define HW_HITMASK 1\n" + hand, name + " (hand-written mask)");
     fx::Graph graph = fx::load_graph_file(dir / (name + ".json"), library);
-    scene.gen.program = host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source,
-                                     name + " (generated)");
+    scene.gen.program =
+        host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source, name + " (generated)");
     graph.find(graph.output)->params["debug"] = std::string("hit");
     scene.gen.mask_program = host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source,
                                           name + " (generated mask)");

@@ -70,14 +70,13 @@ void print_diagnostics(const std::vector<Diagnostic>& diagnostics, size_t omitte
     const size_t count = found[file];
     if (count <= kMaxDiagnosticsPerFile) continue;
     const std::string more = std::to_string(count - kMaxDiagnosticsPerFile) + " more problems";
-    std::cerr << prefix << (file.empty() ? "... and " + more : one_line(file) + ": ... and " + more + " in " + one_line(file))
+    std::cerr << prefix
+              << (file.empty() ? "... and " + more : one_line(file) + ": ... and " + more + " in " + one_line(file))
               << '\n';
   }
 }
 
-void print_failure(std::string_view what) {
-  std::cerr << "fxplorer: " << one_line(what) << '\n';
-}
+void print_failure(std::string_view what) { std::cerr << "fxplorer: " << one_line(what) << '\n'; }
 
 void bad_input(const std::string& file, const std::string& message, DiagnosticKind kind) {
   Diagnostic d;
@@ -95,8 +94,10 @@ void check_output_writable(const std::string& output) {
   constexpr DiagnosticKind io = DiagnosticKind::Io;
   if (fs::is_directory(path, ec)) bad_input(output, "the output is a folder, not a file", io);
   if (!fs::is_directory(dir, ec)) bad_input(output, "cannot write: folder " + dir.string() + " does not exist", io);
-  if (::access(dir.c_str(), W_OK) != 0) bad_input(output, "cannot write: folder " + dir.string() + " is not writable", io);
-  if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0) bad_input(output, "cannot write: file is read-only", io);
+  if (::access(dir.c_str(), W_OK) != 0)
+    bad_input(output, "cannot write: folder " + dir.string() + " is not writable", io);
+  if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0)
+    bad_input(output, "cannot write: file is read-only", io);
 }
 
 void write_output(const std::string& output, std::string_view bytes) {
@@ -113,7 +114,8 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
     try {
       size_t used = 0;
       const double v = std::stod(item, &used);
-      if (item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(v)) throw std::invalid_argument(item);
+      if (item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(v))
+        throw std::invalid_argument(item);
       values.push_back(v);
     } catch (const std::exception&) {
       bad_input("", option + " " + text + ": '" + item + "' is not a number");

@@ -25,8 +25,8 @@ std::vector<Diagnostic> check_graph(const std::string& file, const NodeLibrary& 
       if (!t.exported) continue;  // the field and probe targets reuse the renderer's scene code
       GeneratedShader shader = generate_shader(graph, library, {t.target, false});
       node_count = shader.node_count;
-      auto errors = shader_error_diagnostics(shader, validate_generated(shader), file,
-                                             "[" + std::string(t.name) + "] ");
+      auto errors =
+          shader_error_diagnostics(shader, validate_generated(shader), file, "[" + std::string(t.name) + "] ");
       problems.insert(problems.end(), errors.begin(), errors.end());
     }
   } catch (const InputError& e) {
@@ -41,7 +41,8 @@ std::vector<Diagnostic> check_graph(const std::string& file, const NodeLibrary& 
 
 void register_check(CLI::App& app, const GlobalOptions& global, CommandBody& run) {
   auto options = std::make_shared<CheckOptions>();
-  CLI::App* cmd = app.add_subcommand("check", "Parse, type-check, generate and validate graphs with glslang (every exported target)");
+  CLI::App* cmd = app.add_subcommand(
+      "check", "Parse, type-check, generate and validate graphs with glslang (every exported target)");
   cmd->add_option("graphs", options->files, "Graph files")->required()->type_name("GRAPH.json");
   cmd->add_flag("-q,--quiet", options->quiet, "Print only problems");
   cmd->callback([&run, &global, options] {

@@ -20,7 +20,8 @@ struct CompileOptions {
 
 void register_compile(CLI::App& app, const GlobalOptions& global, CommandBody& run) {
   auto options = std::make_shared<CompileOptions>();
-  CLI::App* cmd = app.add_subcommand("compile", "Generate the GLSL fragment shader of a graph (validated before it is written)");
+  CLI::App* cmd =
+      app.add_subcommand("compile", "Generate the GLSL fragment shader of a graph (validated before it is written)");
   cmd->add_option("graph", options->file, "Graph file")->required()->type_name("GRAPH.json");
   cmd->add_option("-o,--output", options->output, "Output file, or - for stdout")->type_name("OUT.frag");
   std::string targets_help;  // from the codegen's table of targets (fx/codegen_targets.h)
@@ -37,8 +38,9 @@ void register_compile(CLI::App& app, const GlobalOptions& global, CommandBody& r
       NodeLibrary library = load_node_library(global);
       Graph graph = load_graph_file(options->file, library);
       const Target target = find_target(options->target)->target;  // CLI11 checked the name
-      GeneratedShader shader =
-          naming_file(options->file, [&] { return generate_shader(graph, library, {target, options->bake}); });
+      GeneratedShader shader = naming_file(options->file, [&] {
+        return generate_shader(graph, library, {target, options->bake});
+      });
       ValidationResult result = validate_generated(shader);
       if (!result.ok) throw InputError(shader_error_diagnostics(shader, result, options->file));
       if (options->print_params)

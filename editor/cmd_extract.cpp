@@ -43,9 +43,7 @@ void register_extract(CLI::App& app, const GlobalOptions& /*global*/, CommandBod
   CLI::App* cmd = app.add_subcommand("extract", kExtractAbout);
   cmd->add_option("image", options->image, "A render made by fxplorer")->required()->type_name("IMAGE.png");
   cmd->add_option("-o,--output", options->output, "Graph file to write, or - for stdout")->type_name("GRAPH.json");
-  cmd->callback([&run, options] {
-    run = [options] { return extract_command(*options); };
-  });
+  cmd->callback([&run, options] { run = [options] { return extract_command(*options); }; });
 }
 
 }  // namespace fx::cli

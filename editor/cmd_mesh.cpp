@@ -9,13 +9,12 @@
 #include <sstream>
 
 #include "commands.h"
-#include "progress_line.h"
 #include "fx/codegen.h"
 #include "fx/gl_context.h"
 #include "fx/graph_io.h"
 #include "fx/mesh.h"
 #include "fx/renderer.h"
-
+#include "progress_line.h"
 
 namespace fx::cli {
 namespace {
@@ -55,8 +54,8 @@ void check_resolution(int n) {
   }
   const std::uint64_t ram = physical_memory();
   if (ram > 0 && mesh_memory_estimate(n) > ram / 4 * 3) {
-    bad_input("", "--resolution " + std::to_string(n) + ": too large for this machine's memory (" + estimate +
-                      ", " + mebibytes(ram) + " installed)");
+    bad_input("", "--resolution " + std::to_string(n) + ": too large for this machine's memory (" + estimate + ", " +
+                      mebibytes(ram) + " installed)");
   }
 }
 
@@ -107,7 +106,8 @@ int mesh_command(const GlobalOptions& global, const MeshOptions& o) {
   settings.colors = o.colors;
   settings.time = o.time;
   ProgressLine bar;
-  if (!o.quiet && ::isatty(STDERR_FILENO)) settings.progress = [&bar](const MeshProgress& p) {
+  if (!o.quiet && ::isatty(STDERR_FILENO))
+    settings.progress = [&bar](const MeshProgress& p) {
       bar.update(p.slice, p.slices, "slice " + std::to_string(p.slice) + "/" + std::to_string(p.slices), p.seconds);
     };
   MeshResult result;
@@ -144,19 +144,20 @@ void register_mesh(CLI::App& app, const GlobalOptions& global, CommandBody& run)
   auto options = std::make_shared<MeshOptions>();
   CLI::App* cmd = app.add_subcommand("mesh", kMeshAbout);
   cmd->add_option("input", options->input, "Graph file")->type_name("GRAPH.json");
-  cmd->add_option("-o,--output", options->output, "Mesh to write: .glb, or .gltf (+ .bin) with --gltf")->type_name("OUT.glb");
-  cmd->add_option("--resolution", options->resolution, "Cells along the longest side of the box")->capture_default_str();
+  cmd->add_option("-o,--output", options->output, "Mesh to write: .glb, or .gltf (+ .bin) with --gltf")
+      ->type_name("OUT.glb");
+  cmd->add_option("--resolution", options->resolution, "Cells along the longest side of the box")
+      ->capture_default_str();
   cmd->add_option("--bounds", options->bounds,
-                  "Box to mesh; auto: the scene's bounding sphere (the nodes' automatic bound, or bound_radius) or [-2,2]^3, shrunk to the surface")
+                  "Box to mesh; auto: the scene's bounding sphere (the nodes' automatic bound, or bound_radius) or "
+                  "[-2,2]^3, shrunk to the surface")
       ->type_name("auto|xmin,ymin,zmin,xmax,ymax,zmax")
       ->capture_default_str();
   cmd->add_flag("--colors", options->colors, "Vertex colours (COLOR_0) from the output node's colour input");
   cmd->add_flag("--gltf", options->gltf, "Write .gltf JSON with a .bin beside it instead of one .glb");
   cmd->add_option("--time", options->time, "Time in seconds, for animated params")->capture_default_str();
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar or summary");
-  cmd->callback([&run, &global, options] {
-    run = [&global, options] { return mesh_command(global, *options); };
-  });
+  cmd->callback([&run, &global, options] { run = [&global, options] { return mesh_command(global, *options); }; });
 }
 
 }  // namespace fx::cli

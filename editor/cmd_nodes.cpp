@@ -1,7 +1,7 @@
 // fxplorer nodes: the node library with its docs, as text, JSON or Markdown (docs/nodes.md).
 #include <iostream>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "commands.h"
 #include "fx/node_library.h"
@@ -44,8 +44,10 @@ nlohmann::ordered_json node_json(const NodeDef& d) {
   j["source"] = d.source_path;
   j["inputs"] = nlohmann::ordered_json::array();
   for (const auto& in : d.inputs)
-    j["inputs"].push_back({{"name", in.name}, {"type", std::string(port_type_name(in.type))},
-                           {"optional", in.optional}, {"doc", in.doc}});
+    j["inputs"].push_back({{"name", in.name},
+                           {"type", std::string(port_type_name(in.type))},
+                           {"optional", in.optional},
+                           {"doc", in.doc}});
   j["params"] = nlohmann::ordered_json::array();
   for (const auto& p : d.params) {
     nlohmann::ordered_json pj{{"name", p.name}, {"type", std::string(param_type_name(p.type))}};

@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
-#include <functional>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <regex>
@@ -16,14 +16,13 @@
 
 #include "commands.h"
 #include "frame_sequence.h"
-#include "progress_line.h"
 #include "fx/codegen.h"
 #include "fx/gl_context.h"
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
 #include "fx/render_checkpoint.h"
 #include "fx/renderer.h"
-
+#include "progress_line.h"
 
 namespace fx::cli {
 namespace {
@@ -51,7 +50,7 @@ struct RenderOptions {
   std::string checkpoint;
   double checkpoint_every = 60.0;
   std::string resume;
-  int stop_after_tiles = 0;  // test flag: write the checkpoint and stop, as a crash would
+  int stop_after_tiles = 0;          // test flag: write the checkpoint and stop, as a crash would
   std::string frames, shard, video;  // a frame sequence (frame_sequence.h)
   bool resume_frames = false;        // --resume without a FILE: skip the complete frames
   bool list_frames = false;          // print the sequence's frame numbers and stop (scripts/slurm-render.sh)
@@ -196,7 +195,8 @@ std::function<bool(long long)> injected_failure() {
   if (text == nullptr || *text == '\0') return {};
   char* end = nullptr;
   const long long n = std::strtoll(text, &end, 10);
-  if (*end != '\0' || n < 1) bad_input("", std::string("FX_INJECT_DRAW_FAILURE=") + text + ": expected a draw number from 1");
+  if (*end != '\0' || n < 1)
+    bad_input("", std::string("FX_INJECT_DRAW_FAILURE=") + text + ": expected a draw number from 1");
   return [n](long long draw) { return draw == n - 1; };
 }
 
@@ -253,7 +253,9 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   if (!o.camera.empty()) apply_camera(graph, library, parse_camera(o.camera));
   // A final render never changes a param, so bake them: constants let the GLSL compiler fold
   // and unroll the fractal loops (0.6 -> 0.4 of a hand-written shader's time; PERFORMANCE.md).
-  const GeneratedShader shader = naming_file(o.input, [&] { return generate_shader(graph, library, {Target::Glsl, !o.uniforms}); });
+  const GeneratedShader shader = naming_file(o.input, [&] {
+    return generate_shader(graph, library, {Target::Glsl, !o.uniforms});
+  });
   std::optional<SequenceOptions> sequence = plan_sequence(graph, o.output, o.frames, o.shard, o.resume_frames, o.video);
   if (o.list_frames) return list_sequence_frames(sequence);
 
@@ -290,7 +292,8 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   // One picture of an animated graph shows its tracks at --time.
   AnimatedUniforms(graph, shader).apply(renderer, graph.animation ? graph.animation->wrap_time(o.time) : o.time);
   ProgressLine bar;
-  if (!o.quiet && ::isatty(STDERR_FILENO)) settings.progress = [&bar](const RenderProgress& p) {
+  if (!o.quiet && ::isatty(STDERR_FILENO))
+    settings.progress = [&bar](const RenderProgress& p) {
       bar.update(p.passes_done, p.passes_total,
                  "tile " + std::to_string(std::min(p.tile + 1, p.tiles)) + "/" + std::to_string(p.tiles), p.seconds);
     };
@@ -321,7 +324,8 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
     std::filesystem::remove(o.checkpoint, ec);  // the picture is whole: nothing left to resume
   }
   if (!o.quiet && !format_carries_graph(*format)) {
-    std::cerr << o.output << ": note: " << image_format_name(*format) << " files do not carry the graph (png and exr do)\n";
+    std::cerr << o.output << ": note: " << image_format_name(*format)
+              << " files do not carry the graph (png and exr do)\n";
   }
   return kExitOk;
 }
@@ -331,11 +335,15 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
 void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& run) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", kRenderAbout);
-  cmd->add_option("input", options->input, "Graph file, or a PNG/EXR render carrying its graph")->type_name("GRAPH.json|IMAGE.png");
-  cmd->add_option("-o,--output", options->output, "Image to write; the extension picks the format")->type_name("OUT.png");
+  cmd->add_option("input", options->input, "Graph file, or a PNG/EXR render carrying its graph")
+      ->type_name("GRAPH.json|IMAGE.png");
+  cmd->add_option("-o,--output", options->output, "Image to write; the extension picks the format")
+      ->type_name("OUT.png");
   cmd->add_option("--size", options->size, "Image size")->type_name("WxH")->capture_default_str();
-  cmd->add_option("--samples", options->samples, "Jittered samples per pixel (1 = raw, unantialiased)")->capture_default_str();
-  cmd->add_option("--tile", options->tile, "Tile side in pixels: bounds the time of each GPU draw")->capture_default_str();
+  cmd->add_option("--samples", options->samples, "Jittered samples per pixel (1 = raw, unantialiased)")
+      ->capture_default_str();
+  cmd->add_option("--tile", options->tile, "Tile side in pixels: bounds the time of each GPU draw")
+      ->capture_default_str();
   cmd->add_option("--time", options->time, "Time in seconds, for animated params")->capture_default_str();
   cmd->add_option("--camera", options->camera, "Camera position[, target[, vertical fov in degrees]]")
       ->type_name("px,py,pz[,tx,ty,tz[,fov]]");
@@ -348,20 +356,24 @@ void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& ru
                   "Seconds one GPU draw may take; slower draws halve the piece side (0 = untimed)")
       ->capture_default_str();
   cmd->add_flag("--draw-stats", options->draw_stats, "Print the slowest draw and the piece sides used");
-  cmd->add_option("--checkpoint", options->checkpoint, "Save the finished tiles to FILE now and then (removed when done)")
+  cmd->add_option("--checkpoint", options->checkpoint,
+                  "Save the finished tiles to FILE now and then (removed when done)")
       ->type_name("FILE");
   cmd->add_option("--checkpoint-every", options->checkpoint_every, "Seconds between checkpoint writes")
       ->capture_default_str();
-  CLI::Option* resume = cmd->add_option("--resume", options->resume,
-                                        "Continue the render a checkpoint FILE holds; alone, skip a sequence's complete frames")
-                            ->type_name("[FILE]")
-                            ->expected(0, 1);
-  cmd->add_option("--frames", options->frames, "Frames of the animation to render (default: all when -o has a %04d pattern)")
+  CLI::Option* resume =
+      cmd->add_option("--resume", options->resume,
+                      "Continue the render a checkpoint FILE holds; alone, skip a sequence's complete frames")
+          ->type_name("[FILE]")
+          ->expected(0, 1);
+  cmd->add_option("--frames", options->frames,
+                  "Frames of the animation to render (default: all when -o has a %04d pattern)")
       ->type_name("A-B[:STEP]|N");
   cmd->add_option("--shard", options->shard, "Render every N-th of those frames, starting at the I-th (job arrays)")
       ->type_name("I/N");
   cmd->add_flag("--list-frames", options->list_frames, "Print the frame numbers the sequence would render, one a line");
-  cmd->add_option("--video", options->video, "Encode the frames into this video afterwards (ffmpeg, H.264)")->type_name("OUT.mp4");
+  cmd->add_option("--video", options->video, "Encode the frames into this video afterwards (ffmpeg, H.264)")
+      ->type_name("OUT.mp4");
   cmd->add_option("--stop-after-tiles", options->stop_after_tiles,
                   "Testing: stop after N tiles, as a crash would, leaving the checkpoint")
       ->type_name("N");

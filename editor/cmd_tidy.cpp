@@ -64,7 +64,8 @@ void register_tidy(CLI::App& app, const GlobalOptions& global, CommandBody& run)
         const auto layout = editor::tidy_layout(g, library);
         bool changed = false;
         for (auto& n : g.nodes)
-          if (auto it = layout.find(n.id); it != layout.end() && it->second != n.position) n.position = it->second, changed = true;
+          if (auto it = layout.find(n.id); it != layout.end() && it->second != n.position)
+            n.position = it->second, changed = true;
         if (!changed) continue;
         ++untidy;
         const std::string& file = options->files[i];

@@ -21,7 +21,7 @@ struct VideoOptions {
 
 struct Sequence {
   std::string prefix, suffix;
-  size_t digits = 0;          // zero-padded width, 0 when not padded
+  size_t digits = 0;  // zero-padded width, 0 when not padded
   std::vector<long long> frames;
 };
 
@@ -91,13 +91,12 @@ void register_video(CLI::App& app, const GlobalOptions&, CommandBody& run) {
   auto options = std::make_shared<VideoOptions>();
   CLI::App* cmd = app.add_subcommand("video", kVideoAbout);
   cmd->add_option("folder", options->folder, "Folder of numbered PNG frames (render -o DIR/f_%04d.png --frames ...)")
-      ->required()->type_name("DIR");
+      ->required()
+      ->type_name("DIR");
   cmd->add_option("-o,--output", options->output, "Video to write (.mp4, .mkv, .mov)")->type_name("OUT.mp4");
   cmd->add_option("--fps", options->fps, "Frames per second (default: the animation's, from the frames' graph)");
   cmd->add_flag("-q,--quiet", options->quiet, "No notes");
-  cmd->callback([&run, options] {
-    run = [options] { return video_command(*options); };
-  });
+  cmd->callback([&run, options] { run = [options] { return video_command(*options); }; });
 }
 
 }  // namespace fx::cli

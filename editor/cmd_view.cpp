@@ -33,7 +33,8 @@ struct ViewCliOptions {
 std::pair<int, int> parse_window_size(const std::string& option, const std::string& text) {
   std::smatch m;
   if (!std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))")))
-    throw InputError({{"", 0, 0, "", "", option + " must be WxH, e.g. 1280x720 (got '" + text + "')", DiagnosticKind::Option}});
+    throw InputError(
+        {{"", 0, 0, "", "", option + " must be WxH, e.g. 1280x720 (got '" + text + "')", DiagnosticKind::Option}});
   return {std::stoi(m[1]), std::stoi(m[2])};
 }
 
@@ -68,10 +69,16 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       ->check(CLI::Range(0.0, 1.0));
   auto* test = "Testing";
   cmd->add_option("--frames", o->frames, "Run this many frames, then exit")->group(test);
-  cmd->add_option("--screenshot", o->screenshot, "Write a screenshot of the window after the last frame")->group(test)->type_name("OUT.png");
-  cmd->add_option("--replay", o->replay, "Feed mouse/key events from a replay file (docs/viewer.md)")->group(test)->type_name("FILE");
+  cmd->add_option("--screenshot", o->screenshot, "Write a screenshot of the window after the last frame")
+      ->group(test)
+      ->type_name("OUT.png");
+  cmd->add_option("--replay", o->replay, "Feed mouse/key events from a replay file (docs/viewer.md)")
+      ->group(test)
+      ->type_name("FILE");
   cmd->add_flag("--orbit-demo", o->orbit_demo, "Turn the camera every frame (frame-rate measurement)")->group(test);
-  cmd->add_option("--shot-size", o->shot_size, "Size the F12 screenshot dialog starts with")->type_name("WxH")->capture_default_str();
+  cmd->add_option("--shot-size", o->shot_size, "Size the F12 screenshot dialog starts with")
+      ->type_name("WxH")
+      ->capture_default_str();
   cmd->add_option("--shot-samples", o->shot_samples, "Samples the F12 screenshot dialog starts with")
       ->check(CLI::Range(1, 65536))
       ->capture_default_str();
@@ -79,8 +86,10 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
                 "Exit once the still picture has all its samples and no screenshot renders (--frames caps it)")
       ->group(test);
   cmd->add_flag("--no-previews", o->no_previews, "Start with View > Node previews off (no thumbnails on the canvas)");
-  cmd->add_flag("--no-ui-cache", o->no_ui_cache, "Rasterise the panels every frame, even when unchanged (for comparison)");
-  cmd->add_option("--autosave-seconds", o->autosave_seconds, "Seconds between autosaves of unsaved changes (default 20)")
+  cmd->add_flag("--no-ui-cache", o->no_ui_cache,
+                "Rasterise the panels every frame, even when unchanged (for comparison)");
+  cmd->add_option("--autosave-seconds", o->autosave_seconds,
+                  "Seconds between autosaves of unsaved changes (default 20)")
       ->group(test)
       ->check(CLI::Range(0.1, 3600.0));
   cmd->callback([&run, &global, o] {
@@ -90,7 +99,8 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       v.width = std::max(64, width);
       v.height = std::max(64, height);
       const auto [shot_width, shot_height] = parse_window_size("--shot-size", o->shot_size);
-      if (shot_width < 1 || shot_height < 1) throw InputError({{"", 0, 0, "", "", "--shot-size must be at least 1x1", DiagnosticKind::Option}});
+      if (shot_width < 1 || shot_height < 1)
+        throw InputError({{"", 0, 0, "", "", "--shot-size must be at least 1x1", DiagnosticKind::Option}});
       v.shot_width = shot_width;
       v.shot_height = shot_height;
       v.shot_samples = o->shot_samples;
@@ -99,7 +109,9 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       if (v.graph_file.empty()) {
         v.graph_file = find_in_source("graphs/examples/mandelbulb.json");
         if (v.graph_file.empty())
-          throw InputError({{"", 0, 0, "", "", "no graph given and graphs/examples/mandelbulb.json not found; pass a graph file", DiagnosticKind::Io}});
+          throw InputError(
+              {{"", 0, 0, "", "", "no graph given and graphs/examples/mandelbulb.json not found; pass a graph file",
+                DiagnosticKind::Io}});
       }
       v.max_samples = o->samples;
       v.moving_scale = o->moving_scale;
@@ -112,7 +124,8 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       v.ui_cache = !o->no_ui_cache;
       v.load_library = [&global] { return load_node_library(global); };
       // A development build watches its source nodes/ folder, so editing a node file hot-reloads.
-      if (fs::path nodes = find_in_source("nodes/core/prelude.glsl"); !nodes.empty()) v.source_node_dir = nodes.parent_path().parent_path();
+      if (fs::path nodes = find_in_source("nodes/core/prelude.glsl"); !nodes.empty())
+        v.source_node_dir = nodes.parent_path().parent_path();
       for (const auto& d : global.node_dirs) v.user_node_dirs.push_back(d);
       return viewer::run_viewer(v);
     };

@@ -81,7 +81,8 @@ inline constexpr const char* kRenderAbout = "Render a graph to an image file, he
 inline constexpr const char* kExtractAbout = "Write the graph a PNG or EXR render carries";
 inline constexpr const char* kViewAbout = "Open the viewer and node editor (hot-reloads the graph file)";
 inline constexpr const char* kVideoAbout = "Encode a folder of rendered frames as an H.264 video (Debian's ffmpeg)";
-inline constexpr const char* kMeshAbout = "Mesh a graph's distance field to glTF 2.0 (headless; llvmpipe without a GPU)";
+inline constexpr const char* kMeshAbout =
+    "Mesh a graph's distance field to glTF 2.0 (headless; llvmpipe without a GPU)";
 
 // In the light fxplorer: when the command line names render, extract, view or mesh, replaces
 // this process with fxplorer-gl next to it (same arguments); returns otherwise.

@@ -68,7 +68,9 @@ bool frame_complete(const std::string& path) {
 }
 
 std::string ffmpeg_missing(const std::string& output) {
-  return "ffmpeg not found on PATH: install Debian's ffmpeg (apt-get install ffmpeg, or scripts/install-deps.sh) to encode " + output;
+  return "ffmpeg not found on PATH: install Debian's ffmpeg (apt-get install ffmpeg, or scripts/install-deps.sh) to "
+         "encode " +
+         output;
 }
 
 }  // namespace
@@ -101,7 +103,8 @@ std::vector<long long> parse_frame_list(const std::string& spec, int frame_count
 std::pair<int, int> parse_shard(const std::string& spec) {
   static const std::regex pattern(R"(^(\d{1,6})/(\d{1,6})$)");
   std::smatch m;
-  if (!std::regex_match(spec, m, pattern)) bad_input("", "--shard " + spec + ": expected I/N, e.g. 0/4 (shard I of N, from 0)");
+  if (!std::regex_match(spec, m, pattern))
+    bad_input("", "--shard " + spec + ": expected I/N, e.g. 0/4 (shard I of N, from 0)");
   const int index = std::stoi(m[1].str()), count = std::stoi(m[2].str());
   if (count < 1 || index >= count) bad_input("", "--shard " + spec + ": expected 0 <= I < N");
   return {index, count};
@@ -109,7 +112,8 @@ std::pair<int, int> parse_shard(const std::string& spec) {
 
 std::vector<long long> shard_of(const std::vector<long long>& frames, int index, int count) {
   std::vector<long long> out;
-  for (size_t i = static_cast<size_t>(index); i < frames.size(); i += static_cast<size_t>(count)) out.push_back(frames[i]);
+  for (size_t i = static_cast<size_t>(index); i < frames.size(); i += static_cast<size_t>(count))
+    out.push_back(frames[i]);
   return out;
 }
 
@@ -189,11 +193,13 @@ int render_sequence(Renderer& renderer, const Graph& graph, const GeneratedShade
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   if (!o.quiet) {
     char line[200];
-    std::snprintf(line, sizeof line, "fxplorer render: %lld frame(s) rendered, %lld already complete, in %s (%.2f frames/s)",
-                  rendered, skipped, format_duration(elapsed).c_str(), rendered / std::max(elapsed, 1e-9));
+    std::snprintf(line, sizeof line,
+                  "fxplorer render: %lld frame(s) rendered, %lld already complete, in %s (%.2f frames/s)", rendered,
+                  skipped, format_duration(elapsed).c_str(), rendered / std::max(elapsed, 1e-9));
     std::cerr << line << '\n';
   }
-  if (!o.video.empty()) encode_video(o.pattern, o.frames.empty() ? 0 : o.frames.front(), animation.fps, o.video, o.quiet);
+  if (!o.video.empty())
+    encode_video(o.pattern, o.frames.empty() ? 0 : o.frames.front(), animation.fps, o.video, o.quiet);
   return kExitOk;
 }
 
@@ -203,16 +209,21 @@ std::optional<SequenceOptions> plan_sequence(const Graph& graph, const std::stri
   if (!pattern && frames.empty()) {
     if (!shard.empty()) bad_input("", "--shard splits a frame sequence: give -o with a %04d pattern or --frames");
     if (!video.empty()) bad_input("", "--video encodes a frame sequence: give -o with a %04d pattern");
-    if (resume) bad_input("", "--resume without a FILE skips complete frames of a sequence; one picture resumes from --resume CHECKPOINT");
+    if (resume)
+      bad_input(
+          "",
+          "--resume without a FILE skips complete frames of a sequence; one picture resumes from --resume CHECKPOINT");
     return std::nullopt;
   }
   if (output.empty()) bad_input("", "--frames renders files: give -o, e.g. -o frames/f_%04d.png");
   if (!pattern && frames.find_first_of("-:") != std::string::npos)
-    bad_input(output, "--frames " + frames + " renders several frames: the output needs a %04d pattern, e.g. frames/f_%04d.png");
+    bad_input(output, "--frames " + frames +
+                          " renders several frames: the output needs a %04d pattern, e.g. frames/f_%04d.png");
   if (frames.empty() && !graph.animation)
     bad_input(output, "the graph has no animation: say which frames to render with --frames A-B");
   if (!video.empty() && !shard.empty())
-    bad_input("", "--video with --shard: each shard has only some frames; encode once every shard is done (fxplorer video)");
+    bad_input(
+        "", "--video with --shard: each shard has only some frames; encode once every shard is done (fxplorer video)");
   if (!video.empty() && !pattern) bad_input("", "--video encodes a frame sequence: give -o with a %04d pattern");
   frame_file(output, 0);  // refuses patterns with other % fields before anything renders
   if (!video.empty() && find_in_path("ffmpeg").empty()) throw std::runtime_error(ffmpeg_missing(video));
@@ -240,7 +251,8 @@ void make_sequence_folder(const std::string& output) {
   if (is_frame_pattern(output) && !parent.empty()) std::filesystem::create_directories(parent, ec);
 }
 
-void encode_video(const std::string& pattern, long long first_frame, double fps, const std::string& output, bool quiet) {
+void encode_video(const std::string& pattern, long long first_frame, double fps, const std::string& output,
+                  bool quiet) {
   const std::string ffmpeg = find_in_path("ffmpeg");
   if (ffmpeg.empty()) throw std::runtime_error(ffmpeg_missing(output));
   namespace fs = std::filesystem;
@@ -252,10 +264,28 @@ void encode_video(const std::string& pattern, long long first_frame, double fps,
   // yuv420p needs even sides: pad by one pixel rather than fail on an odd size. The muxer is
   // named because the temporary file's extension does not tell ffmpeg.
   std::string format = out.extension() == ".mkv" ? "matroska" : out.extension() == ".mov" ? "mov" : "mp4";
-  std::vector<std::string> args{ffmpeg, "-nostdin", "-y", "-loglevel", "error", "-framerate", rate,
-                                "-start_number", std::to_string(first_frame), "-i", pattern,
-                                "-c:v", "libx264", "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                                "-r", rate, "-f", format, tmp};
+  std::vector<std::string> args{ffmpeg,
+                                "-nostdin",
+                                "-y",
+                                "-loglevel",
+                                "error",
+                                "-framerate",
+                                rate,
+                                "-start_number",
+                                std::to_string(first_frame),
+                                "-i",
+                                pattern,
+                                "-c:v",
+                                "libx264",
+                                "-pix_fmt",
+                                "yuv420p",
+                                "-vf",
+                                "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                "-r",
+                                rate,
+                                "-f",
+                                format,
+                                tmp};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

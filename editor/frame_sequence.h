@@ -46,13 +46,13 @@ class AnimatedUniforms {
 };
 
 struct SequenceOptions {
-  std::string pattern;              // output path with %0Nd
-  std::vector<long long> frames;    // already sharded
-  bool resume = false;              // skip frames whose files are complete
+  std::string pattern;            // output path with %0Nd
+  std::vector<long long> frames;  // already sharded
+  bool resume = false;            // skip frames whose files are complete
   bool quiet = false;
   ImageFormat format = ImageFormat::Png;
-  std::string generator;            // image metadata
-  std::string video;                // encode the frames into this file afterwards ("" = no)
+  std::string generator;  // image metadata
+  std::string video;      // encode the frames into this file afterwards ("" = no)
 };
 
 // Renders every frame of the list with one renderer (its shader already set). Returns the exit code.
@@ -61,8 +61,7 @@ int render_sequence(Renderer& renderer, const Graph& graph, const GeneratedShade
 
 // ffmpeg -framerate FPS -i PATTERN -c:v libx264 -pix_fmt yuv420p OUT, written atomically.
 // Throws std::runtime_error (exit 1) when ffmpeg is missing or fails.
-void encode_video(const std::string& pattern, long long first_frame, double fps, const std::string& output,
-                  bool quiet);
+void encode_video(const std::string& pattern, long long first_frame, double fps, const std::string& output, bool quiet);
 
 }  // namespace fx::cli
 

@@ -13,14 +13,14 @@ int main(int argc, char** argv) {
 #ifndef FX_CLI_GL
   run_gl_command_if_named(argc, argv);  // render, extract, view, mesh, video: fxplorer-gl (gl_forward.cpp)
 #endif
-  CLI::App app{"fxplorer: a node-graph fractal composer. Graphs of fractal, fold, shading and effect nodes\n"
-               "become one GLSL fragment shader, rendered by sphere tracing."};
+  CLI::App app{
+      "fxplorer: a node-graph fractal composer. Graphs of fractal, fold, shading and effect nodes\n"
+      "become one GLSL fragment shader, rendered by sphere tracing."};
   app.set_version_flag("--version", version_line());
   app.require_subcommand(1);
   app.fallthrough();
   GlobalOptions global;
-  app.add_option("--nodes", global.node_dirs, "Extra node folder (repeatable); also $FXPLORER_NODES")
-      ->type_name("DIR");
+  app.add_option("--nodes", global.node_dirs, "Extra node folder (repeatable); also $FXPLORER_NODES")->type_name("DIR");
 
   CommandBody run;
   register_check(app, global, run);

@@ -105,8 +105,8 @@ inline ::testing::AssertionResult images_similar(const Image& actual, const Imag
       << 100.0 * d.fraction_off << "% of pixels off by > " << tolerance.pixel_threshold << " (allowed "
       << 100.0 * tolerance.max_fraction_off << "%)";
   if (d.off_max_x >= 0) {
-    why << "; pixels off within x " << d.off_min_x << ".." << d.off_max_x << ", y " << d.off_min_y << ".." << d.off_max_y
-        << " (y from the top)";
+    why << "; pixels off within x " << d.off_min_x << ".." << d.off_max_x << ", y " << d.off_min_y << ".."
+        << d.off_max_y << " (y from the top)";
   }
   if (d.worst_x >= 0) {
     const float* a = actual.pixel(d.worst_x, d.worst_y);

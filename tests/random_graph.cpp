@@ -24,7 +24,9 @@ class Dice {
   bool chance(double p) { return unit() < p; }
   size_t index(size_t n) { return static_cast<size_t>(unit() * static_cast<double>(n)); }
   template <class T>
-  const T& pick(const std::vector<T>& items) { return items.at(index(items.size())); }
+  const T& pick(const std::vector<T>& items) {
+    return items.at(index(items.size()));
+  }
 
  private:
   std::mt19937_64 engine_;
@@ -57,8 +59,8 @@ struct Builder {
   const RandomGraphShape& shape;
   Dice dice;
   Graph graph;
-  std::vector<const NodeDef*> defs;        // defs[i] is graph.nodes[i]'s type
-  std::vector<std::set<size_t>> feeds;     // feeds[i]: the nodes i depends on, transitively
+  std::vector<const NodeDef*> defs;     // defs[i] is graph.nodes[i]'s type
+  std::vector<std::set<size_t>> feeds;  // feeds[i]: the nodes i depends on, transitively
   std::map<PortType, std::vector<const NodeDef*>> by_output, leaves_by_output;
 
   struct Input {
@@ -93,7 +95,8 @@ struct Builder {
     defs.push_back(&def);
     feeds.emplace_back();
     for (const PortDef& in : def.inputs)
-      if (!in.optional || dice.chance(shape.optional_input_chance)) pending.push_back({index, in.name, in.type, !in.optional});
+      if (!in.optional || dice.chance(shape.optional_input_chance))
+        pending.push_back({index, in.name, in.type, !in.optional});
     for (const ParamDef& p : def.params)
       if (auto type = editor::param_port_type(p); type && dice.chance(shape.param_link_chance))
         pending.push_back({index, p.name, *type, false});
@@ -134,7 +137,8 @@ struct Builder {
     }
     if (dice.chance(shape.stray_node_chance)) {
       std::vector<const NodeDef*> leaves;
-      for (const auto& [type, defs_of_type] : leaves_by_output) leaves.insert(leaves.end(), defs_of_type.begin(), defs_of_type.end());
+      for (const auto& [type, defs_of_type] : leaves_by_output)
+        leaves.insert(leaves.end(), defs_of_type.begin(), defs_of_type.end());
       add_node(*dice.pick(leaves));
       pending.clear();  // a stray node's inputs stay open: the generator prunes it unchecked
     }

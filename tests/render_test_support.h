@@ -35,7 +35,8 @@ uniform int fx_frame;
 uniform int fx_mode;
 uniform sampler2D fx_accum;
 layout(location = 0) out vec4 fx_out;
-)" + uniforms + shade + R"(
+)" + uniforms + shade +
+                  R"(
 void main() {
   if (fx_mode == 1) {
     vec4 sum = texelFetch(fx_accum, ivec2(gl_FragCoord.xy), 0);

@@ -90,8 +90,10 @@ std::string graph_with(const std::string& animation, const std::string& links = 
     {"id": "wave", "type": "sine", "params": {}},
     {"id": "sun", "type": "phong", "params": {}},
     {"id": "render", "type": "render", "params": {}}],
-  "links": [{"from": "bulb.out", "to": "render.scene"})" + links + R"(],
-  "animation": )" + animation + "}";
+  "links": [{"from": "bulb.out", "to": "render.scene"})" +
+         links + R"(],
+  "animation": )" +
+         animation + "}";
 }
 
 // The one problem a bad animation section gets, as the command line prints it.
@@ -130,7 +132,9 @@ TEST(Animation, ValidGraphLoadsAndSavesCanonically) {
             "time": 0,
             "value": 2,
             "interpolation": "linear"
-          },)"), std::string::npos) << saved;
+          },)"),
+            std::string::npos)
+      << saved;
   EXPECT_EQ(fx::serialize_graph(fx::parse_graph(saved, "b.json", fx::test::builtin_library())), saved);
 }
 
@@ -158,12 +162,14 @@ TEST(Animation, BadTracksGetOneLineEachWithTheirPointer) {
   };
   EXPECT_EQ(problem(track("blub.power", R"([{"time": 0, "value": 2}])")),
             "a.json: node 'blub' at /animation/tracks/0/param: track of missing node 'blub' (did you mean 'bulb'?)");
-  EXPECT_EQ(problem(track("bulb.powr", R"([{"time": 0, "value": 2}])")),
-            "a.json: node 'bulb' at /animation/tracks/0/param: node type 'mandelbulb' has no param 'powr' (did you mean "
-            "'power'?); animatable: power, iterations, bailout or trap_shape");
-  EXPECT_EQ(problem(track("sun.shadows", R"([{"time": 0, "value": "hard"}])")),
-            "a.json: node 'sun' at /animation/tracks/0/param: param sun.shadows is enum and cannot be animated (numbers "
-            "and vectors can)");
+  EXPECT_EQ(
+      problem(track("bulb.powr", R"([{"time": 0, "value": 2}])")),
+      "a.json: node 'bulb' at /animation/tracks/0/param: node type 'mandelbulb' has no param 'powr' (did you mean "
+      "'power'?); animatable: power, iterations, bailout or trap_shape");
+  EXPECT_EQ(
+      problem(track("sun.shadows", R"([{"time": 0, "value": "hard"}])")),
+      "a.json: node 'sun' at /animation/tracks/0/param: param sun.shadows is enum and cannot be animated (numbers "
+      "and vectors can)");
   EXPECT_EQ(problem(track("bulb.power", R"([{"time": 2, "value": 2}, {"time": 1, "value": 3}])")),
             "a.json: node 'bulb' at /animation/tracks/0/keys/1/time: key at 1 s is not after the previous key (2 s): "
             "keys go in time order, one per time");
@@ -181,18 +187,22 @@ TEST(Animation, BadTracksGetOneLineEachWithTheirPointer) {
   EXPECT_EQ(problem(track("bulb.power", R"([{"time": 0, "value": 2, "interpolation": "smoth"}])")),
             "a.json: node 'bulb' at /animation/tracks/0/keys/0/interpolation: interpolation must be step, linear, "
             "smooth or ease, not \"smoth\" (did you mean 'smooth'?)");
-  EXPECT_EQ(problem(graph_with(R"({"duration": 4, "tracks": [{"param": "bulb.power", "keys": [{"time": 0, "value": 2}]}]})",
-                               R"(, {"from": "wave.out", "to": "bulb.power"})")),
-            "a.json: node 'bulb' at /animation/tracks/0/param: param bulb.power is driven by a link; a track cannot "
-            "animate it too");
-  EXPECT_EQ(problem(graph_with(R"({"duration": -1})")),
-            "a.json: at /animation/duration: \"duration\" must be a positive number of seconds (at most 86400), not -1");
-  EXPECT_EQ(problem(graph_with(R"({"fsp": 24})")), "a.json: at /animation/fsp: unknown field 'fsp' (did you mean 'fps'?)");
+  EXPECT_EQ(
+      problem(graph_with(R"({"duration": 4, "tracks": [{"param": "bulb.power", "keys": [{"time": 0, "value": 2}]}]})",
+                         R"(, {"from": "wave.out", "to": "bulb.power"})")),
+      "a.json: node 'bulb' at /animation/tracks/0/param: param bulb.power is driven by a link; a track cannot "
+      "animate it too");
+  EXPECT_EQ(
+      problem(graph_with(R"({"duration": -1})")),
+      "a.json: at /animation/duration: \"duration\" must be a positive number of seconds (at most 86400), not -1");
+  EXPECT_EQ(problem(graph_with(R"({"fsp": 24})")),
+            "a.json: at /animation/fsp: unknown field 'fsp' (did you mean 'fps'?)");
 }
 
 TEST(Animation, BakingKeepsOnlyAnimatedParamsAsUniforms) {
   const fx::Graph g = fx::parse_graph(
-      graph_with(R"({"duration": 4, "tracks": [{"param": "bulb.power", "keys": [{"time": 0, "value": 2}, {"time": 4, "value": 8}]}]})"),
+      graph_with(
+          R"({"duration": 4, "tracks": [{"param": "bulb.power", "keys": [{"time": 0, "value": 2}, {"time": 4, "value": 8}]}]})"),
       "a.json", fx::test::builtin_library());
   const fx::GeneratedShader baked = fx::generate_shader(g, fx::test::builtin_library(), {fx::Target::Glsl, true});
   ASSERT_EQ(baked.params.size(), 1u);

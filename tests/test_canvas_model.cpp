@@ -9,12 +9,12 @@
 #include <fstream>
 
 #include "fx/graph_io.h"
-#include "render_test_support.h"
-#include "test_support.h"
 #include "model/auto_layout.h"
 #include "model/canvas_geometry.h"
 #include "model/editor_document.h"
 #include "model/file_listing.h"
+#include "render_test_support.h"
+#include "test_support.h"
 
 namespace {
 
@@ -22,7 +22,9 @@ using namespace fx;
 using namespace fx::editor;
 
 const NodeLibrary& library() { return fx::test::builtin_library(); }
-Graph load(const std::string& relative) { return load_graph_file(std::string(FX_SOURCE_DIR "/") + relative, library()); }
+Graph load(const std::string& relative) {
+  return load_graph_file(std::string(FX_SOURCE_DIR "/") + relative, library());
+}
 
 TEST(CanvasGeometry, PointsOnALongLinkAreOnIt) {
   // 1200 px long: 24 samples would lie 50 px apart, missing the curve between them.
@@ -74,7 +76,8 @@ TEST(CanvasGeometry, BoundsOfSelectedNodes) {
   EXPECT_DOUBLE_EQ(render->x0, g.find("render")->position[0]);
   EXPECT_DOUBLE_EQ(render->x1 - render->x0, kNodeWidth);
   EXPECT_DOUBLE_EQ(render->y1 - render->y0, node_height(5)) << "render's five inputs; its unlinked params stay hidden";
-  EXPECT_GT(node_row_ports(*g.find("render"), library().find("render"), g, true).size(), 10u) << "all shown while a value link is dragged";
+  EXPECT_GT(node_row_ports(*g.find("render"), library().find("render"), g, true).size(), 10u)
+      << "all shown while a value link is dragged";
   EXPECT_LE(all->x0, render->x0);
   EXPECT_GE(all->x1, render->x1);
   auto collapsed = nodes_bounds(g, library(), {"render"}, {"render"});
@@ -98,7 +101,8 @@ bool overlap(const Graph& g, const Node& a, const Node& b) {
 void expect_tidy(const Graph& g, const std::string& name) {
   for (size_t i = 0; i < g.nodes.size(); ++i)
     for (size_t j = i + 1; j < g.nodes.size(); ++j)
-      EXPECT_FALSE(overlap(g, g.nodes[i], g.nodes[j])) << name << ": " << g.nodes[i].id << " overlaps " << g.nodes[j].id;
+      EXPECT_FALSE(overlap(g, g.nodes[i], g.nodes[j]))
+          << name << ": " << g.nodes[i].id << " overlaps " << g.nodes[j].id;
   for (const Link& l : g.links)
     EXPECT_LT(g.find(l.from.node)->position[0] + kNodeWidth, g.find(l.to.node)->position[0])
         << name << ": the link " << l.from.node << " -> " << l.to.node << " runs backwards";
@@ -116,7 +120,8 @@ TEST(AutoLayout, TidyGraphHasNoOverlapsAndForwardLinksAndIsOneUndoStep) {
   expect_tidy(doc.graph(), "tidied");
   EXPECT_EQ(doc.graph().find("render")->position, (std::array<double, 2>{900, 200})) << "the output stays put";
   EXPECT_EQ(count_link_crossings(doc.graph(), library()), 0);
-  EXPECT_LT(doc.graph().find("boxfold")->position[0], doc.graph().find("spherefold")->position[0]) << "the chain reads left to right";
+  EXPECT_LT(doc.graph().find("boxfold")->position[0], doc.graph().find("spherefold")->position[0])
+      << "the chain reads left to right";
   EXPECT_TRUE(tidy_layout_commands(doc.graph(), library()).empty()) << "tidying a tidy layout changes nothing";
   EXPECT_EQ(doc.undo_label(), "tidy layout");
   doc.undo();
@@ -133,7 +138,6 @@ TEST(AutoLayout, ShippedGraphsAreTidy) {
 }
 
 }  // namespace
-
 
 namespace {
 
@@ -163,7 +167,8 @@ namespace {
 TEST(CanvasGeometry, OverviewShowsNodesAndViewWhenZoomedIn) {
   using namespace fx::editor;
   Rect nodes{-500, 0, 900, 400};
-  EXPECT_FALSE(overview(nodes, {-600, -50, 1000, 500}, {800, 300}, {180, 120}).has_value()) << "all in view: no overview";
+  EXPECT_FALSE(overview(nodes, {-600, -50, 1000, 500}, {800, 300}, {180, 120}).has_value())
+      << "all in view: no overview";
   Rect view{100, 100, 300, 175};  // zoomed in on a corner of the graph
   auto o = overview(nodes, view, {800, 300}, {180, 120});
   ASSERT_TRUE(o.has_value());

@@ -15,15 +15,14 @@
 #include <string>
 #include <vector>
 
-#include "test_support.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
 #include "fx/node_library.h"
+#include "test_support.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
 
 std::string quoted(const std::string& s) {
   std::string out = "'";
@@ -39,7 +38,6 @@ std::vector<std::string> lines(const std::string& text) {
 }
 
 std::string bad_file(const std::string& name) { return std::string(FX_TEST_DATA_DIR) + "/bad/" + name; }
-
 
 struct Result {
   int code = -1;
@@ -60,8 +58,8 @@ class Cli : public ::testing::Test {
   // Runs a shell command line in work/, capturing stdout and stderr in files beside it.
   Result shell(const std::string& command) {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string line = "cd " + quoted((dir_ / "work").string()) + " && " + command + " >" +
-                             quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
+    const std::string line = "cd " + quoted((dir_ / "work").string()) + " && " + command + " >" + quoted(out.string()) +
+                             " 2>" + quoted(err.string()) + " </dev/null";
     int status = std::system(line.c_str());
     Result r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -91,8 +89,7 @@ TEST_F(Cli, CheckAcceptsEveryExampleGraph) {
   EXPECT_EQ(r.err, "");
   auto out = lines(r.out);
   ASSERT_EQ(out.size(), graphs.size()) << r.out;
-  for (size_t i = 0; i < graphs.size(); ++i)
-    EXPECT_TRUE(out[i].starts_with(graphs[i].string() + ": ok (")) << out[i];
+  for (size_t i = 0; i < graphs.size(); ++i) EXPECT_TRUE(out[i].starts_with(graphs[i].string() + ": ok (")) << out[i];
   // --quiet prints nothing when all is well.
   r = fxplorer("check -q " + quoted(graphs[0].string()));
   EXPECT_EQ(r.code, 0);
@@ -102,35 +99,45 @@ TEST_F(Cli, CheckAcceptsEveryExampleGraph) {
 
 // Each bad graph file and the first line check prints for it on stderr.
 const std::vector<std::pair<std::string, std::string>> kBadFiles{
-    {"invalid_json.json", ":6:37: invalid JSON: syntax error while parsing object - unexpected string literal; "
-                          "expected '}'; found \"params\""},
-    {"nan_token.json", ":6:59: invalid JSON: syntax error while parsing value - invalid literal; last read: "
-                       "'\"radius\": N'"},
-    {"not_finite.json", ":6:59: node 'ball' at /nodes/0/params/radius: 1e999 is not a finite number (JSON numbers "
-                        "must fit a double)"},
-    {"wrong_format.json", ": at /format: format is \"shadertoy-graph\", expected \"fxplorer-graph\": not an fxplorer "
-                          "graph file"},
-    {"newer_version.json", ": at /version: written by a newer fxplorer (format version 3); this build reads versions "
-                           "up to 2"},
+    {"invalid_json.json",
+     ":6:37: invalid JSON: syntax error while parsing object - unexpected string literal; "
+     "expected '}'; found \"params\""},
+    {"nan_token.json",
+     ":6:59: invalid JSON: syntax error while parsing value - invalid literal; last read: "
+     "'\"radius\": N'"},
+    {"not_finite.json",
+     ":6:59: node 'ball' at /nodes/0/params/radius: 1e999 is not a finite number (JSON numbers "
+     "must fit a double)"},
+    {"wrong_format.json",
+     ": at /format: format is \"shadertoy-graph\", expected \"fxplorer-graph\": not an fxplorer "
+     "graph file"},
+    {"newer_version.json",
+     ": at /version: written by a newer fxplorer (format version 3); this build reads versions "
+     "up to 2"},
     {"unknown_type.json", ": node 'ball' at /nodes/0/type: unknown node type 'spehre' (did you mean 'sphere'?)"},
-    {"unknown_param.json", ": node 'ball' at /nodes/0/params/raduis: unknown param 'raduis' of node type 'sphere' "
-                           "(did you mean 'radius'?); expected radius"},
-    {"wrong_type.json", ": node 'ball' at /nodes/0/params/radius: param 'radius': expected a number, not the string "
-                        "\"big\""},
+    {"unknown_param.json",
+     ": node 'ball' at /nodes/0/params/raduis: unknown param 'raduis' of node type 'sphere' "
+     "(did you mean 'radius'?); expected radius"},
+    {"wrong_type.json",
+     ": node 'ball' at /nodes/0/params/radius: param 'radius': expected a number, not the string "
+     "\"big\""},
     {"out_of_range.json", ": node 'bulb' at /nodes/0/params/power: param 'power': 100.0 is out of range [1.0, 16.0]"},
     {"duplicate_ids.json", ": node 'ball' at /nodes/1/id: duplicate id 'ball' (first used at /nodes/0)"},
-    {"bad_id.json", ": node '3d-ball' at /nodes/0/id: id '3d-ball' is not identifier-safe (1-64 letters, digits or "
-                    "_, not starting with a digit)"},
+    {"bad_id.json",
+     ": node '3d-ball' at /nodes/0/id: id '3d-ball' is not identifier-safe (1-64 letters, digits or "
+     "_, not starting with a digit)"},
     {"missing_node.json", ": at /links/0/from: link from missing node 'ball'"},
-    {"missing_port.json", ": node 'render' at /links/0/to: node type 'render' has no input or param 'scnee' (did you "
-                          "mean 'scene'?)"},
+    {"missing_port.json",
+     ": node 'render' at /links/0/to: node type 'render' has no input or param 'scnee' (did you "
+     "mean 'scene'?)"},
     {"incompatible_link.json", ": node 'render' at /links/1: cannot link ball.out (sdf) to render.color (color)"},
     {"two_links.json", ": node 'render' at /links/1: input render.scene has two links: /links/0 and /links/1"},
     {"cycle.json", ": node 'a' at /nodes/1: cycle: a -> b -> both -> a"},
     {"no_output.json", ": at /nodes: no output node: add a 'render' node and link the scene to it"},
     {"empty.json", ": file is empty: expected a JSON graph"},
-    {"several_problems.json", ": node 'ball' at /nodes/0/params/radius: param 'radius': -1.0 is out of range [0.001, "
-                              "100.0]"},
+    {"several_problems.json",
+     ": node 'ball' at /nodes/0/params/radius: param 'radius': -1.0 is out of range [0.001, "
+     "100.0]"},
 };
 
 TEST_F(Cli, CheckRefusesEachBadGraphWithItsMessage) {
@@ -178,7 +185,7 @@ TEST_F(Cli, CheckWithGoodAndBadFilesReportsBothAndExits2) {
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(r.out.starts_with(good + ": ok (")) << r.out;
   EXPECT_EQ(lines(r.err), (std::vector<std::string>{bad_file("cycle.json") + ": node 'a' at /nodes/1: cycle: a -> "
-                                                                              "b -> both -> a",
+                                                                             "b -> both -> a",
                                                     "missing.json: no such file"}));
 }
 
@@ -198,7 +205,8 @@ testing::AssertionResult glslang_accepts(const fs::path& file) {
   const std::string cmd = "glslangValidator -S frag " + quoted(file.string()) + " >" + quoted(log) + " 2>&1";
   int status = std::system(cmd.c_str());
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return testing::AssertionSuccess();
-  return testing::AssertionFailure() << "glslangValidator refused " << file.string() << ":\n" << fx::test::read_file_bytes(log);
+  return testing::AssertionFailure() << "glslangValidator refused " << file.string() << ":\n"
+                                     << fx::test::read_file_bytes(log);
 }
 
 bool have_glslang_validator() { return std::system("command -v glslangValidator >/dev/null 2>&1") == 0; }

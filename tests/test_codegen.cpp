@@ -44,8 +44,10 @@ class Codegen : public ::testing::Test {
   fx::Graph sphere_graph(const std::string& extra_nodes = "", const std::string& extra_links = "") {
     return parse(R"({"format": "fxplorer-graph", "version": 1, "title": "Sphere",
       "nodes": [{"id": "ball", "type": "sphere", "params": {"radius": 0.5}},
-                {"id": "render", "type": "render"})" + extra_nodes + R"(],
-      "links": [{"from": "ball.out", "to": "render.scene"})" + extra_links + "]}");
+                {"id": "render", "type": "render"})" +
+                 extra_nodes + R"(],
+      "links": [{"from": "ball.out", "to": "render.scene"})" +
+                 extra_links + "]}");
   }
 
   fx::NodeLibrary library;
@@ -159,7 +161,8 @@ TEST_F(Codegen, ParamTableListsEveryUniform) {
   ASSERT_NE(threshold, nullptr);
   EXPECT_EQ(threshold->type, fx::ParamType::Enum);
   EXPECT_EQ(threshold->value, std::vector<double>{1.0}) << "enum values are option indices";
-  for (const auto& p : shader.params) EXPECT_NE(shader.source.find(" " + p.uniform + " = "), std::string::npos) << p.uniform;
+  for (const auto& p : shader.params)
+    EXPECT_NE(shader.source.find(" " + p.uniform + " = "), std::string::npos) << p.uniform;
   EXPECT_EQ(count(shader.source, "uniform "), shader.params.size() + 6) << "plus the 6 renderer-interface uniforms";
 }
 
@@ -196,7 +199,8 @@ TEST_F(Codegen, SameGraphGivesSameBytes) {
   fx::Graph g = fx::load_graph_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", library);
   for (auto target : {fx::Target::Glsl, fx::Target::Shadertoy}) {
     auto first = fx::generate_shader(g, library, {target, false});
-    auto second = fx::generate_shader(fx::parse_graph(fx::serialize_graph(g), "copy.json", library), library, {target, false});
+    auto second =
+        fx::generate_shader(fx::parse_graph(fx::serialize_graph(g), "copy.json", library), library, {target, false});
     EXPECT_EQ(first.source, second.source);
     EXPECT_EQ(first.hash, second.hash);
   }
@@ -227,7 +231,8 @@ TEST_F(Codegen, ValueNodesDriveParamsWithoutAUniform) {
   auto shader = fx::generate_shader(g, library);
   EXPECT_EQ(shader.find_param("ball", "radius"), nullptr);
   EXPECT_NE(shader.find_param("k", "value"), nullptr);
-  EXPECT_NE(shader.source.find("length(p) - clamp(n_k(), "), std::string::npos) << shader.source;  // within radius's range
+  EXPECT_NE(shader.source.find("length(p) - clamp(n_k(), "), std::string::npos)
+      << shader.source;  // within radius's range
   EXPECT_LT(shader.source.find("float n_k()"), shader.source.find("Sdf n_ball(vec3 p)"));
   EXPECT_TRUE(fx::validate_generated(shader, fx::GlslDialect::Desktop450).ok);
 }
@@ -243,7 +248,8 @@ TEST_F(Codegen, GlslErrorsAreReportedOnTheNodeThatProducedThem) {
   EXPECT_EQ(result.errors[0].node_id, "oops") << result.log;
   fx::Diagnostic d = fx::shader_error_diagnostic(shader, result.errors[0].line, result.errors[0].message, "g.json");
   // The instance body starts on line 6 of the node file; the bad constructor is on its line 7.
-  EXPECT_NE(d.to_string().find("g.json: node 'oops': GLSL error (test/broken.glsl:7, generated line"), std::string::npos)
+  EXPECT_NE(d.to_string().find("g.json: node 'oops': GLSL error (test/broken.glsl:7, generated line"),
+            std::string::npos)
       << d.to_string();
 }
 

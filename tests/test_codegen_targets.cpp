@@ -13,8 +13,8 @@
 #include <filesystem>
 #include <string>
 
-#include "fx/codegen_fragments.h"
 #include "fx/codegen.h"
+#include "fx/codegen_fragments.h"
 #include "fx/codegen_targets.h"
 #include "fx/distance_probe.h"
 #include "fx/glsl_validator.h"
@@ -74,7 +74,8 @@ TEST(CodegenTargets, CompileHelpAndTargetOptionComeFromTheTable) {
   EXPECT_EQ(code, 0);
   for (const fx::TargetInfo& t : fx::codegen_targets()) {
     EXPECT_TRUE(has(help, std::string(t.name) + ": ")) << t.name << " missing from:\n" << help;
-    const std::string shader = run("compile --target " + std::string(t.name) + " " FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", &code);
+    const std::string shader =
+        run("compile --target " + std::string(t.name) + " " FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", &code);
     EXPECT_EQ(code, 0) << t.name << ": " << shader.substr(0, 400);
     EXPECT_TRUE(has(shader, ", target " + std::string(t.name) + ",")) << t.name;
   }
@@ -104,11 +105,15 @@ TEST(CodegenTargets, FoldFragmentsAppearOnlyWhereAFoldIsUsed) {
   EXPECT_TRUE(has(bulb, "vec4 fx_trap_apply(")) << "the one fold helper the mandelbulb node calls";
   const std::string sphere = fx::generate_shader(fx::parse_graph(R"({"format": "fxplorer-graph", "version": 1,
     "nodes": [{"id": "ball", "type": "sphere"}, {"id": "render", "type": "render"}],
-    "links": [{"from": "ball.out", "to": "render.scene"}]})", "g.json", library()), library()).source;
+    "links": [{"from": "ball.out", "to": "render.scene"}]})",
+                                                                 "g.json", library()),
+                                                 library())
+                                 .source;
   EXPECT_FALSE(has(sphere, "// ---- nodes/core/folds.glsl")) << "no heading for a fragment file with nothing used";
   EXPECT_FALSE(has(sphere, "fx_phong_term")) << "unlit: no Phong shading";
   const std::string box = generate("graphs/composed/mandelbox-from-folds.json", fx::Target::Glsl).source;
-  for (const char* fn : {"void fx_fold_box(", "void fx_fold_sphere(", "void fx_fold_scale_offset(", "float fx_fold_de("})
+  for (const char* fn :
+       {"void fx_fold_box(", "void fx_fold_sphere(", "void fx_fold_scale_offset(", "float fx_fold_de("})
     EXPECT_TRUE(has(box, fn)) << fn << " missing from the composed Mandelbox";
   EXPECT_FALSE(has(box, "fx_fold_menger")) << "the Menger fold is not in a Mandelbox";
   EXPECT_TRUE(has(box, "// ---- nodes/core/folds.glsl"));
@@ -119,8 +124,9 @@ TEST(CodegenTargets, AlbedoAtAndTheRendererAppearOnlyInTargetsThatCallThem) {
     fx::Target target;
     bool albedo_at, renders, normal;
   };
-  for (const Expect& e : {Expect{fx::Target::Glsl, false, true, true}, Expect{fx::Target::Shadertoy, false, true, true},
-                          Expect{fx::Target::Field, true, false, true}, Expect{fx::Target::Probe, false, false, false}}) {
+  for (const Expect& e :
+       {Expect{fx::Target::Glsl, false, true, true}, Expect{fx::Target::Shadertoy, false, true, true},
+        Expect{fx::Target::Field, true, false, true}, Expect{fx::Target::Probe, false, false, false}}) {
     SCOPED_TRACE(fx::target_info(e.target).name);
     const std::string s = generate("graphs/examples/mandelbulb.json", e.target).source;
     EXPECT_EQ(has(s, "vec3 fx_albedo_at("), e.albedo_at);
@@ -158,13 +164,15 @@ TEST(CodegenTargets, ErrorsInAFragmentStillNameItsFileAndLine) {
   const fx::GeneratedShader shader = generate("graphs/examples/mandelbulb.json", fx::Target::Glsl);
   const size_t at = shader.source.find("struct Sdf {");
   ASSERT_NE(at, std::string::npos);
-  const int line = 1 + static_cast<int>(std::count(shader.source.begin(), shader.source.begin() + static_cast<long>(at), '\n'));
+  const int line =
+      1 + static_cast<int>(std::count(shader.source.begin(), shader.source.begin() + static_cast<long>(at), '\n'));
   const auto* origin = shader.origin_of_line(line);
   ASSERT_NE(origin, nullptr);
   EXPECT_EQ(origin->file, "nodes/core/prelude.glsl");
   const std::string prelude = fx::test::read_file_bytes(fs::path(FX_SOURCE_DIR) / "nodes/core/prelude.glsl");
   const size_t in_file = prelude.find("struct Sdf {");
-  EXPECT_EQ(origin->line, 1 + static_cast<int>(std::count(prelude.begin(), prelude.begin() + static_cast<long>(in_file), '\n')));
+  EXPECT_EQ(origin->line,
+            1 + static_cast<int>(std::count(prelude.begin(), prelude.begin() + static_cast<long>(in_file), '\n')));
 }
 
 TEST(CodegenFragments, DeclarationsCarryTheirCommentsNamesAndUses) {
@@ -212,12 +220,15 @@ TEST(CodegenFragments, AUserPreludeFragmentIsCutToWhatIsUsed) {
   fs::create_directories(dir);
   {
     std::FILE* f = std::fopen((dir / "helpers.glsl").string().c_str(), "w");
-    std::fputs("// Helpers.\n\nfloat fx_user_used(float x) { return x * 2.0; }\n\nfloat fx_user_unused() { return 1.0; }\n", f);
+    std::fputs(
+        "// Helpers.\n\nfloat fx_user_used(float x) { return x * 2.0; }\n\nfloat fx_user_unused() { return 1.0; }\n",
+        f);
     std::fclose(f);
     f = std::fopen((dir / "ball2.glsl").string().c_str(), "w");
-    std::fputs("/* fxnode\n{\"name\": \"ball2\", \"category\": \"test\", \"output\": \"sdf\", \"doc\": \"A ball.\"}\n*/\n"
-               "//--- instance\nreturn Sdf(length(p) - fx_user_used(0.25), fx_trap_init());\n",
-               f);
+    std::fputs(
+        "/* fxnode\n{\"name\": \"ball2\", \"category\": \"test\", \"output\": \"sdf\", \"doc\": \"A ball.\"}\n*/\n"
+        "//--- instance\nreturn Sdf(length(p) - fx_user_used(0.25), fx_trap_init());\n",
+        f);
     std::fclose(f);
   }
   std::vector<fx::Diagnostic> problems;
@@ -226,7 +237,8 @@ TEST(CodegenFragments, AUserPreludeFragmentIsCutToWhatIsUsed) {
   ASSERT_TRUE(problems.empty()) << problems.front().to_string();
   const fx::Graph g = fx::parse_graph(R"({"format": "fxplorer-graph", "version": 1,
     "nodes": [{"id": "b", "type": "ball2"}, {"id": "render", "type": "render"}],
-    "links": [{"from": "b.out", "to": "render.scene"}]})", "g.json", lib);
+    "links": [{"from": "b.out", "to": "render.scene"}]})",
+                                      "g.json", lib);
   const fx::GeneratedShader shader = fx::generate_shader(g, lib);
   EXPECT_TRUE(has(shader.source, "float fx_user_used(float x)"));
   EXPECT_FALSE(has(shader.source, "fx_user_unused"));
@@ -239,7 +251,8 @@ TEST(DistanceProbe, MeasuresTheSceneDistanceAtEveryPoint) {
   fx::test::gl_context();
   const fx::Graph g = fx::parse_graph(R"({"format": "fxplorer-graph", "version": 1,
     "nodes": [{"id": "ball", "type": "sphere", "params": {"radius": 0.5}}, {"id": "render", "type": "render"}],
-    "links": [{"from": "ball.out", "to": "render.scene"}]})", "g.json", library());
+    "links": [{"from": "ball.out", "to": "render.scene"}]})",
+                                      "g.json", library());
   fx::DistanceProbe probe;
   ASSERT_TRUE(probe.set_graph(g, library()));
   std::vector<std::array<double, 3>> points;

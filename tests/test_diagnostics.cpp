@@ -62,23 +62,28 @@ struct KindCase {
 TEST(Diagnostics, EachKindOfBadGraphCarriesItsKind) {
   const std::vector<KindCase> cases = {
       {"not JSON", R"({"format": )", DiagnosticKind::Syntax, ""},
-      {"number beyond double", graph(R"({"id": "ball", "type": "sphere", "params": {"radius": 1e999}}, )" + kRender, kBallLink),
+      {"number beyond double",
+       graph(R"({"id": "ball", "type": "sphere", "params": {"radius": 1e999}}, )" + kRender, kBallLink),
        DiagnosticKind::Syntax, "/nodes/0/params/radius"},
       {"empty file", "  ", DiagnosticKind::Io, ""},
       {"wrong format", R"({"format": "other", "version": 1, "nodes": []})", DiagnosticKind::Structure, "/format"},
-      {"nodes not an array", R"({"format": "fxplorer-graph", "version": 1, "nodes": 3})", DiagnosticKind::Structure, "/nodes"},
+      {"nodes not an array", R"({"format": "fxplorer-graph", "version": 1, "nodes": 3})", DiagnosticKind::Structure,
+       "/nodes"},
       {"unknown field", graph(R"({"id": "ball", "type": "sphere", "parms": {}}, )" + kRender, kBallLink),
        DiagnosticKind::Structure, "/nodes/0/parms"},
-      {"param of no param's shape", graph(R"({"id": "ball", "type": "sphere", "params": {"radius": {}}}, )" + kRender, kBallLink),
+      {"param of no param's shape",
+       graph(R"({"id": "ball", "type": "sphere", "params": {"radius": {}}}, )" + kRender, kBallLink),
        DiagnosticKind::BadValue, "/nodes/0/params/radius"},
-      {"unsafe id", graph(R"({"id": "9ball", "type": "sphere"}, )" + kRender, R"({"from": "9ball.out", "to": "render.scene"})"),
+      {"unsafe id",
+       graph(R"({"id": "9ball", "type": "sphere"}, )" + kRender, R"({"from": "9ball.out", "to": "render.scene"})"),
        DiagnosticKind::BadId, "/nodes/0/id"},
       {"duplicate id", graph(kBall + ", " + kBall + ", " + kRender, kBallLink), DiagnosticKind::BadId, "/nodes/1/id"},
       {"unknown node type", graph(R"({"id": "ball", "type": "spehre"}, )" + kRender, kBallLink),
        DiagnosticKind::UnknownNodeType, "/nodes/0/type"},
       {"unknown param", graph(R"({"id": "ball", "type": "sphere", "params": {"radus": 1}}, )" + kRender, kBallLink),
        DiagnosticKind::UnknownParam, "/nodes/0/params/radus"},
-      {"wrong value type", graph(R"({"id": "ball", "type": "sphere", "params": {"radius": true}}, )" + kRender, kBallLink),
+      {"wrong value type",
+       graph(R"({"id": "ball", "type": "sphere", "params": {"radius": true}}, )" + kRender, kBallLink),
        DiagnosticKind::BadValue, "/nodes/0/params/radius"},
       {"out of range", graph(R"({"id": "ball", "type": "sphere", "params": {"radius": 500}}, )" + kRender, kBallLink),
        DiagnosticKind::Range, "/nodes/0/params/radius"},
@@ -87,22 +92,26 @@ TEST(Diagnostics, EachKindOfBadGraphCarriesItsKind) {
       {"link to a missing port", graph(kBall + ", " + kRender, R"({"from": "ball.out", "to": "render.scen"})"),
        DiagnosticKind::BadLink, "/links/0/to"},
       {"two links into one input",
-       graph(kBall + R"(, {"id": "b2", "type": "sphere"}, )" + kRender, kBallLink + R"(, {"from": "b2.out", "to": "render.scene"})"),
+       graph(kBall + R"(, {"id": "b2", "type": "sphere"}, )" + kRender,
+             kBallLink + R"(, {"from": "b2.out", "to": "render.scene"})"),
        DiagnosticKind::BadLink, "/links/1"},
       {"incompatible types",
-       graph(kBall + R"(, {"id": "move", "type": "translate"}, )" + kRender,
-             R"({"from": "move.out", "to": "render.scene"}, {"from": "ball.out", "to": "move.in"}, {"from": "ball.out", "to": "move.offset"})"),
+       graph(
+           kBall + R"(, {"id": "move", "type": "translate"}, )" + kRender,
+           R"({"from": "move.out", "to": "render.scene"}, {"from": "ball.out", "to": "move.in"}, {"from": "ball.out", "to": "move.offset"})"),
        DiagnosticKind::TypeMismatch, "/links/2"},
       {"cycle",
-       graph(R"({"id": "a", "type": "translate"}, {"id": "b", "type": "translate"}, )" + kRender,
-             R"({"from": "a.out", "to": "render.scene"}, {"from": "b.out", "to": "a.in"}, {"from": "a.out", "to": "b.in"})"),
+       graph(
+           R"({"id": "a", "type": "translate"}, {"id": "b", "type": "translate"}, )" + kRender,
+           R"({"from": "a.out", "to": "render.scene"}, {"from": "b.out", "to": "a.in"}, {"from": "a.out", "to": "b.in"})"),
        DiagnosticKind::Cycle, "/nodes/0"},
-      {"required input unconnected", graph(R"({"id": "move", "type": "translate"}, )" + kRender,
-                                           R"({"from": "move.out", "to": "render.scene"})"),
+      {"required input unconnected",
+       graph(R"({"id": "move", "type": "translate"}, )" + kRender, R"({"from": "move.out", "to": "render.scene"})"),
        DiagnosticKind::MissingInput, "/nodes/0"},
       {"no output node", graph(kBall), DiagnosticKind::Output, "/nodes"},
-      {"output not an output node", R"({"format": "fxplorer-graph", "version": 1, "output": "ball", "nodes": [)" + kBall + ", " +
-                                        kRender + R"(], "links": [)" + kBallLink + "]}",
+      {"output not an output node",
+       R"({"format": "fxplorer-graph", "version": 1, "output": "ball", "nodes": [)" + kBall + ", " + kRender +
+           R"(], "links": [)" + kBallLink + "]}",
        DiagnosticKind::Output, "/output"},
   };
   for (const KindCase& c : cases) {
@@ -151,8 +160,9 @@ return Sdf(vec2(1.0), vec3(1.0));
 TEST(Diagnostics, ShaderErrorsAreOneConversionWithKindShader) {
   fx::NodeLibrary lib = fx::NodeLibrary::builtin();
   lib.add(fx::parse_node_file(kBrokenNode, "test/broken.glsl"));
-  fx::Graph g = fx::parse_graph(graph(R"({"id": "oops", "type": "broken"}, )" + kRender, R"({"from": "oops.out", "to": "render.scene"})"),
-                                "g.json", lib);
+  fx::Graph g = fx::parse_graph(
+      graph(R"({"id": "oops", "type": "broken"}, )" + kRender, R"({"from": "oops.out", "to": "render.scene"})"),
+      "g.json", lib);
   auto shader = fx::generate_shader(g, lib);
   auto result = fx::validate_generated(shader, fx::GlslDialect::Desktop450);
   ASSERT_FALSE(result.ok);
@@ -189,11 +199,11 @@ using Lines = std::vector<std::string>;
 
 TEST(NodeFileDiagnostics, MetadataProblemsNameTheirLineColumnAndPointer) {
   const std::string text =
-      "\n"                                                                                  // 1
+      "\n"                                                                                             // 1
       "/* fxnode {\"name\": \"blob\", \"category\": \"test\", \"output\": \"sdf\", \"doc\": \"x\",\n"  // 2
-      " \"params\": [\n"                                                                     // 3
-      "   {\"name\": \"r\", \"type\": \"float\", \"default\": 1.0,\n"                           // 4
-      "    \"min\": \"zero\", \"max\": 2.0}\n"                                                  // 5
+      " \"params\": [\n"                                                                               // 3
+      "   {\"name\": \"r\", \"type\": \"float\", \"default\": 1.0,\n"                                  // 4
+      "    \"min\": \"zero\", \"max\": 2.0}\n"                                                         // 5
       " ]}\n"
       "*/\n"
       "//--- instance\n"
@@ -230,13 +240,14 @@ TEST(NodeFileDiagnostics, TyposGetDidYouMean) {
       "*/\n"
       "//--- instance\n"
       "return Sdf(length(p) - $rr, vec3(1.0));\n";
-  EXPECT_EQ(node_file_errors(text),
-            (Lines{"n.glsl:3:36: at /inputs/0/type: input 'in' has unknown type 'sfd' (did you mean 'sdf'?)",
-                   "n.glsl:4:55: at /params/0/defualt: unknown field 'defualt' (did you mean 'default'?); expected name, "
-                   "type, doc, default, min, max, soft_min, soft_max, scale or options",
-                   "n.glsl:4:35: at /params/0/type: unknown param type 'flaot' (did you mean 'float'?) (expected float, "
-                   "int, bool, vec2, vec3, vec4, color or enum)",
-                   "n.glsl:4:13: at /params/0: param 'r' has no \"default\""}));
+  EXPECT_EQ(
+      node_file_errors(text),
+      (Lines{"n.glsl:3:36: at /inputs/0/type: input 'in' has unknown type 'sfd' (did you mean 'sdf'?)",
+             "n.glsl:4:55: at /params/0/defualt: unknown field 'defualt' (did you mean 'default'?); expected name, "
+             "type, doc, default, min, max, soft_min, soft_max, scale or options",
+             "n.glsl:4:35: at /params/0/type: unknown param type 'flaot' (did you mean 'float'?) (expected float, "
+             "int, bool, vec2, vec3, vec4, color or enum)",
+             "n.glsl:4:13: at /params/0: param 'r' has no \"default\""}));
 }
 
 TEST(NodeFileDiagnostics, AMissingMemberPointsAtItsObject) {
@@ -276,7 +287,8 @@ TEST(JsonPositions, EveryValueHasItsPosition) {
                          {"JSON", nullptr, &positions});
   auto at = [&](const std::string& p) {
     auto it = positions.find(p);
-    return it == positions.end() ? std::string("none") : std::to_string(it->second.line) + ":" + std::to_string(it->second.column);
+    return it == positions.end() ? std::string("none")
+                                 : std::to_string(it->second.line) + ":" + std::to_string(it->second.column);
   };
   EXPECT_EQ(at(""), "1:1");
   EXPECT_EQ(at("/a"), "1:7");

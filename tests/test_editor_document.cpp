@@ -124,7 +124,8 @@ TEST(EditorDocument, DeleteRemovesLinksAndUndoRestores) {
 
 TEST(EditorDocument, SliderDragIsOneUndoStep) {
   EditorDocument doc(library(), mandelbulb());
-  for (double p = 8.0; p <= 10.0; p += 0.5) EXPECT_EQ(doc.apply(SetParam{"bulb", "power", p}, /*merge=*/true), Change::Params);
+  for (double p = 8.0; p <= 10.0; p += 0.5)
+    EXPECT_EQ(doc.apply(SetParam{"bulb", "power", p}, /*merge=*/true), Change::Params);
   doc.seal();
   doc.apply(SetParam{"bulb", "power", 3.0}, true);
   EXPECT_EQ(std::get<double>(doc.graph().find("bulb")->params.at("power")), 3.0);
@@ -264,7 +265,8 @@ TEST(EditorCamera, FlySpeedFollowsSurfaceDistanceAndTime) {
 }
 
 TEST(EditorReplay, ParsesCommandsIntoFrames) {
-  auto frames = fx::editor::parse_replay("# a test\nmove 10 20\ndrag 10 20 30 40 2\nkey z ctrl\nwait 3\nscreenshot a.png\n", "t.replay");
+  auto frames = fx::editor::parse_replay(
+      "# a test\nmove 10 20\ndrag 10 20 30 40 2\nkey z ctrl\nwait 3\nscreenshot a.png\n", "t.replay");
   // move(1) + drag(1 + 1 + 2 + 1) + key(2) + wait(3) + screenshot(1)
   ASSERT_EQ(frames.size(), 12u);
   EXPECT_EQ(frames[0].mouse_x, 10);
@@ -349,14 +351,16 @@ TEST(EditorDocument, PasteRefusesWhatTheLoaderWouldRefuseAndLeavesTheGraph) {
       {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"radius\":1e300}}]}", "radius"},
       {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"nope\":1}}]}", "unknown param 'nope'"},
       {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"radius\":[[1]]}}]}", "/nodes/0/params/radius"},
-      {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"radius\":{\"x\":[1,2]}}}]}", "/nodes/0/params/radius"},
+      {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"radius\":{\"x\":[1,2]}}}]}",
+       "/nodes/0/params/radius"},
       {"{\"nodes\":[{\"id\":\"it\",\"type\":\"iterate\",\"params\":{\"estimate\":\"cubic\"}}]}", "estimate"},
       {"{\"nodes\":[{\"id\":\"a\",\"type\":\"box_fold\"},{\"id\":\"b\",\"type\":\"sphere_fold\"}],"
        "\"links\":[{\"from\":\"a.out\",\"to\":\"b.nope\"}]}",
        "no input or param 'nope'"},
       {"{\"nodes\":[{\"id\":\"a\",\"type\":\"box_fold\"}],\"links\":[{\"from\":\"a.out\",\"to\":\"bulb.power\"}]}",
        "does not hold"},
-      {"{\"nodes\":[{\"id\":\"a\",\"type\":\"box_fold\"},{\"id\":\"a\",\"type\":\"box_fold\"}]}", "two clipboard nodes"},
+      {"{\"nodes\":[{\"id\":\"a\",\"type\":\"box_fold\"},{\"id\":\"a\",\"type\":\"box_fold\"}]}",
+       "two clipboard nodes"},
       {"{\"nodes\":[{\"id\":\"" + long_id + "\",\"type\":\"" + long_id + "\"}]}", "unknown node type"},
       {"{\"nodes\":[{\"id\":\"s\",\"type\":\"sphere\",\"params\":{\"radius\":" + deep + "}}]}", "nested more than"},
       {"{\"nodes\":[]}", "nothing to paste"},
@@ -375,7 +379,8 @@ TEST(EditorDocument, PasteRefusesWhatTheLoaderWouldRefuseAndLeavesTheGraph) {
     EXPECT_FALSE(doc.can_undo()) << shown;
   }
   // The same reader takes a fragment without the file header, checked the same way.
-  doc.apply(Paste{"{\"nodes\":[{\"id\":\"ball\",\"type\":\"sphere\",\"position\":[10,20],\"params\":{\"radius\":0.5}}]}", {5, 5}});
+  doc.apply(Paste{
+      "{\"nodes\":[{\"id\":\"ball\",\"type\":\"sphere\",\"position\":[10,20],\"params\":{\"radius\":0.5}}]}", {5, 5}});
   ASSERT_NE(doc.graph().find("ball"), nullptr);
   EXPECT_EQ(doc.graph().find("ball")->position[0], 15.0);
   EXPECT_TRUE(validate_graph(doc.graph(), library()).empty());
@@ -390,7 +395,8 @@ TEST(EditorDocument, PastedIdsStayDistinctAcrossManyCopies) {
     ids.insert(*doc.selection.begin());
   }
   EXPECT_EQ(ids.size(), 50u);
-  EXPECT_TRUE(ids.count("box_fold_2") && ids.count("box_fold") && ids.count("box_fold_50")) << "suffixes continue from the stem";
+  EXPECT_TRUE(ids.count("box_fold_2") && ids.count("box_fold") && ids.count("box_fold_50"))
+      << "suffixes continue from the stem";
   EXPECT_TRUE(validate_graph(doc.graph(), library()).empty());
 }
 

@@ -47,7 +47,8 @@ bool wait_for_file(const fs::path& p) {
 // viewer's config (recent files) and state (recovery files) live in `dir`, not the user's home.
 int run_viewer(const fs::path& dir, const std::string& args, std::string& log) {
   std::string cmd = "cd '" + dir.string() + "' && XDG_CONFIG_HOME='" + (xdg_home(dir) / "config").string() +
-                    "' XDG_STATE_HOME='" + (xdg_home(dir) / "state").string() + "' timeout 240 xvfb-run -a -s '-screen 0 1280x800x24' '" FX_BINARY "' view " + args +
+                    "' XDG_STATE_HOME='" + (xdg_home(dir) / "state").string() +
+                    "' timeout 240 xvfb-run -a -s '-screen 0 1280x800x24' '" FX_BINARY "' view " + args +
                     " > stdout.txt 2> stderr.txt";
   int rc = std::system(cmd.c_str());
   std::ifstream in(dir / "stderr.txt");
@@ -59,8 +60,8 @@ int run_viewer(const fs::path& dir, const std::string& args, std::string& log) {
 
 struct RegionStats {
   double mean[3] = {0, 0, 0};
-  double stddev = 0;       // of luminance
-  double dark = 0;         // fraction of pixels with luminance < 0.2
+  double stddev = 0;  // of luminance
+  double dark = 0;    // fraction of pixels with luminance < 0.2
 };
 
 RegionStats stats(const fx::Image& img, int x0, int y0, int x1, int y1) {
@@ -111,7 +112,9 @@ TEST(ViewerWindow, ScreenshotShowsFractalAndEditor) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   fs::path dir = scratch("shot");
   std::string log;
-  int rc = run_viewer(dir, "'" FX_SOURCE_DIR "/graphs/examples/mandelbulb.json' --size 960x540 --frames 8 --screenshot window.png", log);
+  int rc = run_viewer(
+      dir, "'" FX_SOURCE_DIR "/graphs/examples/mandelbulb.json' --size 960x540 --frames 8 --screenshot window.png",
+      log);
   ASSERT_EQ(rc, 0) << log;
   fx::Image img = fx::read_image(dir / "window.png");
   expect_fractal_and_editor(img);
@@ -130,7 +133,8 @@ TEST(ViewerWindow, HotReloadShowsEditsAndKeepsLastGoodOnBrokenFile) {
   std::thread viewer([&] {
     // Full resolution from the first frame after each reload: the screenshots compare pictures,
     // not how far the budgeted refinement got in the time between them.
-    rc = run_viewer(dir, "g.json --size 960x540 --moving-scale 1 --replay '" FX_SOURCE_DIR "/tests/viewer/hot_reload.replay'", log);
+    rc = run_viewer(
+        dir, "g.json --size 960x540 --moving-scale 1 --replay '" FX_SOURCE_DIR "/tests/viewer/hot_reload.replay'", log);
   });
   auto rewrite = [&](const std::string& from, const std::string& to) {
     std::ifstream in(dir / "g.json");
@@ -151,7 +155,8 @@ TEST(ViewerWindow, HotReloadShowsEditsAndKeepsLastGoodOnBrokenFile) {
   viewer.join();
   ASSERT_EQ(rc, 0) << log;
   ASSERT_TRUE(before && edited) << log;
-  fx::Image a = fx::read_image(dir / "before.png"), b = fx::read_image(dir / "edited.png"), c = fx::read_image(dir / "broken.png");
+  fx::Image a = fx::read_image(dir / "before.png"), b = fx::read_image(dir / "edited.png"),
+            c = fx::read_image(dir / "broken.png");
   expect_fractal_and_editor(a);
   EXPECT_GT(mean_abs_diff(a, b, 200, 40, 640, 290), 0.05) << "the power-2 edit did not show";
   EXPECT_LT(mean_abs_diff(b, c, 200, 40, 640, 290), 0.03) << "the broken file changed the picture";
@@ -169,7 +174,8 @@ TEST(ViewerWindow, ReplayAddsNodeUndoesRedoesAndSaves) {
   fs::path dir = scratch("replay");
   fs::copy_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", dir / "g.json");
   std::string log;
-  int rc = run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/add_undo_redo_save.replay'", log);
+  int rc =
+      run_viewer(dir, "g.json --size 960x540 --replay '" FX_SOURCE_DIR "/tests/viewer/add_undo_redo_save.replay'", log);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("undo add sphere_fold"), std::string::npos) << log;
   EXPECT_NE(log.find("redo add sphere_fold"), std::string::npos) << log;
@@ -195,14 +201,16 @@ TEST(ViewerWindow, ReplayDragConnectsPortsAndUndoRemovesTheLink) {
   fs::copy_file(FX_SOURCE_DIR "/tests/viewer/connect.json", dir / "g.json");
   std::string log;
   // The replay clicks where the canvas frames the nodes without room for thumbnails.
-  int rc = run_viewer(dir, "g.json --size 960x540 --no-previews --replay '" FX_SOURCE_DIR "/tests/viewer/connect.replay'", log);
+  int rc = run_viewer(
+      dir, "g.json --size 960x540 --no-previews --replay '" FX_SOURCE_DIR "/tests/viewer/connect.replay'", log);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("undo connect paint -> render.color"), std::string::npos) << log;
   std::ifstream in(dir / "g.json");
   std::stringstream s;
   s << in.rdbuf();
   EXPECT_NE(s.str().find("\"from\": \"paint.out\",\n      \"to\": \"render.color\""), std::string::npos)
-      << "the link made by dragging was saved:\n" << s.str();
+      << "the link made by dragging was saved:\n"
+      << s.str();
   // The sphere's middle, above the node panel: red once linked, the default grey after undo.
   const fx::Image connected = fx::read_image((dir / "connected.png").string());
   const fx::Image undone = fx::read_image((dir / "undone.png").string());
@@ -289,10 +297,12 @@ TEST(ViewerWindow, ReplayOpenWithUnsavedChangesAsksFirst) {
   EXPECT_NE(log.find("undo add sphere_fold", kept), std::string::npos) << "the undo history survived Cancel:\n" << log;
   EXPECT_NE(log.find("discarded the unsaved changes"), std::string::npos) << log;
   const std::string saved = read_text(dir / "g.json");
-  EXPECT_NE(saved.find("\"type\": \"sphere_fold\""), std::string::npos) << "the edit kept by Cancel was saved:\n" << saved;
+  EXPECT_NE(saved.find("\"type\": \"sphere_fold\""), std::string::npos) << "the edit kept by Cancel was saved:\n"
+                                                                        << saved;
   EXPECT_EQ(saved.find("\"type\": \"box_fold\""), std::string::npos) << "the discarded edit is gone:\n" << saved;
   EXPECT_NE(saved.find("\"type\": \"torus\""), std::string::npos) << "Save on the prompt wrote the edit:\n" << saved;
-  EXPECT_NE(saved.find("\"type\": \"cylinder\""), std::string::npos) << "Cancel on a dropped file kept the edit:\n" << saved;
+  EXPECT_NE(saved.find("\"type\": \"cylinder\""), std::string::npos) << "Cancel on a dropped file kept the edit:\n"
+                                                                     << saved;
   EXPECT_NE(log.find("kept the unsaved changes", kept + 1), std::string::npos) << "a dropped file asked too:\n" << log;
   fs::remove_all(dir);
 }
@@ -335,14 +345,16 @@ TEST(ViewerWindow, ReplayParamEditAndReloadKeepTheOrbitedCamera) {
   viewer.join();
   ASSERT_EQ(rc, 0) << log;
   ASSERT_FALSE(first_save.empty()) << log;
-  EXPECT_EQ(first_save.find("\"power\": 8"), std::string::npos) << "the slider click changed the power:\n" << first_save;
+  EXPECT_EQ(first_save.find("\"power\": 8"), std::string::npos) << "the slider click changed the power:\n"
+                                                                << first_save;
   const auto once = saved_camera(first_save);
   EXPECT_GT(distance(once, original), 0.2) << "the saved camera is the orbited one, not the file's:\n" << first_save;
   const std::array<double, 3> origin{0, 0, 0};
   EXPECT_NEAR(distance(once, origin), distance(original, origin), 0.05) << "an orbit keeps the distance to the target";
   EXPECT_NE(log.find("reloaded"), std::string::npos) << log;
   const std::string second_save = read_text(dir / "g.json");
-  EXPECT_NE(second_save.find("\"iterations\": 9"), std::string::npos) << "the external edit was reloaded:\n" << second_save;
+  EXPECT_NE(second_save.find("\"iterations\": 9"), std::string::npos) << "the external edit was reloaded:\n"
+                                                                      << second_save;
   EXPECT_GT(distance(saved_camera(second_save), once), 0.2) << "the reload kept the second orbit:\n" << second_save;
   fs::remove_all(dir);
 }
@@ -397,9 +409,7 @@ TEST(ViewerWindow, ReplayRecoversAnEditAfterSigkill) {
   const fs::path recovery_dir = xdg_home(dir) / "state" / "fxplorer" / "recovery";
   std::string log;
   int rc = 0;
-  std::thread first([&] {
-    rc = run_viewer(dir, replay_args("edit_and_hang.replay", "--autosave-seconds 0.5"), log);
-  });
+  std::thread first([&] { rc = run_viewer(dir, replay_args("edit_and_hang.replay", "--autosave-seconds 0.5"), log); });
   long pid = 0;
   for (int i = 0; i < 1800 && pid == 0; ++i) {
     std::error_code ec;
@@ -422,7 +432,8 @@ TEST(ViewerWindow, ReplayRecoversAnEditAfterSigkill) {
   rc = run_viewer(dir, replay_args("recover_and_save.replay"), log);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("recovered the unsaved changes"), std::string::npos) << log;
-  EXPECT_NE(read_text(dir / "g.json").find("\"type\": \"sphere_fold\""), std::string::npos) << "the recovered edit was saved";
+  EXPECT_NE(read_text(dir / "g.json").find("\"type\": \"sphere_fold\""), std::string::npos)
+      << "the recovered edit was saved";
   std::error_code ec;
   EXPECT_TRUE(fs::is_empty(recovery_dir, ec)) << "saving and a clean exit remove the recovery files";
   fs::remove_all(dir);
@@ -435,12 +446,16 @@ TEST(ViewerWindow, ReplayProblemsPanelSelectsTheNodeAndANodeFileErrorIsSurvived)
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   fs::path dir = scratch_with_mandelbulb("problems");
   fs::create_directories(dir / "nodes");
-  std::ofstream(dir / "problems.replay") << "wait 3\nscreenshot before.png\nwait-file go\nsleep 1.2\nkey m ctrl shift\nwait 2\n"
-                                            "move 150 62\ndown left\nup left\nwait 2\nscreenshot selected.png\n"
-                                            "wait-file go_nodes\nsleep 1.2\nscreenshot after_nodes.png\n";
+  std::ofstream(dir / "problems.replay")
+      << "wait 3\nscreenshot before.png\nwait-file go\nsleep 1.2\nkey m ctrl shift\nwait 2\n"
+         "move 150 62\ndown left\nup left\nwait 2\nscreenshot selected.png\n"
+         "wait-file go_nodes\nsleep 1.2\nscreenshot after_nodes.png\n";
   std::string log;
   int rc = -1;
-  std::thread viewer([&] { rc = run_viewer(dir, "g.json --size 960x540 --samples 2 --moving-scale 1 --nodes nodes --replay problems.replay", log); });
+  std::thread viewer([&] {
+    rc = run_viewer(dir, "g.json --size 960x540 --samples 2 --moving-scale 1 --nodes nodes --replay problems.replay",
+                    log);
+  });
   const std::string good = read_text(dir / "g.json");
   if (wait_for_file(dir / "before.png")) {
     std::string bad = good;
@@ -453,8 +468,12 @@ TEST(ViewerWindow, ReplayProblemsPanelSelectsTheNodeAndANodeFileErrorIsSurvived)
   viewer.join();
   ASSERT_EQ(rc, 0) << "the viewer survived the broken node file:\n" << log;
   EXPECT_NE(log.find("reload failed"), std::string::npos) << log;
-  EXPECT_NE(log.find("selected bulb.powr"), std::string::npos) << "the click on the problem selected its node and param:\n" << log;
-  EXPECT_TRUE(log.find("node library reload failed") != std::string::npos || log.find("node file skipped") != std::string::npos) << log;
+  EXPECT_NE(log.find("selected bulb.powr"), std::string::npos)
+      << "the click on the problem selected its node and param:\n"
+      << log;
+  EXPECT_TRUE(log.find("node library reload failed") != std::string::npos ||
+              log.find("node file skipped") != std::string::npos)
+      << log;
   const fx::Image a = fx::read_image(dir / "selected.png"), b = fx::read_image(dir / "after_nodes.png");
   EXPECT_LT(mean_abs_diff(a, b, 500, 40, 640, 290), 0.03) << "the last good image stays";
   fs::remove_all(dir);
@@ -521,8 +540,8 @@ TEST(ViewerWindow, ReplayCanvasNavigationDisconnectAndCut) {
   // The unit sphere, measured through the GPU distance probe.
   EXPECT_NEAR(framed_radius(run.log), 1.0, 0.05) << run.log;
   auto shot = [&](const char* name) { return fx::read_image(run.dir / name); };
-  const fx::Image fitted = shot("fitted.png"), moved = shot("moved.png"), home = shot("home.png"), selected = shot("selected.png"),
-                  overview = shot("overview.png");
+  const fx::Image fitted = shot("fitted.png"), moved = shot("moved.png"), home = shot("home.png"),
+                  selected = shot("selected.png"), overview = shot("overview.png");
   const int cx0 = 4, cy0 = 320, cx1 = 640, cy1 = 505;  // the node canvas
   EXPECT_GT(mean_abs_diff(fitted, moved, cx0, cy0, cx1, cy1), 0.01) << "the wheel and the pan moved the canvas";
   EXPECT_LT(mean_abs_diff(fitted, home, cx0, cy0, cx1, cy1), 0.002) << "Home frames all nodes as on opening";
@@ -535,7 +554,8 @@ TEST(ViewerWindow, ReplayCanvasNavigationDisconnectAndCut) {
   // Undo: first the cut (a one-link cut is a plain disconnect), then the connect it undid.
   const auto cut = run.log.find("undo disconnect paint -> render.color");
   EXPECT_NE(cut, std::string::npos) << run.log;
-  EXPECT_NE(run.log.find("undo connect paint -> render.color", cut), std::string::npos) << "the cut link had been made: " << run.log;
+  EXPECT_NE(run.log.find("undo connect paint -> render.color", cut), std::string::npos)
+      << "the cut link had been made: " << run.log;
   fs::remove_all(run.dir);
 }
 
@@ -544,9 +564,10 @@ TEST(ViewerWindow, ReplayCanvasNavigationDisconnectAndCut) {
 // estimate), and the picture shows the bulb, not a flat colour.
 TEST(ViewerWindow, FramingTheMandelbulbFindsItsExtent) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
-  ReplayRun run = replay_session("frame", FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", "f.replay", [](const fs::path& dir) {
-    std::ofstream(dir / "f.replay") << "wait 3\nmove 300 150\nkey f\nwait 6\nscreenshot framed.png\n";
-  });
+  ReplayRun run =
+      replay_session("frame", FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", "f.replay", [](const fs::path& dir) {
+        std::ofstream(dir / "f.replay") << "wait 3\nmove 300 150\nkey f\nwait 6\nscreenshot framed.png\n";
+      });
   ASSERT_EQ(run.rc, 0) << run.log;
   EXPECT_NEAR(framed_radius(run.log), 1.10, 0.2 * 1.10) << run.log;
   const fx::Image img = fx::read_image(run.dir / "framed.png");
@@ -565,7 +586,8 @@ TEST(ViewerWindow, ReplayAddMenuFromAnInputByKeyboardPlacesTheNodeUpstream) {
   ASSERT_NE(added, nullptr) << "Down then Enter picked the second match:\n" << saved.dump(2);
   ASSERT_NE(render, nullptr);
   bool linked = false;
-  for (const auto& l : saved["links"]) linked |= l["from"] == (*added)["id"].get<std::string>() + ".out" && l["to"] == "render.color";
+  for (const auto& l : saved["links"])
+    linked |= l["from"] == (*added)["id"].get<std::string>() + ".out" && l["to"] == "render.color";
   EXPECT_TRUE(linked) << saved.dump(2);
   EXPECT_LT((*added)["position"][0].get<double>() + 190.0, (*render)["position"][0].get<double>())
       << "the new node sits left of the input it feeds, not where the link was dropped (right of it)";
@@ -602,8 +624,11 @@ TEST(ViewerWindow, ReplayOpenBrowserEntersFoldersAndOpensOnDoubleClick) {
     fs::create_directories(dir / "sub");
   });
   ASSERT_EQ(run.rc, 0) << run.log;
-  EXPECT_NE(run.log.find((run.dir / "sub" / "g.json").string()), std::string::npos) << "a click on sub/ entered it:\n" << run.log;
-  EXPECT_NE(run.log.find("opened " + (run.dir / "other.json").string()), std::string::npos) << "a double-click opened it:\n" << run.log;
+  EXPECT_NE(run.log.find((run.dir / "sub" / "g.json").string()), std::string::npos) << "a click on sub/ entered it:\n"
+                                                                                    << run.log;
+  EXPECT_NE(run.log.find("opened " + (run.dir / "other.json").string()), std::string::npos)
+      << "a double-click opened it:\n"
+      << run.log;
   fs::remove_all(run.dir);
 }
 
@@ -616,7 +641,8 @@ TEST(ViewerWindow, ReplayStillViewShowsTheBulbsPreviewThumbnail) {
   fs::path dir = scratch("previews");
   fs::copy_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", dir / "g.json");
   std::string log;
-  int rc = run_viewer(dir, "g.json --size 960x540 --samples 2 --replay '" FX_SOURCE_DIR "/tests/viewer/node_previews.replay'", log);
+  int rc = run_viewer(
+      dir, "g.json --size 960x540 --samples 2 --replay '" FX_SOURCE_DIR "/tests/viewer/node_previews.replay'", log);
   ASSERT_EQ(rc, 0) << log;
   fx::Image img = fx::read_image(dir / "previews.png");
   ASSERT_EQ(img.width, kW);
@@ -643,14 +669,16 @@ TEST(ViewerWindow, ReplayCachedPanelsMatchPanelsDrawnEveryFrame) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed";
   const fs::path dir = scratch("ui_layer");
   const std::string graph = "'" FX_SOURCE_DIR "/tests/viewer/connect.json'";
-  const std::string replay = " --replay '" FX_SOURCE_DIR "/tests/viewer/ui_layer.replay' --size 640x400 --samples 1 --no-previews";
+  const std::string replay =
+      " --replay '" FX_SOURCE_DIR "/tests/viewer/ui_layer.replay' --size 640x400 --samples 1 --no-previews";
   std::string cached_log, plain_log;
   fs::create_directories(dir / "cached");
   fs::create_directories(dir / "plain");
   ASSERT_EQ(run_viewer(dir / "cached", graph + replay, cached_log), 0) << cached_log;
   ASSERT_EQ(run_viewer(dir / "plain", graph + replay + " --no-ui-cache", plain_log), 0) << plain_log;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(cached_log, m, std::regex("ui layer: ([0-9]+) frames rasterised the panels, ([0-9]+) reused")))
+  ASSERT_TRUE(
+      std::regex_search(cached_log, m, std::regex("ui layer: ([0-9]+) frames rasterised the panels, ([0-9]+) reused")))
       << cached_log;
   EXPECT_GT(std::stoi(m[2].str()), 10) << "an idle stretch should reuse the layer";
   EXPECT_GE(std::stoi(m[1].str()), 4) << "hover, menu, key and the first frame each redraw";
@@ -671,11 +699,12 @@ TEST(ViewerWindow, ReplayCachedPanelsMatchPanelsDrawnEveryFrame) {
           worst = std::max(worst, d);
           off += d > 3.0 / 255.0;
         }
-    EXPECT_LT(off, a.width * rows / 1000) << shot << ": cached and plain panels differ (worst channel difference " << worst << ")";
+    EXPECT_LT(off, a.width * rows / 1000)
+        << shot << ": cached and plain panels differ (worst channel difference " << worst << ")";
   }
   // The steps did change the window: the menu and the Problems panel are on screen.
-  const fx::Image idle = fx::read_image(dir / "cached" / "idle.png"), menu = fx::read_image(dir / "cached" / "menu.png"),
-                  key = fx::read_image(dir / "cached" / "key.png");
+  const fx::Image idle = fx::read_image(dir / "cached" / "idle.png"),
+                  menu = fx::read_image(dir / "cached" / "menu.png"), key = fx::read_image(dir / "cached" / "key.png");
   auto differs = [](const fx::Image& a, const fx::Image& b, int x0, int y0, int x1, int y1) {
     double sum = 0;
     for (int y = y0; y < y1; ++y)

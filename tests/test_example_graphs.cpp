@@ -11,19 +11,18 @@
 #include <string>
 #include <vector>
 
-#include "test_support.h"
 #include "fx/codegen.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
 #include "image_compare.h"
 #include "render_test_support.h"
+#include "test_support.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 fs::path graphs_dir() { return fs::path(FX_SOURCE_DIR) / "graphs"; }
-
 
 std::string errors_of(const fx::ValidationResult& r) {
   std::string s;

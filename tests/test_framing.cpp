@@ -130,8 +130,10 @@ TEST(Framing, SphereFillsAndIsCentredInTheVisibleRectangle) {
   const double radius = 1.2;
   CameraPose pose = frame_sphere(centre, radius, {-2, -0.9, 1.1}, view);
   const double cx = 0.5 * (view.x0 + view.x1), cy = 0.5 * (view.y0 + view.y1);
-  EXPECT_LT(distance_to_ray(centre, pose.position, pixel_ray(pose, view, cx, cy)), 1e-6) << "centre at the middle of the free part";
-  EXPECT_NEAR(dot(norm(sub(pose.target, pose.position)), norm(Vec3{-2, -0.9, 1.1})), 1.0, 1e-9) << "the view direction is kept";
+  EXPECT_LT(distance_to_ray(centre, pose.position, pixel_ray(pose, view, cx, cy)), 1e-6)
+      << "centre at the middle of the free part";
+  EXPECT_NEAR(dot(norm(sub(pose.target, pose.position)), norm(Vec3{-2, -0.9, 1.1})), 1.0, 1e-9)
+      << "the view direction is kept";
   // The rectangle's edges miss the sphere (it fits); most of the way there they still hit it (it fills).
   const std::array<std::array<double, 2>, 4> edges = {{{view.x0, cy}, {view.x1, cy}, {cx, view.y0}, {cx, view.y1}}};
   for (const auto& e : edges) {

@@ -54,7 +54,8 @@ TEST(FuzzRegressions, ExrAttributeClaimingMoreThanTheFileIsRefusedFirst) {
     (void)read_embedded_graph(file);
     ADD_FAILURE() << "read";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("claims 1212747008 bytes; the file has 120 left"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("claims 1212747008 bytes; the file has 120 left"), std::string::npos)
+        << e.what();
   }
   // Real EXR renders still give their graph.
   EXPECT_TRUE(read_embedded_graph(std::filesystem::path(FX_SOURCE_DIR) / "tests/fuzz/corpus/image/julia.exr"));

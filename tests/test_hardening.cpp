@@ -80,26 +80,28 @@ return float($n);
 
 TEST(HardeningDepth, VersionZeroLinkNestedTwoHundredThousandDeepIsRefused) {
   // Was a SIGSEGV: migrate_v0_to_v1 copied the non-string link field recursively.
-  const std::string text = graph_text(kBallAndRender, "{\"from_node\": " + nested(200'000) +
-                                                          ", \"to_node\": \"render\", \"to_port\": \"scene\"}", 0);
+  const std::string text = graph_text(
+      kBallAndRender, "{\"from_node\": " + nested(200'000) + ", \"to_node\": \"render\", \"to_port\": \"scene\"}", 0);
   EXPECT_EQ(graph_errors(text), Lines{"g.json:1:246: at /links/0/from_node/0/0/0/0/0/...: arrays and objects nested "
                                       "more than 100 levels deep"});
 }
 
 TEST(HardeningDepth, VersionZeroMigrationStillReportsWrongTypesAtTheNewField) {
   // Within the limit a wrong-typed field is moved, not copied, and reported where it now is.
-  const std::string text =
-      graph_text(kBallAndRender, "{\"from_node\": \"ball\", \"to_node\": " + nested(50) + ", \"to_port\": \"scene\"}", 0);
+  const std::string text = graph_text(
+      kBallAndRender, "{\"from_node\": \"ball\", \"to_node\": " + nested(50) + ", \"to_port\": \"scene\"}", 0);
   EXPECT_EQ(graph_errors(text), Lines{"g.json: at /links/0/to: \"to\" must be a string \"node.port\""});
 }
 
 TEST(HardeningDepth, NodeFileMinNestedDeepIsReportedAndSkipped) {
   // Was a SIGSEGV: j.value("min", json()) copied the nested value (it also killed the viewer's node reload).
-  const std::string text = "/* fxnode\n{\"name\": \"deep\", \"category\": \"c\", \"doc\": \"d\", \"output\": \"float\",\n"
-                           " \"params\": [{\"name\": \"a\", \"type\": \"float\", \"default\": 1, \"max\": 2, \"min\": " +
-                           nested(200'000) + "}]}\n*/\n//--- instance\nreturn $a;\n";
-  EXPECT_EQ(node_file_errors(text, "deep.glsl"),
-            Lines{"deep.glsl:3:172: at /params/0/min/0/0/0/0/0/...: arrays and objects nested more than 100 levels deep"});
+  const std::string text =
+      "/* fxnode\n{\"name\": \"deep\", \"category\": \"c\", \"doc\": \"d\", \"output\": \"float\",\n"
+      " \"params\": [{\"name\": \"a\", \"type\": \"float\", \"default\": 1, \"max\": 2, \"min\": " +
+      nested(200'000) + "}]}\n*/\n//--- instance\nreturn $a;\n";
+  EXPECT_EQ(
+      node_file_errors(text, "deep.glsl"),
+      Lines{"deep.glsl:3:172: at /params/0/min/0/0/0/0/0/...: arrays and objects nested more than 100 levels deep"});
 }
 
 TEST(HardeningDepth, BoundedReaderAcceptsTheLimitAndRefusesOneMore) {
@@ -196,8 +198,8 @@ TEST(HardeningInts, IntParamBeyondThirtyTwoBitsIsRefused) {
             Lines{"g.json: node 'n' at /nodes/0/params/n: param 'n': 1e+300 does not fit a 32-bit int (GLSL int "
                   "params hold -2147483648 to 2147483647)"});
   // The limits themselves are fine, and an in-memory graph beyond them is refused by the generator.
-  fx::Graph g = fx::parse_graph(graph_text(nodes, links).replace(graph_text(nodes, links).find("1e300"), 5, "-2147483648"),
-                                "g.json", lib);
+  fx::Graph g = fx::parse_graph(
+      graph_text(nodes, links).replace(graph_text(nodes, links).find("1e300"), 5, "-2147483648"), "g.json", lib);
   EXPECT_NE(fx::generate_shader(g, lib, {fx::Target::Glsl, true}).source.find("const int u_n_n = -2147483648;"),
             std::string::npos);
   g.find("n")->params["n"] = 2147483648.0;
@@ -264,10 +266,13 @@ return Sdf(length(p) - $b_radius, fx_trap_init());
                                         "pair.glsl");
   lib.add(def);
   fx::Graph g;
-  g.nodes = {{"a", "pair", {}, {0, 0}}, {"a_b", "sphere", {}, {0, 0}}, {"a__b", "sphere", {}, {0, 0}},
-             {"u", "union", {}, {0, 0}}, {"v", "union", {}, {0, 0}}, {"render", "render", {}, {0, 0}}};
-  g.links = {{{"a", "out"}, {"u", "a"}}, {{"a_b", "out"}, {"u", "b"}}, {{"u", "out"}, {"v", "a"}},
-             {{"a__b", "out"}, {"v", "b"}}, {{"v", "out"}, {"render", "scene"}}};
+  g.nodes = {{"a", "pair", {}, {0, 0}},  {"a_b", "sphere", {}, {0, 0}}, {"a__b", "sphere", {}, {0, 0}},
+             {"u", "union", {}, {0, 0}}, {"v", "union", {}, {0, 0}},    {"render", "render", {}, {0, 0}}};
+  g.links = {{{"a", "out"}, {"u", "a"}},
+             {{"a_b", "out"}, {"u", "b"}},
+             {{"u", "out"}, {"v", "a"}},
+             {{"a__b", "out"}, {"v", "b"}},
+             {{"v", "out"}, {"render", "scene"}}};
   g.output = "render";
   const fx::GeneratedShader shader = fx::generate_shader(g, lib);
   std::set<std::string> uniforms;
@@ -305,8 +310,9 @@ TEST(HardeningLinear, HintsWithinTheBandAreTheSameAsBefore) {
   EXPECT_EQ(graph_errors(graph_text(R"({"id": "b", "type": "qqqqqqqqqqqq"}, {"id": "render", "type": "render"})",
                                     R"({"from": "b.out", "to": "render.scene"})")),
             Lines{"g.json: node 'b' at /nodes/0/type: unknown node type 'qqqqqqqqqqqq'"});
-  EXPECT_EQ(graph_errors(graph_text(R"({"id": "b", "type": "sphere", "params": {"raduis": 1}}, {"id": "render", "type": "render"})",
-                                    R"({"from": "b.out", "to": "render.scene"})")),
+  EXPECT_EQ(graph_errors(graph_text(
+                R"({"id": "b", "type": "sphere", "params": {"raduis": 1}}, {"id": "render", "type": "render"})",
+                R"({"from": "b.out", "to": "render.scene"})")),
             Lines{"g.json: node 'b' at /nodes/0/params/raduis: unknown param 'raduis' of node type 'sphere' (did you "
                   "mean 'radius'?); expected radius"});
 }
@@ -329,13 +335,15 @@ TEST(HardeningNonFinite, SecondNumberOnALineKeepsItsColumnAndNode) {
 }
 
 TEST(HardeningNonFinite, SemanticProblemsAreReportedInTheSameRun) {
-  EXPECT_EQ(graph_errors(graph_text(R"({"id": "ball", "type": "sphere", "params": {"radius": 1e999}},
+  EXPECT_EQ(
+      graph_errors(
+          graph_text(R"({"id": "ball", "type": "sphere", "params": {"radius": 1e999}},
                                        {"id": "bulb", "type": "mandelblub"}, {"id": "render", "type": "render"})",
-                                    R"({"from": "ball.out", "to": "render.scene"}, {"from": "ghost.out", "to": "render.light"})")),
-            (Lines{"g.json:1:108: node 'ball' at /nodes/0/params/radius: 1e999 is not a finite number (JSON numbers must "
-                   "fit a double)",
-                   "g.json: node 'bulb' at /nodes/1/type: unknown node type 'mandelblub' (did you mean 'mandelbulb'?)",
-                   "g.json: at /links/1/from: link from missing node 'ghost'"}));
+                     R"({"from": "ball.out", "to": "render.scene"}, {"from": "ghost.out", "to": "render.light"})")),
+      (Lines{"g.json:1:108: node 'ball' at /nodes/0/params/radius: 1e999 is not a finite number (JSON numbers must "
+             "fit a double)",
+             "g.json: node 'bulb' at /nodes/1/type: unknown node type 'mandelblub' (did you mean 'mandelbulb'?)",
+             "g.json: at /links/1/from: link from missing node 'ghost'"}));
   // A non-finite number where the graph's structure is (a node itself) still stops there.
   EXPECT_EQ(graph_errors(graph_text(R"(1e999, {"id": "render", "type": "rendr"})", "")),
             Lines{"g.json:1:54: at /nodes/0: 1e999 is not a finite number (JSON numbers must fit a double)"});
@@ -350,8 +358,9 @@ TEST(HardeningNonFinite, LongMultibyteStringsAreCutBetweenCharacters) {
   } catch (const fx::InputError& e) {
     std::string e40;
     for (int i = 0; i < 19; ++i) e40 += "\u00e9";
-    EXPECT_EQ(lines_of(e), Lines{path + ": at /format: format is \"a" + e40 + "...\", expected \"fxplorer-graph\": "
-                                        "not an fxplorer graph file"});
+    EXPECT_EQ(lines_of(e), Lines{path + ": at /format: format is \"a" + e40 +
+                                 "...\", expected \"fxplorer-graph\": "
+                                 "not an fxplorer graph file"});
   }
 }
 
@@ -390,7 +399,8 @@ TEST(HardeningCaps, AMillionBadNodesKeepAThousandProblemsAndCountTheRest) {
   }
   // The semantic checks are capped the same way: a thousand unknown types and one more.
   std::string unknown;
-  for (int i = 0; i < 1001; ++i) unknown += (i ? ", " : "") + std::string("{\"id\": \"n") + std::to_string(i) + "\", \"type\": \"nope\"}";
+  for (int i = 0; i < 1001; ++i)
+    unknown += (i ? ", " : "") + std::string("{\"id\": \"n") + std::to_string(i) + "\", \"type\": \"nope\"}";
   try {
     fx::parse_graph(graph_text(unknown, ""), "g.json", library());
     FAIL() << "expected an error";
@@ -442,7 +452,8 @@ class HardeningCli : public ::testing::Test {
 
 TEST_F(HardeningCli, AtMostFiftyProblemsPerFileThenACount) {
   std::string nodes;
-  for (int i = 0; i < 120; ++i) nodes += (i ? ", " : "") + std::string("{\"id\": \"n") + std::to_string(i) + "\", \"type\": \"nope\"}";
+  for (int i = 0; i < 120; ++i)
+    nodes += (i ? ", " : "") + std::string("{\"id\": \"n") + std::to_string(i) + "\", \"type\": \"nope\"}";
   const std::string file = write("many.json", graph_text(nodes, ""));
   const CliRun r = fxplorer("check " + file);
   EXPECT_EQ(r.code, 2);
@@ -458,7 +469,8 @@ TEST_F(HardeningCli, BadNodeFilesAreWarningsNamingTheFileNeverRawExceptions) {
   // Was "fxplorer: [json.exception.type_error.306] cannot use value() with number", exit 1.
   fs::create_directories(dir_ / "nodes");
   fs::copy_file(data_file("input_not_an_object.glsl"), dir_ / "nodes" / "bad.glsl");
-  const CliRun r = fxplorer("--nodes " + (dir_ / "nodes").string() + " check " + FX_SOURCE_DIR + "/graphs/examples/mandelbulb.json");
+  const CliRun r =
+      fxplorer("--nodes " + (dir_ / "nodes").string() + " check " + FX_SOURCE_DIR + "/graphs/examples/mandelbulb.json");
   EXPECT_EQ(r.code, 2);  // check counts a skipped node file as a problem
   EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
   const Lines lines = split_lines(r.err);
@@ -466,14 +478,17 @@ TEST_F(HardeningCli, BadNodeFilesAreWarningsNamingTheFileNeverRawExceptions) {
   for (const auto& line : lines)
     EXPECT_TRUE(line.starts_with("warning: " + (dir_ / "nodes" / "bad.glsl").string() + ":1:")) << line;
   // Each at the value it is about: the object missing its fields, the entry that is not an object.
-  EXPECT_EQ(lines.front(), "warning: " + (dir_ / "nodes" / "bad.glsl").string() + ":1:10: missing \"name\" (node file skipped)");
-  EXPECT_EQ(lines.back(), "warning: " + (dir_ / "nodes" / "bad.glsl").string() +
-                              ":1:21: at /inputs/0: must be an object with \"name\" and \"type\", not a number (node file skipped)");
+  EXPECT_EQ(lines.front(),
+            "warning: " + (dir_ / "nodes" / "bad.glsl").string() + ":1:10: missing \"name\" (node file skipped)");
+  EXPECT_EQ(lines.back(),
+            "warning: " + (dir_ / "nodes" / "bad.glsl").string() +
+                ":1:21: at /inputs/0: must be an object with \"name\" and \"type\", not a number (node file skipped)");
 }
 
 TEST_F(HardeningCli, NamesWithNewlinesStayOnOneLine) {
-  const std::string file = write("nl.json", graph_text(R"({"id": "ball", "type": "sphere", "a\nb": 1}, {"id": "render", "type": "render"})",
-                                                       R"({"from": "ball.out", "to": "render.scene"})"));
+  const std::string file =
+      write("nl.json", graph_text(R"({"id": "ball", "type": "sphere", "a\nb": 1}, {"id": "render", "type": "render"})",
+                                  R"({"from": "ball.out", "to": "render.scene"})"));
   const CliRun r = fxplorer("check " + file);
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(split_lines(r.err), Lines{file + ": node 'ball' at /nodes/0/a\\nb: unknown field 'a\\nb'"});
@@ -481,8 +496,9 @@ TEST_F(HardeningCli, NamesWithNewlinesStayOnOneLine) {
 
 TEST_F(HardeningCli, UnconnectedInputsNameTheFileInCompile) {
   // The generator's passes know nodes, not files; the command names its graph.
-  const std::string file = write("open.json", graph_text(R"({"id": "move", "type": "translate"}, {"id": "render", "type": "render"})",
-                                                         R"({"from": "move.out", "to": "render.scene"})"));
+  const std::string file =
+      write("open.json", graph_text(R"({"id": "move", "type": "translate"}, {"id": "render", "type": "render"})",
+                                    R"({"from": "move.out", "to": "render.scene"})"));
   const CliRun r = fxplorer("compile " + file + " -o " + (dir_ / "out.frag").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(split_lines(r.err), Lines{file + ": node 'move' at /nodes/0: required input 'in' (sdf) of node type "

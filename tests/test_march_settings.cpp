@@ -29,7 +29,8 @@ struct Scene {
 
 Scene bench_scene(const std::string& name) {
   Scene s;
-  s.graph = fx::load_graph_file(fs::path(FX_SOURCE_DIR) / "graphs" / "bench" / (name + ".json"), fx::test::builtin_library());
+  s.graph =
+      fx::load_graph_file(fs::path(FX_SOURCE_DIR) / "graphs" / "bench" / (name + ".json"), fx::test::builtin_library());
   s.shader = fx::generate_shader(s.graph, fx::test::builtin_library(), {fx::Target::Glsl, false});
   return s;
 }
@@ -202,8 +203,8 @@ TEST(SceneBounds, AutomaticBoundKeepsTheHitMaskOfEveryScene) {
 }
 
 TEST(SceneBounds, CornerRaysMissTheBoundOfAFractalAndTakeNoSteps) {
-  const fx::Graph graph = fx::load_graph_file(fs::path(FX_SOURCE_DIR) / "bench/scenes/bulb_glow_fog.json",
-                                              fx::test::builtin_library());
+  const fx::Graph graph =
+      fx::load_graph_file(fs::path(FX_SOURCE_DIR) / "bench/scenes/bulb_glow_fog.json", fx::test::builtin_library());
   const BoundPair steps = render_bound_pair(graph, 1.0);
   const float* a = steps.automatic.pixel(0, 0);
   const float* o = steps.off.pixel(0, 0);

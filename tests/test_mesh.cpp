@@ -77,7 +77,8 @@ fx::Mesh mesh_function(const fx::MeshGrid& grid, double (*f)(double, double, dou
 TEST(MeshIsosurface, AnalyticSphereIsClosedOnTheSurfaceWithTheRightVolume) {
   const double r = 0.8;
   const fx::MeshGrid grid = fx::make_mesh_grid({{-1, -1, -1}, {1, 1, 1}}, 128);
-  const fx::Mesh mesh = mesh_function(grid, [](double x, double y, double z) { return std::sqrt(x * x + y * y + z * z) - 0.8; });
+  const fx::Mesh mesh =
+      mesh_function(grid, [](double x, double y, double z) { return std::sqrt(x * x + y * y + z * z) - 0.8; });
   ASSERT_GT(mesh.triangle_count(), 1000u);
   expect_closed(mesh);
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
@@ -132,7 +133,8 @@ TEST(MeshGraph, SphereAtResolution128IsClosedRoundWithTheRightVolume) {
   const double r = 0.75;
   fx::MeshSettings settings;
   settings.resolution = 128;
-  const fx::MeshResult result = mesh_json(graph_with(R"({"id": "scene", "type": "sphere", "params": {"radius": 0.75}})"), settings);
+  const fx::MeshResult result =
+      mesh_json(graph_with(R"({"id": "scene", "type": "sphere", "params": {"radius": 0.75}})"), settings);
   const fx::Mesh& mesh = result.mesh;
   ASSERT_GT(mesh.triangle_count(), 1000u);
   expect_closed(mesh);
@@ -185,10 +187,9 @@ TEST(MeshGraph, VertexColoursComeFromTheColourNode) {
   fx::MeshSettings settings;
   settings.resolution = 24;
   settings.colors = true;
-  const fx::MeshResult result = mesh_json(
-      graph_with(R"({"id": "scene", "type": "sphere", "params": {"radius": 0.5}})",
-                 R"({"id": "paint", "type": "normal_color"})"),
-      settings);
+  const fx::MeshResult result = mesh_json(graph_with(R"({"id": "scene", "type": "sphere", "params": {"radius": 0.5}})",
+                                                     R"({"id": "paint", "type": "normal_color"})"),
+                                          settings);
   const fx::Mesh& mesh = result.mesh;
   ASSERT_EQ(mesh.colors.size(), mesh.positions.size());
   // A normal-colour node: the colour follows the normal, so it varies over the sphere.
@@ -332,7 +333,8 @@ class MeshCli : public ::testing::Test {
             std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    std::ofstream(dir_ / "sphere.json") << graph_with(R"({"id": "scene", "type": "sphere", "params": {"radius": 0.5}})");
+    std::ofstream(dir_ / "sphere.json") << graph_with(
+        R"({"id": "scene", "type": "sphere", "params": {"radius": 0.5}})");
   }
   void TearDown() override {
     std::error_code ec;

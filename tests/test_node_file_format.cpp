@@ -88,7 +88,8 @@ TEST(NodeFileFormat, UnknownPlaceholderNamesItsLine) {
     fx::parse_node_file(text, "shell.glsl");
     FAIL() << "expected an error";
   } catch (const fx::InputError& e) {
-    EXPECT_EQ(first_message(e), "shell.glsl:17: '$radios' is not a param of node type 'shell' (did you mean 'radius'?)");
+    EXPECT_EQ(first_message(e),
+              "shell.glsl:17: '$radios' is not a param of node type 'shell' (did you mean 'radius'?)");
   }
 }
 
@@ -96,7 +97,8 @@ TEST(NodeFileFormat, UnknownPlaceholderNamesItsLine) {
 TEST(NodeFileFormat, BoundExpressionsAreChecked) {
   auto with_bound = [](const std::string& bound, const char* output = "sdf") {
     std::string text = kGoodNode;
-    text.replace(text.find("\"output\": \"sdf\","), 16, std::string("\"output\": \"") + output + "\", \"bound\": \"" + bound + "\",");
+    text.replace(text.find("\"output\": \"sdf\","), 16,
+                 std::string("\"output\": \"") + output + "\", \"bound\": \"" + bound + "\",");
     return text;
   };
   const fx::NodeDef def = fx::parse_node_file(with_bound("fx_bound_grow(@inner.bound, $radius)"), "shell.glsl");
@@ -113,7 +115,8 @@ TEST(NodeFileFormat, BoundExpressionsAreChecked) {
   EXPECT_EQ(message(with_bound("@inner(p).trap")), "shell.glsl:5: '@inner' in a bound: write @inner.bound");
   EXPECT_EQ(message(with_bound("vec4($radios)")),
             "shell.glsl:5: '$radios' is not a param of node type 'shell' (did you mean 'radius'?)");
-  EXPECT_EQ(message(with_bound("vec4(1.0)", "color")), "shell.glsl:5:31: at /bound: \"bound\" belongs to sdf nodes only");
+  EXPECT_EQ(message(with_bound("vec4(1.0)", "color")),
+            "shell.glsl:5:31: at /bound: \"bound\" belongs to sdf nodes only");
 }
 
 TEST(NodeFileFormat, MissingInstanceMarkerIsReported) {
@@ -158,7 +161,8 @@ class UserNodeFolder : public ::testing::Test {
     std::string override_sphere = kGoodNode;
     override_sphere.replace(override_sphere.find("\"shell\""), 7, "\"sphere\"");
     write("mine/sphere.glsl", override_sphere);
-    write("mine/broken.glsl", "/* fxnode\n{\"name\": \"broken\",\n \"output\": \"sdf\" \"doc\": \"x\"}\n*/\n//--- instance\n");
+    write("mine/broken.glsl",
+          "/* fxnode\n{\"name\": \"broken\",\n \"output\": \"sdf\" \"doc\": \"x\"}\n*/\n//--- instance\n");
   }
   void TearDown() override { std::filesystem::remove_all(dir); }
   void write(const std::string& rel, const std::string& text) { std::ofstream(dir / rel) << text; }
@@ -198,7 +202,8 @@ TEST_F(UserNodeFolder, CheckWarnsAboutTheFileAndExitsTwo) {
   std::ifstream err(dir / "err.txt");
   std::string line;
   std::getline(err, line);
-  EXPECT_EQ(line.rfind("warning: " + (dir / "mine/broken.glsl").string() + ":3:18: invalid metadata JSON", 0), 0u) << line;
+  EXPECT_EQ(line.rfind("warning: " + (dir / "mine/broken.glsl").string() + ":3:18: invalid metadata JSON", 0), 0u)
+      << line;
 }
 
 }  // namespace

@@ -43,7 +43,8 @@ struct GraphText {
   void link(const std::string& from, const std::string& to) { links.emplace_back(from, to); }
   std::string json(const std::string& title) const {
     std::ostringstream out;
-    out << R"({"format": "fxplorer-graph", "version": 1, "title": ")" << title << R"(", "output": "render", "nodes": [)";
+    out << R"({"format": "fxplorer-graph", "version": 1, "title": ")" << title
+        << R"(", "output": "render", "nodes": [)";
     for (size_t i = 0; i < nodes.size(); ++i) out << (i ? ", " : "") << nodes[i];
     out << R"(], "links": [)";
     for (size_t i = 0; i < links.size(); ++i)
@@ -119,14 +120,60 @@ std::vector<const fx::NodeDef*> library_nodes() {
 }
 
 TEST(NodeLibrary, HasTheIssueNodes) {
-  for (const char* name :
-       {"mandelbulb", "mandelbox", "quaternion_julia", "sierpinski", "menger", "kifs", "apollonian", "sphere", "box",
-        "rounded_box", "torus", "plane", "cylinder", "union", "intersection", "subtraction", "smooth_union",
-        "translate", "rotate", "scale", "mirror", "repeat", "half_space_cut", "box_fold", "sphere_fold", "abs_fold",
-        "plane_fold", "menger_fold", "sierpinski_fold", "rotate_fold", "scale_offset", "bulb_power", "quat_square",
-        "iterate", "cosine_palette", "gradient", "rainbow", "trap_mix", "solid_color", "trap_color", "trap_shade",
-        "trap_ao", "step_ao", "normal_ao", "phong", "directional_light", "background_solid", "background_gradient",
-        "glow", "fog", "time", "sine", "mix_float", "remap"}) {
+  for (const char* name : {"mandelbulb",
+                           "mandelbox",
+                           "quaternion_julia",
+                           "sierpinski",
+                           "menger",
+                           "kifs",
+                           "apollonian",
+                           "sphere",
+                           "box",
+                           "rounded_box",
+                           "torus",
+                           "plane",
+                           "cylinder",
+                           "union",
+                           "intersection",
+                           "subtraction",
+                           "smooth_union",
+                           "translate",
+                           "rotate",
+                           "scale",
+                           "mirror",
+                           "repeat",
+                           "half_space_cut",
+                           "box_fold",
+                           "sphere_fold",
+                           "abs_fold",
+                           "plane_fold",
+                           "menger_fold",
+                           "sierpinski_fold",
+                           "rotate_fold",
+                           "scale_offset",
+                           "bulb_power",
+                           "quat_square",
+                           "iterate",
+                           "cosine_palette",
+                           "gradient",
+                           "rainbow",
+                           "trap_mix",
+                           "solid_color",
+                           "trap_color",
+                           "trap_shade",
+                           "trap_ao",
+                           "step_ao",
+                           "normal_ao",
+                           "phong",
+                           "directional_light",
+                           "background_solid",
+                           "background_gradient",
+                           "glow",
+                           "fog",
+                           "time",
+                           "sine",
+                           "mix_float",
+                           "remap"}) {
     EXPECT_NE(library().find(name), nullptr) << name;
   }
 }

@@ -55,7 +55,8 @@ TEST(ProgressiveSchedule, PresentedFramesPerKind) {
   EXPECT_NEAR(frames.fps(PresentedFrames::Still), 40.0, 1e-9);
   EXPECT_NEAR(frames.fps(PresentedFrames::Screenshot), 20.0, 1e-9);
   EXPECT_EQ(frames.fps(PresentedFrames::Moving), 0.0);
-  EXPECT_NE(frames.report().find("still 40.0 (30 frames), moving 0.0 (0 frames), while a screenshot renders 20.0 (10 frames)"),
+  EXPECT_NE(frames.report().find(
+                "still 40.0 (30 frames), moving 0.0 (0 frames), while a screenshot renders 20.0 (10 frames)"),
             std::string::npos)
       << frames.report();
 }

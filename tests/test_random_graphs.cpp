@@ -54,7 +54,8 @@ TEST(RandomGraphs, EveryGeneratedGraphCompilesForEveryTargetAndGlslangAcceptsIt)
     EXPECT_EQ(problem, "") << describe(seed, graph);
   }
   // The property covers the whole library, not a corner of it.
-  for (const NodeDef* def : builtin_library().all()) EXPECT_TRUE(types_used.count(def->name)) << def->name << " never drawn";
+  for (const NodeDef* def : builtin_library().all())
+    EXPECT_TRUE(types_used.count(def->name)) << def->name << " never drawn";
 }
 
 TEST(RandomGraphs, SameSeedSameGraph) {
@@ -103,7 +104,8 @@ TEST(RandomGraphFindings, DrivenParamBelowItsRangeIsClampedAndRendersFinite) {
     ],
     "links": [{"from": "ball.out", "to": "render.scene"}, {"from": "sun.out", "to": "render.light"},
               {"from": "low.out", "to": "sun.shininess"}]
-  })", "driven.json", builtin_library());
+  })",
+                                  "driven.json", builtin_library());
   const GeneratedShader shader = linear_output_shader(graph);
   EXPECT_NE(shader.source.find("clamp(n_low(), 1.0, 512.0)"), std::string::npos) << shader.source;
   EXPECT_EQ(non_finite_channels(render_shader(shader, 16, 9, 1)), 0);
@@ -120,7 +122,8 @@ TEST(RandomGraphFindings, ZeroGradientAtTheHitGivesAFiniteNormal) {
                 {"id": "render", "type": "render", "params": {"debug": "normals", "normals": ")") +
                                         normals + R"("}}],
       "links": [{"from": "tube.out", "to": "render.scene"}]
-    })", "inside.json", builtin_library());
+    })",
+                                    "inside.json", builtin_library());
     EXPECT_EQ(non_finite_channels(render_shader(linear_output_shader(graph), 16, 9, 1)), 0) << normals;
   }
 }

@@ -173,10 +173,12 @@ TEST(RenderErrors, DriverErrorsNameTheNode) {
 */
 //--- instance
 return Sdf(length(p) - undefined_radius, fx_trap_init());
-)", "test/broken.glsl"));
+)",
+                                  "test/broken.glsl"));
   const fx::Graph graph = fx::parse_graph(R"({"format": "fxplorer-graph", "version": 1, "output": "render",
     "nodes": [{"id": "oops", "type": "broken"}, {"id": "render", "type": "render"}],
-    "links": [{"from": "oops.out", "to": "render.scene"}]})", "broken.json", library);
+    "links": [{"from": "oops.out", "to": "render.scene"}]})",
+                                          "broken.json", library);
   const fx::GeneratedShader shader = fx::generate_shader(graph, library, {fx::Target::Glsl, false});
   fx::test::gl_context();
   fx::Renderer renderer;

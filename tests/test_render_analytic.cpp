@@ -19,7 +19,8 @@ double radians(double degrees) { return degrees * kPi / 180.0; }
 // White surface, black background, no light, gamma 1: a pixel's red is its covered fraction.
 std::string coverage_graph(const std::string& scene_node, const std::string& render_params) {
   return R"({"format": "fxplorer-graph", "version": 1, "title": "coverage", "output": "render",
-    "nodes": [)" + scene_node + R"(,
+    "nodes": [)" +
+         scene_node + R"(,
       {"id": "white", "type": "solid_color", "params": {"color": [1.0, 1.0, 1.0]}},
       {"id": "render", "type": "render", "params": {"gamma": 1.0, "tonemap": "none", "exposure": 1.0, )" +
          render_params + R"(}}],
@@ -29,9 +30,9 @@ std::string coverage_graph(const std::string& scene_node, const std::string& ren
 TEST(RenderAnalytic, SphereCoversThePinholeDisc) {
   constexpr double kRadius = 1.0, kDistance = 4.0, kFovDegrees = 50.0;
   constexpr int kWidth = 192, kHeight = 108;
-  const std::string json = coverage_graph(
-      R"({"id": "scene", "type": "sphere", "params": {"radius": 1.0}})",
-      R"("camera_position": [0.0, 0.0, -4.0], "camera_target": [0.0, 0.0, 0.0], "fov": 50.0,
+  const std::string json =
+      coverage_graph(R"({"id": "scene", "type": "sphere", "params": {"radius": 1.0}})",
+                     R"("camera_position": [0.0, 0.0, -4.0], "camera_target": [0.0, 0.0, 0.0], "fov": 50.0,
          "threshold": "absolute", "epsilon": 0.00001, "max_steps": 512)");
   const fx::Image image = fx::test::render_shader(fx::test::shader_for_graph(json), kWidth, kHeight, 16);
 

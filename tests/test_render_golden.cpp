@@ -6,15 +6,14 @@
 #include <filesystem>
 #include <vector>
 
-#include "test_support.h"
 #include "fx/graph_io.h"
 #include "image_compare.h"
 #include "render_test_support.h"
+#include "test_support.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
 
 // A picture with no contrast (all black, all background) would make a golden test pass nothing.
 ::testing::AssertionResult has_contrast(const fx::Image& image) {
@@ -60,8 +59,8 @@ TEST(RenderGolden, EveryExampleMatchesItsReference) {
 }
 
 TEST(RenderGolden, ToleranceRejectsASlightlyWrongPicture) {
-  const fx::Graph graph =
-      fx::load_graph_file(fs::path(FX_SOURCE_DIR) / "graphs" / "examples" / "mandelbulb.json", fx::test::builtin_library());
+  const fx::Graph graph = fx::load_graph_file(fs::path(FX_SOURCE_DIR) / "graphs" / "examples" / "mandelbulb.json",
+                                              fx::test::builtin_library());
   fx::test::gl_context();
   fx::Renderer renderer;
   renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, false}));

@@ -10,11 +10,11 @@
 #include <sstream>
 #include <string>
 
-#include "test_support.h"
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
 #include "image_compare.h"
 #include "render_test_support.h"
+#include "test_support.h"
 
 namespace {
 
@@ -25,8 +25,7 @@ class TempFolder {
  public:
   TempFolder() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("fx-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
+    path_ = fs::temp_directory_path() / ("fx-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -35,7 +34,9 @@ class TempFolder {
     fs::remove_all(path_, ignore);
   }
   const fs::path& path() const { return path_; }
-  size_t entries() const { return static_cast<size_t>(std::distance(fs::directory_iterator(path_), fs::directory_iterator())); }
+  size_t entries() const {
+    return static_cast<size_t>(std::distance(fs::directory_iterator(path_), fs::directory_iterator()));
+  }
 
  private:
   fs::path path_;
@@ -53,7 +54,6 @@ fx::Image gradient(int w, int h) {
     }
   return image;
 }
-
 
 // Runs fxplorer with `args`; returns its exit code, stderr in `err`.
 int run_fxplorer(const std::string& args, std::string* err = nullptr, const std::string& env = "") {
@@ -84,7 +84,8 @@ TEST(ImageOutput, EveryFormatWritesAndReadsBack) {
 
 TEST(ImageOutput, PngAndExrCarryTheGraphByteForByte) {
   TempFolder dir;
-  const std::string graph = "{\n  \"title\": \"Ünïcødé ✓ \\\"quoted\\\"\",\n  \"big\": \"" + std::string(20000, 'x') + "\"\n}\n";
+  const std::string graph =
+      "{\n  \"title\": \"Ünïcødé ✓ \\\"quoted\\\"\",\n  \"big\": \"" + std::string(20000, 'x') + "\"\n}\n";
   for (fx::ImageFormat format : {fx::ImageFormat::Png, fx::ImageFormat::Png16, fx::ImageFormat::Exr}) {
     const fs::path path = dir.path() / ("carrier." + std::string(fx::image_format_name(format)));
     fx::write_image(gradient(8, 8), path, format, {graph, "fxplorer test"});
@@ -101,7 +102,8 @@ TEST(ImageOutput, FailedWriteLeavesNothingBehind) {
   const fs::path folder_in_the_way = dir.path() / "taken.png";
   fs::create_directory(folder_in_the_way);
   EXPECT_THROW(fx::write_image(gradient(8, 8), folder_in_the_way, fx::ImageFormat::Png), std::runtime_error);
-  EXPECT_THROW(fx::write_image(gradient(8, 8), dir.path() / "missing" / "x.png", fx::ImageFormat::Png), std::runtime_error);
+  EXPECT_THROW(fx::write_image(gradient(8, 8), dir.path() / "missing" / "x.png", fx::ImageFormat::Png),
+               std::runtime_error);
   EXPECT_EQ(dir.entries(), 1u) << "only the folder that was in the way";
 }
 
@@ -117,7 +119,9 @@ TEST(RenderCommand, RenderExtractGivesTheIdenticalGraph) {
   TempFolder dir;
   const fs::path png = dir.path() / "bulb.png", extracted = dir.path() / "bulb.json";
   std::string err;
-  ASSERT_EQ(run_fxplorer("render \"" + kExample + "\" -o \"" + png.string() + "\" --size 48x27 --samples 1 --quiet", &err), 0) << err;
+  ASSERT_EQ(
+      run_fxplorer("render \"" + kExample + "\" -o \"" + png.string() + "\" --size 48x27 --samples 1 --quiet", &err), 0)
+      << err;
   const fx::Image image = fx::read_image(png);
   EXPECT_EQ(image.width, 48);
   EXPECT_EQ(image.height, 27);
@@ -127,7 +131,10 @@ TEST(RenderCommand, RenderExtractGivesTheIdenticalGraph) {
 
   // The render is a shareable graph: rendering the PNG gives the same picture again.
   const fs::path again = dir.path() / "again.png";
-  ASSERT_EQ(run_fxplorer("render \"" + png.string() + "\" -o \"" + again.string() + "\" --size 48x27 --samples 1 -q", &err), 0) << err;
+  ASSERT_EQ(
+      run_fxplorer("render \"" + png.string() + "\" -o \"" + again.string() + "\" --size 48x27 --samples 1 -q", &err),
+      0)
+      << err;
   EXPECT_TRUE(fx::test::images_similar(fx::read_image(again), image, "render_from_png", {0.0, 0.0, 0.0}));
 }
 
@@ -151,7 +158,8 @@ TEST(RenderCommand, BadInputExitsTwoAndLeavesNoFile) {
   TempFolder dir;
   const std::string out = (dir.path() / "out.png").string();
   const fs::path broken = dir.path() / "broken.json";
-  std::ofstream(broken) << R"({"format": "fxplorer-graph", "version": 1, "nodes": [{"id": "a", "type": "no_such_node"}]})";
+  std::ofstream(broken)
+      << R"({"format": "fxplorer-graph", "version": 1, "nodes": [{"id": "a", "type": "no_such_node"}]})";
   const fs::path not_json = dir.path() / "garbage.json";
   std::ofstream(not_json) << "{ this is not json";
   const std::string example = "\"" + kExample + "\" ";
@@ -192,7 +200,8 @@ TEST(RenderCommand, ExtractFromADamagedImageNamesItOnce) {
   const fs::path png = dir.path() / "damaged.png";
   std::ofstream(png, std::ios::binary) << std::string("\x89PNG\r\n\x1a\n", 8) << "not really";
   std::string err;
-  EXPECT_EQ(run_fxplorer("extract \"" + png.string() + "\" -o \"" + (dir.path() / "g.json").string() + "\"", &err), 2) << err;
+  EXPECT_EQ(run_fxplorer("extract \"" + png.string() + "\" -o \"" + (dir.path() / "g.json").string() + "\"", &err), 2)
+      << err;
   // libpng itself may print a "libpng error: ..." line of its own first; fxplorer's is one line.
   const auto first = err.find(png.string());
   ASSERT_NE(first, std::string::npos) << err;
@@ -248,7 +257,8 @@ std::string stats_field(const std::string& text, const std::string& label) {
 TEST(RenderCommand, CostlySceneCutsItsDrawsToTheBudget) {
   // The bench Mandelbox with march limits raised far past the defaults: each ray is costly.
   TempFolder dir;
-  fx::Graph graph = fx::load_graph_file(std::string(FX_SOURCE_DIR) + "/graphs/bench/mandelbox.json", fx::test::builtin_library());
+  fx::Graph graph =
+      fx::load_graph_file(std::string(FX_SOURCE_DIR) + "/graphs/bench/mandelbox.json", fx::test::builtin_library());
   fx::Node* render = graph.find(graph.output);
   ASSERT_NE(render, nullptr);
   render->params["max_steps"] = 4096.0;
@@ -293,7 +303,8 @@ TEST(RenderCommand, InjectedDrawFailureGivesTheCleanPicture) {
 
 TEST(RenderCommand, StoppedRenderResumesFromItsCheckpoint) {
   TempFolder dir;
-  const fs::path whole = dir.path() / "whole.png", resumed = dir.path() / "resumed.png", checkpoint = dir.path() / "render.ckpt";
+  const fs::path whole = dir.path() / "whole.png", resumed = dir.path() / "resumed.png",
+                 checkpoint = dir.path() / "render.ckpt";
   const std::string args = " --size 48x27 --samples 2 --tile 16 -q";
   const std::string source = "render \"" + kExample + "\" -o \"";
   std::string err;

@@ -47,7 +47,9 @@ fx::RenderSettings settings_for(int w, int h, int samples, int tile, double draw
   return s;
 }
 
-bool identical(const fx::Image& a, const fx::Image& b) { return a.width == b.width && a.height == b.height && a.rgba == b.rgba; }
+bool identical(const fx::Image& a, const fx::Image& b) {
+  return a.width == b.width && a.height == b.height && a.rgba == b.rgba;
+}
 
 fx::Image clean_render(const fx::GeneratedShader& shader, const fx::RenderSettings& settings) {
   fx::test::gl_context();
@@ -156,7 +158,7 @@ TEST(RenderJob, StepsKeepTheirOwnParamsAndLeaveTheRenderersAlone) {
   renderer.set_param("u_scale", {1.0});
   fx::RenderJob job(renderer, settings);
   int steps = 0;
-  while (!job.step(0.0)) {  // one draw a step, as the viewer would between frames
+  while (!job.step(0.0)) {                         // one draw a step, as the viewer would between frames
     renderer.set_param("u_scale", {2.0 + steps});  // the user drags a slider meanwhile
     ++steps;
   }
@@ -242,7 +244,8 @@ fx::Image resolve_progressive(fx::Renderer& renderer, int w, int h) {
   fx::Image shown(w, h);
   std::vector<float> rows(static_cast<size_t>(w) * h * 4);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rows.data());
-  for (int y = 0; y < h; ++y) std::copy_n(rows.data() + static_cast<size_t>(y) * w * 4, w * 4, shown.pixel(0, h - 1 - y));
+  for (int y = 0; y < h; ++y)
+    std::copy_n(rows.data() + static_cast<size_t>(y) * w * 4, w * 4, shown.pixel(0, h - 1 - y));
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glDeleteFramebuffers(1, &framebuffer);
   glDeleteTextures(1, &texture);

@@ -41,14 +41,16 @@ class RenderSequence : public ::testing::Test {
   // `args` go to the shell as they are (the paths here have no spaces or quotes).
   Outcome sh(const std::string& command) {
     const fs::path err = dir_ / "stderr";
-    const int status = std::system(("cd " + dir_.string() + " && " + command + " 2>" + err.string() + " </dev/null").c_str());
+    const int status =
+        std::system(("cd " + dir_.string() + " && " + command + " 2>" + err.string() + " </dev/null").c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, fx::test::read_file_bytes(err)};
   }
   Outcome fxplorer(const std::string& args) { return sh(std::string(FX_BINARY) + " " + args); }
 
   std::map<std::string, std::string> frames_in(const std::string& sub) const {
     std::map<std::string, std::string> out;
-    for (const auto& e : fs::directory_iterator(dir_ / sub)) out[e.path().filename().string()] = fx::test::read_file_bytes(e.path());
+    for (const auto& e : fs::directory_iterator(dir_ / sub))
+      out[e.path().filename().string()] = fx::test::read_file_bytes(e.path());
     return out;
   }
 
@@ -76,14 +78,17 @@ TEST_F(RenderSequence, ShardsRenderEachFrameOnceWithTheBytesOfOneRender) {
 
 TEST_F(RenderSequence, ResumeAfterAKillFinishesWithEveryFrameWhole) {
   const std::string args = "render " + kMorph + " -o frames/f_%03d.png --frames 0-11 --size 96x54 --samples 6 -q";
-  ASSERT_EQ(fxplorer(args.substr(0, args.find("frames/")) + "ref/f_%03d.png --frames 0-11 --size 96x54 --samples 6 -q").code, 0);
+  ASSERT_EQ(
+      fxplorer(args.substr(0, args.find("frames/")) + "ref/f_%03d.png --frames 0-11 --size 96x54 --samples 6 -q").code,
+      0);
   const auto reference = frames_in("ref");
   ASSERT_EQ(reference.size(), 12u);
 
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", ("cd " + dir_.string() + " && exec " + FX_BINARY + " " + args + " 2>/dev/null").c_str(),
+    ::execl("/bin/sh", "sh", "-c",
+            ("cd " + dir_.string() + " && exec " + FX_BINARY + " " + args + " 2>/dev/null").c_str(),
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
@@ -109,8 +114,10 @@ TEST_F(RenderSequence, ResumeAfterAKillFinishesWithEveryFrameWhole) {
 
   Outcome r = fxplorer(args.substr(0, args.size() - 3) + " --resume");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find(std::to_string(12 - whole) + " frame(s) rendered, " + std::to_string(whole) + " already complete"),
-            std::string::npos) << r.err;
+  EXPECT_NE(
+      r.err.find(std::to_string(12 - whole) + " frame(s) rendered, " + std::to_string(whole) + " already complete"),
+      std::string::npos)
+      << r.err;
   auto done = frames_in("frames");
   std::erase_if(done, [](const auto& entry) { return entry.first.starts_with("."); });
   EXPECT_EQ(done, reference);
@@ -150,10 +157,13 @@ TEST_F(RenderSequence, BadSequenceOptionsAreExit2WithOneLine) {
 }
 
 TEST_F(RenderSequence, VideoHasTheFramesAndTheGraphsRate) {
-  Outcome r = fxplorer("render " + kMorph + " -o frames/f_%04d.png --frames 0-7 --size 33x19 --samples 1 -q --video seq.mp4");
+  Outcome r =
+      fxplorer("render " + kMorph + " -o frames/f_%04d.png --frames 0-7 --size 33x19 --samples 1 -q --video seq.mp4");
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_EQ(sh("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,r_frame_rate,"
-               "pix_fmt,codec_name,width -of default=nw=1 seq.mp4 >probe.txt").code, 0);
+               "pix_fmt,codec_name,width -of default=nw=1 seq.mp4 >probe.txt")
+                .code,
+            0);
   const std::string probe = fx::test::read_file_bytes(dir_ / "probe.txt");
   EXPECT_NE(probe.find("codec_name=h264"), std::string::npos) << probe;
   EXPECT_NE(probe.find("pix_fmt=yuv420p"), std::string::npos) << probe;

@@ -83,11 +83,12 @@ TEST(RenderShadertoy, ExportRunByAShadertoyHostMatchesTheNativeRender) {
 // must draw what the renderer draws with the host's evaluation of the same tracks.
 TEST(RenderShadertoy, ExportedTracksAtITimeMatchTheHostsEvaluation) {
   constexpr int kWidth = 96, kHeight = 54;
-  const fx::Graph graph = fx::load_graph_file(std::string(FX_SOURCE_DIR) + "/graphs/animations/mandelbulb-power-morph.json",
-                                              fx::test::builtin_library());
+  const fx::Graph graph = fx::load_graph_file(
+      std::string(FX_SOURCE_DIR) + "/graphs/animations/mandelbulb-power-morph.json", fx::test::builtin_library());
   ASSERT_TRUE(graph.animation);
   const fx::GeneratedShader native = fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, true});
-  const fx::GeneratedShader exported = fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Shadertoy, true});
+  const fx::GeneratedShader exported =
+      fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Shadertoy, true});
   fx::test::gl_context();
   fx::Renderer renderer;
   fx::RenderSettings settings = one_sample(kWidth, kHeight);
@@ -112,8 +113,8 @@ TEST(RenderShadertoy, ExportedTracksAtITimeMatchTheHostsEvaluation) {
   // Frames in the ease segment and between the camera's smooth keys, and the ends.
   for (double t : {0.0, 1.3, 4.0, 6.1, 8.0}) {
     SCOPED_TRACE(t);
-    EXPECT_TRUE(fx::test::images_similar(shadertoy_frame(t), host_frame(t), "shadertoy_track_t" + std::to_string(int(t * 10)),
-                                         {0.005, 0.1, 0.005}));
+    EXPECT_TRUE(fx::test::images_similar(shadertoy_frame(t), host_frame(t),
+                                         "shadertoy_track_t" + std::to_string(int(t * 10)), {0.005, 0.1, 0.005}));
   }
   // The comparison can tell frames apart: half a second later is a different picture.
   const fx::test::ImageDifference apart = fx::test::measure_difference(shadertoy_frame(4.5), host_frame(4.0), 0.1);

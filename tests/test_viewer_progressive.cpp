@@ -44,12 +44,14 @@ double number_after(const std::string& log, const std::string& label) {
 }
 
 TEST(ViewerBudget, AFullResolutionSampleSpansFramesEachWithinItsBudget) {
-  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null 2>&1"), 0) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null 2>&1"), 0)
+      << "xvfb-run is missing: scripts/install-deps.sh installs it";
   const fs::path dir = scratch("budget");
   std::string log;
   // At 1920x1080 one sample of even this sphere costs llvmpipe far more than a frame's budget.
   const int rc = run_viewer(dir,
-                            "'" FX_SOURCE_DIR "/tests/viewer/connect.json' --size 1920x1080 --samples 2 --frames 4000 "
+                            "'" FX_SOURCE_DIR
+                            "/tests/viewer/connect.json' --size 1920x1080 --samples 2 --frames 4000 "
                             "--until-still",
                             log);
   ASSERT_EQ(rc, 0) << log;
@@ -68,7 +70,8 @@ TEST(ViewerBudget, AFullResolutionSampleSpansFramesEachWithinItsBudget) {
 }
 
 TEST(ViewerBudget, F12RendersInTheBackgroundAndCancelStopsIt) {
-  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null 2>&1"), 0) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null 2>&1"), 0)
+      << "xvfb-run is missing: scripts/install-deps.sh installs it";
   const fs::path dir = scratch("shot");
   fs::copy_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", dir / "g.json");
   std::string log;
@@ -79,7 +82,8 @@ TEST(ViewerBudget, F12RendersInTheBackgroundAndCancelStopsIt) {
   ASSERT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("screenshot cancelled: g-shot.png not written"), std::string::npos) << log;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(saved g-shot\.png \(320x180, [0-9.]+ s, ([0-9]+) UI frames meanwhile\))")))
+  ASSERT_TRUE(std::regex_search(
+      log, m, std::regex(R"(saved g-shot\.png \(320x180, [0-9.]+ s, ([0-9]+) UI frames meanwhile\))")))
       << log;
   EXPECT_GT(std::stoi(m[1].str()), 5) << "the UI kept drawing frames while the job rendered\n" << log;
   // The F12 dialog was open for a few frames, twice: no render work in those.

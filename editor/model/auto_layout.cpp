@@ -43,7 +43,8 @@ std::map<std::string, std::array<double, 2>> tidy_layout(const Graph& graph, con
   for (size_t pass = 0; pass < n; ++pass) {
     bool changed = false;
     for (const Edge& e : edges)
-      if (layer[e.from] < layer[e.to] + 1 && layer[e.to] + 1 <= static_cast<int>(n)) layer[e.from] = layer[e.to] + 1, changed = true;
+      if (layer[e.from] < layer[e.to] + 1 && layer[e.to] + 1 <= static_cast<int>(n))
+        layer[e.from] = layer[e.to] + 1, changed = true;
     if (!changed) break;
   }
   const int layers = n ? *std::max_element(layer.begin(), layer.end()) + 1 : 0;
@@ -52,7 +53,8 @@ std::map<std::string, std::array<double, 2>> tidy_layout(const Graph& graph, con
   // Start from the user's vertical order, then barycentre sweeps away from and back to the output.
   std::vector<double> order(n);
   for (auto& column : columns) {
-    std::stable_sort(column.begin(), column.end(), [&](size_t a, size_t b) { return graph.nodes[a].position[1] < graph.nodes[b].position[1]; });
+    std::stable_sort(column.begin(), column.end(),
+                     [&](size_t a, size_t b) { return graph.nodes[a].position[1] < graph.nodes[b].position[1]; });
     for (size_t k = 0; k < column.size(); ++k) order[column[k]] = static_cast<double>(k);
   }
   auto sweep = [&](int c, bool towards_inputs) {
@@ -116,13 +118,15 @@ int count_link_crossings(const Graph& graph, const NodeLibrary& library) {
     const Node* b = graph.find(l.to.node);
     if (!a || !b) continue;
     double y = port_offset_y(*b, library.find(b->type), graph, l.to.port);
-    segments.push_back({{a->position[0] + kNodeWidth, a->position[1] + 0.5 * kNodeHeader}, {b->position[0], b->position[1] + (y < 0 ? 0 : y)}});
+    segments.push_back({{a->position[0] + kNodeWidth, a->position[1] + 0.5 * kNodeHeader},
+                        {b->position[0], b->position[1] + (y < 0 ? 0 : y)}});
     ends.push_back({l.from.node, l.to.node});
   }
   int crossings = 0;
   for (size_t i = 0; i < segments.size(); ++i)
     for (size_t j = i + 1; j < segments.size(); ++j) {
-      if (ends[i].first == ends[j].first || ends[i].second == ends[j].second) continue;  // sharing an end is not a crossing
+      if (ends[i].first == ends[j].first || ends[i].second == ends[j].second)
+        continue;  // sharing an end is not a crossing
       crossings += cross(segments[i].first, segments[i].second, segments[j].first, segments[j].second);
     }
   return crossings;

@@ -41,7 +41,9 @@ std::vector<std::string> node_row_ports(const Node& node, const NodeDef* def, co
   return rows;
 }
 
-double node_height(size_t rows, bool collapsed) { return collapsed ? kNodeHeader : kNodeHeader + rows * kNodeRow + 4.0; }
+double node_height(size_t rows, bool collapsed) {
+  return collapsed ? kNodeHeader : kNodeHeader + rows * kNodeRow + 4.0;
+}
 
 double node_height(const Node& node, const NodeDef* def, const Graph& graph, bool collapsed) {
   return node_height(node_row_ports(node, def, graph).size(), collapsed);
@@ -118,10 +120,12 @@ CanvasView frame_rect(const Rect& box, Point size, double margin, double min_zoo
   return v;
 }
 
-std::optional<Overview> overview(const Rect& nodes, const Rect& view, Point canvas_size, Point max_size, double margin) {
+std::optional<Overview> overview(const Rect& nodes, const Rect& view, Point canvas_size, Point max_size,
+                                 double margin) {
   if (nodes.x0 >= view.x0 && nodes.y0 >= view.y0 && nodes.x1 <= view.x1 && nodes.y1 <= view.y1) return std::nullopt;
   Overview o;
-  o.world = {std::min(nodes.x0, view.x0), std::min(nodes.y0, view.y0), std::max(nodes.x1, view.x1), std::max(nodes.y1, view.y1)};
+  o.world = {std::min(nodes.x0, view.x0), std::min(nodes.y0, view.y0), std::max(nodes.x1, view.x1),
+             std::max(nodes.y1, view.y1)};
   const double w = std::max(1.0, o.world.x1 - o.world.x0), h = std::max(1.0, o.world.y1 - o.world.y0);
   o.scale = std::min(max_size.x / w, max_size.y / h);
   const double sw = w * o.scale, sh = h * o.scale;

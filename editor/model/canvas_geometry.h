@@ -21,7 +21,8 @@ constexpr double kNodeWidth = 190.0, kNodeHeader = 22.0, kNodeRow = 17.0;
 // The ports shown as rows below a node's title, in order: its inputs, then the params a link
 // drives. Unlinked drivable params (the render node has 18) are shown only with `all_params` (the
 // canvas does that while a float or vec3 link is dragged), which keeps nodes small enough to read.
-std::vector<std::string> node_row_ports(const Node& node, const NodeDef* def, const Graph& graph, bool all_params = false);
+std::vector<std::string> node_row_ports(const Node& node, const NodeDef* def, const Graph& graph,
+                                        bool all_params = false);
 // A collapsed node is its title bar only.
 double node_height(size_t rows, bool collapsed = false);
 double node_height(const Node& node, const NodeDef* def, const Graph& graph, bool collapsed = false);
@@ -57,13 +58,18 @@ CanvasView frame_rect(const Rect& box, Point size, double margin, double min_zoo
 // The overview (minimap) in the canvas's bottom-right corner while zoomed in: the nodes and the
 // visible area together, scaled to fit `max_size` pixels. None when every node is in view.
 struct Overview {
-  Rect world;    // canvas units covered
-  Rect screen;   // pixels, relative to the canvas's top left
+  Rect world;        // canvas units covered
+  Rect screen;       // pixels, relative to the canvas's top left
   double scale = 1;  // pixels per canvas unit
-  Point to_screen(Point p) const { return {screen.x0 + (p.x - world.x0) * scale, screen.y0 + (p.y - world.y0) * scale}; }
-  Point to_canvas(Point s) const { return {world.x0 + (s.x - screen.x0) / scale, world.y0 + (s.y - screen.y0) / scale}; }
+  Point to_screen(Point p) const {
+    return {screen.x0 + (p.x - world.x0) * scale, screen.y0 + (p.y - world.y0) * scale};
+  }
+  Point to_canvas(Point s) const {
+    return {world.x0 + (s.x - screen.x0) / scale, world.y0 + (s.y - screen.y0) / scale};
+  }
 };
-std::optional<Overview> overview(const Rect& nodes, const Rect& view, Point canvas_size, Point max_size, double margin = 8.0);
+std::optional<Overview> overview(const Rect& nodes, const Rect& view, Point canvas_size, Point max_size,
+                                 double margin = 8.0);
 
 // Where a new node goes when a link dragged from an input port is dropped: to the LEFT of that
 // port (its output, on the right edge, level with the port), so the new link runs forwards.

@@ -59,8 +59,8 @@ class IdPool {
     if (stem.empty() || std::isdigit(static_cast<unsigned char>(stem[0]))) stem = "n_" + stem;
     if (stem.size() > 56) stem.resize(56);
     // A pasted "box_fold_2" continues from "box_fold", not "box_fold_2_2".
-    if (auto us = stem.rfind('_'); us != std::string::npos && us + 1 < stem.size() &&
-                                   std::all_of(stem.begin() + us + 1, stem.end(), ::isdigit))
+    if (auto us = stem.rfind('_');
+        us != std::string::npos && us + 1 < stem.size() && std::all_of(stem.begin() + us + 1, stem.end(), ::isdigit))
       if (taken_.count(stem)) stem.resize(us);
     std::string id = stem;
     if (taken_.count(stem)) {
@@ -91,20 +91,23 @@ std::vector<Node> copy_nodes(const Graph& g, const std::vector<std::string>& ids
 }  // namespace
 
 std::string command_label(const Command& command) {
-  return std::visit(Overloaded{
-                        [](const AddNode& c) { return "add " + c.type; },
-                        [](const DeleteNodes& c) { return "delete " + join(c.ids); },
-                        [](const MoveNodes& c) { return "move " + join(c.ids); },
-                        [](const Connect& c) { return "connect " + c.from.node + " -> " + c.to.node + "." + c.to.port; },
-                        [](const Disconnect& c) { return "disconnect " + c.link.from.node + " -> " + c.link.to.node + "." + c.link.to.port; },
-                        [](const SetParam& c) { return "set " + c.node + "." + c.param; },
-                        [](const ResetParam& c) { return "reset " + c.node + "." + c.param; },
-                        [](const DuplicateNodes& c) { return "duplicate " + join(c.ids); },
-                        [](const Paste&) { return std::string("paste"); },
-                        [](const SetCamera&) { return std::string("camera"); },
-                        [](const ReplaceGraph& c) { return c.label; },
-                    },
-                    command);
+  return std::visit(
+      Overloaded{
+          [](const AddNode& c) { return "add " + c.type; },
+          [](const DeleteNodes& c) { return "delete " + join(c.ids); },
+          [](const MoveNodes& c) { return "move " + join(c.ids); },
+          [](const Connect& c) { return "connect " + c.from.node + " -> " + c.to.node + "." + c.to.port; },
+          [](const Disconnect& c) {
+            return "disconnect " + c.link.from.node + " -> " + c.link.to.node + "." + c.link.to.port;
+          },
+          [](const SetParam& c) { return "set " + c.node + "." + c.param; },
+          [](const ResetParam& c) { return "reset " + c.node + "." + c.param; },
+          [](const DuplicateNodes& c) { return "duplicate " + join(c.ids); },
+          [](const Paste&) { return std::string("paste"); },
+          [](const SetCamera&) { return std::string("camera"); },
+          [](const ReplaceGraph& c) { return c.label; },
+      },
+      command);
 }
 
 std::optional<PortType> param_port_type(const ParamDef& def) {
@@ -256,7 +259,8 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
           },
           [&](const Connect& c) {
             ConnectCheck check = check_connect(c.from, c.to);
-            if (!check.ok) refuse("cannot link " + c.from.node + ".out to " + c.to.node + "." + c.to.port + ": " + check.reason);
+            if (!check.ok)
+              refuse("cannot link " + c.from.node + ".out to " + c.to.node + "." + c.to.port + ": " + check.reason);
             if (check.replaces) std::erase(g.links, *check.replaces);
             g.links.push_back({c.from, c.to});
             return Change::Topology;
@@ -293,7 +297,8 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
             const auto current = camera();
             if (!current) refuse("the output node has no camera");
             if (current->position == c.position && current->target == c.target) return Change::None;
-            apply_one(g, SetParam{g.output, "camera_position", std::vector<double>(c.position.begin(), c.position.end())});
+            apply_one(g,
+                      SetParam{g.output, "camera_position", std::vector<double>(c.position.begin(), c.position.end())});
             apply_one(g, SetParam{g.output, "camera_target", std::vector<double>(c.target.begin(), c.target.end())});
             return Change::Camera;
           },
@@ -335,7 +340,8 @@ Change EditorDocument::paste_into(Graph& g, const Paste& c) {
       left_out.insert(n.id);
       continue;
     }
-    if (renamed.count(n.id) || left_out.count(n.id)) refuse(bounded("cannot paste: two clipboard nodes have the id '" + n.id + "'"));
+    if (renamed.count(n.id) || left_out.count(n.id))
+      refuse(bounded("cannot paste: two clipboard nodes have the id '" + n.id + "'"));
     const std::string id = ids.take(n.id.empty() ? n.type : n.id);
     renamed[n.id] = id;
     n.id = id;

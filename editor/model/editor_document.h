@@ -63,8 +63,8 @@ struct ReplaceGraph {  // hot reload of an external edit, open: undoable like an
   Graph graph;
   std::string label = "reload";
 };
-using Command = std::variant<AddNode, DeleteNodes, MoveNodes, Connect, Disconnect, SetParam, ResetParam,
-                             DuplicateNodes, Paste, SetCamera, ReplaceGraph>;
+using Command = std::variant<AddNode, DeleteNodes, MoveNodes, Connect, Disconnect, SetParam, ResetParam, DuplicateNodes,
+                             Paste, SetCamera, ReplaceGraph>;
 
 std::string command_label(const Command& command);
 
@@ -148,7 +148,7 @@ class EditorDocument {
   Graph graph_;
   std::filesystem::path path_;
   std::vector<Step> history_;
-  size_t cursor_ = 0;  // history_[0, cursor_) applied
+  size_t cursor_ = 0;                                           // history_[0, cursor_) applied
   long revision_ = 0, saved_revision_ = 0, next_revision_ = 1;  // revision_ names the current state
   bool sealed_ = true;
 

@@ -12,7 +12,8 @@ Listing list_folder(const fs::path& folder, const std::vector<std::string>& exte
   Listing out;
   std::error_code ec;
   out.folder = fs::absolute(folder, ec).lexically_normal();
-  if (!out.folder.has_filename() && out.folder.has_relative_path()) out.folder = out.folder.parent_path();  // "a/b/.." -> "a/" -> "a"
+  if (!out.folder.has_filename() && out.folder.has_relative_path())
+    out.folder = out.folder.parent_path();  // "a/b/.." -> "a/" -> "a"
   for (auto it = fs::directory_iterator(out.folder, fs::directory_options::skip_permission_denied, ec);
        !ec && it != fs::directory_iterator(); it.increment(ec)) {
     const std::string name = it->path().filename().string();

@@ -19,6 +19,7 @@ struct Listing {
 };
 
 // Hidden entries (a leading '.') are left out.
-Listing list_folder(const std::filesystem::path& folder, const std::vector<std::string>& extensions = {".json", ".png"});
+Listing list_folder(const std::filesystem::path& folder,
+                    const std::vector<std::string>& extensions = {".json", ".png"});
 
 }  // namespace fx::editor

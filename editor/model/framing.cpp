@@ -122,14 +122,16 @@ Viewport uncovered_part(double width, double height, double top, const std::vect
   for (const auto& r : panels) {
     if (r[2] <= view.x0 || r[0] >= view.x1 || r[3] <= view.y0 || r[1] >= view.y1) continue;
     const double w = view.x1 - view.x0, h = view.y1 - view.y0;
-    const double left = (r[0] - view.x0) * h, right = (view.x1 - r[2]) * h, above = (r[1] - view.y0) * w, below = (view.y1 - r[3]) * w;
+    const double left = (r[0] - view.x0) * h, right = (view.x1 - r[2]) * h, above = (r[1] - view.y0) * w,
+                 below = (view.y1 - r[3]) * w;
     const double best = std::max({left, right, above, below});
     if (best == left) view.x1 = r[0];
     else if (best == right) view.x0 = r[2];
     else if (best == above) view.y1 = r[1];
     else view.y0 = r[3];
   }
-  if (view.x1 - view.x0 < 64 || view.y1 - view.y0 < 64) view.x0 = 0, view.y0 = 0, view.x1 = view.width, view.y1 = view.height;
+  if (view.x1 - view.x0 < 64 || view.y1 - view.y0 < 64)
+    view.x0 = 0, view.y0 = 0, view.x1 = view.width, view.y1 = view.height;
   return view;
 }
 

@@ -21,7 +21,7 @@ struct SurfaceExtent {
 };
 
 struct ExtentOptions {
-  Vec3 around{0, 0, 0};     // rays aim at this point (the camera target)
+  Vec3 around{0, 0, 0};         // rays aim at this point (the camera target)
   double start_radius = 100.0;  // from a sphere this far out
   int directions = 192;
   int max_iterations = 400;
@@ -35,9 +35,9 @@ std::optional<SurfaceExtent> measure_surface(const DistanceBatch& distances, con
 
 // Where the visible part of the viewport lies, in window pixels (y down).
 struct Viewport {
-  double width = 1, height = 1;               // the whole rendered image
-  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;      // the part not covered by panels
-  double fov_degrees = 60;                    // vertical, as the render node's camera
+  double width = 1, height = 1;           // the whole rendered image
+  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;  // the part not covered by panels
+  double fov_degrees = 60;                // vertical, as the render node's camera
 };
 
 // The part of a width x height window below `top` (the menu bar) that the panels (x0, y0, x1, y1)

@@ -38,7 +38,7 @@ struct ReplayFrame {
   std::set<std::string> keys;  // held key names
   bool ctrl = false, shift = false;
   std::string text;
-  std::string screenshot;  // "" = none
+  std::string screenshot;     // "" = none
   std::string wait_for_file;  // hold this frame until the file exists
   double sleep_seconds = 0;   // hold this frame for this long
   bool set_clipboard = false;

@@ -61,8 +61,9 @@ double camera_distance(const Graph& graph, const NodeLibrary& library) {
   auto vec = [&](const char* name) {
     auto it = render->params.find(name);
     const ParamDef* p = def->find_param(name);
-    std::vector<double> v = it != render->params.end() ? value_components(it->second) : p ? value_components(p->default_value)
-                                                                                             : std::vector<double>{};
+    std::vector<double> v = it != render->params.end() ? value_components(it->second)
+                            : p                        ? value_components(p->default_value)
+                                                       : std::vector<double>{};
     v.resize(3, 0.0);
     return v;
   };
@@ -81,7 +82,8 @@ std::uint64_t fnv1a(const std::string& bytes) {
 
 }  // namespace
 
-std::optional<NodePreview> build_node_preview(const Graph& graph, const NodeLibrary& library, const std::string& node_id) {
+std::optional<NodePreview> build_node_preview(const Graph& graph, const NodeLibrary& library,
+                                              const std::string& node_id) {
   const Node* node = graph.find(node_id);
   const NodeDef* def = node ? library.find(node->type) : nullptr;
   if (!def || (def->output != PortType::Sdf && def->output != PortType::Color && def->output != PortType::Fold))
@@ -113,15 +115,21 @@ std::optional<NodePreview> build_node_preview(const Graph& graph, const NodeLibr
     scene = sphere.id;
     g.nodes.push_back(std::move(sphere));
   }
-  Node light{fresh_id(graph, "preview_light"), "directional_light",
-             {{"direction", std::vector<double>{0.5, 0.8, -0.6}}, {"shadows", std::string("none")}}, {0.0, 0.0}};
-  Node background{fresh_id(graph, "preview_background"), "background_solid",
-                  {{"color", std::vector<double>{0.16, 0.17, 0.2}}}, {0.0, 0.0}};
+  Node light{fresh_id(graph, "preview_light"),
+             "directional_light",
+             {{"direction", std::vector<double>{0.5, 0.8, -0.6}}, {"shadows", std::string("none")}},
+             {0.0, 0.0}};
+  Node background{fresh_id(graph, "preview_background"),
+                  "background_solid",
+                  {{"color", std::vector<double>{0.16, 0.17, 0.2}}},
+                  {0.0, 0.0}};
   // One viewing direction for every thumbnail, at the origin the examples centre their scenes on;
   // a colour's sphere at the nearest distance, and a step budget a thumbnail can afford.
-  const double distance = def->output == PortType::Color ? camera_distance({}, library) : camera_distance(graph, library);
+  const double distance =
+      def->output == PortType::Color ? camera_distance({}, library) : camera_distance(graph, library);
   const double unit = distance / std::sqrt(1.7 * 1.7 + 1.1 * 1.1 + 2.2 * 2.2);
-  Node render{fresh_id(graph, "preview_render"), "render",
+  Node render{fresh_id(graph, "preview_render"),
+              "render",
               {{"camera_position", std::vector<double>{1.7 * unit, 1.1 * unit, -2.2 * unit}},
                {"camera_target", std::vector<double>{0.0, 0.0, 0.0}},
                {"fov", 55.0},

@@ -19,6 +19,7 @@ struct NodePreview {
 // None when the node is missing, of an unknown type, or its output is not sdf / color / fold.
 // The subgraph is taken as it stands: a preview of a broken subgraph fails to validate, and the
 // caller skips it.
-std::optional<NodePreview> build_node_preview(const Graph& graph, const NodeLibrary& library, const std::string& node_id);
+std::optional<NodePreview> build_node_preview(const Graph& graph, const NodeLibrary& library,
+                                              const std::string& node_id);
 
 }  // namespace fx::editor

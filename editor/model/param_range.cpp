@@ -32,6 +32,8 @@ std::optional<SliderRange> slider_range(const ParamDef& def, double current) {
   return r;
 }
 
-double clamp_to_hard_range(const ParamDef& def, double value) { return def.has_range ? std::clamp(value, def.min, def.max) : value; }
+double clamp_to_hard_range(const ParamDef& def, double value) {
+  return def.has_range ? std::clamp(value, def.min, def.max) : value;
+}
 
 }  // namespace fx::editor

@@ -14,7 +14,8 @@ double still_frame_budget(double last_frame_seconds, double last_render_seconds)
   return std::clamp(kTargetFrameSeconds - rest_of_frame, floor, kMaxFrameBudget);
 }
 
-double adapted_moving_scale(double scale, double pass_seconds, double last_frame_seconds, double previous_pass_seconds) {
+double adapted_moving_scale(double scale, double pass_seconds, double last_frame_seconds,
+                            double previous_pass_seconds) {
   const double rest_of_frame = std::max(0.0, last_frame_seconds - previous_pass_seconds);
   // The same 30 fps a still frame aims at: an orbit should feel as fluid as the UI.
   const double budget = std::clamp(kTargetFrameSeconds - rest_of_frame, 0.008, kTargetFrameSeconds);
@@ -61,7 +62,8 @@ ProgressiveStep ProgressiveState::plan(const ProgressiveInput& in) {
 void ProgressiveState::pass_done(double pass_seconds, double last_frame_seconds) {
   const double previous = last_pass_seconds_;
   last_pass_seconds_ = pass_seconds;
-  if (!fixed_moving_scale_) moving_scale_ = adapted_moving_scale(scale_, last_pass_seconds_, last_frame_seconds, previous);
+  if (!fixed_moving_scale_)
+    moving_scale_ = adapted_moving_scale(scale_, last_pass_seconds_, last_frame_seconds, previous);
 }
 
 void ProgressiveStats::record_still(double work_seconds, double budget_seconds) {
@@ -85,7 +87,9 @@ void PresentedFrames::add(Kind kind, double frame_seconds) {
   seconds_[kind] += frame_seconds;
 }
 
-double PresentedFrames::fps(Kind kind) const { return seconds_[kind] > 0.0 ? static_cast<double>(frames_[kind]) / seconds_[kind] : 0.0; }
+double PresentedFrames::fps(Kind kind) const {
+  return seconds_[kind] > 0.0 ? static_cast<double>(frames_[kind]) / seconds_[kind] : 0.0;
+}
 
 std::string PresentedFrames::report() const {
   char line[256];

@@ -30,8 +30,8 @@ struct ProgressiveFrame {
   double last_frame_seconds = 0.0;  // the whole previous frame
 };
 struct ProgressiveInput : ProgressiveFrame {
-  double now = 0.0;                 // seconds on a steady clock
-  int samples = 0;                  // passes accumulated so far at the current scale
+  double now = 0.0;  // seconds on a steady clock
+  int samples = 0;   // passes accumulated so far at the current scale
 };
 struct ProgressiveStep {
   enum class Work { None, WholePass, Budgeted };
@@ -39,7 +39,7 @@ struct ProgressiveStep {
   bool keep_picture = false;  // ...first keeping the current picture on screen (its first pass will not end now)
   double scale = 1.0;
   Work work = Work::None;
-  double budget = 0.0;        // seconds of render work this frame may spend (Budgeted)
+  double budget = 0.0;  // seconds of render work this frame may spend (Budgeted)
 };
 class ProgressiveState {
  public:
@@ -77,12 +77,12 @@ class ProgressiveState {
 
 // What still frames did, for the test-mode report.
 struct ProgressiveStats {
-  long long still_frames = 0;       // frames with still render work
-  double max_still_work = 0.0;      // seconds, the largest render work of one still frame
-  double max_budget = 0.0;          // the largest budget a still frame had
-  int full_samples = 0;             // full-resolution samples reached
+  long long still_frames = 0;                 // frames with still render work
+  double max_still_work = 0.0;                // seconds, the largest render work of one still frame
+  double max_budget = 0.0;                    // the largest budget a still frame had
+  int full_samples = 0;                       // full-resolution samples reached
   long long frames_to_first_full_sample = 0;  // still frames from the full-resolution start to its first sample
-  long long paused_frames = 0;      // frames that skipped render work for an open menu or popup
+  long long paused_frames = 0;                // frames that skipped render work for an open menu or popup
 
   void record_still(double work_seconds, double budget_seconds);
   std::string report(double slowest_draw_seconds) const;  // one line

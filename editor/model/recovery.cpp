@@ -73,7 +73,9 @@ std::vector<Recovery> orphaned_recoveries(const fs::path& dir) {
     r.pid = j["pid"].get<long>();
     if (r.pid == ::getpid() || process_alive(r.pid)) continue;  // still someone's live autosave
     r.document = j.contains("document") && j["document"].is_string() ? j["document"].get<std::string>() : "";
-    r.saved_at = j.contains("saved_at") && j["saved_at"].is_number_integer() ? static_cast<std::time_t>(j["saved_at"].get<long long>()) : 0;
+    r.saved_at = j.contains("saved_at") && j["saved_at"].is_number_integer()
+                     ? static_cast<std::time_t>(j["saved_at"].get<long long>())
+                     : 0;
     r.graph_text = j["graph"].get<std::string>();
     out.push_back(std::move(r));
   }

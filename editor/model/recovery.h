@@ -18,7 +18,7 @@ struct Recovery {
   std::filesystem::path document;  // the graph file the changes belong to ("" = untitled)
   std::string graph_text;          // the graph as saved JSON
   std::time_t saved_at = 0;
-  long pid = 0;                    // the process that wrote it
+  long pid = 0;  // the process that wrote it
 };
 
 // This process's recovery file: `dir`/recovery-<pid>.json.

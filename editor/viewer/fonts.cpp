@@ -22,7 +22,8 @@ constexpr float kCanvasSizes[] = {7, 8, 9, 10, 11, 12, 13.5f, 15, 17, 19, 21.5f,
 
 std::string find_ui_font() {
   std::error_code ec;
-  if (const char* env = std::getenv("FXPLORER_FONT"); env && *env && std::filesystem::is_regular_file(env, ec)) return env;
+  if (const char* env = std::getenv("FXPLORER_FONT"); env && *env && std::filesystem::is_regular_file(env, ec))
+    return env;
   for (const char* path : kCandidates)
     if (std::filesystem::is_regular_file(path, ec)) return path;
   return {};
@@ -34,11 +35,12 @@ void CanvasFonts::load(float ui_size) {
   const std::string path = find_ui_font();
   if (path.empty()) {
     atlas->AddFontDefault();
-    message_ = "no DejaVuSans.ttf found (install fonts-dejavu-core or set FXPLORER_FONT): using the built-in bitmap font";
+    message_ =
+        "no DejaVuSans.ttf found (install fonts-dejavu-core or set FXPLORER_FONT): using the built-in bitmap font";
     return;
   }
   ImFontConfig config;
-  config.OversampleH = 2;  // sharper small text at fractional positions
+  config.OversampleH = 2;                                                  // sharper small text at fractional positions
   ImFont* ui = atlas->AddFontFromFileTTF(path.c_str(), ui_size, &config);  // the first font is ImGui's default
   if (!ui) {
     atlas->AddFontDefault();

@@ -35,7 +35,8 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc) {
   ImGui::TextDisabled("%s / %s", def->category.c_str(), def->name.c_str());
   ImGui::PushTextWrapPos(0.0f);
   ImGui::TextDisabled("%s", def->doc.c_str());
-  ImGui::TextDisabled("Ctrl+click a slider to type a value (past the slider's span, up to the param's limits); right-click resets.");
+  ImGui::TextDisabled(
+      "Ctrl+click a slider to type a value (past the slider's span, up to the param's limits); right-click resets.");
   ImGui::PopTextWrapPos();
   ImGui::Separator();
   // Widgets leave room for the longest label, so none is cut off ("shadow_footprint").
@@ -81,8 +82,7 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc) {
         if (r && (r->logarithmic || r->soft || r->hi - r->lo <= 256))
           changed = ImGui::SliderInt(label, &i, static_cast<int>(r->lo), static_cast<int>(r->hi), "%d",
                                      r->logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
-        else
-          changed = ImGui::DragInt(label, &i, 1.0f, static_cast<int>(p.min), static_cast<int>(p.max));
+        else changed = ImGui::DragInt(label, &i, 1.0f, static_cast<int>(p.min), static_cast<int>(p.max));
         next = std::round(editor::clamp_to_hard_range(p, i));
         break;
       }
@@ -98,8 +98,9 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc) {
         int n = component_count(p.type);
         float speed = drag_speed(p, v);
         float dlo = p.has_range ? lo : 0.0f, dhi = p.has_range ? hi : 0.0f;
-        changed = n == 2 ? ImGui::DragFloat2(label, f, speed, dlo, dhi, "%.4g")
-                         : n == 3 ? ImGui::DragFloat3(label, f, speed, dlo, dhi, "%.4g") : ImGui::DragFloat4(label, f, speed, dlo, dhi, "%.4g");
+        changed = n == 2   ? ImGui::DragFloat2(label, f, speed, dlo, dhi, "%.4g")
+                  : n == 3 ? ImGui::DragFloat3(label, f, speed, dlo, dhi, "%.4g")
+                           : ImGui::DragFloat4(label, f, speed, dlo, dhi, "%.4g");
         next = std::vector<double>(f, f + n);
         break;
       }
@@ -121,7 +122,8 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc) {
         break;
       }
     }
-    if (ImGui::IsItemHovered() && !p.doc.empty()) ImGui::SetTooltip("%s\n(right-click: reset to default)", p.doc.c_str());
+    if (ImGui::IsItemHovered() && !p.doc.empty())
+      ImGui::SetTooltip("%s\n(right-click: reset to default)", p.doc.c_str());
     if (ImGui::IsItemClicked(ImGuiMouseButton_Right)) result.commands.push_back(editor::ResetParam{node->id, p.name});
     if (changed) {
       result.commands.push_back(editor::SetParam{node->id, p.name, next});

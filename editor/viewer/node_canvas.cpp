@@ -13,8 +13,8 @@ using editor::Command;
 namespace {
 constexpr float kNodeWidth = static_cast<float>(editor::kNodeWidth), kHeader = static_cast<float>(editor::kNodeHeader),
                 kRow = static_cast<float>(editor::kNodeRow), kPortRadius = 5.0f;
-constexpr float kTextSize = 13.0f;     // canvas text at zoom 1, in pixels
-constexpr float kLinkHitPixels = 7.0f; // how near the mouse must be to a link to pick it
+constexpr float kTextSize = 13.0f;      // canvas text at zoom 1, in pixels
+constexpr float kLinkHitPixels = 7.0f;  // how near the mouse must be to a link to pick it
 
 ImVec2 operator+(ImVec2 a, ImVec2 b) { return {a.x + b.x, a.y + b.y}; }
 ImVec2 operator-(ImVec2 a, ImVec2 b) { return {a.x - b.x, a.y - b.y}; }
@@ -55,7 +55,8 @@ std::pair<ImFont*, float> NodeCanvas::font(float pixels) const {
 void NodeCanvas::apply_fit(const editor::EditorDocument& doc, ImVec2 size) {
   const bool selected = fit_ == Fit::Selected && !doc.selection.empty();
   fit_ = Fit::None;
-  auto box = editor::nodes_bounds(doc.graph(), doc.library(), selected ? doc.selection : std::set<std::string>{}, collapsed);
+  auto box =
+      editor::nodes_bounds(doc.graph(), doc.library(), selected ? doc.selection : std::set<std::string>{}, collapsed);
   if (!box) return;
   box->y1 += 20.0;  // room for an error line under the lowest node
   if (thumbnail) box->x0 -= kThumbnailWidth + kThumbnailGap;
@@ -68,10 +69,12 @@ void NodeCanvas::layout(const editor::EditorDocument& doc, ImVec2 origin, std::v
                         std::vector<Port>& ports) const {
   const Graph& g = doc.graph();
   // A value link in hand shows every param it could drive.
-  const bool all_params = show_param_ports ||
-                          (drag_ == Drag::Link && (link_start_.type == PortType::Float || link_start_.type == PortType::Vec3));
+  const bool all_params =
+      show_param_ports ||
+      (drag_ == Drag::Link && (link_start_.type == PortType::Float || link_start_.type == PortType::Vec3));
   auto linked = [&](const std::string& node, const std::string& port) {
-    return std::any_of(g.links.begin(), g.links.end(), [&](const Link& l) { return l.to.node == node && l.to.port == port; });
+    return std::any_of(g.links.begin(), g.links.end(),
+                       [&](const Link& l) { return l.to.node == node && l.to.port == port; });
   };
   for (const Node& n : g.nodes) {
     Box b;
@@ -95,11 +98,13 @@ void NodeCanvas::layout(const editor::EditorDocument& doc, ImVec2 origin, std::v
         if (const PortDef* in = b.def->find_input(name)) {
           ports.push_back({n.id, name, in->type, false, false, linked(n.id, name), {b.min.x, next_row()}});
         } else if (const ParamDef* p = b.def->find_param(name)) {
-          ports.push_back({n.id, name, *editor::param_port_type(*p), false, true, linked(n.id, name), {b.min.x, next_row()}});
+          ports.push_back(
+              {n.id, name, *editor::param_port_type(*p), false, true, linked(n.id, name), {b.min.x, next_row()}});
         }
       }
     }
-    b.max = {b.min.x + kNodeWidth * zoom, b.min.y + static_cast<float>(editor::node_height(rows.size(), folded)) * zoom};
+    b.max = {b.min.x + kNodeWidth * zoom,
+             b.min.y + static_cast<float>(editor::node_height(rows.size(), folded)) * zoom};
     boxes.push_back(b);
   }
 }
@@ -127,7 +132,8 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
   return result;
 }
 
-const NodeCanvas::Port* NodeCanvas::Frame::find_port(const std::string& node, const std::string& name, bool output) const {
+const NodeCanvas::Port* NodeCanvas::Frame::find_port(const std::string& node, const std::string& name,
+                                                     bool output) const {
   for (const auto& p : ports)
     if (p.node == node && p.name == name && p.output == output) return &p;
   return nullptr;
@@ -149,8 +155,9 @@ NodeCanvas::Frame NodeCanvas::begin_frame(const editor::EditorDocument& doc) {
   f.size = ImGui::GetContentRegionAvail();
   f.size.x = std::max(f.size.x, 50.0f);
   f.size.y = std::max(f.size.y, 50.0f);
-  ImGui::InvisibleButton("canvas", f.size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                                               ImGuiButtonFlags_MouseButtonMiddle);
+  ImGui::InvisibleButton(
+      "canvas", f.size,
+      ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
   f.hovered = ImGui::IsItemHovered();
   hovered_ = f.hovered;
   f.focused = ImGui::IsWindowFocused();
@@ -179,16 +186,19 @@ NodeCanvas::Frame NodeCanvas::begin_frame(const editor::EditorDocument& doc) {
       if (auto c = f.link_ends(l, zoom))
         if (double d = editor::distance_to_curve(*c, point(f.mouse)); d < nearest) nearest = d, f.link_under = &l;
   }
-  f.on_collapse_toggle = f.box_under && f.mouse.y < f.box_under->min.y + kHeader * zoom && f.mouse.x < f.box_under->min.x + 16 * zoom;
+  f.on_collapse_toggle =
+      f.box_under && f.mouse.y < f.box_under->min.y + kHeader * zoom && f.mouse.x < f.box_under->min.x + 16 * zoom;
 
   // The overview while zoomed in (overview_input: a click or drag on it centres the view there).
   if (auto all = editor::nodes_bounds(g, doc.library(), {}, collapsed))
-    f.overview = editor::overview(*all, {to_canvas(f.origin, f.origin).x, to_canvas(f.origin, f.origin).y, to_canvas(f.origin, f.origin + f.size).x,
-                                       to_canvas(f.origin, f.origin + f.size).y},
-                                point(f.size), {std::min(200.0f, f.size.x * 0.3f), std::min(130.0f, f.size.y * 0.4f)});
+    f.overview =
+        editor::overview(*all,
+                         {to_canvas(f.origin, f.origin).x, to_canvas(f.origin, f.origin).y,
+                          to_canvas(f.origin, f.origin + f.size).x, to_canvas(f.origin, f.origin + f.size).y},
+                         point(f.size), {std::min(200.0f, f.size.x * 0.3f), std::min(130.0f, f.size.y * 0.4f)});
   const ImVec2 local = f.mouse - f.origin;
   f.on_overview = f.overview && local.x >= f.overview->screen.x0 && local.x <= f.overview->screen.x1 &&
-                           local.y >= f.overview->screen.y0 && local.y <= f.overview->screen.y1;
+                  local.y >= f.overview->screen.y0 && local.y <= f.overview->screen.y1;
   return f;
 }
 
@@ -252,8 +262,8 @@ void NodeCanvas::mouse_input(editor::EditorDocument& doc, Frame& f, CanvasResult
   }
   // Not on the press frame: its mouse delta is the travel before the click (the whole way to the
   // node when frames are slow), not a drag.
-  if (drag_ == Drag::Nodes && ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseClicked(ImGuiMouseButton_Left) &&
-      (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+  if (drag_ == Drag::Nodes && ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
+      !ImGui::IsMouseClicked(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
     result.commands.push_back(editor::MoveNodes{{doc.selection.begin(), doc.selection.end()},
                                                 {io.MouseDelta.x / zoom, io.MouseDelta.y / zoom}});
     result.merge = true;
@@ -264,7 +274,8 @@ void NodeCanvas::mouse_input(editor::EditorDocument& doc, Frame& f, CanvasResult
   }
   if (drag_ == Drag::Cut && !ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
     for (const auto& l : g.links)
-      if (auto c = f.link_ends(l, zoom); c && editor::segment_crosses_curve(*c, point(press_), point(f.mouse))) result.commands.push_back(editor::Disconnect{l});
+      if (auto c = f.link_ends(l, zoom); c && editor::segment_crosses_curve(*c, point(press_), point(f.mouse)))
+        result.commands.push_back(editor::Disconnect{l});
     if (!result.commands.empty()) result.group_label = "cut " + std::to_string(result.commands.size()) + " link(s)";
     drag_ = Drag::None;
     f.cut_released = true;
@@ -288,7 +299,8 @@ void NodeCanvas::mouse_input(editor::EditorDocument& doc, Frame& f, CanvasResult
       if (target) {
         auto it = checks_.find(key(*target));
         Endpoint from = link_start_.output ? Endpoint{link_start_.node, "out"} : Endpoint{target->node, "out"};
-        Endpoint to = link_start_.output ? Endpoint{target->node, target->name} : Endpoint{link_start_.node, link_start_.name};
+        Endpoint to =
+            link_start_.output ? Endpoint{target->node, target->name} : Endpoint{link_start_.node, link_start_.name};
         if (detaching_ && detaching_->from == from && detaching_->to == to) {
           // dropped back where it was: nothing changes
         } else if (it != checks_.end() && it->second.ok) {
@@ -308,7 +320,7 @@ void NodeCanvas::mouse_input(editor::EditorDocument& doc, Frame& f, CanvasResult
         add_from_ = link_start_;
         if (link_start_.output) {  // the new node's first input row under the mouse
           add_at_ = to_canvas(f.origin, f.mouse) - ImVec2{0.0f, kHeader + kRow * 0.5f};
-        } else {                   // it feeds the input the drag began at: put it upstream, to the left
+        } else {  // it feeds the input the drag began at: put it upstream, to the left
           editor::Point at = editor::place_left_of_input(point(to_canvas(f.origin, link_start_.pos)));
           add_at_ = vec(at);
         }
@@ -316,9 +328,11 @@ void NodeCanvas::mouse_input(editor::EditorDocument& doc, Frame& f, CanvasResult
       }
     }
     if (drag_ == Drag::Box) {
-      ImVec2 a{std::min(press_.x, f.mouse.x), std::min(press_.y, f.mouse.y)}, b{std::max(press_.x, f.mouse.x), std::max(press_.y, f.mouse.y)};
+      ImVec2 a{std::min(press_.x, f.mouse.x), std::min(press_.y, f.mouse.y)},
+          b{std::max(press_.x, f.mouse.x), std::max(press_.y, f.mouse.y)};
       for (const auto& box : f.boxes)
-        if (box.max.x >= a.x && box.min.x <= b.x && box.max.y >= a.y && box.min.y <= b.y) doc.selection.insert(box.node->id);
+        if (box.max.x >= a.x && box.min.x <= b.x && box.max.y >= a.y && box.min.y <= b.y)
+          doc.selection.insert(box.node->id);
     }
     if (drag_ != Drag::Pan) drag_ = Drag::None;
     detaching_.reset();
@@ -337,7 +351,6 @@ void NodeCanvas::mouse_input(editor::EditorDocument& doc, Frame& f, CanvasResult
       request_add_menu_ = true;
     }
   }
-
 }
 
 // Keys while the canvas is focused and nothing takes text.
@@ -351,7 +364,8 @@ void NodeCanvas::key_input(editor::EditorDocument& doc, const Frame& f, CanvasRe
                          ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Backspace), false) ||
                          (!io.KeyCtrl && ImGui::IsKeyPressed('X', false))))
       result.commands.push_back(editor::DeleteNodes{sel});
-    if (io.KeyCtrl && ImGui::IsKeyPressed('D', false) && !sel.empty()) result.commands.push_back(editor::DuplicateNodes{sel});
+    if (io.KeyCtrl && ImGui::IsKeyPressed('D', false) && !sel.empty())
+      result.commands.push_back(editor::DuplicateNodes{sel});
     if (io.KeyCtrl && ImGui::IsKeyPressed('C', false) && !sel.empty()) result.copy = true;
     if (io.KeyCtrl && ImGui::IsKeyPressed('V', false))
       if (const char* clip = ImGui::GetClipboardText()) result.commands.push_back(editor::Paste{clip});
@@ -365,7 +379,6 @@ void NodeCanvas::key_input(editor::EditorDocument& doc, const Frame& f, CanvasRe
       request_add_menu_ = true;
     }
   }
-
 }
 
 // Links under the nodes; the one under the mouse lit, those a cut stroke crosses red.
@@ -378,7 +391,8 @@ void NodeCanvas::draw_links(const Graph& g, const Frame& f) const {
     const editor::LinkCurve c = curve(a->pos, b->pos, zoom);
     ImU32 col = port_color(a->type);
     if (&l == f.link_under) col = IM_COL32(255, 255, 255, 255);
-    if (drag_ == Drag::Cut && editor::segment_crosses_curve(c, point(press_), point(f.mouse))) col = IM_COL32(255, 80, 80, 255);
+    if (drag_ == Drag::Cut && editor::segment_crosses_curve(c, point(press_), point(f.mouse)))
+      col = IM_COL32(255, 80, 80, 255);
     draw_curve(f.dl, c, col, std::max(1.5f, 2.5f * zoom));
   }
   if (drag_ == Drag::Link) {
@@ -386,43 +400,51 @@ void NodeCanvas::draw_links(const Graph& g, const Frame& f) const {
     draw_curve(f.dl, curve(a, b, zoom), port_color(link_start_.type), std::max(1.5f, 2.5f * zoom));
   }
   if (drag_ == Drag::Cut) f.dl->AddLine(press_, f.mouse, IM_COL32(255, 80, 80, 255), 1.5f);
-
 }
 
-void NodeCanvas::draw_nodes(const editor::EditorDocument& doc, const Frame& f, const std::map<std::string, std::string>& errors) const {
+void NodeCanvas::draw_nodes(const editor::EditorDocument& doc, const Frame& f,
+                            const std::map<std::string, std::string>& errors) const {
   const auto [title_font, title_size] = font(kTextSize);
   const auto [label_font, label_size] = font(kTextSize * 0.9f);
   for (const auto& b : f.boxes) {
     const bool selected = doc.selection.count(b.node->id) > 0;
     auto err = errors.find(b.node->id);
     f.dl->AddRectFilled(b.min, b.max, IM_COL32(52, 54, 62, 240), 5.0f * zoom);
-    ImU32 header = b.def ? (b.def->output == PortType::None ? IM_COL32(120, 60, 60, 255) : port_color(b.def->output)) : IM_COL32(200, 0, 0, 255);
+    ImU32 header = b.def ? (b.def->output == PortType::None ? IM_COL32(120, 60, 60, 255) : port_color(b.def->output))
+                         : IM_COL32(200, 0, 0, 255);
     ImU32 header_dim = (header & 0x00FFFFFF) | (150u << 24);
     const bool folded = collapsed.count(b.node->id) > 0;
     f.dl->AddRectFilled(b.min, {b.max.x, b.min.y + kHeader * zoom}, header_dim, 5.0f * zoom,
-                      folded ? ImDrawFlags_RoundCornersAll : ImDrawFlags_RoundCornersTop);
+                        folded ? ImDrawFlags_RoundCornersAll : ImDrawFlags_RoundCornersTop);
     // The collapse toggle: a triangle pointing down (open) or right (collapsed).
     const ImVec2 t{b.min.x + 8 * zoom, b.min.y + kHeader * zoom * 0.5f};
     const float r = 3.5f * zoom;
-    if (folded) f.dl->AddTriangleFilled({t.x - r * 0.6f, t.y - r}, {t.x - r * 0.6f, t.y + r}, {t.x + r, t.y}, IM_COL32(255, 255, 255, 200));
-    else f.dl->AddTriangleFilled({t.x - r, t.y - r * 0.6f}, {t.x + r, t.y - r * 0.6f}, {t.x, t.y + r}, IM_COL32(255, 255, 255, 200));
+    if (folded)
+      f.dl->AddTriangleFilled({t.x - r * 0.6f, t.y - r}, {t.x - r * 0.6f, t.y + r}, {t.x + r, t.y},
+                              IM_COL32(255, 255, 255, 200));
+    else
+      f.dl->AddTriangleFilled({t.x - r, t.y - r * 0.6f}, {t.x + r, t.y - r * 0.6f}, {t.x, t.y + r},
+                              IM_COL32(255, 255, 255, 200));
     std::string title = b.node->id + (b.def && b.node->id != b.def->name ? "  (" + b.def->name + ")" : "");
     const ImVec4 title_clip{b.min.x, b.min.y, b.max.x - 4 * zoom, b.min.y + kHeader * zoom};
-    f.dl->AddText(title_font, title_size, {b.min.x + 16 * zoom, b.min.y + (kHeader * zoom - title_size) * 0.5f}, IM_COL32(255, 255, 255, 255),
-                title.c_str(), nullptr, 0.0f, &title_clip);
+    f.dl->AddText(title_font, title_size, {b.min.x + 16 * zoom, b.min.y + (kHeader * zoom - title_size) * 0.5f},
+                  IM_COL32(255, 255, 255, 255), title.c_str(), nullptr, 0.0f, &title_clip);
     if (ImTextureID image = thumbnail && !folded ? thumbnail(b.node->id) : nullptr) {
       const ImVec2 t1{b.min.x - kThumbnailGap * zoom, b.min.y + kThumbnailHeight * zoom};
       f.dl->AddImage(image, {t1.x - kThumbnailWidth * zoom, b.min.y}, t1);
       f.dl->AddRect({t1.x - kThumbnailWidth * zoom, b.min.y}, t1, IM_COL32(90, 90, 100, 255));
     }
-    ImU32 border = err != errors.end() ? IM_COL32(255, 60, 60, 255) : selected ? IM_COL32(255, 200, 80, 255) : IM_COL32(90, 90, 100, 255);
+    ImU32 border = err != errors.end() ? IM_COL32(255, 60, 60, 255)
+                   : selected          ? IM_COL32(255, 200, 80, 255)
+                                       : IM_COL32(90, 90, 100, 255);
     f.dl->AddRect(b.min, b.max, border, 5.0f * zoom, 0, err != errors.end() || selected ? 2.5f : 1.0f);
     if (err != errors.end()) {
       // A badge on the header's corner, readable at any zoom (the problems panel lists it).
       const ImVec2 badge{b.max.x - 2 * zoom, b.min.y + 2 * zoom};
       f.dl->AddCircleFilled(badge, std::max(5.0f, 7.0f * zoom), IM_COL32(230, 40, 40, 255));
       const float bang = std::max(9.0f, title_size);
-      f.dl->AddText(title_font, bang, {badge.x - bang * 0.2f, badge.y - bang * 0.5f}, IM_COL32(255, 255, 255, 255), "!");
+      f.dl->AddText(title_font, bang, {badge.x - bang * 0.2f, badge.y - bang * 0.5f}, IM_COL32(255, 255, 255, 255),
+                    "!");
       std::string msg = err->second.size() > 90 ? err->second.substr(0, 87) + "..." : err->second;
       f.dl->AddText(label_font, label_size, {b.min.x, b.max.y + 3 * zoom}, IM_COL32(255, 110, 110, 255), msg.c_str());
     }
@@ -451,23 +473,29 @@ void NodeCanvas::draw_ports(const Frame& f) const {
     else f.dl->AddCircle(p.pos, r, col, 12, 2.0f);
     if (!p.output && !collapsed.count(p.node)) {
       ImU32 text_col = p.param ? IM_COL32(170, 170, 170, 255) : IM_COL32(230, 230, 230, 255);
-      f.dl->AddText(label_font, label_size, {p.pos.x + 10 * zoom, p.pos.y - label_size * 0.5f}, text_col, p.name.c_str());
+      f.dl->AddText(label_font, label_size, {p.pos.x + 10 * zoom, p.pos.y - label_size * 0.5f}, text_col,
+                    p.name.c_str());
     }
   }
   if (drag_ == Drag::Box)
-    f.dl->AddRect(press_, f.mouse, IM_COL32(255, 200, 80, 200)), f.dl->AddRectFilled(press_, f.mouse, IM_COL32(255, 200, 80, 30));
+    f.dl->AddRect(press_, f.mouse, IM_COL32(255, 200, 80, 200)),
+        f.dl->AddRectFilled(press_, f.mouse, IM_COL32(255, 200, 80, 30));
 }
 
 void NodeCanvas::draw_overview(const Frame& f) const {
   if (f.overview) {
-    const ImVec2 o0 = f.origin + vec({f.overview->screen.x0, f.overview->screen.y0}), o1 = f.origin + vec({f.overview->screen.x1, f.overview->screen.y1});
+    const ImVec2 o0 = f.origin + vec({f.overview->screen.x0, f.overview->screen.y0}),
+                 o1 = f.origin + vec({f.overview->screen.x1, f.overview->screen.y1});
     f.dl->AddRectFilled(o0 - ImVec2{3, 3}, o1 + ImVec2{3, 3}, IM_COL32(10, 10, 14, 220), 3.0f);
     for (const auto& b : f.boxes) {
-      const auto p0 = f.overview->to_screen(point(to_canvas(f.origin, b.min))), p1 = f.overview->to_screen(point(to_canvas(f.origin, b.max)));
-      ImU32 col = b.def ? (b.def->output == PortType::None ? IM_COL32(160, 80, 80, 255) : port_color(b.def->output)) : IM_COL32(200, 0, 0, 255);
+      const auto p0 = f.overview->to_screen(point(to_canvas(f.origin, b.min))),
+                 p1 = f.overview->to_screen(point(to_canvas(f.origin, b.max)));
+      ImU32 col = b.def ? (b.def->output == PortType::None ? IM_COL32(160, 80, 80, 255) : port_color(b.def->output))
+                        : IM_COL32(200, 0, 0, 255);
       f.dl->AddRectFilled(f.origin + vec(p0), f.origin + vec(p1), (col & 0x00FFFFFF) | (200u << 24));
     }
-    const auto v0 = f.overview->to_screen(point(to_canvas(f.origin, f.origin))), v1 = f.overview->to_screen(point(to_canvas(f.origin, f.origin + f.size)));
+    const auto v0 = f.overview->to_screen(point(to_canvas(f.origin, f.origin))),
+               v1 = f.overview->to_screen(point(to_canvas(f.origin, f.origin + f.size)));
     f.dl->AddRect(f.origin + vec(v0), f.origin + vec(v1), IM_COL32(255, 255, 255, 200), 0.0f, 0, 1.5f);
   }
 }
@@ -495,7 +523,8 @@ void NodeCanvas::node_menu(editor::EditorDocument& doc, CanvasResult& result) {
     if (ImGui::MenuItem("Delete", "Del")) result.commands.push_back(editor::DeleteNodes{sel});
     if (ImGui::MenuItem("Disconnect all")) {
       for (const auto& l : g.links)
-        if (doc.selection.count(l.from.node) || doc.selection.count(l.to.node)) result.commands.push_back(editor::Disconnect{l});
+        if (doc.selection.count(l.from.node) || doc.selection.count(l.to.node))
+          result.commands.push_back(editor::Disconnect{l});
       result.group_label = "disconnect";
     }
     ImGui::EndPopup();
@@ -529,18 +558,22 @@ void NodeCanvas::add_menu(editor::EditorDocument& doc, CanvasResult& result) {
     search_[len] = '\0';
     ImGui::SetKeyboardFocusHere();
   }
-  if (ImGui::InputTextWithHint("##search", "type to search; arrows + Enter pick", search_, sizeof search_)) highlight_ = 0;
+  if (ImGui::InputTextWithHint("##search", "type to search; arrows + Enter pick", search_, sizeof search_))
+    highlight_ = 0;
   std::string filter = search_;
   std::transform(filter.begin(), filter.end(), filter.begin(), ::tolower);
   std::vector<const NodeDef*> shown;
   for (const NodeDef* def : defs) {
     if (def->output == PortType::None) continue;
-    if (!filter.empty() && def->name.find(filter) == std::string::npos && def->category.find(filter) == std::string::npos) continue;
+    if (!filter.empty() && def->name.find(filter) == std::string::npos &&
+        def->category.find(filter) == std::string::npos)
+      continue;
     shown.push_back(def);
   }
   const int count = static_cast<int>(shown.size());
   bool moved = false;
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_DownArrow))) highlight_ = std::min(highlight_ + 1, count - 1), moved = true;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_DownArrow)))
+    highlight_ = std::min(highlight_ + 1, count - 1), moved = true;
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_UpArrow))) highlight_ = std::max(highlight_ - 1, 0), moved = true;
   highlight_ = std::clamp(highlight_, 0, std::max(0, count - 1));
   std::string category;
@@ -557,7 +590,9 @@ void NodeCanvas::add_menu(editor::EditorDocument& doc, CanvasResult& result) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", def->doc.c_str());
   }
   ImGui::EndChild();
-  if (!chosen && count > 0 && (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter))))
+  if (!chosen && count > 0 &&
+      (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
+       ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter))))
     chosen = shown[highlight_];
   if (chosen) {
     std::string id = doc.fresh_id(chosen->name);

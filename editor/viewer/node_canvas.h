@@ -81,30 +81,32 @@ class NodeCanvas {
     std::optional<editor::LinkCurve> link_ends(const Link& l, float zoom) const;
   };
   Drag drag_ = Drag::None;
-  Port link_start_;                     // where a link drag began (output, or input when reversed)
-  std::optional<Link> detaching_;       // the link lifted off an input
+  Port link_start_;                                     // where a link drag began (output, or input when reversed)
+  std::optional<Link> detaching_;                       // the link lifted off an input
   std::map<std::string, editor::ConnectCheck> checks_;  // per "node.port", for the current drag
   ImVec2 press_;
   bool request_add_menu_ = false;
   Fit fit_ = Fit::All;  // a new document shows every node
   const CanvasFonts* fonts_ = nullptr;
-  int highlight_ = 0;                   // the add menu's keyboard choice
+  int highlight_ = 0;  // the add menu's keyboard choice
   bool hovered_ = false;
-  ImVec2 add_at_;                       // canvas coordinates of the new node
-  std::optional<Port> add_from_;        // link dropped on empty space: filter + connect
+  ImVec2 add_at_;                 // canvas coordinates of the new node
+  std::optional<Port> add_from_;  // link dropped on empty space: filter + connect
   char search_[64] = "";
   std::string context_node_;
 
   ImVec2 to_screen(ImVec2 origin, const std::array<double, 2>& p) const;
   ImVec2 to_canvas(ImVec2 origin, ImVec2 screen) const;
-  void layout(const editor::EditorDocument& doc, ImVec2 origin, std::vector<Box>& boxes, std::vector<Port>& ports) const;
+  void layout(const editor::EditorDocument& doc, ImVec2 origin, std::vector<Box>& boxes,
+              std::vector<Port>& ports) const;
   static std::string key(const Port& p) { return p.node + "." + p.name; }
   Frame begin_frame(const editor::EditorDocument& doc);
   void overview_input(Frame& f);
   void mouse_input(editor::EditorDocument& doc, Frame& f, CanvasResult& result);
   void key_input(editor::EditorDocument& doc, const Frame& f, CanvasResult& result);
   void draw_links(const Graph& g, const Frame& f) const;
-  void draw_nodes(const editor::EditorDocument& doc, const Frame& f, const std::map<std::string, std::string>& errors) const;
+  void draw_nodes(const editor::EditorDocument& doc, const Frame& f,
+                  const std::map<std::string, std::string>& errors) const;
   void draw_ports(const Frame& f) const;
   void draw_overview(const Frame& f) const;
   void tooltips(const Frame& f, const std::map<std::string, std::string>& errors) const;

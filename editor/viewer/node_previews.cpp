@@ -41,7 +41,8 @@ void NodePreviews::update(const Graph& graph, const NodeLibrary& library, long r
       auto preview = editor::build_node_preview(graph, library, n.id);
       if (!preview) continue;
       node_keys_[n.id] = preview->hash;
-      const bool queued = std::any_of(pending_.begin(), pending_.end(), [&](const auto& p) { return p.first == preview->hash; });
+      const bool queued =
+          std::any_of(pending_.begin(), pending_.end(), [&](const auto& p) { return p.first == preview->hash; });
       if (!textures_.count(preview->hash) && !failed_.count(preview->hash) && !queued)
         pending_.emplace_back(preview->hash, std::move(preview->graph));
     }
@@ -74,7 +75,8 @@ void NodePreviews::update(const Graph& graph, const NodeLibrary& library, long r
 }
 
 void NodePreviews::drop_pending(std::uint64_t key) {
-  pending_.erase(std::remove_if(pending_.begin(), pending_.end(), [&](const auto& p) { return p.first == key; }), pending_.end());
+  pending_.erase(std::remove_if(pending_.begin(), pending_.end(), [&](const auto& p) { return p.first == key; }),
+                 pending_.end());
 }
 
 void NodePreviews::start_next(const NodeLibrary& library) {

@@ -50,15 +50,15 @@ class NodePreviews {
   void drop_pending(std::uint64_t key);
 
   std::unique_ptr<Renderer> renderer_;
-  std::map<std::string, std::uint64_t> node_keys_;     // the document's previewable nodes
+  std::map<std::string, std::uint64_t> node_keys_;  // the document's previewable nodes
   // Keys without a thumbnail and their graphs, in the document's node order (first drawn first).
   std::vector<std::pair<std::uint64_t, Graph>> pending_;
   std::map<std::uint64_t, GLuint> textures_;
-  std::set<std::uint64_t> failed_;                     // graphs that did not build (shown bare)
+  std::set<std::uint64_t> failed_;  // graphs that did not build (shown bare)
   std::unique_ptr<RenderJob> job_;
   std::uint64_t job_key_ = 0;
-  long last_revision_ = 0;                             // of the last update's graph
-  bool keyed_ = false;                                 // node_keys_ hold last_revision_'s
+  long last_revision_ = 0;  // of the last update's graph
+  bool keyed_ = false;      // node_keys_ hold last_revision_'s
 };
 
 }  // namespace fx::viewer

@@ -31,8 +31,7 @@ void ProgressiveView::frame(const Frame& f) {
     return;
   }
   const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-  const editor::ProgressiveStep step =
-      state_.plan({f, now, samples()});
+  const editor::ProgressiveStep step = state_.plan({f, now, samples()});
   if (step.restart) {
     if (step.keep_picture) keep_picture(f.width, f.height);
     renderer_.begin_accumulation(std::max(1, static_cast<int>(f.width * step.scale)),

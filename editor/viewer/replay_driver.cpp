@@ -22,14 +22,18 @@ namespace fs = std::filesystem;
 namespace {
 
 int glfw_key(const std::string& name) {
-  if (name.size() == 1 && std::isalpha(static_cast<unsigned char>(name[0]))) return GLFW_KEY_A + (std::tolower(name[0]) - 'a');
+  if (name.size() == 1 && std::isalpha(static_cast<unsigned char>(name[0])))
+    return GLFW_KEY_A + (std::tolower(name[0]) - 'a');
   if (name.size() == 1 && std::isdigit(static_cast<unsigned char>(name[0]))) return GLFW_KEY_0 + (name[0] - '0');
-  if (name.size() >= 2 && name[0] == 'f' && std::isdigit(static_cast<unsigned char>(name[1]))) return GLFW_KEY_F1 + std::atoi(name.c_str() + 1) - 1;
+  if (name.size() >= 2 && name[0] == 'f' && std::isdigit(static_cast<unsigned char>(name[1])))
+    return GLFW_KEY_F1 + std::atoi(name.c_str() + 1) - 1;
   static const std::map<std::string, int> named = {
-      {"delete", GLFW_KEY_DELETE}, {"backspace", GLFW_KEY_BACKSPACE}, {"tab", GLFW_KEY_TAB}, {"enter", GLFW_KEY_ENTER},
-      {"escape", GLFW_KEY_ESCAPE}, {"space", GLFW_KEY_SPACE}, {"up", GLFW_KEY_UP}, {"down", GLFW_KEY_DOWN},
-      {"left", GLFW_KEY_LEFT}, {"right", GLFW_KEY_RIGHT}, {"pageup", GLFW_KEY_PAGE_UP}, {"pagedown", GLFW_KEY_PAGE_DOWN},
-      {"plus", GLFW_KEY_EQUAL}, {"minus", GLFW_KEY_MINUS}, {"home", GLFW_KEY_HOME}, {"end", GLFW_KEY_END}};
+      {"delete", GLFW_KEY_DELETE}, {"backspace", GLFW_KEY_BACKSPACE}, {"tab", GLFW_KEY_TAB},
+      {"enter", GLFW_KEY_ENTER},   {"escape", GLFW_KEY_ESCAPE},       {"space", GLFW_KEY_SPACE},
+      {"up", GLFW_KEY_UP},         {"down", GLFW_KEY_DOWN},           {"left", GLFW_KEY_LEFT},
+      {"right", GLFW_KEY_RIGHT},   {"pageup", GLFW_KEY_PAGE_UP},      {"pagedown", GLFW_KEY_PAGE_DOWN},
+      {"plus", GLFW_KEY_EQUAL},    {"minus", GLFW_KEY_MINUS},         {"home", GLFW_KEY_HOME},
+      {"end", GLFW_KEY_END}};
   auto it = named.find(name);
   return it == named.end() ? -1 : it->second;
 }
@@ -74,7 +78,8 @@ bool ReplayDriver::end_frame() {
       holding_ = true;
       hold_since_ = std::chrono::steady_clock::now();
     }
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - hold_since_).count() < s->sleep_seconds) hold = true;
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - hold_since_).count() < s->sleep_seconds)
+      hold = true;
   }
   if (!hold) {
     ++at_;

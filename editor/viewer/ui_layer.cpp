@@ -34,11 +34,17 @@ struct Hasher {
 
 // Premultiplied alpha over the picture: the layer was drawn with ImGui's blending into a clear
 // target, so its colour is already multiplied by its alpha.
-void premultiplied_blend(const ImDrawList*, const ImDrawCmd*) { glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA); }
+void premultiplied_blend(const ImDrawList*, const ImDrawCmd*) {
+  glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+}
 
 bool overlap(const ImVec4& a, const ImVec4& b) { return a.x < b.z && b.x < a.z && a.y < b.w && b.y < a.w; }
-ImVec4 unite(const ImVec4& a, const ImVec4& b) { return {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.z, b.z), std::max(a.w, b.w)}; }
-ImVec4 intersect(const ImVec4& a, const ImVec4& b) { return {std::max(a.x, b.x), std::max(a.y, b.y), std::min(a.z, b.z), std::min(a.w, b.w)}; }
+ImVec4 unite(const ImVec4& a, const ImVec4& b) {
+  return {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.z, b.z), std::max(a.w, b.w)};
+}
+ImVec4 intersect(const ImVec4& a, const ImVec4& b) {
+  return {std::max(a.x, b.x), std::max(a.y, b.y), std::min(a.z, b.z), std::min(a.w, b.w)};
+}
 bool empty(const ImVec4& r) { return r.x >= r.z || r.y >= r.w; }
 
 // The whole pixels a draw list may cover, inside the display; empty when none. Its vertices bound
@@ -48,13 +54,15 @@ ImVec4 list_rect(const ImDrawList& list, const ImVec4& display) {
   for (const ImDrawCmd& cmd : list.CmdBuffer)
     if (cmd.ElemCount != 0 && !cmd.UserCallback) clip = unite(clip, cmd.ClipRect);
   ImVec4 r{display.z, display.w, display.x, display.y};
-  for (const ImDrawVert& v : list.VtxBuffer) r = {std::min(r.x, v.pos.x), std::min(r.y, v.pos.y), std::max(r.z, v.pos.x), std::max(r.w, v.pos.y)};
+  for (const ImDrawVert& v : list.VtxBuffer)
+    r = {std::min(r.x, v.pos.x), std::min(r.y, v.pos.y), std::max(r.z, v.pos.x), std::max(r.w, v.pos.y)};
   r = intersect(r, clip);
   return intersect({std::floor(r.x), std::floor(r.y), std::ceil(r.z), std::ceil(r.w)}, display);
 }
 
 ImVec4 display_rect(const ImDrawData& data) {
-  return {data.DisplayPos.x, data.DisplayPos.y, data.DisplayPos.x + data.DisplaySize.x, data.DisplayPos.y + data.DisplaySize.y};
+  return {data.DisplayPos.x, data.DisplayPos.y, data.DisplayPos.x + data.DisplaySize.x,
+          data.DisplayPos.y + data.DisplaySize.y};
 }
 
 }  // namespace
@@ -190,9 +198,11 @@ bool UiLayer::update(ImDrawData* data) {
   const ImVec4 display = display_rect(*data);
   std::vector<ListPrint> prints;
   for (int i = 0; i < data->CmdListsCount; ++i)
-    prints.push_back({data->CmdLists[i]->_OwnerName, fingerprint(*data->CmdLists[i]), list_rect(*data->CmdLists[i], display)});
+    prints.push_back(
+        {data->CmdLists[i]->_OwnerName, fingerprint(*data->CmdLists[i]), list_rect(*data->CmdLists[i], display)});
   // The same windows in the same order: only the changed ones' old and new rects are drawn again.
-  bool same_windows = valid_ && prints.size() == prints_.size() && display_.x == data->DisplaySize.x && display_.y == data->DisplaySize.y;
+  bool same_windows = valid_ && prints.size() == prints_.size() && display_.x == data->DisplaySize.x &&
+                      display_.y == data->DisplaySize.y;
   for (size_t i = 0; same_windows && i < prints.size(); ++i) same_windows = prints[i].owner == prints_[i].owner;
   std::optional<ImVec4> dirty;
   bool changed = !same_windows;
@@ -204,8 +214,9 @@ bool UiLayer::update(ImDrawData* data) {
     }
   if (changed) {
     // A change over much of the window is drawn whole: the copies would cost more than they save.
-    const bool partial = dirty && !empty(*dirty) &&
-                         (dirty->z - dirty->x) * (dirty->w - dirty->y) < 0.5f * data->DisplaySize.x * data->DisplaySize.y;
+    const bool partial =
+        dirty && !empty(*dirty) &&
+        (dirty->z - dirty->x) * (dirty->w - dirty->y) < 0.5f * data->DisplaySize.x * data->DisplaySize.y;
     rasterise(data, partial ? &*dirty : nullptr);
     rects_ = covered_rects(*data);
     valid_ = true;

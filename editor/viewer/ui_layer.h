@@ -45,7 +45,7 @@ class UiLayer {
   struct ListPrint {
     const void* owner = nullptr;  // the ImGui window's name (a stable pointer while it lives)
     std::uint64_t hash = 0;
-    ImVec4 rect;                  // what its commands may cover
+    ImVec4 rect;  // what its commands may cover
   };
   void resize(int width, int height);
   void release();

@@ -65,7 +65,8 @@ int Viewer::run() {
     node_stamp_ = node_dirs_stamp(watched_dirs_);
     offer_recovery();
 
-    const int total_frames = options_.frames > 0 ? options_.frames : (replay_.empty() ? 0 : static_cast<int>(replay_.size()) + 2);
+    const int total_frames =
+        options_.frames > 0 ? options_.frames : (replay_.empty() ? 0 : static_cast<int>(replay_.size()) + 2);
     Clock::time_point last = Clock::now();
     long long moving_frames = 0;
     double moving_seconds = 0.0;
@@ -89,7 +90,8 @@ int Viewer::run() {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
       };
       try {
-        if (auto dropped = window.take_dropped(); !dropped.empty()) request_open(dropped.back());  // one document at a time
+        if (auto dropped = window.take_dropped(); !dropped.empty())
+          request_open(dropped.back());  // one document at a time
         watch_files();
         autosave();
         poll_screenshot_write();
@@ -123,12 +125,13 @@ int Viewer::run() {
       ImGui::Render();
       // A still picture's frame is kept whole and copied while nothing in it changes.
       const bool still_picture = !moving && progressive_->has_picture() && has_shader_;
-      ui_layer_->present(ImGui::GetDrawData(), options_.ui_cache, still_picture, progressive_->picture_serial(), [&](GLuint target) {
-        if (progressive_->has_picture() && has_shader_) return progressive_->present(target);
-        const float black[4] = {0, 0, 0, 1};
-        glBindFramebuffer(GL_FRAMEBUFFER, target);
-        glClearBufferfv(GL_COLOR, 0, black);
-      });
+      ui_layer_->present(ImGui::GetDrawData(), options_.ui_cache, still_picture, progressive_->picture_serial(),
+                         [&](GLuint target) {
+                           if (progressive_->has_picture() && has_shader_) return progressive_->present(target);
+                           const float black[4] = {0, 0, 0, 1};
+                           glBindFramebuffer(GL_FRAMEBUFFER, target);
+                           glClearBufferfv(GL_COLOR, 0, black);
+                         });
       if (moving) {
         glFinish();
         ++moving_frames;
@@ -137,7 +140,8 @@ int Viewer::run() {
       }
       if (step && !step->screenshot.empty()) write_window_screenshot(step->screenshot);
       ++frames_;
-      if (total_frames > 0 && frames_ >= total_frames && !options_.screenshot.empty()) write_window_screenshot(options_.screenshot);
+      if (total_frames > 0 && frames_ >= total_frames && !options_.screenshot.empty())
+        write_window_screenshot(options_.screenshot);
       glfwSwapBuffers(window_);
       presented_.add(moving ? editor::PresentedFrames::Moving
                             : (shot_ ? editor::PresentedFrames::Screenshot : editor::PresentedFrames::Still),
@@ -162,11 +166,13 @@ int Viewer::run() {
                 << static_cast<int>(progressive_->target_height() * progressive_->moving_scale()) << " of "
                 << progressive_->target_width() << "x" << progressive_->target_height() << "); "
                 << (has_shader_ ? renderer_->gl_renderer() : "") << '\n';
-      std::cerr << "fxplorer view: " << progressive_->stats().report(renderer_->accumulation_stats().slowest_draw_seconds)
-                << "; " << shot_frames_total_ << " UI frames while screenshot jobs rendered\n";
+      std::cerr << "fxplorer view: "
+                << progressive_->stats().report(renderer_->accumulation_stats().slowest_draw_seconds) << "; "
+                << shot_frames_total_ << " UI frames while screenshot jobs rendered\n";
       std::cerr << "fxplorer view: " << presented_.report() << '\n';
       std::cerr << "fxplorer view: ui layer: " << ui_layer_->redraws() << " frames rasterised the panels, "
-                << ui_layer_->reuses() << " reused them, " << ui_layer_->partial_redraws() << " redrew only a changed part; " << ui_layer_->frames_composed()
+                << ui_layer_->reuses() << " reused them, " << ui_layer_->partial_redraws()
+                << " redrew only a changed part; " << ui_layer_->frames_composed()
                 << " still frames composed, the others copied\n";
     }
     if (recovery_) recovery_->remove();  // a clean exit: nothing to recover

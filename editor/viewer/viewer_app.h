@@ -12,21 +12,21 @@ namespace fx::viewer {
 struct ViewerOptions {
   std::filesystem::path graph_file;
   int width = 1280, height = 720;
-  int max_samples = 64;             // accumulation cap when still
-  double moving_scale = 0.0;        // resolution scale while moving; 0 = adapt to ~30 fps
+  int max_samples = 64;       // accumulation cap when still
+  double moving_scale = 0.0;  // resolution scale while moving; 0 = adapt to ~30 fps
   // Test-only: run N frames (0 = until closed), write a screenshot of the window at the end,
   // feed input from a replay file, turn the camera every frame (frame-rate measurement).
   int frames = 0;
   std::filesystem::path screenshot;
   std::filesystem::path replay;
   bool orbit_demo = false;
-  bool until_still = false;         // exit once still with every sample and no F12 job (frames caps it)
+  bool until_still = false;  // exit once still with every sample and no F12 job (frames caps it)
   int shot_width = 1920, shot_height = 1080, shot_samples = 16;  // what the F12 dialog starts with
   // Unsaved changes are autosaved this often to a recovery file (editor/model/recovery.h).
   double autosave_seconds = 20.0;
-  bool node_previews = true;        // View > Node previews at start
-  bool ui_cache = true;             // panels rasterised only when they change (viewer/ui_layer.h)
-  std::function<NodeLibrary()> load_library;         // built-in + user folders
+  bool node_previews = true;                  // View > Node previews at start
+  bool ui_cache = true;                       // panels rasterised only when they change (viewer/ui_layer.h)
+  std::function<NodeLibrary()> load_library;  // built-in + user folders
   // Hot-reloaded node folders: the source tree's nodes/ of a development build (on a change it
   // replaces the built-in library, prelude included) and the user's --nodes folders.
   std::filesystem::path source_node_dir;

@@ -41,7 +41,9 @@ void Viewer::frame_fractal() {
   options.around = camera_.target();
   options.start_radius = std::max(100.0, 4.0 * (camera_.distance() + editor::len(camera_.target())));
   const auto extent = editor::measure_surface(probe, options);
-  if (!extent) return set_status("F: no surface found within " + std::to_string(int(options.start_radius)) + " of the target", false);
+  if (!extent)
+    return set_status("F: no surface found within " + std::to_string(int(options.start_radius)) + " of the target",
+                      false);
   editor::Viewport view = visible_viewport();
   const Graph& g = doc_->graph();
   if (const Node* render = g.find(g.output))
@@ -58,9 +60,10 @@ void Viewer::frame_fractal() {
   last_camera_commit_ = {};
   commit_camera();
   char text[200];
-  std::snprintf(text, sizeof text, "framed a radius of %.3f about (%.2f, %.2f, %.2f): %d of %d rays hit (%d probe queries, %.0f ms)",
-                extent->radius, extent->centre[0], extent->centre[1], extent->centre[2], extent->hits, extent->rays, queries,
-                1000.0 * seconds_since(t0));
+  std::snprintf(text, sizeof text,
+                "framed a radius of %.3f about (%.2f, %.2f, %.2f): %d of %d rays hit (%d probe queries, %.0f ms)",
+                extent->radius, extent->centre[0], extent->centre[1], extent->centre[2], extent->hits, extent->rays,
+                queries, 1000.0 * seconds_since(t0));
   set_status(text, false);
 }
 
@@ -96,16 +99,21 @@ bool Viewer::camera_input(double dt) {
       camera_.fly(keys, std::min(dt, 0.1), surface_distance());
       moved = true;
     }
-    const bool zoom_in = ImGui::IsKeyDown(GLFW_KEY_EQUAL) || ImGui::IsKeyDown(GLFW_KEY_KP_ADD) || ImGui::IsKeyDown(GLFW_KEY_PAGE_UP);
-    const bool zoom_out = ImGui::IsKeyDown(GLFW_KEY_MINUS) || ImGui::IsKeyDown(GLFW_KEY_KP_SUBTRACT) || ImGui::IsKeyDown(GLFW_KEY_PAGE_DOWN);
+    const bool zoom_in =
+        ImGui::IsKeyDown(GLFW_KEY_EQUAL) || ImGui::IsKeyDown(GLFW_KEY_KP_ADD) || ImGui::IsKeyDown(GLFW_KEY_PAGE_UP);
+    const bool zoom_out = ImGui::IsKeyDown(GLFW_KEY_MINUS) || ImGui::IsKeyDown(GLFW_KEY_KP_SUBTRACT) ||
+                          ImGui::IsKeyDown(GLFW_KEY_PAGE_DOWN);
     if (zoom_in || zoom_out) {
       camera_.zoom((zoom_in ? 3.0 : -3.0) * std::min(dt, 0.1));
       moved = true;
     }
     if (ImGui::IsKeyPressed(GLFW_KEY_F, false) && !ImGui::IsAnyItemActive() && !canvas_.hovered()) frame_fractal();
     if (ImGui::IsKeyPressed(GLFW_KEY_V, false)) {
-      camera_.mode = camera_.mode == editor::Camera::Mode::Orbit ? editor::Camera::Mode::Fly : editor::Camera::Mode::Orbit;
-      set_status(camera_.mode == editor::Camera::Mode::Orbit ? "orbit camera" : "fly camera: drag to look, WASD/QE to fly", false);
+      camera_.mode =
+          camera_.mode == editor::Camera::Mode::Orbit ? editor::Camera::Mode::Fly : editor::Camera::Mode::Orbit;
+      set_status(
+          camera_.mode == editor::Camera::Mode::Orbit ? "orbit camera" : "fly camera: drag to look, WASD/QE to fly",
+          false);
     }
   }
   // A gesture (drag, fly, zoom keys, wheel notches) becomes one document edit when it ends.

@@ -80,7 +80,9 @@ void Viewer::rebuild() {
   auto fail = [&](const char* source, const std::vector<Diagnostic>& ds, const std::string& what) {
     problems_.set(source, ds);
     node_errors_ = problems_.by_node();
-    set_status(what + (ds.empty() ? "" : ": " + ds.front().to_string()) + (has_shader_ ? " (showing the last good image)" : ""), true);
+    set_status(what + (ds.empty() ? "" : ": " + ds.front().to_string()) +
+                   (has_shader_ ? " (showing the last good image)" : ""),
+               true);
   };
   auto problems = validate_graph(doc_->graph(), library_, file);
   if (!problems.empty()) return fail("graph", problems, "graph not valid");
@@ -91,7 +93,8 @@ void Viewer::rebuild() {
     renderer_->set_shader(shader);
     shader_ = std::move(shader);
     has_shader_ = true;
-    if (!probe_->set_graph(doc_->graph(), library_)) std::cerr << "fxplorer view: the distance probe did not build; fly speed follows the target distance\n";
+    if (!probe_->set_graph(doc_->graph(), library_))
+      std::cerr << "fxplorer view: the distance probe did not build; fly speed follows the target distance\n";
     push_params();
     push_camera();
     if (status_is_error_) set_status("ok", false);
@@ -141,7 +144,8 @@ void Viewer::on_change(Change change) {
   else if (editor::has(change, Change::Params)) push_params();
   // The document's camera is the view (the live camera was committed before the edit), so only
   // an edit of the camera itself moves it: undo, redo, a reload, the inspector.
-  if (auto c = doc_->camera(); c && change != Change::None && (c->position != camera_.position() || c->target != camera_.target())) {
+  if (auto c = doc_->camera();
+      c && change != Change::None && (c->position != camera_.position() || c->target != camera_.target())) {
     camera_.set(c->position, c->target);
     push_camera();
   }

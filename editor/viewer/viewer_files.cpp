@@ -28,9 +28,11 @@ std::string node_dirs_stamp(const std::vector<fs::path>& dirs) {
   std::string stamp;
   for (const auto& dir : dirs) {
     std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec))
       if (it->path().extension() == ".glsl")
-        if (auto t = mtime(it->path())) stamp += it->path().string() + std::to_string(t->time_since_epoch().count()) + ";";
+        if (auto t = mtime(it->path()))
+          stamp += it->path().string() + std::to_string(t->time_since_epoch().count()) + ";";
   }
   return stamp;
 }

@@ -55,7 +55,8 @@ void Viewer::draw_menu() {
     ImGui::MenuItem("Node previews", nullptr, &show_previews_);
     if (ImGui::MenuItem("Frame selected nodes", "F (over the canvas)")) canvas_.frame_selected_on_next_draw();
     bool fly = camera_.mode == editor::Camera::Mode::Fly;
-    if (ImGui::MenuItem("Fly camera", "V", &fly)) camera_.mode = fly ? editor::Camera::Mode::Fly : editor::Camera::Mode::Orbit;
+    if (ImGui::MenuItem("Fly camera", "V", &fly))
+      camera_.mode = fly ? editor::Camera::Mode::Fly : editor::Camera::Mode::Orbit;
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();
@@ -67,7 +68,8 @@ void Viewer::draw_popups() {
       ImGui::OpenPopup(id);
       std::string init = doc_->path().empty() ? "untitled.json" : doc_->path().string();
       if (std::string(id) == "Screenshot")
-        init = (doc_->path().empty() ? fs::path("screenshot") : fs::path(doc_->path()).replace_extension("")).string() + "-shot.png";
+        init = (doc_->path().empty() ? fs::path("screenshot") : fs::path(doc_->path()).replace_extension("")).string() +
+               "-shot.png";
       if (std::string(id) == "Export shader") init = fs::path(init).replace_extension(".frag").string();
       std::snprintf(path_buf_, sizeof path_buf_, "%s", init.c_str());
       want = false;
@@ -122,7 +124,8 @@ void Viewer::draw_popups() {
         ImGui::Combo("target", &export_target_, choices.c_str());
         ImGui::Checkbox("bake params into constants", &export_bake_);
       }))
-    export_shader(path_buf_, exported.at(static_cast<size_t>(std::clamp(export_target_, 0, int(exported.size()) - 1))), export_bake_);
+    export_shader(path_buf_, exported.at(static_cast<size_t>(std::clamp(export_target_, 0, int(exported.size()) - 1))),
+                  export_bake_);
 
   draw_unsaved_prompt();
   draw_recovery_prompt();
@@ -154,8 +157,7 @@ void Viewer::draw_unsaved_prompt() {
   const std::string name = doc_->path().empty() ? "the graph" : doc_->path().filename().string();
   if (pending_ == Pending::Open)
     ImGui::Text("Save the changes to %s before opening %s?", name.c_str(), pending_path_.filename().string().c_str());
-  else
-    ImGui::Text("Save the changes to %s before closing?", name.c_str());
+  else ImGui::Text("Save the changes to %s before closing?", name.c_str());
   const bool keys = !ImGui::GetIO().WantTextInput;
   if (ImGui::Button("Save (Enter)") || (keys && ImGui::IsKeyPressed(GLFW_KEY_ENTER, false))) {
     ImGui::CloseCurrentPopup();
@@ -202,7 +204,9 @@ void Viewer::draw_recovery_prompt() {
     try {
       recover(r);
     } catch (const InputError& e) {
-      set_status("cannot recover: " + (e.diagnostics().empty() ? std::string(e.what()) : e.diagnostics().front().to_string()), true);
+      set_status(
+          "cannot recover: " + (e.diagnostics().empty() ? std::string(e.what()) : e.diagnostics().front().to_string()),
+          true);
     }
     offered_recovery_.reset();
   }

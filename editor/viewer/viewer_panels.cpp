@@ -43,7 +43,8 @@ void Viewer::draw_status_line(float height) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos({0, display.y - height});
   ImGui::SetNextWindowSize({display.x, height});
-  ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::Begin("##status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
   const ProgressiveView& view = *progressive_;
   int samples = has_shader_ ? view.samples() : 0;
   ImGui::Text("%s  %dx%d  samples %d/%d  %.1f fps  %s |", camera_.mode == editor::Camera::Mode::Orbit ? "orbit" : "fly",
@@ -52,7 +53,8 @@ void Viewer::draw_status_line(float height) {
               doc_->dirty() ? "modified" : "saved");
   if (!problems_.empty()) {
     ImGui::SameLine();
-    const std::string count = std::to_string(problems_.items().size()) + (problems_.items().size() == 1 ? " problem" : " problems");
+    const std::string count =
+        std::to_string(problems_.items().size()) + (problems_.items().size() == 1 ? " problem" : " problems");
     ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.55f, 0.15f, 0.15f, 1.0f));
     if (ImGui::SmallButton(count.c_str())) show_problems_ = !show_problems_;
     ImGui::PopStyleColor();
@@ -80,7 +82,8 @@ void Viewer::draw_ui() {
   const float inspector_w = std::min(340.0f, display.x * 0.32f);
   const float nodes_h = std::floor(display.y * 0.40f);
   // A new window size lays the panels out again on the edges they belong to.
-  const ImGuiCond layout = display.x != last_display_.x || display.y != last_display_.y ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  const ImGuiCond layout =
+      display.x != last_display_.x || display.y != last_display_.y ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
   last_display_ = display;
   panel_rects_.clear();
 
@@ -111,7 +114,9 @@ void Viewer::draw_nodes_panel(ImGuiCond layout, float status_h, float inspector_
     record_panel();
     canvas_.thumbnail = nullptr;
     if (show_previews_)
-      canvas_.thumbnail = [this](const std::string& id) { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(previews_->texture(id))); };
+      canvas_.thumbnail = [this](const std::string& id) {
+        return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(previews_->texture(id)));
+      };
     CanvasResult r = canvas_.draw(*doc_, node_errors_);
     if (!r.message.empty()) set_status(r.message, true);
     if (r.copy) {
@@ -151,7 +156,8 @@ void Viewer::draw_inspector_panel(ImGuiCond layout, float menu_h, float status_h
 void Viewer::draw_problems_panel(float menu_h) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos({10, menu_h + 10}, ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize({std::min(560.0f, display.x * 0.5f), std::min(240.0f, display.y * 0.35f)}, ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize({std::min(560.0f, display.x * 0.5f), std::min(240.0f, display.y * 0.35f)},
+                           ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.9f);
   if (ImGui::Begin("Problems", &show_problems_))
     if (auto target = draw_problems(problems_); target && doc_->graph().find(target->node)) {
@@ -169,7 +175,8 @@ void Viewer::global_shortcuts() {
     const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) shift ? redo() : undo();
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) redo();
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) (shift || doc_->path().empty()) ? void(want_save_as_ = true) : save({});
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false))
+      (shift || doc_->path().empty()) ? void(want_save_as_ = true) : save({});
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) want_open_ = true;
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) glfwSetWindowShouldClose(window_, GLFW_TRUE);
     if (ctrl && shift && ImGui::IsKeyPressed(GLFW_KEY_M, false)) show_problems_ = !show_problems_;

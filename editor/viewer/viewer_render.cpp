@@ -29,7 +29,8 @@ void Viewer::render_fractal(bool moving) {
   progressive_->frame({{fw, fh, moving, popup_open, job_turn && !moving, last_frame_seconds_}, glfwGetTime()});
   restart_ = false;
   if (show_previews_)
-    previews_->update(doc_->graph(), doc_->library(), doc_->revision(), !moving && !shot_ && !popup_open && progressive_->scale() >= 1.0);
+    previews_->update(doc_->graph(), doc_->library(), doc_->revision(),
+                      !moving && !shot_ && !popup_open && progressive_->scale() >= 1.0);
   if (job_turn && !popup_open) step_screenshot(progressive_->budget());
 }
 
@@ -95,8 +96,9 @@ void Viewer::step_screenshot(double budget_seconds) {
     auto image = std::make_shared<const Image>(shot_->job->take_image());
     auto format = image_format_from_path(shot_->path).value_or(ImageFormat::Png);
     shot_write_message_ = "saved " + shot_->path.string() + " (" + std::to_string(image->width) + "x" +
-                          std::to_string(image->height) + ", " + std::to_string(seconds_since(shot_->started)).substr(0, 4) +
-                          " s, " + std::to_string(shot_->frames) + " UI frames meanwhile)";
+                          std::to_string(image->height) + ", " +
+                          std::to_string(seconds_since(shot_->started)).substr(0, 4) + " s, " +
+                          std::to_string(shot_->frames) + " UI frames meanwhile)";
     shot_write_ = std::async(std::launch::async, [image, path = shot_->path, format, json = shot_->graph_json] {
       write_image(*image, path, format, {json, std::string("fxplorer view")});
     });
@@ -130,9 +132,11 @@ void Viewer::draw_screenshot_progress() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos({display.x * 0.5f, display.y - 40.0f}, ImGuiCond_Always, {0.5f, 1.0f});
   ImGui::SetNextWindowBgAlpha(0.9f);
-  if (ImGui::Begin("Screenshot job", nullptr,
-                   ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
-    const float fraction = p.passes_total > 0 ? static_cast<float>(p.passes_done) / static_cast<float>(p.passes_total) : 0.0f;
+  if (ImGui::Begin(
+          "Screenshot job", nullptr,
+          ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+    const float fraction =
+        p.passes_total > 0 ? static_cast<float>(p.passes_done) / static_cast<float>(p.passes_total) : 0.0f;
     const std::string label = "tile " + std::to_string(std::min(p.tile + 1, p.tiles)) + "/" + std::to_string(p.tiles);
     ImGui::Text("Rendering %s", shot_->path.filename().string().c_str());
     ImGui::ProgressBar(fraction, {320.0f, 0.0f}, label.c_str());
@@ -141,7 +145,8 @@ void Viewer::draw_screenshot_progress() {
   }
   ImGui::End();
   const bool popup_open = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
-  if (shot_ && !popup_open && !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) cancel_screenshot();
+  if (shot_ && !popup_open && !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false))
+    cancel_screenshot();
 }
 
 void Viewer::export_shader(const fs::path& path, Target target, bool bake) {
@@ -149,7 +154,8 @@ void Viewer::export_shader(const fs::path& path, Target target, bool bake) {
     commit_camera();
     GeneratedShader s = generate_shader(doc_->graph(), library_, {target, bake});
     ValidationResult checked = validate_generated(s);
-    if (!checked.ok) throw std::runtime_error("glslang: " + (checked.errors.empty() ? checked.log : checked.errors.front().message));
+    if (!checked.ok)
+      throw std::runtime_error("glslang: " + (checked.errors.empty() ? checked.log : checked.errors.front().message));
     write_file_atomically(path, s.source);
     set_status("exported " + path.string(), false);
   } catch (const InputError& e) {

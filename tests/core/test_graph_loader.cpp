@@ -56,8 +56,7 @@ std::string graph_text(const std::string& nodes, const std::string& links, int v
          "], \"links\": [" + links + "]}";
 }
 
-const char* const kBallAndRender =
-    R"({"id": "ball", "type": "sphere"}, {"id": "render", "type": "render"})";
+const char* const kBallAndRender = R"({"id": "ball", "type": "sphere"}, {"id": "render", "type": "render"})";
 const char* const kBallToRender = R"({"from": "ball.out", "to": "render.scene"})";
 
 TEST(GraphLoader, GoodGraphLoads) {
@@ -209,10 +208,12 @@ TEST(GraphLoader, IdsThatAreNotIdentifierSafe) {
       R"({"id": "", "type": "sphere"}, {"id": "a__b;}void main(){", "type": "box"}, {"id": "render", "type": "render"})",
       ""));
   ASSERT_GE(errors.size(), 2u);
-  EXPECT_EQ(errors[0], "g.json: at /nodes/0/id: id '' is not identifier-safe (1-64 letters, digits or _, not "
-                       "starting with a digit)");
-  EXPECT_EQ(errors[1], "g.json: node 'a__b;}void main(){' at /nodes/1/id: id 'a__b;}void main(){' is not "
-                       "identifier-safe (1-64 letters, digits or _, not starting with a digit)");
+  EXPECT_EQ(errors[0],
+            "g.json: at /nodes/0/id: id '' is not identifier-safe (1-64 letters, digits or _, not "
+            "starting with a digit)");
+  EXPECT_EQ(errors[1],
+            "g.json: node 'a__b;}void main(){' at /nodes/1/id: id 'a__b;}void main(){' is not "
+            "identifier-safe (1-64 letters, digits or _, not starting with a digit)");
   EXPECT_EQ(text_errors(graph_text(R"({"id": 3, "type": "sphere"})", "")).at(0),
             "g.json: at /nodes/0/id: \"id\" must be a string");
 }
@@ -248,9 +249,10 @@ TEST(GraphLoader, CycleNamesItsNodes) {
   const std::string f = bad_file("cycle.json");
   EXPECT_EQ(file_errors(f), Lines{f + ": node 'a' at /nodes/1: cycle: a -> b -> both -> a"});
   // A node linked to itself.
-  EXPECT_EQ(text_errors(graph_text(R"({"id": "loop", "type": "translate"}, {"id": "render", "type": "render"})",
-                                   R"({"from": "loop.out", "to": "loop.in"}, {"from": "loop.out", "to": "render.scene"})")),
-            Lines{"g.json: node 'loop' at /nodes/0: cycle: loop -> loop"});
+  EXPECT_EQ(
+      text_errors(graph_text(R"({"id": "loop", "type": "translate"}, {"id": "render", "type": "render"})",
+                             R"({"from": "loop.out", "to": "loop.in"}, {"from": "loop.out", "to": "render.scene"})")),
+      Lines{"g.json: node 'loop' at /nodes/0: cycle: loop -> loop"});
 }
 
 TEST(GraphLoader, NoOutputNode) {
@@ -258,8 +260,10 @@ TEST(GraphLoader, NoOutputNode) {
   EXPECT_EQ(file_errors(f), Lines{f + ": at /nodes: no output node: add a 'render' node and link the scene to it"});
   EXPECT_EQ(text_errors(graph_text(R"({"id": "r1", "type": "render"}, {"id": "r2", "type": "render"})", "")),
             Lines{"g.json: at /output: several output nodes (r1 and r2); name one in \"output\""});
-  EXPECT_EQ(text_errors(R"({"format": "fxplorer-graph", "version": 1, "output": "ball", "nodes": [{"id": "ball", "type": "sphere"}]})"),
-            Lines{"g.json: node 'ball' at /output: node 'ball' (sphere) is not an output node; use a 'render' node"});
+  EXPECT_EQ(
+      text_errors(
+          R"({"format": "fxplorer-graph", "version": 1, "output": "ball", "nodes": [{"id": "ball", "type": "sphere"}]})"),
+      Lines{"g.json: node 'ball' at /output: node 'ball' (sphere) is not an output node; use a 'render' node"});
 }
 
 TEST(GraphLoader, EmptyFile) {
@@ -288,17 +292,19 @@ TEST(GraphLoader, StructuralProblemsAreAllReported) {
   auto errors = text_errors(
       R"({"format": "fxplorer-graph", "version": 1, "titel": "x", "author": 3, "nodes": [7, {"type": "sphere", "pos": [0, 0]},
           {"id": "r", "type": "render", "position": [1], "params": []}], "links": {}})");
-  EXPECT_EQ(errors, (Lines{
-                        "g.json: at /titel: unknown field 'titel' (expected animation, author, description, format, links, nodes, "
-                        "output, title or version)",
-                        "g.json: at /author: \"author\" must be a string",
-                        "g.json: at /nodes/0: a node must be an object with \"id\" and \"type\", not a number",
-                        "g.json: at /nodes/1/id: missing \"id\"",
-                        "g.json: at /nodes/1/pos: unknown field 'pos'",
-                        "g.json: node 'r' at /nodes/2/position: \"position\" must be an array of 2 finite numbers",
-                        "g.json: node 'r' at /nodes/2/params: \"params\" must be an object of name: value",
-                        "g.json: at /links: \"links\" must be an array",
-                    }));
+  EXPECT_EQ(
+      errors,
+      (Lines{
+          "g.json: at /titel: unknown field 'titel' (expected animation, author, description, format, links, nodes, "
+          "output, title or version)",
+          "g.json: at /author: \"author\" must be a string",
+          "g.json: at /nodes/0: a node must be an object with \"id\" and \"type\", not a number",
+          "g.json: at /nodes/1/id: missing \"id\"",
+          "g.json: at /nodes/1/pos: unknown field 'pos'",
+          "g.json: node 'r' at /nodes/2/position: \"position\" must be an array of 2 finite numbers",
+          "g.json: node 'r' at /nodes/2/params: \"params\" must be an object of name: value",
+          "g.json: at /links: \"links\" must be an array",
+      }));
 }
 
 TEST(GraphLoader, DeeplyNestedJsonIsRefusedWhileParsing) {
@@ -321,7 +327,8 @@ TEST(GraphLoader, DeeplyNestedJsonIsRefusedWhileParsing) {
 }
 
 TEST(GraphLoader, FileOverTheSizeLimitIsRefusedUnread) {
-  fs::path dir = fs::temp_directory_path() / ("fx_loader_big_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  fs::path dir = fs::temp_directory_path() /
+                 ("fx_loader_big_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   fs::create_directories(dir);
   fs::path big = dir / "big.json";
   {
@@ -390,7 +397,8 @@ TEST(GraphLoader, TenThousandDeepChainLoadsAndGenerates) {
   text.replace(text.find(R"({"from": "ball.out", "to": "t0.in"})"), 35, R"({"from": "t9999.out", "to": "t0.in"})");
   auto errors = text_errors(text);
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_TRUE(errors[0].starts_with("g.json: node 't0' at /nodes/1: cycle: t0 -> t1 -> t2 -> ")) << errors[0].substr(0, 200);
+  EXPECT_TRUE(errors[0].starts_with("g.json: node 't0' at /nodes/1: cycle: t0 -> t1 -> t2 -> "))
+      << errors[0].substr(0, 200);
   EXPECT_TRUE(errors[0].ends_with("t9998 -> t9999 -> t0")) << errors[0].substr(errors[0].size() - 200);
 }
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "test_support.h"
 #include "fx/graph_io.h"
+#include "test_support.h"
 
 namespace {
 
@@ -21,8 +21,6 @@ const fx::NodeLibrary& library() {
   static const fx::NodeLibrary lib = fx::NodeLibrary::builtin();
   return lib;
 }
-
-
 
 std::vector<std::string> names_in(const fs::path& dir) {
   std::vector<std::string> out;
@@ -36,8 +34,7 @@ class GraphSaver : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           (std::string("fx_saver_") + info->name() + "_" + std::to_string(::getpid()));
+    dir_ = fs::temp_directory_path() / (std::string("fx_saver_") + info->name() + "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -82,8 +79,8 @@ fx::Graph awkward_graph() {
   fx::Node render{"render", "render", {}, {400, 200}};
   render.params["fov"] = 45.25;
   g.nodes = {bulb, move, sun, render};
-  g.links = {{{"bulb", "out"}, {"move", "in"}}, {{"move", "out"}, {"render", "scene"}},
-             {{"sun", "out"}, {"render", "light"}}};
+  g.links = {
+      {{"bulb", "out"}, {"move", "in"}}, {{"move", "out"}, {"render", "scene"}}, {{"sun", "out"}, {"render", "light"}}};
   return g;
 }
 

@@ -47,9 +47,11 @@ class SchemaChecker {
   std::vector<std::string> unsupported_;
 
   void check_keywords(const json& s, const std::string& where) {
-    static const std::set<std::string> kKnown{"$schema", "$id", "title", "description", "$comment",
-                                              "type", "required", "properties", "additionalProperties",
-                                              "items", "pattern", "const", "enum", "minItems", "maxItems"};
+    static const std::set<std::string> kKnown{"$schema",     "$id",        "title",
+                                              "description", "$comment",   "type",
+                                              "required",    "properties", "additionalProperties",
+                                              "items",       "pattern",    "const",
+                                              "enum",        "minItems",   "maxItems"};
     if (s.is_boolean()) return;
     if (!s.is_object()) {
       unsupported_.push_back(where + ": a schema must be an object or a bool");
@@ -70,7 +72,8 @@ class SchemaChecker {
     if (type == "boolean") return v.is_boolean();
     if (type == "null") return v.is_null();
     if (type == "number") return v.is_number();
-    if (type == "integer") return v.is_number_integer() || (v.is_number_float() && std::floor(v.get<double>()) == v.get<double>());
+    if (type == "integer")
+      return v.is_number_integer() || (v.is_number_float() && std::floor(v.get<double>()) == v.get<double>());
     return false;
   }
 
@@ -102,8 +105,7 @@ class SchemaChecker {
         const std::string child = at + "/" + key;
         if (s.contains("properties") && s["properties"].contains(key))
           validate(s["properties"][key], value, child, errors);
-        else if (s.contains("additionalProperties"))
-          validate(s["additionalProperties"], value, child, errors);
+        else if (s.contains("additionalProperties")) validate(s["additionalProperties"], value, child, errors);
       }
     }
     if (v.is_array()) {
@@ -121,7 +123,6 @@ const SchemaChecker& checker() {
   static const SchemaChecker c(read_json(kSchemaPath));
   return c;
 }
-
 
 std::string joined(const std::vector<std::string>& lines) {
   std::string s;
@@ -172,9 +173,11 @@ TEST(GraphSchema, BadDocumentsFail) {
       {"wrong format", json::json_pointer("/format"), "shadertoy", "/format: expected \"fxplorer-graph\""},
       {"newer version", json::json_pointer("/version"), 3, "/version: not one of [1,2]"},
       {"animation key without a value", json::json_pointer("/animation"),
-       json::parse(R"({"tracks": [{"param": "ball.radius", "keys": [{"time": 0}]}]})"), "/animation/tracks/0/keys/0: missing \"value\""},
+       json::parse(R"({"tracks": [{"param": "ball.radius", "keys": [{"time": 0}]}]})"),
+       "/animation/tracks/0/keys/0: missing \"value\""},
       {"unknown interpolation", json::json_pointer("/animation"),
-       json::parse(R"({"tracks": [{"param": "ball.radius", "keys": [{"time": 0, "value": 1, "interpolation": "cubic"}]}]})"),
+       json::parse(
+           R"({"tracks": [{"param": "ball.radius", "keys": [{"time": 0, "value": 1, "interpolation": "cubic"}]}]})"),
        "/animation/tracks/0/keys/0/interpolation: not one of [\"step\",\"linear\",\"smooth\",\"ease\"]"},
       {"version as text", json::json_pointer("/version"), "1", "/version: expected type \"integer\", got string"},
       {"unknown top-level key", json::json_pointer("/titel"), "x", "/titel: not allowed"},
@@ -203,7 +206,8 @@ TEST(GraphSchema, BadDocumentsFail) {
   doc = good_graph();
   doc["nodes"][0].erase("type");
   doc["links"][0].erase("to");
-  EXPECT_EQ(checker().validate(doc), (std::vector<std::string>{"/links/0: missing \"to\"", "/nodes/0: missing \"type\""}));
+  EXPECT_EQ(checker().validate(doc),
+            (std::vector<std::string>{"/links/0: missing \"to\"", "/nodes/0: missing \"type\""}));
   EXPECT_EQ(checker().validate(json::array()), std::vector<std::string>{"(root): expected type \"object\", got array"});
 }
 

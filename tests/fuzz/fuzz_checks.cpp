@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "model/editor_document.h"
 #include "fx/codegen.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
 #include "fx/node_library.h"
+#include "model/editor_document.h"
 
 namespace fx::fuzz {
 namespace {
@@ -45,7 +45,8 @@ class ScratchFile {
   const std::filesystem::path& write(std::string_view bytes) {
     const bool exr = bytes.size() >= 4 && bytes.substr(0, 4) == std::string_view("\x76\x2f\x31\x01", 4);
     const std::filesystem::path& path = exr ? exr_ : png_;
-    std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(path, std::ios::binary | std::ios::trunc)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     return path;
   }
 

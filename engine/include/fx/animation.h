@@ -13,7 +13,7 @@ namespace fx {
 
 // How a segment leaves the key that starts it (the last key's interpolation is not used).
 enum class Interpolation {
-  Step,    // hold the key's value until the next key
+  Step,  // hold the key's value until the next key
   Linear,
   Smooth,  // monotone cubic (Fritsch-Carlson): no overshoot between keys, no flattening at keys
   Ease,    // ease in/out: the value rests at both keys (3s^2 - 2s^3)
@@ -38,7 +38,7 @@ struct AnimationTrack {
 struct Animation {
   double duration = 10.0;  // seconds
   double fps = 30.0;
-  bool loop = false;       // time wraps at duration (playing, and frames past the end)
+  bool loop = false;  // time wraps at duration (playing, and frames past the end)
   std::vector<AnimationTrack> tracks;
 
   const AnimationTrack* find(std::string_view node, std::string_view param) const;

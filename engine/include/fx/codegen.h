@@ -38,8 +38,8 @@ struct GeneratedShader {
     int line = 0;         // 1-based line in that file
   };
   std::vector<LineOrigin> line_origins;
-  std::uint64_t hash = 0;  // of the source less uniform defaults: keys the program cache
-  int node_count = 0;      // nodes reachable from the output
+  std::uint64_t hash = 0;        // of the source less uniform defaults: keys the program cache
+  int node_count = 0;            // nodes reachable from the output
   Target target = Target::Glsl;  // what it was generated for (target_info(target): its dialect)
 
   const ParamSlot* find_param(std::string_view node_id, std::string_view param) const;
@@ -49,7 +49,6 @@ struct GeneratedShader {
 };
 
 // Runs every pass. Throws InputError (with node ids and JSON pointers) on a bad graph.
-GeneratedShader generate_shader(const Graph& graph, const NodeLibrary& library,
-                                const CodegenOptions& options = {});
+GeneratedShader generate_shader(const Graph& graph, const NodeLibrary& library, const CodegenOptions& options = {});
 
 }  // namespace fx

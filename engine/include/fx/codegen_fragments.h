@@ -13,10 +13,10 @@ namespace fx::passes {
 // One top-level declaration: a function, prototype, struct, constant or global variable, with
 // the comment lines directly above it (no blank line between).
 struct Declaration {
-  int first_line = 0;         // 0-based line of the text where it starts (its comment included)
+  int first_line = 0;  // 0-based line of the text where it starts (its comment included)
   int line_count = 0;
-  bool blank_before = false;  // a blank line (or the start of the text) is right above it
-  bool always = false;        // a preprocessor line, or code whose name could not be read: kept
+  bool blank_before = false;       // a blank line (or the start of the text) is right above it
+  bool always = false;             // a preprocessor line, or code whose name could not be read: kept
   std::vector<std::string> names;  // what it declares
   std::set<std::string> uses;      // identifiers in its code, comments and .members excluded
 };

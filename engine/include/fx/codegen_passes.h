@@ -14,9 +14,9 @@ namespace fx::passes {
 // The graph resolved against the library: each node's definition and what feeds each input.
 struct GraphIndex {
   const Graph* graph = nullptr;
-  std::vector<const NodeDef*> defs;              // per node
-  std::vector<std::map<std::string, int>> feeds; // per node: input port or param -> source node
-  int output = -1;                               // index of the output node
+  std::vector<const NodeDef*> defs;               // per node
+  std::vector<std::map<std::string, int>> feeds;  // per node: input port or param -> source node
+  int output = -1;                                // index of the output node
 };
 
 // Validates the graph (validate_graph) and indexes it. Throws InputError.

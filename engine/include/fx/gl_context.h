@@ -17,10 +17,10 @@ class GlError : public std::runtime_error {
 
 // One way of getting a headless context, in the order they are tried.
 struct GlDeviceInfo {
-  std::string name;      // "EGL device 0 (/dev/dri/renderD128)", "Mesa surfaceless"
-  bool software = false; // a CPU rasteriser (llvmpipe, softpipe)
-  bool usable = false;   // a GL 4.5 core context could be made on it
-  std::string renderer;  // GL_RENDERER when usable, otherwise why it failed
+  std::string name;       // "EGL device 0 (/dev/dri/renderD128)", "Mesa surfaceless"
+  bool software = false;  // a CPU rasteriser (llvmpipe, softpipe)
+  bool usable = false;    // a GL 4.5 core context could be made on it
+  std::string renderer;   // GL_RENDERER when usable, otherwise why it failed
 };
 
 // Every candidate, each probed by creating (and destroying) a context on it. For `--gpu`.

@@ -9,9 +9,9 @@
 namespace fx {
 
 struct ShaderMessage {
-  int line = 0;          // 1-based line in the source given (not the wrapper)
-  std::string node_id;   // the node that produced that line, "" if none
-  std::string message;   // glslang's text without its "ERROR: 0:line:" prefix
+  int line = 0;         // 1-based line in the source given (not the wrapper)
+  std::string node_id;  // the node that produced that line, "" if none
+  std::string message;  // glslang's text without its "ERROR: 0:line:" prefix
 };
 
 struct ValidationResult {

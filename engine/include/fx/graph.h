@@ -12,9 +12,9 @@
 namespace fx {
 
 struct Node {
-  std::string id;    // unique, identifier-safe: [A-Za-z_][A-Za-z0-9_]*
-  std::string type;  // a node library name
-  std::map<std::string, Value> params;  // only the params the file sets; others take defaults
+  std::string id;                            // unique, identifier-safe: [A-Za-z_][A-Za-z0-9_]*
+  std::string type;                          // a node library name
+  std::map<std::string, Value> params;       // only the params the file sets; others take defaults
   std::array<double, 2> position{0.0, 0.0};  // editor canvas position
 };
 

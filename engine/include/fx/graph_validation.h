@@ -16,7 +16,7 @@ namespace fx {
 // node. Pointers assume nodes[i] <-> /nodes/i, links[k] <-> /links/k. Every diagnostic carries
 // its DiagnosticKind. With `omitted` given, at most kMaxDiagnostics are returned and the others
 // counted there.
-std::vector<Diagnostic> validate_graph(const Graph& graph, const NodeLibrary& library,
-                                       const std::string& filename = "", size_t* omitted = nullptr);
+std::vector<Diagnostic> validate_graph(const Graph& graph, const NodeLibrary& library, const std::string& filename = "",
+                                       size_t* omitted = nullptr);
 
 }  // namespace fx

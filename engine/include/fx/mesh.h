@@ -41,16 +41,16 @@ MeshGrid make_mesh_grid(const Box3& bounds, int resolution);
 
 // Indexed triangles with shared vertices. normals and colors are empty or one per vertex.
 struct Mesh {
-  std::vector<float> positions;  // xyz per vertex
-  std::vector<float> normals;    // xyz per vertex, unit length
-  std::vector<float> colors;     // linear rgb per vertex, 0..1
+  std::vector<float> positions;        // xyz per vertex
+  std::vector<float> normals;          // xyz per vertex, unit length
+  std::vector<float> colors;           // linear rgb per vertex, 0..1
   std::vector<std::uint32_t> indices;  // three per triangle, counter-clockwise seen from outside
   size_t vertex_count() const { return positions.size() / 3; }
   size_t triangle_count() const { return indices.size() / 3; }
 };
 
 struct MeshProgress {
-  int slice = 0;   // slices sampled and extracted
+  int slice = 0;  // slices sampled and extracted
   int slices = 0;
   double seconds = 0.0;
 };

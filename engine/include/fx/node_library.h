@@ -32,7 +32,7 @@ struct ParamDef {
   std::string name;
   ParamType type = ParamType::Float;
   Value default_value;
-  double min = 0.0, max = 0.0;       // inclusive range, per component
+  double min = 0.0, max = 0.0;  // inclusive range, per component
   bool has_range = false;
   // The span an inspector slider covers when the hard range is far wider than useful values
   // ("soft_min"/"soft_max"); a typed value may still go to min/max.
@@ -50,11 +50,11 @@ struct NodeDef {
   PortType output = PortType::Sdf;
   std::vector<PortDef> inputs;
   std::vector<ParamDef> params;
-  std::string library_glsl;  // emitted once per node type used
-  std::string instance_glsl; // body of each instance's function (global scope for sinks)
-  std::string source_path;   // where the definition came from, for messages
-  int library_line = 1;      // 1-based line of library_glsl in the file
-  int instance_line = 1;     // 1-based line of instance_glsl in the file
+  std::string library_glsl;   // emitted once per node type used
+  std::string instance_glsl;  // body of each instance's function (global scope for sinks)
+  std::string source_path;    // where the definition came from, for messages
+  int library_line = 1;       // 1-based line of library_glsl in the file
+  int instance_line = 1;      // 1-based line of instance_glsl in the file
   // sdf nodes: GLSL vec4 expression of the params and the inputs' bounds (@in.bound): a sphere
   // (centre, radius) holding the surface; "" = unbounded (codegen/bounds.cpp, node-format.md).
   std::string bound_glsl;

@@ -34,7 +34,7 @@ class ShaderBuildError : public InputError {
 inline constexpr double kDefaultDrawBudget = 0.5;  // seconds
 
 struct RenderProgress {
-  int tile = 0;          // tiles finished
+  int tile = 0;  // tiles finished
   int tiles = 0;
   long long passes_done = 0;
   long long passes_total = 0;
@@ -47,19 +47,19 @@ struct RenderProgress {
 struct DrawStats {
   long long draws = 0;
   double slowest_draw_seconds = 0.0;
-  int slowest_draw_side = 0;           // the piece side of that draw
-  std::vector<int> sides;              // every piece side used, in the order first used
+  int slowest_draw_side = 0;  // the piece side of that draw
+  std::vector<int> sides;     // every piece side used, in the order first used
   // The slowest draw at the final (smallest) side: what the budget holds to once it has adapted.
   double slowest_at_final_side_seconds = 0.0;
-  int recoveries = 0;                  // failed draws recovered from (context and state rebuilt)
+  int recoveries = 0;  // failed draws recovered from (context and state rebuilt)
 };
 
 struct RenderSettings {
   int width = 640;
   int height = 360;
-  int samples = 1;     // jittered passes averaged per pixel; 1 = the raw, unjittered image
-  int tile_size = 0;   // side of the square tiles drawn; 0 = kDefaultTileSize
-  double time = 0.0;   // seconds, for animated params (fx_time)
+  int samples = 1;    // jittered passes averaged per pixel; 1 = the raw, unjittered image
+  int tile_size = 0;  // side of the square tiles drawn; 0 = kDefaultTileSize
+  double time = 0.0;  // seconds, for animated params (fx_time)
   // Each draw waits for the GPU (glFinish) and is timed; one over this many seconds halves the
   // side of the pieces drawn after it, so no draw trips a driver watchdog (Windows: ~2 s).
   // 0 = no timing, the driver may queue draws.
@@ -113,8 +113,8 @@ class Renderer {
   // pass may end in a later call: the target's alpha counts samples per pixel, so a resolve in
   // between is still each pixel's own mean. Returns the seconds spent.
   double advance_accumulation(double budget_seconds, double draw_budget, int max_samples);
-  int accumulated_samples() const;      // complete passes
-  double pass_fraction() const;         // of the pass in progress, 0 when none is
+  int accumulated_samples() const;  // complete passes
+  double pass_fraction() const;     // of the pass in progress, 0 when none is
   const DrawStats& accumulation_stats() const;
   // Draws the display image into the currently bound draw framebuffer, scaled to the current
   // viewport (so a smaller target can be shown full size while the camera moves).

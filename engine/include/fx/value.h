@@ -1,8 +1,8 @@
 #pragma once
 // Parameter values and their types.
+#include <optional>
 #include <string>
 #include <string_view>
-#include <optional>
 #include <variant>
 #include <vector>
 

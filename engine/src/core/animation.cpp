@@ -110,13 +110,9 @@ double Animation::wrap_time(double seconds) const {
   return wrapped < 0.0 ? wrapped + duration : wrapped;
 }
 
-double Animation::frame_time(long long frame) const {
-  return wrap_time(static_cast<double>(frame) / fps);
-}
+double Animation::frame_time(long long frame) const { return wrap_time(static_cast<double>(frame) / fps); }
 
-bool is_animatable(ParamType type) {
-  return type != ParamType::Bool && type != ParamType::Enum;
-}
+bool is_animatable(ParamType type) { return type != ParamType::Bool && type != ParamType::Enum; }
 
 std::vector<TrackSegment> track_segments(const AnimationTrack& track) {
   const size_t n = track.keys.size();
@@ -212,14 +208,17 @@ Animation read_animation(const nlohmann::json& j, const AnimationError& error) {
   for (const auto& [key, _] : j.items())
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
       std::string hint = nearest_name(key, kKeys);
-      error("", "/animation/" + key, "unknown field '" + key + "'" + (hint.empty() ? " (expected " + join_choices(kKeys) + ")" : " (did you mean '" + hint + "'?)"));
+      error("", "/animation/" + key,
+            "unknown field '" + key + "'" +
+                (hint.empty() ? " (expected " + join_choices(kKeys) + ")" : " (did you mean '" + hint + "'?)"));
     }
   auto number = [&](const char* key, double& out, double max, const char* what) {
     if (!j.contains(key)) return;
     const auto& v = j[key];
     if (!v.is_number() || !std::isfinite(v.get<double>()) || !(v.get<double>() > 0.0) || v.get<double>() > max)
-      error("", std::string("/animation/") + key, std::string("\"") + key + "\" must be " + what + ", not " +
-                                                         (v.is_number() ? v.dump() : json_util::describe_json(v)));
+      error("", std::string("/animation/") + key,
+            std::string("\"") + key + "\" must be " + what + ", not " +
+                (v.is_number() ? v.dump() : json_util::describe_json(v)));
     else out = v.get<double>();
   };
   number("duration", a.duration, kMaxDuration, "a positive number of seconds (at most 86400)");
@@ -242,10 +241,12 @@ Animation read_animation(const nlohmann::json& j, const AnimationError& error) {
       continue;
     }
     for (const auto& [key, _] : t.items())
-      if (key != "param" && key != "keys") error("", at + "/" + key, "unknown field '" + key + "' (expected param, keys)");
+      if (key != "param" && key != "keys")
+        error("", at + "/" + key, "unknown field '" + key + "' (expected param, keys)");
     std::string target = t.contains("param") && t["param"].is_string() ? t["param"].get<std::string>() : "";
     const size_t dot = target.find('.');
-    if (dot == std::string::npos || dot == 0 || dot + 1 == target.size() || target.find('.', dot + 1) != std::string::npos) {
+    if (dot == std::string::npos || dot == 0 || dot + 1 == target.size() ||
+        target.find('.', dot + 1) != std::string::npos) {
       error("", at + "/param", "\"param\" must be a string \"node.param\", e.g. \"bulb.power\"");
     } else {
       track.node = target.substr(0, dot);
@@ -286,7 +287,8 @@ Animation read_animation(const nlohmann::json& j, const AnimationError& error) {
           std::string hint = ij.is_string() ? nearest_name(ij.get<std::string>(), interpolation_names()) : "";
           error(track.node, kat + "/interpolation",
                 "interpolation must be " + join_choices(interpolation_names()) + ", not " +
-                    (ij.is_string() ? nlohmann::json(shorten(ij.get<std::string>(), 40)).dump() : json_util::describe_json(ij)) +
+                    (ij.is_string() ? nlohmann::json(shorten(ij.get<std::string>(), 40)).dump()
+                                    : json_util::describe_json(ij)) +
                     (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
         }
       }
@@ -342,7 +344,8 @@ void validate_animation(const Graph& g, const NodeLibrary& library, const Animat
     auto it = nodes.find(t.node);
     if (it == nodes.end()) {
       std::string hint = nearest_name(t.node, ids);
-      error(t.node, at + "/param", "track of missing node '" + t.node + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      error(t.node, at + "/param",
+            "track of missing node '" + t.node + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
       continue;
     }
     const NodeDef* def = library.find(it->second->type);
@@ -353,14 +356,16 @@ void validate_animation(const Graph& g, const NodeLibrary& library, const Animat
       for (const auto& pd : def->params)
         if (is_animatable(pd.type)) names.push_back(pd.name);
       std::string hint = nearest_name(t.param, names);
-      error(t.node, at + "/param", "node type '" + def->name + "' has no param '" + t.param + "'" +
-                                       (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
-                                       (names.empty() ? "; it has no animatable params" : "; animatable: " + join_choices(names)));
+      error(t.node, at + "/param",
+            "node type '" + def->name + "' has no param '" + t.param + "'" +
+                (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                (names.empty() ? "; it has no animatable params" : "; animatable: " + join_choices(names)));
       continue;
     }
     if (!is_animatable(p->type)) {
-      error(t.node, at + "/param", "param " + name + " is " + std::string(param_type_name(p->type)) +
-                                       " and cannot be animated (numbers and vectors can)");
+      error(t.node, at + "/param",
+            "param " + name + " is " + std::string(param_type_name(p->type)) +
+                " and cannot be animated (numbers and vectors can)");
       continue;
     }
     if (driven.count(name)) {
@@ -368,20 +373,23 @@ void validate_animation(const Graph& g, const NodeLibrary& library, const Animat
       continue;
     }
     if (auto [prev, fresh] = first_track.emplace(name, i); !fresh) {
-      error(t.node, at + "/param", "second track of " + name + " (the first is /animation/tracks/" + std::to_string(prev->second) + ")");
+      error(t.node, at + "/param",
+            "second track of " + name + " (the first is /animation/tracks/" + std::to_string(prev->second) + ")");
       continue;
     }
     for (size_t k = 0; k < t.keys.size(); ++k) {
       const AnimationKey& key = t.keys[k];
       const std::string kat = key_pointer(i, k);
       if (key.time < 0.0 || key.time > a.duration)
-        error(t.node, kat + "/time", "key at " + seconds_text(key.time) + " is outside the animation (0 to " +
-                                         seconds_text(a.duration) + ")");
+        error(t.node, kat + "/time",
+              "key at " + seconds_text(key.time) + " is outside the animation (0 to " + seconds_text(a.duration) + ")");
       if (k > 0 && !(key.time > t.keys[k - 1].time))
-        error(t.node, kat + "/time", "key at " + seconds_text(key.time) + " is not after the previous key (" +
-                                         seconds_text(t.keys[k - 1].time) + "): keys go in time order, one per time");
+        error(t.node, kat + "/time",
+              "key at " + seconds_text(key.time) + " is not after the previous key (" +
+                  seconds_text(t.keys[k - 1].time) + "): keys go in time order, one per time");
       std::string problem;
-      if (!json_util::check_value(key.value, *p, problem)) error(t.node, kat + "/value", "key value for " + name + ": " + problem);
+      if (!json_util::check_value(key.value, *p, problem))
+        error(t.node, kat + "/value", "key value for " + name + ": " + problem);
     }
   }
 }

@@ -19,8 +19,7 @@ namespace {
 std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-  return dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" +
-                std::to_string(counter++));
+  return dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
 }
 
 }  // namespace

@@ -8,7 +8,7 @@ namespace fx {
 std::vector<int> topological_order(const std::vector<std::vector<int>>& deps, const std::vector<bool>& include,
                                    std::vector<int>* cycle) {
   const int n = static_cast<int>(deps.size());
-  std::vector<int> pending(n, 0);                 // unsatisfied dependencies
+  std::vector<int> pending(n, 0);  // unsatisfied dependencies
   std::vector<std::vector<int>> dependents(n);
   int included = 0;
   for (int i = 0; i < n; ++i) {
@@ -45,7 +45,10 @@ std::vector<int> topological_order(const std::vector<std::vector<int>>& deps, co
       path.push_back(at);
       int next = -1;
       for (int d : deps[at])
-        if (include[d] && pending[d] > 0) { next = d; break; }
+        if (include[d] && pending[d] > 0) {
+          next = d;
+          break;
+        }
       at = next;
     }
     // path[seen_at[at]..] is the cycle, walked against the links; reverse into link order.

@@ -9,8 +9,8 @@
 #include <set>
 #include <sstream>
 
-#include "fx/graph_io.h"
 #include "animation_io.h"
+#include "fx/graph_io.h"
 #include "fx/json_reader.h"
 #include "json_util.h"
 #include "text_util.h"
@@ -50,7 +50,8 @@ void migrate_v0_to_v1(json& root) {
         json* port = link.contains(port_key) ? &link[port_key] : nullptr;
         if (node && !node->is_string()) return std::move(*node);
         if (port && !port->is_string()) return std::move(*port);
-        return (node ? node->get<std::string>() : std::string()) + "." + (port ? port->get<std::string>() : default_port);
+        return (node ? node->get<std::string>() : std::string()) + "." +
+               (port ? port->get<std::string>() : default_port);
       };
       json migrated;
       migrated["from"] = end("from_node", "from_port", "out");
@@ -74,11 +75,12 @@ class GraphReader {
     }
     read_header(root);
     sink_.throw_if_any();  // a wrong format or version makes everything else noise
-    static const std::set<std::string> kTopKeys{"format", "version", "title", "description",
-                                                "author", "output", "nodes", "links", "animation"};
+    static const std::set<std::string> kTopKeys{"format", "version", "title", "description", "author",
+                                                "output", "nodes",   "links", "animation"};
     for (const auto& [key, _] : root.items())
       if (!kTopKeys.count(key))
-        error("", "/" + key, "unknown field '" + key + "' (expected " + join_choices({kTopKeys.begin(), kTopKeys.end()}) + ")");
+        error("", "/" + key,
+              "unknown field '" + key + "' (expected " + join_choices({kTopKeys.begin(), kTopKeys.end()}) + ")");
     g.title = optional_string(root, "title");
     g.description = optional_string(root, "description");
     g.author = optional_string(root, "author");
@@ -100,7 +102,9 @@ class GraphReader {
       }
     }
     if (root.contains("animation"))
-      g.animation = read_animation(root["animation"], [this](auto& node, auto& at, auto& what) { error(node, at, what, DiagnosticKind::Animation); });
+      g.animation = read_animation(root["animation"], [this](auto& node, auto& at, auto& what) {
+        error(node, at, what, DiagnosticKind::Animation);
+      });
     return g;
   }
 
@@ -118,10 +122,12 @@ class GraphReader {
     if (!root.contains("format")) {
       error("", "/format", "missing \"format\": expected \"fxplorer-graph\"");
     } else if (root["format"] != "fxplorer-graph") {
-      error("", "/format", "format is " + quote_json(root["format"]) + ", expected \"fxplorer-graph\": not an fxplorer graph file");
+      error("", "/format",
+            "format is " + quote_json(root["format"]) + ", expected \"fxplorer-graph\": not an fxplorer graph file");
     }
     if (!root.contains("version")) {
-      error("", "/version", "missing \"version\" (this build writes version " + std::to_string(kGraphFormatVersion) + ")");
+      error("", "/version",
+            "missing \"version\" (this build writes version " + std::to_string(kGraphFormatVersion) + ")");
       return;
     }
     const json& v = root["version"];
@@ -131,8 +137,9 @@ class GraphReader {
     }
     long long version = v.get<long long>();
     if (version > kGraphFormatVersion) {
-      error("", "/version", "written by a newer fxplorer (format version " + std::to_string(version) +
-                                "); this build reads versions up to " + std::to_string(kGraphFormatVersion));
+      error("", "/version",
+            "written by a newer fxplorer (format version " + std::to_string(version) +
+                "); this build reads versions up to " + std::to_string(kGraphFormatVersion));
     } else if (version < 0) {
       error("", "/version", "format version " + std::to_string(version) + " does not exist");
     } else if (version == 0) {
@@ -165,12 +172,13 @@ class GraphReader {
     for (const auto& [key, _] : j.items())
       if (!kNodeKeys.count(key)) {
         std::string hint = nearest_name(key, {kNodeKeys.begin(), kNodeKeys.end()});
-        error(n.id, at + "/" + key, "unknown field '" + key + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+        error(n.id, at + "/" + key,
+              "unknown field '" + key + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
       }
     if (j.contains("position")) {
       const json& p = j["position"];
-      if (p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number() &&
-          std::isfinite(p[0].get<double>()) && std::isfinite(p[1].get<double>())) {
+      if (p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number() && std::isfinite(p[0].get<double>()) &&
+          std::isfinite(p[1].get<double>())) {
         n.position = {p[0].get<double>(), p[1].get<double>()};
       } else {
         error(n.id, at + "/position", "\"position\" must be an array of 2 finite numbers");
@@ -234,9 +242,9 @@ std::vector<Diagnostic> merge_non_finite(const std::vector<Diagnostic>& reader_p
     bool replaced = false;
     for (size_t i = 0; i < numbers.size(); ++i) {
       const NonFiniteNumber& number = numbers[i];
-      const bool inside = number.pointer == d.pointer ||
-                          (number.pointer.starts_with(d.pointer + "/") &&
-                           number.pointer.find('/', d.pointer.size() + 1) == std::string::npos);
+      const bool inside =
+          number.pointer == d.pointer || (number.pointer.starts_with(d.pointer + "/") &&
+                                          number.pointer.find('/', d.pointer.size() + 1) == std::string::npos);
       if (!inside) continue;
       replaced = true;
       if (!used[i])
@@ -346,7 +354,9 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
 Graph load_graph_file(const std::filesystem::path& path, const NodeLibrary& library) {
   std::error_code ec;
   const std::string name = path.string();
-  auto fail = [&](const std::string& message) { throw InputError({{name, 0, 0, "", "", message, DiagnosticKind::Io}}); };
+  auto fail = [&](const std::string& message) {
+    throw InputError({{name, 0, 0, "", "", message, DiagnosticKind::Io}});
+  };
   if (!std::filesystem::exists(path, ec)) fail("no such file");
   if (std::filesystem::is_directory(path, ec)) fail("is a folder, not a graph file");
   auto size = std::filesystem::file_size(path, ec);

@@ -30,13 +30,14 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
             "id '" + node.id + "' is not identifier-safe (1-64 letters, digits or _, not starting with a digit)");
     // Unsafe ids are still indexed, so links to them do not add "missing node" noise.
     if (auto [it, fresh] = index_of.emplace(node.id, i); !fresh) {
-      error(K::BadId, node.id, at + "/id", "duplicate id '" + node.id + "' (first used at /nodes/" + std::to_string(it->second) + ")");
+      error(K::BadId, node.id, at + "/id",
+            "duplicate id '" + node.id + "' (first used at /nodes/" + std::to_string(it->second) + ")");
     }
     defs[i] = library.find(node.type);
     if (!defs[i]) {
       std::string hint = library.nearest(node.type);
-      error(K::UnknownNodeType, node.id, at + "/type", "unknown node type '" + node.type + "'" +
-                                       (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      error(K::UnknownNodeType, node.id, at + "/type",
+            "unknown node type '" + node.type + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
       continue;
     }
     for (const auto& [name, value] : node.params) {
@@ -82,27 +83,31 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
     const NodeDef* dst = defs[to_it->second];
     if (!src || !dst) continue;  // unknown type, already reported
     if (src->output == PortType::None) {
-      error(K::BadLink, l.from.node, at + "/from", "node '" + l.from.node + "' (" + src->name + ") is an output node and has no output port");
+      error(K::BadLink, l.from.node, at + "/from",
+            "node '" + l.from.node + "' (" + src->name + ") is an output node and has no output port");
       continue;
     }
     if (l.from.port != "out") {
-      error(K::BadLink, l.from.node, at + "/from", "node '" + l.from.node + "' has no output port '" + l.from.port + "' (its output is 'out')");
+      error(K::BadLink, l.from.node, at + "/from",
+            "node '" + l.from.node + "' has no output port '" + l.from.port + "' (its output is 'out')");
       continue;
     }
     std::string src_type(port_type_name(src->output));
     if (const PortDef* in = dst->find_input(l.to.port)) {
       if (in->type != src->output) {
-        error(K::TypeMismatch, l.to.node, at, "cannot link " + l.from.node + ".out (" + src_type + ") to " + l.to.node + "." +
-                                 l.to.port + " (" + std::string(port_type_name(in->type)) + ")");
+        error(K::TypeMismatch, l.to.node, at,
+              "cannot link " + l.from.node + ".out (" + src_type + ") to " + l.to.node + "." + l.to.port + " (" +
+                  std::string(port_type_name(in->type)) + ")");
         continue;
       }
     } else if (const ParamDef* p = dst->find_param(l.to.port)) {
       bool scalar = p->type == ParamType::Float || p->type == ParamType::Int || p->type == ParamType::Bool;
       bool vector = p->type == ParamType::Vec3 || p->type == ParamType::Color;
       if (!((scalar && src->output == PortType::Float) || (vector && src->output == PortType::Vec3))) {
-        error(K::TypeMismatch, l.to.node, at, "cannot drive param " + l.to.node + "." + l.to.port + " (" +
-                                 std::string(param_type_name(p->type)) + ") from " + l.from.node + ".out (" + src_type +
-                                 "); float params take float nodes, vec3 and colour params take vec3 nodes");
+        error(K::TypeMismatch, l.to.node, at,
+              "cannot drive param " + l.to.node + "." + l.to.port + " (" + std::string(param_type_name(p->type)) +
+                  ") from " + l.from.node + ".out (" + src_type +
+                  "); float params take float nodes, vec3 and colour params take vec3 nodes");
         continue;
       }
     } else {
@@ -110,14 +115,16 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
       for (const auto& in : dst->inputs) names.push_back(in.name);
       for (const auto& pd : dst->params) names.push_back(pd.name);
       std::string hint = nearest_name(l.to.port, names);
-      error(K::BadLink, l.to.node, at + "/to", "node type '" + dst->name + "' has no input or param '" + l.to.port + "'" +
-                                       (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      error(K::BadLink, l.to.node, at + "/to",
+            "node type '" + dst->name + "' has no input or param '" + l.to.port + "'" +
+                (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
       continue;
     }
     auto [it, fresh] = link_into.emplace(l.to.node + "." + l.to.port, static_cast<int>(k));
     if (!fresh) {
-      error(K::BadLink, l.to.node, at, "input " + l.to.node + "." + l.to.port + " has two links: /links/" +
-                               std::to_string(it->second) + " and " + at);
+      error(K::BadLink, l.to.node, at,
+            "input " + l.to.node + "." + l.to.port + " has two links: /links/" + std::to_string(it->second) + " and " +
+                at);
       continue;
     }
     deps[to_it->second].push_back(from_it->second);
@@ -139,19 +146,21 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
     auto it = index_of.find(g.output);
     if (it == index_of.end()) error(K::Output, "", "/output", "output node '" + g.output + "' does not exist");
     else if (defs[it->second] && defs[it->second]->output != PortType::None)
-      error(K::Output, g.output, "/output", "node '" + g.output + "' (" + g.nodes[it->second].type + ") is not an output node; use a 'render' node");
+      error(K::Output, g.output, "/output",
+            "node '" + g.output + "' (" + g.nodes[it->second].type + ") is not an output node; use a 'render' node");
   } else {
     std::vector<std::string> sinks;
     for (int i = 0; i < n; ++i)
       if (defs[i] && defs[i]->output == PortType::None) sinks.push_back(g.nodes[i].id);
     if (sinks.empty()) error(K::Output, "", "/nodes", "no output node: add a 'render' node and link the scene to it");
-    else if (sinks.size() > 1) error(K::Output, "", "/output", "several output nodes (" + join_choices(sinks, " and ") + "); name one in \"output\"");
+    else if (sinks.size() > 1)
+      error(K::Output, "", "/output",
+            "several output nodes (" + join_choices(sinks, " and ") + "); name one in \"output\"");
   }
   validate_animation(g, library, [&](const std::string& node, const std::string& at, const std::string& what) {
     error(K::Animation, node, at, what);
   });
   return out;
 }
-
 
 }  // namespace fx

@@ -287,7 +287,8 @@ json parse_json_bounded(std::string_view text, const std::string& source_name, c
     // nlohmann quotes what it last read, which may be a megabyte-long string.
     what = shorten(at == std::string::npos ? what : what.substr(at), 200);
     if (sax.error_id == 406) {
-      fail(input, token_start, sax.error_pointer, shorten(sax.error_token, 60) + " is not a finite number (JSON numbers must fit a double)");
+      fail(input, token_start, sax.error_pointer,
+           shorten(sax.error_token, 60) + " is not a finite number (JSON numbers must fit a double)");
     } else if (what.find("unexpected end of input") != std::string::npos) {
       fail(input, input.size(), "", "invalid " + options.what + ": " + what);
     } else if (what.find("unexpected string literal") != std::string::npos ||

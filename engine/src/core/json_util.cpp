@@ -57,7 +57,6 @@ std::string expected_shape(const ParamDef& p) {
   }
 }
 
-
 // What a decoded value is, for "expected X, not Y".
 std::string describe_value(const Value& v) {
   if (const auto* d = std::get_if<double>(&v)) return "the number " + glsl_float(*d);
@@ -128,8 +127,7 @@ bool check_value(const Value& v, const ParamDef& p, std::string& problem, Diagno
   return true;
 }
 
-std::optional<Value> value_for_param(const json& j, const ParamDef& param, std::string& problem,
-                                     DiagnosticKind* kind) {
+std::optional<Value> value_for_param(const json& j, const ParamDef& param, std::string& problem, DiagnosticKind* kind) {
   auto v = json_to_value(j, problem);
   if (!v) {
     if (kind) *kind = DiagnosticKind::BadValue;

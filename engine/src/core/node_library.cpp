@@ -52,8 +52,7 @@ int line_of_offset(std::string_view text, size_t offset) {
 }
 
 size_t skip_blank(std::string_view text, size_t pos = 0) {
-  while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\t' || text[pos] == '\n' || text[pos] == '\r'))
-    ++pos;
+  while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\t' || text[pos] == '\n' || text[pos] == '\r')) ++pos;
   return pos;
 }
 
@@ -77,8 +76,8 @@ std::vector<std::string> input_names(const NodeDef& def) {
 
 // Checks that every $param, @input( and @input.bound placeholder in GLSL names something the
 // node declares. A bound expression has no point to call an input at: only @input.bound.
-void check_placeholders(const NodeDef& def, std::string_view glsl, int first_line,
-                        std::vector<Diagnostic>& problems, bool bound_expression = false) {
+void check_placeholders(const NodeDef& def, std::string_view glsl, int first_line, std::vector<Diagnostic>& problems,
+                        bool bound_expression = false) {
   for (size_t i = 0; i < glsl.size(); ++i) {
     char sigil = glsl[i];
     if (sigil != '$' && sigil != '@') continue;
@@ -87,15 +86,15 @@ void check_placeholders(const NodeDef& def, std::string_view glsl, int first_lin
     std::string name(glsl.substr(i + 1, j - i - 1));
     int line = first_line + line_of_offset(glsl, i) - 1;
     if (sigil == '$' && !def.find_param(name)) {
-      problems.push_back({def.source_path, line, 0, "", "",
-                          "'$" + name + "' is not a param of node type '" + def.name + "'" +
-                              did_you_mean(name, param_names(def)),
-                          DiagnosticKind::NodeFile});
+      problems.push_back(
+          {def.source_path, line, 0, "", "",
+           "'$" + name + "' is not a param of node type '" + def.name + "'" + did_you_mean(name, param_names(def)),
+           DiagnosticKind::NodeFile});
     } else if (sigil == '@' && !def.find_input(name)) {
-      problems.push_back({def.source_path, line, 0, "", "",
-                          "'@" + name + "' is not an input of node type '" + def.name + "'" +
-                              did_you_mean(name, input_names(def)),
-                          DiagnosticKind::NodeFile});
+      problems.push_back(
+          {def.source_path, line, 0, "", "",
+           "'@" + name + "' is not an input of node type '" + def.name + "'" + did_you_mean(name, input_names(def)),
+           DiagnosticKind::NodeFile});
     } else if (sigil == '@' && glsl.substr(j).starts_with(".bound")) {
       // The input's scene bound (codegen/bounds.cpp): only sdf inputs have one.
       if (def.find_input(name)->type != PortType::Sdf)
@@ -114,7 +113,6 @@ void check_placeholders(const NodeDef& def, std::string_view glsl, int first_lin
 
 // An int param's values become GLSL ints, which are 32-bit.
 bool fits_glsl_int(double v) { return v >= -2147483648.0 && v <= 2147483647.0; }
-
 
 // The problems of a metadata block, each at the file line and column of the value its JSON
 // pointer names (or of the nearest enclosing value, for a member that is missing), so a bad
@@ -135,7 +133,8 @@ class MetadataProblems {
   void unknown_fields(const json& object, const std::string& pointer, const std::vector<std::string>& known) {
     for (const auto& [key, _] : object.items())
       if (std::find(known.begin(), known.end(), key) == known.end())
-        add(pointer + "/" + key, "unknown field '" + key + "'" + did_you_mean(key, known) + "; expected " + join_choices(known));
+        add(pointer + "/" + key,
+            "unknown field '" + key + "'" + did_you_mean(key, known) + "; expected " + join_choices(known));
   }
   // The string member `key` of `object` at `pointer`; "" and a problem when absent (if
   // `required`) or not a string.
@@ -145,7 +144,8 @@ class MetadataProblems {
       return "";
     }
     if (!object[key].is_string()) {
-      add(pointer + "/" + key, std::string("\"") + key + "\" must be a string, not " + json_util::describe_json(object[key]));
+      add(pointer + "/" + key,
+          std::string("\"") + key + "\" must be a string, not " + json_util::describe_json(object[key]));
       return "";
     }
     return object[key].get<std::string>();
@@ -163,8 +163,8 @@ class MetadataProblems {
 // Reads one param of the metadata block at `at` ("/params/2"), checking its default against its
 // own type and range.
 ParamDef parse_param(const json& j, const std::string& at, MetadataProblems& problems) {
-  static const std::vector<std::string> kKeys{"name", "type", "doc", "default", "min", "max",
-                                              "soft_min", "soft_max", "scale", "options"};
+  static const std::vector<std::string> kKeys{"name", "type",     "doc",      "default", "min",
+                                              "max",  "soft_min", "soft_max", "scale",   "options"};
   problems.unknown_fields(j, at, kKeys);
   ParamDef p;
   p.name = problems.string(j, "name", at);
@@ -179,7 +179,8 @@ ParamDef parse_param(const json& j, const std::string& at, MetadataProblems& pro
   p.doc = problems.string(j, "doc", at, false);
   if (p.type == ParamType::Enum) {
     if (!j.contains("options") || !j["options"].is_array() || j["options"].empty()) {
-      problems.add(j.contains("options") ? at + "/options" : at, "enum param '" + p.name + "' needs a non-empty \"options\" array");
+      problems.add(j.contains("options") ? at + "/options" : at,
+                   "enum param '" + p.name + "' needs a non-empty \"options\" array");
     } else {
       for (size_t k = 0; k < j["options"].size(); ++k) {
         const json& o = j["options"][k];
@@ -194,9 +195,11 @@ ParamDef parse_param(const json& j, const std::string& at, MetadataProblems& pro
   auto bounds = [&](const char* low, const char* high, double& low_value, double& high_value) {
     for (const char* key : {low, high})
       if (!j.contains(key) || !j[key].is_number()) {
-        problems.add(j.contains(key) ? at + "/" + key : at,
-                     "param '" + p.name + "' needs both \"" + low + "\" and \"" + high + "\" as numbers" +
-                         (j.contains(key) ? std::string(", not ") + json_util::describe_json(j[key]) + " as \"" + key + "\"" : ""));
+        problems.add(
+            j.contains(key) ? at + "/" + key : at,
+            "param '" + p.name + "' needs both \"" + low + "\" and \"" + high + "\" as numbers" +
+                (j.contains(key) ? std::string(", not ") + json_util::describe_json(j[key]) + " as \"" + key + "\""
+                                 : ""));
         return false;
       }
     low_value = j[low].get<double>();
@@ -221,7 +224,8 @@ ParamDef parse_param(const json& j, const std::string& at, MetadataProblems& pro
   if (j.contains("scale")) {
     const std::string scale = j["scale"].is_string() ? j["scale"].get<std::string>() : "";
     if (scale == "log") p.logarithmic = true;
-    else if (scale != "linear") problems.add(at + "/scale", "param '" + p.name + "': \"scale\" is \"linear\" or \"log\"");
+    else if (scale != "linear")
+      problems.add(at + "/scale", "param '" + p.name + "': \"scale\" is \"linear\" or \"log\"");
   }
   if (!j.contains("default")) {
     problems.add(at, "param '" + p.name + "' has no \"default\"");
@@ -246,13 +250,16 @@ PortDef parse_input(const json& j, const std::string& at, MetadataProblems& prob
   auto t = port_type_from_name(type);
   if (!t || *t == PortType::None) {
     if (j.contains("type") && j["type"].is_string())
-      problems.add(at + "/type", "input '" + port.name + "' has unknown type '" + type + "'" + did_you_mean(type, input_type_names()));
+      problems.add(at + "/type", "input '" + port.name + "' has unknown type '" + type + "'" +
+                                     did_you_mean(type, input_type_names()));
   } else {
     port.type = *t;
   }
   if (j.contains("optional")) {
     if (j["optional"].is_boolean()) port.optional = j["optional"].get<bool>();
-    else problems.add(at + "/optional", "\"optional\" must be true or false, not " + json_util::describe_json(j["optional"]));
+    else
+      problems.add(at + "/optional",
+                   "\"optional\" must be true or false, not " + json_util::describe_json(j["optional"]));
   }
   port.default_function = problems.string(j, "default", at, false);
   if (!port.default_function.empty() && !is_identifier_safe(port.default_function))
@@ -279,9 +286,7 @@ const ParamDef* NodeDef::find_param(std::string_view param) const {
   return nullptr;
 }
 
-bool is_node_file(std::string_view text) {
-  return text.substr(skip_blank(text)).starts_with(kMetadataOpen);
-}
+bool is_node_file(std::string_view text) { return text.substr(skip_blank(text)).starts_with(kMetadataOpen); }
 
 NodeDef parse_node_file(std::string_view text, const std::string& path) {
   auto fail = [&](int line, std::string message) {
@@ -298,7 +303,8 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
   // column after "/* fxnode".
   const int json_line = line_of_offset(text, json_begin);
   const size_t line_start = text.rfind('\n', json_begin == 0 ? 0 : json_begin - 1);
-  const int json_column = static_cast<int>(json_begin - (line_start == std::string_view::npos ? 0 : line_start + 1)) + 1;
+  const int json_column =
+      static_cast<int>(json_begin - (line_start == std::string_view::npos ? 0 : line_start + 1)) + 1;
   std::string_view meta_text = text.substr(json_begin, close - json_begin);
   json meta;
   JsonPositions positions;
@@ -414,7 +420,8 @@ void NodeLibrary::add_file(std::string_view text, const std::string& path, bool 
     problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
   } catch (const std::exception& e) {
     // Not expected (every field is checked), but one bad file must never stop the library loading.
-    problems.push_back({path, 0, 0, "", "", std::string("cannot read the node file: ") + e.what(), DiagnosticKind::NodeFile});
+    problems.push_back(
+        {path, 0, 0, "", "", std::string("cannot read the node file: ") + e.what(), DiagnosticKind::NodeFile});
   }
 }
 
@@ -435,7 +442,8 @@ void NodeLibrary::add_directory(const std::filesystem::path& dir, std::vector<Di
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
-    problems.push_back({dir.string(), 0, 0, "", "", "node folder does not exist or is not a folder", DiagnosticKind::Io});
+    problems.push_back(
+        {dir.string(), 0, 0, "", "", "node folder does not exist or is not a folder", DiagnosticKind::Io});
     return;
   }
   std::vector<fs::path> files;

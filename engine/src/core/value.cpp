@@ -27,7 +27,9 @@ constexpr std::array<ParamTypeName, 8> kParamTypes{{
 
 std::string_view param_type_name(ParamType t) { return table_name(kParamTypes, t); }
 
-std::optional<ParamType> param_type_from_name(std::string_view name) { return table_type<ParamType>(kParamTypes, name); }
+std::optional<ParamType> param_type_from_name(std::string_view name) {
+  return table_type<ParamType>(kParamTypes, name);
+}
 
 int component_count(ParamType t) {
   for (const auto& e : kParamTypes)

@@ -46,7 +46,7 @@ bool DistanceProbe::set_graph(const Graph& graph, const NodeLibrary& library) {
     program_ = gl::link_full_screen_program(shader);
     for (const auto& p : shader.params) params_[p.uniform] = p.value;
   } catch (const InputError&) {  // a bad graph or a refused shader (ShaderBuildError)
-    return false;                  // the viewer reports the graph's problems from its own rebuild
+    return false;                // the viewer reports the graph's problems from its own rebuild
   } catch (const GlError&) {
     return false;
   }

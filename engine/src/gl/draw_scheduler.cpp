@@ -34,7 +34,9 @@ long long PassPieces::remaining_pixels() const {
 }
 
 DrawSizer::DrawSizer(double budget_seconds, int start_side, int max_side, bool may_grow)
-    : budget_(budget_seconds), max_side_(std::max(1, max_side)), may_grow_(may_grow),
+    : budget_(budget_seconds),
+      max_side_(std::max(1, max_side)),
+      may_grow_(may_grow),
       side_(std::clamp(start_side, 1, max_side_)) {
   stats_.sides.push_back(side_);
 }
@@ -47,7 +49,8 @@ bool DrawSizer::record(const Tile& piece, double seconds) {
     stats_.slowest_draw_side = piece_side;
   }
   // A piece cut at the current side (not an edge remnant of an older one) tells the cost of the side.
-  if (piece_side <= side_) stats_.slowest_at_final_side_seconds = std::max(stats_.slowest_at_final_side_seconds, seconds);
+  if (piece_side <= side_)
+    stats_.slowest_at_final_side_seconds = std::max(stats_.slowest_at_final_side_seconds, seconds);
   const double per_pixel = seconds / static_cast<double>(std::max(1ll, piece.pixels()));
   seconds_per_pixel_ = seconds_per_pixel_ == 0.0 ? per_pixel : 0.5 * (seconds_per_pixel_ + per_pixel);
   pass_slowest_ = std::max(pass_slowest_, seconds);
@@ -59,7 +62,8 @@ bool DrawSizer::record(const Tile& piece, double seconds) {
 
 void DrawSizer::pass_done() {
   // Four times the area at an eighth of the budget: the doubled side should stay at half of it.
-  if (may_grow_ && budget_ > 0.0 && pass_slowest_ < budget_ / 8.0 && side_ < max_side_) set_side(std::min(max_side_, side_ * 2));
+  if (may_grow_ && budget_ > 0.0 && pass_slowest_ < budget_ / 8.0 && side_ < max_side_)
+    set_side(std::min(max_side_, side_ * 2));
   pass_slowest_ = 0.0;
 }
 

@@ -54,10 +54,19 @@ GLuint compile_stage(GLenum stage, const std::string& source, const GeneratedSha
 
 int uniform_components(GLenum type) {
   switch (type) {
-    case GL_FLOAT: case GL_INT: case GL_BOOL: case GL_UNSIGNED_INT: return 1;
-    case GL_FLOAT_VEC2: case GL_INT_VEC2: case GL_BOOL_VEC2: return 2;
-    case GL_FLOAT_VEC3: case GL_INT_VEC3: case GL_BOOL_VEC3: return 3;
-    case GL_FLOAT_VEC4: case GL_INT_VEC4: case GL_BOOL_VEC4: return 4;
+    case GL_FLOAT:
+    case GL_INT:
+    case GL_BOOL:
+    case GL_UNSIGNED_INT: return 1;
+    case GL_FLOAT_VEC2:
+    case GL_INT_VEC2:
+    case GL_BOOL_VEC2: return 2;
+    case GL_FLOAT_VEC3:
+    case GL_INT_VEC3:
+    case GL_BOOL_VEC3: return 3;
+    case GL_FLOAT_VEC4:
+    case GL_INT_VEC4:
+    case GL_BOOL_VEC4: return 4;
     default: return 0;
   }
 }
@@ -148,8 +157,8 @@ void write_uniform(GLuint program, const UniformInfo& info, std::string_view nam
     throw std::invalid_argument("parameter " + std::string(name) + " takes " + std::to_string(components) +
                                 " component(s), got " + std::to_string(value.size()));
   }
-  const bool is_float = info.type == GL_FLOAT || info.type == GL_FLOAT_VEC2 || info.type == GL_FLOAT_VEC3 ||
-                        info.type == GL_FLOAT_VEC4;
+  const bool is_float =
+      info.type == GL_FLOAT || info.type == GL_FLOAT_VEC2 || info.type == GL_FLOAT_VEC3 || info.type == GL_FLOAT_VEC4;
   if (is_float) {
     float v[4] = {0, 0, 0, 0};
     for (int i = 0; i < components; ++i) v[i] = static_cast<float>(value[static_cast<size_t>(i)]);
@@ -190,8 +199,9 @@ Program::Program(const GeneratedShader& shader) : source_(shader.source) {
     glDeleteProgram(id_);
     id_ = 0;
     Diagnostic d;
-    d.message = "the shader does not follow the renderer contract: it never reads fx_mode and fx_accum "
-                "(mode 1 must resolve texelFetch(fx_accum, ...))";
+    d.message =
+        "the shader does not follow the renderer contract: it never reads fx_mode and fx_accum "
+        "(mode 1 must resolve texelFetch(fx_accum, ...))";
     d.kind = DiagnosticKind::Shader;
     throw ShaderBuildError({d}, "");
   }

@@ -43,7 +43,9 @@ std::string egl_error_name(EGLint code) {
   }
 }
 
-std::string egl_failure(const char* call) { return std::string(call) + " failed (" + egl_error_name(eglGetError()) + ")"; }
+std::string egl_failure(const char* call) {
+  return std::string(call) + " failed (" + egl_error_name(eglGetError()) + ")";
+}
 
 // A platform display to try: which platform, which native handle, how to name it.
 struct Candidate {
@@ -160,8 +162,7 @@ std::optional<Opened> try_open(const DeviceApi& api, const Candidate& c, std::st
 
   EGLConfig config = EGL_NO_CONFIG_KHR;
   if (!surfaceless || !has_extension(extensions, "EGL_KHR_no_config_context")) {
-    const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                                     EGL_NONE};
+    const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
     EGLint found = 0;
     if (!eglChooseConfig(o.display, config_attribs, &config, 1, &found) || found == 0) {
       why = found == 0 ? "no EGL config with desktop OpenGL" : egl_failure("eglChooseConfig");
@@ -169,10 +170,9 @@ std::optional<Opened> try_open(const DeviceApi& api, const Candidate& c, std::st
       return std::nullopt;
     }
   }
-  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
-                                    EGL_CONTEXT_MINOR_VERSION, 5,
-                                    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                    EGL_NONE};
+  const EGLint context_attribs[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           4,       EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   o.context = eglCreateContext(o.display, config, EGL_NO_CONTEXT, context_attribs);
   if (o.context == EGL_NO_CONTEXT) {
     why = egl_failure("eglCreateContext(OpenGL 4.5 core)");

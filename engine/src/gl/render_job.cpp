@@ -52,8 +52,12 @@ struct RenderJob::State {
   int failures_in_tile = 0;
 
   State(Renderer::State& r, RenderSettings s, int tile)
-      : renderer(r), settings(std::move(s)), shader(r.shader), values(r.values),
-        sizer(settings.draw_budget, tile, tile, false), tile_size(tile) {}
+      : renderer(r),
+        settings(std::move(s)),
+        shader(r.shader),
+        values(r.values),
+        sizer(settings.draw_budget, tile, tile, false),
+        tile_size(tile) {}
 
   gl::Program& program() { return renderer.cache.get(shader); }
 
@@ -119,7 +123,8 @@ RenderJob::RenderJob(Renderer& renderer, RenderSettings settings) {
     throw std::invalid_argument("render size exceeds the largest image (" + std::to_string(kMaxImagePixels) +
                                 " pixels)");
   }
-  if (!(settings.draw_budget >= 0.0)) throw std::invalid_argument("the draw budget must be 0 (untimed) or more seconds");
+  if (!(settings.draw_budget >= 0.0))
+    throw std::invalid_argument("the draw budget must be 0 (untimed) or more seconds");
   const int tile = std::min(settings.tile_size > 0 ? settings.tile_size : kDefaultTileSize, r.max_tile);
   state_ = std::make_unique<State>(r, std::move(settings), tile);
   State& s = *state_;
@@ -232,7 +237,8 @@ RenderCheckpoint RenderJob::checkpoint() const {
 void RenderJob::resume(const RenderCheckpoint& c) {
   State& s = *state_;
   if (c.key != key() || c.image.width != s.settings.width || c.image.height != s.settings.height) {
-    throw std::invalid_argument("the checkpoint belongs to another graph or other render settings (size, samples, time)");
+    throw std::invalid_argument(
+        "the checkpoint belongs to another graph or other render settings (size, samples, time)");
   }
   s.image = c.image;
   s.tiles.clear();

@@ -38,11 +38,13 @@ void RenderTarget::ensure(int width, int height, GLenum internal_format) {
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     release();
     throw GlError("cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
-                  " render target (framebuffer status 0x" + [&] {
+                  " render target (framebuffer status 0x" +
+                  [&] {
                     char hex[16];
                     std::snprintf(hex, sizeof hex, "%04X", status);
                     return std::string(hex);
-                  }() + ")");
+                  }() +
+                  ")");
   }
   width_ = width;
   height_ = height;

@@ -194,8 +194,8 @@ Image Renderer::render(const RenderSettings& settings) {
 void Renderer::begin_accumulation(int width, int height, double time) {
   if (width < 1 || height < 1) throw std::invalid_argument("accumulation target must be at least 1x1");
   if (width > state_->max_tile || height > state_->max_tile) {
-    throw std::invalid_argument("accumulation target larger than the GL maximum (" +
-                                std::to_string(state_->max_tile) + ")");
+    throw std::invalid_argument("accumulation target larger than the GL maximum (" + std::to_string(state_->max_tile) +
+                                ")");
   }
   state_->progressive_accum.ensure(width, height, GL_RGBA32F);
   state_->progressive_display.ensure(width, height, GL_RGBA8);
@@ -224,7 +224,8 @@ double Renderer::advance_accumulation(double budget_seconds, double draw_budget,
   s.begin_accumulating();
   int failures = 0;
   for (long long drawn = 0; s.progressive_samples < max_samples; ++drawn) {
-    if (s.progressive_pass.empty()) s.progressive_pass.start(whole, timed ? s.progressive_sizer.side() : kDefaultTileSize);
+    if (s.progressive_pass.empty())
+      s.progressive_pass.start(whole, timed ? s.progressive_sizer.side() : kDefaultTileSize);
     const gl::Tile piece = s.progressive_pass.front();
     const double elapsed = seconds_between(started, std::chrono::steady_clock::now());
     if (drawn > 0 && elapsed + (timed ? s.progressive_sizer.predict(piece) : 0.0) > budget_seconds) break;

@@ -5,8 +5,8 @@
 
 #include <chrono>
 #include <functional>
-#include <stdexcept>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -50,7 +50,8 @@ struct Renderer::State {
   bool write_param(const gl::Program& target, std::string_view uniform, const std::vector<double>& value) const;
   void write_params(const gl::Program& target, const ParamValues& params) const;
 
-  void draw(const gl::Program& p, const gl::Tile& viewport, double offset_x, double offset_y, int frame, int mode) const;
+  void draw(const gl::Program& p, const gl::Tile& viewport, double offset_x, double offset_y, int frame,
+            int mode) const;
   void begin_draws(const gl::Program& p, int width, int height, double time) const;
   void begin_accumulating() const;
   void begin_resolving(const gl::RenderTarget& accum) const;

@@ -36,8 +36,7 @@ const char* const kShadertoyPrefix =
     "uniform vec4 iMouse;\n"
     "uniform vec4 iDate;\n"
     "out vec4 fx_shadertoy_color;\n";
-const char* const kShadertoySuffix =
-    "\nvoid main() { mainImage(fx_shadertoy_color, gl_FragCoord.xy); }\n";
+const char* const kShadertoySuffix = "\nvoid main() { mainImage(fx_shadertoy_color, gl_FragCoord.xy); }\n";
 
 // glslang reports "ERROR: 0:LINE: message"; the line is in the string given to it.
 void collect_errors(const std::string& log, int line_offset, ValidationResult& result) {

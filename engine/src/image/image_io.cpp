@@ -21,7 +21,7 @@ std::string lowercase(std::string_view s) {
 struct FormatInfo {
   const char* oiio_name;  // the OpenImageIO plugin
   OIIO::TypeDesc pixel_type;
-  int channels;           // alpha is always 1 in a render: RGB keeps files small, except EXR
+  int channels;  // alpha is always 1 in a render: RGB keeps files small, except EXR
 };
 
 FormatInfo format_info(ImageFormat format) {
@@ -83,8 +83,8 @@ void check_exr_attribute_sizes(const std::filesystem::path& path) {
       read_word(type);
       unsigned char size_bytes[4];
       if (!in.read(reinterpret_cast<char*>(size_bytes), 4)) refuse("is truncated");
-      const std::uint32_t size = size_bytes[0] | size_bytes[1] << 8 | size_bytes[2] << 16 |
-                                 static_cast<std::uint32_t>(size_bytes[3]) << 24;
+      const std::uint32_t size =
+          size_bytes[0] | size_bytes[1] << 8 | size_bytes[2] << 16 | static_cast<std::uint32_t>(size_bytes[3]) << 24;
       const std::uintmax_t left = file_size - static_cast<std::uintmax_t>(in.tellg());
       if (size > left)
         refuse("attribute '" + printable(name) + "' claims " + std::to_string(size) + " bytes; the file has " +
@@ -134,7 +134,9 @@ namespace {
 // OpenImageIO writes the file at `tmp` itself; messages name the file the user asked for.
 void write_image_to(const Image& image, const std::filesystem::path& tmp, const std::filesystem::path& path,
                     ImageFormat format, const FormatInfo& info, const ImageMetadata& metadata) {
-  auto fail = [&](const std::string& what) { throw std::runtime_error(path.string() + ": cannot write image: " + what); };
+  auto fail = [&](const std::string& what) {
+    throw std::runtime_error(path.string() + ": cannot write image: " + what);
+  };
   auto out = OIIO::ImageOutput::create(info.oiio_name);
   if (!out) fail("no OpenImageIO writer for " + std::string(info.oiio_name) + " (" + OIIO::geterror() + ")");
   OIIO::ImageSpec spec(image.width, image.height, info.channels, info.pixel_type);
@@ -170,7 +172,8 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
     throw std::invalid_argument(path.string() + ": cannot write an empty or malformed image");
   }
   const FormatInfo info = format_info(format);
-  write_atomically(path, [&](const std::filesystem::path& tmp) { write_image_to(image, tmp, path, format, info, metadata); });
+  write_atomically(path,
+                   [&](const std::filesystem::path& tmp) { write_image_to(image, tmp, path, format, info, metadata); });
 }
 
 Image read_image(const std::filesystem::path& path) {

@@ -71,7 +71,8 @@ int add_vec3_accessor(tinygltf::Model& model, BinaryLayout& layout, const std::v
 tinygltf::Model build_model(const Mesh& mesh, const std::string& generator, BinaryLayout& layout) {
   if (mesh.indices.empty() || mesh.positions.empty()) throw std::invalid_argument("cannot write an empty mesh");
   const size_t n = mesh.vertex_count();
-  if ((!mesh.normals.empty() && mesh.normals.size() != 3 * n) || (!mesh.colors.empty() && mesh.colors.size() != 3 * n)) {
+  if ((!mesh.normals.empty() && mesh.normals.size() != 3 * n) ||
+      (!mesh.colors.empty() && mesh.colors.size() != 3 * n)) {
     throw std::invalid_argument("mesh attributes of the wrong size");
   }
   tinygltf::Model model;
@@ -86,8 +87,8 @@ tinygltf::Model build_model(const Mesh& mesh, const std::string& generator, Bina
   if (!mesh.colors.empty()) primitive.attributes["COLOR_0"] = add_vec3_accessor(model, layout, mesh.colors, false);
 
   tinygltf::Accessor indices;
-  indices.bufferView = add_view(model, layout, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t),
-                                kElementArrayBuffer);
+  indices.bufferView =
+      add_view(model, layout, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t), kElementArrayBuffer);
   indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
   indices.type = TINYGLTF_TYPE_SCALAR;
   indices.count = mesh.indices.size();

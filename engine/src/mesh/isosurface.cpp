@@ -46,13 +46,12 @@ namespace {
 // Edge directions from a grid point, as corner bit masks (x = 1, y = 2, z = 4): the three axes,
 // the three face diagonals and the main diagonal of the Freudenthal split.
 // In-plane directions (no z bit) index the plane maps 0..2; crossing ones the cross maps 0..3.
-constexpr int plane_slot(int dir) { return dir - 1; }             // 1, 2, 3 -> 0, 1, 2
-constexpr int cross_slot(int dir) { return dir - 4; }             // 4..7 -> 0..3
+constexpr int plane_slot(int dir) { return dir - 1; }  // 1, 2, 3 -> 0, 1, 2
+constexpr int cross_slot(int dir) { return dir - 4; }  // 4..7 -> 0..3
 
 // The six tetrahedra of a cube: 0 -> e_a -> e_a + e_b -> 7 for every order of the axes. Every
 // edge joins a corner to one whose bits include it, so it is (lower corner, direction).
-constexpr int kTetrahedra[6][4] = {{0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7},
-                                   {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 6, 7}};
+constexpr int kTetrahedra[6][4] = {{0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7}, {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 6, 7}};
 
 class Extractor {
  public:
@@ -135,8 +134,8 @@ class Extractor {
     const int g[3] = {gi, gj, k + gk_off};
     for (int a = 0; a < 3; ++a) {
       const double offset = (dir >> a) & 1;
-      mesh_.positions.push_back(static_cast<float>(grid_.origin[static_cast<size_t>(a)] +
-                                                   grid_.step * (g[a] + t * offset)));
+      mesh_.positions.push_back(
+          static_cast<float>(grid_.origin[static_cast<size_t>(a)] + grid_.step * (g[a] + t * offset)));
     }
     const auto index = static_cast<std::uint32_t>(mesh_.positions.size() / 3 - 1);
     *slot = static_cast<std::int32_t>(index);
@@ -213,8 +212,8 @@ class Extractor {
       return;
     }
     // Two in, two out: the quad through edges (i0,o0), (i0,o1), (i1,o1), (i1,o0).
-    const int pairs[4][2] = {{inside[0], outside[0]}, {inside[0], outside[1]},
-                             {inside[1], outside[1]}, {inside[1], outside[0]}};
+    const int pairs[4][2] = {
+        {inside[0], outside[0]}, {inside[0], outside[1]}, {inside[1], outside[1]}, {inside[1], outside[0]}};
     int edges[3][2];
     for (int e = 0; e < 3; ++e) {
       edges[e][0] = corners[pairs[e][0]];

@@ -7,8 +7,8 @@
 
 #include "fx/codegen_fragments.h"
 #include "fx/codegen_passes.h"
-#include "tracks.h"
 #include "text_util.h"
+#include "tracks.h"
 
 namespace fx::passes {
 
@@ -128,7 +128,6 @@ std::uint64_t structure_hash(std::string_view source) {
   return h;
 }
 
-
 // A number in a comment: short ("0.5", "1e-06", "100").
 std::string comment_number(double v) {
   char text[32];
@@ -143,8 +142,7 @@ std::string param_comment(const ParamDef& p) {
     for (size_t k = 0; k < p.options.size(); ++k) s += (k ? ", " : "") + std::to_string(k) + " " + p.options[k];
     return s.empty() ? "" : "  // " + s;
   }
-  if (p.has_range && p.type != ParamType::Bool)
-    return "  // " + comment_number(p.min) + " .. " + comment_number(p.max);
+  if (p.has_range && p.type != ParamType::Bool) return "  // " + comment_number(p.min) + " .. " + comment_number(p.max);
   return "";
 }
 
@@ -210,7 +208,7 @@ struct Piece {
   bool cut = false;
   std::string heading;  // of a cut piece
   std::string text;
-  LineOrigin origin;    // of the text's first line
+  LineOrigin origin;  // of the text's first line
   std::vector<Declaration> decls;
   std::vector<char> keep;
 };
@@ -400,10 +398,13 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
     const LineOrigin origin{node.id, def.source_path, def.instance_line};
     const std::string heading = "// [" + node.id + "] " + def.name;
     if (def.output == PortType::None) pieces.push_back(cut_piece(heading, body, origin));
-    else pieces.push_back(node_function(heading, "n_" + names[i], instance_signature(def.output, "n_" + names[i]), body, origin));
+    else
+      pieces.push_back(
+          node_function(heading, "n_" + names[i], instance_signature(def.output, "n_" + names[i]), body, origin));
     if (def.output == PortType::Sdf)
       pieces.push_back(one_line_function(
-          "nb_" + names[i], bound_function(names[i], substitute(def, def.bound_glsl, index.feeds[i], names, i)), origin));
+          "nb_" + names[i], bound_function(names[i], substitute(def, def.bound_glsl, index.feeds[i], names, i)),
+          origin));
   }
   std::set<std::string> roots;
   collect_identifiers(target.entry, roots);

@@ -68,7 +68,8 @@ std::vector<Token> tokenize(std::string_view code) {
 // The names a complete top-level declaration introduces; empty when it cannot tell.
 std::vector<std::string> declared_names(const std::vector<Token>& t) {
   if (t.empty()) return {};
-  if (t[0].text == "struct") return t.size() > 1 && t[1].ident ? std::vector<std::string>{t[1].text} : std::vector<std::string>{};
+  if (t[0].text == "struct")
+    return t.size() > 1 && t[1].ident ? std::vector<std::string>{t[1].text} : std::vector<std::string>{};
   int depth = 0;
   bool in_init = false;
   std::vector<std::string> names;
@@ -153,7 +154,8 @@ std::vector<Declaration> split_declarations(std::string_view glsl) {
         continue;
       }
       open = comment_start >= 0 ? comment_start : i;
-      if (line_code.find_first_not_of(" \t") != std::string::npos && line_code[line_code.find_first_not_of(" \t")] == '#') {
+      if (line_code.find_first_not_of(" \t") != std::string::npos &&
+          line_code[line_code.find_first_not_of(" \t")] == '#') {
         code = line_code;
         finish(i, true);
         continue;

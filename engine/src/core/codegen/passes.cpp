@@ -58,8 +58,8 @@ void type_check(const GraphIndex& index, const std::vector<bool>& reachable) {
     for (const PortDef& in : index.defs[i]->inputs)
       if (!in.optional && !index.feeds[i].count(in.name))
         sink.add({"", 0, 0, node.id, "/nodes/" + std::to_string(i),
-                  "required input '" + in.name + "' (" + std::string(port_type_name(in.type)) +
-                      ") of node type '" + node.type + "' is not connected",
+                  "required input '" + in.name + "' (" + std::string(port_type_name(in.type)) + ") of node type '" +
+                      node.type + "' is not connected",
                   DiagnosticKind::MissingInput});
   }
   sink.throw_if_any();

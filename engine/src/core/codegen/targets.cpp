@@ -30,7 +30,8 @@ void main() {
 }
 )";
 
-constexpr std::string_view kShadertoyInterface = R"(// Shadertoy provides iTime, iFrame, iResolution; the renderer's names map onto them.
+constexpr std::string_view kShadertoyInterface =
+    R"(// Shadertoy provides iTime, iFrame, iResolution; the renderer's names map onto them.
 #define fx_time iTime
 #define fx_frame iFrame
 )";
@@ -77,7 +78,8 @@ void main() {
 )";
 
 // The points come in a texture: a uniform array that large would crowd the scene's uniforms.
-constexpr std::string_view kProbeInterface = R"(// ---- distance probe interface (the viewer's fly speed and F framing, see fx/distance_probe.h)
+constexpr std::string_view kProbeInterface =
+    R"(// ---- distance probe interface (the viewer's fly speed and F framing, see fx/distance_probe.h)
 uniform float fx_time;             // seconds, for animated params
 uniform int fx_frame;              // always 0
 uniform sampler2D fx_probe_points;  // one point per texel of a one-row texture, xyz

@@ -29,7 +29,8 @@ std::string shadertoy_track_glsl(const Animation& animation, const AnimationTrac
   const std::string type = first.size() == 1 ? "float" : "vec" + std::to_string(first.size());
   const std::string fn = "fx_track_" + uniform;
   std::string out = type + " " + fn + "(float t) {  // " + std::to_string(track.keys.size()) + " keys\n";
-  out += "  if (t <= " + glsl_float(segments.empty() ? 0.0 : segments.front().t0) + ") return " + literal(first) + ";\n";
+  out +=
+      "  if (t <= " + glsl_float(segments.empty() ? 0.0 : segments.front().t0) + ") return " + literal(first) + ";\n";
   for (const TrackSegment& s : segments) {
     out += "  if (t < " + glsl_float(s.t1) + ") ";
     if (s.interpolation == Interpolation::Step) {

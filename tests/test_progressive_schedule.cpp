@@ -8,20 +8,22 @@ namespace {
 
 using namespace fx::editor;
 
-TEST(ProgressiveSchedule, StillBudgetIsWhatTheRestOfAThirtiethLeaves) {
-  // The rest of the last frame (frame minus its render work) took 20 ms: 13 ms remain, capped at 12.
-  EXPECT_DOUBLE_EQ(still_frame_budget(0.030, 0.010), kMaxFrameBudget);
-  // 25 ms of UI and present leave 8.3 ms.
-  EXPECT_NEAR(still_frame_budget(0.035, 0.010), 1.0 / 30.0 - 0.025, 1e-12);
-  // A UI that misses 30 fps on its own: a fifth of its time, so accumulation never starves.
+TEST(ProgressiveSchedule, StillBudgetIsWhatTheRestOfATargetFrameLeaves) {
+  // The target frame is 1/36 s (27.8 ms), so that presented frames stay above 30 fps.
+  ASSERT_NEAR(kTargetFrameSeconds, 1.0 / 36.0, 1e-15);
+  // The rest of the last frame (frame minus its render work) took 10 ms: 17.8 ms remain, capped at 12.
+  EXPECT_DOUBLE_EQ(still_frame_budget(0.020, 0.010), kMaxFrameBudget);
+  // 20 ms of UI and present leave 7.8 ms.
+  EXPECT_NEAR(still_frame_budget(0.030, 0.010), 1.0 / 36.0 - 0.020, 1e-12);
+  // A UI that misses the target on its own: a fifth of its time, so accumulation never starves.
   EXPECT_NEAR(still_frame_budget(0.054, 0.004), 0.010, 1e-12);
   EXPECT_DOUBLE_EQ(still_frame_budget(0.200, 0.004), kMaxFrameBudget);
-  // A 28 ms rest leaves 5.3 ms, less than its fifth (5.6 ms): the floor wins.
-  EXPECT_NEAR(still_frame_budget(0.038, 0.010), 0.2 * 0.028, 1e-12);
+  // A 25 ms rest leaves 2.8 ms, less than its fifth (5 ms): the floor wins.
+  EXPECT_NEAR(still_frame_budget(0.035, 0.010), 0.2 * 0.025, 1e-12);
 }
 
 TEST(ProgressiveSchedule, MovingScaleFitsThePassToTheFrame) {
-  // A pass at scale 0.25 took a whole 30 fps frame with nothing else in it: it fits, the scale stays.
+  // A pass at scale 0.25 took a whole target frame with nothing else in it: it fits, the scale stays.
   const double frame = kTargetFrameSeconds;
   EXPECT_DOUBLE_EQ(adapted_moving_scale(0.25, frame, frame, frame), 0.25);
   // Four times over: half the side.

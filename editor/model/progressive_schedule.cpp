@@ -8,7 +8,7 @@ namespace fx::editor {
 
 double still_frame_budget(double last_frame_seconds, double last_render_seconds) {
   const double rest_of_frame = std::max(0.0, last_frame_seconds - last_render_seconds);
-  // When the rest alone misses 30 fps, a fifth of it keeps the UI near the rate it can reach
+  // When the rest alone misses the target, a fifth of it keeps the UI near the rate it can reach
   // without starving the accumulation.
   const double floor = std::clamp(0.2 * rest_of_frame, kMinFrameBudget, kMaxFrameBudget);
   return std::clamp(kTargetFrameSeconds - rest_of_frame, floor, kMaxFrameBudget);
@@ -17,7 +17,7 @@ double still_frame_budget(double last_frame_seconds, double last_render_seconds)
 double adapted_moving_scale(double scale, double pass_seconds, double last_frame_seconds,
                             double previous_pass_seconds) {
   const double rest_of_frame = std::max(0.0, last_frame_seconds - previous_pass_seconds);
-  // The same 30 fps a still frame aims at: an orbit should feel as fluid as the UI.
+  // The same target a still frame aims at: an orbit should feel as fluid as the UI.
   const double budget = std::clamp(kTargetFrameSeconds - rest_of_frame, 0.008, kTargetFrameSeconds);
   const double cost = std::max(1e-4, pass_seconds);
   const double fitted = std::clamp(scale * std::sqrt(budget / cost), 1.0 / 16.0, 0.5);

@@ -6,16 +6,18 @@
 
 namespace fx::editor {
 
-// A still frame's render work: what a 30 fps frame leaves after the rest of the last frame
+// A still frame's render work: what a target frame leaves after the rest of the last frame
 // (events, UI, resolve, present), at least a fifth of that rest, within [kMinFrameBudget,
-// kMaxFrameBudget].
-inline constexpr double kTargetFrameSeconds = 1.0 / 30.0;
+// kMaxFrameBudget]. The target is 36 fps so that the frames actually presented stay above 30:
+// a budget aimed at exactly 1/30 s lands at 28-29 fps, as each frame's rest varies and a pass
+// runs a little over what it was measured to cost.
+inline constexpr double kTargetFrameSeconds = 1.0 / 36.0;
 inline constexpr double kMinFrameBudget = 0.004;
 inline constexpr double kMaxFrameBudget = 0.012;
 double still_frame_budget(double last_frame_seconds, double last_render_seconds);
 
 // While moving, one whole pass at a reduced scale per frame: the pass gets what the rest of a
-// 30 fps frame leaves; pixels per second measured at `scale` give the scale that fits, rounded to
+// target frame leaves; pixels per second measured at `scale` give the scale that fits, rounded to
 // 1/64 within [1/16, 1/2].
 double adapted_moving_scale(double scale, double pass_seconds, double last_frame_seconds, double previous_pass_seconds);
 
@@ -45,7 +47,7 @@ class ProgressiveState {
  public:
   // Motion this recent still counts as moving: a drag's pauses between events are not a stop.
   static constexpr double kSettleSeconds = 0.12;
-  // `moving_scale` > 0 fixes the moving resolution; 0 adapts it to ~30 fps.
+  // `moving_scale` > 0 fixes the moving resolution; 0 adapts it to the target frame rate.
   ProgressiveState(int max_samples, double moving_scale);
   ProgressiveStep plan(const ProgressiveInput& in);
   // After a whole pass: the moving scale adapts to what the pass cost.

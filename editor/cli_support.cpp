@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "fx/atomic_write.h"
 #include "fx/codegen.h"
+#include "fx/group.h"
 
 #ifndef FX_VERSION
 #define FX_VERSION "unknown"
@@ -23,6 +24,9 @@ NodeLibrary load_node_library(const GlobalOptions& global, std::vector<Diagnosti
   NodeLibrary library = NodeLibrary::builtin();
   std::vector<Diagnostic> found = library.problems();
   std::vector<std::string> dirs;
+  // The per-user folder "save group as node" writes to (fx/group.h), when it exists.
+  if (std::error_code ec; !std::getenv("FXPLORER_NODES") && std::filesystem::is_directory(user_node_folder(), ec))
+    dirs.push_back(user_node_folder().string());
   if (const char* env = std::getenv("FXPLORER_NODES")) {
     std::stringstream list(env);
     for (std::string dir; std::getline(list, dir, ':');)

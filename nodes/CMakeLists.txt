@@ -1,6 +1,7 @@
 # The node library is data: one .glsl file per node. This target embeds them all into the
 # binary; the engine also reads user folders (--nodes DIR, FXPLORER_NODES) at run time.
-file(GLOB_RECURSE FX_NODE_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.glsl")
+file(GLOB_RECURSE FX_NODE_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.glsl"
+     "${CMAKE_CURRENT_SOURCE_DIR}/*.json")
 set(embedded_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_nodes.cpp")
 add_custom_command(
   OUTPUT "${embedded_cpp}"

@@ -27,7 +27,8 @@ json read_json(const fs::path& p) {
 }
 
 // type, required, properties, additionalProperties, items, pattern, const, enum, minItems,
-// maxItems; annotations ($schema, $id, title, description, $comment) are ignored.
+// maxItems, $ref (a JSON pointer into this schema, for the recursive group) with $defs;
+// annotations ($schema, $id, title, description, $comment) are ignored.
 class SchemaChecker {
  public:
   explicit SchemaChecker(json schema) : schema_(std::move(schema)) { check_keywords(schema_, ""); }
@@ -51,7 +52,8 @@ class SchemaChecker {
                                               "description", "$comment",   "type",
                                               "required",    "properties", "additionalProperties",
                                               "items",       "pattern",    "const",
-                                              "enum",        "minItems",   "maxItems"};
+                                              "enum",        "minItems",   "maxItems",
+                                              "$ref",        "$defs"};
     if (s.is_boolean()) return;
     if (!s.is_object()) {
       unsupported_.push_back(where + ": a schema must be an object or a bool");
@@ -62,6 +64,8 @@ class SchemaChecker {
       if (key == "properties")
         for (const auto& [name, sub] : value.items()) check_keywords(sub, where + "/properties/" + name);
       if (key == "additionalProperties" || key == "items") check_keywords(value, where + "/" + key);
+      if (key == "$defs")
+        for (const auto& [name, sub] : value.items()) check_keywords(sub, where + "/$defs/" + name);
     }
   }
 
@@ -77,8 +81,10 @@ class SchemaChecker {
     return false;
   }
 
-  static void validate(const json& s, const json& v, const std::string& at, std::vector<std::string>& errors) {
+  void validate(const json& s, const json& v, const std::string& at, std::vector<std::string>& errors) const {
     const std::string where = at.empty() ? "(root)" : at;
+    if (s.is_object() && s.contains("$ref"))
+      validate(schema_.at(json::json_pointer(s["$ref"].get<std::string>().substr(1))), v, at, errors);
     if (s.is_boolean()) {
       if (!s.get<bool>()) errors.push_back(where + ": not allowed");
       return;
@@ -159,6 +165,25 @@ json good_graph() {
 
 TEST(GraphSchema, MinimalGraphValidates) {
   EXPECT_TRUE(checker().validate(good_graph()).empty()) << joined(checker().validate(good_graph()));
+}
+
+// Groups (format version 3): a graph with an inline group, and every shipped group file (a group
+// file is the group object with its own format and version).
+TEST(GraphSchema, GroupedGraphsAndGroupFilesValidate) {
+  const json grouped = read_json(fs::path(FX_TEST_DATA_DIR) / "groups" / "mandelbox-grouped.json");
+  EXPECT_TRUE(checker().validate(grouped).empty()) << joined(checker().validate(grouped));
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(FX_SOURCE_DIR) / "nodes" / "groups")) {
+    json doc = good_graph();
+    doc["version"] = 3;
+    doc["nodes"].push_back({{"id", "g"}, {"type", "group"}, {"group", read_json(e.path())}});
+    EXPECT_TRUE(checker().validate(doc).empty()) << e.path() << "\n" << joined(checker().validate(doc));
+    ++files;
+  }
+  EXPECT_GE(files, 4);
+  json bad = grouped;
+  bad["nodes"][0]["group"]["nodes"][0]["colour"] = 1;
+  EXPECT_EQ(joined(checker().validate(bad)), "/nodes/0/group/nodes/0/colour: not allowed\n");
 }
 
 // Each bad document, and the line the checker gives for it.

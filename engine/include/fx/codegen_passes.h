@@ -1,8 +1,8 @@
 #pragma once
 // The code generator's passes, exposed one by one so each can be tested on its own.
 // generate_shader() (codegen.h) runs them in this order:
-//   index -> reachable (build from the output, prune) -> type_check -> schedule (topological
-//   sort) -> assign_names -> emit.
+//   flatten (groups, codegen/flatten.cpp) -> index -> reachable (build from the output, prune) -> type_check ->
+//   schedule (topological sort) -> assign_names -> emit.
 #include <map>
 #include <string>
 #include <vector>
@@ -21,6 +21,21 @@ struct GraphIndex {
 
 // Validates the graph (validate_graph) and indexes it. Throws InputError.
 GraphIndex index_graph(const Graph& graph, const NodeLibrary& library);
+// The same index of a graph already validated: the flattened graph, whose inner ids are paths.
+GraphIndex index_valid_graph(const Graph& graph, const NodeLibrary& library);
+
+// The graph with every group node replaced by its inner nodes (recursively), ids "group/inner",
+// exposed params' values set on the inner params they stand for, links through group ports
+// rewired to the inner ends, tracks on exposed params moved to the inner params. Run on a graph
+// validate_graph accepted.
+struct FlatGraph {
+  Graph graph;
+  std::vector<std::string> pointers;  // per flat node: its JSON pointer in the file
+  // flat (node, param) -> the top-level group's (node, exposed param) that sets it
+  std::map<std::pair<std::string, std::string>, std::pair<std::string, std::string>> exposed;
+};
+FlatGraph flatten_groups(const Graph& graph, const NodeLibrary& library);
+bool has_groups(const Graph& graph, const NodeLibrary& library);
 
 // Nodes the output depends on, walking links backwards (iterative). Others are pruned.
 std::vector<bool> reachable_from_output(const GraphIndex& index);
@@ -33,7 +48,7 @@ void type_check(const GraphIndex& index, const std::vector<bool>& reachable);
 std::vector<int> schedule(const GraphIndex& index, const std::vector<bool>& reachable);
 
 // A GLSL-safe base name per scheduled node (indexed like graph.nodes, "" for pruned ones):
-// the id with runs of '_' collapsed (GLSL reserves "__"), made unique, also across the
+// the id with a group path's '/' as '_' and runs of '_' collapsed (GLSL reserves "__"), made unique, also across the
 // uniform names u_<name>_<param> it implies.
 std::vector<std::string> assign_names(const GraphIndex& index, const std::vector<int>& order);
 

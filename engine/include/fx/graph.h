@@ -2,6 +2,7 @@
 // The graph model: nodes with typed params, links between ports, one output node.
 #include <array>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,11 +12,18 @@
 
 namespace fx {
 
+struct Group;  // fx/group.h
+
 struct Node {
   std::string id;                            // unique, identifier-safe: [A-Za-z_][A-Za-z0-9_]*
   std::string type;                          // a node library name
   std::map<std::string, Value> params;       // only the params the file sets; others take defaults
   std::array<double, 2> position{0.0, 0.0};  // editor canvas position
+  // Groups (fx/group.h): the subgraph of an inline group (type "group"), shared between copies
+  // and never changed in place; and for a library group's node, the content hash it was saved
+  // with ("" = take the library's group as it is).
+  std::shared_ptr<const Group> group{};
+  std::string group_hash{};
 };
 
 struct Endpoint {
@@ -30,9 +38,9 @@ struct Link {
   bool operator==(const Link&) const = default;
 };
 
-// Version 2 added "animation"; a graph without one is still written as version 1, so files
-// that need nothing new stay readable by older builds.
-inline constexpr int kGraphFormatVersion = 2;
+// Version 2 added "animation", version 3 node groups; a graph is written with the lowest version
+// that holds what it uses, so files that need nothing new stay readable by older builds.
+inline constexpr int kGraphFormatVersion = 3;
 
 struct Graph {
   std::string title;

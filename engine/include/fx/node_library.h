@@ -3,6 +3,7 @@
 // See docs/node-format.md for the file format.
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -12,6 +13,8 @@
 #include "fx/value.h"
 
 namespace fx {
+
+struct Group;  // fx/group.h
 
 // The closed set of port types. Function-typed ports (sdf..effect) carry a GLSL function that
 // the consuming node calls at a point of its choosing; value ports (float, vec3) drive params.
@@ -58,6 +61,10 @@ struct NodeDef {
   // sdf nodes: GLSL vec4 expression of the params and the inputs' bounds (@in.bound): a sphere
   // (centre, radius) holding the surface; "" = unbounded (codegen/bounds.cpp, node-format.md).
   std::string bound_glsl;
+  // A library group (a group file, fx/group.h): the code generator flattens it; its content hash
+  // is what a graph records ("group_hash") so that a changed file is noticed.
+  std::shared_ptr<const Group> group{};
+  std::string group_hash{};
 
   const PortDef* find_input(std::string_view port) const;
   const ParamDef* find_param(std::string_view param) const;
@@ -73,7 +80,8 @@ class NodeLibrary {
   // The library compiled into the binary (nodes/ at build time).
   static NodeLibrary builtin();
 
-  // Adds or overrides nodes from every .glsl file under dir. A malformed file is reported in
+  // Adds or overrides nodes from every .glsl file under dir, then the group files (.json, after
+  // the node files they build on). A malformed file is reported in
   // `problems` and skipped; the rest of the library stays usable.
   void add_directory(const std::filesystem::path& dir, std::vector<Diagnostic>& problems);
   void add(NodeDef def);
@@ -100,6 +108,10 @@ class NodeLibrary {
   std::vector<PreludeFragment> prelude_fragments_;
   std::vector<Diagnostic> problems_;
 
+  // Group files (path, text): each becomes a node; one that uses another group is added after it
+  // (group.cpp).
+  void add_group_files(const std::vector<std::pair<std::string, std::string>>& files,
+                       std::vector<Diagnostic>& problems);
   void add_file(std::string_view text, const std::string& path, bool is_prelude_fragment,
                 std::vector<Diagnostic>& problems);
 };

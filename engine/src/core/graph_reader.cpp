@@ -12,6 +12,7 @@
 #include "animation_io.h"
 #include "fx/graph_io.h"
 #include "fx/json_reader.h"
+#include "group_io.h"
 #include "json_util.h"
 #include "text_util.h"
 
@@ -91,14 +92,16 @@ class GraphReader {
       error("", "/nodes", "\"nodes\" must be an array");
     } else {
       g.nodes.reserve(root["nodes"].size());
-      for (size_t i = 0; i < root["nodes"].size(); ++i) g.nodes.push_back(read_node(root["nodes"][i], i));
+      for (size_t i = 0; i < root["nodes"].size(); ++i)
+        g.nodes.push_back(read_node(root["nodes"][i], "/nodes/" + std::to_string(i)));
     }
     if (root.contains("links")) {
       if (!root["links"].is_array()) {
         error("", "/links", "\"links\" must be an array");
       } else {
         g.links.reserve(root["links"].size());
-        for (size_t k = 0; k < root["links"].size(); ++k) g.links.push_back(read_link(root["links"][k], k));
+        for (size_t k = 0; k < root["links"].size(); ++k)
+          g.links.push_back(read_link(root["links"][k], "/links/" + std::to_string(k)));
       }
     }
     if (root.contains("animation"))
@@ -110,11 +113,25 @@ class GraphReader {
 
   DiagnosticSink& sink() { return sink_; }
 
+  // A node's "group" object, or a whole group file (group_io.h reads it with this reader's
+  // node and link readers, so inner nodes get every check and name their path).
+  std::shared_ptr<Group> read_group_object(const json& j, const std::string& at, bool file) {
+    GroupReadHooks hooks{[this](const json& n, const std::string& where) { return read_node(n, where); },
+                         [this](const json& l, const std::string& where) { return read_link(l, where); },
+                         [this](const std::string& node, const std::string& where, const std::string& what) {
+                           error(node, where, what);
+                         }};
+    return read_group(j, at, hooks, file);
+  }
+
  private:
   // Reader problems are about the shape of the JSON, except a param value that no param can hold.
+  // Inside a group, node ids are named by their path ("hybrid/fold1").
   void error(const std::string& node, const std::string& pointer, const std::string& message,
              DiagnosticKind kind = DiagnosticKind::Structure) {
-    sink_.add({filename_, 0, 0, node, pointer, message, kind});
+    std::string path =
+        node.empty() ? group_path_.substr(0, group_path_.empty() ? 0 : group_path_.size() - 1) : group_path_ + node;
+    sink_.add({filename_, 0, 0, path, pointer, message, kind});
   }
 
   void read_header(json& root) {
@@ -146,6 +163,7 @@ class GraphReader {
       migrate_v0_to_v1(root);
     }
     if (root["version"] == 1) root["version"] = 2;  // v1 -> v2 added "animation" and changed nothing else
+    if (root["version"] == 2) root["version"] = 3;  // v2 -> v3 added node groups and changed nothing else
   }
 
   std::string optional_string(const json& obj, const char* key) {
@@ -157,9 +175,8 @@ class GraphReader {
     return obj[key].get<std::string>();
   }
 
-  Node read_node(const json& j, size_t index) {
+  Node read_node(const json& j, const std::string& at) {
     Node n;
-    const std::string at = "/nodes/" + std::to_string(index);
     if (!j.is_object()) {
       error("", at, "a node must be an object with \"id\" and \"type\", not " + json_util::describe_json(j));
       return n;
@@ -168,7 +185,7 @@ class GraphReader {
     else error("", at + "/id", j.contains("id") ? "\"id\" must be a string" : "missing \"id\"");
     if (j.contains("type") && j["type"].is_string()) n.type = j["type"].get<std::string>();
     else error(n.id, at + "/type", j.contains("type") ? "\"type\" must be a string" : "missing \"type\"");
-    static const std::set<std::string> kNodeKeys{"id", "type", "params", "position"};
+    static const std::set<std::string> kNodeKeys{"id", "type", "params", "position", "group", "group_hash"};
     for (const auto& [key, _] : j.items())
       if (!kNodeKeys.count(key)) {
         std::string hint = nearest_name(key, {kNodeKeys.begin(), kNodeKeys.end()});
@@ -195,12 +212,21 @@ class GraphReader {
         }
       }
     }
+    if (j.contains("group_hash")) {
+      if (j["group_hash"].is_string()) n.group_hash = j["group_hash"].get<std::string>();
+      else error(n.id, at + "/group_hash", "\"group_hash\" must be a string");
+    }
+    if (j.contains("group")) {
+      const std::string outer = group_path_;
+      group_path_ += n.id + "/";
+      n.group = read_group_object(j["group"], at + "/group", false);
+      group_path_ = outer;
+    }
     return n;
   }
 
-  Link read_link(const json& j, size_t index) {
+  Link read_link(const json& j, const std::string& at) {
     Link l;
-    const std::string at = "/links/" + std::to_string(index);
     if (!j.is_object()) {
       error("", at, "a link must be an object {\"from\": \"node.out\", \"to\": \"node.port\"}");
       return l;
@@ -217,6 +243,7 @@ class GraphReader {
 
   std::string filename_;
   bool fragment_ = false;
+  std::string group_path_;  // "hybrid/" while reading inside group 'hybrid'
   DiagnosticSink sink_;
 };
 
@@ -368,6 +395,33 @@ Graph load_graph_file(const std::filesystem::path& path, const NodeLibrary& libr
   std::stringstream buffer;
   buffer << in.rdbuf();
   return parse_graph(buffer.str(), name, library);
+}
+
+Group parse_group_file(std::string_view text, const std::string& filename) {
+  auto fail = [&](const std::string& message) {
+    throw InputError({{filename, 0, 0, "", "", message, DiagnosticKind::Io}});
+  };
+  if (text.size() > kMaxGraphFileBytes) fail("file is too large for a group file");
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) fail("file is empty: expected a JSON group");
+  json root = parse_json_bounded(text, filename, {"JSON", nullptr});
+  GraphReader reader(filename);
+  DiagnosticSink& sink = reader.sink();
+  if (!root.is_object() || root.value("format", json()) != kGroupFileFormat) {
+    sink.add({filename, 0, 0, "", "/format",
+              std::string("not a group file: expected \"format\": \"") + kGroupFileFormat + "\"",
+              DiagnosticKind::Structure});
+    sink.throw_if_any();
+  }
+  const json& v = root.value("version", json());
+  if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > kGroupFileVersion)
+    sink.add(
+        {filename, 0, 0, "", "/version",
+         "group file version " + v.dump() + " unknown; this build reads version " + std::to_string(kGroupFileVersion),
+         DiagnosticKind::Structure});
+  sink.throw_if_any();
+  std::shared_ptr<Group> group = reader.read_group_object(root, "", true);
+  sink.throw_if_any();
+  return std::move(*group);
 }
 
 }  // namespace fx

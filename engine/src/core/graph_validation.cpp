@@ -5,6 +5,7 @@
 
 #include "animation_io.h"
 #include "graph_order.h"
+#include "group_io.h"
 #include "json_util.h"
 #include "text_util.h"
 
@@ -22,6 +23,7 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
   std::unordered_map<std::string, int> index_of;
   index_of.reserve(g.nodes.size());
   std::vector<const NodeDef*> defs(n, nullptr);
+  std::vector<std::unique_ptr<NodeDef>> group_defs;  // what inline groups present (group.cpp)
   for (int i = 0; i < n; ++i) {
     const Node& node = g.nodes[i];
     const std::string at = "/nodes/" + std::to_string(i);
@@ -33,7 +35,12 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
       error(K::BadId, node.id, at + "/id",
             "duplicate id '" + node.id + "' (first used at /nodes/" + std::to_string(it->second) + ")");
     }
-    defs[i] = library.find(node.type);
+    if (node.group || !node.group_hash.empty() || node.type == kInlineGroupType) {
+      defs[i] = resolve_node_def(node, at, library, filename, group_defs, error);
+      if (!defs[i]) continue;  // reported there
+    } else {
+      defs[i] = library.find(node.type);
+    }
     if (!defs[i]) {
       std::string hint = library.nearest(node.type);
       error(K::UnknownNodeType, node.id, at + "/type",

@@ -1,32 +1,42 @@
 // Graph -> canonical JSON, saved atomically.
 #include "fx/graph_io.h"
 
+#include <algorithm>
+
 #include "animation_io.h"
 #include "fx/atomic_write.h"
+#include "group_io.h"
 #include "json_util.h"
 
 namespace fx {
 
+using ojson = nlohmann::ordered_json;
+
+ojson node_json(const Node& n) {
+  ojson node;
+  node["id"] = n.id;
+  node["type"] = n.type;
+  node["position"] = json_util::value_to_json(std::vector<double>{n.position[0], n.position[1]});
+  ojson params = ojson::object();
+  for (const auto& [name, value] : n.params) params[name] = json_util::value_to_json(value);  // std::map: sorted
+  node["params"] = std::move(params);
+  if (!n.group_hash.empty()) node["group_hash"] = n.group_hash;
+  if (n.group) node["group"] = group_to_json(*n.group);
+  return node;
+}
+
 std::string serialize_graph(const Graph& g) {
-  using ojson = nlohmann::ordered_json;
   ojson root;
   root["format"] = "fxplorer-graph";
-  root["version"] = g.animation ? kGraphFormatVersion : 1;
+  const bool groups =
+      std::any_of(g.nodes.begin(), g.nodes.end(), [](const Node& n) { return n.group || !n.group_hash.empty(); });
+  root["version"] = groups ? 3 : g.animation ? 2 : 1;
   root["title"] = g.title;
   root["description"] = g.description;
   root["author"] = g.author;
   root["output"] = g.output;
   ojson nodes = ojson::array();
-  for (const auto& n : g.nodes) {
-    ojson node;
-    node["id"] = n.id;
-    node["type"] = n.type;
-    node["position"] = json_util::value_to_json(std::vector<double>{n.position[0], n.position[1]});
-    ojson params = ojson::object();
-    for (const auto& [name, value] : n.params) params[name] = json_util::value_to_json(value);  // std::map: sorted
-    node["params"] = std::move(params);
-    nodes.push_back(std::move(node));
-  }
+  for (const auto& n : g.nodes) nodes.push_back(node_json(n));
   root["nodes"] = std::move(nodes);
   ojson links = ojson::array();
   for (const auto& l : g.links) {

@@ -430,11 +430,17 @@ NodeLibrary NodeLibrary::builtin() {
   // prelude.glsl first: the other fragments and every node build on its types.
   for (const auto& f : embedded_node_files())
     if (f.path == "core/prelude.glsl") lib.add_file(f.content, "nodes/" + std::string(f.path), true, lib.problems_);
+  std::vector<std::pair<std::string, std::string>> groups;
   for (const auto& f : embedded_node_files()) {
     if (f.path == "core/prelude.glsl") continue;
+    if (f.path.ends_with(".json")) {
+      groups.emplace_back("nodes/" + std::string(f.path), std::string(f.content));
+      continue;
+    }
     bool fragment = !is_node_file(f.content);
     lib.add_file(f.content, "nodes/" + std::string(f.path), fragment, lib.problems_);
   }
+  lib.add_group_files(groups, lib.problems_);
   return lib;
 }
 
@@ -449,8 +455,10 @@ void NodeLibrary::add_directory(const std::filesystem::path& dir, std::vector<Di
   std::vector<fs::path> files;
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
        it.increment(ec))
-    if (it->is_regular_file() && it->path().extension() == ".glsl") files.push_back(it->path());
+    if (it->is_regular_file() && (it->path().extension() == ".glsl" || it->path().extension() == ".json"))
+      files.push_back(it->path());
   std::sort(files.begin(), files.end());
+  std::vector<std::pair<std::string, std::string>> groups;
   for (const auto& path : files) {
     std::ifstream in(path, std::ios::binary);
     std::stringstream buffer;
@@ -460,8 +468,10 @@ void NodeLibrary::add_directory(const std::filesystem::path& dir, std::vector<Di
       continue;
     }
     std::string text = buffer.str();
-    add_file(text, path.string(), !is_node_file(text), problems);
+    if (path.extension() == ".json") groups.emplace_back(path.string(), std::move(text));
+    else add_file(text, path.string(), !is_node_file(text), problems);
   }
+  add_group_files(groups, problems);
 }
 
 void NodeLibrary::add(NodeDef def) {

@@ -14,6 +14,10 @@ GraphIndex index_graph(const Graph& graph, const NodeLibrary& library) {
   size_t omitted = 0;
   auto problems = validate_graph(graph, library, "", &omitted);
   if (!problems.empty()) throw InputError(std::move(problems), omitted);
+  return index_valid_graph(graph, library);
+}
+
+GraphIndex index_valid_graph(const Graph& graph, const NodeLibrary& library) {
   GraphIndex index;
   index.graph = &graph;
   const size_t n = graph.nodes.size();
@@ -85,8 +89,10 @@ std::vector<std::string> assign_names(const GraphIndex& index, const std::vector
   std::unordered_map<std::string, int> next_suffix;
   for (int i : order) {
     std::string base;
-    for (char c : index.graph->nodes[i].id)
+    for (char c : index.graph->nodes[i].id) {
+      if (c == '/') c = '_';  // a flattened group's path: "hybrid/fold1" -> hybrid_fold1
       if (c != '_' || (!base.empty() && base.back() != '_')) base += c;
+    }
     while (!base.empty() && base.back() == '_') base.pop_back();
     if (base.empty()) base = "node";
     auto uniforms_free = [&](const std::string& candidate) {

@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "fx/graph_io.h"
+#include "model/keyframe_edits.h"
 
 namespace fx::editor {
 
@@ -106,6 +107,7 @@ std::string command_label(const Command& command) {
           [](const Paste&) { return std::string("paste"); },
           [](const SetCamera&) { return std::string("camera"); },
           [](const ReplaceGraph& c) { return c.label; },
+          [](const SetAnimation& c) { return c.label; },
       },
       command);
 }
@@ -307,6 +309,7 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
             std::erase_if(selection, [&](const std::string& id) { return !g.find(id); });
             return Change::Topology | Change::Params | Change::Layout;
           },
+          [&](const SetAnimation& c) { return apply_animation(g, *library_, c); },
       },
       command);
 }
@@ -371,6 +374,7 @@ std::string merge_key(const Command& command) {
   if (auto* s = std::get_if<SetParam>(&command)) return "param:" + s->node + "." + s->param;
   if (auto* m = std::get_if<MoveNodes>(&command)) return "move:" + join(m->ids);
   if (std::holds_alternative<SetCamera>(command)) return "camera";
+  if (auto* a = std::get_if<SetAnimation>(&command)) return a->merge_key;
   return "";
 }
 }  // namespace

@@ -63,8 +63,14 @@ struct ReplaceGraph {  // hot reload of an external edit, open: undoable like an
   Graph graph;
   std::string label = "reload";
 };
+// A keyframe edit (model/keyframe_edits.h builds them): the graph's animation section after it.
+struct SetAnimation {
+  std::optional<Animation> animation;
+  std::string label = "keys";
+  std::string merge_key;  // edits with the same key merge (dragging a key, an animated slider)
+};
 using Command = std::variant<AddNode, DeleteNodes, MoveNodes, Connect, Disconnect, SetParam, ResetParam, DuplicateNodes,
-                             Paste, SetCamera, ReplaceGraph>;
+                             Paste, SetCamera, ReplaceGraph, SetAnimation>;
 
 std::string command_label(const Command& command);
 

@@ -23,6 +23,7 @@ struct ViewCliOptions {
   double moving_scale = 0.0;
   bool no_previews = false;
   bool no_ui_cache = false;
+  bool no_bake = false;
   bool orbit_demo = false;
   std::string shot_size = "1920x1080";
   int shot_samples = 16;
@@ -88,6 +89,7 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
   cmd->add_flag("--no-previews", o->no_previews, "Start with View > Node previews off (no thumbnails on the canvas)");
   cmd->add_flag("--no-ui-cache", o->no_ui_cache,
                 "Rasterise the panels every frame, even when unchanged (for comparison)");
+  cmd->add_flag("--no-bake", o->no_bake, "Keep the uniform program when still: no baked program (for comparison)");
   cmd->add_option("--autosave-seconds", o->autosave_seconds,
                   "Seconds between autosaves of unsaved changes (default 20)")
       ->group(test)
@@ -122,6 +124,7 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       v.autosave_seconds = o->autosave_seconds;
       v.node_previews = !o->no_previews;
       v.ui_cache = !o->no_ui_cache;
+      v.bake = !o->no_bake;
       v.load_library = [&global] { return load_node_library(global); };
       // A development build watches its source nodes/ folder, so editing a node file hot-reloads.
       if (fs::path nodes = find_in_source("nodes/core/prelude.glsl"); !nodes.empty())

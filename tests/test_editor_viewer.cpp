@@ -716,3 +716,32 @@ TEST(ViewerWindow, ReplayCachedPanelsMatchPanelsDrawnEveryFrame) {
   EXPECT_GT(differs(idle, key, 10, 30, 300, 120), 0.05) << "Problems panel not open on the frame after Ctrl+Shift+M";
   fs::remove_all(dir);
 }
+
+// The specialised program (issue 12, tests/viewer/bake_drag.replay): once the graph is still the
+// baked program swaps in; a replayed slider drag swaps the uniform program back before its first
+// edit is drawn and compiles nothing; still again, baked again (a new bake of the new values).
+TEST(ViewerWindow, ReplayDragSwapsToTheUniformProgramAndStillBakesAgain) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch_with_mandelbulb("bake_drag");
+  std::string log;
+  ASSERT_EQ(run_viewer(dir, replay_args("bake_drag.replay"), log), 0) << log;
+  const size_t baked = log.find("program: baked (");
+  ASSERT_NE(baked, std::string::npos) << "never baked while still:\n" << log;
+  const size_t uniform = log.find("program: uniform (a param changed)", baked);
+  ASSERT_NE(uniform, std::string::npos) << "the drag did not swap the uniform program back:\n" << log;
+  EXPECT_NE(log.find("program: baked (", uniform), std::string::npos) << "not baked again after the drag:\n" << log;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m,
+                                std::regex(R"(program: (\w+); (\d+) bakes started, (\d+) swapped in, (\d+) back to )"
+                                           R"(uniform, \d+ stale, (\d+) failed; (\d+) baked frames with stale )"
+                                           R"(values; the renderer compiled (\d+) programs itself, caches (\d+))")))
+      << log;
+  EXPECT_EQ(m[1], "baked") << "the still graph ends on the baked program";
+  EXPECT_GE(std::stoi(m[3]), 2);
+  EXPECT_GE(std::stoi(m[4]), 1);
+  EXPECT_EQ(m[5], "0") << "no bake failed";
+  EXPECT_EQ(m[6], "0") << "every frame after an edit drew the uniform program";
+  EXPECT_EQ(m[7], "1") << "the uniform program compiled once (at open), never during the drag";
+  EXPECT_LE(std::stoi(m[8]), 8);
+  fs::remove_all(dir);
+}

@@ -38,6 +38,7 @@
 #include "viewer/node_canvas.h"
 #include "viewer/node_previews.h"
 #include "viewer/problems_panel.h"
+#include "viewer/program_specialiser.h"
 #include "viewer/progressive_view.h"
 #include "viewer/replay_driver.h"
 #include "viewer/ui_layer.h"
@@ -70,6 +71,7 @@ class Viewer {
   NodeLibrary library_;
   std::unique_ptr<editor::EditorDocument> doc_;
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<ProgramSpecialiser> specialiser_;  // the baked program once the graph is still
   std::unique_ptr<DistanceProbe> probe_;
   NodeCanvas canvas_;
   CanvasFonts fonts_;

@@ -40,6 +40,7 @@ int Viewer::run() {
   struct ReleaseGl {
     Viewer& v;
     ~ReleaseGl() {
+      v.specialiser_.reset();
       v.shot_.reset();
       v.ui_layer_.reset();
       v.progressive_.reset();
@@ -52,6 +53,8 @@ int Viewer::run() {
   int code = 0;
   {
     renderer_ = std::make_unique<Renderer>();
+    specialiser_ =
+        std::make_unique<ProgramSpecialiser>(window_, options_.bake, options_.frames > 0 || !replay_.empty());
     probe_ = std::make_unique<DistanceProbe>();
     progressive_ = std::make_unique<ProgressiveView>(*renderer_, options_.max_samples, options_.moving_scale);
     previews_ = std::make_unique<NodePreviews>();
@@ -174,6 +177,7 @@ int Viewer::run() {
                 << ui_layer_->reuses() << " reused them, " << ui_layer_->partial_redraws()
                 << " redrew only a changed part; " << ui_layer_->frames_composed()
                 << " still frames composed, the others copied\n";
+      std::cerr << "fxplorer view: " << specialiser_->report(*renderer_) << '\n';
     }
     if (recovery_) recovery_->remove();  // a clean exit: nothing to recover
   }

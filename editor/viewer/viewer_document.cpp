@@ -74,6 +74,7 @@ void Viewer::update_title() {
 // keeps the last good shader (and image) on screen.
 void Viewer::rebuild() {
   restart_ = true;
+  specialiser_->remember_choices(doc_->graph(), library_);  // constants of the glsl-live program
   const std::string file = doc_->path().string();
   for (const char* source : {"graph", "glslang", "GL driver"}) problems_.clear(source);
   node_errors_ = problems_.by_node();
@@ -87,7 +88,7 @@ void Viewer::rebuild() {
   auto problems = validate_graph(doc_->graph(), library_, file);
   if (!problems.empty()) return fail("graph", problems, "graph not valid");
   try {
-    GeneratedShader shader = generate_shader(doc_->graph(), library_);
+    GeneratedShader shader = generate_shader(doc_->graph(), library_, {Target::GlslLive, false});
     ValidationResult checked = validate_generated(shader);
     if (!checked.ok) return fail("glslang", shader_error_diagnostics(shader, checked, file), "shader does not compile");
     renderer_->set_shader(shader);
@@ -107,6 +108,9 @@ void Viewer::rebuild() {
 
 void Viewer::push_params() {
   if (!has_shader_) return;
+  if (specialiser_->choices_changed(doc_->graph(), library_)) return rebuild();  // an enum is a constant
+  // An edit draws with the uniform program at once (a baked one holds the old values).
+  const bool swapped = specialiser_->graph_changed(*renderer_, shader_, glfwGetTime());
   const Graph& g = doc_->graph();
   for (const ParamSlot& slot : shader_.params) {
     const Node* node = g.find(slot.node_id);
@@ -121,6 +125,7 @@ void Viewer::push_params() {
       set_status(slot.uniform + ": " + e.what(), true);
     }
   }
+  if (swapped) push_camera();
   restart_ = true;
 }
 

@@ -47,10 +47,11 @@ void Viewer::draw_status_line(float height) {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
   const ProgressiveView& view = *progressive_;
   int samples = has_shader_ ? view.samples() : 0;
-  ImGui::Text("%s  %dx%d  samples %d/%d  %.1f fps  %s |", camera_.mode == editor::Camera::Mode::Orbit ? "orbit" : "fly",
+  ImGui::Text("%s  %dx%d  samples %d/%d  %.1f fps  %s  %s |",
+              camera_.mode == editor::Camera::Mode::Orbit ? "orbit" : "fly",
               std::max(1, static_cast<int>(view.target_width() * view.scale())),
               std::max(1, static_cast<int>(view.target_height() * view.scale())), samples, view.sample_cap(), fps_,
-              doc_->dirty() ? "modified" : "saved");
+              specialiser_->active_name(), doc_->dirty() ? "modified" : "saved");
   if (!problems_.empty()) {
     ImGui::SameLine();
     const std::string count =

@@ -26,6 +26,8 @@ void Viewer::render_fractal(bool moving) {
   if (fw <= 0 || fh <= 0 || !has_shader_) return;
   const bool popup_open = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
   const bool job_turn = shot_ != nullptr && (moving || shot_->turns++ % 3 != 2);
+  // A baked program swapped in draws on into the same accumulation: the live camera, no restart.
+  if (specialiser_->frame(*renderer_, doc_->graph(), library_, glfwGetTime())) push_camera();
   progressive_->frame({{fw, fh, moving, popup_open, job_turn && !moving, last_frame_seconds_}, glfwGetTime()});
   restart_ = false;
   if (show_previews_)

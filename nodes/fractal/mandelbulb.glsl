@@ -19,20 +19,28 @@ Sdf fx_mandelbulb(vec3 p, float power, int iterations, float bailout, int trap_m
   float dr = 1.0;
   float r = length(z);
   vec4 trap = fx_trap_init();
-  for (int i = 0; i < iterations; i++) {
-    r = length(z);
-    if (r > bailout) break;
-    if (power == 8.0) {
+  // One loop per formula, the power-8 test outside them: with the power a uniform (the viewer
+  // while a param moves) a CPU rasteriser runs both sides of a branch for every pixel, but a
+  // loop that no pixel enters ends after one pass, so the untaken formula costs one iteration.
+  if (power == 8.0) {
+    for (int i = 0; i < iterations; i++) {
+      r = length(z);
+      if (r > bailout) break;
       float r2 = r * r;
       dr = 8.0 * r2 * r2 * r2 * r * dr + 1.0;
       z = fx_triplex_pow8(z) + p;
-    } else {
+      trap = fx_trap_apply(trap, z, trap_mode, shape);
+    }
+  } else {
+    for (int i = 0; i < iterations; i++) {
+      r = length(z);
+      if (r > bailout) break;
       float theta = acos(clamp(z.z / max(r, 1e-12), -1.0, 1.0)) * power;
       float phi = atan(z.y, z.x) * power;
       dr = power * pow(r, power - 1.0) * dr + 1.0;
       z = pow(r, power) * vec3(sin(theta) * cos(phi), sin(theta) * sin(phi), cos(theta)) + p;
+      trap = fx_trap_apply(trap, z, trap_mode, shape);
     }
-    trap = fx_trap_apply(trap, z, trap_mode, shape);
   }
   r = length(z);
   return Sdf(0.5 * log(max(r, 1e-12)) * r / dr, trap);

@@ -18,6 +18,10 @@ enum class Target {
               // at the grid points of one slice, mode 1 the normal (and albedo) at listed points
   Probe,      // #version 450 core distance probe for the viewer (fx/distance_probe.h): fx_scene(p).d
               // at the points of a one-row texture
+  GlslBaked,  // the Glsl contract with params baked except the camera and animated ones: the
+              // viewer's specialised program once the graph is still (editor/viewer/program_specialiser.h)
+  GlslLive,   // the Glsl contract with enum params constants, the rest uniforms: the viewer's
+              // program while params move (a drag sets uniforms; a combo change regenerates)
 };
 
 // How glslang checks a target's source.
@@ -39,6 +43,12 @@ struct TargetInfo {
   // The entry point, written after every node's code. The prelude fragments and the output
   // node's functions it does not reach (directly or through the nodes) are left out.
   std::string_view entry;
+  // With `bakes`: the output node's camera_* params stay uniforms, so an orbit moves the baked
+  // program without a recompile (last, with a default, so rows without it need not say it).
+  bool camera_uniform = false;
+  // Without `bakes`: enum params are constants all the same. They pick code paths, and a CPU
+  // rasteriser (llvmpipe) runs both sides of a branch on a uniform; a choice is never dragged.
+  bool enums_baked = false;
 };
 
 // Every target, in the order the CLI lists them.

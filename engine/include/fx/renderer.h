@@ -84,6 +84,32 @@ std::array<double, 2> sample_jitter(int index);
 
 class RenderJob;
 
+// A program compiled and linked with another GL context current, one that shares objects with
+// the renderer's (a worker thread's: the viewer's baked program, editor/viewer/program_specialiser.h),
+// so the thread that draws never waits for the driver. It is also drawn once there (a 1x1 sample
+// and a resolve), because some drivers (llvmpipe) compile the machine code at the first draw.
+class PreparedProgram {
+ public:
+  PreparedProgram();
+  ~PreparedProgram();
+  PreparedProgram(PreparedProgram&&) noexcept;
+  PreparedProgram& operator=(PreparedProgram&&) noexcept;
+  explicit operator bool() const;
+
+ private:
+  friend class Renderer;
+  friend PreparedProgram prepare_program(const GeneratedShader& shader);
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Call with a GL 4.5 core context current that shares objects with the renderer's; waits for
+// the driver (glFinish). Throws ShaderBuildError.
+PreparedProgram prepare_program(const GeneratedShader& shader);
+
+// Programs a renderer keeps compiled; the least recently used beyond this are deleted.
+inline constexpr size_t kMaxCachedPrograms = 8;
+
 class Renderer {
  public:
   Renderer();  // a GL 4.5 core context must be current
@@ -94,6 +120,9 @@ class Renderer {
   // Makes `shader` the one drawn, compiling it unless the cache holds its hash. Resets every
   // parameter to the shader's table (ParamSlot::value). Throws ShaderBuildError.
   void set_shader(const GeneratedShader& shader);
+  // The same with a program prepared on a shared context (prepare_program): nothing compiles
+  // here. Params reset to the shader's table; the progressive accumulation goes on.
+  void set_shader(const GeneratedShader& shader, PreparedProgram prepared);
   bool has_shader() const;
   // Sets a parameter without recompiling. Returns false when the shader has no such parameter;
   // throws std::invalid_argument when the number of components is wrong for its type.
@@ -130,7 +159,8 @@ class Renderer {
 
   // Programs compiled so far (the cache is keyed by GeneratedShader::hash).
   size_t cached_programs() const;
-  std::string gl_renderer() const;  // GL_RENDERER
+  long long compiled_programs() const;  // programs this renderer compiled itself (not prepared ones)
+  std::string gl_renderer() const;      // GL_RENDERER
 
  private:
   friend class RenderJob;

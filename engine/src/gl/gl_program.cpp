@@ -219,15 +219,35 @@ const UniformInfo* Program::find_uniform(std::string_view name) const {
 Program& ProgramCache::get(const GeneratedShader& shader) {
   auto it = programs_.find(shader.hash);
   // Comparing the source guards against a hash collision (and a hand-made shader with no hash).
-  if (it != programs_.end() && it->second->source() == shader.source) return *it->second;
+  if (it != programs_.end() && it->second.program->source() == shader.source) {
+    it->second.used = ++use_clock_;
+    return *it->second.program;
+  }
   auto program = std::make_unique<Program>(shader);
-  Program& ref = *program;
-  programs_[shader.hash] = std::move(program);
-  return ref;
+  ++compiled_;
+  return put(shader, std::move(program));
+}
+
+Program& ProgramCache::put(const GeneratedShader& shader, std::unique_ptr<Program> program) {
+  Entry& entry = programs_[shader.hash];
+  entry.program = std::move(program);
+  entry.used = ++use_clock_;
+  return *entry.program;
+}
+
+void ProgramCache::trim(size_t most, const Program* keep) {
+  while (programs_.size() > most) {
+    auto oldest = programs_.end();
+    for (auto it = programs_.begin(); it != programs_.end(); ++it)
+      if (it->second.program.get() != keep && (oldest == programs_.end() || it->second.used < oldest->second.used))
+        oldest = it;
+    if (oldest == programs_.end()) return;
+    programs_.erase(oldest);
+  }
 }
 
 void ProgramCache::abandon_all() {
-  for (auto& entry : programs_) entry.second->abandon();
+  for (auto& entry : programs_) entry.second.program->abandon();
   programs_.clear();
 }
 

@@ -72,12 +72,24 @@ int uniform_components(GLenum type);
 class ProgramCache {
  public:
   Program& get(const GeneratedShader& shader);
+  // A program linked elsewhere (another context sharing objects, see fx::PreparedProgram).
+  Program& put(const GeneratedShader& shader, std::unique_ptr<Program> program);
+  // Deletes the least recently used programs but `keep` until at most `most` are left: baked
+  // variants (one per set of param values) must not pile up.
+  void trim(size_t most, const Program* keep);
   size_t size() const { return programs_.size(); }
+  long long compiled() const { return compiled_; }  // programs get() compiled (put's not counted)
   void clear() { programs_.clear(); }
   void abandon_all();  // after a lost context: forget every program without deleting it
 
  private:
-  std::unordered_map<std::uint64_t, std::unique_ptr<Program>> programs_;
+  struct Entry {
+    std::unique_ptr<Program> program;
+    std::uint64_t used = 0;  // use_clock_ when last got
+  };
+  std::unordered_map<std::uint64_t, Entry> programs_;
+  std::uint64_t use_clock_ = 0;
+  long long compiled_ = 0;
 };
 
 // Turns a driver's info log into diagnostics on generated lines and their nodes. Understands

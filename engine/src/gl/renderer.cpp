@@ -162,12 +162,74 @@ Renderer::~Renderer() {
   if (state_->vertex_array != 0) glDeleteVertexArrays(1, &state_->vertex_array);
 }
 
-void Renderer::set_shader(const GeneratedShader& shader) {
-  gl::Program& program = state_->cache.get(shader);
-  state_->program = &program;
-  state_->shader = shader;
-  state_->values.clear();
-  for (const ParamSlot& slot : shader.params) set_param(slot.uniform, slot.value);
+struct PreparedProgram::Impl {
+  std::unique_ptr<gl::Program> program;
+};
+
+PreparedProgram::PreparedProgram() = default;
+PreparedProgram::~PreparedProgram() = default;
+PreparedProgram::PreparedProgram(PreparedProgram&&) noexcept = default;
+PreparedProgram& PreparedProgram::operator=(PreparedProgram&&) noexcept = default;
+PreparedProgram::operator bool() const { return impl_ && impl_->program; }
+
+PreparedProgram prepare_program(const GeneratedShader& shader) {
+  PreparedProgram prepared;
+  prepared.impl_ = std::make_unique<PreparedProgram::Impl>();
+  prepared.impl_->program = std::make_unique<gl::Program>(shader);
+  const gl::Program& p = *prepared.impl_->program;
+  // One sample into a float target with the accumulation's blending, one resolve into RGBA8
+  // with a float texture bound: the states the renderer draws it in. Vertex arrays and
+  // framebuffers are not shared between contexts: these are this context's own.
+  GLuint vertex_array = 0, textures[2] = {0, 0}, framebuffers[2] = {0, 0};
+  glCreateVertexArrays(1, &vertex_array);
+  glCreateTextures(GL_TEXTURE_2D, 2, textures);
+  glTextureStorage2D(textures[0], 1, GL_RGBA32F, 1, 1);
+  glTextureStorage2D(textures[1], 1, GL_RGBA8, 1, 1);
+  glCreateFramebuffers(2, framebuffers);
+  glBindVertexArray(vertex_array);
+  glUseProgram(p.id());
+  glViewport(0, 0, 1, 1);
+  glProgramUniform2f(p.id(), p.resolution, 1.0f, 1.0f);
+  glProgramUniform1i(p.id(), p.accum, 0);
+  for (int mode = 0; mode < 2; ++mode) {
+    glNamedFramebufferTexture(framebuffers[mode], GL_COLOR_ATTACHMENT0, textures[mode], 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffers[mode]);
+    glProgramUniform1i(p.id(), p.mode, mode);
+    if (mode == 0) {
+      glEnable(GL_BLEND);
+      glBlendEquation(GL_FUNC_ADD);
+      glBlendFunc(GL_ONE, GL_ONE);
+    } else {
+      glDisable(GL_BLEND);
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, textures[0]);
+    }
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
+  glFinish();
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glUseProgram(0);
+  glBindVertexArray(0);
+  glDeleteFramebuffers(2, framebuffers);
+  glDeleteTextures(2, textures);
+  glDeleteVertexArrays(1, &vertex_array);
+  return prepared;
+}
+
+void Renderer::State::use(gl::Program& next, const GeneratedShader& next_shader) {
+  program = &next;
+  shader = next_shader;
+  values.clear();
+  for (const ParamSlot& slot : shader.params)
+    if (write_param(*program, slot.uniform, slot.value)) values[slot.uniform] = slot.value;
+  cache.trim(kMaxCachedPrograms, program);
+}
+
+void Renderer::set_shader(const GeneratedShader& shader) { state_->use(state_->cache.get(shader), shader); }
+
+void Renderer::set_shader(const GeneratedShader& shader, PreparedProgram prepared) {
+  if (!prepared) throw std::invalid_argument("Renderer::set_shader: an empty PreparedProgram");
+  state_->use(state_->cache.put(shader, std::move(prepared.impl_->program)), shader);
 }
 
 bool Renderer::has_shader() const { return state_->program != nullptr; }
@@ -318,6 +380,8 @@ void blit_display(const gl::RenderTarget& display, GLuint destination, const GLi
 }  // namespace
 
 size_t Renderer::cached_programs() const { return state_->cache.size(); }
+
+long long Renderer::compiled_programs() const { return state_->cache.compiled(); }
 
 std::string Renderer::gl_renderer() const {
   const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));

@@ -39,6 +39,9 @@ struct Renderer::State {
   // Starts small: the viewer's first draw at a new size should not hold a UI frame up.
   gl::DrawSizer progressive_sizer{0.0, kDefaultTileSize / 2, kDefaultTileSize * 4, true};
 
+  // Makes `next` (in the cache) the program drawn: params reset to the shader's table, the
+  // least recently used programs beyond kMaxCachedPrograms deleted.
+  void use(gl::Program& next, const GeneratedShader& next_shader);
   void create_objects();
   // After a failed draw: a fresh context (if a reset function is set) and every object again;
   // the progressive target comes back cleared, at its size.

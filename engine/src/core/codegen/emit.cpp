@@ -364,7 +364,9 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
       // clock (Shadertoy's iTime) evaluates the track in GLSL instead.
       const AnimationTrack* track = animated_track(graph, node.id, p.name);
       const bool track_in_glsl = track && options.target == Target::Shadertoy;
-      const bool as_uniform = !bake || (track && !track_in_glsl);
+      const bool camera_kept = target.camera_uniform && node.id == graph.output && p.name.starts_with("camera_");
+      const bool baked = bake || (target.enums_baked && p.type == ParamType::Enum);
+      const bool as_uniform = !baked || (track && !track_in_glsl) || camera_kept;
       if (track_in_glsl) {
         out.block(shadertoy_track_glsl(*graph.animation, *track, p, uniform), {node.id, def.source_path, 0});
       } else {

@@ -105,6 +105,12 @@ constexpr std::array kTargets{
                GlslDialect::Desktop450, false, false, kCore450, kFieldInterface, kFieldEntry},
     TargetInfo{Target::Probe, "probe", "GL 4.5 core distance probe of the viewer (distance at listed points)",
                GlslDialect::Desktop450, false, false, kCore450, kProbeInterface, kProbeEntry},
+    TargetInfo{Target::GlslBaked, "glsl-baked",
+               "the glsl target with params baked but the camera and animated params uniforms (viewer)",
+               GlslDialect::Desktop450, true, false, kCore450, kRendererInterface, kRendererEntry, true},
+    TargetInfo{Target::GlslLive, "glsl-live",
+               "the glsl target with enum params constants, the rest uniforms (the viewer while params move)",
+               GlslDialect::Desktop450, false, false, kCore450, kRendererInterface, kRendererEntry, false, true},
 };
 
 constexpr bool rows_in_enum_order() {

@@ -1,0 +1,168 @@
+// The viewer's specialised program (issue 12) without a window: the schedule of bakes and swaps
+// (editor/model/bake_schedule.h), the glsl-baked target (params constants, the camera and
+// animated params uniforms) drawing the uniform program's picture, a program prepared on a
+// context swapped into a renderer, and the renderer's program cache staying bounded.
+// The swap in the real viewer, with a replayed drag, is tests/test_editor_viewer.cpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "image_compare.h"
+#include "model/bake_schedule.h"
+#include "render_test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using fx::editor::BakeSchedule;
+
+TEST(BakeSchedule, BakesOnlyOnceStillAndSwapsBackOnEveryEdit) {
+  BakeSchedule s(0.4);
+  s.graph_changed(10.0);
+  EXPECT_FALSE(s.start(10.2)) << "not still long enough";
+  auto ticket = s.start(10.5);
+  ASSERT_TRUE(ticket);
+  EXPECT_FALSE(s.start(10.6)) << "one bake at a time";
+  EXPECT_TRUE(s.finished(*ticket, true));
+  EXPECT_EQ(s.active(), BakeSchedule::Program::Baked);
+  EXPECT_FALSE(s.start(20.0)) << "already baked: nothing to do while the graph stays still";
+  EXPECT_TRUE(s.graph_changed(20.0)) << "the baked program was active: swap back";
+  EXPECT_EQ(s.active(), BakeSchedule::Program::Uniform);
+  EXPECT_FALSE(s.graph_changed(20.1)) << "already uniform";
+  EXPECT_EQ(s.counts().back_to_uniform, 1);
+}
+
+TEST(BakeSchedule, AnEditDuringABakeMakesItStale) {
+  BakeSchedule s(0.4);
+  s.graph_changed(0.0);
+  auto first = s.start(1.0);
+  ASSERT_TRUE(first);
+  s.graph_changed(1.1);  // the drag goes on while the worker compiles
+  EXPECT_FALSE(s.finished(*first, true)) << "the old values must not be swapped in";
+  EXPECT_EQ(s.active(), BakeSchedule::Program::Uniform);
+  EXPECT_EQ(s.counts().stale, 1);
+  EXPECT_FALSE(s.start(1.3));
+  auto second = s.start(1.6);
+  ASSERT_TRUE(second);
+  EXPECT_NE(*first, *second);
+  EXPECT_TRUE(s.finished(*second, true));
+}
+
+TEST(BakeSchedule, AFailedBakeWaitsForTheNextEdit) {
+  BakeSchedule s(0.4);
+  auto t = s.start(1.0);
+  ASSERT_TRUE(t);
+  EXPECT_FALSE(s.finished(*t, false));
+  EXPECT_FALSE(s.start(5.0)) << "no retry loop on a graph that does not bake";
+  s.graph_changed(5.0);
+  EXPECT_TRUE(s.start(5.5));
+  EXPECT_EQ(s.counts().failed, 1);
+}
+
+fx::Graph example(const char* name) {
+  return fx::load_graph_file(fs::path(FX_SOURCE_DIR) / "graphs" / name, fx::test::builtin_library());
+}
+
+TEST(GlslBakedTarget, BakesParamsButKeepsTheCameraAndAnimatedParamsUniform) {
+  fx::Graph g = example("examples/mandelbulb.json");
+  fx::AnimationTrack track;
+  track.node = "bulb";
+  track.param = "power";
+  track.keys = {fx::AnimationKey{0.0, 8.0}, fx::AnimationKey{1.0, 9.0}};
+  fx::Animation animation;
+  animation.tracks.push_back(track);
+  g.animation = animation;
+  const fx::GeneratedShader s = fx::generate_shader(g, fx::test::builtin_library(), {fx::Target::GlslBaked, false});
+  const std::string out = g.output;
+  EXPECT_NE(s.find_param(out, "camera_position"), nullptr);
+  EXPECT_NE(s.find_param(out, "camera_target"), nullptr);
+  EXPECT_NE(s.find_param("bulb", "power"), nullptr) << "animated: the host sets it per frame";
+  EXPECT_EQ(s.find_param(out, "max_steps"), nullptr) << "baked";
+  EXPECT_NE(s.source.find("const int u_render_max_steps = "), std::string::npos);
+  EXPECT_NE(s.source.find("uniform vec3 u_render_camera_position = "), std::string::npos);
+  EXPECT_EQ(s.params.size(), 3u);
+}
+
+TEST(GlslLiveTarget, EnumsAreConstantsAndEveryOtherParamAUniform) {
+  fx::Graph g = example("examples/mandelbulb.json");
+  const auto& lib = fx::test::builtin_library();
+  const fx::GeneratedShader s = fx::generate_shader(g, lib, {fx::Target::GlslLive, false});
+  EXPECT_EQ(s.find_param(g.output, "threshold"), nullptr) << "an enum picks code: a constant";
+  EXPECT_NE(s.source.find("const int u_render_threshold = 1;"), std::string::npos);
+  EXPECT_NE(s.find_param(g.output, "max_steps"), nullptr) << "an int slider stays a uniform";
+  EXPECT_NE(s.find_param("bulb", "power"), nullptr);
+  EXPECT_NE(s.find_param(g.output, "camera_position"), nullptr);
+  // What the viewer compares to know that an edit needs the program generated again.
+  const auto before = fx::editor::enum_choices(g, lib);
+  EXPECT_EQ(before.at("render.threshold"), fx::Value(std::string("footprint"))) << "the default, unset in the file";
+  for (fx::Node& n : g.nodes)
+    if (n.id == "bulb") n.params["power"] = 7.0;
+  EXPECT_EQ(fx::editor::enum_choices(g, lib), before) << "a float edit is not a choice";
+  for (fx::Node& n : g.nodes)
+    if (n.id == "render") n.params["normals"] = std::string("central");
+  EXPECT_NE(fx::editor::enum_choices(g, lib), before);
+}
+
+// A small picture with two samples: enough to see any difference in the code drawn.
+fx::Image draw(fx::Renderer& r) {
+  fx::RenderSettings settings;
+  settings.width = 96;
+  settings.height = 54;
+  settings.samples = 2;
+  return r.render(settings);
+}
+
+double mean_abs_diff(const fx::Image& a, const fx::Image& b) {
+  return fx::test::measure_difference(a, b, 0.1).mean_abs_error;
+}
+
+// The baked program, prepared (here on the same context; the viewer uses a worker's), draws the
+// uniform program's picture, and moving the camera moves it without a compile.
+TEST(GlslBakedTarget, APreparedBakedProgramDrawsTheUniformPictureAndOrbitsWithoutACompile) {
+  for (const char* name : {"examples/mandelbulb.json", "composed/mandelbox-from-folds.json"}) {
+    SCOPED_TRACE(name);
+    const fx::Graph g = example(name);
+    const auto& lib = fx::test::builtin_library();
+    const fx::GeneratedShader uniform = fx::generate_shader(g, lib, {fx::Target::Glsl, false});
+    const fx::GeneratedShader baked = fx::generate_shader(g, lib, {fx::Target::GlslBaked, false});
+    ASSERT_NE(uniform.hash, baked.hash);
+    fx::test::gl_context();
+    fx::Renderer r;
+    r.set_shader(uniform);
+    const fx::Image a = draw(r);
+    r.set_shader(baked, fx::prepare_program(baked));
+    EXPECT_EQ(r.compiled_programs(), 1) << "the prepared program is not compiled again";
+    const fx::Image b = draw(r);
+    EXPECT_LT(mean_abs_diff(a, b), 0.002);
+    const std::string camera = baked.find_param(g.output, "camera_position")->uniform;
+    ASSERT_TRUE(r.set_param(camera, {0.3, 0.4, -2.6}));
+    const fx::Image moved = draw(r);
+    EXPECT_GT(mean_abs_diff(b, moved), 0.01) << "the camera is a uniform of the baked program";
+    r.set_shader(uniform);
+    EXPECT_EQ(r.compiled_programs(), 1) << "back to the uniform program: cached";
+  }
+}
+
+TEST(GlslBakedTarget, TheProgramCacheStaysBounded) {
+  const fx::Graph g = example("examples/mandelbulb.json");
+  const auto& lib = fx::test::builtin_library();
+  const fx::GeneratedShader uniform = fx::generate_shader(g, lib, {fx::Target::Glsl, false});
+  fx::test::gl_context();
+  fx::Renderer r;
+  r.set_shader(uniform);
+  // A baked variant per set of values, as a user who edits and pauses again and again makes.
+  for (int i = 0; i < static_cast<int>(fx::kMaxCachedPrograms) + 4; ++i) {
+    fx::Graph edited = g;
+    for (fx::Node& n : edited.nodes)
+      if (n.id == "bulb") n.params["power"] = 4.0 + i;
+    const fx::GeneratedShader baked = fx::generate_shader(edited, lib, {fx::Target::GlslBaked, false});
+    r.set_shader(baked, fx::prepare_program(baked));
+    r.set_shader(uniform);  // every edit draws with the uniform program first
+    EXPECT_LE(r.cached_programs(), fx::kMaxCachedPrograms);
+  }
+  EXPECT_EQ(r.compiled_programs(), 1) << "the uniform program stays cached (most recently used)";
+}
+
+}  // namespace

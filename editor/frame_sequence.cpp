@@ -142,8 +142,13 @@ AnimatedUniforms::AnimatedUniforms(const Graph& graph, const GeneratedShader& sh
 }
 
 void AnimatedUniforms::apply(Renderer& renderer, double seconds) const {
+  for_each(seconds, [&](const std::string& uniform, const std::vector<double>& v) { renderer.set_param(uniform, v); });
+}
+
+void AnimatedUniforms::for_each(double seconds,
+                                const std::function<void(const std::string&, const std::vector<double>&)>& set) const {
   for (const Slot& s : slots_)
-    renderer.set_param(s.uniform, s.segments.empty() ? s.constant : evaluate_segments(s.segments, s.type, seconds));
+    set(s.uniform, s.segments.empty() ? s.constant : evaluate_segments(s.segments, s.type, seconds));
 }
 
 int render_sequence(Renderer& renderer, const Graph& graph, const GeneratedShader& shader, RenderSettings settings,

@@ -3,6 +3,7 @@
 // (a printf-style %0Nd pattern), skipping complete ones (--resume), one GL context and one
 // program for the whole range, animated uniforms set per frame, and the video encoder.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,9 @@ class AnimatedUniforms {
  public:
   AnimatedUniforms(const Graph& graph, const GeneratedShader& shader);
   void apply(Renderer& renderer, double seconds) const;
+  // Each animated uniform and its value at `seconds` (the viewer also sets its distance probe).
+  void for_each(double seconds,
+                const std::function<void(const std::string& uniform, const std::vector<double>& value)>& set) const;
 
  private:
   struct Slot {

@@ -716,3 +716,47 @@ TEST(ViewerWindow, ReplayCachedPanelsMatchPanelsDrawnEveryFrame) {
   EXPECT_GT(differs(idle, key, 10, 30, 300, 120), 0.05) << "Problems panel not open on the frame after Ctrl+Shift+M";
   fs::remove_all(dir);
 }
+
+// The timeline through the real UI, with quick clicks as on slow hardware
+// (tests/viewer/timeline_keys.replay): View > Timeline, select the bulb, key its power at 0 s with
+// the inspector's key button, click the bar at ~2 s, click the power slider (an animated param:
+// the edit keys it there), key it again with the button, Key camera, play for a moment, pause,
+// Loop on, play for a moment, pause, save. The saved file holds the tracks, and nothing recompiled
+// while playing.
+TEST(ViewerWindow, ReplayTimelineKeysPlayAndSave) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  ReplayRun run =
+      replay_session("timeline", FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", replay_file("timeline_keys.replay"));
+  ASSERT_EQ(run.rc, 0) << run.log;
+  const nlohmann::json g = saved_graph(run.dir);
+  ASSERT_TRUE(g.contains("animation")) << "no animation saved:\n" << g.dump(1) << run.log;
+  const auto& tracks = g["animation"]["tracks"];
+  auto track = [&](const std::string& name) -> nlohmann::json {
+    for (const auto& t : tracks)
+      if (t["param"] == name) return t["keys"];
+    return nlohmann::json::array();
+  };
+  const nlohmann::json power = track("bulb.power");
+  ASSERT_EQ(power.size(), 2u) << g["animation"].dump(1) << run.log;
+  EXPECT_EQ(power[0]["time"].get<double>(), 0.0);
+  EXPECT_EQ(power[0]["value"].get<double>(), 8.0) << "the first key holds the power the file had";
+  EXPECT_NEAR(power[1]["time"].get<double>(), 2.0, 0.3) << "the second key is where the bar was clicked";
+  EXPECT_GT(std::abs(power[1]["value"].get<double>() - 8.0), 0.5) << "the slider click changed the keyed value";
+  EXPECT_EQ(g["nodes"][0]["params"]["power"].get<double>(), 8.0) << "keying leaves the static value";
+  for (const char* p : {"render.camera_position", "render.camera_target", "render.fov"}) {
+    const nlohmann::json keys = track(p);
+    ASSERT_EQ(keys.size(), 1u) << p << ": " << g["animation"].dump(1);
+    EXPECT_NEAR(keys[0]["time"].get<double>(), power[1]["time"].get<double>(), 1e-9) << p;
+  }
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      run.log, m, std::regex("timeline: ([0-9]+) frames played; ([0-9]+) shader builds, ([0-9]+) while playing")))
+      << run.log;
+  EXPECT_GE(std::stoi(m[1].str()), 5) << "Space did not play:\n" << run.log;
+  EXPECT_EQ(std::stoi(m[3].str()), 0) << "playing recompiled the shader:\n" << run.log;
+  EXPECT_EQ(std::stoi(m[2].str()), 1) << "a key edit recompiled the shader:\n" << run.log;
+  EXPECT_TRUE(g["animation"]["loop"].get<bool>()) << "the Loop checkbox";
+  EXPECT_NE(run.log.find("saved"), std::string::npos) << run.log;
+  fs::remove_all(run.dir);
+  fs::remove_all(xdg_home(run.dir));
+}

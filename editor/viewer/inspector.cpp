@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/keyframe_edits.h"
 #include "model/param_range.h"
 
 namespace fx::viewer {
@@ -18,9 +19,31 @@ float drag_speed(const ParamDef& p, const std::vector<double>& v) {
   for (double c : v) m = std::max(m, std::abs(c));
   return static_cast<float>(m / 100.0);
 }
+
+// The key button before an animatable param's widget: a diamond, hollow when the param is not
+// animated, dim when it is animated between keys, lit on a key. Returns whether it was clicked.
+bool key_button(bool animated, bool on_key) {
+  const float h = ImGui::GetFrameHeight();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const bool clicked = ImGui::InvisibleButton("##key", {h * 0.8f, h});
+  const bool hovered = ImGui::IsItemHovered();
+  const float r = h * 0.3f;
+  const ImVec2 c{p.x + h * 0.4f, p.y + h * 0.5f};
+  const ImVec2 a{c.x, c.y - r}, b{c.x + r, c.y}, d{c.x, c.y + r}, e{c.x - r, c.y};
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  if (on_key) dl->AddQuadFilled(a, b, d, e, IM_COL32(255, 200, 60, 255));
+  else if (animated) dl->AddQuadFilled(a, b, d, e, IM_COL32(120, 100, 40, 255));
+  dl->AddQuad(a, b, d, e, hovered ? IM_COL32(255, 255, 255, 255) : IM_COL32(170, 170, 170, 255), 1.5f);
+  if (hovered)
+    ImGui::SetTooltip(on_key     ? "on a key: click replaces it with this value"
+                      : animated ? "animated: click keys this value at the current time"
+                                 : "click to key this param at the current time");
+  ImGui::SameLine(0.0f, 2.0f);
+  return clicked;
+}
 }  // namespace
 
-InspectorResult draw_inspector(const editor::EditorDocument& doc) {
+InspectorResult draw_inspector(const editor::EditorDocument& doc, double seconds) {
   InspectorResult result;
   if (doc.selection.size() != 1) {
     ImGui::TextDisabled(doc.selection.empty() ? "Select a node to edit its parameters." : "%d nodes selected.",
@@ -55,7 +78,15 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc) {
       ImGui::PopID();
       continue;
     }
-    Value current = editor::param_value(*node, p);
+    // An animated param shows (and edits) its value at the timeline's time.
+    const AnimationTrack* track = is_animatable(p.type) ? editor::find_track(doc.graph(), node->id, p.name) : nullptr;
+    const bool on_key = track && editor::key_at(*track, seconds, editor::timing_of(doc.graph()).fps);
+    Value current = editor::value_at(doc.graph(), *node, p, seconds);
+    if (is_animatable(p.type) && key_button(track != nullptr, on_key))
+      result.commands.push_back(editor::set_key(doc.graph(), doc.library(), node->id, p.name, seconds, current));
+    if (track)
+      ImGui::PushStyleColor(ImGuiCol_FrameBg,
+                            on_key ? ImVec4(0.45f, 0.36f, 0.08f, 1.0f) : ImVec4(0.18f, 0.34f, 0.16f, 1.0f));
     std::vector<double> v = value_components(current, p.options);
     float f[4] = {0, 0, 0, 0};
     for (size_t i = 0; i < v.size() && i < 4; ++i) f[i] = static_cast<float>(v[i]);
@@ -122,10 +153,14 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc) {
         break;
       }
     }
+    if (track) ImGui::PopStyleColor();
     if (ImGui::IsItemHovered() && !p.doc.empty())
       ImGui::SetTooltip("%s\n(right-click: reset to default)", p.doc.c_str());
     if (ImGui::IsItemClicked(ImGuiMouseButton_Right)) result.commands.push_back(editor::ResetParam{node->id, p.name});
-    if (changed) {
+    if (changed && track) {  // editing an animated param keys it at the current time (docs/viewer.md)
+      result.commands.push_back(editor::set_key(doc.graph(), doc.library(), node->id, p.name, seconds, next));
+      result.merge = true;
+    } else if (changed) {
       result.commands.push_back(editor::SetParam{node->id, p.name, next});
       result.merge = true;
     }

@@ -14,6 +14,9 @@ struct InspectorResult {
   bool seal = false;   // the drag ended
 };
 
-InspectorResult draw_inspector(const editor::EditorDocument& doc);
+// `seconds`: the timeline's time. An animatable param has a key button (a diamond: hollow when
+// not animated, half-lit when animated between keys, lit on a key) that sets or replaces its key
+// at that time; an animated param shows its value at that time, and editing it keys it there.
+InspectorResult draw_inspector(const editor::EditorDocument& doc, double seconds = 0.0);
 
 }  // namespace fx::viewer

@@ -8,6 +8,7 @@
 //   viewer_render.cpp    the progressive picture each frame, F12 jobs, window screenshots, export
 //   viewer_menus.cpp     the main menu, path popups, the unsaved-changes and recovery prompts
 //   viewer_panels.cpp    layout and the panels drawn each frame, status line, global shortcuts
+//   viewer_timeline.cpp  the timeline's window, playback (animated uniforms per frame), Key camera
 //   replay_driver.*      replayed input for tests
 //   ui_layer.*           the panels' pixels, kept while they do not change
 //   progressive_view.*   the accumulation shown behind the panels (its schedule has no GL:
@@ -25,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "frame_sequence.h"
 #include "fx/codegen.h"
 #include "fx/distance_probe.h"
 #include "fx/renderer.h"
@@ -40,6 +42,7 @@
 #include "viewer/problems_panel.h"
 #include "viewer/progressive_view.h"
 #include "viewer/replay_driver.h"
+#include "viewer/timeline_panel.h"
 #include "viewer/ui_layer.h"
 #include "viewer/viewer_app.h"
 
@@ -135,6 +138,13 @@ class Viewer {
   Clock::time_point last_poll_ = Clock::now();
   std::vector<std::string> recent_;
 
+  // timeline (timeline_panel.*): the time the picture shows; animated params are uniforms set
+  // from their tracks each time it changes (cli::AnimatedUniforms, as `render --frames` does)
+  bool show_timeline_ = false;  // shown when a graph with an animation opens
+  TimelinePanel timeline_;
+  std::unique_ptr<cli::AnimatedUniforms> animated_;
+  long long shader_builds_ = 0, shader_builds_playing_ = 0, frames_played_ = 0;  // test mode reports them
+
   // panels
   bool show_nodes_ = true, show_inspector_ = true, show_status_ = true, show_problems_ = false;
   std::vector<std::array<float, 4>> panel_rects_;  // x0 y0 x1 y1 of the panels drawn this frame
@@ -202,6 +212,9 @@ class Viewer {
   void draw_nodes_panel(ImGuiCond layout, float status_h, float inspector_w, float nodes_h);
   void draw_inspector_panel(ImGuiCond layout, float menu_h, float status_h, float inspector_w);
   void draw_problems_panel(float menu_h);
+  void draw_timeline_panel(ImGuiCond layout, float status_h, float inspector_w, float nodes_h);
+  void push_animation();  // the animated params (and an animated camera) at timeline_.time()
+  void key_camera();
   void record_panel();
   void global_shortcuts();
   void update_title();

@@ -174,6 +174,8 @@ int Viewer::run() {
                 << ui_layer_->reuses() << " reused them, " << ui_layer_->partial_redraws()
                 << " redrew only a changed part; " << ui_layer_->frames_composed()
                 << " still frames composed, the others copied\n";
+      std::cerr << "fxplorer view: timeline: " << frames_played_ << " frames played; " << shader_builds_
+                << " shader builds, " << shader_builds_playing_ << " while playing\n";
     }
     if (recovery_) recovery_->remove();  // a clean exit: nothing to recover
   }

@@ -11,6 +11,7 @@
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
+#include "model/keyframe_edits.h"
 
 namespace fx::viewer {
 
@@ -28,6 +29,8 @@ void Viewer::open_document(Graph graph, const fs::path& path) {
   camera_gesture_ = false;
   file_camera_ = doc_->camera();
   if (file_camera_) camera_.set(file_camera_->position, file_camera_->target);
+  timeline_.reset();  // a hot reload keeps the time: it is an edit, not an open
+  show_timeline_ = show_timeline_ || doc_->graph().animation.has_value();
   problems_.clear("reload");
   problems_.clear("load");
   if (!path.empty()) add_recent(path);
@@ -91,6 +94,8 @@ void Viewer::rebuild() {
     ValidationResult checked = validate_generated(shader);
     if (!checked.ok) return fail("glslang", shader_error_diagnostics(shader, checked, file), "shader does not compile");
     renderer_->set_shader(shader);
+    ++shader_builds_;
+    if (timeline_.playing()) ++shader_builds_playing_;  // the timeline test expects none
     shader_ = std::move(shader);
     has_shader_ = true;
     if (!probe_->set_graph(doc_->graph(), library_))
@@ -121,6 +126,7 @@ void Viewer::push_params() {
       set_status(slot.uniform + ": " + e.what(), true);
     }
   }
+  push_animation();  // animated params at the timeline's time over their static values
   restart_ = true;
 }
 
@@ -144,8 +150,9 @@ void Viewer::on_change(Change change) {
   else if (editor::has(change, Change::Params)) push_params();
   // The document's camera is the view (the live camera was committed before the edit), so only
   // an edit of the camera itself moves it: undo, redo, a reload, the inspector.
-  if (auto c = doc_->camera();
-      c && change != Change::None && (c->position != camera_.position() || c->target != camera_.target())) {
+  auto c = editor::camera_at(doc_->graph(), library_, timeline_.time());  // an animated camera: at this time
+  if (!c) c = doc_->camera();
+  if (c && change != Change::None && (c->position != camera_.position() || c->target != camera_.target())) {
     camera_.set(c->position, c->target);
     push_camera();
   }
@@ -158,7 +165,11 @@ void Viewer::commit_camera() {
   if (!doc_->camera()) return;
   if (seconds_since(last_camera_commit_) > kCameraMergeSeconds) doc_->seal();
   last_camera_commit_ = Clock::now();
-  apply({editor::SetCamera{camera_.position(), camera_.target()}}, true, "");
+  // A move of an animated camera keys it at the current time, as an edit of any animated param does.
+  if (editor::camera_at(doc_->graph(), library_, timeline_.time()))
+    apply({editor::key_camera(doc_->graph(), library_, timeline_.time(), {camera_.position(), camera_.target()})}, true,
+          "");
+  else apply({editor::SetCamera{camera_.position(), camera_.target()}}, true, "");
 }
 
 void Viewer::apply(const std::vector<editor::Command>& commands, bool merge, const std::string& group) {

@@ -90,6 +90,7 @@ void Viewer::draw_ui() {
   if (show_nodes_) draw_nodes_panel(layout, status_h, inspector_w, nodes_h);
   if (show_inspector_) draw_inspector_panel(layout, menu_h, status_h, inspector_w);
   if (show_problems_) draw_problems_panel(menu_h);
+  draw_timeline_panel(layout, status_h, inspector_w, nodes_h);  // plays even when hidden
   if (show_status_) {
     draw_status_line(status_h);
     panel_rects_.push_back({0, display.y - status_h, display.x, display.y});
@@ -138,7 +139,7 @@ void Viewer::draw_inspector_panel(ImGuiCond layout, float menu_h, float status_h
   ImGui::SetNextWindowBgAlpha(0.85f);
   if (ImGui::Begin("Inspector", &show_inspector_)) {
     record_panel();
-    InspectorResult r = draw_inspector(*doc_);
+    InspectorResult r = draw_inspector(*doc_, timeline_.time());
     doc_->focused_param.clear();  // focused once
     apply(r.commands, r.merge, "");
     if (r.seal) doc_->seal();

@@ -32,6 +32,15 @@ target_include_directories(fx_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(fx_cli PUBLIC FX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fx_cli PUBLIC fx_core fx_glsl fx_editor_model CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE fx_warnings)
+# The page template of fxplorer export (editor/web/), embedded at build time as nodes/ are.
+set(FX_WEB_TEMPLATE_CPP "${CMAKE_CURRENT_BINARY_DIR}/web_page_template.cpp")
+add_custom_command(
+  OUTPUT "${FX_WEB_TEMPLATE_CPP}"
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/web/page_template.html -DOUTPUT=${FX_WEB_TEMPLATE_CPP}
+          -DFUNCTION=web_page_template -P ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake
+  DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/web/page_template.html" "${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake"
+  COMMENT "Embedding the web page template (editor/web/page_template.html)")
+target_sources(fx_cli PRIVATE "${FX_WEB_TEMPLATE_CPP}")
 
 add_executable(fxplorer main.cpp gl_forward.cpp)
 target_link_libraries(fxplorer PRIVATE fx_cli fx_warnings)

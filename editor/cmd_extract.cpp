@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
+#include "web/web_page.h"
 
 namespace fx::cli {
 namespace {
@@ -17,15 +18,21 @@ struct ExtractOptions {
 int extract_command(const ExtractOptions& o) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(o.image, ec)) bad_input(o.image, "no such file", DiagnosticKind::Io);
-  if (!looks_like_image_file(o.image)) bad_input(o.image, "not a PNG or EXR image (only those carry a graph)");
   std::optional<std::string> graph;
-  try {
-    graph = read_embedded_graph(o.image);
-  } catch (const std::exception& e) {
-    // The image reader's messages already start with the path; say it once.
-    std::string message = e.what();
-    if (message.starts_with(o.image + ": ")) message.erase(0, o.image.size() + 2);
-    bad_input(o.image, message);
+  if (looks_like_html_file(o.image)) {  // a page of fxplorer export (editor/web/web_page.h)
+    graph = graph_from_page_file(o.image);
+    if (!graph) bad_input(o.image, "the page carries no fxplorer graph (only pages of fxplorer export do)");
+  } else {
+    if (!looks_like_image_file(o.image))
+      bad_input(o.image, "not a PNG or EXR image or an exported page (only those carry a graph)");
+    try {
+      graph = read_embedded_graph(o.image);
+    } catch (const std::exception& e) {
+      // The image reader's messages already start with the path; say it once.
+      std::string message = e.what();
+      if (message.starts_with(o.image + ": ")) message.erase(0, o.image.size() + 2);
+      bad_input(o.image, message);
+    }
   }
   if (!graph) bad_input(o.image, "the image carries no fxplorer graph");
   if (o.output == "-") {
@@ -41,7 +48,9 @@ int extract_command(const ExtractOptions& o) {
 void register_extract(CLI::App& app, const GlobalOptions& /*global*/, CommandBody& run) {
   auto options = std::make_shared<ExtractOptions>();
   CLI::App* cmd = app.add_subcommand("extract", kExtractAbout);
-  cmd->add_option("image", options->image, "A render made by fxplorer")->required()->type_name("IMAGE.png");
+  cmd->add_option("image", options->image, "A render made by fxplorer, or a page of fxplorer export")
+      ->required()
+      ->type_name("IMAGE.png");
   cmd->add_option("-o,--output", options->output, "Graph file to write, or - for stdout")->type_name("GRAPH.json");
   cmd->callback([&run, options] { run = [options] { return extract_command(*options); }; });
 }

@@ -78,7 +78,7 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
 // (fxplorer execs it; docs/architecture.md). Their one-line descriptions are here so that the
 // light fxplorer lists them in its help without linking them.
 inline constexpr const char* kRenderAbout = "Render a graph to an image file, headless (EGL; llvmpipe without a GPU)";
-inline constexpr const char* kExtractAbout = "Write the graph a PNG or EXR render carries";
+inline constexpr const char* kExtractAbout = "Write the graph a PNG or EXR render, or an exported page, carries";
 inline constexpr const char* kViewAbout = "Open the viewer and node editor (hot-reloads the graph file)";
 inline constexpr const char* kVideoAbout = "Encode a folder of rendered frames as an H.264 video (Debian's ffmpeg)";
 inline constexpr const char* kMeshAbout =
@@ -97,5 +97,6 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
 void register_mesh(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_tidy(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_video(CLI::App& app, const GlobalOptions& global, CommandBody& run);
+void register_export(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 
 }  // namespace fx::cli

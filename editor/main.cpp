@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   register_mesh(app, global, run);
   register_tidy(app, global, run);
   register_video(app, global, run);
+  register_export(app, global, run);
 
   try {
     app.parse(argc, argv);

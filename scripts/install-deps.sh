@@ -21,6 +21,9 @@ packages=(
   fonts-dejavu-core
   # animation: video encoding (render --video, fxplorer video) and the Slurm farm test
   ffmpeg slurm-wlm munge
+  # the exported web page's test (tests/web, ctest -L web): headless Chromium (WebGL2 through
+  # SwiftShader) driven by Node over the DevTools protocol
+  chromium nodejs
 )
 
 missing=()

@@ -35,3 +35,15 @@ gtest_discover_tests(fx_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DI
 add_test(NAME slurm_render
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_render.sh" "$<TARGET_FILE:fxplorer>" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(slurm_render PROPERTIES LABELS slurm TIMEOUT 180)
+
+# The exported web page in Debian's headless Chromium (ctest -L web runs it alone): the page of
+# `fxplorer export` against `fxplorer render`, driven by tests/web/drive_page.mjs (node).
+add_executable(fx_web_tests web/test_web_page.cpp)
+target_include_directories(fx_web_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(fx_web_tests PRIVATE fx_engine fx_warnings GTest::gtest_main PkgConfig::OIIO)
+target_compile_definitions(fx_web_tests PRIVATE FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FX_BINARY="$<TARGET_FILE:fxplorer>")
+add_dependencies(fx_web_tests fxplorer fxplorer-gl)
+# One CTest test for the executable (not one per TEST): its tests share one browser run.
+add_test(NAME web_page COMMAND fx_web_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(web_page PROPERTIES LABELS web TIMEOUT 120
+                     ENVIRONMENT "FXPLORER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache")

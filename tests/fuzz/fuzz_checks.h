@@ -25,6 +25,7 @@ inline constexpr ShaderVariant kShaderVariants[] = {
     {Target::Glsl, true, GlslDialect::Desktop450, "glsl --bake"},
     {Target::Field, false, GlslDialect::Desktop450, "field"},
     {Target::Shadertoy, true, GlslDialect::ShadertoyEs300, "shadertoy"},
+    {Target::Web, false, GlslDialect::Es300, "webgl2"},
 };
 
 // A broken property (not a crash): e.g. a graph the loader accepts that glslang refuses.

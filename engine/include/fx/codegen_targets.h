@@ -18,12 +18,15 @@ enum class Target {
               // at the grid points of one slice, mode 1 the normal (and albedo) at listed points
   Probe,      // #version 450 core distance probe for the viewer (fx/distance_probe.h): fx_scene(p).d
               // at the points of a one-row texture
+  Web,        // #version 300 es for WebGL2 (fxplorer export's page): params and camera as uniforms,
+              // a running mean accumulated by ping-pong (modes as the glsl target's, editor/web/)
 };
 
 // How glslang checks a target's source.
 enum class GlslDialect {
-  Desktop450,     // the source carries its own #version 450 core
-  ShadertoyEs300  // a Shadertoy body, wrapped the way Shadertoy wraps it (#version 300 es)
+  Desktop450,      // the source carries its own #version 450 core
+  ShadertoyEs300,  // a Shadertoy body, wrapped the way Shadertoy wraps it (#version 300 es)
+  Es300            // the source carries its own #version 300 es (WebGL2): uniforms take no initialiser
 };
 
 struct TargetInfo {

@@ -42,6 +42,7 @@ struct Graph {
   std::vector<Node> nodes;
   std::vector<Link> links;
   std::optional<Animation> animation;  // keyframe tracks (fx/animation.h), version 2
+  std::vector<std::string> exposed;    // "node.param": the sliders of the exported web page
 
   const Node* find(std::string_view id) const;
   Node* find(std::string_view id);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "animation_io.h"
+#include "exposed_params.h"
 #include "fx/graph_io.h"
 #include "fx/json_reader.h"
 #include "json_util.h"
@@ -76,7 +77,7 @@ class GraphReader {
     read_header(root);
     sink_.throw_if_any();  // a wrong format or version makes everything else noise
     static const std::set<std::string> kTopKeys{"format", "version", "title", "description", "author",
-                                                "output", "nodes",   "links", "animation"};
+                                                "output", "nodes",   "links", "animation",   "exposed"};
     for (const auto& [key, _] : root.items())
       if (!kTopKeys.count(key))
         error("", "/" + key,
@@ -105,6 +106,8 @@ class GraphReader {
       g.animation = read_animation(root["animation"], [this](auto& node, auto& at, auto& what) {
         error(node, at, what, DiagnosticKind::Animation);
       });
+    if (root.contains("exposed"))
+      g.exposed = read_exposed(root["exposed"], [this](auto& node, auto& at, auto& what) { error(node, at, what); });
     return g;
   }
 

@@ -4,6 +4,7 @@
 #include <unordered_map>
 
 #include "animation_io.h"
+#include "exposed_params.h"
 #include "graph_order.h"
 #include "json_util.h"
 #include "text_util.h"
@@ -159,6 +160,9 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
   }
   validate_animation(g, library, [&](const std::string& node, const std::string& at, const std::string& what) {
     error(K::Animation, node, at, what);
+  });
+  validate_exposed(g, library, [&](const std::string& node, const std::string& at, const std::string& what) {
+    error(K::UnknownParam, node, at, what);
   });
   return out;
 }

@@ -2,6 +2,7 @@
 #include "fx/graph_io.h"
 
 #include "animation_io.h"
+#include "exposed_params.h"
 #include "fx/atomic_write.h"
 #include "json_util.h"
 
@@ -37,6 +38,7 @@ std::string serialize_graph(const Graph& g) {
   }
   root["links"] = std::move(links);
   if (g.animation) root["animation"] = animation_to_json(*g.animation);
+  if (!g.exposed.empty()) root["exposed"] = exposed_to_json(g.exposed);
   // Text edited in memory may hold invalid UTF-8 (file text never does: the reader checks it);
   // it is written as U+FFFD rather than failing the save.
   return root.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";

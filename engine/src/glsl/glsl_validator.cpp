@@ -64,13 +64,14 @@ int shadertoy_wrapper_lines() {
 }
 
 ValidationResult validate_glsl(const std::string& source, GlslDialect dialect) {
-  const bool es = dialect == GlslDialect::ShadertoyEs300;
-  const std::string text = es ? wrap_shadertoy(source) : source;
+  const bool shadertoy = dialect == GlslDialect::ShadertoyEs300;
+  const bool es = shadertoy || dialect == GlslDialect::Es300;
+  const std::string text = shadertoy ? wrap_shadertoy(source) : source;
   // A shader this user's glslang accepted before is not parsed again (validation_cache.h).
-  const auto record = validation_cache::entry_for(es ? "shadertoy-es300" : "desktop-450", text);
+  const auto record = validation_cache::entry_for(shadertoy ? "shadertoy-es300" : es ? "es300" : "desktop-450", text);
   if (record && validation_cache::known_valid(*record)) return ValidationResult{true, {}, ""};
   initialise_glslang_once();
-  const int line_offset = es ? shadertoy_wrapper_lines() : 0;
+  const int line_offset = shadertoy ? shadertoy_wrapper_lines() : 0;
 
   glslang::TShader shader(EShLangFragment);
   const char* strings[] = {text.c_str()};

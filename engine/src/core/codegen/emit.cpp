@@ -368,8 +368,10 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
       if (track_in_glsl) {
         out.block(shadertoy_track_glsl(*graph.animation, *track, p, uniform), {node.id, def.source_path, 0});
       } else {
-        out.line((as_uniform ? "uniform " : "const ") + glsl_type(p.type) + " " + uniform + " = " +
-                     glsl_literal(p.type, value) + ";" + param_comment(p),
+        // GLSL ES forbids initialising a uniform: its host sets every one from the param table.
+        const bool initialised = !as_uniform || target.dialect != GlslDialect::Es300;
+        out.line((as_uniform ? "uniform " : "const ") + glsl_type(p.type) + " " + uniform +
+                     (initialised ? " = " + glsl_literal(p.type, value) : std::string()) + ";" + param_comment(p),
                  {node.id, def.source_path, 0});
       }
       if (as_uniform) result.params.push_back({uniform, node.id, p.name, p.type, value, p.min, p.max, p.has_range});

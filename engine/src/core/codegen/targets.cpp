@@ -93,6 +93,40 @@ void main() {
 }
 )";
 
+// WebGL2 (the page fxplorer export writes, editor/web/page_template.html). Float blending is an
+// extension there (EXT_float_blend), so instead of the glsl target's additive blend the page
+// ping-pongs two targets and mode 0 writes the running mean: with a sum, a half-float target would
+// lose precision after a few hundred samples; a mean stays in range for every target format.
+constexpr std::string_view kWebInterface = R"(precision highp float;
+precision highp int;
+// ---- WebGL2 page interface (fxplorer export, editor/web/page_template.html)
+uniform vec2 fx_resolution;  // canvas size in pixels
+uniform vec2 fx_offset;      // sub-pixel jitter of this sample
+uniform float fx_time;       // seconds, for animated params
+uniform int fx_frame;        // sample index: samples already in fx_accum
+uniform int fx_mode;         // 0: mean of linear samples; 1: display it; 2: mean of displayed samples (8-bit); 3: copy
+uniform highp sampler2D fx_accum;  // the running mean so far (the other ping-pong target)
+layout(location = 0) out vec4 fx_out;
+)";
+
+constexpr std::string_view kWebEntry = R"(// ---- entry point
+void main() {
+  vec3 mean = texelFetch(fx_accum, ivec2(gl_FragCoord.xy), 0).rgb;
+  if (fx_mode == 1) {
+    fx_out = vec4(fx_display(mean), 1.0);
+    return;
+  }
+  if (fx_mode == 3) {
+    fx_out = vec4(mean, 1.0);
+    return;
+  }
+  vec3 c = fx_render_pixel(gl_FragCoord.xy + fx_offset, fx_resolution);
+  if (fx_mode == 2) c = fx_display(c);  // an 8-bit target cannot hold linear colour above 1
+  // The first sample replaces whatever the target held (a NaN there would survive mix's 0 weight).
+  fx_out = vec4(fx_frame == 0 ? c : mix(mean, c, 1.0 / float(fx_frame + 1)), 1.0);
+}
+)";
+
 constexpr std::string_view kCore450 = "#version 450 core";
 
 // Rows in enum order (target_info indexes by it).
@@ -105,6 +139,8 @@ constexpr std::array kTargets{
                GlslDialect::Desktop450, false, false, kCore450, kFieldInterface, kFieldEntry},
     TargetInfo{Target::Probe, "probe", "GL 4.5 core distance probe of the viewer (distance at listed points)",
                GlslDialect::Desktop450, false, false, kCore450, kProbeInterface, kProbeEntry},
+    TargetInfo{Target::Web, "webgl2", "GLSL ES 3.00 for WebGL2 (fxplorer export), params and camera as uniforms",
+               GlslDialect::Es300, false, true, "#version 300 es", kWebInterface, kWebEntry},
 };
 
 constexpr bool rows_in_enum_order() {

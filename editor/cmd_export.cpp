@@ -108,7 +108,11 @@ std::vector<std::string> exposed_params(const Graph& graph, const GeneratedShade
   for (size_t i = 0; i < graph.exposed.size(); ++i) {
     const std::string& name = graph.exposed[i];
     const std::string node = name.substr(0, name.find('.'));
-    if (!shader.find_param(node, name.substr(node.size() + 1)))
+    const std::string param = name.substr(node.size() + 1);
+    const bool driven = std::any_of(graph.links.begin(), graph.links.end(),
+                                    [&](const Link& l) { return l.to.node == node && l.to.port == param; });
+    if (driven) bad_exposed(file, node, i, "exposes " + name + ", but a link drives it: it has no value to slide");
+    if (!shader.find_param(node, param))
       bad_exposed(file, node, i, "exposes " + name + ", but node '" + node + "' does not reach the output");
     out.push_back(name);
   }

@@ -18,6 +18,8 @@
 #include "fx/codegen.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
+#include "fx/graph_validation.h"
+#include "model/editor_document.h"
 #include "test_support.h"
 
 namespace {
@@ -175,6 +177,16 @@ TEST_F(WebExport, AnExposedParamMustReachTheShaderAndOutputsAreChecked) {
   EXPECT_EQ(err,
             "g.json: node 'spare' at /exposed/0: exposes spare.radius, but node 'spare' does not reach the output\n");
   EXPECT_FALSE(fs::exists(dir_ / "page.html"));
+  // A param a link drives has no uniform of its own: refused, though the graph itself is fine.
+  bulb_with([](nlohmann::json& j) {
+    j["nodes"].push_back({{"id", "t"}, {"type", "time"}});
+    j["links"].push_back({{"from", "t.out"}, {"to", "bulb.power"}});
+    j["exposed"] = {"bulb.power"};
+  });
+  EXPECT_EQ(fxplorer("check " + g), 0);
+  EXPECT_EQ(fxplorer("export " + g + " -o page.html", nullptr, &err), 2);
+  EXPECT_EQ(err,
+            "g.json: node 'bulb' at /exposed/0: exposes bulb.power, but a link drives it: it has no value to slide\n");
   fs::create_directories(dir_ / "folder.html");
   EXPECT_EQ(fxplorer("export '" + kBulb + "' -o folder.html", nullptr, &err), 2);
   EXPECT_TRUE(err.starts_with("folder.html: ")) << err;
@@ -186,6 +198,21 @@ TEST_F(WebExport, AnExposedParamMustReachTheShaderAndOutputsAreChecked) {
   }
   EXPECT_EQ(fxplorer("export '" + kBulb + "' -o page.html --samples 0", nullptr, &err), 2);
   EXPECT_FALSE(fs::exists(dir_ / "page.html"));
+}
+
+// Deleting a node in the editor drops its exposed params (so the graph stays valid); undo brings
+// them back with the node.
+TEST(WebExposed, DeletingANodeDropsItsEntriesAndUndoRestoresThem) {
+  const fx::NodeLibrary& library = fx::NodeLibrary::builtin();
+  fx::Graph g = fx::load_graph_file(kBulb, library);
+  g.nodes.push_back({"ball", "sphere", {}, {0, 0}});
+  g.exposed = {"ball.radius", "bulb.power"};
+  fx::editor::EditorDocument doc(library, g);
+  doc.apply(fx::editor::DeleteNodes{{"ball"}});
+  EXPECT_EQ(doc.graph().exposed, std::vector<std::string>{"bulb.power"});
+  EXPECT_TRUE(fx::validate_graph(doc.graph(), library, "g.json").empty());
+  doc.undo();
+  EXPECT_EQ(doc.graph().exposed, (std::vector<std::string>{"ball.radius", "bulb.power"}));
 }
 
 // The ES dialect is really GLSL ES 3.00: what ES forbids and GL 4.5 allows is refused.

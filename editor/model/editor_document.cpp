@@ -246,6 +246,7 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
             auto gone = [&](const std::string& id) { return std::find(c.ids.begin(), c.ids.end(), id) != c.ids.end(); };
             std::erase_if(g.nodes, [&](const Node& n) { return gone(n.id); });
             std::erase_if(g.links, [&](const Link& l) { return gone(l.from.node) || gone(l.to.node); });
+            std::erase_if(g.exposed, [&](const std::string& e) { return gone(e.substr(0, e.find('.'))); });
             for (const auto& id : c.ids) selection.erase(id);
             return Change::Topology;
           },

@@ -1,7 +1,6 @@
 // The "exposed" section of a graph file (exposed_params.h).
 #include "exposed_params.h"
 
-#include <algorithm>
 #include <unordered_map>
 
 #include "text_util.h"
@@ -62,12 +61,6 @@ void validate_exposed(const Graph& g, const NodeLibrary& library, const ExposedE
             "node type '" + def->name + "' has no param '" + param + "'" +
                 (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
                 (names.empty() ? "; it has no params" : "; params: " + join_choices(names)));
-      continue;
-    }
-    const bool driven = std::any_of(g.links.begin(), g.links.end(),
-                                    [&](const Link& l) { return l.to.node == node_id && l.to.port == param; });
-    if (driven) {
-      error(node_id, at, "param " + name + " is driven by a link, so it has no value of its own to expose");
       continue;
     }
     if (auto [prev, fresh] = first.emplace(name, i); !fresh)

@@ -18,7 +18,9 @@ using ExposedError = std::function<void(const std::string&, const std::string&, 
 // Structure only: an array of "node.param" strings.
 std::vector<std::string> read_exposed(const nlohmann::json& j, const ExposedError& error);
 nlohmann::ordered_json exposed_to_json(const std::vector<std::string>& exposed);
-// Each entry names an existing node's param (with "did you mean"), not driven by a link, once.
+// Each entry names an existing node's param (with "did you mean"), once. A param a link drives
+// is left to the exporter to refuse: the editor checks a new link with validate_graph, and a
+// link to an exposed param is a fine edit (the page then has no slider to offer for it).
 void validate_exposed(const Graph& graph, const NodeLibrary& library, const ExposedError& error);
 
 }  // namespace fx

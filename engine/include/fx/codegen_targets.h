@@ -22,12 +22,15 @@ enum class Target {
               // viewer's specialised program once the graph is still (editor/viewer/program_specialiser.h)
   GlslLive,   // the Glsl contract with enum params constants, the rest uniforms: the viewer's
               // program while params move (a drag sets uniforms; a combo change regenerates)
+  Web,        // #version 300 es for WebGL2 (fxplorer export's page): params and camera as uniforms,
+              // a running mean accumulated by ping-pong (modes as the glsl target's, editor/web/)
 };
 
 // How glslang checks a target's source.
 enum class GlslDialect {
-  Desktop450,     // the source carries its own #version 450 core
-  ShadertoyEs300  // a Shadertoy body, wrapped the way Shadertoy wraps it (#version 300 es)
+  Desktop450,      // the source carries its own #version 450 core
+  ShadertoyEs300,  // a Shadertoy body, wrapped the way Shadertoy wraps it (#version 300 es)
+  Es300            // the source carries its own #version 300 es (WebGL2): uniforms take no initialiser
 };
 
 struct TargetInfo {

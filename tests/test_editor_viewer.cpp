@@ -720,13 +720,15 @@ TEST(ViewerWindow, ReplayCachedPanelsMatchPanelsDrawnEveryFrame) {
 // The timeline through the real UI, with quick clicks as on slow hardware
 // (tests/viewer/timeline_keys.replay): View > Timeline, select the bulb, key its power at 0 s with
 // the inspector's key button, click the bar at ~2 s, click the power slider (an animated param:
-// the edit keys it there), key it again with the button, Key camera, play for a moment, pause,
-// Loop on, play for a moment, pause, save. The saved file holds the tracks, and nothing recompiled
-// while playing.
+// the edit keys it there), key it again with the button, key it at 1 s and Delete that key on
+// the bar, drag the 2 s key to 3 s, Key camera (at 1 s), Loop on, play for a moment, pause, save. The saved file holds
+// the tracks, and nothing recompiled while playing.
 TEST(ViewerWindow, ReplayTimelineKeysPlayAndSave) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
-  ReplayRun run =
-      replay_session("timeline", FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", replay_file("timeline_keys.replay"));
+  ReplayRun run;
+  run.dir = scratch_with_mandelbulb("timeline");
+  // Two samples: once they are in, frames stop drawing, so the replay stays quick under load.
+  run.rc = run_viewer(run.dir, replay_args("timeline_keys.replay", "--no-previews"), run.log);
   ASSERT_EQ(run.rc, 0) << run.log;
   const nlohmann::json g = saved_graph(run.dir);
   ASSERT_TRUE(g.contains("animation")) << "no animation saved:\n" << g.dump(1) << run.log;
@@ -740,13 +742,13 @@ TEST(ViewerWindow, ReplayTimelineKeysPlayAndSave) {
   ASSERT_EQ(power.size(), 2u) << g["animation"].dump(1) << run.log;
   EXPECT_EQ(power[0]["time"].get<double>(), 0.0);
   EXPECT_EQ(power[0]["value"].get<double>(), 8.0) << "the first key holds the power the file had";
-  EXPECT_NEAR(power[1]["time"].get<double>(), 2.0, 0.3) << "the second key is where the bar was clicked";
+  EXPECT_NEAR(power[1]["time"].get<double>(), 3.0, 0.3) << "the key clicked in at 2 s was dragged to 3 s";
   EXPECT_GT(std::abs(power[1]["value"].get<double>() - 8.0), 0.5) << "the slider click changed the keyed value";
   EXPECT_EQ(g["nodes"][0]["params"]["power"].get<double>(), 8.0) << "keying leaves the static value";
   for (const char* p : {"render.camera_position", "render.camera_target", "render.fov"}) {
     const nlohmann::json keys = track(p);
     ASSERT_EQ(keys.size(), 1u) << p << ": " << g["animation"].dump(1);
-    EXPECT_NEAR(keys[0]["time"].get<double>(), power[1]["time"].get<double>(), 1e-9) << p;
+    EXPECT_NEAR(keys[0]["time"].get<double>(), 1.0, 0.3) << p << ": keyed where the bar was clicked last";
   }
   std::smatch m;
   ASSERT_TRUE(std::regex_search(
@@ -756,6 +758,11 @@ TEST(ViewerWindow, ReplayTimelineKeysPlayAndSave) {
   EXPECT_EQ(std::stoi(m[3].str()), 0) << "playing recompiled the shader:\n" << run.log;
   EXPECT_EQ(std::stoi(m[2].str()), 1) << "a key edit recompiled the shader:\n" << run.log;
   EXPECT_TRUE(g["animation"]["loop"].get<bool>()) << "the Loop checkbox";
+  EXPECT_NE(run.log.find("undo delete key bulb.power at 1 s"), std::string::npos) << "Delete on the bar:\n" << run.log;
+  EXPECT_NE(run.log.find("redo delete key bulb.power at 1 s"), std::string::npos) << run.log;
+  EXPECT_NE(run.log.find("undo move key bulb.power from 2 s"), std::string::npos) << "a key drag is one step:\n"
+                                                                                  << run.log;
+  EXPECT_EQ(run.log.find("undo move key", run.log.find("undo move key") + 1), std::string::npos) << run.log;
   EXPECT_NE(run.log.find("saved"), std::string::npos) << run.log;
   fs::remove_all(run.dir);
   fs::remove_all(xdg_home(run.dir));

@@ -186,3 +186,20 @@ TEST(KeyframeEdits, AColumnOfKeysMovesAndDeletesAsOneStep) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(KeyframeEdits, DeletingANodeDeletesItsTracks) {
+  EditorDocument doc(library(), mandelbulb());
+  doc.apply(AddNode{"sphere", {0, 0}, "ball"});
+  doc.apply(set_key(doc.graph(), library(), "ball", "radius", 0.0, 0.5));
+  doc.apply(set_key(doc.graph(), library(), "bulb", "power", 0.0, 3.0));
+  doc.apply(DeleteNodes{{"ball"}});
+  EXPECT_EQ(find_track(doc.graph(), "ball", "radius"), nullptr);
+  EXPECT_NE(find_track(doc.graph(), "bulb", "power"), nullptr);
+  EXPECT_TRUE(validate_graph(doc.graph(), library()).empty());
+  doc.undo();
+  EXPECT_NE(find_track(doc.graph(), "ball", "radius"), nullptr);
+}
+
+}  // namespace

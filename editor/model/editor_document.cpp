@@ -248,6 +248,8 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
             auto gone = [&](const std::string& id) { return std::find(c.ids.begin(), c.ids.end(), id) != c.ids.end(); };
             std::erase_if(g.nodes, [&](const Node& n) { return gone(n.id); });
             std::erase_if(g.links, [&](const Link& l) { return gone(l.from.node) || gone(l.to.node); });
+            if (g.animation)  // their tracks go too: a track of a missing node is an invalid graph
+              std::erase_if(g.animation->tracks, [&](const AnimationTrack& t) { return gone(t.node); });
             for (const auto& id : c.ids) selection.erase(id);
             return Change::Topology;
           },

@@ -3,8 +3,9 @@
 // viewer drew before) and the baked one (target glsl-baked: params constants but the camera and
 // animated ones, what the viewer swaps in once the graph is still). Draws the same frames with
 // each, interleaved frame by frame in one process, at the viewer's size, and prints the median
-// frame time of each and the ratios to the baked one; also what each costs to link and at its
-// first draw (llvmpipe compiles machine code then). Results: docs/PERFORMANCE.md.
+// frame time of each and the ratios to the baked one. (What a bake costs to compile is in the
+// viewer's test-mode log: "program: baked (glslang .. ms, compile .. ms on the worker ...)".)
+// Results: docs/PERFORMANCE.md.
 //
 //   build/release/bench/bench_viewer_programs [--frames N] [--size WxH] [graph.json ...]
 //
@@ -12,7 +13,6 @@
 // interleaved, so that load from other processes hits them alike.
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -32,7 +32,6 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 struct Variant {
   const char* label;
   fx::GeneratedShader shader;
-  double link_s = 0, first_draw_s = 0;
   std::vector<double> frames;
 };
 
@@ -61,31 +60,20 @@ int main(int argc, char** argv) {
     for (const char* g : {"graphs/examples/mandelbulb.json", "graphs/composed/mandelbox-from-folds.json"})
       graphs.emplace_back(std::filesystem::path(FX_SOURCE_DIR) / g);
 
-  // Mesa's on-disk shader cache would make a second run's link and first draw free: time the
-  // compiler, as a first bake of new values meets it.
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
   fx::HeadlessGlContext context;
   const fx::NodeLibrary library = fx::NodeLibrary::builtin();
   std::printf("%dx%d, %d frames each, interleaved; %s\n\n", width, height, frames, context.renderer().c_str());
-  std::printf(
-      "| graph | glsl ms | glsl-live ms | glsl-baked ms | glsl / baked | live / baked | link live / baked ms "
-      "| first draw live / baked ms |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| graph | glsl ms | glsl-live ms | glsl-baked ms | glsl / baked | live / baked |\n");
+  std::printf("|---|---|---|---|---|---|\n");
   for (const auto& path : graphs) {
     const fx::Graph graph = fx::load_graph_file(path, library);
     Variant variants[3] = {{"glsl", fx::generate_shader(graph, library, {fx::Target::Glsl, false})},
                            {"live", fx::generate_shader(graph, library, {fx::Target::GlslLive, false})},
                            {"baked", fx::generate_shader(graph, library, {fx::Target::GlslBaked, false})}};
     fx::Renderer renderer;
-    for (Variant& v : variants) {
-      auto t0 = Clock::now();
+    for (Variant& v : variants) {  // compiled, and drawn once (llvmpipe compiles at a first draw)
       renderer.set_shader(v.shader);
-      v.link_s = since(t0);
-      renderer.begin_accumulation(8, 8);
-      t0 = Clock::now();
-      renderer.advance_accumulation(1e9, 10.0, 1);
-      v.first_draw_s = since(t0);
-      draw_frame(renderer, width, height);  // warm: the target at full size
+      draw_frame(renderer, width, height);
     }
     for (int f = 0; f < frames; ++f)
       for (Variant& v : variants) {
@@ -94,10 +82,9 @@ int main(int argc, char** argv) {
       }
     const double g = fx::bench::median(variants[0].frames), u = fx::bench::median(variants[1].frames),
                  b = fx::bench::median(variants[2].frames);
-    std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f | %.0f / %.0f | %.0f / %.0f |\n",
+    std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f |\n",
                 std::filesystem::relative(path, FX_SOURCE_DIR).string().c_str(), g * 1e3, u * 1e3, b * 1e3, g / b,
-                u / b, variants[1].link_s * 1e3, variants[2].link_s * 1e3, variants[1].first_draw_s * 1e3,
-                variants[2].first_draw_s * 1e3);
+                u / b);
   }
   return 0;
 }

@@ -724,7 +724,22 @@ TEST(ViewerWindow, ReplayDragSwapsToTheUniformProgramAndStillBakesAgain) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   fs::path dir = scratch_with_mandelbulb("bake_drag");
   std::string log;
-  ASSERT_EQ(run_viewer(dir, replay_args("bake_drag.replay"), log), 0) << log;
+  int rc = -1;
+  std::thread viewer([&] { rc = run_viewer(dir, replay_args("bake_drag.replay"), log); });
+  // The replay holds until the log shows the n-th swap to a baked program (up to 2 minutes).
+  auto count_baked = [&] {
+    const std::string text = read_text(dir / "stderr.txt");
+    size_t n = 0;
+    for (size_t at = text.find("program: baked ("); at != std::string::npos; at = text.find("program: baked (", at + 1))
+      ++n;
+    return n;
+  };
+  for (size_t n : {1u, 2u}) {
+    for (int i = 0; i < 1200 && count_baked() < n; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::ofstream(dir / ("baked_" + std::to_string(n))) << "";
+  }
+  viewer.join();
+  ASSERT_EQ(rc, 0) << log;
   const size_t baked = log.find("program: baked (");
   ASSERT_NE(baked, std::string::npos) << "never baked while still:\n" << log;
   const size_t uniform = log.find("program: uniform (a param changed)", baked);

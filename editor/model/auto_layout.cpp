@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fx/group.h"
 #include "model/canvas_geometry.h"
 
 namespace fx::editor {
@@ -35,7 +36,7 @@ std::map<std::string, std::array<double, 2>> tidy_layout(const Graph& graph, con
     auto a = index.find(l.from.node), b = index.find(l.to.node);
     if (a == index.end() || b == index.end() || a->second == b->second) continue;
     const Node& to = graph.nodes[b->second];
-    double y = port_offset_y(to, library.find(to.type), graph, l.to.port);
+    double y = port_offset_y(to, node_def_of(to, library), graph, l.to.port);
     edges.push_back({a->second, b->second, y < 0 ? kNodeHeader : y});
   }
   // Column = longest path to a sink; relaxing n times also ends on (invalid) cyclic graphs.
@@ -88,7 +89,7 @@ std::map<std::string, std::array<double, 2>> tidy_layout(const Graph& graph, con
       double y = count ? want / count : (next_free > -1e17 ? next_free : 0.0);
       y = std::max(y, next_free);
       at[i] = {-c * (kNodeWidth + kColumnGap), y};
-      next_free = y + node_height(graph.nodes[i], library.find(graph.nodes[i].type), graph) + kRowGap;
+      next_free = y + node_height(graph.nodes[i], node_def_of(graph.nodes[i], library), graph) + kRowGap;
     }
   }
   // Anchor on the output node (or the first node) so the canvas does not jump.
@@ -117,7 +118,7 @@ int count_link_crossings(const Graph& graph, const NodeLibrary& library) {
     const Node* a = graph.find(l.from.node);
     const Node* b = graph.find(l.to.node);
     if (!a || !b) continue;
-    double y = port_offset_y(*b, library.find(b->type), graph, l.to.port);
+    double y = port_offset_y(*b, node_def_of(*b, library), graph, l.to.port);
     segments.push_back({{a->position[0] + kNodeWidth, a->position[1] + 0.5 * kNodeHeader},
                         {b->position[0], b->position[1] + (y < 0 ? 0 : y)}});
     ends.push_back({l.from.node, l.to.node});

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fx/group.h"
 #include "model/editor_document.h"
 
 namespace fx::editor {
@@ -103,7 +104,7 @@ std::optional<Rect> nodes_bounds(const Graph& graph, const NodeLibrary& library,
   for (const Node& n : graph.nodes) {
     if (!ids.empty() && !ids.count(n.id)) continue;
     Rect r{n.position[0], n.position[1], n.position[0] + kNodeWidth,
-           n.position[1] + node_height(n, library.find(n.type), graph, collapsed.count(n.id) > 0)};
+           n.position[1] + node_height(n, node_def_of(n, library), graph, collapsed.count(n.id) > 0)};
     if (!box) box = r;
     else box = Rect{std::min(box->x0, r.x0), std::min(box->y0, r.y0), std::max(box->x1, r.x1), std::max(box->y1, r.y1)};
   }

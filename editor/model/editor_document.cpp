@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "fx/graph_io.h"
+#include "fx/group.h"
 
 namespace fx::editor {
 
@@ -234,6 +235,7 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
             if (!is_identifier_safe(id)) refuse("id '" + id + "' is not identifier-safe");
             if (g.find(id)) refuse("a node '" + id + "' already exists");
             g.nodes.push_back({id, c.type, {}, c.position});
+            g.nodes.back().group_hash = def->group_hash;  // a library group: the version it was added at
             if (def->output == PortType::None) g.output = id;
             selection = {id};
             return Change::Topology;
@@ -271,7 +273,7 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
           },
           [&](const SetParam& c) {
             Node& n = node_or_throw(g, c.node);
-            const NodeDef* def = library_->find(n.type);
+            const NodeDef* def = node_def_of(n, *library_);  // a group's exposed params too
             const ParamDef* p = def ? def->find_param(c.param) : nullptr;
             if (!p) refuse("node '" + c.node + "' has no param '" + c.param + "'");
             Graph probe;

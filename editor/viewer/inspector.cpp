@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fx/group.h"
 #include "model/param_range.h"
 
 namespace fx::viewer {
@@ -28,7 +29,7 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc) {
     return result;
   }
   const Node* node = doc.graph().find(*doc.selection.begin());
-  const NodeDef* def = node ? doc.library().find(node->type) : nullptr;
+  const NodeDef* def = node ? node_def_of(*node, doc.library()) : nullptr;  // groups: their exposed params
   if (!def) return result;
   ImGui::Text("%s", node->id.c_str());
   ImGui::SameLine();

@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+
+#include "fx/group.h"
+#include "model/group_commands.h"
 
 namespace fx::viewer {
 
@@ -79,7 +83,7 @@ void NodeCanvas::layout(const editor::EditorDocument& doc, ImVec2 origin, std::v
   for (const Node& n : g.nodes) {
     Box b;
     b.node = &n;
-    b.def = doc.library().find(n.type);
+    b.def = node_def_of(n, doc.library());  // an inline group: the ports and params it presents
     b.min = to_screen(origin, n.position);
     const bool folded = collapsed.count(n.id) > 0;
     const float title_y = b.min.y + kHeader * zoom * 0.5f;
@@ -353,6 +357,31 @@ void NodeCanvas::mouse_input(editor::EditorDocument& doc, Frame& f, CanvasResult
   }
 }
 
+// Groups (model/group_commands.h): group the selection, ungroup the selected group, or save
+// group `save` as a node file in the per-user node folder (the node keeps its inline copy; the
+// library has the new type after a reload). A refusal becomes the canvas's message.
+namespace {
+void group_edit(editor::EditorDocument& doc, bool ungroup, const std::string& save, CanvasResult& result) {
+  try {
+    if (!save.empty()) {
+      std::filesystem::path written;
+      editor::save_group_as_node(doc, save, save, user_node_folder(), {}, &written);
+      result.message = "saved node type '" + save + "' as " + written.string();
+    } else if (!ungroup) {
+      result.commands.push_back(editor::group_selection(doc));
+    } else {
+      for (const auto& id : doc.selection)
+        if (const Node* n = doc.graph().find(id); n && group_of(*n, doc.library())) {
+          result.commands.push_back(editor::ungroup(doc, id));
+          break;
+        }
+    }
+  } catch (const std::exception& e) {
+    result.message = e.what();
+  }
+}
+}  // namespace
+
 // Keys while the canvas is focused and nothing takes text.
 void NodeCanvas::key_input(editor::EditorDocument& doc, const Frame& f, CanvasResult& result) {
   ImGuiIO& io = ImGui::GetIO();
@@ -366,6 +395,7 @@ void NodeCanvas::key_input(editor::EditorDocument& doc, const Frame& f, CanvasRe
       result.commands.push_back(editor::DeleteNodes{sel});
     if (io.KeyCtrl && ImGui::IsKeyPressed('D', false) && !sel.empty())
       result.commands.push_back(editor::DuplicateNodes{sel});
+    if (io.KeyCtrl && ImGui::IsKeyPressed('G', false) && !sel.empty()) group_edit(doc, io.KeyAlt, "", result);
     if (io.KeyCtrl && ImGui::IsKeyPressed('C', false) && !sel.empty()) result.copy = true;
     if (io.KeyCtrl && ImGui::IsKeyPressed('V', false))
       if (const char* clip = ImGui::GetClipboardText()) result.commands.push_back(editor::Paste{clip});
@@ -520,6 +550,11 @@ void NodeCanvas::node_menu(editor::EditorDocument& doc, CanvasResult& result) {
     std::vector<std::string> sel(doc.selection.begin(), doc.selection.end());
     if (ImGui::MenuItem("Duplicate", "Ctrl+D")) result.commands.push_back(editor::DuplicateNodes{sel});
     if (ImGui::MenuItem("Copy", "Ctrl+C")) result.copy = true;
+    if (ImGui::MenuItem("Group", "Ctrl+G")) group_edit(doc, false, "", result);
+    if (const Node* n = g.find(context_node_); n && group_of(*n, doc.library())) {
+      if (ImGui::MenuItem("Ungroup", "Ctrl+Alt+G")) group_edit(doc, true, "", result);
+      if (n->group && ImGui::MenuItem("Save group as node")) group_edit(doc, false, n->id, result);
+    }
     if (ImGui::MenuItem("Delete", "Del")) result.commands.push_back(editor::DeleteNodes{sel});
     if (ImGui::MenuItem("Disconnect all")) {
       for (const auto& l : g.links)

@@ -78,6 +78,13 @@ TEST(Groups, GroupingMakesOnePortedNodeThatSavesAndLoadsAsTheSameBytes) {
   EXPECT_NE(fx::serialize_graph(composed("mandelbox-from-folds.json")).find("\"version\": 1"), std::string::npos);
 }
 
+TEST(Groups, TheDocumentedExampleLoadsAndSetsItsExposedValue) {
+  const fx::Graph g = fx::load_graph_file(fs::path(FX_TEST_DATA_DIR) / "groups" / "mandelbox-grouped.json", library());
+  const fx::GeneratedShader shader = fx::generate_shader(g, library());
+  ASSERT_NE(shader.find_param("box", "scale"), nullptr);
+  EXPECT_EQ(shader.find_param("box", "scale")->value, std::vector<double>{2.2});
+}
+
 TEST(Groups, UngroupGivesTheGraphBack) {
   const fx::Graph original = composed("mandelbox-from-folds.json");
   const fx::Graph back = fx::ungroup_node(grouped_mandelbox(), "box", library());
@@ -247,7 +254,6 @@ TEST(Groups, LibraryGroupsAreNodesUsedByNameWithTheirHashChecked) {
     EXPECT_NE(library().find(name), nullptr) << name;
   EXPECT_TRUE(library().problems().empty()) << library().problems()[0].to_string();
 
-  std::string text = fx::serialize_graph(composed("mandelbox-from-folds.json"));
   // The chain replaced by the library's step, used by name.
   fx::Graph g = composed("mandelbox-from-folds.json");
   g = fx::group_nodes(g, kBoxChain, "box");

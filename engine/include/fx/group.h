@@ -53,6 +53,11 @@ struct Group {
 // The group a node stands for: its inline group, or its library type's group; null otherwise.
 const Group* group_of(const Node& node, const NodeLibrary& library);
 
+// The definition a node is drawn and edited with: its library type's, or for an inline group the
+// definition it presents (kept per group, which never changes in place); null for an unknown
+// type or a broken group. For the editor's canvas and inspector.
+const NodeDef* node_def_of(const Node& node, const NodeLibrary& library);
+
 // The node definition a group presents to its graph (ports, exposed params, output type), from
 // its inner node types. Problems (a target that does not exist, mismatched port types, ...) go
 // to `problems`, named by `path` ("hybrid/"), pointers under `at` ("/nodes/3/group"), with the

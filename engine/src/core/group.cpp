@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <mutex>
 #include <set>
 
 #include "fx/atomic_write.h"
@@ -209,6 +210,27 @@ const Group* group_of(const Node& node, const NodeLibrary& library) {
   if (node.group) return node.group.get();
   const NodeDef* def = library.find(node.type);
   return def && def->group ? def->group.get() : nullptr;
+}
+
+const NodeDef* node_def_of(const Node& node, const NodeLibrary& library) {
+  if (!node.group) return library.find(node.type);
+  // Groups are immutable and shared between undo steps: one definition each, keeping the group
+  // alive so that its address is never reused for another. An editor session makes a few.
+  struct Entry {
+    std::shared_ptr<const Group> group;
+    const NodeLibrary* library;
+    std::unique_ptr<NodeDef> def;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> cache;
+  std::lock_guard lock(mutex);
+  for (const Entry& e : cache)
+    if (e.group == node.group && e.library == &library) return e.def.get();
+  std::vector<Diagnostic> problems;
+  auto def = group_node_def(*node.group, library, node.id + "/", "", "", problems, false);
+  if (cache.size() > 4096) cache.erase(cache.begin(), cache.begin() + 2048);
+  cache.push_back({node.group, &library, def ? std::make_unique<NodeDef>(std::move(*def)) : nullptr});
+  return cache.back().def.get();
 }
 
 std::optional<NodeDef> group_node_def(const Group& group, const NodeLibrary& library, const std::string& path,

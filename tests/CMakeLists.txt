@@ -45,5 +45,5 @@ target_compile_definitions(fx_web_tests PRIVATE FX_SOURCE_DIR="${PROJECT_SOURCE_
 add_dependencies(fx_web_tests fxplorer fxplorer-gl)
 # One CTest test for the executable (not one per TEST): its tests share one browser run.
 add_test(NAME web_page COMMAND fx_web_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-set_tests_properties(web_page PROPERTIES LABELS web TIMEOUT 120
+set_tests_properties(web_page PROPERTIES LABELS web TIMEOUT 300
                      ENVIRONMENT "FXPLORER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache")

@@ -3,7 +3,7 @@
   "name": "ambient_light",
   "category": "light",
   "output": "light",
-  "doc": "Hemisphere ambient light: sky colour on faces that look up, ground colour on faces that look down.",
+  "doc": "Hemisphere ambient light: sky colour on faces that look up, ground colour on faces that look down. Path integrator: none (the background lights the scene instead).",
   "inputs": [
     {"name": "add", "type": "light", "optional": true, "doc": "Another light added to this one (chain lights here)."}
   ],
@@ -15,5 +15,7 @@
 }
 */
 //--- instance
+// The path integrator's sky is the background itself: a fake ambient term would light twice.
+if (fx_pt_active) return @add(s, albedo);
 vec3 amb = mix($ground, $sky, 0.5 + 0.5 * s.n.y) * $intensity;
 return albedo * amb + @add(s, albedo);

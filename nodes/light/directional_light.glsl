@@ -3,7 +3,7 @@
   "name": "directional_light",
   "category": "light",
   "output": "light",
-  "doc": "A Phong sun: light from one direction (diffuse + specular + ambient) with a hard or soft shadow ray.",
+  "doc": "A Phong sun: light from one direction (diffuse + specular + ambient) with a hard or soft shadow ray. Path integrator: irradiance pi * colour * intensity, BRDF of the render node's material, hard shadow ray; ambient, diffuse, specular, shininess and softness unused.",
   "inputs": [
     {"name": "add", "type": "light", "optional": true, "doc": "Another light added to this one (chain lights here)."}
   ],
@@ -26,6 +26,7 @@
 */
 //--- instance
 vec3 l = normalize($direction);
+if (fx_pt_active) return fx_pt_light(s, albedo, l, $shadow_distance, $color * $intensity, $shadows, $shadow_strength, $bias, $shadow_steps) + @add(s, albedo);
 float vis = fx_light_visibility(s, l, $shadow_distance, $shadows, $bias, $softness, $shadow_steps);
 vec3 lcol = $color * $intensity;
 vec3 col = albedo * $ambient + fx_phong_term(s, albedo, l, lcol, $diffuse, $specular, $shininess, vis, $shadow_strength);

@@ -3,7 +3,7 @@
   "name": "phong",
   "category": "light",
   "output": "light",
-  "doc": "The seed's light: a Phong point light (diffuse + specular + ambient) with a hard or soft shadow ray.",
+  "doc": "The seed's light: a Phong point light (diffuse + specular + ambient) with a hard or soft shadow ray. Path integrator: irradiance pi * colour * intensity (no falloff, as here), BRDF of the render node's material, hard shadow ray; ambient, diffuse, specular, shininess and softness unused.",
   "inputs": [
     {"name": "add", "type": "light", "optional": true, "doc": "Another light added to this one (chain lights here)."}
   ],
@@ -27,6 +27,7 @@
 vec3 to_light = $position - s.p;
 float dist = length(to_light);
 vec3 l = to_light / max(dist, 1e-9);
+if (fx_pt_active) return fx_pt_light(s, albedo, l, dist, $color * $intensity, $shadows, $shadow_strength, $bias, $shadow_steps) + @add(s, albedo);
 float vis = fx_light_visibility(s, l, dist, $shadows, $bias, $softness, $shadow_steps);
 vec3 lcol = $color * $intensity;
 vec3 col = albedo * $ambient + fx_phong_term(s, albedo, l, lcol, $diffuse, $specular, $shininess, vis, $shadow_strength);

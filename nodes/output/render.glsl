@@ -9,7 +9,8 @@
     {"name": "color", "type": "color", "optional": true, "doc": "Surface albedo (grey when unconnected)."},
     {"name": "light", "type": "light", "optional": true, "default": "fx_unlit", "doc": "Lighting; unlit albedo when unconnected."},
     {"name": "background", "type": "color", "optional": true, "default": "fx_default_background", "doc": "Colour of rays that miss."},
-    {"name": "effect", "type": "effect", "optional": true, "doc": "Post-shading effects (fog, glow), applied to every pixel."}
+    {"name": "effect", "type": "effect", "optional": true, "doc": "Post-shading effects (fog, glow), applied to every pixel."},
+    {"name": "emission", "type": "color", "optional": true, "default": "fx_no_emission", "doc": "Path integrator: light the surface emits (radiance, added at every hit); none when unconnected."}
   ],
   "params": [
     {"name": "camera_position", "type": "vec3", "default": [0.0, 0.0, -3.0], "min": -100, "max": 100, "doc": "Where the camera is."},
@@ -28,11 +29,25 @@
     {"name": "debug", "type": "enum", "options": ["off", "steps", "normals", "hit"], "default": "off", "doc": "Debug view: off; march steps / max_steps as a heat map (where the time goes); normals; hit mask (white hit, black miss)."},
     {"name": "exposure", "type": "float", "default": 1.0, "min": 0.0, "max": 16.0, "doc": "Linear scale before tone mapping."},
     {"name": "tonemap", "type": "enum", "options": ["none", "reinhard", "aces"], "default": "none", "doc": "Tone-mapping curve applied to the accumulated mean."},
-    {"name": "gamma", "type": "float", "default": 2.2, "min": 0.5, "max": 4.0, "doc": "Display gamma; 1 leaves values linear."}
+    {"name": "gamma", "type": "float", "default": 2.2, "min": 0.5, "max": 4.0, "doc": "Display gamma; 1 leaves values linear."},
+    {"name": "aperture", "type": "float", "default": 0.0, "min": 0.0, "max": 10.0, "soft_min": 0.0, "soft_max": 1.0, "doc": "Thin-lens depth of field: lens diameter in scene units; 0 = pinhole (everything sharp)."},
+    {"name": "focus_distance", "type": "float", "default": 3.0, "min": 0.001, "max": 1000.0, "scale": "log", "doc": "Depth (along the view axis) of the plane in focus, when autofocus is off."},
+    {"name": "autofocus", "type": "bool", "default": false, "doc": "Focus on what the centre of the frame hits (one extra march per pixel; focus_distance when it misses)."},
+    {"name": "blades", "type": "int", "default": 0, "min": 0, "max": 16, "doc": "Aperture blades: a regular polygon of this many corners (bokeh shape); 0-2 = round."},
+    {"name": "blade_rotation", "type": "float", "default": 0.0, "min": -180.0, "max": 180.0, "doc": "Turn of the polygonal aperture, degrees."},
+    {"name": "integrator", "type": "enum", "options": ["direct", "path"], "default": "direct", "doc": "direct: the light nodes' Phong with shadow rays; path: Monte Carlo path tracing (bounces, lights sampled, background as the sky)."},
+    {"name": "bounces", "type": "int", "default": 4, "min": 0, "max": 64, "doc": "Path integrator: most bounces after the first hit (0 = direct light only)."},
+    {"name": "roughness", "type": "float", "default": 0.5, "min": 0.0, "max": 1.0, "doc": "Path integrator: GGX roughness of the glossy lobe (0 = mirror)."},
+    {"name": "metallic", "type": "float", "default": 0.0, "min": 0.0, "max": 1.0, "doc": "Path integrator: 0 dielectric (diffuse albedo + clear coat of reflectance `specular`), 1 metal (albedo-tinted reflection)."},
+    {"name": "specular", "type": "float", "default": 0.04, "min": 0.0, "max": 1.0, "doc": "Path integrator: reflectance at normal incidence of a dielectric (0.04 plastic; 0 = pure Lambert)."},
+    {"name": "firefly_clamp", "type": "float", "default": 8.0, "min": 0.0, "max": 1000.0, "soft_min": 0.0, "soft_max": 50.0, "doc": "Path integrator: light gathered after the first bounce is clamped to this per colour channel and sample (fireflies); 0 = no clamp."}
   ]
 }
 */
-vec3 fx_unlit(Surface s, vec3 albedo) { return albedo; }
+// Unlit: the albedo itself in the direct integrator; no light at all to the path integrator
+// (where an unconnected light input means the scene is lit by its sky and emission only).
+vec3 fx_unlit(Surface s, vec3 albedo) { return fx_pt_active ? vec3(0.0) : albedo; }
+vec3 fx_no_emission(Surface s) { return vec3(0.0); }
 vec3 fx_default_background(Surface s) { return vec3(0.0); }
 
 //--- instance
@@ -158,6 +173,77 @@ mat3 fx_camera_basis() {
   return mat3(r, cross(f, r), f);
 }
 
+// The depth that autofocus focuses at: where the ray through the frame centre hits
+// (focus_distance when it misses). The ray is the same for every pixel, so on a GPU its march
+// is coherent; it runs only when the lens is open and autofocus on.
+float fx_focus_depth(float pixel_angle) {
+  if (!$autofocus) return $focus_distance;
+  float steps;
+  bool hit;
+  float t = fx_march($camera_position, fx_camera_basis()[2], pixel_angle, steps, hit);
+  return hit ? t : $focus_distance;
+}
+
+// The surface a ray of s (ro, rd) meets: t, steps, hit and p by fx_march, then the trap and the
+// normal where it hits (the ray's own direction reversed where it misses).
+void fx_trace_surface(inout Surface s, float pixel_angle) {
+  s.t = fx_march(s.ro, s.rd, pixel_angle, s.steps, s.hit);
+  s.p = s.ro + s.rd * s.t;
+  if (s.hit) {
+    s.trap = fx_scene(s.p).trap;
+    s.n = fx_normal(s.p, max(0.5 * fx_hit_threshold(s.t, pixel_angle), 1e-6));
+  } else {
+    s.trap = vec4(FX_FAR);
+    s.n = -s.rd;
+  }
+}
+
+// The path integrator from a primary hit s: at each vertex the emission and the lights'
+// next-event estimates (fx_pt_active makes each light node return BRDF * light * cos with a
+// shadow ray), then a bounce sampled from the BRDF (core/pathtrace.glsl); a bounce that misses
+// gathers the background as the environment. Russian roulette from the third bounce on.
+vec3 fx_path_radiance(Surface s, float pixel_angle) {
+  fx_pt_roughness = $roughness;
+  fx_pt_metallic = $metallic;
+  fx_pt_specular = $specular;
+  vec3 radiance = vec3(0.0);
+  vec3 throughput = vec3(1.0);
+  for (int bounce = 0; bounce <= $bounces; bounce++) {
+    vec3 gathered;
+    vec3 albedo = vec3(0.0);
+    if (!s.hit) {
+      gathered = @background(s);
+    } else {
+      albedo = @color(s);
+      fx_shadow_eps = bounce == 0 ? $shadow_footprint * s.t * pixel_angle : 0.0;
+      fx_pt_active = true;
+      gathered = @emission(s) + @light(s, albedo);
+      fx_pt_active = false;
+    }
+    vec3 add = throughput * gathered;
+    if (bounce > 0 && $firefly_clamp > 0.0) add = min(add, vec3($firefly_clamp));
+    radiance += add;
+    if (!s.hit || bounce == $bounces) break;
+    vec3 weight;
+    vec3 v = -s.rd;
+    vec3 l = fx_pt_sample_dir(s.n, v, albedo, weight);
+    throughput *= weight;
+    if (bounce >= 2) {
+      float survive = clamp(max(throughput.r, max(throughput.g, throughput.b)), 0.05, 0.95);
+      if (fx_rand() >= survive) break;
+      throughput /= survive;
+    }
+    if (throughput == vec3(0.0)) break;
+    // Off the surface by twice the hit threshold the march used there, so that the bounce does
+    // not hit its own start.
+    float lift = 2.0 * fx_hit_threshold(s.t, pixel_angle);
+    s.ro = s.p + s.n * lift;
+    s.rd = l;
+    fx_trace_surface(s, pixel_angle);
+  }
+  return radiance;
+}
+
 // One sample of the pixel at fragCoord (in pixels, sub-pixel jitter included): linear colour.
 vec3 fx_render_pixel(vec2 fragCoord, vec2 resolution) {
   float focal = 1.0 / tan(radians($fov) * 0.5);
@@ -166,6 +252,19 @@ vec3 fx_render_pixel(vec2 fragCoord, vec2 resolution) {
   s.ro = $camera_position;
   s.rd = normalize(fx_camera_basis() * vec3(s.uv, focal));
   float pixel_angle = 2.0 / (resolution.y * focal);
+  // Seeded always (a few integer operations): the lens, the path integrator and effects use it.
+  fx_rng_seed(floor(fragCoord), fx_frame);
+  if ($aperture > 0.0) {
+    // Thin lens: the ray from a point of the lens through the pixel's point on the plane in
+    // focus (camera-space depth fx_focus_depth). The lens point is the pass's Halton point,
+    // shifted per pixel, so it converges with the samples like the pixel jitter does.
+    vec3 focus_point = vec3(s.uv, focal) * (fx_focus_depth(pixel_angle) / focal);
+    vec2 lens = 0.5 * $aperture *
+                fx_lens_point(fx_halton23(fx_frame, vec2(fx_rand(), fx_rand())), $blades, radians($blade_rotation));
+    mat3 basis = fx_camera_basis();
+    s.ro = $camera_position + basis * vec3(lens, 0.0);
+    s.rd = normalize(basis * (focus_point - vec3(lens, 0.0)));
+  }
   s.t = fx_march(s.ro, s.rd, pixel_angle, s.steps, s.hit);
   s.p = s.ro + s.rd * s.t;
   if ($debug == 1) return fx_heat(s.steps);
@@ -176,6 +275,7 @@ vec3 fx_render_pixel(vec2 fragCoord, vec2 resolution) {
     s.trap = at.trap;
     s.n = fx_normal(s.p, max(0.5 * fx_hit_threshold(s.t, pixel_angle), 1e-6));
     if ($debug == 2) return 0.5 + 0.5 * s.n;
+    if ($integrator == 1) return @effect(fx_path_radiance(s, pixel_angle), s);
     fx_shadow_eps = $shadow_footprint * s.t * pixel_angle;
     col = @light(s, @color(s));
   } else {

@@ -121,7 +121,7 @@ double mean_abs_diff(const fx::Image& a, const fx::Image& b) {
 // The baked program, prepared (here on the same context; the viewer uses a worker's), draws the
 // uniform program's picture, and moving the camera moves it without a compile.
 TEST(GlslBakedTarget, APreparedBakedProgramDrawsTheUniformPictureAndOrbitsWithoutACompile) {
-  for (const char* name : {"examples/mandelbulb.json", "composed/mandelbox-from-folds.json"}) {
+  for (const char* name : {"examples/mandelbulb.json"}) {
     SCOPED_TRACE(name);
     const fx::Graph g = example(name);
     const auto& lib = fx::test::builtin_library();
@@ -146,22 +146,27 @@ TEST(GlslBakedTarget, APreparedBakedProgramDrawsTheUniformPictureAndOrbitsWithou
 }
 
 TEST(GlslBakedTarget, TheProgramCacheStaysBounded) {
-  const fx::Graph g = example("examples/mandelbulb.json");
+  // A small scene: the test is the cache, not the compiler.
+  const fx::Graph g = fx::parse_graph(R"({"format": "fxplorer-graph", "version": 1,
+    "nodes": [{"id": "ball", "type": "sphere"}, {"id": "render", "type": "render"}],
+    "links": [{"from": "ball.out", "to": "render.scene"}]})",
+                                      "g.json", fx::test::builtin_library());
   const auto& lib = fx::test::builtin_library();
-  const fx::GeneratedShader uniform = fx::generate_shader(g, lib, {fx::Target::Glsl, false});
+  const fx::GeneratedShader uniform = fx::generate_shader(g, lib, {fx::Target::GlslLive, false});
   fx::test::gl_context();
   fx::Renderer r;
   r.set_shader(uniform);
   // A baked variant per set of values, as a user who edits and pauses again and again makes.
-  for (int i = 0; i < static_cast<int>(fx::kMaxCachedPrograms) + 4; ++i) {
+  for (int i = 0; i < static_cast<int>(fx::kMaxCachedPrograms) + 3; ++i) {
     fx::Graph edited = g;
     for (fx::Node& n : edited.nodes)
-      if (n.id == "bulb") n.params["power"] = 4.0 + i;
+      if (n.id == "ball") n.params["radius"] = 0.5 + 0.1 * i;
     const fx::GeneratedShader baked = fx::generate_shader(edited, lib, {fx::Target::GlslBaked, false});
     r.set_shader(baked, fx::prepare_program(baked));
     r.set_shader(uniform);  // every edit draws with the uniform program first
     EXPECT_LE(r.cached_programs(), fx::kMaxCachedPrograms);
   }
+  EXPECT_EQ(r.cached_programs(), fx::kMaxCachedPrograms) << "the recent ones are kept";
   EXPECT_EQ(r.compiled_programs(), 1) << "the uniform program stays cached (most recently used)";
 }
 

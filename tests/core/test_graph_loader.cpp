@@ -295,8 +295,8 @@ TEST(GraphLoader, StructuralProblemsAreAllReported) {
   EXPECT_EQ(
       errors,
       (Lines{
-          "g.json: at /titel: unknown field 'titel' (expected animation, author, description, format, links, nodes, "
-          "output, title or version)",
+          "g.json: at /titel: unknown field 'titel' (expected animation, author, description, exposed, format, links, "
+          "nodes, output, title or version)",
           "g.json: at /author: \"author\" must be a string",
           "g.json: at /nodes/0: a node must be an object with \"id\" and \"type\", not a number",
           "g.json: at /nodes/1/id: missing \"id\"",

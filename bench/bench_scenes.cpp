@@ -5,7 +5,8 @@
 // wrapped the way Shadertoy wraps a mainImage body (fx::wrap_shadertoy, GLSL ES 3.00) and drawn
 // by the small Shadertoy-style host below, interleaved frame by frame in one process so machine
 // load hits them alike. Prints per scene the median ms, generated / hand-written, the hit-mask
-// agreement (share of pixels where both hit or both miss) and the geometric mean of the ratios.
+// agreement (share of pixels where both hit or both miss) and the geometric mean of the ratios
+// (of wall time, and of process CPU time, which the machine's other load disturbs less).
 // Results and the command: docs/PERFORMANCE.md.
 //
 //   build/release/bench/bench_scenes [--frames N] [--size WxH] [--scene NAME] [--images DIR]
@@ -113,7 +114,7 @@ class ShadertoyHost {
 
 struct Side {
   GLuint program = 0, mask_program = 0;
-  std::vector<double> ms;
+  std::vector<double> ms, cpu;  // wall and process CPU time per frame
   std::vector<unsigned char> image, mask;
 };
 
@@ -133,22 +134,19 @@ void write_png(const std::vector<unsigned char>& rgba, int w, int h, const fs::p
 }  // namespace
 
 int main(int argc, char** argv) {
-  int frames = 5;
-  int width = 640, height = 360;
-  std::string only, images_dir;
+  fx::bench::SceneOptions o;
+  std::string images_dir;
   for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&] { return fx::bench::next_arg(argc, argv, i); };
-    if (a == "--frames") frames = std::max(1, std::stoi(next()));
-    else if (a == "--size") std::sscanf(next().c_str(), "%dx%d", &width, &height);
-    else if (a == "--scene") only = next();
-    else if (a == "--images") images_dir = next();
+    if (fx::bench::scene_option(argc, argv, i, o)) continue;
+    if (std::string(argv[i]) == "--images") images_dir = fx::bench::next_arg(argc, argv, i);
     else {
       std::fprintf(stderr, "usage: %s [--frames N] [--size WxH] [--scene NAME] [--images DIR]\n", argv[0]);
       return 2;
     }
   }
 
+  const int frames = o.frames, width = o.width, height = o.height;
+  const std::string only = o.only;
   const fs::path root = FX_SOURCE_DIR;
   const fs::path dir = root / "bench" / "scenes";
   const fx::NodeLibrary library = fx::NodeLibrary::builtin();
@@ -157,10 +155,7 @@ int main(int argc, char** argv) {
   std::printf("%dx%d, Shadertoy wrapper, %d interleaved frames per shader after a warm-up\n\n", width, height, frames);
   ShadertoyHost host(width, height);
 
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
+  const std::vector<std::string> names = fx::bench::scene_names(dir);
   std::vector<Scene> scenes;
   for (const std::string& name : names) {
     if (!only.empty() && name != only) continue;
@@ -189,13 +184,15 @@ int main(int argc, char** argv) {
     for (Scene& s : scenes)
       for (Side* side : {&s.hand, &s.gen}) {
         const auto start = std::chrono::steady_clock::now();
+        const double cpu_start = fx::bench::cpu_ms();
         host.draw(side->program);
+        side->cpu.push_back(fx::bench::cpu_ms() - cpu_start);
         side->ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
       }
 
-  std::printf("%-18s %10s %10s %8s %10s %8s %8s %8s\n", "scene", "hand ms", "gen ms", "ratio", "hit agree", "hits hw",
-              "hits gen", "col diff");
-  double log_sum = 0.0, worst = 0.0, worst_agree = 100.0;
+  std::printf("%-18s %10s %10s %8s %9s %10s %8s %8s %8s\n", "scene", "hand ms", "gen ms", "ratio", "cpu ratio",
+              "hit agree", "hits hw", "hits gen", "col diff");
+  double log_sum = 0.0, cpu_log_sum = 0.0, worst = 0.0, worst_agree = 100.0;
   const size_t n = size_t(width) * height;
   for (const Scene& s : scenes) {
     size_t agree = 0, hits_hand = 0, hits_gen = 0;
@@ -208,13 +205,15 @@ int main(int argc, char** argv) {
       for (int k = 0; k < 3; ++k) diff += std::abs(int(s.hand.image[p * 4 + k]) - int(s.gen.image[p * 4 + k]));
     }
     const double hand_ms = median(s.hand.ms), gen_ms = median(s.gen.ms), ratio = gen_ms / hand_ms;
+    const double cpu_ratio = median(s.gen.cpu) / median(s.hand.cpu);
     const double agree_pct = 100.0 * double(agree) / double(n);
     log_sum += std::log(ratio);
+    cpu_log_sum += std::log(cpu_ratio);
     worst = std::max(worst, ratio);
     worst_agree = std::min(worst_agree, agree_pct);
-    std::printf("%-18s %10.1f %10.1f %8.3f %9.2f%% %7.1f%% %7.1f%% %8.2f\n", s.name.c_str(), hand_ms, gen_ms, ratio,
-                agree_pct, 100.0 * double(hits_hand) / double(n), 100.0 * double(hits_gen) / double(n),
-                diff / double(3 * n));
+    std::printf("%-18s %10.1f %10.1f %8.3f %9.3f %9.2f%% %7.1f%% %7.1f%% %8.2f\n", s.name.c_str(), hand_ms, gen_ms,
+                ratio, cpu_ratio, agree_pct, 100.0 * double(hits_hand) / double(n),
+                100.0 * double(hits_gen) / double(n), diff / double(3 * n));
     if (!images_dir.empty()) {
       fs::create_directories(images_dir);
       write_png(s.hand.image, width, height, fs::path(images_dir) / (s.name + "_hand.png"));
@@ -222,7 +221,8 @@ int main(int argc, char** argv) {
     }
   }
   if (!scenes.empty())
-    std::printf("\ngeometric mean ratio %.3f, worst %.3f, least hit agreement %.2f%% (%zu scenes)\n",
-                std::exp(log_sum / double(scenes.size())), worst, worst_agree, scenes.size());
+    std::printf("\ngeometric mean ratio %.3f (cpu %.3f), worst %.3f, least hit agreement %.2f%% (%zu scenes)\n",
+                std::exp(log_sum / double(scenes.size())), std::exp(cpu_log_sum / double(scenes.size())), worst,
+                worst_agree, scenes.size());
   return 0;
 }

@@ -21,6 +21,7 @@
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
 #include "fx/render_checkpoint.h"
+#include "fx/render_stats.h"
 #include "fx/renderer.h"
 #include "progress_line.h"
 
@@ -45,6 +46,7 @@ struct RenderOptions {
   bool uniforms = false;  // keep params as uniforms instead of baking them
   int bench = 0;
   bool list_gpus = false;
+  bool no_cone = false;  // march every camera ray from the camera (no cone pre-pass)
   double draw_budget = kDefaultDrawBudget;
   bool draw_stats = false;
   std::string checkpoint;
@@ -172,6 +174,11 @@ void run_bench(Renderer& renderer, const RenderSettings& settings, int frames) {
   std::printf("bench: %dx%d, %d sample(s), tile %d, %d frame(s): median %.1f ms, min %.1f ms per frame\n",
               settings.width, settings.height, settings.samples, settings.tile_size, frames, median, sorted.front());
   std::printf("%s\n", draw_stats_line(stats, settings.draw_budget).c_str());
+  RenderSettings counting = settings;  // one unjittered sample of the shader's stats mode
+  counting.samples = 1;
+  counting.stats = true;
+  counting.progress = nullptr;
+  std::printf("%s\n", stats_line(summarise_stats(renderer.render(counting))).c_str());
   std::printf("GL_RENDERER: %s\n", renderer.gl_renderer().c_str());
 }
 
@@ -277,6 +284,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   settings.time = o.time;
   settings.draw_budget = o.draw_budget;
   settings.fail_draw = fail_draw;
+  settings.cone_prepass = !o.no_cone;
   if (o.bench > 0) {
     run_bench(renderer, settings, o.bench);
     if (o.output.empty()) return kExitOk;
@@ -352,6 +360,8 @@ void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& ru
   cmd->add_flag("--uniforms", options->uniforms, "Keep params as uniforms (as the viewer does) instead of baking them");
   cmd->add_option("--bench", options->bench, "Render N frames after a warm-up; print median and min ms per frame")
       ->type_name("N");
+  cmd->add_flag("--no-cone", options->no_cone,
+                "March every camera ray from the camera: no cone pre-pass (multi-resolution first hit)");
   cmd->add_option("--draw-budget", options->draw_budget,
                   "Seconds one GPU draw may take; slower draws halve the piece side (0 = untimed)")
       ->capture_default_str();

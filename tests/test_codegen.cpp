@@ -163,7 +163,7 @@ TEST_F(Codegen, ParamTableListsEveryUniform) {
   EXPECT_EQ(threshold->value, std::vector<double>{1.0}) << "enum values are option indices";
   for (const auto& p : shader.params)
     EXPECT_NE(shader.source.find(" " + p.uniform + " = "), std::string::npos) << p.uniform;
-  EXPECT_EQ(count(shader.source, "uniform "), shader.params.size() + 6) << "plus the 6 renderer-interface uniforms";
+  EXPECT_EQ(count(shader.source, "uniform "), shader.params.size() + 8) << "plus the 8 renderer-interface uniforms";
 }
 
 TEST_F(Codegen, LibraryCodeIsEmittedOncePerNodeType) {

@@ -9,13 +9,23 @@ vec2 fx_scene_bounds(vec3 ro, vec3 rd);
 // shadow_footprint param times the pixel footprint there); 0 leaves the light's own threshold.
 float fx_shadow_eps = 0.0;
 
+// The hit threshold of a shadow ray at t: the light's own (eps), growing to the footprint's
+// only at 0.1 of the way: a footprint wider than the ray's start off the surface would
+// otherwise count the shaded surface itself as the occluder (every pixel in shadow at low
+// resolutions, where a pixel is wide).
+float fx_shadow_threshold(float t, float eps) { return max(eps, min(fx_shadow_eps, 0.1 * t)); }
+
+// Shadow-ray march steps taken for the pixel, for the renderer's stats mode (fx_mode 3).
+float fx_stat_shadow_steps = 0.0;
+
 // Hard shadow (the seed's shadow ray): 1.0 when nothing lies between ro and ro + rd * tmax,
 // else 0.0. The march is bounded by `steps`; hits count when d < eps.
 float fx_shadow_hard(vec3 ro, vec3 rd, float tmax, float eps, int steps) {
   float t = 0.0;
   for (int i = 0; i < steps; i++) {
+    fx_stat_shadow_steps += 1.0;
     float d = fx_scene(ro + rd * t).d;
-    if (d < eps) return 0.0;
+    if (d < fx_shadow_threshold(t, eps)) return 0.0;
     t += d;
     if (t > tmax) return 1.0;
   }
@@ -29,8 +39,9 @@ float fx_shadow_soft(vec3 ro, vec3 rd, float tmax, float eps, float k, int steps
   float t = 0.0;
   float ph = 1e10;
   for (int i = 0; i < steps; i++) {
+    fx_stat_shadow_steps += 1.0;
     float h = fx_scene(ro + rd * t).d;
-    if (h < eps) return 0.0;
+    if (h < fx_shadow_threshold(t, eps)) return 0.0;
     float y = h * h / (2.0 * ph);
     float dd = sqrt(max(h * h - y * y, 0.0));
     res = min(res, k * dd / max(t - y, 1e-6));
@@ -50,7 +61,7 @@ float fx_light_visibility(Surface s, vec3 l, float tmax, int mode, float bias, f
   vec3 ro = s.p + s.n * bias;
   tmax = min(tmax, fx_scene_bounds(ro, l).y);
   if (tmax <= 0.0) return 1.0;
-  float eps = max(0.25 * bias, fx_shadow_eps);
+  float eps = 0.25 * bias;
   if (mode == 1) return fx_shadow_hard(ro, l, tmax, eps, steps);
   return fx_shadow_soft(ro, l, tmax, eps, k, steps);
 }

@@ -24,8 +24,9 @@
     {"name": "relaxation", "type": "float", "default": 1.0, "min": 1.0, "max": 2.0, "doc": "Over-relaxed sphere tracing (Keinert et al. 2014): steps of relaxation * d, falling back to plain steps when one overshoots; 1 = plain."},
     {"name": "bound_radius", "type": "float", "default": 0.0, "min": -1.0, "max": 1000.0, "doc": "Radius of a sphere holding the whole scene: rays march only inside it, shadow rays stop at its exit; 0 = automatic (the scene nodes' own bounds), -1 = off."},
     {"name": "bound_center", "type": "vec3", "default": [0.0, 0.0, 0.0], "min": -100, "max": 100, "doc": "Centre of the bounding sphere (when bound_radius > 0)."},
-    {"name": "shadow_footprint", "type": "float", "default": 0.0, "min": 0.0, "max": 4.0, "doc": "Shadow rays count an occluder hit below this many pixel footprints at the shaded point (detail finer than a pixel casts no visible shadow); 0 = the light's absolute threshold only."},
-    {"name": "debug", "type": "enum", "options": ["off", "steps", "normals", "hit"], "default": "off", "doc": "Debug view: off; march steps / max_steps as a heat map (where the time goes); normals; hit mask (white hit, black miss)."},
+    {"name": "shadow_footprint", "type": "float", "default": 1.0, "min": 0.0, "max": 4.0, "doc": "Shadow rays count an occluder hit below this many pixel footprints at the shaded point (detail finer than a pixel casts no visible shadow); 0 = the light's absolute threshold only."},
+    {"name": "cone_prepass", "type": "enum", "options": ["off", "on"], "default": "on", "doc": "The CLI renderer first marches one cone per 8x8 pixel block (as wide as the block) and starts the block's camera rays at the distance the cone proved empty (multi-resolution first hit); off marches every ray from the camera. Shadertoy exports and the viewer march every ray."},
+    {"name": "debug", "type": "enum", "options": ["off", "steps", "normals", "hit"], "default": "off", "doc": "Debug view: off; march steps / max_steps of the camera ray as a heat map, black 0 to red max_steps (steps the cone pre-pass saved count as taken; `render --bench` prints the means); normals; hit mask (white hit, black miss)."},
     {"name": "exposure", "type": "float", "default": 1.0, "min": 0.0, "max": 16.0, "doc": "Linear scale before tone mapping."},
     {"name": "tonemap", "type": "enum", "options": ["none", "reinhard", "aces"], "default": "none", "doc": "Tone-mapping curve applied to the accumulated mean."},
     {"name": "gamma", "type": "float", "default": 2.2, "min": 0.5, "max": 4.0, "doc": "Display gamma; 1 leaves values linear."}
@@ -34,6 +35,19 @@
 */
 vec3 fx_unlit(Surface s, vec3 albedo) { return albedo; }
 vec3 fx_default_background(Surface s) { return vec3(0.0); }
+
+// Set by the renderer's entry before a camera ray: where the cone pre-pass proved the ray's
+// first stretch empty (distance along it, and the march steps the cone took to get there, which
+// the ray counts as its own so that step AO and glow stay as they were). fx_march takes it once.
+float fx_cone_t = 0.0;
+float fx_cone_n = 0.0;
+
+// What the march did, for the renderer's stats mode (fx_mode 3, `render --bench`): steps of the
+// camera ray (its own, and those the cone start saved it), flags (1 hit, 2 missed the bound
+// without a step, 4 left the bound before max_distance).
+float fx_stat_steps = 0.0;
+float fx_stat_saved = 0.0;
+float fx_stat_flags = 0.0;
 
 //--- instance
 Sdf fx_scene(vec3 p) { return @scene(p); }
@@ -81,6 +95,7 @@ float fx_march(vec3 ro, vec3 rd, float pixel_angle, out float steps, out bool hi
   float tmax = min($max_distance, range.y);
   if (range.y < range.x) {
     steps = 0.0;
+    fx_stat_flags = 2.0;
     return $max_distance;
   }
   float t = range.x;
@@ -88,7 +103,15 @@ float fx_march(vec3 ro, vec3 rd, float pixel_angle, out float steps, out bool hi
   float prev_d = 0.0;
   float step = 0.0;
   int i = 0;
-  for (; i < $max_steps; i++) {
+  // The camera ray of a pixel starts where its block's cone found nothing (fx_cone_pass).
+  if (fx_cone_t > t && ro == $camera_position) {
+    // Past tmax (the cone left the bound or max_distance): just past it, as the march ends there.
+    t = min(fx_cone_t, 1.0001 * tmax + 1e-4);
+    i = int(fx_cone_n);
+    fx_stat_saved = fx_cone_n;
+  }
+  fx_cone_t = 0.0;
+  for (; i < $max_steps && t <= tmax; i++) {
     float d = fx_scene(ro + rd * t).d;
     if (omega > 1.0 && d + prev_d < step) {
       t -= step;  // back to the last point; the += below takes a plain step from it
@@ -103,8 +126,48 @@ float fx_march(vec3 ro, vec3 rd, float pixel_angle, out float steps, out bool hi
     if (t > tmax) break;
   }
   steps = float(i) / float($max_steps);
+  fx_stat_steps += float(i);
+  fx_stat_flags = hit ? 1.0 : (t >= range.y && range.y < $max_distance ? 4.0 : 0.0);
   // A ray that left the bounding sphere misses as if it had gone to max_distance (for fog).
   return (!hit && t >= range.y) ? max(t, $max_distance) : t;
+}
+
+mat3 fx_camera_basis();
+
+// The cone pre-pass (fx_mode 2): one cone from the camera through the centre of the block of
+// block x block pixels at block_origin, as wide as the block's widest ray (corner plus jitter),
+// sphere-traced until the field comes within twice its radius plus the hit threshold. Along a
+// step the field is at least half the next sample, and a ray of the block stays within the
+// cone's radius of the axis, so every ray of the block is empty up to the last sample that
+// passed: its distance and step count are returned. Before the march, the scene's bound grown
+// by the cone's width: a cone that misses it leaves every ray of the block outside the bound.
+vec2 fx_cone_pass(vec2 block_origin, float block, vec2 resolution) {
+  if ($cone_prepass == 0) return vec2(0.0);
+  float focal = 1.0 / tan(radians($fov) * 0.5);
+  vec2 uv = (2.0 * (block_origin + 0.5 * block) - resolution) / resolution.y;
+  vec3 ro = $camera_position;
+  vec3 rd = normalize(fx_camera_basis() * vec3(uv, focal));
+  float pixel_angle = 2.0 / (resolution.y * focal);
+  // The angle between two rays is at most their distance in pixels times the centre's pixel angle.
+  float spread = pixel_angle * (0.7072 * block + 0.5);
+  vec4 bound = fx_scene_bound();
+  if (bound.w >= 0.0) {
+    float far = length(ro - bound.xyz) + bound.w;
+    bound.w += fx_hit_threshold(far, pixel_angle) + spread * far;
+  }
+  vec2 range = fx_bound_interval(bound, ro, rd);
+  if (range.y < range.x) return vec2(FX_FAR, 0.0);
+  float tmax = min($max_distance, range.y);
+  float t = range.x;
+  vec2 safe = vec2(0.0);
+  for (int i = 0; i < $max_steps; i++) {
+    float d = fx_scene(ro + rd * t).d;
+    if (d < 2.0 * (spread * t + fx_hit_threshold(t, pixel_angle))) break;
+    safe = vec2(t, float(i));
+    t += d;
+    if (t > tmax) break;
+  }
+  return safe;
 }
 
 // A gradient that vanishes (a ray starting inside a solid, on its plane of symmetry) has no

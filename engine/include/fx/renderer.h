@@ -69,6 +69,12 @@ struct RenderSettings {
   // Test hook: return true to make draw number `draw` (0-based, in this render) fail as a lost
   // context would; the render recovers and redraws the tile it was in.
   std::function<bool(long long draw)> fail_draw;
+  // The cone pre-pass per tile (multi-resolution first hit) where the shader has one; false
+  // marches every camera ray from the camera.
+  bool cone_prepass = true;
+  // Draws the shader's stats mode instead of colour: per pixel, the sums over the samples of
+  // camera-ray steps, shadow-ray steps, steps the cone saved, flags (fx/render_stats.h).
+  bool stats = false;
 };
 
 inline constexpr int kDefaultTileSize = 256;

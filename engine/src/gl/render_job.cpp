@@ -22,6 +22,9 @@ using Clock = std::chrono::steady_clock;
 // A tile that fails this many times in a row is not a passing driver hiccup.
 constexpr int kMaxTileFailures = 3;
 
+// The cone pre-pass's blocks: 8x8 pixels, one texel of the tile's start target each.
+constexpr int kConeBlock = 8;
+
 std::uint64_t fnv1a(std::uint64_t h, const void* data, size_t size) {
   const auto* bytes = static_cast<const unsigned char*>(data);
   for (size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
@@ -61,11 +64,21 @@ struct RenderJob::State {
 
   gl::Program& program() { return renderer.cache.get(shader); }
 
+  // The shader's cone pre-pass, when it has one (the glsl target's fx_cone; its render node's
+  // cone_prepass param decides whether the pass marches or leaves every start at 0).
+  bool has_cone(const gl::Program& p) const {
+    return p.find_uniform("fx_cone") != nullptr && p.find_uniform("fx_cone_block") != nullptr;
+  }
+
   gl::Program& prepare() {
     gl::Program& p = program();
     renderer.write_params(p, values);
     renderer.tile_accum.ensure(target_w, target_h, GL_RGBA32F);
     renderer.tile_resolve.ensure(target_w, target_h, GL_RGBA32F);
+    if (has_cone(p)) {
+      renderer.tile_cone.ensure((target_w + kConeBlock - 1) / kConeBlock, (target_h + kConeBlock - 1) / kConeBlock,
+                                GL_RG32F);
+    }
     renderer.begin_draws(p, settings.width, settings.height, settings.time);
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
@@ -86,12 +99,31 @@ struct RenderJob::State {
     return prepare();
   }
 
+  // Marches the tile's cones into tile_cone and has the tile's samples read it (texture unit 1).
+  void draw_cone_pass(const gl::Program& p, const gl::Tile& tile) {
+    const GLint block = p.find_uniform("fx_cone_block")->location;
+    glProgramUniform1i(p.id(), block, 0);
+    if (!settings.cone_prepass) return;
+    const gl::Tile blocks{0, 0, (tile.width + kConeBlock - 1) / kConeBlock,
+                          (tile.height + kConeBlock - 1) / kConeBlock};
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, renderer.tile_cone.framebuffer());
+    glDisable(GL_BLEND);
+    glProgramUniform1i(p.id(), block, kConeBlock);
+    renderer.draw(p, blocks, tile.x, tile.y, 0, 2);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, renderer.tile_cone.texture());
+    glActiveTexture(GL_TEXTURE0);
+    glProgramUniform1i(p.id(), p.find_uniform("fx_cone")->location, 1);
+  }
+
   void finish_tile(const gl::Program& p, const gl::Tile& tile, std::vector<float>& pixels) {
     const gl::Tile local{0, 0, tile.width, tile.height};
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, renderer.tile_resolve.framebuffer());
     renderer.begin_resolving(renderer.tile_accum);
     renderer.draw(p, local, tile.x, tile.y, settings.samples, 1);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer.tile_resolve.framebuffer());
+    // Stats are read raw: the resolve's display transform would mangle the counts.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER,
+                      settings.stats ? renderer.tile_accum.framebuffer() : renderer.tile_resolve.framebuffer());
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     pixels.resize(static_cast<size_t>(tile.width) * static_cast<size_t>(tile.height) * 4);
     glReadPixels(0, 0, tile.width, tile.height, GL_RGBA, GL_FLOAT, pixels.data());
@@ -156,6 +188,7 @@ bool RenderJob::step(double budget_seconds) {
     if (!s.tile_started) {
       const float zero[4] = {0, 0, 0, 0};
       glClearNamedFramebufferfv(s.renderer.tile_accum.framebuffer(), GL_COLOR, 0, zero);
+      if (s.has_cone(*p)) s.draw_cone_pass(*p, tile);
       s.sample = 0;
       s.pieces.start(local, s.sizer.side());
       s.tile_started = true;
@@ -166,7 +199,7 @@ bool RenderJob::step(double budget_seconds) {
     s.renderer.begin_accumulating();
     const auto jitter = sample_jitter(s.sample);
     const auto t0 = Clock::now();
-    s.renderer.draw(*p, piece, tile.x + jitter[0], tile.y + jitter[1], s.sample, 0);
+    s.renderer.draw(*p, piece, tile.x + jitter[0], tile.y + jitter[1], s.sample, s.settings.stats ? 3 : 0);
     const bool injected = s.settings.fail_draw && s.settings.fail_draw(s.draws);
     ++s.draws;
     if ((timed || injected) && draws_failed(injected)) {
@@ -193,7 +226,9 @@ bool RenderJob::step(double budget_seconds) {
     s.failures_in_tile = 0;
     ++s.progress.tile;
   }
-  // The progressive path draws with the renderer's own values; this job's are only its own.
+  // The progressive path draws with the renderer's own values; this job's are only its own
+  // (the cone's start target among them: the progressive path has none).
+  if (s.has_cone(*p)) glProgramUniform1i(p->id(), p->find_uniform("fx_cone_block")->location, 0);
   if (s.renderer.program == p) s.renderer.write_params(*p, s.renderer.values);
   return s.tiles.empty();
 }
@@ -220,7 +255,8 @@ std::uint64_t RenderJob::key() const {
     h = fnv1a(h, uniform.data(), uniform.size() + 1);
     h = fnv1a(h, value.data(), value.size() * sizeof(double));
   }
-  const int numbers[3] = {s.settings.width, s.settings.height, s.settings.samples};
+  const int numbers[5] = {s.settings.width, s.settings.height, s.settings.samples, s.settings.cone_prepass ? 1 : 0,
+                          s.settings.stats ? 1 : 0};
   h = fnv1a(h, numbers, sizeof numbers);
   return fnv1a(h, &s.settings.time, sizeof s.settings.time);
 }

@@ -84,14 +84,16 @@ void Renderer::State::rebuild() {
     // The old context's names mean nothing in the new one; deleting them there could free
     // the new context's objects of the same number.
     cache.abandon_all();
-    for (gl::RenderTarget* t : {&tile_accum, &tile_resolve, &progressive_accum, &progressive_display}) t->abandon();
+    for (gl::RenderTarget* t : {&tile_accum, &tile_resolve, &tile_cone, &progressive_accum, &progressive_display})
+      t->abandon();
     vertex_array = 0;
     program = nullptr;
     context_reset();
   } else {
     drain_gl_errors();
     cache.clear();
-    for (gl::RenderTarget* t : {&tile_accum, &tile_resolve, &progressive_accum, &progressive_display}) t->release();
+    for (gl::RenderTarget* t : {&tile_accum, &tile_resolve, &tile_cone, &progressive_accum, &progressive_display})
+      t->release();
     if (vertex_array != 0) glDeleteVertexArrays(1, &vertex_array);
     vertex_array = 0;
     program = nullptr;

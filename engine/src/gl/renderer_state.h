@@ -30,6 +30,7 @@ struct Renderer::State {
 
   // RenderJob: per-tile targets, reused between renders.
   gl::RenderTarget tile_accum, tile_resolve;
+  gl::RenderTarget tile_cone;  // the cone pre-pass's start per 8x8 block of the tile (RG32F)
 
   // The progressive path.
   gl::RenderTarget progressive_accum, progressive_display;

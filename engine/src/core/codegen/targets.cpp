@@ -14,8 +14,10 @@ uniform vec2 fx_resolution;  // full image size in pixels
 uniform vec2 fx_offset;      // tile origin in the image + sub-pixel jitter
 uniform float fx_time;       // seconds, for animated params
 uniform int fx_frame;        // sample index
-uniform int fx_mode;         // 0: trace one sample; 1: resolve the accumulated mean
+uniform int fx_mode;         // 0: trace one sample; 1: resolve the accumulated mean; 2: cone pre-pass; 3: stats
 uniform sampler2D fx_accum;  // sum of samples, alpha = count (mode 1)
+uniform int fx_cone_block;   // side of the pre-pass's pixel blocks; 0: no pre-pass (mode 0 and 3)
+uniform sampler2D fx_cone;   // the pre-pass's start per block of the tile: distance, steps
 layout(location = 0) out vec4 fx_out;
 )";
 
@@ -26,7 +28,19 @@ void main() {
     fx_out = vec4(fx_display(sum.rgb / max(sum.a, 1.0)), 1.0);
     return;
   }
-  fx_out = vec4(fx_render_pixel(gl_FragCoord.xy + fx_offset, fx_resolution), 1.0);
+  if (fx_mode == 2) {  // one texel per block; fx_offset is the tile origin
+    float block = float(fx_cone_block);
+    fx_out = vec4(fx_cone_pass(floor(gl_FragCoord.xy) * block + fx_offset, block, fx_resolution), 0.0, 1.0);
+    return;
+  }
+  if (fx_cone_block > 0) {
+    vec2 start = texelFetch(fx_cone, ivec2(gl_FragCoord.xy) / fx_cone_block, 0).xy;
+    fx_cone_t = start.x;
+    fx_cone_n = start.y;
+  }
+  vec3 col = fx_render_pixel(gl_FragCoord.xy + fx_offset, fx_resolution);
+  // Stats: camera-ray steps (the cone's included), shadow-ray steps, steps the cone saved, flags.
+  fx_out = fx_mode == 3 ? vec4(fx_stat_steps, fx_stat_shadow_steps, fx_stat_saved, fx_stat_flags) : vec4(col, 1.0);
 }
 )";
 

@@ -1,0 +1,99 @@
+// The cone pre-pass (multi-resolution first hit, render_job.cpp) and the stats mode
+// (fx/render_stats.h): the pre-pass starts rays later without changing what they hit, and the
+// shader's own counts say what each technique did.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "fx/graph_io.h"
+#include "fx/render_stats.h"
+#include "render_test_support.h"
+#include "test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fx::Graph scene(const std::string& name) {
+  return fx::load_graph_file(fs::path(FX_SOURCE_DIR) / "bench" / "scenes" / (name + ".json"),
+                             fx::test::builtin_library());
+}
+
+fx::RenderSettings small(bool cone) {
+  fx::RenderSettings s;
+  s.width = 128;
+  s.height = 72;
+  s.tile_size = 64;  // several tiles: each has its own pre-pass target
+  s.cone_prepass = cone;
+  return s;
+}
+
+double hit_agreement(fx::Renderer& renderer, fx::Graph graph) {
+  graph.find(graph.output)->params["debug"] = std::string("hit");
+  renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, true}));
+  const fx::Image on = renderer.render(small(true)), off = renderer.render(small(false));
+  size_t agree = 0;
+  for (size_t p = 0; p < on.rgba.size(); p += 4) agree += (on.rgba[p] > 0.5f) == (off.rgba[p] > 0.5f);
+  return double(agree) / double(on.rgba.size() / 4);
+}
+
+fx::RenderStats stats_of(fx::Renderer& renderer, const fx::Graph& graph, bool cone) {
+  renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, true}));
+  fx::RenderSettings s = small(cone);
+  s.stats = true;
+  return fx::summarise_stats(renderer.render(s));
+}
+
+TEST(ConePrepass, StartsRaysLaterAndKeepsWhatTheyHit) {
+  fx::test::gl_context();
+  fx::Renderer renderer;
+  // The camera inside the Mandelbox (no bound helps) and an unbounded composed box.
+  for (const char* name : {"box_inside", "twisted_box"}) {
+    SCOPED_TRACE(name);
+    const fx::Graph graph = scene(name);
+    EXPECT_GE(hit_agreement(renderer, graph), 0.995);
+    const fx::RenderStats on = stats_of(renderer, graph, true), off = stats_of(renderer, graph, false);
+    EXPECT_GT(on.cone_share, 0.9);  // every ray starts where its block's cone stopped
+    EXPECT_GT(on.cone_saved, 0.5);
+    EXPECT_EQ(off.cone_saved, 0.0);
+    EXPECT_EQ(off.cone_share, 0.0);
+    // The steps the cone took count as the ray's own: the totals stay close.
+    EXPECT_NEAR(on.camera_steps, off.camera_steps, 0.25 * off.camera_steps);
+    EXPECT_NEAR(on.hit_share, off.hit_share, 0.005);
+  }
+}
+
+TEST(ConePrepass, OffByTheRenderParam) {
+  fx::test::gl_context();
+  fx::Renderer renderer;
+  fx::Graph graph = scene("twisted_box");
+  graph.find(graph.output)->params["cone_prepass"] = std::string("off");
+  const fx::RenderStats on = stats_of(renderer, graph, true);
+  EXPECT_EQ(on.cone_saved, 0.0);
+  EXPECT_EQ(on.cone_share, 0.0);
+}
+
+TEST(RenderStats, CountBoundStopsAndShadowSteps) {
+  fx::test::gl_context();
+  fx::Renderer renderer;
+  // The bulb with its automatic bound: every miss is stopped by it (most never take a step).
+  const fx::RenderStats bulb = stats_of(renderer, scene("bulb_glow_fog"), false);
+  EXPECT_GT(bulb.hit_share, 0.05);
+  EXPECT_LT(bulb.hit_share, 0.5);
+  EXPECT_GT(bulb.bound_share, 0.99);
+  EXPECT_GT(bulb.camera_steps, 1.0);
+  EXPECT_GT(bulb.shadow_steps, 0.1);  // hard shadow rays from every hit
+  // The same scene unbounded: misses march to max_distance, more steps, none stopped by a bound.
+  fx::Graph unbounded = scene("bulb_glow_fog");
+  unbounded.find(unbounded.output)->params["bound_radius"] = -1.0;
+  const fx::RenderStats open = stats_of(renderer, unbounded, false);
+  EXPECT_EQ(open.bound_share, 0.0);
+  EXPECT_GT(open.camera_steps, 2.0 * bulb.camera_steps);
+  // No shadow rays without shadows.
+  fx::Graph unshadowed = scene("bulb_glow_fog");
+  for (fx::Node& node : unshadowed.nodes)
+    if (node.type == "phong") node.params["shadows"] = std::string("none");
+  EXPECT_EQ(stats_of(renderer, unshadowed, false).shadow_steps, 0.0);
+}
+
+}  // namespace

@@ -75,7 +75,7 @@ TEST(CanvasGeometry, BoundsOfSelectedNodes) {
   ASSERT_TRUE(all && render);
   EXPECT_DOUBLE_EQ(render->x0, g.find("render")->position[0]);
   EXPECT_DOUBLE_EQ(render->x1 - render->x0, kNodeWidth);
-  EXPECT_DOUBLE_EQ(render->y1 - render->y0, node_height(5)) << "render's five inputs; its unlinked params stay hidden";
+  EXPECT_DOUBLE_EQ(render->y1 - render->y0, node_height(6)) << "render's six inputs; its unlinked params stay hidden";
   EXPECT_GT(node_row_ports(*g.find("render"), library().find("render"), g, true).size(), 10u)
       << "all shown while a value link is dragged";
   EXPECT_LE(all->x0, render->x0);

@@ -148,8 +148,12 @@ TEST(CodegenTargets, TheExampleShaderIsShortAndReadsWell) {
   const std::string s = generate("graphs/examples/mandelbulb.json", fx::Target::Glsl).source;
   // 584 lines when the prelude was emitted whole; 366 (63%) with only the used declarations and
   // the same picture; 427 (73%) once the automatic scene bound and the trigonometry-free z^8
-  // (issue 12) added code the example runs. Emitting the prelude whole again would be ~650.
-  EXPECT_LE(line_count(s), 584 * 75 / 100) << s;
+  // (issue 12) added code the example runs; 686 once the render node carried the thin lens and
+  // the path integrator (issue 14: chosen by uniforms, so every shader of the node holds them).
+  // Emitting the prelude whole again would add every unused helper: the bound, and a fold
+  // helper the example never calls, catch that.
+  EXPECT_LE(line_count(s), 584 * 120 / 100) << s;
+  EXPECT_FALSE(has(s, "fx_fold_box")) << "a prelude helper the example does not use";
   EXPECT_TRUE(has(s, "uniform float u_bulb_power = 8.0;  // ")) << "a range comment";
   EXPECT_TRUE(has(s, "uniform int u_render_threshold = 1;  // 0 absolute, 1 footprint")) << "enum options";
   EXPECT_TRUE(has(s, "// [bulb] mandelbulb\nSdf n_bulb(vec3 p) {"));

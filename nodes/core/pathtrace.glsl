@@ -31,7 +31,7 @@ void fx_rng_seed(vec2 pixel, int sample_index) {
   fx_rng = fx_pcg(q.x + fx_pcg(q.y + fx_pcg(uint(max(sample_index, 0)))));
 }
 
-// A uniform number in [0, 1).
+// A random number in [0, 1), evenly distributed.
 float fx_rand() {
   fx_rng = fx_pcg(fx_rng);
   return float(fx_rng >> 8u) * (1.0 / 16777216.0);
@@ -56,7 +56,7 @@ vec2 fx_halton23(int index, vec2 rot) {
 }
 
 // A point of the unit disc (blades < 3) or of the regular polygon with `blades` corners
-// inscribed in it, uniform in area, from u in [0, 1)^2; `rotation` turns the polygon (radians).
+// inscribed in it, evenly spread over the area, from u in [0, 1)^2; `rotation` turns the polygon (radians).
 vec2 fx_lens_point(vec2 u, int blades, float rotation) {
   if (blades < 3) {
     float r = sqrt(u.x), a = 2.0 * FX_PI * u.y;
@@ -65,7 +65,7 @@ vec2 fx_lens_point(vec2 u, int blades, float rotation) {
   // Pick one of the equal triangles (centre, corner k, corner k + 1), then a point of it.
   float n = float(blades);
   float k = floor(u.x * n);
-  float v = u.x * n - k;  // the rest of u.x, uniform again
+  float v = u.x * n - k;  // the rest of u.x, again evenly spread over [0, 1)
   float su = sqrt(v);
   float b0 = su * (1.0 - u.y), b1 = su * u.y;  // barycentric weights of the two corners
   float a0 = rotation + 2.0 * FX_PI * k / n, a1 = a0 + 2.0 * FX_PI / n;

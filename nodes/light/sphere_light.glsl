@@ -27,7 +27,7 @@ float fx_sphere_light_cos(vec3 p, vec3 c, float r) {
   return d2 > r * r ? sqrt(1.0 - r * r / d2) : 0.0;
 }
 
-// Path integrator: one direction uniform over the cone the sphere covers (pdf 1 / solid angle),
+// Path integrator: one direction evenly spread over the cone the sphere covers (pdf 1 / solid angle),
 // shadow ray to the sphere's surface. Returns BRDF * cos * radiance * solid angle * visibility.
 vec3 fx_sphere_light_sample(Surface s, vec3 albedo, vec3 c, float r, vec3 le, int shadows, float strength,
                             float bias, int steps) {

@@ -11,7 +11,7 @@ mkdir -p "$out"
   echo
   echo "Every example graph, rendered by \`scripts/make-gallery.sh\` (\`fxplorer render --size 320x180 --samples 8\`"
   echo "on Mesa llvmpipe). Each PNG carries its graph: \`fxplorer extract docs/gallery/<name>.png -o graph.json\`."
-  for dir in graphs/examples graphs/seed graphs/composed graphs/bench; do
+  for dir in graphs/examples graphs/seed graphs/composed graphs/bench graphs/pathtraced; do
     echo
     echo "## ${dir#graphs/}"
     for graph in "$dir"/*.json; do

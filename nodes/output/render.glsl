@@ -243,7 +243,11 @@ float fx_focus_depth(float pixel_angle) {
   if (!$autofocus) return $focus_distance;
   float steps;
   bool hit;
+  // The centre ray is not this pixel's: it must not start at this pixel's cone distance.
+  float cone_t = fx_cone_t;
+  fx_cone_t = 0.0;
   float t = fx_march($camera_position, fx_camera_basis()[2], pixel_angle, steps, hit);
+  fx_cone_t = cone_t;
   return hit ? t : $focus_distance;
 }
 

@@ -182,7 +182,7 @@ TEST(NodeLibrary, EveryNodeAndParamIsDocumentedAndBounded) {
   for (const fx::NodeDef* def : library_nodes()) {
     SCOPED_TRACE(def->name);
     EXPECT_FALSE(def->doc.empty());
-    EXPECT_FALSE(def->instance_glsl.empty());
+    EXPECT_TRUE(!def->instance_glsl.empty() || def->group) << "an instance body, or a group file";
     for (const fx::PortDef& in : def->inputs) EXPECT_FALSE(in.doc.empty()) << "input " << in.name;
     for (const fx::ParamDef& p : def->params) {
       SCOPED_TRACE(p.name);

@@ -149,7 +149,7 @@ TEST(CodegenTargets, TheExampleShaderIsShortAndReadsWell) {
   // 584 lines when the prelude was emitted whole; 366 (63%) with only the used declarations and
   // the same picture; 427 (73%) once the automatic scene bound and the trigonometry-free z^8
   // (issue 12) added code the example runs; 516 (88%) with the cone pre-pass (mode 2) and the
-  // stats mode's counters (mode 3); LINES once the render node carried the thin lens and the path
+  // stats mode's counters (mode 3); 786 (135%) once the render node carried the thin lens and the path
   // integrator (issue 14: chosen by uniforms, so every shader of the node holds them). Emitting the
   // prelude whole again would add every unused helper: the bound, and a fold helper the example
   // never calls, catch that.

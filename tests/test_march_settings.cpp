@@ -174,13 +174,16 @@ struct BoundPair {
   fx::Image automatic, off;
 };
 
-BoundPair render_bound_pair(const fx::Graph& graph, double debug) {
-  const fx::GeneratedShader shader = fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, false});
+BoundPair render_bound_pair(fx::Graph graph, double debug) {
+  // The debug view as a constant (glsl-live, as the viewer draws it): the shader holds that view
+  // and not the shading, lens or path integrator it skips, so it compiles and draws quickly.
+  graph.find(graph.output)->params["debug"] = std::string(debug == 3.0 ? "hit" : "steps");
+  const fx::GeneratedShader shader =
+      fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::GlslLive, false});
   fx::test::gl_context();
   fx::Renderer r;
   r.set_shader(shader);
   const std::string bound = shader.find_param(graph.output, "bound_radius")->uniform;
-  EXPECT_TRUE(r.set_param(shader.find_param(graph.output, "debug")->uniform, {debug}));
   BoundPair out;
   out.automatic = draw(r);
   EXPECT_TRUE(r.set_param(bound, {-1.0}));

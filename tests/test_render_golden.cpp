@@ -51,7 +51,9 @@ TEST(RenderGolden, EveryExampleMatchesItsReference) {
   for (const fs::path& path : graphs) {
     SCOPED_TRACE(path.string());
     const fx::Graph graph = fx::load_graph_file(path, fx::test::builtin_library());
-    renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, false}));
+    // glsl-live (enums constants, as the viewer draws): a path integrator or a debug view that a graph
+    // does not choose is left out of its shader, so each compiles and draws in a fraction of the time.
+    renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::GlslLive, false}));
     const fx::Image image = renderer.render(settings);
     EXPECT_TRUE(has_contrast(image));
     EXPECT_TRUE(fx::test::matches_golden(image, golden_name(path)));
@@ -63,7 +65,9 @@ TEST(RenderGolden, ToleranceRejectsASlightlyWrongPicture) {
                                               fx::test::builtin_library());
   fx::test::gl_context();
   fx::Renderer renderer;
-  renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, false}));
+  // glsl-live (enums constants, as the viewer draws): a path integrator or a debug view that a graph
+  // does not choose is left out of its shader, so each compiles and draws in a fraction of the time.
+  renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::GlslLive, false}));
   fx::RenderSettings settings;
   settings.width = 128;
   settings.height = 72;

@@ -215,7 +215,7 @@ class Viewer {
   void draw_inspector_panel(ImGuiCond layout, float menu_h, float status_h, float inspector_w);
   void draw_problems_panel(float menu_h);
   void draw_timeline_panel(ImGuiCond layout, float status_h, float inspector_w, float nodes_h);
-  void push_animation();  // the animated params (and an animated camera) at timeline_.time()
+  void push_animation();          // the animated params (and an animated camera) at timeline_.time()
   void push_animated_uniforms();  // the same without restarting the accumulation (a baked program swapped in)
   void key_camera();
   void record_panel();

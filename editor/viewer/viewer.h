@@ -144,7 +144,11 @@ class Viewer {
   // from their tracks each time it changes (cli::AnimatedUniforms, as `render --frames` does)
   bool show_timeline_ = false;  // shown when a graph with an animation opens
   TimelinePanel timeline_;
+  // The tracks as segment tables, built again only when the graph (its revision) or the shader
+  // changes, not on every frame that plays.
   std::unique_ptr<cli::AnimatedUniforms> animated_;
+  long animated_revision_ = -1;
+  std::uint64_t animated_shader_hash_ = 0;
   long long shader_builds_ = 0, shader_builds_playing_ = 0, frames_played_ = 0;  // test mode reports them
 
   // panels

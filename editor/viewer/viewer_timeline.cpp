@@ -47,7 +47,11 @@ void Viewer::push_animation() {
 // program swaps in: its uniforms start at the graph's static values).
 void Viewer::push_animated_uniforms() {
   const double t = timeline_.time();
-  animated_ = std::make_unique<cli::AnimatedUniforms>(doc_->graph(), shader_);  // tracks as segment tables
+  if (!animated_ || animated_revision_ != doc_->revision() || animated_shader_hash_ != shader_.hash) {
+    animated_ = std::make_unique<cli::AnimatedUniforms>(doc_->graph(), shader_);
+    animated_revision_ = doc_->revision();
+    animated_shader_hash_ = shader_.hash;
+  }
   const std::string& out = doc_->graph().output;
   const ParamSlot* position = shader_.find_param(out, "camera_position");
   const ParamSlot* target = shader_.find_param(out, "camera_target");

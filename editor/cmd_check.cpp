@@ -3,6 +3,7 @@
 
 #include "commands.h"
 #include "fx/codegen.h"
+#include "fx/codegen_targets.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
 
@@ -55,7 +56,8 @@ void register_check(CLI::App& app, const GlobalOptions& global, CommandBody& run
         size_t omitted = 0;
         auto problems = check_graph(file, library, nodes, omitted);
         if (problems.empty()) {
-          if (!options->quiet) std::cout << file << ": ok (" << nodes << " nodes; glsl and shadertoy valid)\n";
+          if (!options->quiet)
+            std::cout << file << ": ok (" << nodes << " nodes; " << target_names(true) << " valid)\n";
         } else {
           all_ok = false;
           print_diagnostics(problems, omitted);

@@ -184,6 +184,8 @@ TEST_F(Cli, CheckWithGoodAndBadFilesReportsBothAndExits2) {
   Result r = fxplorer("check " + quoted(good) + " " + quoted(bad_file("cycle.json")) + " missing.json");
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(r.out.starts_with(good + ": ok (")) << r.out;
+  // It names the targets it validated: every exported one, the web page's included.
+  EXPECT_NE(r.out.find("glsl, shadertoy, webgl2 valid"), std::string::npos) << r.out;
   EXPECT_EQ(lines(r.err), (std::vector<std::string>{bad_file("cycle.json") + ": node 'a' at /nodes/1: cycle: a -> "
                                                                              "b -> both -> a",
                                                     "missing.json: no such file"}));

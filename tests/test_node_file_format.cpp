@@ -1,4 +1,5 @@
 // The node file parser: metadata, sections, placeholders, and the errors a node author sees.
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -184,6 +185,22 @@ TEST_F(UserNodeFolder, AddsAndOverridesNodesAndSkipsAMalformedFile) {
   EXPECT_NE(lib.find("sphere")->library_glsl.find("fx_shell"), std::string::npos) << "the user file overrides";
   EXPECT_EQ(lib.all().size(), builtin_count + 1);
   EXPECT_NE(lib.find("mandelbulb"), nullptr) << "the rest of the library stays usable";
+}
+
+TEST_F(UserNodeFolder, RefusesAFileOverTheSizeLimitUnread) {
+  const std::filesystem::path big = dir / "mine/huge.glsl";
+  { std::ofstream(big) << "/* fxnode"; }
+  std::filesystem::resize_file(big, fx::kMaxNodeFileBytes + 1);  // sparse: costs no disk
+  fx::NodeLibrary lib = fx::NodeLibrary::builtin();
+  std::vector<fx::Diagnostic> problems;
+  lib.add_directory(dir, problems);
+  ASSERT_EQ(problems.size(), 2u);  // the malformed file of the fixture, and this one
+  const auto it =
+      std::find_if(problems.begin(), problems.end(), [&](const fx::Diagnostic& d) { return d.file == big.string(); });
+  ASSERT_NE(it, problems.end());
+  EXPECT_EQ(it->message,
+            "node file is " + std::to_string(fx::kMaxNodeFileBytes + 1) + " bytes; node files are limited to 1024 KiB");
+  EXPECT_NE(lib.find("shell"), nullptr) << "the other files still load";
 }
 
 TEST_F(UserNodeFolder, MissingFolderIsReported) {

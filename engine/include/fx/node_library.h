@@ -1,6 +1,7 @@
 #pragma once
 // The node library: node definitions read from data files (nodes/<category>/<name>.glsl).
 // See docs/node-format.md for the file format.
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -15,6 +16,10 @@
 namespace fx {
 
 struct Group;  // fx/group.h
+
+// A node or group file bigger than this is refused unread: the largest built-in is a few KiB, and
+// a user folder can hold anything (a stray video renamed .glsl must not be read into memory whole).
+inline constexpr std::uintmax_t kMaxNodeFileBytes = 1024 * 1024;
 
 // The closed set of port types. Function-typed ports (sdf..effect) carry a GLSL function that
 // the consuming node calls at a point of its choosing; value ports (float, vec3) drive params.

@@ -460,6 +460,14 @@ void NodeLibrary::add_directory(const std::filesystem::path& dir, std::vector<Di
   std::sort(files.begin(), files.end());
   std::vector<std::pair<std::string, std::string>> groups;
   for (const auto& path : files) {
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > kMaxNodeFileBytes) {
+      problems.push_back({path.string(), 0, 0, "", "",
+                          "node file is " + std::to_string(size) + " bytes; node files are limited to " +
+                              std::to_string(kMaxNodeFileBytes / 1024) + " KiB",
+                          DiagnosticKind::NodeFile});
+      continue;
+    }
     std::ifstream in(path, std::ios::binary);
     std::stringstream buffer;
     buffer << in.rdbuf();

@@ -21,6 +21,7 @@
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
 #include "fx/render_checkpoint.h"
+#include "fx/render_passes.h"
 #include "fx/render_stats.h"
 #include "fx/renderer.h"
 #include "progress_line.h"
@@ -38,6 +39,9 @@ struct RenderOptions {
   std::string output;
   std::string size = "1280x720";
   int samples = 16;
+  double noise = 0.0;             // adaptive sampling: stop a tile below this noise (0 = off)
+  int min_samples = 8;            // ... but not before this many samples
+  std::string passes = "beauty";  // --passes, fx/render_passes.h
   int tile = kDefaultTileSize;
   double time = 0.0;
   std::string camera;
@@ -155,6 +159,16 @@ std::string draw_stats_line(const DrawStats& stats, double budget) {
   return line;
 }
 
+// "samples per tile (x,y from the top left): 0,0 8; 64,0 40; ..." for the tiles this run drew.
+std::string tile_samples_line(const std::vector<TileSamples>& tiles) {
+  std::string line = "samples per tile (x,y from the top left):";
+  for (size_t i = 0; i < tiles.size(); ++i) {
+    line += (i == 0 ? " " : "; ") + std::to_string(tiles[i].x) + "," + std::to_string(tiles[i].y) + " " +
+            std::to_string(tiles[i].samples);
+  }
+  return line;
+}
+
 void run_bench(Renderer& renderer, const RenderSettings& settings, int frames) {
   renderer.render(settings);  // warm-up: first-use costs (shader JIT, allocation) are not the frame time
   std::vector<double> ms;
@@ -235,6 +249,10 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   if (o.samples < 1 || o.samples > kMaxSamples) {
     bad_input("", "--samples " + std::to_string(o.samples) + ": expected 1.." + std::to_string(kMaxSamples));
   }
+  if (!(o.noise >= 0.0) || !std::isfinite(o.noise))
+    bad_input("", "--noise: expected a relative noise threshold, e.g. 0.02 (0 = every tile takes --samples)");
+  if (o.min_samples < 2 || o.min_samples > kMaxSamples)
+    bad_input("", "--min-samples " + std::to_string(o.min_samples) + ": expected 2.." + std::to_string(kMaxSamples));
   if (o.tile < 1) bad_input("", "--tile " + std::to_string(o.tile) + ": expected a tile side of at least 1 pixel");
   if (o.bench < 0) bad_input("", "--bench " + std::to_string(o.bench) + ": expected a number of frames");
   if (!std::isfinite(o.time)) bad_input("", "--time: expected a finite number of seconds");
@@ -245,10 +263,23 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   if (!o.checkpoint.empty()) check_output_writable(o.checkpoint);
   const std::optional<RenderCheckpoint> resumed = o.resume.empty() ? std::nullopt : read_checkpoint(o.resume);
   const std::function<bool(long long)> fail_draw = injected_failure();
+  PassSet passes = kBeautyOnly;
+  try {
+    passes = parse_passes(o.passes);
+  } catch (const std::invalid_argument& e) {
+    bad_input("", e.what());
+  }
+  const bool aovs = passes != kBeautyOnly;
+  if (aovs && (!o.checkpoint.empty() || !o.resume.empty()))
+    bad_input("", "--passes " + o.passes +
+                      ": a checkpoint keeps the beauty only; render the passes without --checkpoint/--resume");
   const auto [width, height] = parse_size(o.size);
   std::optional<ImageFormat> format;
   if (!o.output.empty()) {
     format = choose_format(o);
+    if (aovs && *format != ImageFormat::Exr) {
+      bad_input(o.output, "--passes " + o.passes + ": only an EXR holds passes beyond the beauty (write OUT.exr)");
+    }
     make_sequence_folder(o.output);
     check_output_writable(o.output);
   }
@@ -265,6 +296,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   });
   std::optional<SequenceOptions> sequence = plan_sequence(graph, o.output, o.frames, o.shard, o.resume_frames, o.video);
   if (o.list_frames) return list_sequence_frames(sequence);
+  if (sequence && aovs) bad_input(o.output, "--passes " + o.passes + ": one picture only, not a frame sequence");
 
   auto context = std::make_unique<HeadlessGlContext>();
   Renderer renderer;
@@ -285,6 +317,11 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   settings.draw_budget = o.draw_budget;
   settings.fail_draw = fail_draw;
   settings.cone_prepass = !o.no_cone;
+  settings.noise = o.noise;
+  settings.min_samples = o.min_samples;
+  // EXR holds light, not a picture: the linear mean, which a compositor grades itself.
+  settings.linear = format == ImageFormat::Exr;
+  settings.aovs = aovs;
   if (o.bench > 0) {
     run_bench(renderer, settings, o.bench);
     if (o.output.empty()) return kExitOk;
@@ -301,9 +338,13 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   AnimatedUniforms(graph, shader).apply(renderer, graph.animation ? graph.animation->wrap_time(o.time) : o.time);
   ProgressLine bar;
   if (!o.quiet && ::isatty(STDERR_FILENO))
-    settings.progress = [&bar](const RenderProgress& p) {
-      bar.update(p.passes_done, p.passes_total,
-                 "tile " + std::to_string(std::min(p.tile + 1, p.tiles)) + "/" + std::to_string(p.tiles), p.seconds);
+    settings.progress = [&bar, adaptive = o.noise > 0.0](const RenderProgress& p) {
+      std::string position = "tile " + std::to_string(std::min(p.tile + 1, p.tiles)) + "/" + std::to_string(p.tiles);
+      // Adaptive: how many finished tiles stopped early, and the samples drawn so far.
+      if (adaptive)
+        position += ", " + std::to_string(p.converged) + "/" + std::to_string(p.tile) + " converged, " +
+                    std::to_string(p.passes_done) + " tile samples";
+      bar.update(p.passes_done, p.passes_total, position, p.seconds);
     };
   RenderJob job(renderer, settings);
   if (resumed) {
@@ -315,18 +356,24 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   }
   const bool finished = run_job(job, o);
   bar.finish();
-  if (o.draw_stats) std::cerr << "fxplorer render: " << draw_stats_line(job.stats(), settings.draw_budget) << '\n';
+  if (o.draw_stats) {
+    std::cerr << "fxplorer render: " << draw_stats_line(job.stats(), settings.draw_budget) << '\n';
+    std::cerr << "fxplorer render: " << tile_samples_line(job.tile_samples()) << '\n';
+  }
   if (!finished) {
     std::cerr << "fxplorer render: stopped after " << job.progress().tile << " tile(s) (--stop-after-tiles)"
               << (o.checkpoint.empty() ? "" : "; checkpoint " + o.checkpoint) << '\n';
     return kExitFailure;
   }
   const Image image = job.take_image();
+  const AovImage aov_image = job.take_aovs();
 
   ImageMetadata metadata;
   metadata.graph_json = serialize_graph(graph);
   metadata.generator = version_line();
-  write_image(image, o.output, *format, metadata);
+  metadata.linear = settings.linear;
+  if (aovs) write_exr_passes(image, aov_image, passes, o.output, metadata);
+  else write_image(image, o.output, *format, metadata);
   if (!o.checkpoint.empty()) {
     std::error_code ec;
     std::filesystem::remove(o.checkpoint, ec);  // the picture is whole: nothing left to resume
@@ -348,13 +395,27 @@ void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& ru
   cmd->add_option("-o,--output", options->output, "Image to write; the extension picks the format")
       ->type_name("OUT.png");
   cmd->add_option("--size", options->size, "Image size")->type_name("WxH")->capture_default_str();
-  cmd->add_option("--samples", options->samples, "Jittered samples per pixel (1 = raw, unantialiased)")
+  cmd->add_option("--samples", options->samples,
+                  "Jittered samples per pixel (1 = raw, unantialiased); the most a tile takes with --noise")
+      ->capture_default_str();
+  cmd->add_option("--noise", options->noise,
+                  "Adaptive sampling: a tile stops once every pixel's standard error of the mean luminance, "
+                  "relative to the mean + 0.01, is below T (e.g. 0.02); 0 = off")
+      ->type_name("T")
+      ->capture_default_str();
+  cmd->add_option("--min-samples", options->min_samples, "With --noise: samples every tile takes before it may stop")
+      ->type_name("M")
       ->capture_default_str();
   cmd->add_option("--tile", options->tile, "Tile side in pixels: bounds the time of each GPU draw")
       ->capture_default_str();
   cmd->add_option("--time", options->time, "Time in seconds, for animated params")->capture_default_str();
   cmd->add_option("--camera", options->camera, "Camera position[, target[, vertical fov in degrees]]")
       ->type_name("px,py,pz[,tx,ty,tz[,fov]]");
+  cmd->add_option("--passes", options->passes,
+                  "EXR passes, comma-separated: " + render_pass_names() +
+                      " (channels R,G,B,A Z N.X.. albedo.R.. P.X.. steps.Y A; docs/architecture.md)")
+      ->type_name("LIST")
+      ->capture_default_str();
   cmd->add_option("--format", options->format, "png, png16, exr, tif or jpg (default: from the extension)");
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar or notes");
   cmd->add_flag("--uniforms", options->uniforms, "Keep params as uniforms (as the viewer does) instead of baking them");
@@ -365,7 +426,8 @@ void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& ru
   cmd->add_option("--draw-budget", options->draw_budget,
                   "Seconds one GPU draw may take; slower draws halve the piece side (0 = untimed)")
       ->capture_default_str();
-  cmd->add_flag("--draw-stats", options->draw_stats, "Print the slowest draw and the piece sides used");
+  cmd->add_flag("--draw-stats", options->draw_stats,
+                "Print the slowest draw, the piece sides used and the samples each tile took");
   cmd->add_option("--checkpoint", options->checkpoint,
                   "Save the finished tiles to FILE now and then (removed when done)")
       ->type_name("FILE");

@@ -159,6 +159,7 @@ int render_sequence(Renderer& renderer, const Graph& graph, const GeneratedShade
   ImageMetadata metadata;
   metadata.graph_json = serialize_graph(graph);  // every frame carries the whole graph
   metadata.generator = o.generator;
+  metadata.linear = settings.linear;  // EXR frames hold the linear mean (cmd_render.cpp)
   const bool tty = !o.quiet && ::isatty(STDERR_FILENO);
   ProgressLine bar;
   const auto start = Clock::now();

@@ -24,6 +24,8 @@ packages=(
   # the exported web page's test (tests/web, ctest -L web): headless Chromium (WebGL2 through
   # SwiftShader) driven by Node over the DevTools protocol
   chromium nodejs
+  # iinfo: the EXR passes test reads the channel names as a compositor's tools list them
+  openimageio-tools
 )
 
 missing=()

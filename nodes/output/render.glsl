@@ -64,6 +64,14 @@ float fx_stat_steps = 0.0;
 float fx_stat_saved = 0.0;
 float fx_stat_flags = 0.0;
 
+// The AOV passes (fx_mode 4, `render --passes`): the entry sets fx_aov_on, and fx_render_pixel
+// hands its first hit to fx_aov_record instead of shading it, which fills what the renderer sums
+// per sample: normal * hit, depth * hit; position * hit, hit; albedo * hit, march steps.
+bool fx_aov_on = false;
+vec4 fx_aov0 = vec4(0.0);
+vec4 fx_aov1 = vec4(0.0);
+vec4 fx_aov2 = vec4(0.0);
+
 //--- instance
 Sdf fx_scene(vec3 p) { return @scene(p); }
 
@@ -265,6 +273,22 @@ void fx_trace_surface(inout Surface s, float pixel_angle) {
   }
 }
 
+// The first hit's AOVs (see fx_aov_on); depth is along the view axis, as compositors take Z.
+void fx_aov_record(Surface s, float pixel_angle) {
+  float steps = s.steps * float($max_steps);
+  if (!s.hit) {
+    fx_aov0 = vec4(0.0);
+    fx_aov1 = vec4(0.0);
+    fx_aov2 = vec4(vec3(0.0), steps);
+    return;
+  }
+  s.trap = fx_scene(s.p).trap;
+  s.n = fx_normal(s.p, max(0.5 * fx_hit_threshold(s.t, pixel_angle), 1e-6));
+  fx_aov0 = vec4(s.n, dot(s.p - $camera_position, fx_camera_basis()[2]));
+  fx_aov1 = vec4(s.p, 1.0);
+  fx_aov2 = vec4(@color(s), steps);
+}
+
 // The path integrator from a primary hit s: at each vertex the emission and the lights'
 // next-event estimates (fx_pt_active makes each light node return BRDF * light * cos with a
 // shadow ray), then a bounce sampled from the BRDF (core/pathtrace.glsl); a bounce that misses
@@ -334,6 +358,10 @@ vec3 fx_render_pixel(vec2 fragCoord, vec2 resolution) {
   }
   s.t = fx_march(s.ro, s.rd, pixel_angle, s.steps, s.hit);
   s.p = s.ro + s.rd * s.t;
+  if (fx_aov_on) {
+    fx_aov_record(s, pixel_angle);
+    return vec3(0.0);
+  }
   if ($debug == 1) return fx_heat(s.steps);
   if ($debug == 3) return vec3(s.hit ? 1.0 : 0.0);
   vec3 col;

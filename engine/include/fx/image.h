@@ -8,8 +8,8 @@ namespace fx {
 struct Image {
   int width = 0;
   int height = 0;
-  // RGBA floats, row-major, row 0 = the top of the picture. Display values (tone mapped and
-  // gamma corrected, 0..1) as the renderer delivers them.
+  // RGBA floats, row-major, row 0 = the top. Display values (tone mapped, gamma corrected, 0..1)
+  // as the renderer delivers them, or the linear mean with RenderSettings::linear (EXR).
   std::vector<float> rgba;
 
   Image() = default;

@@ -6,7 +6,10 @@
 #include <string>
 #include <string_view>
 
+#include <vector>
+
 #include "fx/image.h"
+#include "fx/render_passes.h"
 
 namespace fx {
 
@@ -16,6 +19,8 @@ enum class ImageFormat { Png, Png16, Exr, Tiff, Jpeg };
 inline constexpr const char* kGraphAttribute = "fxplorer:graph";
 inline constexpr const char* kGeneratorAttribute = "fxplorer:generator";
 inline constexpr const char* kFrameAttribute = "fxplorer:frame";  // a sequence frame's number
+// "scene-linear" or "display": what the pixel values are, in words a reader need not guess.
+inline constexpr const char* kValuesAttribute = "fxplorer:values";
 
 // "png", "png16", "exr", "tif"/"tiff", "jpg"/"jpeg"; nullopt for anything else.
 std::optional<ImageFormat> image_format_from_name(std::string_view name);
@@ -29,13 +34,42 @@ struct ImageMetadata {
   std::string graph_json;  // written under kGraphAttribute when not empty
   std::string generator;   // written under kGeneratorAttribute when not empty
   long long frame = -1;    // written under kFrameAttribute when >= 0 (render --frames)
+  // The pixels are scene-linear (RenderSettings::linear: before exposure, tone map and gamma)
+  // rather than display values; the file's colour space and kValuesAttribute say which.
+  bool linear = false;
 };
 
 // Writes atomically: a temporary file in the same folder, renamed over `path` at the end, so
-// an error leaves no partial file. 8-bit formats get the display values quantised with rounding;
-// EXR keeps them as half floats. Throws std::runtime_error naming the path on failure.
+// an error leaves no partial file. 8-bit formats get the values quantised with rounding; EXR
+// keeps them as half floats (`render` hands it the linear mean, PNG/TIFF/JPEG display values). Throws
+// std::runtime_error naming the path on failure.
 void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
                  const ImageMetadata& metadata = {});
+
+// A multi-layer EXR of `passes` (`render --passes`), channels named as render_passes() says, in
+// that order: the beauty (scene-linear) and albedo and alpha as half floats, Z, N, P and steps
+// as float32. `aovs` (RenderJob::aovs()) is needed when passes holds more than the beauty.
+// The graph and kValuesAttribute as write_image writes them; atomic the same way.
+void write_exr_passes(const Image& beauty, const AovImage& aovs, PassSet passes, const std::filesystem::path& path,
+                      const ImageMetadata& metadata = {});
+
+// Every channel of an image, by name, as floats (a multi-layer EXR's passes).
+struct ImageChannels {
+  int width = 0, height = 0;
+  std::vector<std::string> names;
+  std::vector<float> values;  // names.size() per pixel, row-major, row 0 = the top
+  // The index of a channel by name, -1 when the image has none of that name.
+  int find(std::string_view name) const {
+    for (size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return static_cast<int>(i);
+    return -1;
+  }
+  float at(int x, int y, int channel) const {
+    return values[(static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * names.size() +
+                  static_cast<size_t>(channel)];
+  }
+};
+ImageChannels read_image_channels(const std::filesystem::path& path);
 
 // Reads any image OpenImageIO understands into RGBA floats (alpha 1 where the file has none).
 Image read_image(const std::filesystem::path& path);
@@ -43,6 +77,10 @@ Image read_image(const std::filesystem::path& path);
 // The graph JSON a render carries, nullopt when the image has none. Throws std::runtime_error
 // when the file cannot be read as an image.
 std::optional<std::string> read_embedded_graph(const std::filesystem::path& path);
+
+// A string attribute of the image's header (kValuesAttribute, "oiio:ColorSpace", ...), nullopt
+// when it has none. Throws std::runtime_error when the file cannot be read as an image.
+std::optional<std::string> read_image_attribute(const std::filesystem::path& path, std::string_view name);
 
 // Whether the file starts like a PNG or an OpenEXR image (so `render` takes it as a graph
 // carrier rather than as JSON).

@@ -15,6 +15,7 @@
 #include "fx/diagnostics.h"
 #include "fx/image.h"
 #include "fx/render_checkpoint.h"
+#include "fx/render_passes.h"
 
 namespace fx {
 
@@ -37,8 +38,9 @@ struct RenderProgress {
   int tile = 0;  // tiles finished
   int tiles = 0;
   long long passes_done = 0;
-  long long passes_total = 0;
-  double seconds = 0.0;  // since render() started
+  long long passes_total = 0;  // shrinks when a tile stops early (RenderSettings::noise)
+  double seconds = 0.0;        // since render() started
+  int converged = 0;           // tiles that stopped before the maximum of samples
 };
 
 // What the draw scheduler did, for --bench and the tests: each draw (one sample pass over one
@@ -75,6 +77,30 @@ struct RenderSettings {
   // Draws the shader's stats mode instead of colour: per pixel, the sums over the samples of
   // camera-ray steps, shadow-ray steps, steps the cone saved, flags (fx/render_stats.h).
   bool stats = false;
+  // The image holds each pixel's linear mean (the sum of samples over their count: before the
+  // graph's exposure, tone map and gamma), alpha 1, instead of the display transform's output:
+  // what a scene-linear EXR stores (`render -o out.exr`).
+  bool linear = false;
+  // Adaptive sampling: a tile stops before `samples` (then a maximum) once every pixel's noise,
+  // the standard error of its mean luminance relative to the mean plus kNoiseFloor, is below
+  // this (gl/tile_noise.h), checked after each pass from the `min_samples`-th on; 0 = every tile
+  // takes `samples`. Needs the glsl target's mode 0, which writes the squared sample beside it.
+  double noise = 0.0;
+  int min_samples = 8;  // at least 2: a variance needs two samples
+  // Also draws the glsl target's AOV mode (4) for every sample, with its jitter, into three
+  // more targets: RenderJob::aovs() (fx/render_passes.h). About doubles the camera-ray work.
+  bool aovs = false;
+};
+
+// Added to a pixel's mean luminance before dividing its standard error by it, so that near-black
+// pixels (where a relative error is invisible) do not hold a tile: 1% of white.
+inline constexpr double kNoiseFloor = 0.01;
+
+// The samples one tile of a finished render took (adaptive sampling), in image coordinates:
+// x, y of its top-left corner, row 0 at the top.
+struct TileSamples {
+  int x = 0, y = 0, width = 0, height = 0;
+  int samples = 0;
 };
 
 inline constexpr int kDefaultTileSize = 256;
@@ -194,8 +220,13 @@ class RenderJob {
   bool cancelled() const;
   RenderProgress progress() const;
   const DrawStats& stats() const;
+  // The tiles this job finished, in drawing order, with the samples each took.
+  const std::vector<TileSamples>& tile_samples() const;
   const Image& image() const;  // finished tiles; the rest black until drawn
   Image take_image();
+  // With RenderSettings::aovs, the passes of the finished tiles (fx/render_passes.h); else empty.
+  const AovImage& aovs() const;
+  AovImage take_aovs();
 
   // Everything that decides the pixels (shader source, param values, size, samples, time).
   std::uint64_t key() const;

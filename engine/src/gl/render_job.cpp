@@ -4,7 +4,9 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <deque>
 #include <stdexcept>
@@ -13,6 +15,7 @@
 #include "fx/renderer.h"
 #include "gl/gl_state_guard.h"
 #include "gl/renderer_state.h"
+#include "gl/tile_noise.h"
 
 namespace fx {
 namespace {
@@ -42,6 +45,7 @@ struct RenderJob::State {
   int tile_size = 0;
   int target_w = 0, target_h = 0;
   Image image;
+  AovImage aovs;
   std::deque<gl::Tile> tiles;  // still to draw; the front one is in progress
   RenderProgress progress;
   Clock::time_point started = Clock::now();
@@ -53,6 +57,9 @@ struct RenderJob::State {
   int sample = 0;
   gl::PassPieces pieces;
   int failures_in_tile = 0;
+  std::vector<TileSamples> tile_samples;  // finished tiles
+  std::vector<float> sums, squares;       // the convergence test's read-back
+  std::array<std::vector<float>, 3> aov_sums;
 
   State(Renderer::State& r, RenderSettings s, int tile)
       : renderer(r),
@@ -64,6 +71,10 @@ struct RenderJob::State {
 
   gl::Program& program() { return renderer.cache.get(shader); }
 
+  bool adaptive() const { return settings.noise > 0.0; }
+  // The first pass after which a tile may stop: a variance needs two samples.
+  int first_check() const { return std::max(2, std::min(settings.min_samples, settings.samples)); }
+
   // The shader's cone pre-pass, when it has one (the glsl target's fx_cone; its render node's
   // cone_prepass param decides whether the pass marches or leaves every start at 0).
   bool has_cone(const gl::Program& p) const {
@@ -73,7 +84,8 @@ struct RenderJob::State {
   gl::Program& prepare() {
     gl::Program& p = program();
     renderer.write_params(p, values);
-    renderer.tile_accum.ensure(target_w, target_h, GL_RGBA32F);
+    renderer.tile_accum.ensure(target_w, target_h, adaptive() ? 2 : 1);
+    if (settings.aovs) renderer.tile_aov.ensure(target_w, target_h, 3);
     renderer.tile_resolve.ensure(target_w, target_h, GL_RGBA32F);
     if (has_cone(p)) {
       renderer.tile_cone.ensure((target_w + kConeBlock - 1) / kConeBlock, (target_h + kConeBlock - 1) / kConeBlock,
@@ -119,20 +131,79 @@ struct RenderJob::State {
   void finish_tile(const gl::Program& p, const gl::Tile& tile, std::vector<float>& pixels) {
     const gl::Tile local{0, 0, tile.width, tile.height};
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, renderer.tile_resolve.framebuffer());
-    renderer.begin_resolving(renderer.tile_accum);
+    renderer.begin_resolving(renderer.tile_accum.layer(0));
     renderer.draw(p, local, tile.x, tile.y, settings.samples, 1);
-    // Stats are read raw: the resolve's display transform would mangle the counts.
-    glBindFramebuffer(GL_READ_FRAMEBUFFER,
-                      settings.stats ? renderer.tile_accum.framebuffer() : renderer.tile_resolve.framebuffer());
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    pixels.resize(static_cast<size_t>(tile.width) * static_cast<size_t>(tile.height) * 4);
-    glReadPixels(0, 0, tile.width, tile.height, GL_RGBA, GL_FLOAT, pixels.data());
+    // Stats are read raw: the resolve's display transform would mangle the counts. So is the
+    // linear mean, divided here by the count each pixel's alpha holds.
+    const bool raw = settings.stats || settings.linear;
+    read_back(raw ? renderer.tile_accum.layer(0) : renderer.tile_resolve, tile, pixels);
+    if (settings.aovs) read_back(renderer.tile_accum.layer(0), tile, sums);  // the counts
+    if (settings.linear && !settings.stats) {
+      for (size_t i = 0; i < pixels.size(); i += 4) {
+        const float count = std::max(pixels[i + 3], 1.0f);
+        for (size_t c = 0; c < 3; ++c) pixels[i + c] /= count;
+        pixels[i + 3] = 1.0f;
+      }
+    }
     // GL rows run bottom-up, the image's top-down.
     for (int row = 0; row < tile.height; ++row) {
       const int image_y = settings.height - 1 - (tile.y + row);
       const float* src = pixels.data() + static_cast<size_t>(row) * static_cast<size_t>(tile.width) * 4;
       std::copy(src, src + static_cast<size_t>(tile.width) * 4, image.pixel(tile.x, image_y));
     }
+    if (settings.aovs) finish_aovs(tile, sums);
+  }
+
+  // The AOV sums of the tile as means (fx/render_passes.h): over the samples that hit, or over
+  // all of them (coverage, steps); `counts` is the beauty's read-back, alpha = samples.
+  void finish_aovs(const gl::Tile& tile, const std::vector<float>& counts) {
+    for (int i = 0; i < 3; ++i) read_back(renderer.tile_aov.layer(i), tile, aov_sums[static_cast<size_t>(i)]);
+    const auto& [normal_depth, position_hits, albedo_steps] = aov_sums;
+    for (int row = 0; row < tile.height; ++row) {
+      for (int col = 0; col < tile.width; ++col) {
+        const size_t i = (static_cast<size_t>(row) * static_cast<size_t>(tile.width) + static_cast<size_t>(col)) * 4;
+        float* out = aovs.pixel(tile.x + col, settings.height - 1 - (tile.y + row));
+        const float samples = std::max(counts[i + 3], 1.0f), hits = position_hits[i + 3];
+        out[kAovCoverage] = hits / samples;
+        out[kAovSteps] = albedo_steps[i + 3] / samples;
+        if (hits <= 0.0f) {
+          std::fill(out, out + kAovCoverage, 0.0f);
+          std::fill(out + kAovAlbedo, out + kAovAlbedo + 3, 0.0f);
+          out[kAovDepth] = kMissDepth;
+          continue;
+        }
+        const float n[3] = {normal_depth[i], normal_depth[i + 1], normal_depth[i + 2]};
+        const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for (size_t c = 0; c < 3; ++c) {
+          out[kAovNormal + c] = length > 0.0f ? n[c] / length : 0.0f;
+          out[kAovPosition + c] = position_hits[i + c] / hits;
+          out[kAovAlbedo + c] = albedo_steps[i + c] / hits;
+        }
+        out[kAovDepth] = normal_depth[i + 3] / hits;
+      }
+    }
+  }
+
+  // The tile's pixels of `target`, GL rows (bottom-up).
+  static void read_back(const gl::RenderTarget& target, const gl::Tile& tile, std::vector<float>& out) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer());
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    out.resize(static_cast<size_t>(tile.width) * static_cast<size_t>(tile.height) * 4);
+    glReadPixels(0, 0, tile.width, tile.height, GL_RGBA, GL_FLOAT, out.data());
+  }
+
+  // Adaptive sampling: whether the tile's noisiest pixel is below the threshold now.
+  bool converged(const gl::Tile& tile) {
+    read_back(renderer.tile_accum.layer(0), tile, sums);
+    read_back(renderer.tile_accum.layer(1), tile, squares);
+    return gl::tile_noise(sums, squares) < settings.noise;
+  }
+
+  void record_tile(const gl::Tile& tile) {
+    tile_samples.push_back({tile.x, settings.height - tile.y - tile.height, tile.width, tile.height, sample});
+    if (sample >= settings.samples) return;
+    ++progress.converged;
+    progress.passes_total -= settings.samples - sample;
   }
 
   void report_pass() {
@@ -157,12 +228,22 @@ RenderJob::RenderJob(Renderer& renderer, RenderSettings settings) {
   }
   if (!(settings.draw_budget >= 0.0))
     throw std::invalid_argument("the draw budget must be 0 (untimed) or more seconds");
+  if (!(settings.noise >= 0.0) || !std::isfinite(settings.noise))
+    throw std::invalid_argument("the noise threshold must be 0 (off) or a positive number");
+  if (settings.noise > 0.0 && settings.min_samples < 2)
+    throw std::invalid_argument("adaptive sampling needs a minimum of at least 2 samples");
+  if (settings.aovs && glGetProgramResourceIndex(r.program->id(), GL_PROGRAM_OUTPUT, "fx_out2") == GL_INVALID_INDEX)
+    throw std::invalid_argument("AOV passes need a shader with the glsl target's mode 4 (fx_out2)");
+  if (settings.noise > 0.0 &&
+      glGetProgramResourceIndex(r.program->id(), GL_PROGRAM_OUTPUT, "fx_out1") == GL_INVALID_INDEX)
+    throw std::invalid_argument("adaptive sampling needs a shader whose samples write their squares to fx_out1");
   const int tile = std::min(settings.tile_size > 0 ? settings.tile_size : kDefaultTileSize, r.max_tile);
   state_ = std::make_unique<State>(r, std::move(settings), tile);
   State& s = *state_;
   s.target_w = std::min(tile, s.settings.width);
   s.target_h = std::min(tile, s.settings.height);
   s.image = Image(s.settings.width, s.settings.height);
+  if (s.settings.aovs) s.aovs = AovImage(s.settings.width, s.settings.height);
   const std::vector<gl::Tile> tiles = gl::make_tiles({0, 0, s.settings.width, s.settings.height}, tile);
   s.tiles.assign(tiles.begin(), tiles.end());
   s.progress.tiles = static_cast<int>(tiles.size());
@@ -186,8 +267,8 @@ bool RenderJob::step(double budget_seconds) {
     // the tile origin, so every pixel computes exactly what one big draw would.
     const gl::Tile local{0, 0, tile.width, tile.height};
     if (!s.tile_started) {
-      const float zero[4] = {0, 0, 0, 0};
-      glClearNamedFramebufferfv(s.renderer.tile_accum.framebuffer(), GL_COLOR, 0, zero);
+      s.renderer.tile_accum.clear();
+      if (s.settings.aovs) s.renderer.tile_aov.clear();
       if (s.has_cone(*p)) s.draw_cone_pass(*p, tile);
       s.sample = 0;
       s.pieces.start(local, s.sizer.side());
@@ -200,6 +281,10 @@ bool RenderJob::step(double budget_seconds) {
     const auto jitter = sample_jitter(s.sample);
     const auto t0 = Clock::now();
     s.renderer.draw(*p, piece, tile.x + jitter[0], tile.y + jitter[1], s.sample, s.settings.stats ? 3 : 0);
+    if (s.settings.aovs) {  // the same sample's first hit, into the AOV targets
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.renderer.tile_aov.framebuffer());
+      s.renderer.draw(*p, piece, tile.x + jitter[0], tile.y + jitter[1], s.sample, 4);
+    }
     const bool injected = s.settings.fail_draw && s.settings.fail_draw(s.draws);
     ++s.draws;
     if ((timed || injected) && draws_failed(injected)) {
@@ -212,7 +297,9 @@ bool RenderJob::step(double budget_seconds) {
     if (!s.pieces.empty()) continue;
     ++s.sample;
     s.report_pass();
-    if (s.sample < s.settings.samples) {
+    const bool more =
+        s.sample < s.settings.samples && !(s.adaptive() && s.sample >= s.first_check() && s.converged(tile));
+    if (more) {
       s.pieces.start(local, s.sizer.side());
       continue;
     }
@@ -221,6 +308,7 @@ bool RenderJob::step(double budget_seconds) {
       p = &s.recover();
       continue;
     }
+    s.record_tile(tile);
     s.tiles.pop_front();
     s.tile_started = false;
     s.failures_in_tile = 0;
@@ -244,8 +332,11 @@ RenderProgress RenderJob::progress() const {
 }
 
 const DrawStats& RenderJob::stats() const { return state_->sizer.stats(); }
+const std::vector<TileSamples>& RenderJob::tile_samples() const { return state_->tile_samples; }
 const Image& RenderJob::image() const { return state_->image; }
 Image RenderJob::take_image() { return std::move(state_->image); }
+const AovImage& RenderJob::aovs() const { return state_->aovs; }
+AovImage RenderJob::take_aovs() { return std::move(state_->aovs); }
 
 std::uint64_t RenderJob::key() const {
   const State& s = *state_;
@@ -255,9 +346,16 @@ std::uint64_t RenderJob::key() const {
     h = fnv1a(h, uniform.data(), uniform.size() + 1);
     h = fnv1a(h, value.data(), value.size() * sizeof(double));
   }
-  const int numbers[5] = {s.settings.width, s.settings.height, s.settings.samples, s.settings.cone_prepass ? 1 : 0,
-                          s.settings.stats ? 1 : 0};
+  const int numbers[8] = {s.settings.width,
+                          s.settings.height,
+                          s.settings.samples,
+                          s.settings.cone_prepass ? 1 : 0,
+                          s.settings.stats ? 1 : 0,
+                          s.settings.linear ? 1 : 0,
+                          s.adaptive() ? s.first_check() : 0,
+                          s.settings.aovs ? 1 : 0};
   h = fnv1a(h, numbers, sizeof numbers);
+  h = fnv1a(h, &s.settings.noise, sizeof s.settings.noise);
   return fnv1a(h, &s.settings.time, sizeof s.settings.time);
 }
 
@@ -272,9 +370,11 @@ RenderCheckpoint RenderJob::checkpoint() const {
 
 void RenderJob::resume(const RenderCheckpoint& c) {
   State& s = *state_;
+  // A checkpoint keeps the beauty only.
+  if (s.settings.aovs) throw std::invalid_argument("AOV passes cannot be resumed from a checkpoint");
   if (c.key != key() || c.image.width != s.settings.width || c.image.height != s.settings.height) {
     throw std::invalid_argument(
-        "the checkpoint belongs to another graph or other render settings (size, samples, time)");
+        "the checkpoint belongs to another graph or other render settings (size, samples, time, noise)");
   }
   s.image = c.image;
   s.tiles.clear();
@@ -285,6 +385,7 @@ void RenderJob::resume(const RenderCheckpoint& c) {
   s.progress.tile = 0;
   s.progress.tiles = static_cast<int>(s.tiles.size());
   s.progress.passes_done = 0;
+  s.progress.converged = 0;
   s.progress.passes_total = static_cast<long long>(s.tiles.size()) * s.settings.samples;
 }
 

@@ -84,16 +84,18 @@ void Renderer::State::rebuild() {
     // The old context's names mean nothing in the new one; deleting them there could free
     // the new context's objects of the same number.
     cache.abandon_all();
-    for (gl::RenderTarget* t : {&tile_accum, &tile_resolve, &tile_cone, &progressive_accum, &progressive_display})
-      t->abandon();
+    for (gl::RenderTarget* t : {&tile_resolve, &tile_cone, &progressive_accum, &progressive_display}) t->abandon();
+    tile_accum.abandon();
+    tile_aov.abandon();
     vertex_array = 0;
     program = nullptr;
     context_reset();
   } else {
     drain_gl_errors();
     cache.clear();
-    for (gl::RenderTarget* t : {&tile_accum, &tile_resolve, &tile_cone, &progressive_accum, &progressive_display})
-      t->release();
+    for (gl::RenderTarget* t : {&tile_resolve, &tile_cone, &progressive_accum, &progressive_display}) t->release();
+    tile_accum.release();
+    tile_aov.release();
     if (vertex_array != 0) glDeleteVertexArrays(1, &vertex_array);
     vertex_array = 0;
     program = nullptr;

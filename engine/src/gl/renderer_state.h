@@ -14,6 +14,7 @@
 #include "gl/draw_scheduler.h"
 #include "gl/gl_program.h"
 #include "gl/render_target.h"
+#include "gl/target_set.h"
 
 namespace fx {
 
@@ -28,8 +29,11 @@ struct Renderer::State {
   int max_tile = 0;        // the largest square both a texture and a viewport can be
   std::function<void()> context_reset;
 
-  // RenderJob: per-tile targets, reused between renders.
-  gl::RenderTarget tile_accum, tile_resolve;
+  // RenderJob: per-tile targets, reused between renders. The accumulation's layer 0 is the sum
+  // of samples; with adaptive sampling layer 1 holds their squares (fragment output 1).
+  gl::TargetSet tile_accum;
+  gl::RenderTarget tile_resolve;
+  gl::TargetSet tile_aov;      // RenderSettings::aovs: the sums of mode 4's three outputs
   gl::RenderTarget tile_cone;  // the cone pre-pass's start per 8x8 block of the tile (RG32F)
 
   // The progressive path.

@@ -6,6 +6,8 @@
 #include <cctype>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "fx/atomic_write.h"
 
@@ -132,14 +134,16 @@ bool format_carries_graph(ImageFormat format) {
 namespace {
 
 // OpenImageIO writes the file at `tmp` itself; messages name the file the user asked for.
-void write_image_to(const Image& image, const std::filesystem::path& tmp, const std::filesystem::path& path,
-                    ImageFormat format, const FormatInfo& info, const ImageMetadata& metadata) {
+// `pixels` are floats, `pixel_stride` bytes apart, of which the writer takes spec.nchannels.
+void write_pixels_to(OIIO::ImageSpec spec, const float* pixels, OIIO::stride_t pixel_stride,
+                     const std::filesystem::path& tmp, const std::filesystem::path& path, ImageFormat format,
+                     const ImageMetadata& metadata) {
   auto fail = [&](const std::string& what) {
     throw std::runtime_error(path.string() + ": cannot write image: " + what);
   };
+  const FormatInfo info = format_info(format);
   auto out = OIIO::ImageOutput::create(info.oiio_name);
   if (!out) fail("no OpenImageIO writer for " + std::string(info.oiio_name) + " (" + OIIO::geterror() + ")");
-  OIIO::ImageSpec spec(image.width, image.height, info.channels, info.pixel_type);
   if (format_carries_graph(format)) {
     if (!metadata.graph_json.empty()) spec.attribute(kGraphAttribute, metadata.graph_json);
     if (!metadata.generator.empty()) spec.attribute(kGeneratorAttribute, metadata.generator);
@@ -148,14 +152,14 @@ void write_image_to(const Image& image, const std::filesystem::path& tmp, const 
   if (!metadata.generator.empty()) spec.attribute("Software", metadata.generator);
   if (format == ImageFormat::Jpeg) spec.attribute("Compression", "jpeg:95");
   if (format == ImageFormat::Exr) spec.attribute("compression", "zip");
-  // The pixels are display values (the graph's tone map and gamma applied), EXR included: say
-  // so rather than let readers assume EXR means linear light.
-  spec.attribute("oiio:ColorSpace", "sRGB");
+  // Say what the values are rather than let readers guess from the format: `render` writes
+  // EXR scene-linear (the accumulated mean) and the other formats display values (the graph's
+  // exposure, tone map and gamma applied); the viewer's F12 EXR holds display values.
+  spec.attribute("oiio:ColorSpace", metadata.linear ? "Linear" : "sRGB");
+  spec.attribute(kValuesAttribute, metadata.linear ? "scene-linear" : "display");
 
   if (!out->open(tmp.string(), spec)) fail(out->geterror());
-  // The image is RGBA; a stride of 4 floats hands the writer only the channels it keeps.
-  const OIIO::stride_t pixel_stride = 4 * sizeof(float);
-  if (!out->write_image(OIIO::TypeDesc::FLOAT, image.rgba.data(), pixel_stride)) {
+  if (!out->write_image(OIIO::TypeDesc::FLOAT, pixels, pixel_stride)) {
     const std::string error = out->geterror();
     out->close();
     fail(error);
@@ -163,17 +167,97 @@ void write_image_to(const Image& image, const std::filesystem::path& tmp, const 
   if (!out->close()) fail(out->geterror());
 }
 
-}  // namespace
-
-void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
-                 const ImageMetadata& metadata) {
+void check_image(const Image& image, const std::filesystem::path& path) {
   if (image.width < 1 || image.height < 1 ||
       image.rgba.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4) {
     throw std::invalid_argument(path.string() + ": cannot write an empty or malformed image");
   }
+}
+
+// The channels of `passes`, each with where it comes from: the beauty's channel c (0..3) or
+// the AOV channel 4 + kAov*. One A: the coverage with the alpha pass, else the beauty's 1.
+std::vector<std::pair<std::string, int>> pass_channels(PassSet passes) {
+  std::vector<std::pair<std::string, int>> out;
+  const bool alpha = (passes & pass_bit(RenderPass::Alpha)) != 0;
+  for (const RenderPassInfo& p : render_passes()) {
+    if ((passes & pass_bit(p.pass)) == 0 || (p.pass == RenderPass::Alpha && (passes & kBeautyOnly) != 0)) continue;
+    for (size_t c = 0; c < p.channels.size(); ++c) {
+      int source = 0;
+      switch (p.pass) {
+        case RenderPass::Beauty: source = c == 3 && alpha ? 4 + kAovCoverage : static_cast<int>(c); break;
+        case RenderPass::Z: source = 4 + kAovDepth; break;
+        case RenderPass::Normal: source = 4 + kAovNormal + static_cast<int>(c); break;
+        case RenderPass::Albedo: source = 4 + kAovAlbedo + static_cast<int>(c); break;
+        case RenderPass::Position: source = 4 + kAovPosition + static_cast<int>(c); break;
+        case RenderPass::Steps: source = 4 + kAovSteps; break;
+        case RenderPass::Alpha: source = 4 + kAovCoverage; break;
+      }
+      out.emplace_back(std::string(p.channels[c]), source);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
+                 const ImageMetadata& metadata) {
+  check_image(image, path);
   const FormatInfo info = format_info(format);
-  write_atomically(path,
-                   [&](const std::filesystem::path& tmp) { write_image_to(image, tmp, path, format, info, metadata); });
+  const OIIO::ImageSpec spec(image.width, image.height, info.channels, info.pixel_type);
+  // The image is RGBA; a stride of 4 floats hands the writer only the channels it keeps.
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    write_pixels_to(spec, image.rgba.data(), 4 * sizeof(float), tmp, path, format, metadata);
+  });
+}
+
+void write_exr_passes(const Image& beauty, const AovImage& aovs, PassSet passes, const std::filesystem::path& path,
+                      const ImageMetadata& metadata) {
+  check_image(beauty, path);
+  if (passes == 0) throw std::invalid_argument(path.string() + ": no passes to write");
+  const auto channels = pass_channels(passes);
+  const bool needs_aovs = std::any_of(channels.begin(), channels.end(), [](const auto& c) { return c.second >= 4; });
+  if (needs_aovs && (aovs.width != beauty.width || aovs.height != beauty.height))
+    throw std::invalid_argument(path.string() + ": the AOV passes were not rendered with the picture");
+  OIIO::ImageSpec spec(beauty.width, beauty.height, static_cast<int>(channels.size()), OIIO::TypeDesc::FLOAT);
+  spec.channelnames.clear();
+  for (const auto& [name, source] : channels) {
+    spec.channelnames.push_back(name);
+    // Half floats keep colour well; depth and position need float32's range and precision.
+    const int aov = source - 4;
+    const bool half = aov < 0 || (aov >= kAovAlbedo && aov < kAovAlbedo + 3) || aov == kAovCoverage;
+    spec.channelformats.push_back(half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+    if (name == "A") spec.alpha_channel = static_cast<int>(spec.channelnames.size()) - 1;
+    if (name == "Z") spec.z_channel = static_cast<int>(spec.channelnames.size()) - 1;
+  }
+  const size_t pixels = static_cast<size_t>(beauty.width) * static_cast<size_t>(beauty.height);
+  std::vector<float> interleaved(pixels * channels.size());
+  for (size_t i = 0; i < pixels; ++i)
+    for (size_t c = 0; c < channels.size(); ++c) {
+      const int source = channels[c].second;
+      interleaved[i * channels.size() + c] = source < 4
+                                                 ? beauty.rgba[i * 4 + static_cast<size_t>(source)]
+                                                 : aovs.values[i * kAovChannels + static_cast<size_t>(source - 4)];
+    }
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    write_pixels_to(spec, interleaved.data(), OIIO::AutoStride, tmp, path, ImageFormat::Exr, metadata);
+  });
+}
+
+ImageChannels read_image_channels(const std::filesystem::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) throw std::runtime_error(path.string() + ": cannot read image: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  ImageChannels out;
+  out.width = spec.width;
+  out.height = spec.height;
+  out.names = spec.channelnames;
+  out.values.resize(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) *
+                    static_cast<size_t>(spec.nchannels));
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out.values.data()))
+    throw std::runtime_error(path.string() + ": cannot read image: " + in->geterror());
+  in->close();
+  return out;
 }
 
 Image read_image(const std::filesystem::path& path) {
@@ -194,15 +278,19 @@ Image read_image(const std::filesystem::path& path) {
   return image;
 }
 
-std::optional<std::string> read_embedded_graph(const std::filesystem::path& path) {
+std::optional<std::string> read_image_attribute(const std::filesystem::path& path, std::string_view name) {
   if (carrier_kind(path) == CarrierKind::Exr) check_exr_attribute_sizes(path);
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw std::runtime_error(path.string() + ": cannot read image: " + OIIO::geterror());
-  const OIIO::ParamValue* graph = in->spec().find_attribute(kGraphAttribute, OIIO::TypeDesc::STRING);
+  const OIIO::ParamValue* value = in->spec().find_attribute(std::string(name), OIIO::TypeDesc::STRING);
   std::optional<std::string> result;
-  if (graph != nullptr) result = graph->get_string_indexed(0);  // the whole string: get_string() formats for display
+  if (value != nullptr) result = value->get_string_indexed(0);  // the whole string: get_string() formats for display
   in->close();
   return result;
+}
+
+std::optional<std::string> read_embedded_graph(const std::filesystem::path& path) {
+  return read_image_attribute(path, kGraphAttribute);
 }
 
 bool looks_like_image_file(const std::filesystem::path& path) { return carrier_kind(path) != CarrierKind::None; }

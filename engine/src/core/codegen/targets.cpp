@@ -14,11 +14,13 @@ uniform vec2 fx_resolution;  // full image size in pixels
 uniform vec2 fx_offset;      // tile origin in the image + sub-pixel jitter
 uniform float fx_time;       // seconds, for animated params
 uniform int fx_frame;        // sample index
-uniform int fx_mode;         // 0: trace one sample; 1: resolve the accumulated mean; 2: cone pre-pass; 3: stats
+uniform int fx_mode;         // 0: trace one sample; 1: resolve the accumulated mean; 2: cone pre-pass; 3: stats; 4: AOVs
 uniform sampler2D fx_accum;  // sum of samples, alpha = count (mode 1)
 uniform int fx_cone_block;   // side of the pre-pass's pixel blocks; 0: no pre-pass (mode 0 and 3)
 uniform sampler2D fx_cone;   // the pre-pass's start per block of the tile: distance, steps
 layout(location = 0) out vec4 fx_out;
+layout(location = 1) out vec4 fx_out1;  // mode 0: the sample squared, its luminance squared (adaptive sampling)
+layout(location = 2) out vec4 fx_out2;  // mode 4: the AOVs in fx_out, fx_out1, fx_out2 (fx_aov0..2)
 )";
 
 constexpr std::string_view kRendererEntry = R"(// ---- entry point
@@ -38,9 +40,19 @@ void main() {
     fx_cone_t = start.x;
     fx_cone_n = start.y;
   }
+  fx_aov_on = fx_mode == 4;
   vec3 col = fx_render_pixel(gl_FragCoord.xy + fx_offset, fx_resolution);
+  if (fx_aov_on) {
+    fx_out = fx_aov0;
+    fx_out1 = fx_aov1;
+    fx_out2 = fx_aov2;
+    return;
+  }
   // Stats: camera-ray steps (the cone's included), shadow-ray steps, steps the cone saved, flags.
   fx_out = fx_mode == 3 ? vec4(fx_stat_steps, fx_stat_shadow_steps, fx_stat_saved, fx_stat_flags) : vec4(col, 1.0);
+  // Summed beside the samples when the renderer binds a second target: each pixel's variance.
+  float lum = dot(col, vec3(0.2126, 0.7152, 0.0722));
+  fx_out1 = vec4(col * col, lum * lum);
 }
 )";
 

@@ -119,10 +119,10 @@ TEST(GraphLoader, WrongFormat) {
 
 TEST(GraphLoader, NewerVersionIsRefused) {
   const std::string f = bad_file("newer_version.json");
-  EXPECT_EQ(file_errors(f), Lines{f + ": at /version: written by a newer fxplorer (format version 4); this build "
-                                      "reads versions up to 3"});
+  EXPECT_EQ(file_errors(f), Lines{f + ": at /version: written by a newer fxplorer (format version 5); this build "
+                                      "reads versions up to 4"});
   EXPECT_EQ(text_errors(R"({"format": "fxplorer-graph", "nodes": []})"),
-            Lines{"g.json: at /version: missing \"version\" (this build writes version 3)"});
+            Lines{"g.json: at /version: missing \"version\" (this build writes version 4)"});
   EXPECT_EQ(text_errors(R"({"format": "fxplorer-graph", "version": "1", "nodes": []})"),
             Lines{"g.json: at /version: \"version\" must be a whole number, not \"1\""});
 }

@@ -215,9 +215,9 @@ TEST(Groups, DiagnosticsInsideGroupsNameThePathAndPointer) {
 
 TEST(Groups, FormatVersionsOlderFilesLoadAndNewerAreRefused) {
   std::string text = fx::serialize_graph(grouped_mandelbox());
-  auto found = problems_of(replace(text, "\"version\": 3", "\"version\": 4"));
+  auto found = problems_of(replace(text, "\"version\": 3", "\"version\": 5"));
   ASSERT_EQ(found.size(), 1u);
-  EXPECT_NE(found[0].message.find("reads versions up to 3"), std::string::npos);
+  EXPECT_NE(found[0].message.find("reads versions up to 4"), std::string::npos);
   // A version-2 file (an animation, no group) still loads.
   fx::Graph animated = composed("mandelbox-from-folds.json");
   animated.animation = fx::Animation{};

@@ -196,7 +196,7 @@ TEST(GraphSchema, BadDocumentsFail) {
   };
   const std::vector<Case> cases{
       {"wrong format", json::json_pointer("/format"), "shadertoy", "/format: expected \"fxplorer-graph\""},
-      {"newer version", json::json_pointer("/version"), 4, "/version: not one of [1,2,3]"},
+      {"newer version", json::json_pointer("/version"), 5, "/version: not one of [1,2,3,4]"},
       {"animation key without a value", json::json_pointer("/animation"),
        json::parse(R"({"tracks": [{"param": "ball.radius", "keys": [{"time": 0}]}]})"),
        "/animation/tracks/0/keys/0: missing \"value\""},

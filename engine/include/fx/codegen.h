@@ -36,6 +36,9 @@ struct GeneratedShader {
     std::string node_id;  // the node instance ("" for generator-written lines)
     std::string file;     // the node file ("" for generator-written lines)
     int line = 0;         // 1-based line in that file
+    // A code node's body (fx/code_node.h): `line` is the line inside the body (0: the
+    // function's signature or closing brace, which the generator wrote).
+    bool code_body = false;
   };
   std::vector<LineOrigin> line_origins;
   std::uint64_t hash = 0;        // of the source less uniform defaults: keys the program cache

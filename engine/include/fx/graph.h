@@ -12,7 +12,8 @@
 
 namespace fx {
 
-struct Group;  // fx/group.h
+struct Group;    // fx/group.h
+struct NodeDef;  // fx/node_library.h
 
 struct Node {
   std::string id;                            // unique, identifier-safe: [A-Za-z_][A-Za-z0-9_]*
@@ -24,6 +25,9 @@ struct Node {
   // with ("" = take the library's group as it is).
   std::shared_ptr<const Group> group{};
   std::string group_hash{};
+  // A code node (type "code", fx/code_node.h): the definition it carries, shared between copies
+  // and never changed in place (an edit makes a new one).
+  std::shared_ptr<const NodeDef> code{};
 };
 
 struct Endpoint {
@@ -38,9 +42,10 @@ struct Link {
   bool operator==(const Link&) const = default;
 };
 
-// Version 2 added "animation", version 3 node groups; a graph is written with the lowest version
-// that holds what it uses, so files that need nothing new stay readable by older builds.
-inline constexpr int kGraphFormatVersion = 3;
+// Version 2 added "animation", version 3 node groups, version 4 code nodes; a graph is written
+// with the lowest version that holds what it uses, so files that need nothing new stay readable
+// by older builds (and one with a code node is refused by them as "written by a newer fxplorer").
+inline constexpr int kGraphFormatVersion = 4;
 
 struct Graph {
   std::string title;

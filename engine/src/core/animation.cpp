@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "animation_io.h"
+#include "fx/code_node.h"
 #include "json_util.h"
 #include "name_table.h"
 #include "text_util.h"
@@ -348,7 +349,7 @@ void validate_animation(const Graph& g, const NodeLibrary& library, const Animat
             "track of missing node '" + t.node + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
       continue;
     }
-    const NodeDef* def = library.find(it->second->type);
+    const NodeDef* def = definition_of(*it->second, library);
     if (!def) continue;  // unknown type: reported at the node
     const ParamDef* p = def->find_param(t.param);
     if (!p) {

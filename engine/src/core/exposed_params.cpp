@@ -1,6 +1,8 @@
 // The "exposed" section of a graph file (exposed_params.h).
 #include "exposed_params.h"
 
+#include "fx/code_node.h"
+
 #include <unordered_map>
 
 #include "text_util.h"
@@ -51,7 +53,7 @@ void validate_exposed(const Graph& g, const NodeLibrary& library, const ExposedE
                 (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
       continue;
     }
-    const NodeDef* def = library.find(node->type);
+    const NodeDef* def = definition_of(*node, library);
     if (!def) continue;  // unknown type: reported at the node
     if (!def->find_param(param)) {
       std::vector<std::string> names;

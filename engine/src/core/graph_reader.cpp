@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "animation_io.h"
+#include "code_node_io.h"
 #include "exposed_params.h"
 #include "fx/graph_io.h"
 #include "fx/json_reader.h"
@@ -167,6 +168,7 @@ class GraphReader {
     }
     if (root["version"] == 1) root["version"] = 2;  // v1 -> v2 added "animation" and changed nothing else
     if (root["version"] == 2) root["version"] = 3;  // v2 -> v3 added node groups and changed nothing else
+    if (root["version"] == 3) root["version"] = 4;  // v3 -> v4 added code nodes and changed nothing else
   }
 
   std::string optional_string(const json& obj, const char* key) {
@@ -188,7 +190,7 @@ class GraphReader {
     else error("", at + "/id", j.contains("id") ? "\"id\" must be a string" : "missing \"id\"");
     if (j.contains("type") && j["type"].is_string()) n.type = j["type"].get<std::string>();
     else error(n.id, at + "/type", j.contains("type") ? "\"type\" must be a string" : "missing \"type\"");
-    static const std::set<std::string> kNodeKeys{"id", "type", "params", "position", "group", "group_hash"};
+    static const std::set<std::string> kNodeKeys{"id", "type", "params", "position", "group", "group_hash", "code"};
     for (const auto& [key, _] : j.items())
       if (!kNodeKeys.count(key)) {
         std::string hint = nearest_name(key, {kNodeKeys.begin(), kNodeKeys.end()});
@@ -219,6 +221,9 @@ class GraphReader {
       if (j["group_hash"].is_string()) n.group_hash = j["group_hash"].get<std::string>();
       else error(n.id, at + "/group_hash", "\"group_hash\" must be a string");
     }
+    if (j.contains("code"))
+      n.code = read_code(j["code"], at + "/code",
+                         [&](const std::string& where, const std::string& what) { error(n.id, where, what); });
     if (j.contains("group")) {
       const std::string outer = group_path_;
       group_path_ += n.id + "/";

@@ -4,6 +4,7 @@
 #include <unordered_map>
 
 #include "animation_io.h"
+#include "code_node_io.h"
 #include "exposed_params.h"
 #include "graph_order.h"
 #include "group_io.h"
@@ -36,7 +37,10 @@ std::vector<Diagnostic> validate_graph(const Graph& g, const NodeLibrary& librar
       error(K::BadId, node.id, at + "/id",
             "duplicate id '" + node.id + "' (first used at /nodes/" + std::to_string(it->second) + ")");
     }
-    if (node.group || !node.group_hash.empty() || node.type == kInlineGroupType) {
+    if (node.code || node.type == kCodeNodeType) {
+      defs[i] = resolve_code_def(node, at, error);
+      if (!defs[i]) continue;  // reported there
+    } else if (node.group || !node.group_hash.empty() || node.type == kInlineGroupType) {
       defs[i] = resolve_node_def(node, at, library, filename, group_defs, error);
       if (!defs[i]) continue;  // reported there
     } else {

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "animation_io.h"
+#include "code_node_io.h"
 #include "exposed_params.h"
 #include "fx/atomic_write.h"
 #include "group_io.h"
@@ -23,6 +24,7 @@ ojson node_json(const Node& n) {
   node["params"] = std::move(params);
   if (!n.group_hash.empty()) node["group_hash"] = n.group_hash;
   if (n.group) node["group"] = group_to_json(*n.group);
+  if (n.code) node["code"] = code_to_json(*n.code);
   return node;
 }
 
@@ -31,7 +33,7 @@ std::string serialize_graph(const Graph& g) {
   root["format"] = "fxplorer-graph";
   const bool groups =
       std::any_of(g.nodes.begin(), g.nodes.end(), [](const Node& n) { return n.group || !n.group_hash.empty(); });
-  root["version"] = groups ? 3 : g.animation ? 2 : 1;
+  root["version"] = has_code_node(g) ? 4 : groups ? 3 : g.animation ? 2 : 1;
   root["title"] = g.title;
   root["description"] = g.description;
   root["author"] = g.author;

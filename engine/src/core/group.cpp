@@ -7,6 +7,7 @@
 #include <set>
 
 #include "fx/atomic_write.h"
+#include "fx/code_node.h"
 #include "fx/graph_validation.h"
 #include "group_io.h"
 #include "json_util.h"
@@ -213,7 +214,7 @@ const Group* group_of(const Node& node, const NodeLibrary& library) {
 }
 
 const NodeDef* node_def_of(const Node& node, const NodeLibrary& library) {
-  if (!node.group) return library.find(node.type);
+  if (!node.group) return definition_of(node, library);
   // Groups are immutable and shared between undo steps: one definition each, keeping the group
   // alive so that its address is never reused for another. An editor session makes a few.
   struct Entry {
@@ -264,7 +265,7 @@ std::optional<NodeDef> group_node_def(const Group& group, const NodeLibrary& lib
         found = storage.back().get();
       }
     } else if (n) {
-      found = library.find(n->type);
+      found = definition_of(*n, library);
     }
     return known[id] = found;
   };

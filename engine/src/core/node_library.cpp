@@ -12,6 +12,7 @@
 #include "fx/json_reader.h"
 #include "json_util.h"
 #include "name_table.h"
+#include "node_metadata.h"
 #include "text_util.h"
 
 namespace fx {
@@ -121,10 +122,17 @@ class MetadataProblems {
  public:
   // `first_line`/`first_column`: where the metadata JSON text starts in the node file.
   MetadataProblems(const std::string& path, const JsonPositions& positions, int first_line, int first_column)
-      : path_(path), positions_(positions), first_line_(first_line), first_column_(first_column) {}
+      : path_(path), positions_(&positions), first_line_(first_line), first_column_(first_column) {}
+  // Metadata inside another file (a code node's object in a graph): each problem goes to `sink`.
+  explicit MetadataProblems(MetadataSink sink) : sink_(std::move(sink)) {}
 
   void add(const std::string& pointer, std::string message) {
-    const JsonPosition at = position_of(positions_, pointer);
+    if (sink_) {
+      sink_(pointer, message);
+      items_.push_back({path_, 0, 0, "", pointer, std::move(message), DiagnosticKind::NodeFile});
+      return;
+    }
+    const JsonPosition at = position_of(*positions_, pointer);
     const int line = at.line > 0 ? first_line_ + at.line - 1 : first_line_;
     const int column = at.line == 1 ? first_column_ + at.column - 1 : at.column;
     items_.push_back({path_, line, column, "", pointer, std::move(message), DiagnosticKind::NodeFile});
@@ -155,8 +163,9 @@ class MetadataProblems {
 
  private:
   std::string path_;
-  const JsonPositions& positions_;
-  int first_line_, first_column_;
+  const JsonPositions* positions_ = nullptr;
+  int first_line_ = 1, first_column_ = 1;
+  MetadataSink sink_;
   std::vector<Diagnostic> items_;
 };
 
@@ -268,7 +277,57 @@ PortDef parse_input(const json& j, const std::string& at, MetadataProblems& prob
   return port;
 }
 
+// "inputs" and "params" of a metadata block: each entry an object, names identifier-safe and
+// unique across both (a link can target either).
+void read_ports_and_params(const json& meta, NodeDef& def, MetadataProblems& problems) {
+  std::set<std::string> names;
+  auto claim = [&](const std::string& name, const char* what, const std::string& at) {
+    if (!is_identifier_safe(name))
+      problems.add(at + "/name", std::string(what) + " name '" + name + "' is not identifier-safe");
+    if (!names.insert(name).second)
+      problems.add(at + "/name", "'" + name + "' is declared twice (inputs and params share one namespace)");
+  };
+  // Each entry of "inputs" and "params" must be an object; anything else is reported and left out.
+  auto entries = [&](const char* key, auto read_one) {
+    if (!meta.contains(key)) return;
+    const json& list = meta[key];
+    const std::string list_at = std::string("/") + key;
+    if (!list.is_array()) {
+      problems.add(list_at, std::string("\"") + key + "\" must be an array, not " + json_util::describe_json(list));
+      return;
+    }
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string at = list_at + "/" + std::to_string(i);
+      if (!list[i].is_object())
+        problems.add(at, "must be an object with \"name\" and \"type\", not " + json_util::describe_json(list[i]));
+      else read_one(list[i], at);
+    }
+  };
+  entries("inputs", [&](const json& j, const std::string& at) {
+    PortDef port = parse_input(j, at, problems);
+    claim(port.name, "input", at);
+    def.inputs.push_back(std::move(port));
+  });
+  entries("params", [&](const json& j, const std::string& at) {
+    ParamDef p = parse_param(j, at, problems);
+    claim(p.name, "param", at);
+    def.params.push_back(std::move(p));
+  });
+}
+
 }  // namespace
+
+void read_metadata_ports_and_params(const json& meta, NodeDef& def, const MetadataSink& sink) {
+  MetadataProblems problems(sink);
+  read_ports_and_params(meta, def, problems);
+}
+
+std::vector<Diagnostic> placeholder_problems(const NodeDef& def, std::string_view glsl, int first_line,
+                                             bool bound_expression) {
+  std::vector<Diagnostic> problems;
+  check_placeholders(def, glsl, first_line, problems, bound_expression);
+  return problems;
+}
 
 std::string_view port_type_name(PortType t) { return table_name(kPortTypes, t); }
 
@@ -341,39 +400,7 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
     problems.add("/name", "node name '" + def.name + "' is not identifier-safe");
   problems.unknown_fields(meta, "", {"name", "category", "doc", "output", "inputs", "params", "bound"});
 
-  std::set<std::string> names;
-  auto claim = [&](const std::string& name, const char* what, const std::string& at) {
-    if (!is_identifier_safe(name))
-      problems.add(at + "/name", std::string(what) + " name '" + name + "' is not identifier-safe");
-    if (!names.insert(name).second)
-      problems.add(at + "/name", "'" + name + "' is declared twice (inputs and params share one namespace)");
-  };
-  // Each entry of "inputs" and "params" must be an object; anything else is reported and left out.
-  auto entries = [&](const char* key, auto read_one) {
-    if (!meta.contains(key)) return;
-    const json& list = meta[key];
-    const std::string list_at = std::string("/") + key;
-    if (!list.is_array()) {
-      problems.add(list_at, std::string("\"") + key + "\" must be an array, not " + json_util::describe_json(list));
-      return;
-    }
-    for (size_t i = 0; i < list.size(); ++i) {
-      const std::string at = list_at + "/" + std::to_string(i);
-      if (!list[i].is_object())
-        problems.add(at, "must be an object with \"name\" and \"type\", not " + json_util::describe_json(list[i]));
-      else read_one(list[i], at);
-    }
-  };
-  entries("inputs", [&](const json& j, const std::string& at) {
-    PortDef port = parse_input(j, at, problems);
-    claim(port.name, "input", at);
-    def.inputs.push_back(std::move(port));
-  });
-  entries("params", [&](const json& j, const std::string& at) {
-    ParamDef p = parse_param(j, at, problems);
-    claim(p.name, "param", at);
-    def.params.push_back(std::move(p));
-  });
+  read_ports_and_params(meta, def, problems);
   def.bound_glsl = problems.string(meta, "bound", "", false);
   if (!def.bound_glsl.empty() && def.output != PortType::Sdf)
     problems.add("/bound", "\"bound\" belongs to sdf nodes only");

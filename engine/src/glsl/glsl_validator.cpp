@@ -109,6 +109,14 @@ Diagnostic shader_error_diagnostic(const GeneratedShader& shader, int line, cons
   d.file = graph_file;
   const GeneratedShader::LineOrigin* origin = shader.origin_of_line(line);
   std::string where = "generated line " + std::to_string(line);
+  if (origin && origin->code_body) {
+    // A code node's body is the user's text: its own line, not the generated one.
+    d.node_id = origin->node_id;
+    d.message = "(code) " + (origin->line > 0 ? "body line " + std::to_string(origin->line) : std::string("body")) +
+                ": " + message;
+    d.kind = DiagnosticKind::Shader;
+    return d;
+  }
   if (origin && !origin->file.empty()) {
     d.node_id = origin->node_id;
     where = origin->file + (origin->line > 0 ? ":" + std::to_string(origin->line) : "") + ", " + where;

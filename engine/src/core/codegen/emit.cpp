@@ -228,7 +228,10 @@ Piece cut_piece(std::string heading, std::string text, LineOrigin origin) {
 Piece node_lines(const std::string& heading, const std::string& signature, std::string_view body,
                  const LineOrigin& origin) {
   Piece piece;
-  piece.fixed.emplace_back(heading, origin);
+  // A code node's signature and braces are no line of its body.
+  LineOrigin frame = origin;
+  if (frame.code_body) frame.line = 0;
+  piece.fixed.emplace_back(heading, frame);
   std::vector<std::string_view> lines = body_lines(body);
   size_t first = 0;
   while (first < lines.size() && lines[first].find_first_not_of(" \t\r") == std::string_view::npos) ++first;
@@ -241,13 +244,13 @@ Piece node_lines(const std::string& heading, const std::string& signature, std::
       return piece;
     }
   }
-  piece.fixed.emplace_back(signature + " {", origin);
+  piece.fixed.emplace_back(signature + " {", frame);
   for (std::string_view line : lines) {
     bool empty = line.find_first_not_of(" \t\r") == std::string_view::npos;
     piece.fixed.emplace_back(empty ? std::string() : "  " + std::string(line), at);
     if (at.line > 0) ++at.line;
   }
-  piece.fixed.emplace_back("}", origin);
+  piece.fixed.emplace_back("}", frame);
   return piece;
 }
 
@@ -399,7 +402,7 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
     const Node& node = graph.nodes[i];
     const NodeDef& def = *index.defs[i];
     const std::string body = substitute(def, def.instance_glsl, index.feeds[i], names, i);
-    const LineOrigin origin{node.id, def.source_path, def.instance_line};
+    const LineOrigin origin{node.id, def.source_path, def.instance_line, node.code != nullptr};
     const std::string heading = "// [" + node.id + "] " + def.name;
     if (def.output == PortType::None) pieces.push_back(cut_piece(heading, body, origin));
     else

@@ -4,6 +4,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "fx/code_node.h"
 #include "fx/codegen_passes.h"
 #include "fx/graph_validation.h"
 #include "graph_order.h"
@@ -27,7 +28,7 @@ GraphIndex index_valid_graph(const Graph& graph, const NodeLibrary& library) {
   by_id.reserve(n);
   for (size_t i = 0; i < n; ++i) {
     by_id.emplace(graph.nodes[i].id, static_cast<int>(i));
-    index.defs[i] = library.find(graph.nodes[i].type);
+    index.defs[i] = definition_of(graph.nodes[i], library);
   }
   for (const Link& l : graph.links) index.feeds[by_id.at(l.to.node)][l.to.port] = by_id.at(l.from.node);
   std::string output = graph.output;

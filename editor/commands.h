@@ -81,6 +81,8 @@ inline constexpr const char* kRenderAbout = "Render a graph to an image file, he
 inline constexpr const char* kExtractAbout = "Write the graph a PNG or EXR render, or an exported page, carries";
 inline constexpr const char* kViewAbout = "Open the viewer and node editor (hot-reloads the graph file)";
 inline constexpr const char* kVideoAbout = "Encode a folder of rendered frames as an H.264 video (Debian's ffmpeg)";
+inline constexpr const char* kThumbnailsAbout =
+    "Render the Library panel's thumbnails of a folder of graphs into its cache, headless";
 inline constexpr const char* kMeshAbout =
     "Mesh a graph's distance field to glTF 2.0 (headless; llvmpipe without a GPU)";
 
@@ -98,5 +100,6 @@ void register_mesh(CLI::App& app, const GlobalOptions& global, CommandBody& run)
 void register_tidy(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_video(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_export(CLI::App& app, const GlobalOptions& global, CommandBody& run);
+void register_thumbnails(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 
 }  // namespace fx::cli

@@ -16,7 +16,7 @@
 namespace fx::cli {
 namespace {
 
-constexpr std::string_view kGlCommands[] = {"render", "extract", "view", "mesh", "video"};
+constexpr std::string_view kGlCommands[] = {"render", "extract", "view", "mesh", "video", "thumbnails"};
 
 [[noreturn]] void exec_gl_binary(char** argv) {
   std::error_code ec;
@@ -66,6 +66,9 @@ void register_mesh(CLI::App& app, const GlobalOptions&, CommandBody& run) {
 }
 void register_video(CLI::App& app, const GlobalOptions&, CommandBody& run) {
   register_forward(app, "video", kVideoAbout, run);
+}
+void register_thumbnails(CLI::App& app, const GlobalOptions&, CommandBody& run) {
+  register_forward(app, "thumbnails", kThumbnailsAbout, run);
 }
 
 }  // namespace fx::cli

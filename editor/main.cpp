@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   register_tidy(app, global, run);
   register_video(app, global, run);
   register_export(app, global, run);
+  register_thumbnails(app, global, run);
 
   try {
     app.parse(argc, argv);

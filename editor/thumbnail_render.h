@@ -1,0 +1,25 @@
+#pragma once
+// Rendering and caching library thumbnails (model/library_index.h keys and lists them), shared by
+// `fxplorer thumbnails` and the viewer's Library panel, both in fxplorer-gl.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "fx/codegen.h"
+#include "fx/image.h"
+#include "fx/renderer.h"
+
+namespace fx::cli {
+
+inline constexpr int kThumbnailSamples = 8;  // default jittered samples of a thumbnail
+
+// The cached thumbnail at `path` when it is a readable PNG of width x height; none otherwise (a
+// missing, truncated, corrupt, oversized or other-sized file: the caller renders it again).
+std::optional<Image> read_cached_thumbnail(const std::filesystem::path& path, int width, int height);
+// Writes the thumbnail atomically (the folder made first), carrying the graph it shows.
+void write_thumbnail(const Image& image, const std::filesystem::path& path, const std::string& graph_json);
+// A thumbnail's program: every param baked (a thumbnail never changes one).
+GeneratedShader thumbnail_shader(const Graph& graph, const NodeLibrary& library);
+RenderSettings thumbnail_settings(int width, int height, int samples);
+
+}  // namespace fx::cli

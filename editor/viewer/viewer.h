@@ -37,6 +37,7 @@
 #include "model/recovery.h"
 #include "viewer/file_browser.h"
 #include "viewer/fonts.h"
+#include "viewer/library_panel.h"
 #include "viewer/node_canvas.h"
 #include "viewer/node_previews.h"
 #include "viewer/problems_panel.h"
@@ -153,6 +154,8 @@ class Viewer {
 
   // panels
   bool show_nodes_ = true, show_inspector_ = true, show_status_ = true, show_problems_ = false;
+  bool show_library_ = false, library_appearing_ = false;  // View > Library (viewer_library.cpp)
+  std::unique_ptr<LibraryPanel> library_panel_;
   std::vector<std::array<float, 4>> panel_rects_;  // x0 y0 x1 y1 of the panels drawn this frame
   ImVec2 last_display_{0, 0};
   bool want_open_ = false, want_save_as_ = false, want_shot_ = false, want_export_ = false;
@@ -218,6 +221,8 @@ class Viewer {
   void draw_nodes_panel(ImGuiCond layout, float status_h, float inspector_w, float nodes_h);
   void draw_inspector_panel(ImGuiCond layout, float menu_h, float status_h, float inspector_w);
   void draw_problems_panel(float menu_h);
+  void draw_library_panel(float menu_h);
+  void toggle_library();
   void draw_timeline_panel(ImGuiCond layout, float status_h, float inspector_w, float nodes_h);
   void push_animation();          // the animated params (and an animated camera) at timeline_.time()
   void push_animated_uniforms();  // the same without restarting the accumulation (a baked program swapped in)

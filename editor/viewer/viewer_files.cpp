@@ -131,6 +131,7 @@ void Viewer::reload_node_library() {
     return set_status(std::string("node library reload failed, keeping the last good one: ") + e.what(), true);
   }
   if (previews_) previews_->library_changed();
+  if (library_panel_) library_panel_->library_changed();
   problems_.set("node files", problems);
   if (!problems.empty()) set_status("node file skipped: " + problems.front().to_string(), true);
   else set_status("node library reloaded", false);

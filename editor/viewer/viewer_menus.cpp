@@ -48,6 +48,7 @@ void Viewer::draw_menu() {
     ImGui::MenuItem("Inspector", nullptr, &show_inspector_);
     ImGui::MenuItem("Status line", nullptr, &show_status_);
     ImGui::MenuItem("Problems", "Ctrl+Shift+M", &show_problems_);
+    if (ImGui::MenuItem("Library", "Ctrl+L", show_library_)) toggle_library();
     ImGui::MenuItem("Timeline", "Space: play", &show_timeline_);
     ImGui::Separator();
     if (ImGui::MenuItem("Frame the fractal", "F")) frame_fractal();

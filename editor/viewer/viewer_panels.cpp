@@ -91,6 +91,7 @@ void Viewer::draw_ui() {
   if (show_nodes_) draw_nodes_panel(layout, status_h, inspector_w, nodes_h);
   if (show_inspector_) draw_inspector_panel(layout, menu_h, status_h, inspector_w);
   if (show_problems_) draw_problems_panel(menu_h);
+  if (show_library_) draw_library_panel(menu_h);
   draw_timeline_panel(layout, status_h, inspector_w, nodes_h);  // plays even when hidden
   if (show_status_) {
     draw_status_line(status_h);
@@ -182,6 +183,7 @@ void Viewer::global_shortcuts() {
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) want_open_ = true;
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) glfwSetWindowShouldClose(window_, GLFW_TRUE);
     if (ctrl && shift && ImGui::IsKeyPressed(GLFW_KEY_M, false)) show_problems_ = !show_problems_;
+    if (ctrl && !shift && ImGui::IsKeyPressed(GLFW_KEY_L, false)) toggle_library();
     if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) want_shot_ = true;
   }
 }

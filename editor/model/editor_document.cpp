@@ -380,6 +380,7 @@ std::string merge_key(const Command& command) {
   if (auto* m = std::get_if<MoveNodes>(&command)) return "move:" + join(m->ids);
   if (std::holds_alternative<SetCamera>(command)) return "camera";
   if (auto* a = std::get_if<SetAnimation>(&command)) return a->merge_key;
+  if (auto* r = std::get_if<ReplaceGraph>(&command)) return r->merge_key;
   return "";
 }
 }  // namespace

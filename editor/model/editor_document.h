@@ -62,6 +62,7 @@ struct SetCamera {
 struct ReplaceGraph {  // hot reload of an external edit, open: undoable like any edit
   Graph graph;
   std::string label = "reload";
+  std::string merge_key{};  // edits with the same key merge (a drag inside a group: model/group_commands.h)
 };
 // A keyframe edit (model/keyframe_edits.h builds them): the graph's animation section after it.
 struct SetAnimation {

@@ -118,8 +118,13 @@ ReplaceGraph save_group_as_node(const EditorDocument& doc, const std::string& id
   Group group = inline_group(g, id);
   group.name = name;
   if (group.category.empty()) group.category = "group";
-  std::filesystem::create_directories(folder);
   const std::filesystem::path file = folder / (name + ".json");
+  // A saved type is never overwritten from here: graphs record its hash, and a changed file
+  // would make them refuse to load.
+  if (doc.library().find(name)) throw std::invalid_argument("a node type '" + name + "' exists already");
+  if (std::error_code ec; std::filesystem::exists(file, ec))
+    throw std::invalid_argument(file.string() + " exists already");
+  std::filesystem::create_directories(folder);
   save_group_file(group, file);
   if (written) *written = file;
   Node& node = *g.find(id);
@@ -127,6 +132,110 @@ ReplaceGraph save_group_as_node(const EditorDocument& doc, const std::string& id
   node.type = name;
   node.group_hash = group_hash(group);
   return {with_graph_at(doc.graph(), path, std::move(g)), "use group file " + name};
+}
+
+ReplaceGraph edit_exposed(const EditorDocument& doc, const std::string& id, const std::string& name,
+                          const GroupParam& updated, const GroupPath& path) {
+  Graph g = graph_or_throw(doc.graph(), path);
+  auto group = std::make_shared<Group>(inline_group(g, id));
+  auto it =
+      std::find_if(group->params.begin(), group->params.end(), [&](const GroupParam& p) { return p.name == name; });
+  if (it == group->params.end()) throw std::invalid_argument("group '" + id + "' exposes no param '" + name + "'");
+  Node& node = *g.find(id);
+  if (updated.name != name) {
+    if (!is_identifier_safe(updated.name) || updated.name == "out")
+      throw std::invalid_argument("'" + updated.name + "' cannot be a param name: 1-64 letters, digits or _");
+    const bool taken = std::any_of(group->params.begin(), group->params.end(),
+                                   [&](const GroupParam& p) { return p.name == updated.name; }) ||
+                       std::any_of(group->inputs.begin(), group->inputs.end(),
+                                   [&](const GroupInput& p) { return p.name == updated.name; });
+    if (taken) throw std::invalid_argument("group '" + id + "' already has a port or param '" + updated.name + "'");
+    if (auto v = node.params.find(name); v != node.params.end()) {
+      node.params[updated.name] = v->second;
+      node.params.erase(name);
+    }
+  }
+  if (updated.range && (*updated.range)[0] >= (*updated.range)[1])
+    throw std::invalid_argument("the range of '" + updated.name + "' needs min < max");
+  const Endpoint target = it->to;
+  *it = updated;
+  it->to = target;
+  node.group = std::move(group);
+  return {with_graph_at(doc.graph(), path, std::move(g)), "edit exposed " + id + "." + updated.name};
+}
+
+bool GroupScope::enter(EditorDocument& top, const std::string& id) {
+  const Graph* shown = graph_at(top.graph(), path_);
+  const Node* n = shown ? shown->find(id) : nullptr;
+  if (!n || !n->group) return false;
+  path_.push_back(id);
+  selection.clear();
+  return true;
+}
+
+void GroupScope::leave(EditorDocument& top, size_t depth) {
+  if (depth >= path_.size()) return;
+  const std::string left = path_[depth];
+  path_.resize(depth);
+  if (path_.empty()) top.select_only(left);
+  else selection = {left};
+}
+
+std::unique_ptr<EditorDocument> GroupScope::open(const EditorDocument& top) {
+  while (!path_.empty() && !graph_at(top.graph(), path_)) path_.pop_back();
+  if (path_.empty()) return nullptr;
+  auto inner = std::make_unique<EditorDocument>(top.library(), *graph_at(top.graph(), path_));
+  std::erase_if(selection, [&](const std::string& id) { return !inner->graph().find(id); });
+  inner->selection = selection;
+  return inner;
+}
+
+namespace {
+// The inner document's merge key for the edits that merge (a node drag, a slider drag), so a
+// drag inside a group stays one undo step.
+std::string inner_merge_key(const GroupPath& path, const Command& c) {
+  std::string key = "group:" + breadcrumb(path) + ":";
+  if (auto* s = std::get_if<SetParam>(&c)) return key + "param:" + s->node + "." + s->param;
+  if (auto* m = std::get_if<MoveNodes>(&c)) {
+    for (const auto& id : m->ids) key += id + ",";
+    return key + "move";
+  }
+  if (auto* a = std::get_if<SetAnimation>(&c)) return a->merge_key.empty() ? "" : key + a->merge_key;
+  return "";
+}
+}  // namespace
+
+std::optional<ReplaceGraph> GroupScope::lift(const EditorDocument& top, EditorDocument& inner,
+                                             const std::vector<Command>& commands, bool merge,
+                                             const std::string& label) {
+  selection = inner.selection;
+  if (commands.empty()) return std::nullopt;
+  const Graph before = inner.graph();
+  const long revision = inner.revision();
+  if (!label.empty() && commands.size() > 1) inner.apply_group(commands, label);
+  else
+    for (const auto& c : commands) inner.apply(c, merge);
+  selection = inner.selection;
+  if (inner.revision() == revision) return std::nullopt;
+  if (!before.output.empty() && !inner.graph().find(before.output))
+    throw std::invalid_argument("'" + before.output + "' is the group's output: ungroup (Ctrl+Alt+G) to delete it");
+  std::string what = !label.empty() && commands.size() > 1 ? label : command_label(commands.back());
+  ReplaceGraph r{with_graph_at(top.graph(), path_, inner.graph()), what + " in " + path_.back(), ""};
+  if (merge && commands.size() == 1) r.merge_key = inner_merge_key(path_, commands.front());
+  return r;
+}
+
+std::string GroupScope::show(EditorDocument& top, const std::string& node_path) {
+  GroupPath groups;
+  std::string rest = node_path;
+  for (size_t at; (at = rest.find('/')) != std::string::npos; rest = rest.substr(at + 1))
+    groups.push_back(rest.substr(0, at));
+  const Graph* g = graph_at(top.graph(), groups);
+  if (!g || !g->find(rest)) return "";
+  path_ = groups;
+  if (path_.empty()) top.select_only(rest);
+  else selection = {rest};
+  return rest;
 }
 
 }  // namespace fx::editor

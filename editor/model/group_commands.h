@@ -3,6 +3,8 @@
 // node"), each one ReplaceGraph command: one undo step like any edit, no window code. The graph
 // work is the engine's (fx/group.h: group_nodes, ungroup_node).
 #include <filesystem>
+#include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,9 +38,51 @@ ReplaceGraph set_exposed(const EditorDocument& doc, const std::string& id, const
 // "Save group as node": writes group `id` (at `path`) as `<folder>/<name>.json`, a group file the
 // library reads as node type `name`, and returns the command that makes the node use it by name
 // (with the file's hash recorded) once the library has been reloaded. Throws std::invalid_argument
-// for a name that cannot be a node type, std::runtime_error when the file cannot be written.
+// for a name that cannot be a node type or is taken (a library type, an existing file: a saved
+// group is never overwritten, graphs record its hash), std::runtime_error (filesystem_error
+// included) when the file cannot be written.
 ReplaceGraph save_group_as_node(const EditorDocument& doc, const std::string& id, const std::string& name,
                                 const std::filesystem::path& folder, const GroupPath& path = {},
                                 std::filesystem::path* written = nullptr);
+
+// The inspector's fields of an exposed param: param `name` of group `id` (at `path`) renamed,
+// re-ranged or re-documented as `updated` (its target stays). The group node's value follows a
+// rename. Throws std::invalid_argument for a name that is taken or cannot be a param name.
+ReplaceGraph edit_exposed(const EditorDocument& doc, const std::string& id, const std::string& name,
+                          const GroupParam& updated, const GroupPath& path = {});
+
+// Where the canvas and the inspector are in the group hierarchy (Tab enters a group, Tab / Esc /
+// the breadcrumb leave it). Inside a group they work on a document over the inner graph, with
+// its own selection; what they do there is applied to it and leaves as ONE ReplaceGraph on the
+// top document (with_graph_at), so every edit inside is one undo step of the file's document
+// and undo / redo work as anywhere.
+class GroupScope {
+ public:
+  const GroupPath& path() const { return path_; }
+  bool inside() const { return !path_.empty(); }
+  // Enters inline group `id` of the graph now shown; false (and nothing changes) when `id` is
+  // not an inline group there (a library group is edited by ungrouping it).
+  bool enter(EditorDocument& top, const std::string& id);
+  // Up to `depth` groups deep (0: the graph); the group left there becomes the selection.
+  void leave(EditorDocument& top, size_t depth);
+  // The document over the graph at path() (its selection and focused param carried from the
+  // last frame), or null at the top. A path that no longer exists (undo of the group, ungroup)
+  // goes up to the deepest part that does.
+  std::unique_ptr<EditorDocument> open(const EditorDocument& top);
+  // After a frame: keeps `inner`'s selection and applies `commands` to it (one step, or merged,
+  // or all as one step when `label` is set: the canvas's result), returning the top document's
+  // command (nullopt when nothing changed). Throws std::invalid_argument (the inner document's
+  // refusal, or an edit that would delete the group's output node).
+  std::optional<ReplaceGraph> lift(const EditorDocument& top, EditorDocument& inner,
+                                   const std::vector<Command>& commands, bool merge, const std::string& label = "");
+  // A problem's node path ("hybrid/fold1"): enters the groups on the way and selects the node
+  // inside. Returns the inner id, or "" when the path does not name a node.
+  std::string show(EditorDocument& top, const std::string& node_path);
+  // The inner selection (what open() gives the inner document).
+  std::set<std::string> selection;
+
+ private:
+  GroupPath path_;
+};
 
 }  // namespace fx::editor

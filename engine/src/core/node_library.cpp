@@ -457,7 +457,11 @@ void NodeLibrary::add_directory(const std::filesystem::path& dir, std::vector<Di
        it.increment(ec))
     if (it->is_regular_file() && (it->path().extension() == ".glsl" || it->path().extension() == ".json"))
       files.push_back(it->path());
-  std::sort(files.begin(), files.end());
+  // A prelude.glsl first, as builtin() does: the other fragments (core/folds.glsl) build on it.
+  std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
+    const bool pa = a.filename() == "prelude.glsl", pb = b.filename() == "prelude.glsl";
+    return pa != pb ? pa : a < b;
+  });
   std::vector<std::pair<std::string, std::string>> groups;
   for (const auto& path : files) {
     std::ifstream in(path, std::ios::binary);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "fx/group.h"
 #include "model/group_commands.h"
@@ -115,7 +116,7 @@ void NodeCanvas::layout(const editor::EditorDocument& doc, ImVec2 origin, std::v
 
 // One frame of the canvas, in steps: what is under the mouse, the overview, mouse and keys (which
 // make the commands), then drawing (links under nodes, nodes, ports, overview), tooltips and menus.
-CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::string, std::string>& errors) {
+CanvasResult NodeCanvas::draw_level(editor::EditorDocument& doc, const std::map<std::string, std::string>& errors) {
   CanvasResult result;
   Frame f = begin_frame(doc);
   overview_input(f);
@@ -134,6 +135,91 @@ CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::s
   node_menu(doc, result);
   add_menu(doc, result);
   return result;
+}
+
+// The level shown: the graph, or inside a group (Tab) the inner graph under a breadcrumb bar,
+// drawn as a document of its own whose edits are lifted to `doc` as one ReplaceGraph each.
+CanvasResult NodeCanvas::draw(editor::EditorDocument& doc, const std::map<std::string, std::string>& errors) {
+  auto inner = group.open(doc);
+  CanvasResult result;
+  if (!inner) {
+    result = draw_level(doc, errors);
+  } else {
+    const std::optional<size_t> up = draw_breadcrumb(group.path());
+    std::string prefix;
+    for (const auto& id : group.path()) prefix += id + "/";
+    std::map<std::string, std::string> inner_errors;  // "hybrid/fold1" is "fold1" in here
+    for (const auto& [node, message] : errors)
+      if (node.rfind(prefix, 0) == 0) inner_errors[node.substr(prefix.size())] = message;
+    auto thumbnails = std::exchange(thumbnail, nullptr);  // the previews are of the top graph's nodes
+    result = draw_level(*inner, inner_errors);
+    thumbnail = std::move(thumbnails);
+    if (result.copy) {
+      ImGui::SetClipboardText(inner->copy_selection().c_str());
+      result.copy = false;
+      result.note = "copied " + std::to_string(inner->selection.size()) + " node(s)";
+    }
+    try {
+      auto lifted = group.lift(doc, *inner, result.commands, result.merge, result.group_label);
+      result.commands.clear();
+      result.group_label.clear();
+      if (lifted) result.commands.push_back(std::move(*lifted));
+    } catch (const std::invalid_argument& e) {
+      result.commands.clear();
+      result.message = e.what();
+    }
+    if (up) {
+      group.leave(doc, *up);
+      fit_ = Fit::All;
+    }
+  }
+  save_group(doc, result);
+  if (enter_) {
+    if (group.enter(doc, *enter_)) {
+      fit_ = Fit::All;
+    } else {
+      const Graph* shown = editor::graph_at(doc.graph(), group.path());
+      const Node* n = shown ? shown->find(*enter_) : nullptr;
+      result.message = n && group_of(*n, doc.library()) ? "'" + *enter_ + "' is the library node " + n->type +
+                                                              ": Ctrl+Alt+G ungroups it to edit inside"
+                                                        : "'" + *enter_ + "' is not a group: Tab enters a group node";
+    }
+    enter_.reset();
+  }
+  if (leave_ && group.inside()) {
+    group.leave(doc, group.path().size() - 1);
+    fit_ = Fit::All;
+  }
+  leave_ = false;
+  return result;
+}
+
+// "Save group as node" once the popup has a name: the group file goes into the per-user node
+// folder and the group node becomes an instance of the new type (after the viewer reloads the
+// library: reload_library). Refusals (a name taken, a folder that cannot be written) go to the
+// status line.
+void NodeCanvas::save_group(editor::EditorDocument& top, CanvasResult& result) {
+  const std::optional<std::string> name = save_popup_.draw();
+  if (!name) return;
+  try {
+    std::filesystem::path written;
+    result.commands.push_back(
+        editor::save_group_as_node(top, save_popup_.for_id(), *name, user_node_folder(), group.path(), &written));
+    result.group_label.clear();
+    result.reload_library = true;
+    result.note = "saved node type '" + *name + "' as " + written.string();
+  } catch (const std::exception& e) {
+    result.message = "cannot save the group as a node: " + std::string(e.what());
+  }
+}
+
+// Tab on a selected group enters it; Tab or Esc inside a group goes up.
+void NodeCanvas::group_keys(const editor::EditorDocument& doc) {
+  const bool tab = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Tab), false);
+  const Node* n = doc.selection.size() == 1 ? doc.graph().find(*doc.selection.begin()) : nullptr;
+  if (tab && n && group_of(*n, doc.library())) enter_ = n->id;  // a library group: says why not
+  else if (group.inside() && (tab || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false))) leave_ = true;
+  else if (tab && n) enter_ = n->id;  // says it is not a group
 }
 
 const NodeCanvas::Port* NodeCanvas::Frame::find_port(const std::string& node, const std::string& name,
@@ -357,18 +443,18 @@ void NodeCanvas::mouse_input(editor::EditorDocument& doc, Frame& f, CanvasResult
   }
 }
 
-// Groups (model/group_commands.h): group the selection, ungroup the selected group, or save
-// group `save` as a node file in the per-user node folder (the node keeps its inline copy; the
-// library has the new type after a reload). A refusal becomes the canvas's message.
+// Groups (model/group_commands.h): group the selection or ungroup the selected group (in the graph
+// shown: inside a group the canvas's document is the inner graph's). A refusal becomes the
+// canvas's message.
 namespace {
-void group_edit(editor::EditorDocument& doc, bool ungroup, const std::string& save, CanvasResult& result) {
+void group_edit(editor::EditorDocument& doc, bool ungroup, CanvasResult& result) {
   try {
-    if (!save.empty()) {
-      std::filesystem::path written;
-      editor::save_group_as_node(doc, save, save, user_node_folder(), {}, &written);
-      result.message = "saved node type '" + save + "' as " + written.string();
-    } else if (!ungroup) {
-      result.commands.push_back(editor::group_selection(doc));
+    if (!ungroup) {
+      editor::ReplaceGraph grouped = editor::group_selection(doc);
+      // The new group becomes the selection (the inspector shows its expose boxes).
+      for (const Node& n : grouped.graph.nodes)
+        if (!doc.graph().find(n.id)) doc.select_only(n.id);
+      result.commands.push_back(std::move(grouped));
     } else {
       for (const auto& id : doc.selection)
         if (const Node* n = doc.graph().find(id); n && group_of(*n, doc.library())) {
@@ -395,7 +481,8 @@ void NodeCanvas::key_input(editor::EditorDocument& doc, const Frame& f, CanvasRe
       result.commands.push_back(editor::DeleteNodes{sel});
     if (io.KeyCtrl && ImGui::IsKeyPressed('D', false) && !sel.empty())
       result.commands.push_back(editor::DuplicateNodes{sel});
-    if (io.KeyCtrl && ImGui::IsKeyPressed('G', false) && !sel.empty()) group_edit(doc, io.KeyAlt, "", result);
+    if (io.KeyCtrl && ImGui::IsKeyPressed('G', false) && !sel.empty()) group_edit(doc, io.KeyAlt, result);
+    if (!io.KeyCtrl) group_keys(doc);
     if (io.KeyCtrl && ImGui::IsKeyPressed('C', false) && !sel.empty()) result.copy = true;
     if (io.KeyCtrl && ImGui::IsKeyPressed('V', false))
       if (const char* clip = ImGui::GetClipboardText()) result.commands.push_back(editor::Paste{clip});
@@ -550,10 +637,11 @@ void NodeCanvas::node_menu(editor::EditorDocument& doc, CanvasResult& result) {
     std::vector<std::string> sel(doc.selection.begin(), doc.selection.end());
     if (ImGui::MenuItem("Duplicate", "Ctrl+D")) result.commands.push_back(editor::DuplicateNodes{sel});
     if (ImGui::MenuItem("Copy", "Ctrl+C")) result.copy = true;
-    if (ImGui::MenuItem("Group", "Ctrl+G")) group_edit(doc, false, "", result);
+    if (ImGui::MenuItem("Group", "Ctrl+G")) group_edit(doc, false, result);
     if (const Node* n = g.find(context_node_); n && group_of(*n, doc.library())) {
-      if (ImGui::MenuItem("Ungroup", "Ctrl+Alt+G")) group_edit(doc, true, "", result);
-      if (n->group && ImGui::MenuItem("Save group as node")) group_edit(doc, false, n->id, result);
+      if (ImGui::MenuItem("Ungroup", "Ctrl+Alt+G")) group_edit(doc, true, result);
+      if (n->group && ImGui::MenuItem("Save group as node")) save_popup_.open(n->id);
+      if (n->group && ImGui::MenuItem("Enter group", "Tab")) enter_ = n->id;
     }
     if (ImGui::MenuItem("Delete", "Del")) result.commands.push_back(editor::DeleteNodes{sel});
     if (ImGui::MenuItem("Disconnect all")) {
@@ -583,17 +671,9 @@ void NodeCanvas::add_menu(editor::EditorDocument& doc, CanvasResult& result) {
     defs = doc.library().all();
     ImGui::TextDisabled("add node");
   }
-  ImGuiIO& io = ImGui::GetIO();
-  if (ImGui::IsWindowAppearing()) {
-    // The search box takes the keyboard only from the next frame: keep what was typed on this one
-    // (the key that opened the menu, Space, is not part of a name).
-    size_t len = std::strlen(search_);
-    for (ImWchar c : io.InputQueueCharacters)
-      if (c > ' ' && c < 127 && len + 1 < sizeof search_) search_[len++] = static_cast<char>(c);
-    search_[len] = '\0';
-    ImGui::SetKeyboardFocusHere();
-  }
-  if (ImGui::InputTextWithHint("##search", "type to search; arrows + Enter pick", search_, sizeof search_))
+  // The search box takes the keyboard only after it is drawn: what is typed until then is kept (the
+  // key that opened the menu, Space, is not part of a name).
+  if (focused_text_field("##search", "type to search; arrows + Enter pick", search_, sizeof search_, search_active_))
     highlight_ = 0;
   std::string filter = search_;
   std::transform(filter.begin(), filter.end(), filter.begin(), ::tolower);

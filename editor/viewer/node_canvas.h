@@ -12,7 +12,9 @@
 
 #include "model/canvas_geometry.h"
 #include "model/editor_document.h"
+#include "model/group_commands.h"
 #include "viewer/fonts.h"
+#include "viewer/group_ui.h"
 
 namespace fx::viewer {
 
@@ -23,13 +25,19 @@ struct CanvasResult {
   bool seal = false;                      // a drag ended
   std::string message;                    // a refusal to show the user ("cannot link ...")
   bool copy = false;                      // put doc.copy_selection() on the clipboard
+  bool reload_library = false;            // a group was saved as a node file: reload first, then apply
+  std::string note;                       // a status that is not an error ("saved node type ...")
 };
 
 class NodeCanvas {
  public:
-  // Draws into the current ImGui window, filling its content region. `errors` maps node ids to
-  // the message shown on them (validation, glslang or driver errors).
+  // Draws into the current ImGui window, filling its content region. `errors` maps node ids (or
+  // paths inside groups, "hybrid/fold1") to the message shown on them (validation, glslang or
+  // driver errors). Inside a group (Tab) it shows the inner graph under a breadcrumb bar and its
+  // edits come back as one ReplaceGraph of `doc` each (group_commands.h, GroupScope).
   CanvasResult draw(editor::EditorDocument& doc, const std::map<std::string, std::string>& errors);
+  // Where the canvas is in the group hierarchy; the inspector shows the same level.
+  editor::GroupScope group;
   void open_add_menu() { request_add_menu_ = true; }
   // Home / View > Frame all nodes, and F over the canvas: the selection (all when none).
   void fit_on_next_draw() { fit_ = Fit::All; }
@@ -93,7 +101,11 @@ class NodeCanvas {
   ImVec2 add_at_;                 // canvas coordinates of the new node
   std::optional<Port> add_from_;  // link dropped on empty space: filter + connect
   char search_[64] = "";
+  bool search_active_ = false;  // the search box has the keyboard (focused_text_field)
   std::string context_node_;
+  SaveGroupPopup save_popup_;
+  std::optional<std::string> enter_;  // Tab on a group node: enter it after this frame
+  bool leave_ = false;                // Tab / Esc inside a group: up one level after this frame
 
   ImVec2 to_screen(ImVec2 origin, const std::array<double, 2>& p) const;
   ImVec2 to_canvas(ImVec2 origin, ImVec2 screen) const;
@@ -114,6 +126,9 @@ class NodeCanvas {
   void add_menu(editor::EditorDocument& doc, CanvasResult& result);
   void apply_fit(const editor::EditorDocument& doc, ImVec2 size);
   std::pair<ImFont*, float> font(float pixels_at_zoom_1) const;
+  CanvasResult draw_level(editor::EditorDocument& doc, const std::map<std::string, std::string>& errors);
+  void group_keys(const editor::EditorDocument& doc);
+  void save_group(editor::EditorDocument& top, CanvasResult& result);
 };
 
 ImU32 port_color(PortType type);

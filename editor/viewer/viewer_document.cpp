@@ -35,6 +35,7 @@ void Viewer::open_document(Graph graph, const fs::path& path) {
   problems_.clear("load");
   if (!path.empty()) add_recent(path);
   canvas_.fit_on_next_draw();
+  canvas_.group = {};  // a new document opens at its top level
   rebuild();
   update_title();
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "fx/graph_io.h"
+#include "fx/group.h"
 #include "fx/image_io.h"
 
 namespace fx::viewer {
@@ -117,6 +118,9 @@ void Viewer::reload_node_library() {
     } else {
       fresh.add_directory(options_.source_node_dir, problems);
       for (const auto& dir : options_.user_node_dirs) fresh.add_directory(dir, problems);
+      // The per-user folder "save group as node" writes to (it may not have existed at start).
+      if (std::error_code ec; fs::is_directory(user_node_folder(), ec))
+        fresh.add_directory(user_node_folder(), problems);
     }
     library_ = std::move(fresh);  // in place: the document holds a pointer to library_
   } catch (const InputError& e) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "viewer/group_ui.h"
 #include "viewer/inspector.h"
 
 namespace fx::viewer {
@@ -120,6 +121,8 @@ void Viewer::draw_nodes_panel(ImGuiCond layout, float status_h, float inspector_
         return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(previews_->texture(id)));
       };
     CanvasResult r = canvas_.draw(*doc_, node_errors_);
+    if (r.reload_library) reload_node_library();  // a group saved as a node: its type first
+    if (!r.note.empty()) set_status(r.note, false);
     if (!r.message.empty()) set_status(r.message, true);
     if (r.copy) {
       ImGui::SetClipboardText(doc_->copy_selection().c_str());
@@ -140,7 +143,9 @@ void Viewer::draw_inspector_panel(ImGuiCond layout, float menu_h, float status_h
   ImGui::SetNextWindowBgAlpha(0.85f);
   if (ImGui::Begin("Inspector", &show_inspector_)) {
     record_panel();
-    InspectorResult r = draw_inspector(*doc_, timeline_.time());
+    std::string refused;
+    InspectorResult r = draw_inspector_in_scope(*doc_, canvas_.group, timeline_.time(), refused);  // group_ui.h
+    if (!refused.empty()) set_status(refused, true);
     doc_->focused_param.clear();  // focused once
     apply(r.commands, r.merge, "");
     if (r.seal) doc_->seal();
@@ -162,8 +167,7 @@ void Viewer::draw_problems_panel(float menu_h) {
                            ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.9f);
   if (ImGui::Begin("Problems", &show_problems_))
-    if (auto target = draw_problems(problems_); target && doc_->graph().find(target->node)) {
-      doc_->select_only(target->node);
+    if (auto target = draw_problems(problems_); target && !canvas_.group.show(*doc_, target->node).empty()) {
       doc_->focused_param = target->param;
       show_inspector_ = true;
       set_status("selected " + target->node + (target->param.empty() ? "" : "." + target->param), false);

@@ -7,13 +7,19 @@
 // viewer's test-mode log: "program: baked (glslang .. ms, compile .. ms on the worker ...)".)
 // Results: docs/PERFORMANCE.md.
 //
-//   build/release/bench/bench_viewer_programs [--frames N] [--size WxH] [graph.json ...]
+//   build/release/bench/bench_viewer_programs [--frames N] [--size WxH] [--dump DIR] [--try FILE] [graph.json ...]
+//
+// --dump DIR writes each program's source (DIR/<graph>.<target>.frag); --try FILE adds a fourth
+// program, the glsl-live one with its source replaced by FILE (same uniforms): a hand edit of a
+// dumped shader timed against the others in the same run, to find what the bake gains.
 //
 // A plain main (not Google Benchmark): both programs must be timed in the same run and
 // interleaved, so that load from other processes hits them alike.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,15 +38,19 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 struct Variant {
   const char* label;
   fx::GeneratedShader shader;
-  std::vector<double> frames;
+  std::vector<double> frames, cpu;  // wall and process CPU seconds per frame
 };
 
 // One full sample at the accumulation size, waited for (a draw budget makes every draw wait).
-double draw_frame(fx::Renderer& r, int w, int h) {
+void draw_frame(fx::Renderer& r, int w, int h, Variant* v = nullptr) {
   r.begin_accumulation(w, h);
   const auto t0 = Clock::now();
+  const double c0 = fx::bench::cpu_ms();
   r.advance_accumulation(1e9, 10.0, 1);
-  return since(t0);
+  if (v) {
+    v->frames.push_back(since(t0));
+    v->cpu.push_back(1e-3 * (fx::bench::cpu_ms() - c0));
+  }
 }
 
 }  // namespace
@@ -48,13 +58,16 @@ double draw_frame(fx::Renderer& r, int w, int h) {
 int main(int argc, char** argv) {
   int frames = 15, width = 960, height = 540;
   std::vector<std::filesystem::path> graphs;
+  std::filesystem::path dump_dir, try_file;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--frames") frames = std::stoi(fx::bench::next_arg(argc, argv, i));
     else if (a == "--size") {
       const std::string s = fx::bench::next_arg(argc, argv, i);
       if (std::sscanf(s.c_str(), "%dx%d", &width, &height) != 2) return std::fprintf(stderr, "--size WxH\n"), 2;
-    } else graphs.emplace_back(a);
+    } else if (a == "--dump") dump_dir = fx::bench::next_arg(argc, argv, i);
+    else if (a == "--try") try_file = fx::bench::next_arg(argc, argv, i);
+    else graphs.emplace_back(a);
   }
   if (graphs.empty())
     for (const char* g : {"graphs/examples/mandelbulb.json", "graphs/composed/mandelbox-from-folds.json"})
@@ -63,13 +76,28 @@ int main(int argc, char** argv) {
   fx::HeadlessGlContext context;
   const fx::NodeLibrary library = fx::NodeLibrary::builtin();
   std::printf("%dx%d, %d frames each, interleaved; %s\n\n", width, height, frames, context.renderer().c_str());
-  std::printf("| graph | glsl ms | glsl-live ms | glsl-baked ms | glsl / baked | live / baked |\n");
-  std::printf("|---|---|---|---|---|---|\n");
+  std::printf("| graph | glsl ms | glsl-live ms | glsl-baked ms | glsl / baked | live / baked |%s\n",
+              try_file.empty() ? "" : " tried ms | tried / baked |");
+  std::printf("|---|---|---|---|---|---|%s\n", try_file.empty() ? "" : "---|---|");
   for (const auto& path : graphs) {
     const fx::Graph graph = fx::load_graph_file(path, library);
-    Variant variants[3] = {{"glsl", fx::generate_shader(graph, library, {fx::Target::Glsl, false})},
-                           {"live", fx::generate_shader(graph, library, {fx::Target::GlslLive, false})},
-                           {"baked", fx::generate_shader(graph, library, {fx::Target::GlslBaked, false})}};
+    std::vector<Variant> variants = {
+        {"glsl", fx::generate_shader(graph, library, {fx::Target::Glsl, false}), {}, {}},
+        {"live", fx::generate_shader(graph, library, {fx::Target::GlslLive, false}), {}, {}},
+        {"baked", fx::generate_shader(graph, library, {fx::Target::GlslBaked, false}), {}, {}}};
+    if (!dump_dir.empty()) {
+      std::filesystem::create_directories(dump_dir);
+      for (const Variant& v : variants) {
+        std::ofstream out(dump_dir / (path.stem().string() + "." + v.label + ".frag"));
+        out << v.shader.source;
+      }
+    }
+    if (!try_file.empty()) {
+      Variant tried{"tried", variants[1].shader, {}, {}};
+      tried.shader.source = fx::bench::read_text(try_file);
+      tried.shader.hash = std::hash<std::string>{}(tried.shader.source);  // its own program
+      variants.push_back(std::move(tried));
+    }
     fx::Renderer renderer;
     for (Variant& v : variants) {  // compiled, and drawn once (llvmpipe compiles at a first draw)
       renderer.set_shader(v.shader);
@@ -78,13 +106,22 @@ int main(int argc, char** argv) {
     for (int f = 0; f < frames; ++f)
       for (Variant& v : variants) {
         renderer.set_shader(v.shader);  // cached: no compile
-        v.frames.push_back(draw_frame(renderer, width, height));
+        draw_frame(renderer, width, height, &v);
       }
     const double g = fx::bench::median(variants[0].frames), u = fx::bench::median(variants[1].frames),
                  b = fx::bench::median(variants[2].frames);
-    std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f |\n",
+    std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f |",
                 std::filesystem::relative(path, FX_SOURCE_DIR).string().c_str(), g * 1e3, u * 1e3, b * 1e3, g / b,
                 u / b);
+    if (variants.size() > 3) {
+      const double t = fx::bench::median(variants[3].frames);
+      std::printf(" %.1f | %.2f |", t * 1e3, t / b);
+    }
+    // Process CPU time (llvmpipe's threads draw in it): the work, less the neighbours' load.
+    std::printf(" CPU ratios to baked:");
+    for (const Variant& v : variants)
+      std::printf(" %s %.2f", v.label, fx::bench::median(v.cpu) / fx::bench::median(variants[2].cpu));
+    std::printf("\n");
   }
   return 0;
 }

@@ -15,4 +15,8 @@
 */
 //--- instance
 @prev(s);
-fx_fold_rotate(s, fx_rotation(normalize($axis), radians($angle)));
+// The matrix is hoisted (the //--- hoist section): built once per pixel, not in every iteration
+// of every field evaluation.
+fx_fold_rotate(s, $rotation);
+//--- hoist
+mat3 rotation = fx_rotation(normalize($axis), radians($angle));

@@ -37,6 +37,9 @@ Sdf fx_kifs(vec3 p, int sym, float scale, vec3 offset, int iterations, mat3 m1, 
 }
 
 //--- instance
-return fx_kifs(p, $symmetry, $scale, $offset, $iterations,
-               fx_rotation(normalize($rotation1_axis), radians($rotation1_angle)),
-               fx_rotation(normalize($rotation2_axis), radians($rotation2_angle)), $estimate, $trap, $trap_shape);
+// The matrices are hoisted (the //--- hoist section): built once per pixel, not at every field
+// evaluation.
+return fx_kifs(p, $symmetry, $scale, $offset, $iterations, $rotation1, $rotation2, $estimate, $trap, $trap_shape);
+//--- hoist
+mat3 rotation1 = fx_rotation(normalize($rotation1_axis), radians($rotation1_angle));
+mat3 rotation2 = fx_rotation(normalize($rotation2_axis), radians($rotation2_angle));

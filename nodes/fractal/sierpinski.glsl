@@ -18,11 +18,10 @@
 */
 // The same arithmetic, in the same order, as iterate(sierpinski_fold [-> rotate_fold] ->
 // scale_offset(ifs)) with the linear estimate; the rotation only runs when its angle is not 0.
-Sdf fx_sierpinski(vec3 p, float scale, vec3 offset, int iterations, float bailout, vec3 axis,
+Sdf fx_sierpinski(vec3 p, float scale, vec3 offset, int iterations, float bailout, mat3 m,
                   float angle, int trap, vec4 shape) {
   FoldState s = fx_fold_begin(p, 0.0);
   float bail2 = bailout * bailout;
-  mat3 m = fx_rotation(normalize(axis), radians(angle));
   for (int i = 0; i < iterations; i++) {
     fx_fold_sierpinski(s);
     if (angle != 0.0) fx_fold_rotate(s, m);
@@ -34,4 +33,8 @@ Sdf fx_sierpinski(vec3 p, float scale, vec3 offset, int iterations, float bailou
 }
 
 //--- instance
-return fx_sierpinski(p, $scale, $offset, $iterations, $bailout, $rotation_axis, $rotation_angle, $trap, $trap_shape);
+// The rotation matrix is hoisted (the //--- hoist section): built once per pixel, not at every
+// field evaluation.
+return fx_sierpinski(p, $scale, $offset, $iterations, $bailout, $rotation, $rotation_angle, $trap, $trap_shape);
+//--- hoist
+mat3 rotation = fx_rotation(normalize($rotation_axis), radians($rotation_angle));

@@ -16,4 +16,7 @@
 */
 //--- instance
 // p * M is transpose(M) * p: the inverse rotation, so the field turns by +angle.
-return @in(p * fx_rotation(normalize($axis), radians($angle)));
+// The matrix is hoisted (the //--- hoist section): built once per pixel, not at every field evaluation.
+return @in(p * $rotation);
+//--- hoist
+mat3 rotation = fx_rotation(normalize($axis), radians($angle));

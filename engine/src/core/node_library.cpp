@@ -10,6 +10,7 @@
 #include "embedded_nodes.h"
 #include "fx/graph.h"
 #include "fx/json_reader.h"
+#include "hoist.h"
 #include "json_util.h"
 #include "name_table.h"
 #include "text_util.h"
@@ -76,8 +77,11 @@ std::vector<std::string> input_names(const NodeDef& def) {
 
 // Checks that every $param, @input( and @input.bound placeholder in GLSL names something the
 // node declares. A bound expression has no point to call an input at: only @input.bound.
+// `hoisted`: the instance's hoisted values, which its body reads as $name; `hoisted_expression`:
+// the text is one of them (params only).
 void check_placeholders(const NodeDef& def, std::string_view glsl, int first_line, std::vector<Diagnostic>& problems,
-                        bool bound_expression = false) {
+                        bool bound_expression = false, const std::vector<hoist::Value>* hoisted = nullptr,
+                        bool hoisted_expression = false) {
   for (size_t i = 0; i < glsl.size(); ++i) {
     char sigil = glsl[i];
     if (sigil != '$' && sigil != '@') continue;
@@ -85,7 +89,13 @@ void check_placeholders(const NodeDef& def, std::string_view glsl, int first_lin
     while (j < glsl.size() && (std::isalnum(static_cast<unsigned char>(glsl[j])) || glsl[j] == '_')) ++j;
     std::string name(glsl.substr(i + 1, j - i - 1));
     int line = first_line + line_of_offset(glsl, i) - 1;
-    if (sigil == '$' && !def.find_param(name)) {
+    if (sigil == '$' && hoisted && hoist::find(*hoisted, name)) {
+      // a hoisted value: computed before the march (codegen's fx_hoist)
+    } else if (hoisted_expression && sigil == '@') {
+      problems.push_back({def.source_path, line, 0, "", "",
+                          "'@" + name + "' in a hoisted value: it may depend on params only",
+                          DiagnosticKind::NodeFile});
+    } else if (sigil == '$' && !def.find_param(name)) {
       problems.push_back(
           {def.source_path, line, 0, "", "",
            "'$" + name + "' is not a param of node type '" + def.name + "'" + did_you_mean(name, param_names(def)),
@@ -391,7 +401,18 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
   def.instance_line = line_of_offset(text, body_begin);
 
   std::vector<Diagnostic> code_problems;
-  check_placeholders(def, def.instance_glsl, def.instance_line, code_problems);
+  const hoist::Split hoisted = hoist::split_instance(def.instance_glsl);
+  check_placeholders(def, hoisted.body, def.instance_line, code_problems, false, &hoisted.values);
+  for (const auto& [line, message] : hoisted.problems)
+    code_problems.push_back({path, def.instance_line + line, 0, "", "", message, DiagnosticKind::NodeFile});
+  for (const hoist::Value& v : hoisted.values) {
+    if (def.find_param(v.name) || def.find_input(v.name) || &v != hoist::find(hoisted.values, v.name))
+      code_problems.push_back(
+          {path, def.instance_line + v.line, 0, "", "",
+           "'" + v.name + "' is declared twice (inputs, params and hoisted values share one namespace)",
+           DiagnosticKind::NodeFile});
+    check_placeholders(def, v.glsl, def.instance_line + v.line, code_problems, false, nullptr, true);
+  }
   // The bound is one JSON string: its placeholders are reported at the line it stands on.
   const JsonPosition bound_at = position_of(positions, "/bound");
   check_placeholders(def, def.bound_glsl, bound_at.line > 0 ? json_line + bound_at.line - 1 : json_line, code_problems,

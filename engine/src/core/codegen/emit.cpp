@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "fx/codegen_fragments.h"
 #include "fx/codegen_passes.h"
+#include "hoist.h"
 #include "text_util.h"
 #include "tracks.h"
 
@@ -146,6 +148,14 @@ std::string param_comment(const ParamDef& p) {
   return "";
 }
 
+// The entry with fx_hoist() as the first statement of its function (every target's entry is one
+// function whose body opens at its first brace).
+std::string with_hoist_call(std::string entry) {
+  const size_t brace = entry.find("{\n");
+  if (brace == std::string::npos) throw std::logic_error("target entry without a function body");
+  return entry.insert(brace + 2, "  fx_hoist();\n");
+}
+
 // A node's instance body (or its bound expression) with its placeholders replaced: $param by
 // the uniform (or the value node's call, clamped to the param's range), @input by the feeding
 // node's function, @input.bound by the feeding node's bound (codegen/bounds.cpp).
@@ -176,6 +186,10 @@ std::string substitute(const NodeDef& def, const std::string& text, const std::m
       continue;
     }
     const ParamDef* p = def.find_param(name);
+    if (sigil == '$' && !p) {  // a hoisted value (the node file's reader checked the name)
+      body += hoist::global(names[i], name);
+      continue;
+    }
     if (fed == feeds.end()) {
       body += "u_" + names[i] + "_" + name;
     } else {
@@ -398,7 +412,7 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
   for (int i : order) {
     const Node& node = graph.nodes[i];
     const NodeDef& def = *index.defs[i];
-    const std::string body = substitute(def, def.instance_glsl, index.feeds[i], names, i);
+    const std::string body = substitute(def, hoist::split_instance(def.instance_glsl).body, index.feeds[i], names, i);
     const LineOrigin origin{node.id, def.source_path, def.instance_line};
     const std::string heading = "// [" + node.id + "] " + def.name;
     if (def.output == PortType::None) pieces.push_back(cut_piece(heading, body, origin));
@@ -410,8 +424,30 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
           "nb_" + names[i], bound_function(names[i], substitute(def, def.bound_glsl, index.feeds[i], names, i)),
           origin));
   }
+  // Hoisted values: their globals before the node functions that read them, fx_hoist (which may
+  // call value nodes' functions) after every node, called first thing in the entry.
+  std::vector<Piece> hoisted_globals;
+  std::string hoist_body;
+  for (int i : order) {
+    const NodeDef& def = *index.defs[i];
+    const LineOrigin origin{graph.nodes[i].id, def.source_path, 0};
+    for (const hoist::Value& h : hoist::split_instance(def.instance_glsl).values) {
+      const std::string global = hoist::global(names[i], h.name);
+      hoisted_globals.push_back(one_line_function(global, h.type + " " + global + ";", origin));
+      hoist_body += global + " = " + substitute(def, h.glsl, index.feeds[i], names, i) + ";\n";
+    }
+  }
+  std::string entry(target.entry);
+  if (!hoisted_globals.empty()) {
+    pieces.insert(pieces.begin() + static_cast<std::ptrdiff_t>(first_node), hoisted_globals.begin(),
+                  hoisted_globals.end());
+    pieces.push_back(
+        node_function("// values of the params alone, once per pixel (the //--- hoist sections of node files)",
+                      "fx_hoist", "void fx_hoist()", hoist_body, {}));
+    entry = with_hoist_call(entry);
+  }
   std::set<std::string> roots;
-  collect_identifiers(target.entry, roots);
+  collect_identifiers(entry, roots);
   keep_reachable(pieces, std::move(roots));
 
   for (size_t k = 0; k < pieces.size(); ++k) {
@@ -422,7 +458,7 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
     write_piece(out, pieces[k]);
   }
   out.line("");
-  out.block(target.entry, {});
+  out.block(entry, {});
 
   result.source = out.take_source();
   result.line_origins = out.take_origins();

@@ -9,6 +9,14 @@ float fx_light_visibility(Surface s, vec3 l, float tmax, int mode, float bias, f
 // True while the path integrator evaluates lights (set by the render node around @light).
 bool fx_pt_active = false;
 
+// What a hard shadow ray that runs out of march steps reports (fx_shadow_hard, core/shading.glsl):
+// lit (1) by default, the seed's behaviour that the direct integrator keeps. The path
+// integrator's lights and the volumetric fog set 0 around their shadow rays: a ray still
+// creeping along the fractal after its last step is nearly always in a crevice or a cavity, and
+// counting it lit leaked light into closed cavities (speckles, and fog shafts inside a Mandelbox
+// that more shadow steps made vanish).
+float fx_shadow_exhausted = 1.0;
+
 // The material of the surface being shaded, set by the render node before it calls @light:
 // GGX roughness (perceptual, squared to alpha), metalness, and the dielectric reflectance at
 // normal incidence (F0; 0 = pure Lambert).
@@ -156,6 +164,8 @@ vec3 fx_pt_light(Surface s, vec3 albedo, vec3 l, float dist, vec3 lcol, int shad
                  float bias, int steps) {
   vec3 f = fx_pt_brdf_cos(s.n, -s.rd, l, albedo);
   if (f == vec3(0.0)) return vec3(0.0);
+  fx_shadow_exhausted = 0.0;
   float vis = fx_light_visibility(s, l, dist, shadows == 0 ? 0 : 1, bias, 1.0, steps);
+  fx_shadow_exhausted = 1.0;
   return f * FX_PI * lcol * mix(1.0, vis, shadow_strength);
 }

@@ -29,7 +29,7 @@ float fx_shadow_hard(vec3 ro, vec3 rd, float tmax, float eps, int steps) {
     t += d;
     if (t > tmax) return 1.0;
   }
-  return 1.0;
+  return fx_shadow_exhausted;  // lit, except where the path integrator or fog asks (core/pathtrace.glsl)
 }
 
 // Soft shadow (Quilez, with the improved penumbra estimate): 0 in full shadow, 1 in full light;

@@ -47,7 +47,9 @@ for (int i = 0; i < $steps; i++) {
   vec3 l = $light == 0 ? normalize($direction) : normalize($position - p);
   float reach = $light == 0 ? FX_FAR : length($position - p);
   float tm = min(reach, fx_scene_bounds(p, l).y);
+  fx_shadow_exhausted = 0.0;  // out of steps is in shadow (core/pathtrace.glsl)
   float vis = tm > 0.0 ? fx_shadow_hard(p, l, tm, $shadow_epsilon, $shadow_steps) : 1.0;
+  fx_shadow_exhausted = 1.0;
   // Light scattered towards the eye in this step, attenuated on the way there: the exact
   // integral of sigma * exp(-sigma x) over the step is 1 - step_t.
   vec3 scattered = lcol * vis * fx_hg_phase(dot(l, s.rd), $anisotropy) + $ambient;

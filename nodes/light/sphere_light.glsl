@@ -43,7 +43,9 @@ vec3 fx_sphere_light_sample(Surface s, vec3 albedo, vec3 c, float r, vec3 le, in
   float b = dot(oc, l);
   float h = sqrt(max(b * b - dot(oc, oc) + r * r, 0.0));
   float dist = -b - h > 0.0 ? -b - h : -b + h;
+  fx_shadow_exhausted = 0.0;  // out of steps is in shadow (core/pathtrace.glsl)
   float vis = fx_light_visibility(s, l, dist, shadows == 0 ? 0 : 1, bias, 1.0, steps);
+  fx_shadow_exhausted = 1.0;
   float solid_angle = 2.0 * FX_PI * (1.0 - cos_max);
   return f * le * solid_angle * mix(1.0, vis, strength);
 }

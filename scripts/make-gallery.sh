@@ -11,7 +11,7 @@ mkdir -p "$out"
   echo
   echo "Every example graph, rendered by \`scripts/make-gallery.sh\` (\`fxplorer render --size 320x180 --samples 8\`"
   echo "on Mesa llvmpipe). Each PNG carries its graph: \`fxplorer extract docs/gallery/<name>.png -o graph.json\`."
-  for dir in graphs/examples graphs/seed graphs/composed graphs/bench graphs/pathtraced; do
+  for dir in graphs/examples graphs/seed graphs/composed graphs/bench; do
     echo
     echo "## ${dir#graphs/}"
     for graph in "$dir"/*.json; do
@@ -27,6 +27,9 @@ mkdir -p "$out"
       echo "![$name](gallery/$(basename "$png"))"
     done
   done
+  # The path-traced 1920x1080 section (graphs/pathtraced) is rendered by hand and kept as it is.
+  echo
+  sed -n '/^<!-- path-traced heroes -->/,$p' docs/gallery.md
 } > docs/gallery.md.tmp
 mv docs/gallery.md.tmp docs/gallery.md
 echo "wrote docs/gallery.md"

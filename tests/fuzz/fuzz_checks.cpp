@@ -2,9 +2,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
+#include "fx/code_node.h"
 #include "fx/codegen.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
@@ -79,7 +81,13 @@ void check_graph_text(std::string_view text) {
       continue;
     }
     const ValidationResult result = validate_generated(shader, v.dialect);
-    if (!result.ok)
+    // A code node's body is the graph author's GLSL (docs/code-node.md): an error in it is the
+    // author's, reported at its body line; an error anywhere else is the generator's.
+    const bool in_code_bodies = std::all_of(result.errors.begin(), result.errors.end(), [&](const ShaderMessage& e) {
+      const GeneratedShader::LineOrigin* origin = shader.origin_of_line(e.line);
+      return origin && origin->code_body;
+    });
+    if (!result.ok && !(has_code_node(graph) && !result.errors.empty() && in_code_bodies))
       throw FuzzFinding(std::string("glslang refuses the ") + v.name + " shader of a graph the loader accepts: " +
                         (result.errors.empty() ? result.log : result.errors.front().message));
   }

@@ -112,8 +112,10 @@ Diagnostic shader_error_diagnostic(const GeneratedShader& shader, int line, cons
   if (origin && origin->code_body) {
     // A code node's body is the user's text: its own line, not the generated one.
     d.node_id = origin->node_id;
+    std::string text = message;
+    while (!text.empty() && text.back() == ' ') text.pop_back();  // glslang ends some with a space
     d.message = "(code) " + (origin->line > 0 ? "body line " + std::to_string(origin->line) : std::string("body")) +
-                ": " + message;
+                ": " + text;
     d.kind = DiagnosticKind::Shader;
     return d;
   }

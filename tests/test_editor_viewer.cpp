@@ -811,3 +811,36 @@ TEST(ViewerWindow, ReplayTimelineKeysPlayAndSave) {
   fs::remove_all(run.dir);
   fs::remove_all(xdg_home(run.dir));
 }
+
+namespace {
+
+// The code node through the real UI (tests/viewer/code_node.replay): added from the add menu
+// linked into render.color, its body typed right after clicking into the editor, a typo's
+// glslang error reported at its body line and gone once fixed, saved; the saved body draws red.
+TEST(ViewerWindow, ReplayCodeNodeTypedCheckedFixedAndSaved) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  ReplayRun run = replay_session("code_node", kConnectGraph, replay_file("code_node.replay"));
+  ASSERT_EQ(run.rc, 0) << run.log;
+  const size_t typo = run.log.find("fxplorer view: code 'code' body line 1: ");
+  ASSERT_NE(typo, std::string::npos) << "the typo's error, at its body line:\n" << run.log;
+  EXPECT_NE(run.log.find("fxplorer view: code 'code' compiles", typo), std::string::npos)
+      << "the error goes away once fixed:\n"
+      << run.log;
+  const auto saved = saved_graph(run.dir);
+  const nlohmann::json* code = node_of(saved, "type", "code");
+  ASSERT_NE(code, nullptr) << saved.dump(2);
+  EXPECT_EQ(saved["version"], 4);
+  EXPECT_EQ((*code)["code"]["output"], "color");
+  EXPECT_EQ((*code)["code"]["body"], "return vec3(1.0, 0.1, 0.1) * $amount;") << saved.dump(2);
+  bool linked = false;
+  for (const auto& l : saved["links"])
+    linked |= l["from"] == (*code)["id"].get<std::string>() + ".out" && l["to"] == "render.color";
+  EXPECT_TRUE(linked) << saved.dump(2);
+  // The sphere's middle in the window: red, not the default grey.
+  const fx::Image fixed = fx::read_image((run.dir / "fixed.png").string());
+  RegionStats red = stats(fixed, 440, 160, 520, 240);
+  EXPECT_GT(red.mean[0], 2.0 * red.mean[1]) << red.mean[0] << " " << red.mean[1];
+  fs::remove_all(run.dir);
+}
+
+}  // namespace

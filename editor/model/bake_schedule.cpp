@@ -1,11 +1,13 @@
 #include "model/bake_schedule.h"
 
+#include "fx/code_node.h"
+
 namespace fx::editor {
 
 std::map<std::string, Value> enum_choices(const Graph& graph, const NodeLibrary& library) {
   std::map<std::string, Value> out;
   for (const Node& node : graph.nodes) {
-    const NodeDef* def = library.find(node.type);
+    const NodeDef* def = definition_of(node, library);  // a code node's own enums too
     if (def == nullptr) continue;
     for (const ParamDef& p : def->params) {
       if (p.type != ParamType::Enum) continue;

@@ -229,7 +229,7 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
   return std::visit(
       Overloaded{
           [&](const AddNode& c) {
-            const NodeDef* def = library_->find(c.type);
+            const NodeDef* def = c.code ? c.code.get() : library_->find(c.type);
             if (!def) refuse("unknown node type '" + c.type + "'");
             if (def->output == PortType::None && !g.output.empty() && g.find(g.output))
               refuse("the graph already has an output node ('" + g.output + "')");
@@ -238,6 +238,7 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
             if (g.find(id)) refuse("a node '" + id + "' already exists");
             g.nodes.push_back({id, c.type, {}, c.position});
             g.nodes.back().group_hash = def->group_hash;  // a library group: the version it was added at
+            g.nodes.back().code = c.code;
             if (def->output == PortType::None) g.output = id;
             selection = {id};
             return Change::Topology;
@@ -380,6 +381,7 @@ std::string merge_key(const Command& command) {
   if (auto* m = std::get_if<MoveNodes>(&command)) return "move:" + join(m->ids);
   if (std::holds_alternative<SetCamera>(command)) return "camera";
   if (auto* a = std::get_if<SetAnimation>(&command)) return a->merge_key;
+  if (auto* r = std::get_if<ReplaceGraph>(&command)) return r->merge_key;
   return "";
 }
 }  // namespace

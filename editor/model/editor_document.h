@@ -4,6 +4,7 @@
 // document applies them (the imnodes way), so tests drive it directly.
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -19,7 +20,8 @@ namespace fx::editor {
 struct AddNode {
   std::string type;
   std::array<double, 2> position{0.0, 0.0};
-  std::string id;  // "" = a fresh id made from the type
+  std::string id;                         // "" = a fresh id made from the type
+  std::shared_ptr<const NodeDef> code{};  // a code node's definition (type "code", fx/code_node.h)
 };
 struct DeleteNodes {
   std::vector<std::string> ids;  // their links go too
@@ -62,6 +64,7 @@ struct SetCamera {
 struct ReplaceGraph {  // hot reload of an external edit, open: undoable like any edit
   Graph graph;
   std::string label = "reload";
+  std::string merge_key{};  // edits with the same key merge (the keystrokes of one code edit)
 };
 // A keyframe edit (model/keyframe_edits.h builds them): the graph's animation section after it.
 struct SetAnimation {

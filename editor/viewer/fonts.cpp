@@ -51,6 +51,10 @@ void CanvasFonts::load(float ui_size) {
     ImFont* f = size == ui_size ? ui : atlas->AddFontFromFileTTF(path.c_str(), size, &config);
     if (f) sizes_.emplace_back(size, f);
   }
+  std::filesystem::path mono = std::filesystem::path(path).replace_filename("DejaVuSansMono.ttf");
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(mono, ec)) mono_ = atlas->AddFontFromFileTTF(mono.c_str(), ui_size, &config);
+  if (!mono_) mono_ = atlas->AddFontDefault();
   message_.clear();
 }
 

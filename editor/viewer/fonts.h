@@ -20,10 +20,14 @@ class CanvasFonts {
   // at its own size, so no resampling blur); the UI font when only the fallback exists.
   std::pair<ImFont*, float> nearest(float pixels) const;
   const std::string& message() const { return message_; }
+  // A monospace font for code (the code node's editor): DejaVu Sans Mono beside the UI font, else
+  // ImGui's built-in bitmap font (monospace too).
+  ImFont* mono() const { return mono_; }
   bool truetype() const { return !sizes_.empty(); }
 
  private:
   std::vector<std::pair<float, ImFont*>> sizes_;
+  ImFont* mono_ = nullptr;
   std::string message_;
 };
 

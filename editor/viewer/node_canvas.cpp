@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "fx/group.h"
+#include "model/code_commands.h"
 #include "model/group_commands.h"
 
 namespace fx::viewer {
@@ -577,10 +578,13 @@ void NodeCanvas::add_menu(editor::EditorDocument& doc, CanvasResult& result) {
   std::vector<const NodeDef*> defs;
   if (add_from_) {
     defs = doc.compatible_node_types(add_from_->type, /*from_input=*/!add_from_->output);
+    for (const NodeDef& code : editor::code_menu_entries())  // "Code (sdf)" and co. (model/code_commands.h)
+      if (!add_from_->output && code.output == add_from_->type) defs.push_back(&code);
     ImGui::TextDisabled("nodes that fit %s.%s (%s)", add_from_->node.c_str(), add_from_->name.c_str(),
                         std::string(port_type_name(add_from_->type)).c_str());
   } else {
     defs = doc.library().all();
+    for (const NodeDef& code : editor::code_menu_entries()) defs.push_back(&code);
     ImGui::TextDisabled("add node");
   }
   ImGuiIO& io = ImGui::GetIO();
@@ -632,6 +636,7 @@ void NodeCanvas::add_menu(editor::EditorDocument& doc, CanvasResult& result) {
   if (chosen) {
     std::string id = doc.fresh_id(chosen->name);
     editor::AddNode add{chosen->name, {add_at_.x, add_at_.y}, id};
+    if (editor::make_code_add(*chosen, doc, add)) id = add.id;
     if (add_from_) {
       Endpoint from = add_from_->output ? Endpoint{add_from_->node, "out"} : Endpoint{id, "out"};
       Endpoint to = add_from_->output ? Endpoint{id, editor::first_input_for(*chosen, add_from_->type)}

@@ -35,6 +35,7 @@
 #include "model/framing.h"
 #include "model/progressive_schedule.h"
 #include "model/recovery.h"
+#include "viewer/code_editor.h"
 #include "viewer/file_browser.h"
 #include "viewer/fonts.h"
 #include "viewer/node_canvas.h"
@@ -76,6 +77,7 @@ class Viewer {
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<ProgramSpecialiser> specialiser_;  // the baked program once the graph is still
   std::unique_ptr<DistanceProbe> probe_;
+  CodeEditor code_editor_;  // the inspector's editor of a selected code node
   NodeCanvas canvas_;
   CanvasFonts fonts_;
   FileBrowser browser_;

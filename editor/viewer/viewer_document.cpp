@@ -10,6 +10,7 @@
 
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
+#include "fx/group.h"
 #include "fx/image_io.h"
 #include "model/keyframe_edits.h"
 
@@ -119,7 +120,7 @@ void Viewer::push_params() {
   const Graph& g = doc_->graph();
   for (const ParamSlot& slot : shader_.params) {
     const Node* node = g.find(slot.node_id);
-    const NodeDef* def = node ? library_.find(node->type) : nullptr;
+    const NodeDef* def = node ? node_def_of(*node, library_) : nullptr;  // a code node's own params too
     const ParamDef* p = def ? def->find_param(slot.param) : nullptr;
     if (!p || (slot.node_id == g.output && slot.param.rfind("camera_", 0) == 0)) continue;
     auto v = value_components(editor::param_value(*node, *p), p->options);

@@ -144,6 +144,9 @@ void Viewer::draw_inspector_panel(ImGuiCond layout, float menu_h, float status_h
     doc_->focused_param.clear();  // focused once
     apply(r.commands, r.merge, "");
     if (r.seal) doc_->seal();
+    InspectorResult code = code_editor_.draw(*doc_, fonts_.mono());  // a code node's body and params
+    apply(code.commands, code.merge, "");
+    if (code.seal) doc_->seal();
     if (doc_->selection.size() == 1)
       if (auto err = node_errors_.find(*doc_->selection.begin()); err != node_errors_.end()) {
         ImGui::Separator();

@@ -150,10 +150,11 @@ TEST(CodegenTargets, TheExampleShaderIsShortAndReadsWell) {
   // the same picture; 427 (73%) once the automatic scene bound and the trigonometry-free z^8
   // (issue 12) added code the example runs; 516 (88%) with the cone pre-pass (mode 2) and the
   // stats mode's counters (mode 3); 786 (135%) once the render node carried the thin lens and the path
-  // integrator (issue 14: chosen by uniforms, so every shader of the node holds them). Emitting the
-  // prelude whole again would add every unused helper: the bound, and a fold helper the example
-  // never calls, catch that.
-  EXPECT_LE(line_count(s), 584 * 140 / 100) << s;
+  // integrator (issue 14: chosen by uniforms, so every shader of the node holds them); 826 (141%)
+  // with the AOV mode (mode 4, `render --passes`) and the squares adaptive sampling sums. Emitting
+  // the prelude whole again would add every unused helper: the bound, and a fold helper the
+  // example never calls, catch that.
+  EXPECT_LE(line_count(s), 584 * 145 / 100) << s;
   EXPECT_FALSE(has(s, "fx_fold_box")) << "a prelude helper the example does not use";
   EXPECT_TRUE(has(s, "uniform float u_bulb_power = 8.0;  // ")) << "a range comment";
   EXPECT_TRUE(has(s, "uniform int u_render_threshold = 1;  // 0 absolute, 1 footprint")) << "enum options";

@@ -65,8 +65,9 @@ float fx_stat_saved = 0.0;
 float fx_stat_flags = 0.0;
 
 // The AOV passes (fx_mode 4, `render --passes`): the entry sets fx_aov_on, and fx_render_pixel
-// hands its first hit to fx_aov_record instead of shading it, which fills what the renderer sums
-// per sample: normal * hit, depth * hit; position * hit, hit; albedo * hit, march steps.
+// hands its first hit (normal computed) to fx_aov_record instead of shading it, which fills what
+// the renderer sums per sample: normal * hit, depth * hit; position * hit, hit; albedo * hit,
+// march steps. (A debug view returns before: its AOVs stay 0.)
 bool fx_aov_on = false;
 vec4 fx_aov0 = vec4(0.0);
 vec4 fx_aov1 = vec4(0.0);
@@ -274,19 +275,18 @@ void fx_trace_surface(inout Surface s, float pixel_angle) {
 }
 
 // The first hit's AOVs (see fx_aov_on); depth is along the view axis, as compositors take Z.
-void fx_aov_record(Surface s, float pixel_angle) {
+// Called where the shading would start, so that a sample of mode 0 pays for no second normal.
+vec3 fx_aov_record(Surface s) {
   float steps = s.steps * float($max_steps);
-  if (!s.hit) {
-    fx_aov0 = vec4(0.0);
-    fx_aov1 = vec4(0.0);
-    fx_aov2 = vec4(vec3(0.0), steps);
-    return;
+  fx_aov0 = vec4(0.0);
+  fx_aov1 = vec4(0.0);
+  fx_aov2 = vec4(vec3(0.0), steps);
+  if (s.hit) {
+    fx_aov0 = vec4(s.n, dot(s.p - $camera_position, fx_camera_basis()[2]));
+    fx_aov1 = vec4(s.p, 1.0);
+    fx_aov2.rgb = @color(s);
   }
-  s.trap = fx_scene(s.p).trap;
-  s.n = fx_normal(s.p, max(0.5 * fx_hit_threshold(s.t, pixel_angle), 1e-6));
-  fx_aov0 = vec4(s.n, dot(s.p - $camera_position, fx_camera_basis()[2]));
-  fx_aov1 = vec4(s.p, 1.0);
-  fx_aov2 = vec4(@color(s), steps);
+  return vec3(0.0);
 }
 
 // The path integrator from a primary hit s: at each vertex the emission and the lights'
@@ -358,10 +358,6 @@ vec3 fx_render_pixel(vec2 fragCoord, vec2 resolution) {
   }
   s.t = fx_march(s.ro, s.rd, pixel_angle, s.steps, s.hit);
   s.p = s.ro + s.rd * s.t;
-  if (fx_aov_on) {
-    fx_aov_record(s, pixel_angle);
-    return vec3(0.0);
-  }
   if ($debug == 1) return fx_heat(s.steps);
   if ($debug == 3) return vec3(s.hit ? 1.0 : 0.0);
   vec3 col;
@@ -369,6 +365,7 @@ vec3 fx_render_pixel(vec2 fragCoord, vec2 resolution) {
     Sdf at = fx_scene(s.p);
     s.trap = at.trap;
     s.n = fx_normal(s.p, max(0.5 * fx_hit_threshold(s.t, pixel_angle), 1e-6));
+    if (fx_aov_on) return fx_aov_record(s);
     if ($debug == 2) return 0.5 + 0.5 * s.n;
     if ($integrator == 1) return @effect(fx_path_radiance(s, pixel_angle), s);
     fx_shadow_eps = $shadow_footprint * s.t * pixel_angle;
@@ -376,6 +373,7 @@ vec3 fx_render_pixel(vec2 fragCoord, vec2 resolution) {
   } else {
     s.trap = vec4(FX_FAR);
     s.n = -s.rd;
+    if (fx_aov_on) return fx_aov_record(s);
     if ($debug == 2) return vec3(0.0);
     col = @background(s);
   }

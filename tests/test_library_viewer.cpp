@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/library_index.h"
+#include "render_test_support.h"
 #include "test_support.h"
 
 namespace {
@@ -27,10 +29,23 @@ TEST(LibraryViewer, ReplayFiltersAddsANodeAndOpensAGraph) {
   std::string env;
   for (const char* var : {"XDG_CONFIG_HOME", "XDG_STATE_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME"})
     env += std::string(var) + "='" + (dir / var).string() + "' ";
+  // The replay's `sleep` becomes a wait for the node's thumbnail in the cache, so the check does
+  // not depend on how fast this machine renders it.
+  std::string key;
+  for (const auto& e : fx::editor::list_node_entries(fx::test::builtin_library(), fx::editor::kThumbnailWidth,
+                                                     fx::editor::kThumbnailHeight))
+    if (e.node_type == "quaternion_julia") key = e.key;
+  ASSERT_FALSE(key.empty());
+  std::string replay = fx::test::read_file_bytes(FX_SOURCE_DIR "/tests/viewer/library.replay");
+  const auto sleep_at = replay.find("sleep 8");
+  ASSERT_NE(sleep_at, std::string::npos);
+  replay.replace(sleep_at, 7,
+                 "wait-file " + (dir / "XDG_CACHE_HOME" / "fxplorer" / "thumbnails" / (key + ".png")).string());
+  std::ofstream(dir / "work" / "library.replay") << replay;
   const std::string cmd = "cd '" + (dir / "work").string() + "' && " + env +
                           "timeout 240 xvfb-run -a -s '-screen 0 1920x1080x24' '" FX_BINARY
-                          "' view g.json --size 1920x1080 --samples 2 --no-previews --replay '" FX_SOURCE_DIR
-                          "/tests/viewer/library.replay' > stdout.txt 2> stderr.txt";
+                          "' view g.json --size 1920x1080 --samples 2 --no-previews --replay library.replay"
+                          " > stdout.txt 2> stderr.txt";
   const int rc = std::system(cmd.c_str());
   const std::string log = fx::test::read_file_bytes(dir / "work" / "stderr.txt");
   ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << log;
@@ -51,6 +66,7 @@ TEST(LibraryViewer, ReplayFiltersAddsANodeAndOpensAGraph) {
   for (const auto& e : fs::directory_iterator(dir / "XDG_CACHE_HOME" / "fxplorer" / "thumbnails", ec))
     cached += e.path().extension() == ".png";
   EXPECT_GE(cached, 1u) << log;
+  EXPECT_TRUE(fs::exists(dir / "XDG_CACHE_HOME" / "fxplorer" / "thumbnails" / (key + ".png")));
   fs::remove_all(dir);
 }
 

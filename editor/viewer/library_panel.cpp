@@ -79,7 +79,11 @@ std::optional<LibraryChoice> LibraryPanel::draw(const NodeLibrary& library, cons
   // after the focus request, so until it is active the typed characters are moved into it here
   // (taken off ImGui's queue, so never counted twice); on the frame it activates, the select-all
   // of a focus by code is undone, so what comes next is appended to what came before.
-  if (appearing) focus_frames_ = kFocusFrames;
+  if (appearing) {  // each opening starts a new search, as the add menu does
+    search_[0] = '\0';
+    focus_frames_ = kFocusFrames;
+    search_active_ = false;
+  }
   if (focus_frames_ > 0 && !search_active_) {
     ImGuiIO& io = ImGui::GetIO();
     size_t len = std::strlen(search_);

@@ -152,8 +152,8 @@ TEST(Animation, OlderFilesLoadThroughTheMigrationAndStayVersionOne) {
     // Nothing in it needs version 2, so older builds can still read what this one saves.
     EXPECT_NE(fx::serialize_graph(g).find(R"("version": 1,)"), std::string::npos);
   }
-  EXPECT_EQ(problem(R"({"format": "fxplorer-graph", "version": 4, "nodes": []})"),
-            "a.json: at /version: written by a newer fxplorer (format version 4); this build reads versions up to 3");
+  EXPECT_EQ(problem(R"({"format": "fxplorer-graph", "version": 5, "nodes": []})"),
+            "a.json: at /version: written by a newer fxplorer (format version 5); this build reads versions up to 4");
 }
 
 TEST(Animation, BadTracksGetOneLineEachWithTheirPointer) {

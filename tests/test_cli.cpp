@@ -112,8 +112,8 @@ const std::vector<std::pair<std::string, std::string>> kBadFiles{
      ": at /format: format is \"shadertoy-graph\", expected \"fxplorer-graph\": not an fxplorer "
      "graph file"},
     {"newer_version.json",
-     ": at /version: written by a newer fxplorer (format version 4); this build reads versions "
-     "up to 3"},
+     ": at /version: written by a newer fxplorer (format version 5); this build reads versions "
+     "up to 4"},
     {"unknown_type.json", ": node 'ball' at /nodes/0/type: unknown node type 'spehre' (did you mean 'sphere'?)"},
     {"unknown_param.json",
      ": node 'ball' at /nodes/0/params/raduis: unknown param 'raduis' of node type 'sphere' "

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "commands.h"
+#include "fx/code_node.h"
 #include "fx/codegen.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
@@ -93,7 +94,7 @@ std::vector<std::string> exposed_params(const Graph& graph, const GeneratedShade
                                         const std::string& file) {
   auto output_of = [&](const std::string& id) {
     const Node* n = graph.find(id);
-    const NodeDef* def = n ? library.find(n->type) : nullptr;
+    const NodeDef* def = n ? definition_of(*n, library) : nullptr;  // a code node carries its own
     return def ? def->output : PortType::None;
   };
   std::vector<std::string> out;
@@ -125,7 +126,7 @@ nlohmann::ordered_json page_config(const Graph& graph, const GeneratedShader& sh
   nlohmann::ordered_json camera = nullptr;
   for (const ParamSlot& p : shader.params) {
     const Node* node = graph.find(p.node_id);
-    const NodeDef* def = node ? library.find(node->type) : nullptr;
+    const NodeDef* def = node ? definition_of(*node, library) : nullptr;
     const ParamDef* pd = def ? def->find_param(p.param) : nullptr;
     nlohmann::ordered_json j;
     j["uniform"] = p.uniform;

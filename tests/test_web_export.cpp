@@ -106,6 +106,22 @@ TEST_F(WebExport, ThePageIsSelfContainedAndCarriesTheWebglShaderAndParams) {
   EXPECT_EQ(compiled, shader);
 }
 
+TEST_F(WebExport, ACodeNodesParamsAreSlidersWithTheirDeclaredRangeAndDoc) {
+  // A code sdf declares its params in the graph, not in a node file: the page must read them there.
+  const fs::path graph = fs::path(FX_SOURCE_DIR) / "tests/fuzz/corpus/graph/2da8eeaafa13201c50ed1ce0f7ba772c37409f7d";
+  std::string err;
+  ASSERT_EQ(fxplorer("export '" + graph.string() + "' -o page.html --size 64x40", nullptr, &err), 0) << err;
+  const nlohmann::json config = block(fx::test::read_file_bytes(dir_ / "page.html"), "fxplorer-config");
+  const auto exposed = config["exposed"].get<std::vector<std::string>>();
+  EXPECT_NE(std::find(exposed.begin(), exposed.end(), "ball.radius"), exposed.end()) << "a code sdf is a shape";
+  bool radius = false;
+  for (const auto& p : config["params"])
+    if (p["node"] == "ball" && p["param"] == "radius")
+      radius =
+          p["doc"] == "Radius." && p["min"] == 0.001 && p["max"] == 100.0 && p["value"] == nlohmann::json::array({1.1});
+  EXPECT_TRUE(radius) << config["params"].dump();
+}
+
 TEST_F(WebExport, ExtractGivesTheGraphBackByteForByte) {
   // Text that could end or change a <script> element, in the title and the description.
   const std::string g = bulb_with([](nlohmann::json& j) {

@@ -48,7 +48,6 @@ void Viewer::draw_menu() {
     ImGui::MenuItem("Inspector", nullptr, &show_inspector_);
     ImGui::MenuItem("Status line", nullptr, &show_status_);
     ImGui::MenuItem("Problems", "Ctrl+Shift+M", &show_problems_);
-    if (ImGui::MenuItem("Library", "Ctrl+L", show_library_)) toggle_library();
     ImGui::MenuItem("Timeline", "Space: play", &show_timeline_);
     ImGui::Separator();
     if (ImGui::MenuItem("Frame the fractal", "F")) frame_fractal();
@@ -59,6 +58,9 @@ void Viewer::draw_menu() {
     bool fly = camera_.mode == editor::Camera::Mode::Fly;
     if (ImGui::MenuItem("Fly camera", "V", &fly))
       camera_.mode = fly ? editor::Camera::Mode::Fly : editor::Camera::Mode::Orbit;
+    // Last, so the items above keep the places that replayed tests (and users' hands) know.
+    ImGui::Separator();
+    if (ImGui::MenuItem("Library", "Ctrl+L", show_library_)) toggle_library();
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();

@@ -12,6 +12,7 @@
 #include "fx/graph_io.h"
 #include "fx/node_library.h"
 #include "fx/renderer.h"
+#include "test_support.h"
 
 namespace fx::test {
 
@@ -51,11 +52,6 @@ void main() {
   for (unsigned char c : shader.source) h = (h ^ c) * 1099511628211ull;
   shader.hash = h;
   return shader;
-}
-
-inline const NodeLibrary& builtin_library() {
-  static const NodeLibrary library = NodeLibrary::builtin();
-  return library;
 }
 
 inline GeneratedShader shader_for_graph(const std::string& json, Target target = Target::Glsl) {

@@ -7,16 +7,14 @@
 #include "fx/codegen.h"
 #include "fx/graph_io.h"
 #include "model/editor_document.h"
+#include "test_support.h"
 
 namespace {
 
 using namespace fx;
 using namespace fx::editor;
 
-const NodeLibrary& library() {
-  static const NodeLibrary lib = NodeLibrary::builtin();
-  return lib;
-}
+const NodeLibrary& library() { return fx::test::builtin_library(); }
 
 Graph mandelbulb() { return load_graph_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", library()); }
 

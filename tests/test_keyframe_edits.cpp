@@ -9,16 +9,14 @@
 #include "fx/graph_validation.h"
 #include "model/editor_document.h"
 #include "model/keyframe_edits.h"
+#include "test_support.h"
 
 namespace {
 
 using namespace fx;
 using namespace fx::editor;
 
-const NodeLibrary& library() {
-  static const NodeLibrary lib = NodeLibrary::builtin();
-  return lib;
-}
+const NodeLibrary& library() { return fx::test::builtin_library(); }
 
 Graph mandelbulb() { return load_graph_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", library()); }
 

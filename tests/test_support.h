@@ -7,7 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "fx/node_library.h"
+
 namespace fx::test {
+
+// The built-in node library, built once per test binary (parsing it is the slow part of a test
+// that only needs a graph).
+inline const NodeLibrary& builtin_library() {
+  static const NodeLibrary library = NodeLibrary::builtin();
+  return library;
+}
 
 // Every example graph: graphs/**/*.json except the JSON Schema, sorted.
 inline std::vector<std::filesystem::path> example_graph_files() {

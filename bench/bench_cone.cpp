@@ -4,8 +4,11 @@
 // frame in one process. Prints per scene the median ms of each, on / off, how far the two
 // pictures differ, and the shader's own counts (fx/render_stats.h) with the pre-pass on.
 // bench_scenes cannot show it: its Shadertoy host draws one pass. Results: docs/PERFORMANCE.md.
+// --viewer times the viewer's progressive path instead (one full sample after a restart, as a
+// still frame or each frame of an orbit draws it: the cones over the whole picture, then the
+// sample), the glsl-baked program with the render node's cone_prepass on and off.
 //
-//   build/release/bench/bench_cone [--frames N] [--size WxH] [--scene NAME]
+//   build/release/bench/bench_cone [--frames N] [--size WxH] [--scene NAME] [--viewer]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,11 +29,43 @@ namespace fs = std::filesystem;
 
 using fx::bench::cpu_ms;
 
+namespace {
+
+// The viewer's progressive path: medians of wall and CPU ms of one full sample after a restart,
+// the program with the pre-pass and the one without interleaved frame by frame.
+void time_viewer(fx::Renderer& renderer, const fx::Graph& graph, const fx::NodeLibrary& library, int frames, int width,
+                 int height, double out[4]) {
+  fx::Graph plain = graph;
+  plain.find(plain.output)->params["cone_prepass"] = std::string("off");
+  const fx::GeneratedShader with = fx::generate_shader(graph, library, {fx::Target::GlslBaked, false});
+  const fx::GeneratedShader without = fx::generate_shader(plain, library, {fx::Target::GlslBaked, false});
+  std::vector<double> ms[2], cpu[2];
+  for (int f = -1; f < frames; ++f)  // frame -1: compile and first draw
+    for (int k = 0; k < 2; ++k) {
+      renderer.set_shader(k == 0 ? with : without);
+      renderer.begin_accumulation(width, height);
+      const auto start = std::chrono::steady_clock::now();
+      const double cpu_start = cpu_ms();
+      renderer.advance_accumulation(1e9, 10.0, 1);  // a draw budget waits for every draw
+      if (f < 0) continue;
+      cpu[k].push_back(cpu_ms() - cpu_start);
+      ms[k].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+  for (int k = 0; k < 2; ++k) {
+    out[k] = fx::bench::median(ms[k]);
+    out[2 + k] = fx::bench::median(cpu[k]);
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   fx::bench::SceneOptions o;
+  bool viewer = false;
   for (int i = 1; i < argc; ++i)
-    if (!fx::bench::scene_option(argc, argv, i, o)) {
-      std::fprintf(stderr, "usage: %s [--frames N] [--size WxH] [--scene NAME]\n", argv[0]);
+    if (std::string(argv[i]) == "--viewer") viewer = true;
+    else if (!fx::bench::scene_option(argc, argv, i, o)) {
+      std::fprintf(stderr, "usage: %s [--frames N] [--size WxH] [--scene NAME] [--viewer]\n", argv[0]);
       return 2;
     }
   const int frames = o.frames, width = o.width, height = o.height;
@@ -39,8 +74,8 @@ int main(int argc, char** argv) {
   const fx::NodeLibrary library = fx::NodeLibrary::builtin();
   fx::HeadlessGlContext context;
   fx::Renderer renderer;
-  std::printf("GL_RENDERER: %s\n%dx%d, 1 sample, fx::Renderer tiles, %d interleaved frames each\n\n",
-              renderer.gl_renderer().c_str(), width, height, frames);
+  std::printf("GL_RENDERER: %s\n%dx%d, 1 sample, %s, %d interleaved frames each\n\n", renderer.gl_renderer().c_str(),
+              width, height, viewer ? "the viewer's progressive path" : "fx::Renderer tiles", frames);
   const std::vector<std::string> names = fx::bench::scene_names(dir);
   std::printf("%-18s %9s %9s %7s %9s %9s %7s %10s %9s %10s  %s\n", "scene", "cone ms", "plain ms", "ratio", "cone cpu",
               "plain cpu", "ratio", "differ>2", "max diff", "hit agree", "counts with the pre-pass");
@@ -49,6 +84,16 @@ int main(int argc, char** argv) {
   for (const std::string& name : names) {
     if (!only.empty() && name != only) continue;
     fx::Graph graph = fx::load_graph_file(dir / (name + ".json"), library);
+    if (viewer) {
+      double t[4];
+      time_viewer(renderer, graph, library, frames, width, height, t);
+      log_sum += std::log(t[0] / t[1]);
+      cpu_log_sum += std::log(t[2] / t[3]);
+      ++count;
+      std::printf("%-18s %9.1f %9.1f %7.3f %9.1f %9.1f %7.3f  (viewer: progressive path)\n", name.c_str(), t[0], t[1],
+                  t[0] / t[1], t[2], t[3], t[2] / t[3]);
+      continue;
+    }
     renderer.set_shader(fx::generate_shader(graph, library, {fx::Target::Glsl, true}));
     fx::RenderSettings on;
     on.width = width;

@@ -2,7 +2,11 @@
 // Shared by the render tests: one headless GL context per test process, shaders written by
 // hand to the renderer contract (so renderer tests do not depend on the node library), and
 // graphs rendered through the real code generator.
+#include <epoxy/gl.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
 
 #include <memory>
 #include <string>
@@ -52,6 +56,28 @@ void main() {
   for (unsigned char c : shader.source) h = (h ^ c) * 1099511628211ull;
   shader.hash = h;
   return shader;
+}
+
+// The progressive picture as the viewer's window shows it: resolved into an RGBA32F framebuffer
+// of w x h, read back top-down.
+inline Image resolve_progressive(Renderer& renderer, int w, int h) {
+  GLuint texture = 0, framebuffer = 0;
+  glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+  glTextureStorage2D(texture, 1, GL_RGBA32F, w, h);
+  glCreateFramebuffers(1, &framebuffer);
+  glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, texture, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glViewport(0, 0, w, h);
+  renderer.resolve_to_bound_framebuffer();
+  Image shown(w, h);
+  std::vector<float> rows(static_cast<size_t>(w) * h * 4);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rows.data());
+  for (int y = 0; y < h; ++y)
+    std::copy_n(rows.data() + static_cast<size_t>(y) * w * 4, w * 4, shown.pixel(0, h - 1 - y));
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &framebuffer);
+  glDeleteTextures(1, &texture);
+  return shown;
 }
 
 inline GeneratedShader shader_for_graph(const std::string& json, Target target = Target::Glsl) {

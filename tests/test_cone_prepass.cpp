@@ -1,8 +1,10 @@
-// The cone pre-pass (multi-resolution first hit, render_job.cpp) and the stats mode
+// The cone pre-pass (multi-resolution first hit: per tile in render_job.cpp, over the whole
+// progressive picture in renderer.cpp) and the stats mode
 // (fx/render_stats.h): the pre-pass starts rays later without changing what they hit, and the
 // shader's own counts say what each technique did.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "fx/graph_io.h"
@@ -71,6 +73,54 @@ TEST(ConePrepass, OffByTheRenderParam) {
   const fx::RenderStats on = stats_of(renderer, graph, true);
   EXPECT_EQ(on.cone_saved, 0.0);
   EXPECT_EQ(on.cone_share, 0.0);
+}
+
+// Share of pixels whose displayed channels differ by more than `tolerance`.
+double share_differing(const fx::Image& a, const fx::Image& b, float tolerance) {
+  size_t differ = 0;
+  for (size_t p = 0; p < a.rgba.size(); p += 4) {
+    bool d = false;
+    for (size_t c = 0; c < 3; ++c) d = d || std::abs(a.rgba[p + c] - b.rgba[p + c]) > tolerance;
+    differ += d;
+  }
+  return double(differ) / double(a.rgba.size() / 4);
+}
+
+// The viewer's progressive path marches the cones once per restart over the whole picture: its
+// first sample is the CLI's one-tile render with the pre-pass, pixel for pixel, and not the
+// render without it (a march from another start stops at another point within the threshold).
+TEST(ConePrepass, TheProgressivePathStartsFromTheSameCones) {
+  constexpr int kW = 128, kH = 72;
+  fx::test::gl_context();
+  fx::Renderer renderer;
+  auto progressive = [&](const fx::Graph& graph) {
+    renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::GlslBaked, false}));
+    renderer.begin_accumulation(kW, kH);
+    renderer.add_sample();
+    return fx::test::resolve_progressive(renderer, kW, kH);
+  };
+  fx::Graph graph = scene("bulb_closeup");  // most pixels hit: the start moves their detail
+  const fx::Image with_cone = progressive(graph);
+  fx::RenderSettings one_tile = small(true);
+  one_tile.tile_size = 256;  // the cones' blocks line up with the progressive picture's
+  one_tile.samples = 1;
+  const fx::Image cli = renderer.render(one_tile);
+  EXPECT_LT(share_differing(with_cone, cli, 2.0f / 255.0f), 0.001);
+  graph.find(graph.output)->params["cone_prepass"] = std::string("off");
+  const fx::Image without = progressive(graph);
+  EXPECT_GT(share_differing(with_cone, without, 2.0f / 255.0f), 0.01) << "the pre-pass ran";
+  // A camera move (the viewer sets the uniform and restarts): the cones are marched again from
+  // the new eye, after a tiled render drew its own cones in between.
+  graph.find(graph.output)->params["cone_prepass"] = std::string("on");
+  (void)progressive(graph);
+  const fx::Image before_move = fx::test::resolve_progressive(renderer, kW, kH);
+  ASSERT_TRUE(renderer.set_param("u_render_camera_position", {2.0, 1.5, -3.5}));
+  const fx::Image moved_cli = renderer.render(one_tile);
+  renderer.begin_accumulation(kW, kH);
+  renderer.add_sample();
+  const fx::Image moved = fx::test::resolve_progressive(renderer, kW, kH);
+  EXPECT_GT(share_differing(moved, before_move, 2.0f / 255.0f), 0.05) << "the camera moved";
+  EXPECT_LT(share_differing(moved, moved_cli, 2.0f / 255.0f), 0.001);
 }
 
 TEST(RenderStats, CountBoundStopsAndShadowSteps) {

@@ -231,27 +231,6 @@ TEST(RenderCheckpoint, DamagedFilesAreRefused) {
   EXPECT_THROW(fx::decode_checkpoint(fx::encode_checkpoint(c)), std::invalid_argument);
 }
 
-// The viewer's window: an RGBA32F framebuffer the resolve draws into, read back top-down.
-fx::Image resolve_progressive(fx::Renderer& renderer, int w, int h) {
-  GLuint texture = 0, framebuffer = 0;
-  glCreateTextures(GL_TEXTURE_2D, 1, &texture);
-  glTextureStorage2D(texture, 1, GL_RGBA32F, w, h);
-  glCreateFramebuffers(1, &framebuffer);
-  glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, texture, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glViewport(0, 0, w, h);
-  renderer.resolve_to_bound_framebuffer();
-  fx::Image shown(w, h);
-  std::vector<float> rows(static_cast<size_t>(w) * h * 4);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rows.data());
-  for (int y = 0; y < h; ++y)
-    std::copy_n(rows.data() + static_cast<size_t>(y) * w * 4, w * 4, shown.pixel(0, h - 1 - y));
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(1, &framebuffer);
-  glDeleteTextures(1, &texture);
-  return shown;
-}
-
 TEST(RenderProgressiveBudget, BudgetedPassesAccumulateTheSameImageAsWholePasses) {
   constexpr int kW = 300, kH = 200, kSamples = 3;  // wider than a 256 tile: several pieces a pass
   fx::test::gl_context();
@@ -260,7 +239,7 @@ TEST(RenderProgressiveBudget, BudgetedPassesAccumulateTheSameImageAsWholePasses)
   renderer.set_param("u_scale", {1.0});
   renderer.begin_accumulation(kW, kH);
   for (int i = 0; i < kSamples; ++i) renderer.add_sample();
-  const fx::Image whole_passes = resolve_progressive(renderer, kW, kH);
+  const fx::Image whole_passes = fx::test::resolve_progressive(renderer, kW, kH);
 
   renderer.begin_accumulation(kW, kH);
   int calls = 0;
@@ -272,7 +251,7 @@ TEST(RenderProgressiveBudget, BudgetedPassesAccumulateTheSameImageAsWholePasses)
   }
   EXPECT_TRUE(seen_partial) << "a pass spans several calls";
   EXPECT_GT(calls, kSamples);
-  EXPECT_TRUE(identical(resolve_progressive(renderer, kW, kH), whole_passes));
+  EXPECT_TRUE(identical(fx::test::resolve_progressive(renderer, kW, kH), whole_passes));
   EXPECT_EQ(renderer.advance_accumulation(1.0, 0.5, kSamples), 0.0) << "no work past the cap";
 }
 
@@ -284,14 +263,14 @@ TEST(RenderProgressiveBudget, AHalfDonePassResolvesEachPixelToItsOwnMean) {
   renderer.set_param("u_scale", {1.0});
   renderer.begin_accumulation(kW, kH);
   renderer.add_sample();
-  const fx::Image one = resolve_progressive(renderer, kW, kH);
+  const fx::Image one = fx::test::resolve_progressive(renderer, kW, kH);
   renderer.add_sample();
-  const fx::Image two = resolve_progressive(renderer, kW, kH);
+  const fx::Image two = fx::test::resolve_progressive(renderer, kW, kH);
 
   renderer.begin_accumulation(kW, kH);
   renderer.add_sample();
   renderer.advance_accumulation(0.0, 0.5, 2);  // the first piece of pass 2: the top-left tile
-  const fx::Image half = resolve_progressive(renderer, kW, kH);
+  const fx::Image half = fx::test::resolve_progressive(renderer, kW, kH);
   // The first piece covers the top rows from the left: those pixels have 2 samples, the rest 1.
   EXPECT_EQ(half.pixel(0, 0)[0], two.pixel(0, 0)[0]);
   EXPECT_EQ(half.pixel(kW - 1, kH - 1)[0], one.pixel(kW - 1, kH - 1)[0]);

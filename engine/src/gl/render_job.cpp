@@ -25,9 +25,6 @@ using Clock = std::chrono::steady_clock;
 // A tile that fails this many times in a row is not a passing driver hiccup.
 constexpr int kMaxTileFailures = 3;
 
-// The cone pre-pass's blocks: 8x8 pixels, one texel of the tile's start target each.
-constexpr int kConeBlock = 8;
-
 std::uint64_t fnv1a(std::uint64_t h, const void* data, size_t size) {
   const auto* bytes = static_cast<const unsigned char*>(data);
   for (size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
@@ -75,11 +72,9 @@ struct RenderJob::State {
   // The first pass after which a tile may stop: a variance needs two samples.
   int first_check() const { return std::max(2, std::min(settings.min_samples, settings.samples)); }
 
-  // The shader's cone pre-pass, when it has one (the glsl target's fx_cone; its render node's
-  // cone_prepass param decides whether the pass marches or leaves every start at 0).
-  bool has_cone(const gl::Program& p) const {
-    return p.find_uniform("fx_cone") != nullptr && p.find_uniform("fx_cone_block") != nullptr;
-  }
+  // The shader's cone pre-pass, when it has one (its render node's cone_prepass param decides
+  // whether the pass marches or leaves every start at 0).
+  static bool has_cone(const gl::Program& p) { return Renderer::State::has_cone(p); }
 
   gl::Program& prepare() {
     gl::Program& p = program();
@@ -88,8 +83,7 @@ struct RenderJob::State {
     if (settings.aovs) renderer.tile_aov.ensure(target_w, target_h, 3);
     renderer.tile_resolve.ensure(target_w, target_h, GL_RGBA32F);
     if (has_cone(p)) {
-      renderer.tile_cone.ensure((target_w + kConeBlock - 1) / kConeBlock, (target_h + kConeBlock - 1) / kConeBlock,
-                                GL_RG32F);
+      renderer.tile_cone.ensure(cone_blocks(target_w), cone_blocks(target_h), GL_RG32F);
     }
     renderer.begin_draws(p, settings.width, settings.height, settings.time);
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
@@ -111,21 +105,11 @@ struct RenderJob::State {
     return prepare();
   }
 
-  // Marches the tile's cones into tile_cone and has the tile's samples read it (texture unit 1).
+  // Marches the tile's cones into tile_cone and has the tile's samples read it.
   void draw_cone_pass(const gl::Program& p, const gl::Tile& tile) {
-    const GLint block = p.find_uniform("fx_cone_block")->location;
-    glProgramUniform1i(p.id(), block, 0);
-    if (!settings.cone_prepass) return;
-    const gl::Tile blocks{0, 0, (tile.width + kConeBlock - 1) / kConeBlock,
-                          (tile.height + kConeBlock - 1) / kConeBlock};
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, renderer.tile_cone.framebuffer());
-    glDisable(GL_BLEND);
-    glProgramUniform1i(p.id(), block, kConeBlock);
-    renderer.draw(p, blocks, tile.x, tile.y, 0, 2);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, renderer.tile_cone.texture());
-    glActiveTexture(GL_TEXTURE0);
-    glProgramUniform1i(p.id(), p.find_uniform("fx_cone")->location, 1);
+    if (!settings.cone_prepass) return Renderer::State::read_cone(p, nullptr);
+    renderer.draw_cone_pass(p, renderer.tile_cone, tile);
+    Renderer::State::read_cone(p, &renderer.tile_cone);
   }
 
   void finish_tile(const gl::Program& p, const gl::Tile& tile, std::vector<float>& pixels) {
@@ -315,8 +299,8 @@ bool RenderJob::step(double budget_seconds) {
     ++s.progress.tile;
   }
   // The progressive path draws with the renderer's own values; this job's are only its own
-  // (the cone's start target among them: the progressive path has none).
-  if (s.has_cone(*p)) glProgramUniform1i(p->id(), p->find_uniform("fx_cone_block")->location, 0);
+  // (the cone's start target among them: the progressive path binds its own at each step).
+  if (s.has_cone(*p)) Renderer::State::read_cone(*p, nullptr);
   if (s.renderer.program == p) s.renderer.write_params(*p, s.renderer.values);
   return s.tiles.empty();
 }

@@ -84,7 +84,8 @@ void Renderer::State::rebuild() {
     // The old context's names mean nothing in the new one; deleting them there could free
     // the new context's objects of the same number.
     cache.abandon_all();
-    for (gl::RenderTarget* t : {&tile_resolve, &tile_cone, &progressive_accum, &progressive_display}) t->abandon();
+    for (gl::RenderTarget* t : {&tile_resolve, &tile_cone, &progressive_accum, &progressive_display, &progressive_cone})
+      t->abandon();
     tile_accum.abandon();
     tile_aov.abandon();
     vertex_array = 0;
@@ -93,7 +94,8 @@ void Renderer::State::rebuild() {
   } else {
     drain_gl_errors();
     cache.clear();
-    for (gl::RenderTarget* t : {&tile_resolve, &tile_cone, &progressive_accum, &progressive_display}) t->release();
+    for (gl::RenderTarget* t : {&tile_resolve, &tile_cone, &progressive_accum, &progressive_display, &progressive_cone})
+      t->release();
     tile_accum.release();
     tile_aov.release();
     if (vertex_array != 0) glDeleteVertexArrays(1, &vertex_array);
@@ -107,6 +109,7 @@ void Renderer::State::rebuild() {
   }
   progressive_samples = 0;
   progressive_pass.clear();
+  progressive_cone_valid = false;
   if (accum_w > 0) {
     progressive_accum.ensure(accum_w, accum_h, GL_RGBA32F);
     progressive_display.ensure(accum_w, accum_h, GL_RGBA8);
@@ -148,6 +151,39 @@ void Renderer::State::begin_accumulating() const {
   glEnable(GL_BLEND);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE, GL_ONE);
+}
+
+bool Renderer::State::has_cone(const gl::Program& p) {
+  return p.find_uniform("fx_cone") != nullptr && p.find_uniform("fx_cone_block") != nullptr;
+}
+
+void Renderer::State::draw_cone_pass(const gl::Program& p, gl::RenderTarget& cone, const gl::Tile& area) const {
+  const gl::Tile blocks{0, 0, cone_blocks(area.width), cone_blocks(area.height)};
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, cone.framebuffer());
+  glDisable(GL_BLEND);
+  glProgramUniform1i(p.id(), p.find_uniform("fx_cone_block")->location, kConeBlock);
+  draw(p, blocks, area.x, area.y, 0, 2);
+}
+
+void Renderer::State::read_cone(const gl::Program& p, const gl::RenderTarget* cone) {
+  glProgramUniform1i(p.id(), p.find_uniform("fx_cone_block")->location, cone ? kConeBlock : 0);
+  if (cone == nullptr) return;
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, cone->texture());
+  glActiveTexture(GL_TEXTURE0);
+  glProgramUniform1i(p.id(), p.find_uniform("fx_cone")->location, 1);
+}
+
+void Renderer::State::start_from_cone() {
+  if (!has_cone(*program)) return;
+  // One cone pass serves every sample until a restart: the cones are as wide as a block's
+  // widest ray with any jitter (fx_cone_pass), and a pass is 1/64 of a sample's rays.
+  if (!progressive_cone_valid) {
+    progressive_cone.ensure(cone_blocks(progressive_accum.width()), cone_blocks(progressive_accum.height()), GL_RG32F);
+    draw_cone_pass(*program, progressive_cone, {0, 0, progressive_accum.width(), progressive_accum.height()});
+    progressive_cone_valid = true;
+  }
+  read_cone(*program, &progressive_cone);
 }
 
 void Renderer::State::begin_resolving(const gl::RenderTarget& accum) const {
@@ -229,7 +265,10 @@ void Renderer::State::use(gl::Program& next, const GeneratedShader& next_shader)
   cache.trim(kMaxCachedPrograms, program);
 }
 
-void Renderer::set_shader(const GeneratedShader& shader) { state_->use(state_->cache.get(shader), shader); }
+void Renderer::set_shader(const GeneratedShader& shader) {
+  state_->use(state_->cache.get(shader), shader);
+  state_->progressive_cone_valid = false;  // another graph, or the same with its table's values
+}
 
 void Renderer::set_shader(const GeneratedShader& shader, PreparedProgram prepared) {
   if (!prepared) throw std::invalid_argument("Renderer::set_shader: an empty PreparedProgram");
@@ -244,7 +283,9 @@ bool Renderer::set_param(std::string_view uniform, const std::vector<double>& va
                                  [&](const ParamSlot& s) { return s.uniform == uniform; });
   // A parameter the compiler optimised away still counts as known.
   if (!state_->write_param(*state_->program, uniform, value)) return known;
-  state_->values[std::string(uniform)] = value;
+  std::vector<double>& held = state_->values[std::string(uniform)];
+  if (held != value) state_->progressive_cone_valid = false;  // the field or the camera moved
+  held = value;
   return true;
 }
 
@@ -270,6 +311,7 @@ void Renderer::begin_accumulation(int width, int height, double time) {
   state_->progressive_samples = 0;
   state_->progressive_time = time;
   state_->progressive_pass.clear();
+  state_->progressive_cone_valid = false;
 }
 
 void Renderer::add_sample() { advance_accumulation(1e9, 0.0, state_->progressive_samples + 1); }
@@ -286,6 +328,7 @@ double Renderer::advance_accumulation(double budget_seconds, double draw_budget,
   gl::GlStateGuard guard;
   drain_gl_errors();
   s.begin_draws(*s.program, whole.width, whole.height, s.progressive_time);
+  s.start_from_cone();
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.progressive_accum.framebuffer());
   s.begin_accumulating();
   int failures = 0;
@@ -306,6 +349,7 @@ double Renderer::advance_accumulation(double budget_seconds, double draw_budget,
         s.progressive_sizer.count_recovery();
         s.rebuild();
         s.begin_draws(*s.program, whole.width, whole.height, s.progressive_time);
+        s.start_from_cone();
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.progressive_accum.framebuffer());
         s.begin_accumulating();
         continue;

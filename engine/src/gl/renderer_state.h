@@ -34,10 +34,14 @@ struct Renderer::State {
   gl::TargetSet tile_accum;
   gl::RenderTarget tile_resolve;
   gl::TargetSet tile_aov;      // RenderSettings::aovs: the sums of mode 4's three outputs
-  gl::RenderTarget tile_cone;  // the cone pre-pass's start per 8x8 block of the tile (RG32F)
+  gl::RenderTarget tile_cone;  // the cone pre-pass's start per block of the tile (RG32F)
 
   // The progressive path.
   gl::RenderTarget progressive_accum, progressive_display;
+  // The cone pre-pass's start per block of the whole picture, marched before the first draw
+  // after a restart; stale once a param or the program's graph changes.
+  gl::RenderTarget progressive_cone;
+  bool progressive_cone_valid = false;
   int progressive_samples = 0;
   double progressive_time = 0.0;
   gl::PassPieces progressive_pass;
@@ -63,7 +67,23 @@ struct Renderer::State {
   void begin_draws(const gl::Program& p, int width, int height, double time) const;
   void begin_accumulating() const;
   void begin_resolving(const gl::RenderTarget& accum) const;
+
+  // The cone pre-pass (multi-resolution first hit, nodes/output/render.glsl's fx_cone_pass), for
+  // programs that have one (the glsl targets): one cone per kConeBlock x kConeBlock pixels of
+  // `area` (x, y: its origin in the picture) into `cone`, a texel per block at least. Changes the draw
+  // framebuffer and blending; the caller binds its accumulation target after it.
+  static bool has_cone(const gl::Program& p);
+  void draw_cone_pass(const gl::Program& p, gl::RenderTarget& cone, const gl::Tile& area) const;
+  // The program's samples start from `cone` (texture unit 1), or from the camera (nullptr).
+  static void read_cone(const gl::Program& p, const gl::RenderTarget* cone);
+  // The progressive path's: marches progressive_cone when it is stale, and has the current
+  // program read it.
+  void start_from_cone();
 };
+
+// The cone pre-pass's blocks: 8x8 pixels, one texel of the start target each.
+inline constexpr int kConeBlock = 8;
+inline constexpr int cone_blocks(int pixels) { return (pixels + kConeBlock - 1) / kConeBlock; }
 
 // Waits for the draws so far and says whether they failed: a GL error, a context reset, or the
 // test hook's injected failure.

@@ -58,17 +58,20 @@ void main() {
   return shader;
 }
 
-// The progressive picture as the viewer's window shows it: resolved into an RGBA32F framebuffer
-// of w x h, read back top-down.
-inline Image resolve_progressive(Renderer& renderer, int w, int h) {
+// The progressive picture as the viewer's window shows it: resolved into a framebuffer of w x h
+// (RGBA32F, or the window's RGBA8), read back top-down. The caller's framebuffer stays bound.
+inline Image resolve_progressive(Renderer& renderer, int w, int h, GLenum format = GL_RGBA32F) {
   GLuint texture = 0, framebuffer = 0;
   glCreateTextures(GL_TEXTURE_2D, 1, &texture);
-  glTextureStorage2D(texture, 1, GL_RGBA32F, w, h);
+  glTextureStorage2D(texture, 1, format, w, h);
   glCreateFramebuffers(1, &framebuffer);
   glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, texture, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, w, h);
   renderer.resolve_to_bound_framebuffer();
+  GLint bound = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+  EXPECT_EQ(static_cast<GLuint>(bound), framebuffer) << "the caller's framebuffer stays bound";
   Image shown(w, h);
   std::vector<float> rows(static_cast<size_t>(w) * h * 4);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rows.data());

@@ -109,34 +109,14 @@ TEST(RenderProgressive, AccumulatedPassesResolveToTheSameImageAsRender) {
   settings.samples = kSamples;
   const fx::Image reference = renderer.render(settings);
 
-  // Stand in for the viewer's window: an RGBA8 framebuffer with a viewport covering it.
-  GLuint texture = 0, framebuffer = 0;
-  glCreateTextures(GL_TEXTURE_2D, 1, &texture);
-  glTextureStorage2D(texture, 1, GL_RGBA8, kWidth, kHeight);
-  glCreateFramebuffers(1, &framebuffer);
-  glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, texture, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glViewport(0, 0, kWidth, kHeight);
-
   renderer.begin_accumulation(kWidth, kHeight);
   renderer.add_sample();
   renderer.begin_accumulation(kWidth, kHeight);  // a camera move: restart
   EXPECT_EQ(renderer.accumulated_samples(), 0);
   for (int i = 0; i < kSamples; ++i) renderer.add_sample();
   EXPECT_EQ(renderer.accumulated_samples(), kSamples);
-  renderer.resolve_to_bound_framebuffer();
-
-  GLint bound = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
-  EXPECT_EQ(static_cast<GLuint>(bound), framebuffer) << "the caller's framebuffer stays bound";
-  fx::Image shown(kWidth, kHeight);
-  std::vector<float> rows(static_cast<size_t>(kWidth) * kHeight * 4);
-  glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_FLOAT, rows.data());
-  for (int y = 0; y < kHeight; ++y)
-    std::copy_n(rows.data() + static_cast<size_t>(y) * kWidth * 4, kWidth * 4, shown.pixel(0, kHeight - 1 - y));
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(1, &framebuffer);
-  glDeleteTextures(1, &texture);
+  // Shown as the viewer's window shows it: an RGBA8 framebuffer.
+  const fx::Image shown = fx::test::resolve_progressive(renderer, kWidth, kHeight, GL_RGBA8);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   // The window is 8-bit: allow its quantisation.
   EXPECT_LT(max_abs_difference(shown, reference), 1.0 / 255.0 + 1e-4);

@@ -10,6 +10,12 @@
 // Results and the command: docs/PERFORMANCE.md.
 //
 //   build/release/bench/bench_scenes [--frames N] [--size WxH] [--scene NAME] [--images DIR]
+//                                    [--no-probe-bound | --compare-probe]
+//
+// The generated side is what `fxplorer compile --target shadertoy` writes: where no node declares
+// a bound, the probed one (fx::apply_probed_bound, fx/bound_probe.h). --no-probe-bound leaves
+// it out; --compare-probe times a third shader, the export without it, interleaved with the
+// other two, and prints generated / unprobed.
 //
 // A plain main (not Google Benchmark), for the same reason as bench_raymarch.
 #include <epoxy/gl.h>
@@ -27,6 +33,7 @@
 #include <vector>
 
 #include "bench_util.h"
+#include "fx/bound_probe.h"
 #include "fx/codegen.h"
 #include "fx/gl_context.h"
 #include "fx/glsl_validator.h"
@@ -120,7 +127,8 @@ struct Side {
 
 struct Scene {
   std::string name;
-  Side hand, gen;
+  Side hand, gen, unprobed;  // unprobed: the export without the probed bound (--compare-probe)
+  std::string bound;         // where the generated side's bound came from (ProbedBound::line)
 };
 
 void write_png(const std::vector<unsigned char>& rgba, int w, int h, const fs::path& path) {
@@ -136,11 +144,17 @@ void write_png(const std::vector<unsigned char>& rgba, int w, int h, const fs::p
 int main(int argc, char** argv) {
   fx::bench::SceneOptions o;
   std::string images_dir;
+  bool probe = true, compare = false;
   for (int i = 1; i < argc; ++i) {
     if (fx::bench::scene_option(argc, argv, i, o)) continue;
     if (std::string(argv[i]) == "--images") images_dir = fx::bench::next_arg(argc, argv, i);
+    else if (std::string(argv[i]) == "--no-probe-bound") probe = false;
+    else if (std::string(argv[i]) == "--compare-probe") compare = true;
     else {
-      std::fprintf(stderr, "usage: %s [--frames N] [--size WxH] [--scene NAME] [--images DIR]\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--frames N] [--size WxH] [--scene NAME] [--images DIR] [--no-probe-bound | "
+                   "--compare-probe]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -166,23 +180,33 @@ int main(int argc, char** argv) {
                              read_text(dir / "handwritten" / "main.glsl");
     scene.hand.program = host.program(hand, name + " (hand-written)");
     scene.hand.mask_program = host.program("#define HW_HITMASK 1\n" + hand, name + " (hand-written mask)");
-    fx::Graph graph = fx::load_graph_file(dir / (name + ".json"), library);
-    scene.gen.program =
-        host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source, name + " (generated)");
-    graph.find(graph.output)->params["debug"] = std::string("hit");
-    scene.gen.mask_program = host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source,
-                                          name + " (generated mask)");
+    const fx::Graph file = fx::load_graph_file(dir / (name + ".json"), library);
+    const auto programs = [&](fx::Graph graph, Side& side, const std::string& what) {
+      side.program = host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source, what);
+      graph.find(graph.output)->params["debug"] = std::string("hit");
+      side.mask_program = host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source,
+                                       what + " mask");
+    };
+    fx::Graph baked = file;
+    scene.bound = fx::apply_probed_bound(baked, library, probe).line();
+    programs(baked, scene.gen, name + " (generated)");
+    if (compare) programs(file, scene.unprobed, name + " (generated, no probe)");
     scenes.push_back(std::move(scene));
   }
   // Warm-up (the driver compiles lazily), pictures and hit masks.
+  const auto sides = [compare](Scene& s) {
+    std::vector<Side*> v{&s.hand, &s.gen};
+    if (compare) v.push_back(&s.unprobed);
+    return v;
+  };
   for (Scene& s : scenes)
-    for (Side* side : {&s.hand, &s.gen}) {
+    for (Side* side : sides(s)) {
       side->image = host.draw(side->program);
       side->mask = host.draw(side->mask_program);
     }
   for (int f = 0; f < frames; ++f)
     for (Scene& s : scenes)
-      for (Side* side : {&s.hand, &s.gen}) {
+      for (Side* side : sides(s)) {
         const auto start = std::chrono::steady_clock::now();
         const double cpu_start = fx::bench::cpu_ms();
         host.draw(side->program);
@@ -193,6 +217,7 @@ int main(int argc, char** argv) {
   std::printf("%-18s %10s %10s %8s %9s %10s %8s %8s %8s\n", "scene", "hand ms", "gen ms", "ratio", "cpu ratio",
               "hit agree", "hits hw", "hits gen", "col diff");
   double log_sum = 0.0, cpu_log_sum = 0.0, worst = 0.0, worst_agree = 100.0;
+  double probe_log_sum = 0.0, probe_cpu_log_sum = 0.0;
   const size_t n = size_t(width) * height;
   for (const Scene& s : scenes) {
     size_t agree = 0, hits_hand = 0, hits_gen = 0;
@@ -214,6 +239,17 @@ int main(int argc, char** argv) {
     std::printf("%-18s %10.1f %10.1f %8.3f %9.3f %9.2f%% %7.1f%% %7.1f%% %8.2f\n", s.name.c_str(), hand_ms, gen_ms,
                 ratio, cpu_ratio, agree_pct, 100.0 * double(hits_hand) / double(n),
                 100.0 * double(hits_gen) / double(n), diff / double(3 * n));
+    std::printf("%-18s %s\n", "", s.bound.c_str());
+    if (compare) {
+      size_t same = 0;
+      for (size_t p = 0; p < n; ++p) same += (s.gen.mask[p * 4] > 127) == (s.unprobed.mask[p * 4] > 127);
+      const double probe_ratio = gen_ms / median(s.unprobed.ms);
+      const double probe_cpu = median(s.gen.cpu) / median(s.unprobed.cpu);
+      probe_log_sum += std::log(probe_ratio);
+      probe_cpu_log_sum += std::log(probe_cpu);
+      std::printf("%-18s unprobed %.1f ms: gen / unprobed %.3f (cpu %.3f), hit masks agree %.2f%%\n", "",
+                  median(s.unprobed.ms), probe_ratio, probe_cpu, 100.0 * double(same) / double(n));
+    }
     if (!images_dir.empty()) {
       fs::create_directories(images_dir);
       write_png(s.hand.image, width, height, fs::path(images_dir) / (s.name + "_hand.png"));
@@ -224,5 +260,8 @@ int main(int argc, char** argv) {
     std::printf("\ngeometric mean ratio %.3f (cpu %.3f), worst %.3f, least hit agreement %.2f%% (%zu scenes)\n",
                 std::exp(log_sum / double(scenes.size())), std::exp(cpu_log_sum / double(scenes.size())), worst,
                 worst_agree, scenes.size());
+  if (compare && !scenes.empty())
+    std::printf("geometric mean gen / unprobed %.3f (cpu %.3f)\n", std::exp(probe_log_sum / double(scenes.size())),
+                std::exp(probe_cpu_log_sum / double(scenes.size())));
   return 0;
 }

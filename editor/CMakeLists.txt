@@ -22,7 +22,8 @@ endif()
 # (gl_forward.cpp). fxplorer-gl is the whole CLI with GL, OpenImageIO, GLFW and the viewer.
 # editor/*.cpp build into fx_cli (the light commands and what they share) unless listed here.
 set(FX_GL_COMMAND_SOURCES cmd_render.cpp cmd_extract.cpp cmd_mesh.cpp cmd_view.cpp cmd_video.cpp
-                          frame_sequence.cpp progress_line.cpp cmd_thumbnails.cpp thumbnail_render.cpp)
+                          frame_sequence.cpp progress_line.cpp cmd_thumbnails.cpp thumbnail_render.cpp
+                          baked_bound.cpp)
 list(TRANSFORM FX_GL_COMMAND_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 file(GLOB FX_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 list(REMOVE_ITEM FX_CLI_SOURCES ${FX_GL_COMMAND_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/main.cpp"

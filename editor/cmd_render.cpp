@@ -16,6 +16,7 @@
 
 #include "commands.h"
 #include "frame_sequence.h"
+#include "fx/bound_probe.h"
 #include "fx/codegen.h"
 #include "fx/gl_context.h"
 #include "fx/graph_io.h"
@@ -51,6 +52,7 @@ struct RenderOptions {
   int bench = 0;
   bool list_gpus = false;
   bool no_cone = false;  // march every camera ray from the camera (no cone pre-pass)
+  bool no_probe = false;  // --no-probe-bound: no probed bound where the nodes declare none
   double draw_budget = kDefaultDrawBudget;
   bool draw_stats = false;
   std::string checkpoint;
@@ -291,7 +293,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   if (!o.camera.empty()) apply_camera(graph, library, parse_camera(o.camera));
   // A final render never changes a param, so bake them: constants let the GLSL compiler fold
   // and unroll the fractal loops (0.6 -> 0.4 of a hand-written shader's time; PERFORMANCE.md).
-  const GeneratedShader shader = naming_file(o.input, [&] {
+  GeneratedShader shader = naming_file(o.input, [&] {
     return generate_shader(graph, library, {Target::Glsl, !o.uniforms});
   });
   std::optional<SequenceOptions> sequence = plan_sequence(graph, o.output, o.frames, o.shard, o.resume_frames, o.video);
@@ -305,6 +307,12 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
     context.reset();
     context = std::make_unique<HeadlessGlContext>();
   });
+  // No node declares a bound: probe one (fx/bound_probe.h) on a copy, so the picture carries the
+  // graph as written. A render never moves a param, so the probed sphere holds for all of it.
+  Graph bounded = graph;
+  const ProbedBound bound = apply_probed_bound(bounded, library, !o.no_probe);
+  if (bound.kind == ProbedBound::Kind::Probed)
+    shader = naming_file(o.input, [&] { return generate_shader(bounded, library, {Target::Glsl, !o.uniforms}); });
   // Name the graph file on driver errors, as `fxplorer check` does for glslang's.
   naming_file(o.input, [&] { renderer.set_shader(shader); });
 
@@ -324,6 +332,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   settings.aovs = aovs;
   if (o.bench > 0) {
     run_bench(renderer, settings, o.bench);
+    std::printf("%s\n", bound.line().c_str());
     if (o.output.empty()) return kExitOk;
   }
 
@@ -423,6 +432,8 @@ void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& ru
       ->type_name("N");
   cmd->add_flag("--no-cone", options->no_cone,
                 "March every camera ray from the camera: no cone pre-pass (multi-resolution first hit)");
+  cmd->add_flag("--no-probe-bound", options->no_probe,
+                "Leave a scene whose nodes declare no bound unbounded (no probe of the field on the GPU)");
   cmd->add_option("--draw-budget", options->draw_budget,
                   "Seconds one GPU draw may take; slower draws halve the piece side (0 = untimed)")
       ->capture_default_str();

@@ -9,19 +9,26 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <string_view>
 
+#include "baked_bound.h"
 #include "commands.h"
+#include "fx/scene_bound.h"
 
 namespace fx::cli {
 namespace {
 
 constexpr std::string_view kGlCommands[] = {"render", "extract", "view", "mesh", "video", "thumbnails"};
 
-[[noreturn]] void exec_gl_binary(char** argv) {
+std::filesystem::path gl_binary(char** argv) {
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const std::filesystem::path gl = (ec ? std::filesystem::path(argv[0]) : self).parent_path() / "fxplorer-gl";
+  return (ec ? std::filesystem::path(argv[0]) : self).parent_path() / "fxplorer-gl";
+}
+
+[[noreturn]] void exec_gl_binary(char** argv) {
+  const std::filesystem::path gl = gl_binary(argv);
   // argv[0] stays as the user typed it: CLI11 names the program after it in usage lines.
   ::execv(gl.c_str(), argv);
   print_failure("cannot start " + gl.string() + ": " + std::strerror(errno));
@@ -50,6 +57,19 @@ void run_gl_command_if_named(int argc, char** argv) {
     for (std::string_view name : kGlCommands)
       if (arg == name) exec_gl_binary(argv);
   }
+}
+
+// A graph whose bound only a probe can give: fxplorer-gl runs the same command line with a GL
+// context (nothing has been written yet). Without it, the note and the unbounded shader.
+Graph graph_to_bake(const Graph& graph, const NodeLibrary& library, const std::string& file, bool probe,
+                    std::string* line) {
+  if (line) line->clear();
+  if (!probe || g_argv == nullptr || scene_bound_source(graph, library) != SceneBoundSource::Unbounded) return graph;
+  const std::filesystem::path gl = gl_binary(g_argv);
+  ::execv(gl.c_str(), g_argv);
+  std::cerr << file << ": note: no GL context for the bound probe (cannot start " << gl.string() << ": "
+            << std::strerror(errno) << "); the shader marches unbounded\n";
+  return graph;
 }
 
 void register_render(CLI::App& app, const GlobalOptions&, CommandBody& run) {

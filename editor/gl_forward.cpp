@@ -3,6 +3,7 @@
 // view, mesh and video run in fxplorer-gl, which links GL, OpenImageIO, GLFW and the viewer. This file
 // stands in for their cmd_<name>.cpp: the same subcommand names and descriptions, so help and
 // errors read as before, and any command line that names one is handed to fxplorer-gl whole.
+// So is a compile that bakes a graph whose bound only a GL probe can give (baked_bound.h).
 #include <unistd.h>
 
 #include <cerrno>

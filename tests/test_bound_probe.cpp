@@ -138,6 +138,24 @@ TEST_F(BoundProbeCli, CompileForShadertoyCarriesTheProbedRadius) {
   EXPECT_NE(params.err.find("bound: probed, radius "), std::string::npos) << params.err;
 }
 
+// A light fxplorer with no fxplorer-gl beside it: one note, and the shader without the probe.
+TEST_F(BoundProbeCli, WithoutTheGlExecutableCompileNotesItAndWritesTheUnboundedShader) {
+  const fs::path twisted = fs::path(FX_SOURCE_DIR) / "bench/scenes/twisted_box.json";
+  fs::copy_file(FX_BINARY, path("fxplorer"));
+  const std::string command = "\"" + path("fxplorer").string() + "\" compile \"" + twisted.string() +
+                              "\" --target shadertoy -o \"" + path("alone.glsl").string() + "\" 2> \"" +
+                              path("err.txt").string() + "\"";
+  const int status = std::system(command.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const std::string err = fx::test::read_file_bytes(path("err.txt"));
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(err.rfind(twisted.string() + ": note: no GL context for the bound probe (cannot start ", 0), 0u) << err;
+  EXPECT_NE(err.find("the shader marches unbounded"), std::string::npos) << err;
+  const fx::Graph graph = fx::load_graph_file(twisted, fx::test::builtin_library());
+  EXPECT_EQ(fx::test::read_file_bytes(path("alone.glsl")),
+            fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Shadertoy, true}).source);
+}
+
 TEST_F(BoundProbeCli, ABadGraphIsStillOneLineAndExitTwo) {
   // An iterate chain (it would need a probe) with a misspelt param: refused before any GL.
   const std::string bad = graph_file("bad.json", R"({"format": "fxplorer-graph", "version": 1, "output": "render",

@@ -1,6 +1,6 @@
 // The cone pre-pass (multi-resolution first hit) in the CLI renderer: for each scene in
 // bench/scenes/ (render defaults), the baked glsl target drawn by fx::Renderer (tiled, as
-// `fxplorer render` draws) with RenderSettings::cone_prepass on and off, interleaved frame by
+// `fxplorer render` draws, the probed bound included) with RenderSettings::cone_prepass on and off, interleaved frame by
 // frame in one process. Prints per scene the median ms of each, on / off, how far the two
 // pictures differ, and the shader's own counts (fx/render_stats.h) with the pre-pass on.
 // bench_scenes cannot show it: its Shadertoy host draws one pass. Results: docs/PERFORMANCE.md.
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bench_util.h"
+#include "fx/bound_probe.h"
 #include "fx/codegen.h"
 #include "fx/gl_context.h"
 #include "fx/graph_io.h"
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   for (const std::string& name : names) {
     if (!only.empty() && name != only) continue;
     fx::Graph graph = fx::load_graph_file(dir / (name + ".json"), library);
+    fx::apply_probed_bound(graph, library);  // as `fxplorer render` bakes it (fx/bound_probe.h)
     renderer.set_shader(fx::generate_shader(graph, library, {fx::Target::Glsl, true}));
     fx::RenderSettings on;
     on.width = width;

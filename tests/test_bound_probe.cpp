@@ -54,7 +54,7 @@ TEST(BoundProbe, APlaneOrARepetitionStaysUnbounded) {
               {"from": "both.out", "to": "render.scene"}]})";
   const fx::ProbedBound p = probe(parse(plane));
   EXPECT_EQ(p.kind, fx::ProbedBound::Kind::Unbounded) << p.line();
-  EXPECT_NE(p.line().find("plane or a repetition"), std::string::npos) << p.line();
+  EXPECT_NE(p.line().find("a plane, a repetition"), std::string::npos) << p.line();
   const std::string repeated = R"({"format": "fxplorer-graph", "version": 1, "output": "render", "nodes": [
     {"id": "ball", "type": "sphere", "params": {"radius": 0.3}}, {"id": "grid", "type": "repeat"},
     {"id": "render", "type": "render", "params": {"camera_position": [0, 1, -5]}}],

@@ -92,6 +92,28 @@ TEST(ProbeReach, TheCameraPlusMaxDistanceOverTheCamerasKeys) {
   EXPECT_NE(why.find("twist"), std::string::npos) << why;
 }
 
+TEST(ProbeReach, RefusesAFieldThatReadsTheTimeAndAReachOnALink) {
+  const fx::NodeLibrary& lib = fx::test::builtin_library();
+  const std::string timed = R"({"format": "fxplorer-graph", "version": 1, "output": "render", "nodes": [
+    {"id": "clock", "type": "time", "params": {"speed": 0.1, "offset": 1.0}},
+    {"id": "ball", "type": "code", "params": {}, "code": {"output": "sdf", "doc": "A ball.", "params": [],
+      "body": "return Sdf(length(p) - 1.0, fx_trap_update(fx_trap_init(), p));\n"}},
+    {"id": "move", "type": "scale"},
+    {"id": "render", "type": "render", "params": {"camera_position": [0, 0, -5]}}],
+    "links": [{"from": "ball.out", "to": "move.in"}, {"from": "clock.out", "to": "move.factor"},
+              {"from": "move.out", "to": "render.scene"}]})";
+  std::string why;
+  EXPECT_FALSE(fx::probe_reach(parse(timed), lib, &why));
+  EXPECT_NE(why.find("clock reads the time"), std::string::npos) << why;
+  // The time driving max_distance instead: the scene is still, but how far the rays reach is not known.
+  const std::string orbit = R"({"format": "fxplorer-graph", "version": 1, "output": "render", "nodes": [
+    {"id": "clock", "type": "time"}, {"id": "ball", "type": "sphere"},
+    {"id": "render", "type": "render", "params": {"camera_position": [0, 0, -5]}}],
+    "links": [{"from": "ball.out", "to": "render.scene"}, {"from": "clock.out", "to": "render.max_distance"}]})";
+  EXPECT_FALSE(fx::probe_reach(parse(orbit), lib, &why));
+  EXPECT_NE(why.find("driven by a link"), std::string::npos) << why;
+}
+
 TEST(ProbeShell, EveryDirectionIsWithinTheCoveringAngleOfASample) {
   const fx::ProbeShell shell = fx::probe_shell(2.0);
   ASSERT_EQ(shell.points.size(), 6u * 26u * 26u);

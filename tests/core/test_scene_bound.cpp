@@ -62,6 +62,26 @@ TEST(SceneBoundSource, AnIntersectionNeedsOneBoundedSideAUnionBoth) {
             fx::SceneBoundSource::Unbounded);
 }
 
+// A chain far deeper than a call stack holds: the source is found in schedule order, not by
+// recursion (a walk with a stack frame per node would not fit 200000 of them).
+TEST(SceneBoundSource, ADeepChainIsWalkedWithoutRecursion) {
+  fx::Graph g;
+  g.nodes.push_back({"ball", "plane", {}, {0, 0}});
+  std::string prev = "ball";
+  for (int k = 0; k < 200000; ++k) {
+    const std::string id = "t" + std::to_string(k);
+    g.nodes.push_back({id, "translate", {}, {0, 0}});
+    g.links.push_back({{prev, "out"}, {id, "in"}});
+    prev = id;
+  }
+  g.nodes.push_back({"render", "render", {}, {0, 0}});
+  g.links.push_back({{prev, "out"}, {"render", "scene"}});
+  g.output = "render";
+  EXPECT_EQ(fx::scene_bound_source(g, fx::test::builtin_library()), fx::SceneBoundSource::Unbounded);
+  g.nodes[0].type = "sphere";
+  EXPECT_EQ(fx::scene_bound_source(g, fx::test::builtin_library()), fx::SceneBoundSource::Automatic);
+}
+
 TEST(SceneBoundSource, TheRenderNodesOwnRadiusWins) {
   const fx::NodeLibrary& lib = fx::test::builtin_library();
   fx::Graph g = load("bench/scenes/twisted_box.json");

@@ -84,40 +84,33 @@ bool inside_intersect(const std::string& expr, size_t at) {
   return false;
 }
 
-// What a node's "bound" expression makes of its inputs' bounds: the worst of the @port.bound it
-// reads, except that an intersection is bounded when either side is (the helpers of
-// nodes/core/bounds.glsl: union, translate, scale, grow, about_origin keep an unbounded input
-// unbounded). Nested intersections are rare enough to be taken as unions (a probe, not a wrong
-// bound, is what that costs).
-Bound node_bound(const passes::GraphIndex& index, int node, std::vector<std::optional<Bound>>& memo) {
-  if (memo[node]) return *memo[node];
+// What a node's "bound" expression makes of its inputs' bounds (`bounds`: those of the nodes
+// before it in schedule order): the worst of the @port.bound it reads, except that an
+// intersection is bounded when either side is (the helpers of nodes/core/bounds.glsl: union,
+// translate, scale, grow, about_origin keep an unbounded input unbounded). Nested intersections
+// are rare enough to be taken as unions (a probe, not a wrong bound, is what that costs).
+Bound node_bound(const passes::GraphIndex& index, int node, const std::vector<Bound>& bounds) {
   const NodeDef& def = *index.defs[node];
   const std::string& expr = def.bound_glsl;
-  Bound result = Bound::Declared;
-  if (expr.find_first_not_of(" \t\r\n") == std::string::npos) {
-    result = Bound::All;
-  } else {
-    bool any_all = false, any_declared = false, all_in_intersect = true, any_input = false;
-    for (size_t at = expr.find('@'); at != std::string::npos; at = expr.find('@', at + 1)) {
-      const size_t dot = expr.find(".bound", at);
-      if (dot == std::string::npos) continue;
-      const std::string port = expr.substr(at + 1, dot - at - 1);
-      const PortDef* in = def.find_input(port);
-      if (in == nullptr) continue;
-      Bound b = Bound::All;  // a custom default function: unbounded (input_bound_glsl)
-      auto fed = index.feeds[node].find(port);
-      if (fed != index.feeds[node].end()) b = node_bound(index, fed->second, memo);
-      else if (in->default_function.empty()) b = Bound::None;
-      any_input = true;
-      any_all |= b == Bound::All;
-      any_declared |= b == Bound::Declared;
-      all_in_intersect &= inside_intersect(expr, at);
-    }
-    if (any_input && any_all) result = all_in_intersect && any_declared ? Bound::Declared : Bound::All;
-    else if (any_input && !any_declared) result = Bound::None;
+  if (expr.find_first_not_of(" \t\r\n") == std::string::npos) return Bound::All;
+  bool any_all = false, any_declared = false, all_in_intersect = true, any_input = false;
+  for (size_t at = expr.find('@'); at != std::string::npos; at = expr.find('@', at + 1)) {
+    const size_t dot = expr.find(".bound", at);
+    if (dot == std::string::npos) continue;
+    const PortDef* in = def.find_input(expr.substr(at + 1, dot - at - 1));
+    if (in == nullptr) continue;
+    Bound b = Bound::All;  // a custom default function: unbounded (input_bound_glsl)
+    auto fed = index.feeds[node].find(in->name);
+    if (fed != index.feeds[node].end()) b = bounds[static_cast<size_t>(fed->second)];
+    else if (in->default_function.empty()) b = Bound::None;
+    any_input = true;
+    any_all |= b == Bound::All;
+    any_declared |= b == Bound::Declared;
+    all_in_intersect &= inside_intersect(expr, at);
   }
-  memo[node] = result;
-  return result;
+  if (any_input && any_all) return all_in_intersect && any_declared ? Bound::Declared : Bound::All;
+  if (any_input && !any_declared) return Bound::None;
+  return Bound::Declared;
 }
 
 const Node& output_node(const FlatIndex& f) { return f.flat.nodes[static_cast<size_t>(f.index.output)]; }
@@ -137,9 +130,12 @@ SceneBoundSource scene_bound_source(const Graph& graph, const NodeLibrary& libra
   if (radius.empty() || radius[0] < 0.0) return SceneBoundSource::Off;
   auto scene = f.index.feeds[out].find("scene");
   if (scene == f.index.feeds[out].end()) return SceneBoundSource::Automatic;  // nothing to hit
-  std::vector<std::optional<Bound>> memo(f.flat.nodes.size());
-  return node_bound(f.index, scene->second, memo) == Bound::All ? SceneBoundSource::Unbounded
-                                                                 : SceneBoundSource::Automatic;
+  // In schedule order, dependencies first: no recursion, whatever the depth of the graph.
+  std::vector<Bound> bounds(f.flat.nodes.size(), Bound::All);
+  for (int n : passes::schedule(f.index, passes::reachable_from_output(f.index)))
+    bounds[static_cast<size_t>(n)] = node_bound(f.index, n, bounds);
+  return bounds[static_cast<size_t>(scene->second)] == Bound::All ? SceneBoundSource::Unbounded
+                                                                  : SceneBoundSource::Automatic;
 }
 
 std::optional<double> probe_reach(const Graph& graph, const NodeLibrary& library, std::string* why_not) {

@@ -226,17 +226,7 @@ TEST(HardeningLinear, EightThousandCollidingIdsGetDistinctNames) {
     for (int gap = 0, code = k; gap < 6; ++gap, code /= 5) id += std::string(1 + code % 5, '_') + "t";
     ids.push_back(id);
   }
-  fx::Graph g;
-  g.nodes.push_back({"ball", "sphere", {}, {0, 0}});
-  std::string prev = "ball";
-  for (const auto& id : ids) {
-    g.nodes.push_back({id, "translate", {}, {0, 0}});
-    g.links.push_back({{prev, "out"}, {id, "in"}});
-    prev = id;
-  }
-  g.nodes.push_back({"render", "render", {}, {0, 0}});
-  g.links.push_back({{prev, "out"}, {"render", "scene"}});
-  g.output = "render";
+  const fx::Graph g = fx::test::translate_chain("sphere", ids);
   const fx::passes::GraphIndex index = fx::passes::index_graph(g, library());
   const std::vector<int> order = fx::passes::schedule(index, fx::passes::reachable_from_output(index));
   const std::vector<std::string> names = fx::passes::assign_names(index, order);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fx/graph.h"
 #include "fx/node_library.h"
 
 namespace fx::test {
@@ -16,6 +17,23 @@ namespace fx::test {
 inline const NodeLibrary& builtin_library() {
   static const NodeLibrary library = NodeLibrary::builtin();
   return library;
+}
+
+// A render node fed by a `first` node (id "ball", of that type) through translate nodes with
+// these ids, in order: the long chains of the hardening and scene-bound tests.
+inline Graph translate_chain(const std::string& first, const std::vector<std::string>& ids) {
+  Graph g;
+  g.nodes.push_back({"ball", first, {}, {0, 0}});
+  std::string prev = "ball";
+  for (const auto& id : ids) {
+    g.nodes.push_back({id, "translate", {}, {0, 0}});
+    g.links.push_back({{prev, "out"}, {id, "in"}});
+    prev = id;
+  }
+  g.nodes.push_back({"render", "render", {}, {0, 0}});
+  g.links.push_back({{prev, "out"}, {"render", "scene"}});
+  g.output = "render";
+  return g;
 }
 
 // Every example graph: graphs/**/*.json except the JSON Schema, sorted.

@@ -65,18 +65,9 @@ TEST(SceneBoundSource, AnIntersectionNeedsOneBoundedSideAUnionBoth) {
 // A chain far deeper than a call stack holds: the source is found in schedule order, not by
 // recursion (a walk with a stack frame per node would not fit 200000 of them).
 TEST(SceneBoundSource, ADeepChainIsWalkedWithoutRecursion) {
-  fx::Graph g;
-  g.nodes.push_back({"ball", "plane", {}, {0, 0}});
-  std::string prev = "ball";
-  for (int k = 0; k < 200000; ++k) {
-    const std::string id = "t" + std::to_string(k);
-    g.nodes.push_back({id, "translate", {}, {0, 0}});
-    g.links.push_back({{prev, "out"}, {id, "in"}});
-    prev = id;
-  }
-  g.nodes.push_back({"render", "render", {}, {0, 0}});
-  g.links.push_back({{prev, "out"}, {"render", "scene"}});
-  g.output = "render";
+  std::vector<std::string> ids;
+  for (int k = 0; k < 200000; ++k) ids.push_back("t" + std::to_string(k));
+  fx::Graph g = fx::test::translate_chain("plane", ids);
   EXPECT_EQ(fx::scene_bound_source(g, fx::test::builtin_library()), fx::SceneBoundSource::Unbounded);
   g.nodes[0].type = "sphere";
   EXPECT_EQ(fx::scene_bound_source(g, fx::test::builtin_library()), fx::SceneBoundSource::Automatic);

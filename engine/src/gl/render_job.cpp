@@ -72,17 +72,13 @@ struct RenderJob::State {
   // The first pass after which a tile may stop: a variance needs two samples.
   int first_check() const { return std::max(2, std::min(settings.min_samples, settings.samples)); }
 
-  // The shader's cone pre-pass, when it has one (its render node's cone_prepass param decides
-  // whether the pass marches or leaves every start at 0).
-  static bool has_cone(const gl::Program& p) { return Renderer::State::has_cone(p); }
-
   gl::Program& prepare() {
     gl::Program& p = program();
     renderer.write_params(p, values);
     renderer.tile_accum.ensure(target_w, target_h, adaptive() ? 2 : 1);
     if (settings.aovs) renderer.tile_aov.ensure(target_w, target_h, 3);
     renderer.tile_resolve.ensure(target_w, target_h, GL_RGBA32F);
-    if (has_cone(p)) {
+    if (has_cone_prepass(p)) {
       renderer.tile_cone.ensure(cone_blocks(target_w), cone_blocks(target_h), GL_RG32F);
     }
     renderer.begin_draws(p, settings.width, settings.height, settings.time);
@@ -253,7 +249,7 @@ bool RenderJob::step(double budget_seconds) {
     if (!s.tile_started) {
       s.renderer.tile_accum.clear();
       if (s.settings.aovs) s.renderer.tile_aov.clear();
-      if (s.has_cone(*p)) s.draw_cone_pass(*p, tile);
+      if (has_cone_prepass(*p)) s.draw_cone_pass(*p, tile);
       s.sample = 0;
       s.pieces.start(local, s.sizer.side());
       s.tile_started = true;
@@ -300,7 +296,7 @@ bool RenderJob::step(double budget_seconds) {
   }
   // The progressive path draws with the renderer's own values; this job's are only its own
   // (the cone's start target among them: the progressive path binds its own at each step).
-  if (s.has_cone(*p)) Renderer::State::read_cone(*p, nullptr);
+  if (has_cone_prepass(*p)) Renderer::State::read_cone(*p, nullptr);
   if (s.renderer.program == p) s.renderer.write_params(*p, s.renderer.values);
   return s.tiles.empty();
 }

@@ -112,7 +112,7 @@ void Renderer::State::rebuild() {
   progressive_cone_valid = false;
   if (accum_w > 0) {
     progressive_accum.ensure(accum_w, accum_h, GL_RGBA32F);
-    progressive_display.ensure(accum_w, accum_h, GL_RGBA8);
+    progressive_display.ensure(accum_w, accum_h, GL_RGBA32F);
     const float zero[4] = {0, 0, 0, 0};
     glClearNamedFramebufferfv(progressive_accum.framebuffer(), GL_COLOR, 0, zero);
   }
@@ -153,14 +153,16 @@ void Renderer::State::begin_accumulating() const {
   glBlendFunc(GL_ONE, GL_ONE);
 }
 
-bool Renderer::State::has_cone(const gl::Program& p) {
+bool has_cone_prepass(const gl::Program& p) {
   return p.find_uniform("fx_cone") != nullptr && p.find_uniform("fx_cone_block") != nullptr;
 }
 
-void Renderer::State::draw_cone_pass(const gl::Program& p, gl::RenderTarget& cone, const gl::Tile& area) const {
+void Renderer::State::draw_cone_pass(const gl::Program& p, gl::RenderTarget& cone, const gl::Tile& area,
+                                     bool blended) const {
   const gl::Tile blocks{0, 0, cone_blocks(area.width), cone_blocks(area.height)};
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, cone.framebuffer());
-  glDisable(GL_BLEND);
+  if (blended) begin_accumulating();
+  else glDisable(GL_BLEND);
   glProgramUniform1i(p.id(), p.find_uniform("fx_cone_block")->location, kConeBlock);
   draw(p, blocks, area.x, area.y, 0, 2);
 }
@@ -174,16 +176,30 @@ void Renderer::State::read_cone(const gl::Program& p, const gl::RenderTarget* co
   glProgramUniform1i(p.id(), p.find_uniform("fx_cone")->location, 1);
 }
 
-void Renderer::State::start_from_cone() {
-  if (!has_cone(*program)) return;
+void Renderer::State::bind_progressive_textures(const gl::RenderTarget& unit0, const gl::RenderTarget& unit1) const {
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, unit1.texture());
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, unit0.texture());
+}
+
+void Renderer::State::prepare_progressive_draws() {
+  const bool cone = has_cone_prepass(*program);
   // One cone pass serves every sample until a restart: the cones are as wide as a block's
   // widest ray with any jitter (fx_cone_pass), and a pass is 1/64 of a sample's rays.
-  if (!progressive_cone_valid) {
-    progressive_cone.ensure(cone_blocks(progressive_accum.width()), cone_blocks(progressive_accum.height()), GL_RG32F);
-    draw_cone_pass(*program, progressive_cone, {0, 0, progressive_accum.width(), progressive_accum.height()});
+  if (cone && !progressive_cone_valid) {
+    progressive_cone.ensure(cone_blocks(progressive_accum.width()), cone_blocks(progressive_accum.height()),
+                            GL_RGBA32F);
+    const float zero[4] = {0, 0, 0, 0};
+    glClearNamedFramebufferfv(progressive_cone.framebuffer(), GL_COLOR, 0, zero);
+    bind_progressive_textures(progressive_display, progressive_accum);  // neither is read, nor drawn into
+    draw_cone_pass(*program, progressive_cone, {0, 0, progressive_accum.width(), progressive_accum.height()}, true);
     progressive_cone_valid = true;
   }
-  read_cone(*program, &progressive_cone);
+  // The samples: the display at unit 0 (fx_accum, not read by them), the cones (or any float
+  // texture) at unit 1.
+  bind_progressive_textures(progressive_display, cone ? progressive_cone : progressive_display);
+  if (cone) read_cone(*program, &progressive_cone);
 }
 
 void Renderer::State::begin_resolving(const gl::RenderTarget& accum) const {
@@ -217,41 +233,60 @@ PreparedProgram prepare_program(const GeneratedShader& shader) {
   prepared.impl_ = std::make_unique<PreparedProgram::Impl>();
   prepared.impl_->program = std::make_unique<gl::Program>(shader);
   const gl::Program& p = *prepared.impl_->program;
-  // One sample into a float target with the accumulation's blending, one resolve into RGBA8
-  // with a float texture bound: the states the renderer draws it in. Vertex arrays and
-  // framebuffers are not shared between contexts: these are this context's own.
-  GLuint vertex_array = 0, textures[2] = {0, 0}, framebuffers[2] = {0, 0};
+  // The progressive path's draws in the one state the renderer makes them all in (the cone
+  // pass, the samples, the resolve: a float target with additive blending, float textures at
+  // units 0 and 1; prepare_progressive_draws, resolve_to_bound_framebuffer). llvmpipe compiles a
+  // variant of the program at its first draw in each state (target format, blending, the bound
+  // textures' formats and whether their sizes are powers of two; 3x3, like most picture sizes,
+  // is not), and it does so per context: there the one state is what keeps the swap to one
+  // compile on the UI thread (docs/PERFORMANCE.md). Drivers whose contexts share compiled
+  // variants have nothing left to compile at the swap. Vertex arrays and framebuffers are not
+  // shared between contexts: these are this context's own.
+  gl::RenderTarget sum, display, cones;
+  sum.ensure(3, 3, GL_RGBA32F);
+  display.ensure(3, 3, GL_RGBA32F);
+  cones.ensure(3, 3, GL_RGBA32F);
+  GLuint vertex_array = 0;
   glCreateVertexArrays(1, &vertex_array);
-  glCreateTextures(GL_TEXTURE_2D, 2, textures);
-  glTextureStorage2D(textures[0], 1, GL_RGBA32F, 1, 1);
-  glTextureStorage2D(textures[1], 1, GL_RGBA8, 1, 1);
-  glCreateFramebuffers(2, framebuffers);
   glBindVertexArray(vertex_array);
   glUseProgram(p.id());
   glViewport(0, 0, 1, 1);
   glProgramUniform2f(p.id(), p.resolution, 1.0f, 1.0f);
   glProgramUniform1i(p.id(), p.accum, 0);
-  for (int mode = 0; mode < 2; ++mode) {
-    glNamedFramebufferTexture(framebuffers[mode], GL_COLOR_ATTACHMENT0, textures[mode], 0);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffers[mode]);
+  const bool cone = has_cone_prepass(p);
+  if (cone) {
+    glProgramUniform1i(p.id(), p.find_uniform("fx_cone")->location, 1);
+    glProgramUniform1i(p.id(), p.find_uniform("fx_cone_block")->location, kConeBlock);
+  }
+  auto bind = [](const gl::RenderTarget& unit0, const gl::RenderTarget& unit1) {
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, unit1.texture());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, unit0.texture());
+  };
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, sum.framebuffer());
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_ONE, GL_ONE);
+  bind(display, cones);
+  for (int mode : {2, 0}) {
+    if (mode == 2 && !cone) continue;
     glProgramUniform1i(p.id(), p.mode, mode);
-    if (mode == 0) {
-      glEnable(GL_BLEND);
-      glBlendEquation(GL_FUNC_ADD);
-      glBlendFunc(GL_ONE, GL_ONE);
-    } else {
-      glDisable(GL_BLEND);
-      glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_2D, textures[0]);
-    }
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, display.framebuffer());
+  bind(sum, cones);
+  glProgramUniform1i(p.id(), p.mode, 1);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDisable(GL_BLEND);
   glFinish();
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, 0);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   glUseProgram(0);
   glBindVertexArray(0);
-  glDeleteFramebuffers(2, framebuffers);
-  glDeleteTextures(2, textures);
   glDeleteVertexArrays(1, &vertex_array);
   return prepared;
 }
@@ -305,7 +340,7 @@ void Renderer::begin_accumulation(int width, int height, double time) {
                                 ")");
   }
   state_->progressive_accum.ensure(width, height, GL_RGBA32F);
-  state_->progressive_display.ensure(width, height, GL_RGBA8);
+  state_->progressive_display.ensure(width, height, GL_RGBA32F);
   const float zero[4] = {0, 0, 0, 0};
   glClearNamedFramebufferfv(state_->progressive_accum.framebuffer(), GL_COLOR, 0, zero);
   state_->progressive_samples = 0;
@@ -328,7 +363,7 @@ double Renderer::advance_accumulation(double budget_seconds, double draw_budget,
   gl::GlStateGuard guard;
   drain_gl_errors();
   s.begin_draws(*s.program, whole.width, whole.height, s.progressive_time);
-  s.start_from_cone();
+  s.prepare_progressive_draws();
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.progressive_accum.framebuffer());
   s.begin_accumulating();
   int failures = 0;
@@ -349,7 +384,7 @@ double Renderer::advance_accumulation(double budget_seconds, double draw_budget,
         s.progressive_sizer.count_recovery();
         s.rebuild();
         s.begin_draws(*s.program, whole.width, whole.height, s.progressive_time);
-        s.start_from_cone();
+        s.prepare_progressive_draws();
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.progressive_accum.framebuffer());
         s.begin_accumulating();
         continue;
@@ -399,7 +434,13 @@ void Renderer::resolve_to_bound_framebuffer() {
   } else {
     s.begin_draws(*s.program, accum.width(), accum.height(), s.progressive_time);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, display.framebuffer());
-    s.begin_resolving(accum);
+    // In the samples' draw state (a float target, additive blending onto zero, float textures at
+    // units 0 and 1, as prepare_program drew it): llvmpipe compiles a program once per state
+    // it draws in, and a resolve in a state of its own cost one more compile at every swap.
+    const float zero[4] = {0, 0, 0, 0};
+    glClearNamedFramebufferfv(display.framebuffer(), GL_COLOR, 0, zero);
+    s.begin_accumulating();
+    s.bind_progressive_textures(accum, s.progressive_cone.allocated() ? s.progressive_cone : accum);
     s.draw(*s.program, {0, 0, accum.width(), accum.height()}, 0.0, 0.0, s.progressive_samples, 1);
   }
   blit_display(display, static_cast<GLuint>(destination), viewport);

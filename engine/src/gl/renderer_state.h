@@ -38,8 +38,10 @@ struct Renderer::State {
 
   // The progressive path.
   gl::RenderTarget progressive_accum, progressive_display;
-  // The cone pre-pass's start per block of the whole picture, marched before the first draw
-  // after a restart; stale once a param or the program's graph changes.
+  // The display is float (RGBA32F) so that the resolve draws in the samples' state (one compile
+  // per program on llvmpipe, see prepare_program). The cone pre-pass's start per block of the
+  // whole picture (RGBA32F for the same reason), marched before the first draw after a
+  // restart; stale once a param or the program's graph changes.
   gl::RenderTarget progressive_cone;
   bool progressive_cone_valid = false;
   int progressive_samples = 0;
@@ -69,21 +71,27 @@ struct Renderer::State {
   void begin_resolving(const gl::RenderTarget& accum) const;
 
   // The cone pre-pass (multi-resolution first hit, nodes/output/render.glsl's fx_cone_pass), for
-  // programs that have one (the glsl targets): one cone per kConeBlock x kConeBlock pixels of
+  // programs that have one (has_cone_prepass): one cone per kConeBlock x kConeBlock pixels of
   // `area` (x, y: its origin in the picture) into `cone`, a texel per block at least. Changes the draw
   // framebuffer and blending; the caller binds its accumulation target after it.
-  static bool has_cone(const gl::Program& p);
-  void draw_cone_pass(const gl::Program& p, gl::RenderTarget& cone, const gl::Tile& area) const;
+  // `blended`: onto a cleared target with the accumulation's blending (the progressive path's
+  // one draw state), else blending off.
+  void draw_cone_pass(const gl::Program& p, gl::RenderTarget& cone, const gl::Tile& area, bool blended = false) const;
   // The program's samples start from `cone` (texture unit 1), or from the camera (nullptr).
   static void read_cone(const gl::Program& p, const gl::RenderTarget* cone);
-  // The progressive path's: marches progressive_cone when it is stale, and has the current
-  // program read it.
-  void start_from_cone();
+  // Before the progressive path's sample draws: binds the textures they see in the state
+  // prepare_program compiled the program for, marches progressive_cone when it is stale and has
+  // the program read it.
+  void prepare_progressive_draws();
+  void bind_progressive_textures(const gl::RenderTarget& unit0, const gl::RenderTarget& unit1) const;
 };
 
 // The cone pre-pass's blocks: 8x8 pixels, one texel of the start target each.
 inline constexpr int kConeBlock = 8;
 inline constexpr int cone_blocks(int pixels) { return (pixels + kConeBlock - 1) / kConeBlock; }
+
+// Whether the program has the cone pre-pass (the glsl targets' fx_cone, fx_cone_block).
+bool has_cone_prepass(const gl::Program& p);
 
 // Waits for the draws so far and says whether they failed: a GL error, a context reset, or the
 // test hook's injected failure.

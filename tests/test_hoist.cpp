@@ -73,6 +73,10 @@ TEST(Hoist, RotationsAreComputedOnceBeforeTheMarchInEveryTarget) {
     SCOPED_TRACE(std::string(t.name));
     const fx::GeneratedShader shader = fx::generate_shader(graph, library, {t.target, false});
     const std::string& s = shader.source;
+    if (t.target == fx::Target::Display) {  // the display transform alone: no scene, no fold step
+      EXPECT_EQ(s.find("Sdf fx_scene(vec3 p) {"), std::string::npos);
+      continue;
+    }
     // The entry's first statement; the fold step reads the global, the matrix is built in fx_hoist.
     EXPECT_NE(s.find(") {\n  fx_hoist();\n", s.find("// ---- entry point")), std::string::npos);
     EXPECT_NE(s.find("mat3 nh_twist_rotation;"), std::string::npos);

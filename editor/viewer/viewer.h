@@ -193,6 +193,7 @@ class Viewer {
   void draw_status_line(float height);
   void add_recent(const fs::path& path);
   void rebuild();
+  void set_display_program();  // after each rebuild: the renderer resolves with it
   void push_params();
   void push_camera();
   void on_change(Change change);

@@ -97,6 +97,7 @@ void Viewer::rebuild() {
     ValidationResult checked = validate_generated(shader);
     if (!checked.ok) return fail("glslang", shader_error_diagnostics(shader, checked, file), "shader does not compile");
     renderer_->set_shader(shader);
+    set_display_program();
     ++shader_builds_;
     if (timeline_.playing()) ++shader_builds_playing_;  // the timeline test expects none
     shader_ = std::move(shader);
@@ -110,6 +111,17 @@ void Viewer::rebuild() {
     fail("GL driver", e.diagnostics(), "the GL driver refused the shader");
   } catch (const InputError& e) {
     fail("graph", e.diagnostics(), "cannot generate the shader");
+  }
+}
+
+void Viewer::set_display_program() {
+  // The resolve's own program (the display transform alone): resolved with the scene's program,
+  // llvmpipe runs a masked pass of the whole march for every resolve (docs/PERFORMANCE.md).
+  try {
+    renderer_->set_display_shader(generate_shader(doc_->graph(), library_, {Target::Display, false}));
+  } catch (const std::exception& e) {
+    renderer_->set_display_shader({});  // the scene's program resolves, as before
+    std::cerr << "fxplorer view: the display program did not build (" << e.what() << "); resolving with the scene's\n";
   }
 }
 

@@ -24,6 +24,8 @@ enum class Target {
               // program while params move (a drag sets uniforms; a combo change regenerates)
   Web,        // #version 300 es for WebGL2 (fxplorer export's page): params and camera as uniforms,
               // a running mean accumulated by ping-pong (modes as the glsl target's, editor/web/)
+  Display,    // #version 450 core: the display transform of the accumulated mean alone (the glsl
+              // targets' mode 1 without the scene), which the viewer's progressive path resolves with
 };
 
 // How glslang checks a target's source.

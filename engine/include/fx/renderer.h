@@ -177,6 +177,12 @@ class Renderer {
   int accumulated_samples() const;  // complete passes
   double pass_fraction() const;     // of the pass in progress, 0 when none is
   const DrawStats& accumulation_stats() const;
+  // The program the progressive path resolves with: the same graph generated for
+  // Target::Display (the display transform alone). Without one, the shader's own mode 1
+  // resolves, which on a CPU rasteriser also pays a masked pass of the whole march. Its params
+  // start at its table's values; set_param writes them in both programs from then on. An empty
+  // shader (no source) goes back to mode 1. Throws ShaderBuildError.
+  void set_display_shader(const GeneratedShader& display);
   // Draws the display image into the currently bound draw framebuffer, scaled to the current
   // viewport (so a smaller target can be shown full size while the camera moves).
   void resolve_to_bound_framebuffer();

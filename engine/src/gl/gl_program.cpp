@@ -195,7 +195,8 @@ Program::Program(const GeneratedShader& shader) : source_(shader.source) {
   frame = location_of("fx_frame");
   mode = location_of("fx_mode");
   accum = location_of("fx_accum");
-  if (mode < 0 || accum < 0) {
+  // The display program (Target::Display) only resolves: it has no modes.
+  if (accum < 0 || (mode < 0 && shader.target != Target::Display)) {
     glDeleteProgram(id_);
     id_ = 0;
     Diagnostic d;

@@ -84,6 +84,7 @@ void Renderer::State::rebuild() {
     // The old context's names mean nothing in the new one; deleting them there could free
     // the new context's objects of the same number.
     cache.abandon_all();
+    if (display_program) display_program->abandon();
     for (gl::RenderTarget* t : {&tile_resolve, &tile_cone, &progressive_accum, &progressive_display, &progressive_cone})
       t->abandon();
     tile_accum.abandon();
@@ -102,10 +103,15 @@ void Renderer::State::rebuild() {
     vertex_array = 0;
     program = nullptr;
   }
+  display_program.reset();  // deleted in the old context when there is no reset function
   create_objects();
   if (!shader.source.empty()) {
     program = &cache.get(shader);
     write_params(*program, values);
+  }
+  if (!display_shader.source.empty()) {
+    display_program = std::make_unique<gl::Program>(display_shader);
+    write_params(*display_program, display_values);
   }
   progressive_samples = 0;
   progressive_pass.clear();
@@ -310,10 +316,28 @@ void Renderer::set_shader(const GeneratedShader& shader, PreparedProgram prepare
   state_->use(state_->cache.put(shader, std::move(prepared.impl_->program)), shader);
 }
 
+void Renderer::set_display_shader(const GeneratedShader& display) {
+  State& s = *state_;
+  s.display_program.reset();
+  s.display_values.clear();
+  s.display_shader = display;
+  if (display.source.empty()) return;
+  try {
+    s.display_program = std::make_unique<gl::Program>(display);
+  } catch (...) {
+    s.display_shader = GeneratedShader{};
+    throw;
+  }
+  for (const ParamSlot& slot : display.params)
+    if (s.write_param(*s.display_program, slot.uniform, slot.value)) s.display_values[slot.uniform] = slot.value;
+}
+
 bool Renderer::has_shader() const { return state_->program != nullptr; }
 
 bool Renderer::set_param(std::string_view uniform, const std::vector<double>& value) {
   state_->require_program();
+  if (state_->display_program && state_->write_param(*state_->display_program, uniform, value))
+    state_->display_values[std::string(uniform)] = value;
   const bool known = std::any_of(state_->shader.params.begin(), state_->shader.params.end(),
                                  [&](const ParamSlot& s) { return s.uniform == uniform; });
   // A parameter the compiler optimised away still counts as known.
@@ -432,8 +456,14 @@ void Renderer::resolve_to_bound_framebuffer() {
     const float black[4] = {0, 0, 0, 1};
     glClearNamedFramebufferfv(display.framebuffer(), GL_COLOR, 0, black);
   } else {
-    s.begin_draws(*s.program, accum.width(), accum.height(), s.progressive_time);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, display.framebuffer());
+    if (s.display_program) {  // the display transform alone: nothing of the march runs
+      s.begin_draws(*s.display_program, accum.width(), accum.height(), s.progressive_time);
+      s.begin_resolving(accum);
+      s.draw(*s.display_program, {0, 0, accum.width(), accum.height()}, 0.0, 0.0, s.progressive_samples, 1);
+      return blit_display(display, static_cast<GLuint>(destination), viewport);
+    }
+    s.begin_draws(*s.program, accum.width(), accum.height(), s.progressive_time);
     // In the samples' draw state (a float target, additive blending onto zero, float textures at
     // units 0 and 1, as prepare_program drew it): llvmpipe compiles a program once per state
     // it draws in, and a resolve in a state of its own cost one more compile at every swap.

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -44,6 +45,11 @@ struct Renderer::State {
   // restart; stale once a param or the program's graph changes.
   gl::RenderTarget progressive_cone;
   bool progressive_cone_valid = false;
+  // Renderer::set_display_shader: the resolve's own program (not in the cache: it must outlive
+  // every trim), rebuilt from its shader after a lost context.
+  std::unique_ptr<gl::Program> display_program;
+  GeneratedShader display_shader;
+  ParamValues display_values;
   int progressive_samples = 0;
   double progressive_time = 0.0;
   gl::PassPieces progressive_pass;

@@ -153,6 +153,23 @@ void main() {
 }
 )";
 
+// The viewer's resolve (Renderer::set_display_shader): mode 1 of the glsl targets as a program of
+// its own. On a CPU rasteriser (llvmpipe) a branch is masked, never skipped, so the glsl
+// program's mode 1 also ran one masked pass of every loop of the march: 70-200 ms to resolve
+// 960x540, where this takes a few (docs/PERFORMANCE.md).
+constexpr std::string_view kDisplayInterface = R"(// ---- display interface (the viewer's resolve, see fx/renderer.h)
+uniform float fx_time;       // seconds, for animated params
+uniform sampler2D fx_accum;  // sum of samples, alpha = count
+layout(location = 0) out vec4 fx_out;
+)";
+
+constexpr std::string_view kDisplayEntry = R"(// ---- entry point
+void main() {
+  vec4 sum = texelFetch(fx_accum, ivec2(gl_FragCoord.xy), 0);
+  fx_out = vec4(fx_display(sum.rgb / max(sum.a, 1.0)), 1.0);
+}
+)";
+
 constexpr std::string_view kCore450 = "#version 450 core";
 
 // Rows in enum order (target_info indexes by it).
@@ -173,6 +190,9 @@ constexpr std::array kTargets{
                GlslDialect::Desktop450, false, false, kCore450, kRendererInterface, kRendererEntry, false, true},
     TargetInfo{Target::Web, "webgl2", "GLSL ES 3.00 for WebGL2 (fxplorer export), params and camera as uniforms",
                GlslDialect::Es300, false, true, "#version 300 es", kWebInterface, kWebEntry},
+    TargetInfo{Target::Display, "display",
+               "GL 4.5 core display transform of an accumulated mean alone (the viewer's resolve)",
+               GlslDialect::Desktop450, false, false, kCore450, kDisplayInterface, kDisplayEntry},
 };
 
 constexpr bool rows_in_enum_order() {

@@ -9,3 +9,4 @@ foreach(src IN LISTS FX_BENCH_SOURCES)
 endforeach()
 target_link_libraries(bench_editor PRIVATE fx_editor_model)
 target_link_libraries(bench_scenes PRIVATE PkgConfig::EPOXY)  # its own Shadertoy-style GL host
+target_link_libraries(bench_cone PRIVATE PkgConfig::EPOXY)    # the viewer's window framebuffer

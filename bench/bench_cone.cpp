@@ -6,9 +6,13 @@
 // bench_scenes cannot show it: its Shadertoy host draws one pass. Results: docs/PERFORMANCE.md.
 // --viewer times the viewer's progressive path instead (one full sample after a restart, as a
 // still frame or each frame of an orbit draws it: the cones over the whole picture, then the
-// sample), the glsl-baked program with the render node's cone_prepass on and off.
+// sample), the glsl-baked program with the render node's cone_prepass on and off, and the
+// resolve of that picture by the scene's program (mode 1) and by the display program
+// (Renderer::set_display_shader, what the viewer resolves with).
 //
 //   build/release/bench/bench_cone [--frames N] [--size WxH] [--scene NAME] [--viewer]
+#include <epoxy/gl.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,8 +37,32 @@ namespace {
 
 // The viewer's progressive path: medians of wall and CPU ms of one full sample after a restart,
 // the program with the pre-pass and the one without interleaved frame by frame.
+// Median ms of a resolve of the progressive picture into an RGBA8 framebuffer (the window),
+// waited for.
+double time_resolves(fx::Renderer& renderer, int width, int height, int count) {
+  GLuint texture = 0, framebuffer = 0;
+  glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+  glTextureStorage2D(texture, 1, GL_RGBA8, width, height);
+  glCreateFramebuffers(1, &framebuffer);
+  glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, texture, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glViewport(0, 0, width, height);
+  std::vector<double> ms;
+  for (int i = -1; i < count; ++i) {  // -1: the first draw in this state compiles
+    const auto start = std::chrono::steady_clock::now();
+    renderer.resolve_to_bound_framebuffer();
+    glFinish();
+    if (i >= 0)
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &framebuffer);
+  glDeleteTextures(1, &texture);
+  return fx::bench::median(ms);
+}
+
 void time_viewer(fx::Renderer& renderer, const fx::Graph& graph, const fx::NodeLibrary& library, int frames, int width,
-                 int height, double out[4]) {
+                 int height, double out[6]) {
   fx::Graph plain = graph;
   plain.find(plain.output)->params["cone_prepass"] = std::string("off");
   const fx::GeneratedShader with = fx::generate_shader(graph, library, {fx::Target::GlslBaked, false});
@@ -55,6 +83,11 @@ void time_viewer(fx::Renderer& renderer, const fx::Graph& graph, const fx::NodeL
     out[k] = fx::bench::median(ms[k]);
     out[2 + k] = fx::bench::median(cpu[k]);
   }
+  // The last picture (without the pre-pass) resolved both ways.
+  out[4] = time_resolves(renderer, width, height, frames);
+  renderer.set_display_shader(fx::generate_shader(graph, library, {fx::Target::Display, false}));
+  out[5] = time_resolves(renderer, width, height, frames);
+  renderer.set_display_shader({});
 }
 
 }  // namespace
@@ -85,13 +118,13 @@ int main(int argc, char** argv) {
     if (!only.empty() && name != only) continue;
     fx::Graph graph = fx::load_graph_file(dir / (name + ".json"), library);
     if (viewer) {
-      double t[4];
+      double t[6];
       time_viewer(renderer, graph, library, frames, width, height, t);
       log_sum += std::log(t[0] / t[1]);
       cpu_log_sum += std::log(t[2] / t[3]);
       ++count;
-      std::printf("%-18s %9.1f %9.1f %7.3f %9.1f %9.1f %7.3f  (viewer: progressive path)\n", name.c_str(), t[0], t[1],
-                  t[0] / t[1], t[2], t[3], t[2] / t[3]);
+      std::printf("%-18s %9.1f %9.1f %7.3f %9.1f %9.1f %7.3f  resolve ms: scene program %.1f, display program %.1f\n",
+                  name.c_str(), t[0], t[1], t[0] / t[1], t[2], t[3], t[2] / t[3], t[4], t[5]);
       continue;
     }
     renderer.set_shader(fx::generate_shader(graph, library, {fx::Target::Glsl, true}));

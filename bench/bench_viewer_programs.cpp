@@ -7,11 +7,17 @@
 // viewer's test-mode log: "program: baked (glslang .. ms, compile .. ms on the worker ...)".)
 // Results: docs/PERFORMANCE.md.
 //
-//   build/release/bench/bench_viewer_programs [--frames N] [--size WxH] [--dump DIR] [--try FILE] [graph.json ...]
+//   build/release/bench/bench_viewer_programs [--frames N] [--size WxH] [--dump DIR] [--try FILE]
+//                                             [--live NODE.PARAM[,NODE.PARAM...]]... [--live-all] [graph.json ...]
 //
 // --dump DIR writes each program's source (DIR/<graph>.<target>.frag); --try FILE adds a fourth
 // program, the glsl-live one with its source replaced by FILE (same uniforms): a hand edit of a
 // dumped shader timed against the others in the same run, to find what the bake gains.
+// --live adds a drag program (glsl-baked with those params uniforms, what the viewer draws
+// while they are dragged; repeatable, a comma joins params of one program), --live-all one per
+// param of the graph (not the camera; enums are constants in every program), each interleaved
+// with the others; a second table gives each one's time, its ratio to the baked program (wall
+// and CPU) and what set_shader took to compile it (the worker's compile in the viewer).
 //
 // A plain main (not Google Benchmark): both programs must be timed in the same run and
 // interleaved, so that load from other processes hits them alike.
@@ -20,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,10 +43,25 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 struct Variant {
-  const char* label;
+  std::string label;
   fx::GeneratedShader shader;
   std::vector<double> frames, cpu;  // wall and process CPU seconds per frame
+  double compile_seconds = 0.0;     // set_shader the first time
 };
+
+// "bulb.power,sun.position" -> the codegen's live params.
+std::set<std::pair<std::string, std::string>> parse_live(const std::string& list) {
+  std::set<std::pair<std::string, std::string>> out;
+  for (size_t at = 0; at <= list.size();) {
+    size_t end = list.find(',', at);
+    if (end == std::string::npos) end = list.size();
+    const std::string key = list.substr(at, end - at);
+    const size_t dot = key.find('.');
+    if (dot != std::string::npos) out.insert({key.substr(0, dot), key.substr(dot + 1)});
+    at = end + 1;
+  }
+  return out;
+}
 
 // One full sample at the accumulation size, waited for (a draw budget makes every draw wait).
 void draw_frame(fx::Renderer& r, int w, int h, Variant* v = nullptr) {
@@ -59,6 +81,8 @@ int main(int argc, char** argv) {
   int frames = 15, width = 960, height = 540;
   std::vector<std::filesystem::path> graphs;
   std::filesystem::path dump_dir, try_file;
+  std::vector<std::string> live_lists;
+  bool live_all = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--frames") frames = std::stoi(fx::bench::next_arg(argc, argv, i));
@@ -67,6 +91,8 @@ int main(int argc, char** argv) {
       if (std::sscanf(s.c_str(), "%dx%d", &width, &height) != 2) return std::fprintf(stderr, "--size WxH\n"), 2;
     } else if (a == "--dump") dump_dir = fx::bench::next_arg(argc, argv, i);
     else if (a == "--try") try_file = fx::bench::next_arg(argc, argv, i);
+    else if (a == "--live") live_lists.push_back(fx::bench::next_arg(argc, argv, i));
+    else if (a == "--live-all") live_all = true;
     else graphs.emplace_back(a);
   }
   if (graphs.empty())
@@ -79,12 +105,19 @@ int main(int argc, char** argv) {
   std::printf("| graph | glsl ms | glsl-live ms | glsl-baked ms | glsl / baked | live / baked |%s\n",
               try_file.empty() ? "" : " tried ms | tried / baked |");
   std::printf("|---|---|---|---|---|---|%s\n", try_file.empty() ? "" : "---|---|");
+  std::string drag_rows;
   for (const auto& path : graphs) {
     const fx::Graph graph = fx::load_graph_file(path, library);
     std::vector<Variant> variants = {
         {"glsl", fx::generate_shader(graph, library, {fx::Target::Glsl, false}), {}, {}},
         {"live", fx::generate_shader(graph, library, {fx::Target::GlslLive, false}), {}, {}},
         {"baked", fx::generate_shader(graph, library, {fx::Target::GlslBaked, false}), {}, {}}};
+    std::vector<std::string> lists = live_lists;
+    if (live_all)
+      for (const fx::ParamSlot& slot : variants[1].shader.params)
+        if (!(slot.node_id == graph.output && slot.param.starts_with("camera_")))
+          lists.push_back(slot.node_id + "." + slot.param);
+    const size_t first_drag = variants.size() + (try_file.empty() ? 0 : 1);
     if (!dump_dir.empty()) {
       std::filesystem::create_directories(dump_dir);
       for (const Variant& v : variants) {
@@ -98,9 +131,22 @@ int main(int argc, char** argv) {
       tried.shader.hash = std::hash<std::string>{}(tried.shader.source);  // its own program
       variants.push_back(std::move(tried));
     }
+    for (const std::string& list : lists) {
+      fx::CodegenOptions options{fx::Target::GlslBaked, false};
+      options.live_params = parse_live(list);
+      Variant drag{list, fx::generate_shader(graph, library, options), {}, {}};
+      if (drag.shader.hash == variants[2].shader.hash) {
+        std::fprintf(stderr, "%s: %s names no param of the graph's (or an enum): the baked program\n",
+                     path.string().c_str(), list.c_str());
+        continue;
+      }
+      variants.push_back(std::move(drag));
+    }
     fx::Renderer renderer;
     for (Variant& v : variants) {  // compiled, and drawn once (llvmpipe compiles at a first draw)
+      const auto t0 = Clock::now();
       renderer.set_shader(v.shader);
+      v.compile_seconds = since(t0);
       draw_frame(renderer, width, height);
     }
     for (int f = 0; f < frames; ++f)
@@ -113,15 +159,31 @@ int main(int argc, char** argv) {
     std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f |",
                 std::filesystem::relative(path, FX_SOURCE_DIR).string().c_str(), g * 1e3, u * 1e3, b * 1e3, g / b,
                 u / b);
-    if (variants.size() > 3) {
+    if (!try_file.empty()) {
       const double t = fx::bench::median(variants[3].frames);
       std::printf(" %.1f | %.2f |", t * 1e3, t / b);
     }
     // Process CPU time (llvmpipe's threads draw in it): the work, less the neighbours' load.
     std::printf(" CPU ratios to baked:");
     for (const Variant& v : variants)
-      std::printf(" %s %.2f", v.label, fx::bench::median(v.cpu) / fx::bench::median(variants[2].cpu));
+      if (&v - variants.data() < static_cast<std::ptrdiff_t>(first_drag))
+        std::printf(" %s %.2f", v.label.c_str(), fx::bench::median(v.cpu) / fx::bench::median(variants[2].cpu));
     std::printf("\n");
+    for (size_t k = first_drag; k < variants.size(); ++k) {
+      const Variant& v = variants[k];
+      const double d = fx::bench::median(v.frames);
+      char row[512];
+      std::snprintf(row, sizeof row, "| %s | %s | %.1f | %.1f | %.2f | %.2f | %.2f | %.0f | %.0f |\n",
+                    std::filesystem::relative(path, FX_SOURCE_DIR).string().c_str(), v.label.c_str(), d * 1e3,
+                    b * 1e3, d / b, fx::bench::median(v.cpu) / fx::bench::median(variants[2].cpu), u / b,
+                    v.compile_seconds * 1e3, variants[2].compile_seconds * 1e3);
+      drag_rows += row;
+    }
+  }
+  if (!drag_rows.empty()) {
+    std::printf("\n| graph | dragged (live) | drag ms | glsl-baked ms | drag / baked | (CPU) | live / baked | drag "
+                "compile ms | baked compile ms |\n|---|---|---|---|---|---|---|---|---|\n%s",
+                drag_rows.c_str());
   }
   return 0;
 }

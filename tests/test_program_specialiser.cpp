@@ -25,7 +25,7 @@ TEST(BakeSchedule, BakesOnlyOnceStillAndSwapsBackOnEveryEdit) {
   auto ticket = s.start(10.5);
   ASSERT_TRUE(ticket);
   EXPECT_FALSE(s.start(10.6)) << "one bake at a time";
-  EXPECT_TRUE(s.finished(*ticket, true));
+  EXPECT_TRUE(s.finished(ticket->ticket, true));
   EXPECT_EQ(s.active(), BakeSchedule::Program::Baked);
   EXPECT_FALSE(s.start(20.0)) << "already baked: nothing to do while the graph stays still";
   EXPECT_TRUE(s.graph_changed(20.0)) << "the baked program was active: swap back";
@@ -40,21 +40,22 @@ TEST(BakeSchedule, AnEditDuringABakeMakesItStale) {
   auto first = s.start(1.0);
   ASSERT_TRUE(first);
   s.graph_changed(1.1);  // the drag goes on while the worker compiles
-  EXPECT_FALSE(s.finished(*first, true)) << "the old values must not be swapped in";
+  EXPECT_FALSE(s.finished(first->ticket, true)) << "the old values must not be swapped in";
   EXPECT_EQ(s.active(), BakeSchedule::Program::Uniform);
   EXPECT_EQ(s.counts().stale, 1);
   EXPECT_FALSE(s.start(1.3));
   auto second = s.start(1.6);
   ASSERT_TRUE(second);
-  EXPECT_NE(*first, *second);
-  EXPECT_TRUE(s.finished(*second, true));
+  EXPECT_NE(first->ticket, second->ticket);
+  EXPECT_TRUE(second->live.empty()) << "still: the baked program";
+  EXPECT_TRUE(s.finished(second->ticket, true));
 }
 
 TEST(BakeSchedule, AFailedBakeWaitsForTheNextEdit) {
   BakeSchedule s(0.4);
   auto t = s.start(1.0);
   ASSERT_TRUE(t);
-  EXPECT_FALSE(s.finished(*t, false));
+  EXPECT_FALSE(s.finished(t->ticket, false));
   EXPECT_FALSE(s.start(5.0)) << "no retry loop on a graph that does not bake";
   s.graph_changed(5.0);
   EXPECT_TRUE(s.start(5.5));
@@ -168,6 +169,43 @@ TEST(GlslBakedTarget, TheProgramCacheStaysBounded) {
   }
   EXPECT_EQ(r.cached_programs(), fx::kMaxCachedPrograms) << "the recent ones are kept";
   EXPECT_EQ(r.compiled_programs(), 1) << "the uniform program stays cached (most recently used)";
+}
+
+
+// A drag program (glsl-baked but the dragged param, CodegenOptions::live_params) draws the uniform
+// program's picture at the value its uniform is given, not the one it was generated with; a
+// second drag of the same param, the others unchanged, is the same program: the renderer's cache
+// holds it (what the viewer reuses without its worker).
+TEST(GlslBakedTarget, ADragProgramDrawsItsUniformsValueAndIsReusedForTheSameDrag) {
+  const auto& lib = fx::test::builtin_library();
+  fx::Graph g = example("examples/mandelbulb.json");
+  fx::CodegenOptions options{fx::Target::GlslBaked, false};
+  options.live_params = {{"bulb", "power"}};
+  const fx::GeneratedShader drag = fx::generate_shader(g, lib, options);
+  const fx::ParamSlot* power = drag.find_param("bulb", "power");
+  ASSERT_NE(power, nullptr);
+  fx::Graph moved = g;
+  moved.find("bulb")->params["power"] = 5.5;
+  const fx::GeneratedShader uniform = fx::generate_shader(moved, lib, {fx::Target::GlslLive, false});
+  fx::test::gl_context();
+  fx::Renderer r;
+  r.set_shader(uniform);  // its table holds 5.5
+  const fx::Image want = draw(r);
+  EXPECT_FALSE(r.has_program(drag.hash));
+  r.set_shader(drag, fx::prepare_program(drag));
+  EXPECT_TRUE(r.has_program(drag.hash));
+  const fx::Image at_8 = draw(r);
+  EXPECT_GT(mean_abs_diff(want, at_8), 0.005) << "power 8 and 5.5 look different";
+  ASSERT_TRUE(r.set_param(power->uniform, {5.5}));
+  EXPECT_LT(mean_abs_diff(want, draw(r)), 0.002) << "the dragged value as a uniform";
+  EXPECT_FALSE(r.set_param("u_bulb_iterations", {3.0})) << "a baked param is no uniform of it";
+  // The same drag later, power elsewhere: the program the cache holds.
+  options.live_params = {{"bulb", "power"}};
+  EXPECT_EQ(fx::generate_shader(moved, lib, options).hash, drag.hash);
+  moved.find("bulb")->params["bailout"] = 3.0;
+  EXPECT_FALSE(r.has_program(fx::generate_shader(moved, lib, options).hash)) << "another baked value";
+  r.set_shader(uniform);
+  EXPECT_EQ(r.compiled_programs(), 1) << "only the uniform program compiled here";
 }
 
 }  // namespace

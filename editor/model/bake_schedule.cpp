@@ -1,5 +1,7 @@
 #include "model/bake_schedule.h"
 
+#include <algorithm>
+
 #include "fx/code_node.h"
 
 namespace fx::editor {
@@ -18,36 +20,114 @@ std::map<std::string, Value> enum_choices(const Graph& graph, const NodeLibrary&
   return out;
 }
 
-bool BakeSchedule::graph_changed(double now) {
-  ++generation_;
-  changed_at_ = now;
-  failed_ = false;
-  const bool was_baked = active_ == Program::Baked;
-  active_ = Program::Uniform;
-  if (was_baked) ++counts_.back_to_uniform;
-  return was_baked;
+ProgramValues program_values(const Graph& graph) {
+  ProgramValues out;
+  for (const Node& n : graph.nodes) {
+    for (const auto& [name, value] : n.params)
+      if (n.id != graph.output || !name.starts_with("camera_")) out.params[n.id + "." + name] = value;
+    out.definitions.push_back(n.group.get());
+    out.definitions.push_back(n.code.get());
+  }
+  if (graph.animation)
+    for (const AnimationTrack& t : graph.animation->tracks) out.animated.insert(t.node + "." + t.param);
+  return out;
 }
 
-std::optional<long> BakeSchedule::start(double now) {
-  if (in_flight_ || failed_ || active_ == Program::Baked || now - changed_at_ < still_seconds_) return std::nullopt;
-  in_flight_ = generation_;
+std::optional<std::set<std::string>> changed_params(const ProgramValues& before, const ProgramValues& after) {
+  if (before.animated != after.animated || before.definitions != after.definitions) return std::nullopt;
+  std::set<std::string> out;
+  for (const auto& [key, value] : before.params)
+    if (auto it = after.params.find(key); it == after.params.end() || it->second != value) out.insert(key);
+  for (const auto& kv : after.params)
+    if (!before.params.count(kv.first)) out.insert(kv.first);
+  return out;
+}
+
+bool BakeSchedule::serves(const Spec& spec) const {
+  if (spec.generation != generation_) return false;
+  const auto changed = changed_params(spec.values, values_);
+  return changed && std::includes(spec.live.begin(), spec.live.end(), changed->begin(), changed->end());
+}
+
+bool BakeSchedule::graph_changed(double now, ProgramValues values) {
+  ++generation_;
+  values_ = std::move(values);
+  changed_at_ = now;
+  failed_ = drag_failed_ = false;
+  last_edit_.reset();
+  drag_wanted_.reset();
+  const bool was_specialised = active_ != Program::Uniform;
+  active_ = Program::Uniform;
+  active_spec_ = {};
+  if (was_specialised) ++counts_.back_to_uniform;
+  return was_specialised;
+}
+
+bool BakeSchedule::params_changed(double now, ProgramValues values) {
+  const auto changed = changed_params(values_, values);
+  if (!changed) return graph_changed(now, std::move(values));
+  if (changed->empty()) return false;  // an edit that set the value it had: nothing to redraw
+  values_ = std::move(values);
+  changed_at_ = now;
+  failed_ = false;
+  // A slider moves in every frame of a drag; a click or an undo changes a set once.
+  if (last_edit_ == changed && now - last_edit_at_ < still_seconds_) drag_wanted_ = changed;
+  else drag_wanted_.reset();
+  last_edit_ = changed;
+  last_edit_at_ = now;
+  if (active_ == Program::Uniform || serves(active_spec_)) return false;
+  active_ = Program::Uniform;
+  active_spec_ = {};
+  ++counts_.back_to_uniform;
+  return true;
+}
+
+BakeSchedule::Spec BakeSchedule::request(std::set<std::string> live) {
   ++counts_.started;
-  return in_flight_;
+  if (!live.empty()) ++counts_.drag_started;
+  return {++next_ticket_, generation_, std::move(live), values_};
+}
+
+std::optional<BakeSchedule::Request> BakeSchedule::start(double now) {
+  if (in_flight_) return std::nullopt;
+  if (now - changed_at_ >= still_seconds_) {
+    drag_wanted_.reset();
+    if (failed_ || active_ == Program::Baked) return std::nullopt;
+    in_flight_ = request({});
+  } else {
+    if (!drag_wanted_ || drag_failed_) return std::nullopt;
+    std::set<std::string> live = std::move(*drag_wanted_);
+    drag_wanted_.reset();
+    if (active_ == Program::Drag && std::includes(active_spec_.live.begin(), active_spec_.live.end(), live.begin(),
+                                                  live.end()))
+      return std::nullopt;  // the drag program drawn has them as uniforms already
+    in_flight_ = request(std::move(live));
+  }
+  return Request{in_flight_->ticket, in_flight_->live};
 }
 
 bool BakeSchedule::finished(long ticket, bool ok) {
-  if (in_flight_ == ticket) in_flight_.reset();
-  if (ticket != generation_) {
+  if (!in_flight_ || in_flight_->ticket != ticket) {
     ++counts_.stale;
     return false;
   }
+  Spec spec = std::move(*in_flight_);
+  in_flight_.reset();
   if (!ok) {
-    failed_ = true;
+    // No retry loop: a bake again only after an edit, a drag program after a topology change.
+    if (spec.live.empty() && spec.generation == generation_ && spec.values == values_) failed_ = true;
+    if (!spec.live.empty() && spec.generation == generation_) drag_failed_ = true;
     ++counts_.failed;
     return false;
   }
-  active_ = Program::Baked;
+  if (!serves(spec)) {
+    ++counts_.stale;
+    return false;
+  }
+  active_ = spec.live.empty() ? Program::Baked : Program::Drag;
   ++counts_.swapped_in;
+  if (active_ == Program::Drag) ++counts_.drag_swapped_in;
+  active_spec_ = std::move(spec);
   return true;
 }
 

@@ -3,6 +3,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <sstream>
@@ -17,13 +18,19 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// What a baked program bakes: every node's params but the camera (a uniform in it too).
-std::vector<std::map<std::string, Value>> baked_values(const Graph& graph) {
-  std::vector<std::map<std::string, Value>> out;
-  for (const Node& n : graph.nodes) {
-    out.push_back(n.params);
-    if (n.id == graph.output) std::erase_if(out.back(), [](const auto& kv) { return kv.first.starts_with("camera_"); });
+// "node.param" -> the codegen's (node, param); a node id has no '.' (a group path uses '/').
+std::set<std::pair<std::string, std::string>> live_params(const std::set<std::string>& live) {
+  std::set<std::pair<std::string, std::string>> out;
+  for (const std::string& key : live) {
+    const size_t dot = key.find('.');
+    out.insert({key.substr(0, dot), key.substr(dot + 1)});
   }
+  return out;
+}
+
+std::string joined(const std::set<std::string>& keys) {
+  std::string out;
+  for (const std::string& k : keys) out += (out.empty() ? "" : ", ") + k;
   return out;
 }
 
@@ -91,32 +98,54 @@ void ProgramSpecialiser::work() {
   glfwMakeContextCurrent(nullptr);
 }
 
-bool ProgramSpecialiser::graph_changed(Renderer& renderer, const GeneratedShader& uniform, double now) {
-  {
-    std::lock_guard lock(mutex_);
-    job_.reset();  // not started yet: never will be
-  }
-  if (!schedule_.graph_changed(now)) return false;
+bool ProgramSpecialiser::params_changed(Renderer& renderer, const GeneratedShader& uniform, const Graph& graph,
+                                        double now) {
+  // A job the worker has not taken yet still finishes: the schedule drops it if it is stale.
+  if (!schedule_.params_changed(now, editor::program_values(graph))) return false;
   const auto t0 = Clock::now();
   renderer.set_shader(uniform);  // cached since the rebuild: no compile
   slowest_swap_seconds_ = std::max(slowest_swap_seconds_, since(t0));
+  active_name_ = "uniform";
   if (log_) std::cerr << "fxplorer view: program: uniform (a param changed)\n";
+  return true;
+}
+
+bool ProgramSpecialiser::swap_in(Renderer& renderer, long ticket, GeneratedShader shader, PreparedProgram program,
+                                 const std::string& how) {
+  if (!schedule_.finished(ticket, true)) return false;
+  const auto t0 = Clock::now();
+  if (program) renderer.set_shader(shader, std::move(program));
+  else renderer.set_shader(shader);  // the cache holds it: no compile
+  // Its uniforms start at the values it was generated with (a drag has moved them since): the
+  // caller writes the graph's (frame returns true).
+  slowest_swap_seconds_ = std::max(slowest_swap_seconds_, since(t0));
+  active_made_ = std::move(pending_);
+  active_name_ = active_made_.live.empty() ? "baked" : "drag: " + joined(active_made_.live);
+  swapped_at_ = Clock::now();
+  if (log_)
+    std::cerr << "fxplorer view: program: " << active_name_ << " (" << how << ", swap "
+              << static_cast<int>(since(t0) * 1e3) << " ms)\n";
   return true;
 }
 
 bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const NodeLibrary& library, double now) {
   if (context_ == nullptr) return false;
-  if (swapped_at_ >= 0.0) {
+  if (swapped_at_ != Clock::time_point{}) {
     // The whole frame that drew the new program first (a driver may still compile at a first draw).
-    slowest_first_frame_seconds_ = std::max(slowest_first_frame_seconds_, now - swapped_at_);
+    const double seconds = since(swapped_at_);
+    slowest_first_frame_seconds_ = std::max(slowest_first_frame_seconds_, seconds);
     if (log_)
-      std::cerr << "fxplorer view: the frame that swapped the baked program in took "
-                << static_cast<int>((now - swapped_at_) * 1e3) << " ms\n";
-    swapped_at_ = -1.0;
+      std::cerr << "fxplorer view: the frame that swapped the " << (active_made_.live.empty() ? "baked" : "drag")
+                << " program in took " << static_cast<int>(seconds * 1e3) << " ms\n";
+    swapped_at_ = {};
   }
-  if (schedule_.active() == editor::BakeSchedule::Program::Baked) {
-    // Every edit goes through graph_changed first; a baked frame of other values means one did not.
-    if (baked_values(graph) != baked_params_) ++stale_frames_;
+  if (schedule_.active() != editor::BakeSchedule::Program::Uniform) {
+    // Every edit goes through params_changed first; a frame of other values means one did not.
+    const auto changed = editor::changed_params(active_made_.values, editor::program_values(graph));
+    if (!changed ||
+        !std::includes(active_made_.live.begin(), active_made_.live.end(), changed->begin(), changed->end()))
+      ++stale_frames_;
+    if (schedule_.active() == editor::BakeSchedule::Program::Drag) ++drag_frames_;
   }
   std::optional<Result> done;
   {
@@ -128,38 +157,37 @@ bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const Nod
     if (!done->error.empty() && log_) std::cerr << "fxplorer view: bake failed: " << done->error << '\n';
     slowest_validate_seconds_ = std::max(slowest_validate_seconds_, done->validate_seconds);
     slowest_compile_seconds_ = std::max(slowest_compile_seconds_, done->compile_seconds);
-    if (schedule_.finished(done->ticket, done->error.empty())) {
-      const auto t0 = Clock::now();
-      renderer.set_shader(done->shader, std::move(done->program));
-      slowest_swap_seconds_ = std::max(slowest_swap_seconds_, since(t0));
-      baked_params_ = std::move(pending_params_);
-      swapped = true;
-      swapped_at_ = now;
-      if (log_)
-        std::cerr << "fxplorer view: program: baked (glslang " << static_cast<int>(done->validate_seconds * 1e3)
-                  << " ms, compile " << static_cast<int>(done->compile_seconds * 1e3) << " ms on the worker, swap "
-                  << static_cast<int>(since(t0) * 1e3) << " ms)\n";
-    }
+    if (!done->error.empty()) schedule_.finished(done->ticket, false);
+    else
+      swapped = swap_in(renderer, done->ticket, std::move(done->shader), std::move(done->program),
+                        "glslang " + std::to_string(static_cast<int>(done->validate_seconds * 1e3)) + " ms, compile " +
+                            std::to_string(static_cast<int>(done->compile_seconds * 1e3)) + " ms on the worker");
   }
-  if (auto ticket = schedule_.start(now)) {
+  if (auto request = schedule_.start(now)) {
     try {
-      Job job{*ticket, generate_shader(graph, library, {Target::GlslBaked, false})};
-      pending_params_ = baked_values(graph);
-      {
-        std::lock_guard lock(mutex_);
-        job_ = std::move(job);
+      CodegenOptions options{Target::GlslBaked, false};
+      options.live_params = live_params(request->live);
+      GeneratedShader shader = generate_shader(graph, library, options);
+      pending_ = {editor::program_values(graph), request->live};
+      if (renderer.has_program(shader.hash)) {
+        // Made before with these constants (its uniforms are the live params): no worker.
+        if (swap_in(renderer, request->ticket, std::move(shader), {}, "reused from the cache")) {
+          swapped = true;
+          if (!request->live.empty()) ++drag_reused_;
+        }
+      } else {
+        {
+          std::lock_guard lock(mutex_);
+          job_ = Job{request->ticket, std::move(shader)};
+        }
+        wake_.notify_one();
       }
-      wake_.notify_one();
     } catch (const std::exception& e) {
-      schedule_.finished(*ticket, false);
+      schedule_.finished(request->ticket, false);
       if (log_) std::cerr << "fxplorer view: bake failed: " << e.what() << '\n';
     }
   }
   return swapped;
-}
-
-const char* ProgramSpecialiser::active_name() const {
-  return schedule_.active() == editor::BakeSchedule::Program::Baked ? "baked" : "uniform";
 }
 
 std::string ProgramSpecialiser::report(const Renderer& renderer) const {
@@ -172,7 +200,9 @@ std::string ProgramSpecialiser::report(const Renderer& renderer) const {
     << static_cast<int>(slowest_swap_seconds_ * 1e3) << " ms, worker glslang "
     << static_cast<int>(slowest_validate_seconds_ * 1e3) << " ms, compile "
     << static_cast<int>(slowest_compile_seconds_ * 1e3) << " ms, slowest frame that swapped one in "
-    << static_cast<int>(slowest_first_frame_seconds_ * 1e3) << " ms";
+    << static_cast<int>(slowest_first_frame_seconds_ * 1e3) << " ms; drag programs: " << c.drag_started
+    << " started, " << c.drag_swapped_in << " swapped in (" << drag_reused_ << " reused from the cache), "
+    << drag_frames_ << " frames drawn with one";
   return s.str();
 }
 

@@ -1,17 +1,23 @@
 #pragma once
-// The viewer's specialised program (issue 12): while params change the renderer draws the
-// uniform program (target glsl: a drag sets uniforms, never recompiles); once the graph has
-// been still for a moment (editor/model/bake_schedule.h) the same graph generated for
-// glsl-baked (params constants, the camera and animated params still uniforms) is checked by
-// glslang and compiled and linked on a worker thread, with a hidden GLFW window's GL context
-// that shares objects with the viewer's, and swapped in between two frames. The accumulation
-// goes on (same picture: the constants are the uniforms' values), so nothing flashes. An edit
-// swaps the uniform program back at once and makes a bake in flight stale.
+// The viewer's specialised programs (issue 12): after an edit the renderer draws the uniform
+// program (target glsl-live: a drag sets uniforms, never recompiles); during a drag, a program
+// baked but for the dragged params (glsl-baked with CodegenOptions::live_params); once the graph
+// has been still for a moment the same graph generated for glsl-baked (params constants, the
+// camera and animated params still uniforms). editor/model/bake_schedule.h decides which and
+// when. Each is checked by glslang and compiled and linked on a worker thread, with a hidden
+// GLFW window's GL context that shares objects with the viewer's, and swapped in between two
+// frames; one the renderer's program cache still holds (a second drag of the same param, the
+// others unchanged, or a bake of values baked before) is swapped in at once without the worker.
+// The accumulation goes on (same picture: the constants are the uniforms' values), so nothing
+// flashes. An edit the active program cannot take swaps the uniform program back at once and
+// makes a program in flight stale.
+#include <chrono>
 #include <condition_variable>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -36,14 +42,25 @@ class ProgramSpecialiser {
   ProgramSpecialiser(const ProgramSpecialiser&) = delete;
   ProgramSpecialiser& operator=(const ProgramSpecialiser&) = delete;
 
-  // A param or topology edit (the caller has the uniform program's shader as `uniform`):
-  // the renderer draws the uniform program again. Returns true when it swapped (the caller
-  // writes the params and the camera again: set_shader reset them to the table's).
-  bool graph_changed(Renderer& renderer, const GeneratedShader& uniform, double now);
-  // Each frame, before drawing: starts a bake of `graph` once it is still, swaps a finished one
-  // in. Returns true when the baked program became the renderer's (write the live camera).
+  // A param edit (the caller has the uniform program's shader as `uniform`, `graph` as edited):
+  // the renderer draws the uniform program again unless the active drag program has the edited
+  // params as uniforms. Returns true when it swapped (the caller writes the params and the
+  // camera again: set_shader reset them to the table's).
+  bool params_changed(Renderer& renderer, const GeneratedShader& uniform, const Graph& graph, double now);
+  // Each frame, before drawing: starts a drag program or a bake of `graph` when the schedule
+  // says, swaps a finished one in. Returns true when a specialised program became the
+  // renderer's (write the params, the live camera and the animated params: it starts at its
+  // table's values).
   bool frame(Renderer& renderer, const Graph& graph, const NodeLibrary& library, double now);
 
+  // A rebuild of the uniform program (topology, an enum, a reload) is starting: every
+  // specialised program is of another graph; the uniform program's enum constants (target
+  // glsl-live) are remembered (when they differ, a param edit is a rebuild).
+  void rebuilding(const Graph& graph, const NodeLibrary& library, double now) {
+    schedule_.graph_changed(now, editor::program_values(graph));
+    active_name_ = "uniform";
+    remember_choices(graph, library);
+  }
   // The uniform program's enum constants (target glsl-live): remembered at each rebuild; when
   // they differ, a param edit is a rebuild.
   void remember_choices(const Graph& graph, const NodeLibrary& library) {
@@ -54,10 +71,12 @@ class ProgramSpecialiser {
   }
 
   editor::BakeSchedule::Program active() const { return schedule_.active(); }
-  const char* active_name() const;
-  // Counts for the test-mode report: swaps, stale and failed bakes, frames drawn with a baked
-  // program whose values the graph no longer has (always 0 unless the swap back broke), the
-  // slowest swap on the UI thread, the worker's glslang and compile times.
+  // "uniform", "drag: bulb.power" or "baked", for the status line.
+  const char* active_name() const { return active_name_.c_str(); }
+  // Counts for the test-mode report: swaps, stale and failed programs, drag programs started,
+  // swapped in and reused from the renderer's cache, frames drawn with a specialised program
+  // whose values the graph no longer has (always 0 unless the swap back broke), the slowest
+  // swap on the UI thread, the worker's glslang and compile times (bakes and drag programs).
   std::string report(const Renderer& renderer) const;
 
  private:
@@ -73,12 +92,20 @@ class ProgramSpecialiser {
     double validate_seconds = 0.0, compile_seconds = 0.0;
   };
   void work();
+  // The schedule's verdict on a finished program: swapped in (`program`, or the renderer's
+  // cached one when empty) or not.
+  bool swap_in(Renderer& renderer, long ticket, GeneratedShader shader, PreparedProgram program, const std::string& how);
 
   bool log_;
   GLFWwindow* context_ = nullptr;
   editor::BakeSchedule schedule_;
-  // Every node's params when the bake in flight started, and those of the baked program drawn.
-  std::vector<std::map<std::string, Value>> pending_params_, baked_params_;
+  // What the program in flight was generated from (its ticket and uniforms), and the active one.
+  struct Made {
+    editor::ProgramValues values;
+    std::set<std::string> live;
+  };
+  Made pending_, active_made_;
+  std::string active_name_ = "uniform";
   std::map<std::string, Value> choices_;
   std::mutex mutex_;
   std::condition_variable wake_;
@@ -87,8 +114,9 @@ class ProgramSpecialiser {
   bool quit_ = false;
   std::thread worker_;
 
-  long stale_frames_ = 0;
-  double swapped_at_ = -1.0, slowest_first_frame_seconds_ = 0.0;  // the frame of a swap, timed
+  long stale_frames_ = 0, drag_reused_ = 0, drag_frames_ = 0;
+  std::chrono::steady_clock::time_point swapped_at_{};  // the frame of a swap, timed
+  double slowest_first_frame_seconds_ = 0.0;
   double slowest_swap_seconds_ = 0.0, slowest_validate_seconds_ = 0.0, slowest_compile_seconds_ = 0.0;
 };
 

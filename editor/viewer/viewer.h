@@ -194,6 +194,7 @@ class Viewer {
   void add_recent(const fs::path& path);
   void rebuild();
   void push_params();
+  void write_params();
   void push_camera();
   void on_change(Change change);
   void apply(const std::vector<editor::Command>& commands, bool merge, const std::string& group);

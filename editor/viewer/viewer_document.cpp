@@ -79,7 +79,7 @@ void Viewer::update_title() {
 // keeps the last good shader (and image) on screen.
 void Viewer::rebuild() {
   restart_ = true;
-  specialiser_->remember_choices(doc_->graph(), library_);  // constants of the glsl-live program
+  specialiser_->rebuilding(doc_->graph(), library_, glfwGetTime());  // enums: constants of glsl-live
   const std::string file = doc_->path().string();
   for (const char* source : {"graph", "glslang", "GL driver"}) problems_.clear(source);
   node_errors_ = problems_.by_node();
@@ -116,8 +116,18 @@ void Viewer::rebuild() {
 void Viewer::push_params() {
   if (!has_shader_) return;
   if (specialiser_->choices_changed(doc_->graph(), library_)) return rebuild();  // an enum is a constant
-  // An edit draws with the uniform program at once (a baked one holds the old values).
-  const bool swapped = specialiser_->graph_changed(*renderer_, shader_, glfwGetTime());
+  // An edit draws with the uniform program at once (a baked one holds the old values), or with
+  // the drag program that has the edited params as uniforms.
+  const bool swapped = specialiser_->params_changed(*renderer_, shader_, doc_->graph(), glfwGetTime());
+  write_params();
+  if (swapped) push_camera();
+  push_animation();  // animated params at the timeline's time over their static values
+  restart_ = true;
+}
+
+// Every param's value into the program drawn (a specialised one ignores those it baked) and the
+// distance probe's.
+void Viewer::write_params() {
   const Graph& g = doc_->graph();
   for (const ParamSlot& slot : shader_.params) {
     const Node* node = g.find(slot.node_id);
@@ -132,9 +142,6 @@ void Viewer::push_params() {
       set_status(slot.uniform + ": " + e.what(), true);
     }
   }
-  if (swapped) push_camera();
-  push_animation();  // animated params at the timeline's time over their static values
-  restart_ = true;
 }
 
 void Viewer::push_camera() {

@@ -26,9 +26,11 @@ void Viewer::render_fractal(bool moving) {
   if (fw <= 0 || fh <= 0 || !has_shader_) return;
   const bool popup_open = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
   const bool job_turn = shot_ != nullptr && (moving || shot_->turns++ % 3 != 2);
-  // A baked program swapped in draws on into the same accumulation: the live camera and the
-  // animated params at the timeline's time, no restart.
+  // A specialised program swapped in draws on into the same accumulation: the params (a drag
+  // program's uniforms moved since it was generated), the live camera and the animated params at
+  // the timeline's time, no restart.
   if (specialiser_->frame(*renderer_, doc_->graph(), library_, glfwGetTime())) {
+    write_params();
     push_camera();
     push_animated_uniforms();
   }

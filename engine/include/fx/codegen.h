@@ -1,7 +1,9 @@
 #pragma once
 // The code generator: graph -> one GLSL fragment shader plus its parameter table.
 #include <cstdint>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fx/codegen_targets.h"
@@ -15,6 +17,12 @@ inline constexpr const char* kGeneratorVersion = "fxplorer-codegen 1";
 struct CodegenOptions {
   Target target = Target::Glsl;
   bool bake = false;  // params become constants (always for targets that bake, see TargetInfo)
+  // When baking: these (node id, param) stay uniforms, everything else as the target bakes it.
+  // The viewer's drag program (glsl-baked but what is being dragged, editor/model/bake_schedule.h).
+  // Named as the graph names them: a group's exposed param by the group node ("box", "scale").
+  // An enum param stays a constant all the same: it picks code, and a choice is never dragged
+  // (the viewer regenerates its programs on one).
+  std::set<std::pair<std::string, std::string>> live_params;
 };
 
 // One uniform the renderer or editor sets without recompiling.

@@ -78,6 +78,7 @@ class ProgramCache {
   // variants (one per set of param values) must not pile up.
   void trim(size_t most, const Program* keep);
   size_t size() const { return programs_.size(); }
+  bool contains(std::uint64_t hash) const { return programs_.count(hash) > 0; }
   long long compiled() const { return compiled_; }  // programs get() compiled (put's not counted)
   void clear() { programs_.clear(); }
   void abandon_all();  // after a lost context: forget every program without deleting it

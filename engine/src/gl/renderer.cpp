@@ -387,6 +387,8 @@ size_t Renderer::cached_programs() const { return state_->cache.size(); }
 
 long long Renderer::compiled_programs() const { return state_->cache.compiled(); }
 
+bool Renderer::has_program(std::uint64_t hash) const { return state_->cache.contains(hash); }
+
 std::string Renderer::gl_renderer() const {
   const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   return renderer != nullptr ? renderer : "unknown";

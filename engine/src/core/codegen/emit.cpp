@@ -383,7 +383,8 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
       const bool track_in_glsl = track && options.target == Target::Shadertoy;
       const bool camera_kept = target.camera_uniform && node.id == graph.output && p.name.starts_with("camera_");
       const bool baked = bake || (target.enums_baked && p.type == ParamType::Enum);
-      const bool as_uniform = !baked || (track && !track_in_glsl) || camera_kept;
+      const bool live = p.type != ParamType::Enum && options.live_params.count({node.id, p.name}) > 0;
+      const bool as_uniform = !baked || (track && !track_in_glsl) || camera_kept || live;
       if (track_in_glsl) {
         out.block(shadertoy_track_glsl(*graph.animation, *track, p, uniform), {node.id, def.source_path, 0});
       } else {

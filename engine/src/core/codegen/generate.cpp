@@ -26,9 +26,14 @@ GeneratedShader generate_shader(const Graph& graph, const NodeLibrary& library, 
   auto problems = validate_graph(graph, library, "", &omitted);
   if (!problems.empty()) throw InputError(std::move(problems), omitted);
   passes::FlatGraph flat = passes::flatten_groups(graph, library);
+  // A live exposed param keeps the inner param it sets a uniform (an inner one named by its
+  // flat path, "box/fold", is already the flat graph's name).
+  CodegenOptions flat_options = options;
+  for (const auto& [inner, outer] : flat.exposed)
+    if (options.live_params.count(outer)) flat_options.live_params.insert(inner);
   GeneratedShader shader;
   try {
-    shader = run_passes(passes::index_valid_graph(flat.graph, library), library, options);
+    shader = run_passes(passes::index_valid_graph(flat.graph, library), library, flat_options);
   } catch (const InputError& e) {
     // Later passes point at flat nodes (/nodes/K): point at them in the file instead.
     std::vector<Diagnostic> moved = e.diagnostics();

@@ -17,7 +17,7 @@
 // while they are dragged; repeatable, a comma joins params of one program), --live-all one per
 // param of the graph (not the camera; enums are constants in every program), each interleaved
 // with the others; a second table gives each one's time, its ratio to the baked program (wall
-// and CPU) and what set_shader took to compile it (the worker's compile in the viewer).
+// and CPU) and what fx::prepare_program took (the viewer worker's compile, link and first draw).
 //
 // A plain main (not Google Benchmark): both programs must be timed in the same run and
 // interleaved, so that load from other processes hits them alike.
@@ -144,9 +144,11 @@ int main(int argc, char** argv) {
     }
     fx::Renderer renderer;
     for (Variant& v : variants) {  // compiled, and drawn once (llvmpipe compiles at a first draw)
+      // What the viewer's worker does with it: compile, link, one 1x1 draw (the machine code).
       const auto t0 = Clock::now();
-      renderer.set_shader(v.shader);
+      fx::PreparedProgram prepared = fx::prepare_program(v.shader);
       v.compile_seconds = since(t0);
+      renderer.set_shader(v.shader, std::move(prepared));
       draw_frame(renderer, width, height);
     }
     for (int f = 0; f < frames; ++f)

@@ -718,8 +718,8 @@ TEST(ViewerWindow, ReplayCachedPanelsMatchPanelsDrawnEveryFrame) {
 }
 
 // Plays a replay that holds at `wait-file baked_N` until the log shows the n-th swap to a baked
-// program (the test writes baked_1 and baked_2, waiting up to 2 minutes for each).
-int run_viewer_syncing_bakes(const fs::path& dir, const std::string& replay, std::string& log) {
+// program (the test writes baked_1 .. baked_<bakes>, waiting up to 2 minutes for each).
+int run_viewer_syncing_bakes(const fs::path& dir, const std::string& replay, size_t bakes, std::string& log) {
   int rc = -1;
   std::thread viewer([&] { rc = run_viewer(dir, replay_args(replay), log); });
   auto count_baked = [&] {
@@ -729,7 +729,7 @@ int run_viewer_syncing_bakes(const fs::path& dir, const std::string& replay, std
       ++n;
     return n;
   };
-  for (size_t n : {1u, 2u}) {
+  for (size_t n = 1; n <= bakes; ++n) {
     for (int i = 0; i < 1200 && count_baked() < n; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     std::ofstream(dir / ("baked_" + std::to_string(n))) << "";
   }
@@ -744,7 +744,7 @@ TEST(ViewerWindow, ReplayDragSwapsToTheUniformProgramAndStillBakesAgain) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   fs::path dir = scratch_with_mandelbulb("bake_drag");
   std::string log;
-  const int rc = run_viewer_syncing_bakes(dir, "bake_drag.replay", log);
+  const int rc = run_viewer_syncing_bakes(dir, "bake_drag.replay", 2, log);
   ASSERT_EQ(rc, 0) << log;
   const size_t baked = log.find("program: baked (");
   ASSERT_NE(baked, std::string::npos) << "never baked while still:\n" << log;
@@ -770,12 +770,13 @@ TEST(ViewerWindow, ReplayDragSwapsToTheUniformProgramAndStillBakesAgain) {
 // The drag program (issue 12, tests/viewer/drag_program.replay): during a long drag of the power
 // slider the viewer swaps in a program baked but for the power (compiled on the worker, nothing on
 // the UI thread), draws it with the dragged values (no frame of other values), and still again
-// the baked program of the new power, which is saved.
+// the baked program of the new power; a second drag of the power reuses the drag program from
+// the renderer's cache (no worker); the power saved is the dragged one.
 TEST(ViewerWindow, ReplayDragDrawsTheDragProgramThenTheBakedOne) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   fs::path dir = scratch_with_mandelbulb("drag_program");
   std::string log;
-  const int rc = run_viewer_syncing_bakes(dir, "drag_program.replay", log);
+  const int rc = run_viewer_syncing_bakes(dir, "drag_program.replay", 3, log);
   ASSERT_EQ(rc, 0) << log;
   const size_t baked = log.find("program: baked (");
   ASSERT_NE(baked, std::string::npos) << "never baked while still:\n" << log;
@@ -783,27 +784,32 @@ TEST(ViewerWindow, ReplayDragDrawsTheDragProgramThenTheBakedOne) {
   ASSERT_NE(uniform, std::string::npos) << "the drag did not swap the uniform program in:\n" << log;
   const size_t drag = log.find("program: drag: bulb.power (glslang ", uniform);
   ASSERT_NE(drag, std::string::npos) << "no drag program swapped in during the drag:\n" << log;
-  EXPECT_NE(log.find("program: baked (", drag), std::string::npos) << "not baked after the drag:\n" << log;
+  const size_t baked_again = log.find("program: baked (", drag);
+  ASSERT_NE(baked_again, std::string::npos) << "not baked after the drag:\n" << log;
+  EXPECT_NE(log.find("program: drag: bulb.power (reused from the cache", baked_again), std::string::npos)
+      << "the second drag of the power, the others unchanged, did not reuse its program:\n"
+      << log;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(log, m,
                                 std::regex(R"(program: (\w+); (\d+) bakes started, (\d+) swapped in, \d+ back to )"
                                            R"(uniform, \d+ stale, (\d+) failed; (\d+) baked frames with stale )"
                                            R"(values; the renderer compiled (\d+) programs itself, caches (\d+).*)"
-                                           R"(drag programs: (\d+) started, (\d+) swapped in \(\d+ reused from the )"
+                                           R"(drag programs: (\d+) started, (\d+) swapped in \((\d+) reused from the )"
                                            R"(cache\), (\d+) frames drawn with one)")))
       << log;
   EXPECT_EQ(m[1], "baked") << "the still graph ends on the baked program";
-  EXPECT_GE(std::stoi(m[3]), 3) << "baked, drag, baked";
+  EXPECT_GE(std::stoi(m[3]), 5) << "baked, drag, baked, drag (reused), baked";
   EXPECT_EQ(m[4], "0") << "no program failed";
   EXPECT_EQ(m[5], "0") << "every frame drew a program that has the graph's values";
   EXPECT_EQ(m[6], "1") << "the uniform program compiled once (at open), never during the drag";
   EXPECT_LE(std::stoi(m[7]), 8);
-  EXPECT_GE(std::stoi(m[9]), 1);
-  EXPECT_GT(std::stoi(m[10]), 0) << "the drag program drew frames of the drag";
+  EXPECT_GE(std::stoi(m[9]), 2);
+  EXPECT_GE(std::stoi(m[10]), 1) << "the second drag without the worker";
+  EXPECT_GT(std::stoi(m[11]), 0) << "the drag program drew frames of the drags";
   const std::string saved = read_text(dir / "g.json");
   std::smatch p;
   ASSERT_TRUE(std::regex_search(saved, p, std::regex(R"("power": ([0-9.]+))"))) << saved;
-  EXPECT_GT(std::stod(p[1]), 8.2) << "the drag moved the power, and the baked program after it holds it";
+  EXPECT_GT(std::abs(std::stod(p[1]) - 8.0), 0.2) << "the drags moved the power";
   fs::remove_all(dir);
 }
 

@@ -199,13 +199,44 @@ TEST(GlslBakedTarget, ADragProgramDrawsItsUniformsValueAndIsReusedForTheSameDrag
   ASSERT_TRUE(r.set_param(power->uniform, {5.5}));
   EXPECT_LT(mean_abs_diff(want, draw(r)), 0.002) << "the dragged value as a uniform";
   EXPECT_FALSE(r.set_param("u_bulb_iterations", {3.0})) << "a baked param is no uniform of it";
-  // The same drag later, power elsewhere: the program the cache holds.
-  options.live_params = {{"bulb", "power"}};
-  EXPECT_EQ(fx::generate_shader(moved, lib, options).hash, drag.hash);
+  // The same drag later, power elsewhere: the program the cache holds, its uniform set from the
+  // new table (the source differs only in the uniform's default: fx::same_program).
+  const fx::GeneratedShader again = fx::generate_shader(moved, lib, options);
+  EXPECT_EQ(again.hash, drag.hash);
+  EXPECT_NE(again.source, drag.source);
+  r.set_shader(again);
+  EXPECT_EQ(r.compiled_programs(), 1) << "reused, not compiled";
+  EXPECT_LT(mean_abs_diff(want, draw(r)), 0.002) << "at the new table's 5.5";
   moved.find("bulb")->params["bailout"] = 3.0;
   EXPECT_FALSE(r.has_program(fx::generate_shader(moved, lib, options).hash)) << "another baked value";
   r.set_shader(uniform);
   EXPECT_EQ(r.compiled_programs(), 1) << "only the uniform program compiled here";
+}
+
+
+// Any drag program draws the baked program's picture (same values, some of them uniforms): the
+// params whose drag programs bench_viewer_programs times as faster or slower than the bake.
+TEST(GlslBakedTarget, DragProgramsDrawTheBakedPicture) {
+  const auto& lib = fx::test::builtin_library();
+  const std::vector<std::pair<const char*, std::pair<std::string, std::string>>> cases = {
+      {"examples/mandelbulb.json", {"bulb", "power"}},
+      {"examples/mandelbulb.json", {"sun", "color"}},
+      {"composed/mandelbox-from-folds.json", {"fractal", "iterations"}},
+      {"composed/mandelbox-from-folds.json", {"fractal", "bailout"}}};
+  fx::test::gl_context();
+  fx::Renderer r;
+  for (const auto& [name, param] : cases) {
+    SCOPED_TRACE(std::string(name) + " " + param.first + "." + param.second);
+    const fx::Graph g = example(name);
+    fx::CodegenOptions options{fx::Target::GlslBaked, false};
+    options.live_params = {param};
+    const fx::GeneratedShader drag = fx::generate_shader(g, lib, options);
+    ASSERT_NE(drag.find_param(param.first, param.second), nullptr);
+    r.set_shader(fx::generate_shader(g, lib, {fx::Target::GlslBaked, false}));
+    const fx::Image baked = draw(r);
+    r.set_shader(drag);
+    EXPECT_LT(mean_abs_diff(baked, draw(r)), 0.002);
+  }
 }
 
 }  // namespace

@@ -53,8 +53,14 @@ TEST(LiveParams, TheHashDiffersPerSetButNotWithTheLiveValue) {
   EXPECT_EQ(drag(g, {}).hash, baked) << "no live param: the baked program";
   // The dragged param's value is a uniform default: the same program (the renderer's cache
   // reuses it for a second drag of the same param); another param's value is a constant.
+  const std::string at_8 = drag(g, {{"bulb", "power"}}).source;
   g.find("bulb")->params["power"] = 7.25;
   EXPECT_EQ(drag(g, {{"bulb", "power"}}).hash, power);
+  // The program cache's guard agrees: the same program, though the sources differ.
+  EXPECT_NE(drag(g, {{"bulb", "power"}}).source, at_8);
+  EXPECT_TRUE(fx::same_program(drag(g, {{"bulb", "power"}}).source, at_8));
+  EXPECT_FALSE(fx::same_program(drag(g, {{"bulb", "bailout"}}).source, at_8));
+  EXPECT_FALSE(fx::same_program(at_8 + "\nvoid f() {}", at_8));
   EXPECT_NE(drag(g, {{"bulb", "bailout"}}).hash, bailout);
 }
 

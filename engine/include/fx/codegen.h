@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -23,6 +24,11 @@ struct CodegenOptions {
   // An enum param stays a constant all the same: it picks code, and a choice is never dragged
   // (the viewer regenerates its programs on one).
   std::set<std::pair<std::string, std::string>> live_params;
+
+  // Not an aggregate, so that `{target, bake}` leaves live_params empty without a
+  // missing-initializer warning at every call.
+  CodegenOptions() = default;
+  CodegenOptions(Target target_, bool bake_ = false) : target(target_), bake(bake_) {}
 };
 
 // One uniform the renderer or editor sets without recompiling.
@@ -58,6 +64,11 @@ struct GeneratedShader {
   const std::string& node_at_line(int line) const;
   const LineOrigin* origin_of_line(int line) const;
 };
+
+// The same program: equal sources but for uniforms' default values (what GeneratedShader::hash
+// leaves out; the renderer sets every uniform from the param table at set_shader). The program
+// cache's guard against a hash collision, so a drag program made at other dragged values is reused.
+bool same_program(std::string_view a, std::string_view b);
 
 // Runs every pass. Throws InputError (with node ids and JSON pointers) on a bad graph.
 GeneratedShader generate_shader(const Graph& graph, const NodeLibrary& library, const CodegenOptions& options = {});

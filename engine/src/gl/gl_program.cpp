@@ -218,8 +218,9 @@ const UniformInfo* Program::find_uniform(std::string_view name) const {
 
 Program& ProgramCache::get(const GeneratedShader& shader) {
   auto it = programs_.find(shader.hash);
-  // Comparing the source guards against a hash collision (and a hand-made shader with no hash).
-  if (it != programs_.end() && it->second.program->source() == shader.source) {
+  // Comparing the source guards against a hash collision (and a hand-made shader with no hash);
+  // uniforms' defaults aside, as the hash: use() sets every uniform from the shader's table.
+  if (it != programs_.end() && same_program(it->second.program->source(), shader.source)) {
     it->second.used = ++use_clock_;
     return *it->second.program;
   }

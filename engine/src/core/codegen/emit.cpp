@@ -3,8 +3,10 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 
 #include "fx/codegen_fragments.h"
 #include "fx/codegen_passes.h"
@@ -113,19 +115,26 @@ void fnv1a(std::uint64_t& h, std::string_view text) {
   }
 }
 
+// Each line of `source` in turn, a uniform's without its default value (what the program cache
+// key leaves out): `at` is where the next line starts.
+std::optional<std::string_view> next_structure_line(std::string_view source, size_t& at) {
+  if (at >= source.size()) return std::nullopt;
+  size_t end = source.find('\n', at);
+  if (end == std::string_view::npos) end = source.size();
+  std::string_view line = source.substr(at, end - at);
+  if (line.starts_with("uniform ")) line = line.substr(0, line.find(" = "));
+  at = end + 1;
+  return line;
+}
+
 // The program cache key: FNV-1a of the source with the uniforms' default values left out, so
 // that a param change (a uniform set at run time) never looks like a new program.
 std::uint64_t structure_hash(std::string_view source) {
   std::uint64_t h = 1469598103934665603ull;
-  size_t start = 0;
-  while (start < source.size()) {
-    size_t end = source.find('\n', start);
-    if (end == std::string_view::npos) end = source.size();
-    std::string_view line = source.substr(start, end - start);
-    if (line.starts_with("uniform ")) line = line.substr(0, line.find(" = "));
-    fnv1a(h, line);
+  size_t at = 0;
+  while (auto line = next_structure_line(source, at)) {
+    fnv1a(h, *line);
     fnv1a(h, "\n");
-    start = end + 1;
   }
   return h;
 }
@@ -471,3 +480,16 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
 }
 
 }  // namespace fx::passes
+
+namespace fx {
+
+bool same_program(std::string_view a, std::string_view b) {
+  size_t i = 0, j = 0;
+  while (true) {
+    const auto x = passes::next_structure_line(a, i), y = passes::next_structure_line(b, j);
+    if (!x || !y) return !x && !y;
+    if (*x != *y) return false;
+  }
+}
+
+}  // namespace fx

@@ -195,6 +195,7 @@ class Viewer {
   void rebuild();
   void set_display_program();  // after each rebuild: the renderer resolves with it
   void push_params();
+  void write_params();
   void push_camera();
   void on_change(Change change);
   void apply(const std::vector<editor::Command>& commands, bool merge, const std::string& group);

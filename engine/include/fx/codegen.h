@@ -1,7 +1,10 @@
 #pragma once
 // The code generator: graph -> one GLSL fragment shader plus its parameter table.
 #include <cstdint>
+#include <set>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fx/codegen_targets.h"
@@ -15,6 +18,17 @@ inline constexpr const char* kGeneratorVersion = "fxplorer-codegen 1";
 struct CodegenOptions {
   Target target = Target::Glsl;
   bool bake = false;  // params become constants (always for targets that bake, see TargetInfo)
+  // When baking: these (node id, param) stay uniforms, everything else as the target bakes it.
+  // The viewer's drag program (glsl-baked but what is being dragged, editor/model/bake_schedule.h).
+  // Named as the graph names them: a group's exposed param by the group node ("box", "scale").
+  // An enum param stays a constant all the same: it picks code, and a choice is never dragged
+  // (the viewer regenerates its programs on one).
+  std::set<std::pair<std::string, std::string>> live_params;
+
+  // Not an aggregate, so that `{target, bake}` leaves live_params empty without a
+  // missing-initializer warning at every call.
+  CodegenOptions() = default;
+  CodegenOptions(Target target_, bool bake_ = false) : target(target_), bake(bake_) {}
 };
 
 // One uniform the renderer or editor sets without recompiling.
@@ -50,6 +64,11 @@ struct GeneratedShader {
   const std::string& node_at_line(int line) const;
   const LineOrigin* origin_of_line(int line) const;
 };
+
+// The same program: equal sources but for uniforms' default values (what GeneratedShader::hash
+// leaves out; the renderer sets every uniform from the param table at set_shader). The program
+// cache's guard against a hash collision, so a drag program made at other dragged values is reused.
+bool same_program(std::string_view a, std::string_view b);
 
 // Runs every pass. Throws InputError (with node ids and JSON pointers) on a bad graph.
 GeneratedShader generate_shader(const Graph& graph, const NodeLibrary& library, const CodegenOptions& options = {});

@@ -1,9 +1,9 @@
 // The cone pre-pass (multi-resolution first hit) in the CLI renderer: for each scene in
 // bench/scenes/ (render defaults), the baked glsl target drawn by fx::Renderer (tiled, as
-// `fxplorer render` draws, the probed bound included) with RenderSettings::cone_prepass on and off, interleaved frame by
-// frame in one process. Prints per scene the median ms of each, on / off, how far the two
-// pictures differ, and the shader's own counts (fx/render_stats.h) with the pre-pass on.
-// bench_scenes cannot show it: its Shadertoy host draws one pass. Results: docs/PERFORMANCE.md.
+// `fxplorer render` draws, the probed bound included) with RenderSettings::cone_prepass on and off, interleaved frame
+// by frame in one process. Prints per scene the median ms of each, on / off, how far the two pictures differ, and the
+// shader's own counts (fx/render_stats.h) with the pre-pass on. bench_scenes cannot show it: its Shadertoy host draws
+// one pass. Results: docs/PERFORMANCE.md.
 // --viewer times the viewer's progressive path instead (one full sample after a restart, as a
 // still frame or each frame of an orbit draws it: the cones over the whole picture, then the
 // sample), the glsl-baked program with the render node's cone_prepass on and off, and the

@@ -184,8 +184,8 @@ int main(int argc, char** argv) {
     const auto programs = [&](fx::Graph graph, Side& side, const std::string& what) {
       side.program = host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source, what);
       graph.find(graph.output)->params["debug"] = std::string("hit");
-      side.mask_program = host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source,
-                                       what + " mask");
+      side.mask_program =
+          host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source, what + " mask");
     };
     fx::Graph baked = file;
     scene.bound = fx::apply_probed_bound(baked, library, probe).line();

@@ -176,16 +176,17 @@ int main(int argc, char** argv) {
       const double d = fx::bench::median(v.frames);
       char row[512];
       std::snprintf(row, sizeof row, "| %s | %s | %.1f | %.1f | %.2f | %.2f | %.2f | %.0f | %.0f |\n",
-                    std::filesystem::relative(path, FX_SOURCE_DIR).string().c_str(), v.label.c_str(), d * 1e3,
-                    b * 1e3, d / b, fx::bench::median(v.cpu) / fx::bench::median(variants[2].cpu), u / b,
+                    std::filesystem::relative(path, FX_SOURCE_DIR).string().c_str(), v.label.c_str(), d * 1e3, b * 1e3,
+                    d / b, fx::bench::median(v.cpu) / fx::bench::median(variants[2].cpu), u / b,
                     v.compile_seconds * 1e3, variants[2].compile_seconds * 1e3);
       drag_rows += row;
     }
   }
   if (!drag_rows.empty()) {
-    std::printf("\n| graph | dragged (live) | drag ms | glsl-baked ms | drag / baked | (CPU) | live / baked | drag "
-                "compile ms | baked compile ms |\n|---|---|---|---|---|---|---|---|---|\n%s",
-                drag_rows.c_str());
+    std::printf(
+        "\n| graph | dragged (live) | drag ms | glsl-baked ms | drag / baked | (CPU) | live / baked | drag "
+        "compile ms | baked compile ms |\n|---|---|---|---|---|---|---|---|---|\n%s",
+        drag_rows.c_str());
   }
   return 0;
 }

@@ -19,7 +19,8 @@ Graph graph_to_bake(const Graph& graph, const NodeLibrary& library, const std::s
     const ProbedBound bound = apply_probed_bound(copy, library);
     if (line) *line = bound.line();
   } catch (const GlError& e) {
-    std::cerr << file << ": note: no GL context for the bound probe (" << e.what() << "); the shader marches unbounded\n";
+    std::cerr << file << ": note: no GL context for the bound probe (" << e.what()
+              << "); the shader marches unbounded\n";
     return graph;
   }
   return copy;

@@ -36,8 +36,9 @@ void register_compile(CLI::App& app, const GlobalOptions& global, CommandBody& r
   cmd->add_flag("--bake", options->bake, "Turn params into constants (final renders, export)");
   cmd->add_flag("--params", options->print_params,
                 "Print the parameter table (uniform, node, param, value) and where the bound comes from to stderr");
-  cmd->add_flag("--no-probe-bound", options->no_probe,
-                "Baking targets: leave a scene whose nodes declare no bound unbounded (no probe of the field on the GPU)");
+  cmd->add_flag(
+      "--no-probe-bound", options->no_probe,
+      "Baking targets: leave a scene whose nodes declare no bound unbounded (no probe of the field on the GPU)");
   cmd->callback([&run, &global, options] {
     run = [&global, options] {
       NodeLibrary library = load_node_library(global);
@@ -47,10 +48,11 @@ void register_compile(CLI::App& app, const GlobalOptions& global, CommandBody& r
       // whose camera is a uniform that may leave the reach the probe covered.
       const bool bakes = target == Target::Shadertoy || (target == Target::Glsl && options->bake);
       std::string bound_line;
-      const Graph baked = bakes ? naming_file(options->file, [&] {
-        return graph_to_bake(graph, library, options->file, !options->no_probe, &bound_line);
-      })
-                                : graph;
+      const Graph baked =
+          bakes ? naming_file(
+                      options->file,
+                      [&] { return graph_to_bake(graph, library, options->file, !options->no_probe, &bound_line); })
+                : graph;
       GeneratedShader shader = naming_file(options->file, [&] {
         return generate_shader(baked, library, {target, options->bake});
       });

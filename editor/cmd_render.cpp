@@ -51,7 +51,7 @@ struct RenderOptions {
   bool uniforms = false;  // keep params as uniforms instead of baking them
   int bench = 0;
   bool list_gpus = false;
-  bool no_cone = false;  // march every camera ray from the camera (no cone pre-pass)
+  bool no_cone = false;   // march every camera ray from the camera (no cone pre-pass)
   bool no_probe = false;  // --no-probe-bound: no probed bound where the nodes declare none
   double draw_budget = kDefaultDrawBudget;
   bool draw_stats = false;

@@ -23,8 +23,7 @@ fx::Graph parse(const std::string& json) { return fx::parse_graph(json, "probe.j
 
 // A code sphere of radius 1.1 whose node declares no bound.
 std::string unbounded_code_sphere() {
-  return fx::test::scene(
-      fx::test::replace(fx::test::kCodeSphere, R"x("bound": "vec4(0.0, 0.0, 0.0, $radius)",)x", ""));
+  return fx::test::scene(fx::test::replace(fx::test::kCodeSphere, R"x("bound": "vec4(0.0, 0.0, 0.0, $radius)",)x", ""));
 }
 
 fx::ProbedBound probe(const fx::Graph& graph) {
@@ -126,15 +125,16 @@ TEST_F(BoundProbeCli, CompileForShadertoyCarriesTheProbedRadius) {
   EXPECT_EQ(with.err, "");
   EXPECT_EQ(fx::test::read_file_bytes(path("probed.glsl")), expected.source);
 
-  const fx::test::CliOutcome without = fxplorer("compile \"" + twisted.string() + "\" --target shadertoy --no-probe-bound -o \"" +
-                                                path("plain.glsl").string() + "\"");
+  const fx::test::CliOutcome without =
+      fxplorer("compile \"" + twisted.string() + "\" --target shadertoy --no-probe-bound -o \"" +
+               path("plain.glsl").string() + "\"");
   EXPECT_EQ(without.code, 0) << without.err;
   EXPECT_EQ(fx::test::read_file_bytes(path("plain.glsl")),
             fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Shadertoy, true}).source);
 
   // --params says where the bound came from.
-  const fx::test::CliOutcome params =
-      fxplorer("compile \"" + twisted.string() + "\" --target shadertoy --params -o \"" + path("p.glsl").string() + "\"");
+  const fx::test::CliOutcome params = fxplorer("compile \"" + twisted.string() +
+                                               "\" --target shadertoy --params -o \"" + path("p.glsl").string() + "\"");
   EXPECT_NE(params.err.find("bound: probed, radius "), std::string::npos) << params.err;
 }
 
@@ -162,8 +162,9 @@ TEST_F(BoundProbeCli, ABadGraphIsStillOneLineAndExitTwo) {
     "nodes": [{"id": "step", "type": "box_fold"}, {"id": "chain", "type": "iterate", "params": {"iteratons": 3}},
               {"id": "render", "type": "render"}],
     "links": [{"from": "step.out", "to": "chain.steps"}, {"from": "chain.out", "to": "render.scene"}]})");
-  for (const std::string& command : {"compile \"" + bad + "\" --target shadertoy -o \"" + path("x.glsl").string() + "\"",
-                                     "render \"" + bad + "\" -o \"" + path("x.png").string() + "\" --size 16x16"}) {
+  for (const std::string& command :
+       {"compile \"" + bad + "\" --target shadertoy -o \"" + path("x.glsl").string() + "\"",
+        "render \"" + bad + "\" -o \"" + path("x.png").string() + "\" --size 16x16"}) {
     SCOPED_TRACE(command);
     const fx::test::CliOutcome out = fxplorer(command);
     EXPECT_EQ(out.code, 2);

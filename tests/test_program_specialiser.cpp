@@ -171,7 +171,6 @@ TEST(GlslBakedTarget, TheProgramCacheStaysBounded) {
   EXPECT_EQ(r.compiled_programs(), 1) << "the uniform program stays cached (most recently used)";
 }
 
-
 // A drag program (glsl-baked but the dragged param, CodegenOptions::live_params) draws the uniform
 // program's picture at the value its uniform is given, not the one it was generated with; a
 // second drag of the same param, the others unchanged, is the same program: the renderer's cache
@@ -212,7 +211,6 @@ TEST(GlslBakedTarget, ADragProgramDrawsItsUniformsValueAndIsReusedForTheSameDrag
   r.set_shader(uniform);
   EXPECT_EQ(r.compiled_programs(), 1) << "only the uniform program compiled here";
 }
-
 
 // Any drag program draws the baked program's picture (same values, some of them uniforms): the
 // params whose drag programs bench_viewer_programs times as faster or slower than the bake.

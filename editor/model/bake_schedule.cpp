@@ -98,8 +98,8 @@ std::optional<BakeSchedule::Request> BakeSchedule::start(double now) {
     if (!drag_wanted_ || drag_failed_) return std::nullopt;
     std::set<std::string> live = std::move(*drag_wanted_);
     drag_wanted_.reset();
-    if (active_ == Program::Drag && std::includes(active_spec_.live.begin(), active_spec_.live.end(), live.begin(),
-                                                  live.end()))
+    if (active_ == Program::Drag &&
+        std::includes(active_spec_.live.begin(), active_spec_.live.end(), live.begin(), live.end()))
       return std::nullopt;  // the drag program drawn has them as uniforms already
     in_flight_ = request(std::move(live));
   }

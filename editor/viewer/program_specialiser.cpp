@@ -200,9 +200,9 @@ std::string ProgramSpecialiser::report(const Renderer& renderer) const {
     << static_cast<int>(slowest_swap_seconds_ * 1e3) << " ms, worker glslang "
     << static_cast<int>(slowest_validate_seconds_ * 1e3) << " ms, compile "
     << static_cast<int>(slowest_compile_seconds_ * 1e3) << " ms, slowest frame that swapped one in "
-    << static_cast<int>(slowest_first_frame_seconds_ * 1e3) << " ms; drag programs: " << c.drag_started
-    << " started, " << c.drag_swapped_in << " swapped in (" << drag_reused_ << " reused from the cache), "
-    << drag_frames_ << " frames drawn with one";
+    << static_cast<int>(slowest_first_frame_seconds_ * 1e3) << " ms; drag programs: " << c.drag_started << " started, "
+    << c.drag_swapped_in << " swapped in (" << drag_reused_ << " reused from the cache), " << drag_frames_
+    << " frames drawn with one";
   return s.str();
 }
 

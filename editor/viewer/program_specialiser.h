@@ -94,7 +94,8 @@ class ProgramSpecialiser {
   void work();
   // The schedule's verdict on a finished program: swapped in (`program`, or the renderer's
   // cached one when empty) or not.
-  bool swap_in(Renderer& renderer, long ticket, GeneratedShader shader, PreparedProgram program, const std::string& how);
+  bool swap_in(Renderer& renderer, long ticket, GeneratedShader shader, PreparedProgram program,
+               const std::string& how);
 
   bool log_;
   GLFWwindow* context_ = nullptr;

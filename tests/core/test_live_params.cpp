@@ -72,10 +72,10 @@ TEST(LiveParams, AnEnumStaysAConstantAndUnknownNamesChangeNothing) {
 }
 
 TEST(LiveParams, AGroupsExposedParamNamesTheInnerUniformAndAnInnerParamItsPath) {
-  const fx::Graph g = fx::group_nodes(
-      fx::load_graph_file(fs::path(FX_SOURCE_DIR) / "graphs/composed/mandelbox-from-folds.json",
-                          fx::test::builtin_library()),
-      {"boxfold", "spherefold", "scaleadd"}, "box", {{"scaleadd", "scale"}});
+  const fx::Graph g =
+      fx::group_nodes(fx::load_graph_file(fs::path(FX_SOURCE_DIR) / "graphs/composed/mandelbox-from-folds.json",
+                                          fx::test::builtin_library()),
+                      {"boxfold", "spherefold", "scaleadd"}, "box", {{"scaleadd", "scale"}});
   const fx::GeneratedShader exposed = drag(g, {{"box", "scale"}});
   EXPECT_NE(exposed.source.find("uniform float u_box_scaleadd_scale = 2.0;"), std::string::npos);
   ASSERT_NE(exposed.find_param("box", "scale"), nullptr) << "set through the group node's param";

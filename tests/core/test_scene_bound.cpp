@@ -55,11 +55,9 @@ TEST(SceneBoundSource, AnIntersectionNeedsOneBoundedSideAUnionBoth) {
   const fx::NodeLibrary& lib = fx::test::builtin_library();
   const std::string plane = R"({"id": "a", "type": "plane"})";
   const std::string ball = R"({"id": "b", "type": "sphere", "params": {"radius": 1.0}})";
-  EXPECT_EQ(fx::scene_bound_source(parse(combined(plane, ball, "intersection")), lib),
-            fx::SceneBoundSource::Automatic);
+  EXPECT_EQ(fx::scene_bound_source(parse(combined(plane, ball, "intersection")), lib), fx::SceneBoundSource::Automatic);
   EXPECT_EQ(fx::scene_bound_source(parse(combined(plane, ball, "union")), lib), fx::SceneBoundSource::Unbounded);
-  EXPECT_EQ(fx::scene_bound_source(parse(combined(plane, ball, "smooth_union")), lib),
-            fx::SceneBoundSource::Unbounded);
+  EXPECT_EQ(fx::scene_bound_source(parse(combined(plane, ball, "smooth_union")), lib), fx::SceneBoundSource::Unbounded);
 }
 
 // A chain far deeper than a call stack holds: the source is found in schedule order, not by
@@ -91,8 +89,10 @@ TEST(ProbeReach, TheCameraPlusMaxDistanceOverTheCamerasKeys) {
   EXPECT_NEAR(*fx::probe_reach(g, lib), std::sqrt(25.0 + 12.25 + 42.25) + 50.0, 1e-9);
   // An animated camera: each component's largest magnitude over the keys.
   fx::Animation animation;
-  animation.tracks.push_back({"render", "camera_position", {{0.0, std::vector<double>{1.0, -8.0, 0.0}},
-                                                             {2.0, std::vector<double>{-9.0, 2.0, 3.0}}}});
+  animation.tracks.push_back(
+      {"render",
+       "camera_position",
+       {{0.0, std::vector<double>{1.0, -8.0, 0.0}}, {2.0, std::vector<double>{-9.0, 2.0, 3.0}}}});
   animation.tracks.push_back({"render", "max_distance", {{0.0, 20.0}, {1.0, 60.0}}});
   g.animation = animation;
   EXPECT_NEAR(*fx::probe_reach(g, lib), std::sqrt(81.0 + 64.0 + 9.0) + 60.0, 1e-9);

@@ -24,10 +24,10 @@ struct ProbedBound {
   };
   Kind kind = Kind::Automatic;
   double radius = 0.0;
-  int shells = 0;         // probe draws' shells (each ProbeShell's points)
-  int points = 0;         // field samples taken in all
+  int shells = 0;             // probe draws' shells (each ProbeShell's points)
+  int points = 0;             // field samples taken in all
   double milliseconds = 0.0;  // the probe's wall time, program build included
-  std::string reason;     // why Unbounded: "a plane", "probe off", ...
+  std::string reason;         // why Unbounded: "a plane", "probe off", ...
   // "bound: probed, radius 4.213 (3 shells, 12168 points, 41 ms)" / "bound: automatic" / ...
   std::string line() const;
 };

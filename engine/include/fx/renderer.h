@@ -197,9 +197,9 @@ class Renderer {
 
   // Programs compiled so far (the cache is keyed by GeneratedShader::hash).
   size_t cached_programs() const;
-  long long compiled_programs() const;  // programs this renderer compiled itself (not prepared ones)
+  long long compiled_programs() const;         // programs this renderer compiled itself (not prepared ones)
   bool has_program(std::uint64_t hash) const;  // set_shader of a shader with this hash compiles nothing
-  std::string gl_renderer() const;      // GL_RENDERER
+  std::string gl_renderer() const;             // GL_RENDERER
 
  private:
   friend class RenderJob;

@@ -94,7 +94,8 @@ ProbedBound probe_scene_bound(const Graph& graph, const NodeLibrary& library, bo
     const std::optional<double> inner = descend(radius);
     if (!inner || *inner > (shell == 0 ? kUseful : kGain) * radius) {
       if (shell == 0) {
-        out.reason = "the field proves no shell far out empty: a plane, a repetition, or a field steeper than a distance";
+        out.reason =
+            "the field proves no shell far out empty: a plane, a repetition, or a field steeper than a distance";
         return out;
       }
       break;

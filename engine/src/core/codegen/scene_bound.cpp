@@ -164,8 +164,7 @@ std::optional<double> probe_reach(const Graph& graph, const NodeLibrary& library
     const NodeDef& d = *f.index.defs[n];
     for (const std::string* code : {&d.library_glsl, &d.instance_glsl})
       for (const char* clock : {"fx_time", "fx_frame", "iTime", "iFrame"})
-        if (code->find(clock) != std::string::npos)
-          return refuse("node " + f.flat.nodes[n].id + " reads the time");
+        if (code->find(clock) != std::string::npos) return refuse("node " + f.flat.nodes[n].id + " reads the time");
     if (f.flat.animation)
       for (const AnimationTrack& t : f.flat.animation->tracks)
         if (t.node == f.flat.nodes[n].id) return refuse("node " + t.node + "'s " + t.param + " is animated");
@@ -241,7 +240,8 @@ std::optional<double> shell_inner_radius(double radius, double covering_angle, c
   return std::max(radius - a + 1e-4 * radius, 1e-4 * radius);
 }
 
-double radial_slope(double outer, const std::vector<float>& at_outer, double inner, const std::vector<float>& at_inner) {
+double radial_slope(double outer, const std::vector<float>& at_outer, double inner,
+                    const std::vector<float>& at_inner) {
   double slope = 0.0;
   for (size_t i = 0; i < std::min(at_outer.size(), at_inner.size()); ++i) {
     if (!std::isfinite(at_outer[i]) || !std::isfinite(at_inner[i])) return INFINITY;

@@ -76,21 +76,23 @@ TEST(ViewerBudget, F12RendersInTheBackgroundAndCancelStopsIt) {
   fs::copy_file(FX_SOURCE_DIR "/graphs/examples/mandelbulb.json", dir / "g.json");
   std::string log;
   const int rc = run_viewer(dir,
-                            "g.json --size 960x540 --shot-size 320x180 --shot-samples 4 --replay '" FX_SOURCE_DIR
+                            // A job of several UI frames' work: at 320x180 x 4 samples the baked bulb
+                            // took 0.12 s, five frames, on a quiet machine.
+                            "g.json --size 960x540 --shot-size 480x270 --shot-samples 8 --replay '" FX_SOURCE_DIR
                             "/tests/viewer/screenshot_job.replay'",
                             log);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("screenshot cancelled: g-shot.png not written"), std::string::npos) << log;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(
-      log, m, std::regex(R"(saved g-shot\.png \(320x180, [0-9.]+ s, ([0-9]+) UI frames meanwhile\))")))
+      log, m, std::regex(R"(saved g-shot\.png \(480x270, [0-9.]+ s, ([0-9]+) UI frames meanwhile\))")))
       << log;
   EXPECT_GT(std::stoi(m[1].str()), 5) << "the UI kept drawing frames while the job rendered\n" << log;
   // The F12 dialog was open for a few frames, twice: no render work in those.
   EXPECT_GE(number_after(log, "samples [0-9]+, the first in [0-9]+ frames;"), 4) << log;
   const fx::Image shot = fx::read_image(dir / "g-shot.png");
-  EXPECT_EQ(shot.width, 320);
-  EXPECT_EQ(shot.height, 180);
+  EXPECT_EQ(shot.width, 480);
+  EXPECT_EQ(shot.height, 270);
   EXPECT_TRUE(fx::read_embedded_graph(dir / "g-shot.png").has_value()) << "the screenshot carries its graph";
   fs::remove_all(dir);
 }

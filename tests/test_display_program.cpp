@@ -56,6 +56,13 @@ TEST(DisplayProgram, ResolvesTheScenesPictureAndFollowsItsParams) {
   ASSERT_TRUE(renderer.set_param("u_render_exposure", {0.4}));
   const fx::Image darker = fx::test::resolve_progressive(renderer, kW, kH);
   EXPECT_GT(max_difference(darker, by_display), 0.05f) << "the exposure reached the display program";
+  // The same display transform again with another default (a rebuild): kept, at the new values.
+  fx::Graph brighter = graph;
+  brighter.find(brighter.output)->params["exposure"] = 3.0;
+  renderer.set_display_shader(fx::generate_shader(brighter, fx::test::builtin_library(), {fx::Target::Display, false}));
+  EXPECT_GT(max_difference(fx::test::resolve_progressive(renderer, kW, kH), darker), 0.05f);
+  renderer.set_display_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Display, false}));
+  ASSERT_TRUE(renderer.set_param("u_render_exposure", {0.4}));
   renderer.set_display_shader({});  // back to the scene's mode 1, with the same exposure
   EXPECT_LT(max_difference(fx::test::resolve_progressive(renderer, kW, kH), darker), 1e-5f);
 }

@@ -318,15 +318,21 @@ void Renderer::set_shader(const GeneratedShader& shader, PreparedProgram prepare
 
 void Renderer::set_display_shader(const GeneratedShader& display) {
   State& s = *state_;
-  s.display_program.reset();
+  // The viewer sets it at every rebuild; most leave the display transform as it was (only the
+  // uniforms' defaults may differ), so the program it has is kept rather than compiled again.
+  const bool same =
+      s.display_program && !display.source.empty() && same_program(s.display_shader.source, display.source);
+  if (!same) s.display_program.reset();
   s.display_values.clear();
   s.display_shader = display;
   if (display.source.empty()) return;
-  try {
-    s.display_program = std::make_unique<gl::Program>(display);
-  } catch (...) {
-    s.display_shader = GeneratedShader{};
-    throw;
+  if (!same) {
+    try {
+      s.display_program = std::make_unique<gl::Program>(display);
+    } catch (...) {
+      s.display_shader = GeneratedShader{};
+      throw;
+    }
   }
   for (const ParamSlot& slot : display.params)
     if (s.write_param(*s.display_program, slot.uniform, slot.value)) s.display_values[slot.uniform] = slot.value;

@@ -36,7 +36,9 @@ const browser = spawn(
   ["--headless", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox",
    "--remote-debugging-pipe", "--no-first-run", "--no-default-browser-check", "--disable-extensions",
    "--hide-scrollbars", "--mute-audio", `--user-data-dir=${profile}`, "--window-size=1024,1024", "about:blank"],
-  { stdio: ["ignore", "ignore", "pipe", "pipe", "pipe"] });
+  // Its own process group: the renderer, GPU and crashpad children outlive a kill of the browser
+  // alone and keep writing into the profile, so the end kills the whole group.
+  { stdio: ["ignore", "ignore", "pipe", "pipe", "pipe"], detached: true });
 let stderr = "";
 browser.stderr.on("data", (d) => { stderr += d; });
 
@@ -146,8 +148,20 @@ try {
   if (stderr) console.error(stderr.split("\n").slice(-5).join("\n"));
   exitCode = 1;
 } finally {
-  browser.kill("SIGKILL");
-  if (browser.exitCode === null && browser.signalCode === null) await new Promise((r) => browser.once("exit", r));
-  rmSync(profile, { recursive: true, force: true });
+  const exited = browser.exitCode !== null || browser.signalCode !== null;
+  const exit = exited ? Promise.resolve() : new Promise((r) => browser.once("exit", r));
+  try {
+    process.kill(-browser.pid, "SIGKILL");
+  } catch {
+    browser.kill("SIGKILL");  // the group is gone already
+  }
+  await exit;
+  // A child may still be closing a file in the profile for a moment after the kill: retry, and a
+  // profile left in /tmp is not a failure of the page.
+  try {
+    rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
+  } catch (e) {
+    console.error("drive_page: left the profile " + profile + ": " + e.code);
+  }
 }
 process.exit(exitCode);

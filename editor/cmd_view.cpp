@@ -24,6 +24,7 @@ struct ViewCliOptions {
   bool no_previews = false;
   bool no_ui_cache = false;
   bool no_bake = false;
+  bool no_warm = false;
   bool orbit_demo = false;
   std::string shot_size = "1920x1080";
   int shot_samples = 16;
@@ -90,6 +91,8 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
   cmd->add_flag("--no-ui-cache", o->no_ui_cache,
                 "Rasterise the panels every frame, even when unchanged (for comparison)");
   cmd->add_flag("--no-bake", o->no_bake, "Keep the uniform program when still: no baked program (for comparison)");
+  cmd->add_flag("--no-warm", o->no_warm,
+                "Make drag programs only once a drag starts, not for the selected node's sliders while still");
   cmd->add_option("--autosave-seconds", o->autosave_seconds,
                   "Seconds between autosaves of unsaved changes (default 20)")
       ->group(test)
@@ -125,6 +128,7 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       v.node_previews = !o->no_previews;
       v.ui_cache = !o->no_ui_cache;
       v.bake = !o->no_bake;
+      v.warm = !o->no_warm;
       v.load_library = [&global] { return load_node_library(global); };
       // A development build watches its source nodes/ folder, so editing a node file hot-reloads.
       if (fs::path nodes = find_in_source("nodes/core/prelude.glsl"); !nodes.empty())

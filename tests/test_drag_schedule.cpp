@@ -156,4 +156,83 @@ TEST(DragSchedule, AFailedDragProgramIsNotAskedForAgainUntilTheTopologyChanges) 
   EXPECT_EQ(s.counts().failed, 1);
 }
 
+// Warm drag programs: made one by one once the graph is still and baked, for the hinted params
+// (the selected node's sliders); the first edit of one takes its program, no compile, no wait.
+TEST(DragSchedule, WarmProgramsAreMadeWhenStillAndServeTheFirstEditOfADrag) {
+  BakeSchedule s = baked_at_power_8();
+  EXPECT_FALSE(s.start(1.0)) << "no hints: nothing more to make";
+  s.set_warm_hints({{"bulb.power"}, {"bulb.bailout"}});
+  auto power = s.start(1.1);
+  ASSERT_TRUE(power);
+  EXPECT_TRUE(power->warm);
+  EXPECT_EQ(power->live, std::set<std::string>{"bulb.power"});
+  EXPECT_FALSE(s.start(1.2)) << "one program at a time";
+  EXPECT_TRUE(s.warm_finished(power->ticket, true)) << "kept: made for these values";
+  EXPECT_EQ(s.active(), Program::Baked) << "a warm program is not drawn";
+  auto bailout = s.start(1.3);
+  ASSERT_TRUE(bailout && bailout->warm);
+  EXPECT_EQ(bailout->live, std::set<std::string>{"bulb.bailout"});
+  EXPECT_TRUE(s.warm_finished(bailout->ticket, true));
+  EXPECT_FALSE(s.start(1.4)) << "every hint served";
+  // The first edit of a power drag: back from the baked program, and a warm one serves it.
+  EXPECT_TRUE(s.params_changed(10.0, values(8.1)));
+  ASSERT_EQ(s.last_edit(), std::set<std::string>{"bulb.power"});
+  EXPECT_TRUE(s.has_warm({"bulb.power"}));
+  EXPECT_FALSE(s.has_warm({"bulb.bailout"})) << "its power is baked at 8: the graph has left it";
+  s.take_warm({"bulb.power"});
+  EXPECT_EQ(s.active(), Program::Drag);
+  EXPECT_EQ(s.active_live(), std::set<std::string>{"bulb.power"});
+  EXPECT_FALSE(s.params_changed(10.05, values(8.2))) << "the drag's edits stay on it";
+  EXPECT_FALSE(s.start(10.06)) << "no drag program to compile: the warm one has the power as a uniform";
+  // Still again: the bake of power 8.2, then the bailout's program again (its constants moved);
+  // the power's warm program still serves (only the power moved).
+  auto bake = s.start(10.5);
+  ASSERT_TRUE(bake && !bake->warm && bake->live.empty());
+  EXPECT_TRUE(s.finished(bake->ticket, true));
+  auto again = s.start(10.6);
+  ASSERT_TRUE(again && again->warm);
+  EXPECT_EQ(again->live, std::set<std::string>{"bulb.bailout"});
+  EXPECT_EQ(s.counts().warm_started, 3);
+  EXPECT_EQ(s.counts().warm_taken, 1);
+  EXPECT_EQ(s.counts().drag_started, 0) << "the drag never waited for a compile";
+}
+
+TEST(DragSchedule, AWarmProgramTheGraphLeftIsDroppedAndAFailureStopsWarming) {
+  BakeSchedule s = baked_at_power_8();
+  s.set_warm_hints({{"bulb.power"}, {"bulb.bailout"}});
+  auto power = s.start(1.1);
+  ASSERT_TRUE(power);
+  s.params_changed(2.0, values(8.0, 3.0));  // the bailout moved while the power's program compiled
+  EXPECT_FALSE(s.warm_finished(power->ticket, true)) << "its bailout is baked at 2: stale";
+  EXPECT_FALSE(s.has_warm({"bulb.power"}));
+  auto bake = s.start(2.5);
+  ASSERT_TRUE(bake && !bake->warm);
+  EXPECT_TRUE(s.finished(bake->ticket, true));
+  auto retry = s.start(2.6);
+  ASSERT_TRUE(retry && retry->warm);
+  EXPECT_FALSE(s.warm_finished(retry->ticket, false));
+  EXPECT_FALSE(s.start(2.7)) << "a failed drag program ends warming until the topology changes";
+  s.graph_changed(3.0, values(8.0, 3.0));
+  auto rebake = s.start(3.5);
+  ASSERT_TRUE(rebake);
+  EXPECT_TRUE(s.finished(rebake->ticket, true));
+  EXPECT_TRUE(s.start(3.6)) << "a new topology warms again";
+}
+
+TEST(DragSchedule, DragHintsAreTheSelectedNodesSliders) {
+  fx::Graph g = fx::load_graph_file(std::filesystem::path(FX_SOURCE_DIR) / "graphs/examples/mandelbulb.json",
+                                    fx::test::builtin_library());
+  const auto& lib = fx::test::builtin_library();
+  using Hints = std::vector<std::set<std::string>>;
+  EXPECT_EQ(fx::editor::drag_hints(g, lib, {"bulb"}, 6),
+            (Hints{{"bulb.power"}, {"bulb.iterations"}, {"bulb.bailout"}, {"bulb.trap_shape"}}))
+      << "the trap enum is a combo, not a drag";
+  EXPECT_EQ(fx::editor::drag_hints(g, lib, {"bulb"}, 2), (Hints{{"bulb.power"}, {"bulb.iterations"}}));
+  EXPECT_TRUE(fx::editor::drag_hints(g, lib, {}, 6).empty());
+  EXPECT_TRUE(fx::editor::drag_hints(g, lib, {"bulb", "sun"}, 6).empty()) << "the inspector shows one node";
+  EXPECT_TRUE(fx::editor::drag_hints(g, lib, {"nosuchnode"}, 6).empty());
+  for (const auto& h : fx::editor::drag_hints(g, lib, {g.output}, 16))
+    EXPECT_FALSE(h.begin()->starts_with(g.output + ".camera_")) << *h.begin();
+}
+
 }  // namespace

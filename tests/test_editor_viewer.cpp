@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fx/image_io.h"
+#include "model/bake_schedule.h"
 
 namespace {
 
@@ -719,22 +720,37 @@ TEST(ViewerWindow, ReplayCachedPanelsMatchPanelsDrawnEveryFrame) {
 
 // Plays a replay that holds at `wait-file baked_N` until the log shows the n-th swap to a baked
 // program (the test writes baked_1 .. baked_<bakes>, waiting up to 2 minutes for each).
-int run_viewer_syncing_bakes(const fs::path& dir, const std::string& replay, size_t bakes, std::string& log) {
+// Runs the viewer on `replay` and writes each sync file the replay waits for (wait-file) once the
+// viewer's log holds its marker that many times: the worker's compiles take seconds under load.
+struct LogSync {
+  std::string file, marker;
+  size_t count = 1;
+};
+int run_viewer_syncing(const fs::path& dir, const std::string& replay, const std::string& extra,
+                       const std::vector<LogSync>& syncs, std::string& log) {
   int rc = -1;
-  std::thread viewer([&] { rc = run_viewer(dir, replay_args(replay), log); });
-  auto count_baked = [&] {
+  std::thread viewer([&] { rc = run_viewer(dir, replay_args(replay, extra), log); });
+  auto count = [&](const std::string& marker) {
     const std::string text = read_text(dir / "stderr.txt");
     size_t n = 0;
-    for (size_t at = text.find("program: baked ("); at != std::string::npos; at = text.find("program: baked (", at + 1))
-      ++n;
+    for (size_t at = text.find(marker); at != std::string::npos; at = text.find(marker, at + 1)) ++n;
     return n;
   };
-  for (size_t n = 1; n <= bakes; ++n) {
-    for (int i = 0; i < 1200 && count_baked() < n; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    std::ofstream(dir / ("baked_" + std::to_string(n))) << "";
+  for (const LogSync& sync : syncs) {
+    for (int i = 0; i < 1200 && count(sync.marker) < sync.count; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::ofstream(dir / sync.file) << "";
   }
   viewer.join();
   return rc;
+}
+
+// The same writing baked_1 .. baked_N as each baked program swaps in, warm drag programs off (the
+// tests that use it see the drag programs compiled once a drag starts).
+int run_viewer_syncing_bakes(const fs::path& dir, const std::string& replay, size_t bakes, std::string& log) {
+  std::vector<LogSync> syncs;
+  for (size_t n = 1; n <= bakes; ++n) syncs.push_back({"baked_" + std::to_string(n), "program: baked (", n});
+  return run_viewer_syncing(dir, replay, "--no-warm", syncs, log);
 }
 
 // The specialised program (issue 12, tests/viewer/bake_drag.replay): once the graph is still the
@@ -795,7 +811,7 @@ TEST(ViewerWindow, ReplayDragDrawsTheDragProgramThenTheBakedOne) {
                                            R"(uniform, \d+ stale, (\d+) failed; (\d+) baked frames with stale )"
                                            R"(values; the renderer compiled (\d+) programs itself, caches (\d+).*)"
                                            R"(drag programs: (\d+) started, (\d+) swapped in \((\d+) reused from the )"
-                                           R"(cache\), (\d+) frames drawn with one)")))
+                                           R"(cache, \d+ warm\), (\d+) frames drawn with one)")))
       << log;
   EXPECT_EQ(m[1], "baked") << "the still graph ends on the baked program";
   EXPECT_GE(std::stoi(m[3]), 5) << "baked, drag, baked, drag (reused), baked";
@@ -810,6 +826,52 @@ TEST(ViewerWindow, ReplayDragDrawsTheDragProgramThenTheBakedOne) {
   std::smatch p;
   ASSERT_TRUE(std::regex_search(saved, p, std::regex(R"("power": ([0-9.]+))"))) << saved;
   EXPECT_GT(std::abs(std::stod(p[1]) - 8.0), 0.2) << "the drags moved the power";
+  fs::remove_all(dir);
+}
+
+// Warm drag programs (issue 12, tests/viewer/warm_drag.replay): with the bulb selected and the
+// graph still, the drag programs of its sliders are made on the worker after the bake; a quick
+// drag of the power then swaps the power's in at its first edit (no frame of the uniform
+// program, nothing compiled on the UI thread), and still again the baked program of the new power.
+TEST(ViewerWindow, ReplayDragOfASelectedNodeStartsOnItsWarmDragProgram) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch_with_mandelbulb("warm_drag");
+  std::string log;
+  const int rc = run_viewer_syncing(
+      dir, "warm_drag.replay", "",
+      {{"warm_ready", "warm drag program ready: bulb.power"}, {"baked_2", "program: baked (", 2}}, log);
+  ASSERT_EQ(rc, 0) << log;
+  const size_t ready = log.find("warm drag program ready: bulb.power");
+  ASSERT_NE(ready, std::string::npos) << "the power's drag program was never warmed:\n" << log;
+  ASSERT_LT(log.find("program: baked ("), ready) << "warm programs come after the bake:\n" << log;
+  const size_t first = log.find("fxplorer view: program: ", ready);
+  ASSERT_NE(first, std::string::npos) << "the drag swapped nothing in:\n" << log;
+  EXPECT_EQ(log.compare(first, 50, "fxplorer view: program: drag: bulb.power (warm, sw"), 0)
+      << "the drag's first edit did not take the warm program:\n"
+      << log.substr(first, 200);
+  const size_t baked_again = log.find("program: baked (", first);
+  ASSERT_NE(baked_again, std::string::npos) << "not baked after the drag:\n" << log;
+  EXPECT_EQ(log.substr(first, baked_again - first).find("program: uniform"), std::string::npos)
+      << "a frame of the drag drew the uniform program:\n"
+      << log.substr(first, baked_again - first);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      log, m,
+      std::regex(R"((\d+) failed; (\d+) baked frames with stale values; the renderer compiled (\d+) programs itself.*)"
+                 R"(\((\d+) reused from the cache, (\d+) warm\), (\d+) frames drawn with one; warm drag programs: )"
+                 R"((\d+) started, (\d+) kept)")))
+      << log;
+  EXPECT_EQ(m[1], "0") << "no program failed";
+  EXPECT_EQ(m[2], "0") << "every frame drew a program that has the graph's values";
+  EXPECT_EQ(m[3], "1") << "the uniform program compiled once (at open): the warm one came from the cache";
+  EXPECT_GE(std::stoi(m[5]), 1) << "the drag took a warm program";
+  EXPECT_GT(std::stoi(m[6]), 0) << "the drag program drew the drag's frames";
+  EXPECT_GE(std::stoi(m[8]), 1);
+  EXPECT_LE(std::stoi(m[7]), static_cast<int>(2 * fx::editor::kMaxWarmPrograms)) << "the bulb's sliders, twice at most";
+  const std::string saved = read_text(dir / "g.json");
+  std::smatch p;
+  ASSERT_TRUE(std::regex_search(saved, p, std::regex(R"("power": ([0-9.]+))"))) << saved;
+  EXPECT_GT(std::abs(std::stod(p[1]) - 8.0), 0.2) << "the drag moved the power";
   fs::remove_all(dir);
 }
 

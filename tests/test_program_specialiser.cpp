@@ -146,29 +146,58 @@ TEST(GlslBakedTarget, APreparedBakedProgramDrawsTheUniformPictureAndOrbitsWithou
   }
 }
 
-TEST(GlslBakedTarget, TheProgramCacheStaysBounded) {
-  // A small scene: the test is the cache, not the compiler.
-  const fx::Graph g = fx::parse_graph(R"({"format": "fxplorer-graph", "version": 1,
+// A small scene, for the tests of the cache rather than the compiler: its program for `target`,
+// and for variant i >= 0 with another radius (a user who edits and pauses again and again makes
+// a baked variant per set of values).
+fx::GeneratedShader ball_program(fx::Target target, int variant = -1) {
+  fx::Graph g = fx::parse_graph(R"({"format": "fxplorer-graph", "version": 1,
     "nodes": [{"id": "ball", "type": "sphere"}, {"id": "render", "type": "render"}],
     "links": [{"from": "ball.out", "to": "render.scene"}]})",
-                                      "g.json", fx::test::builtin_library());
-  const auto& lib = fx::test::builtin_library();
-  const fx::GeneratedShader uniform = fx::generate_shader(g, lib, {fx::Target::GlslLive, false});
+                                "g.json", fx::test::builtin_library());
+  if (variant >= 0) g.find("ball")->params["radius"] = 0.5 + 0.1 * variant;
+  return fx::generate_shader(g, fx::test::builtin_library(), {target, false});
+}
+
+TEST(GlslBakedTarget, TheProgramCacheStaysBounded) {
+  const fx::GeneratedShader uniform = ball_program(fx::Target::GlslLive);
   fx::test::gl_context();
   fx::Renderer r;
   r.set_shader(uniform);
-  // A baked variant per set of values, as a user who edits and pauses again and again makes.
   for (int i = 0; i < static_cast<int>(fx::kMaxCachedPrograms) + 3; ++i) {
-    fx::Graph edited = g;
-    for (fx::Node& n : edited.nodes)
-      if (n.id == "ball") n.params["radius"] = 0.5 + 0.1 * i;
-    const fx::GeneratedShader baked = fx::generate_shader(edited, lib, {fx::Target::GlslBaked, false});
+    const fx::GeneratedShader baked = ball_program(fx::Target::GlslBaked, i);
     r.set_shader(baked, fx::prepare_program(baked));
     r.set_shader(uniform);  // every edit draws with the uniform program first
     EXPECT_LE(r.cached_programs(), fx::kMaxCachedPrograms);
   }
   EXPECT_EQ(r.cached_programs(), fx::kMaxCachedPrograms) << "the recent ones are kept";
   EXPECT_EQ(r.compiled_programs(), 1) << "the uniform program stays cached (most recently used)";
+}
+
+// The viewer's warm drag programs: keep_program caches a prepared program without drawing it (a
+// later set_shader compiles nothing), and the pinned uniform program outlives any number of them.
+TEST(ProgramCache, KeptProgramsWaitInTheCacheAndThePinnedOneStays) {
+  const fx::GeneratedShader uniform = ball_program(fx::Target::GlslLive);
+  fx::test::gl_context();
+  fx::Renderer r;
+  r.set_shader(uniform);
+  r.pin_program(uniform.hash);
+  r.begin_accumulation(16, 16);
+  r.add_sample();
+  for (int i = 0; i < static_cast<int>(fx::kMaxCachedPrograms) + 3; ++i) {
+    const fx::GeneratedShader baked = ball_program(fx::Target::GlslBaked, i);
+    r.keep_program(baked, fx::prepare_program(baked));
+    EXPECT_TRUE(r.has_program(baked.hash));
+    EXPECT_LE(r.cached_programs(), fx::kMaxCachedPrograms);
+    if (i == 0) {
+      r.set_shader(baked);  // from the cache
+      EXPECT_EQ(r.compiled_programs(), 1) << "a kept program compiles nothing when drawn";
+    }
+  }
+  EXPECT_EQ(r.accumulated_samples(), 1) << "keeping programs draws nothing";
+  EXPECT_TRUE(r.has_program(uniform.hash)) << "the pinned uniform program was pushed out";
+  r.set_shader(uniform);
+  EXPECT_EQ(r.compiled_programs(), 1);
+  EXPECT_THROW(r.keep_program(uniform, fx::PreparedProgram{}), std::invalid_argument);
 }
 
 // A drag program (glsl-baked but the dragged param, CodegenOptions::live_params) draws the uniform

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "fx/code_node.h"
+#include "fx/group.h"
 
 namespace fx::editor {
 
@@ -33,6 +34,24 @@ ProgramValues program_values(const Graph& graph) {
   return out;
 }
 
+std::vector<std::set<std::string>> drag_hints(const Graph& graph, const NodeLibrary& library,
+                                              const std::set<std::string>& selection, size_t max) {
+  std::vector<std::set<std::string>> out;
+  if (selection.size() != 1) return out;  // the inspector shows one node's params
+  const Node* node = graph.find(*selection.begin());
+  const NodeDef* def = node ? node_def_of(*node, library) : nullptr;
+  if (def == nullptr) return out;
+  for (const ParamDef& p : def->params) {
+    if (out.size() >= max) break;
+    if (p.type == ParamType::Enum || p.type == ParamType::Bool) continue;     // a combo or a click, not a drag
+    if (node->id == graph.output && p.name.starts_with("camera_")) continue;  // a uniform in every program
+    const bool driven = std::any_of(graph.links.begin(), graph.links.end(),
+                                    [&](const Link& l) { return l.to.node == node->id && l.to.port == p.name; });
+    if (!driven) out.push_back({node->id + "." + p.name});
+  }
+  return out;
+}
+
 std::optional<std::set<std::string>> changed_params(const ProgramValues& before, const ProgramValues& after) {
   if (before.animated != after.animated || before.definitions != after.definitions) return std::nullopt;
   std::set<std::string> out;
@@ -54,6 +73,7 @@ bool BakeSchedule::graph_changed(double now, ProgramValues values) {
   values_ = std::move(values);
   changed_at_ = now;
   failed_ = drag_failed_ = false;
+  warm_.clear();  // of another topology
   last_edit_.reset();
   drag_wanted_.reset();
   const bool was_specialised = active_ != Program::Uniform;
@@ -88,12 +108,38 @@ BakeSchedule::Spec BakeSchedule::request(std::set<std::string> live) {
   return {++next_ticket_, generation_, std::move(live), values_};
 }
 
+const BakeSchedule::Spec* BakeSchedule::warm_for(const std::set<std::string>& live) const {
+  for (const Spec& spec : warm_)
+    if (spec.live == live && serves(spec)) return &spec;
+  return nullptr;
+}
+
+bool BakeSchedule::has_warm(const std::set<std::string>& live) const { return warm_for(live) != nullptr; }
+
+void BakeSchedule::take_warm(const std::set<std::string>& live) {
+  const Spec* spec = warm_for(live);
+  if (spec == nullptr) return;
+  active_ = Program::Drag;
+  active_spec_ = *spec;
+  ++counts_.warm_taken;
+  ++counts_.swapped_in;
+  ++counts_.drag_swapped_in;
+}
+
 std::optional<BakeSchedule::Request> BakeSchedule::start(double now) {
   if (in_flight_) return std::nullopt;
   if (now - changed_at_ >= still_seconds_) {
     drag_wanted_.reset();
-    if (failed_ || active_ == Program::Baked) return std::nullopt;
-    in_flight_ = request({});
+    if (!failed_ && active_ != Program::Baked) {
+      in_flight_ = request({});
+    } else {
+      // Still and baked: warm the next hinted drag program that no kept one serves.
+      if (drag_failed_) return std::nullopt;
+      auto next = std::find_if(hints_.begin(), hints_.end(), [&](const auto& h) { return !has_warm(h); });
+      if (next == hints_.end()) return std::nullopt;
+      in_flight_ = {++next_ticket_, generation_, *next, values_, true};
+      ++counts_.warm_started;
+    }
   } else {
     if (!drag_wanted_ || drag_failed_) return std::nullopt;
     std::set<std::string> live = std::move(*drag_wanted_);
@@ -103,7 +149,27 @@ std::optional<BakeSchedule::Request> BakeSchedule::start(double now) {
       return std::nullopt;  // the drag program drawn has them as uniforms already
     in_flight_ = request(std::move(live));
   }
-  return Request{in_flight_->ticket, in_flight_->live};
+  return Request{in_flight_->ticket, in_flight_->live, in_flight_->warm};
+}
+
+bool BakeSchedule::warm_finished(long ticket, bool ok) {
+  if (!in_flight_ || in_flight_->ticket != ticket) return false;
+  Spec spec = std::move(*in_flight_);
+  in_flight_.reset();
+  if (!ok) {
+    if (spec.generation == generation_) drag_failed_ = true;
+    ++counts_.failed;
+    return false;
+  }
+  if (!serves(spec)) {
+    ++counts_.stale;
+    return false;
+  }
+  // One kept per set: a newer one (made after the values moved) replaces the older.
+  std::erase_if(warm_, [&](const Spec& s) { return s.live == spec.live; });
+  warm_.push_back(std::move(spec));
+  ++counts_.warm_kept;
+  return true;
 }
 
 bool BakeSchedule::finished(long ticket, bool ok) {

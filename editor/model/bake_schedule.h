@@ -8,6 +8,10 @@
 //   the edits stay inside that set (their values go in as uniforms);
 // - the baked program (glsl-baked): once the graph has been still for `still_seconds` (camera
 //   moves do not count: every program keeps the camera a uniform).
+// - warm drag programs: once the baked program is in, the drag programs of the params the user
+//   is likely to drag next (the selected node's sliders: drag_hints) are made one by one and kept
+//   in the renderer's cache, so the first edit of such a param swaps its drag program in at once
+//   instead of drawing the uniform program while the worker compiles it.
 // A program finished while the graph still differs from it only in its uniforms is swapped in;
 // an edit outside the active program's uniforms goes back to the uniform program at once; a
 // program in flight that the graph has left is stale (its result is dropped).
@@ -41,6 +45,12 @@ struct ProgramValues {
   bool operator==(const ProgramValues&) const = default;
 };
 ProgramValues program_values(const Graph& graph);
+// The drag programs worth warming for `selection`: one set per param its inspector shows as a
+// slider or drag of the one selected node (float, int, vec and colour params; not enums, bools,
+// params a link drives, or the output node's camera), in the inspector's order, at most `max`.
+std::vector<std::set<std::string>> drag_hints(const Graph& graph, const NodeLibrary& library,
+                                              const std::set<std::string>& selection, size_t max);
+inline constexpr size_t kMaxWarmPrograms = 6;
 // The "node.param"s whose values differ (set, changed or reset), or none when more than values
 // differ (nodes, animated params, definitions).
 std::optional<std::set<std::string>> changed_params(const ProgramValues& before, const ProgramValues& after);
@@ -53,6 +63,7 @@ class BakeSchedule {
   struct Request {
     long ticket = 0;
     std::set<std::string> live;
+    bool warm = false;  // a warm drag program: into the cache (warm_finished), not drawn
   };
 
   explicit BakeSchedule(double still_seconds = kBakeStillSeconds) : still_seconds_(still_seconds) {}
@@ -73,17 +84,32 @@ class BakeSchedule {
   // the graph differs from it only in its uniforms. A failed bake is not retried until the next
   // edit, a failed drag program until the next topology change.
   bool finished(long ticket, bool ok);
+  // A warm program is ready (ok) or failed. Returns true when it is to be kept in the cache (it
+  // is still of this topology and these values); a failure ends warming until the next
+  // topology change, as a failed drag program does.
+  bool warm_finished(long ticket, bool ok);
+
+  // The drag programs to warm from now on (drag_hints); those made already stay usable.
+  void set_warm_hints(std::vector<std::set<std::string>> hints) { hints_ = std::move(hints); }
+  // After params_changed: whether a warm program serves a drag of exactly `live` now (made for
+  // this topology, and the graph differs from it only in `live`); take_warm makes it the active
+  // drag program (the caller swaps it in from the renderer's cache).
+  bool has_warm(const std::set<std::string>& live) const;
+  void take_warm(const std::set<std::string>& live);
 
   Program active() const { return active_; }
   // The active program's uniforms besides the camera and animated params (Drag), else empty.
   const std::set<std::string>& active_live() const { return active_spec_.live; }
   bool in_flight() const { return in_flight_.has_value(); }
+  // The params the last edit changed (params_changed), if it changed params only.
+  const std::optional<std::set<std::string>>& last_edit() const { return last_edit_; }
 
   // For the viewer's test-mode report. started / swapped_in count both kinds; drag_* the drag
   // programs among them.
   struct Counts {
     long started = 0, swapped_in = 0, stale = 0, failed = 0, back_to_uniform = 0;
     long drag_started = 0, drag_swapped_in = 0;
+    long warm_started = 0, warm_kept = 0, warm_taken = 0;
   };
   const Counts& counts() const { return counts_; }
 
@@ -93,10 +119,13 @@ class BakeSchedule {
     long generation = 0;  // of the topology it was made for
     std::set<std::string> live;
     ProgramValues values;
+    bool warm = false;
   };
   // The graph differs from the program only in its uniforms.
   bool serves(const Spec& spec) const;
   Spec request(std::set<std::string> live);
+  // The warm program kept for `live` that serves now, or null.
+  const Spec* warm_for(const std::set<std::string>& live) const;
 
   double still_seconds_;
   long generation_ = 0, next_ticket_ = 0;
@@ -110,6 +139,8 @@ class BakeSchedule {
   double last_edit_at_ = -1e9;
   Program active_ = Program::Uniform;
   Spec active_spec_;
+  std::vector<std::set<std::string>> hints_;
+  std::vector<Spec> warm_;  // warm programs kept (the renderer's cache may have let some go)
   Counts counts_;
 };
 

@@ -36,7 +36,7 @@ std::string joined(const std::set<std::string>& keys) {
 
 }  // namespace
 
-ProgramSpecialiser::ProgramSpecialiser(GLFWwindow* share, bool enabled, bool log) : log_(log) {
+ProgramSpecialiser::ProgramSpecialiser(GLFWwindow* share, bool enabled, bool log, bool warm) : log_(log), warm_(warm) {
   if (!enabled) return;
   // GLFW windows are made on the main thread; the worker only makes this one's context current.
   glfwDefaultWindowHints();
@@ -80,6 +80,7 @@ void ProgramSpecialiser::work() {
     }
     Result r;
     r.ticket = job.ticket;
+    r.warm = job.warm;
     auto t0 = Clock::now();
     try {
       const ValidationResult checked = validate_generated(job.shader);
@@ -99,15 +100,47 @@ void ProgramSpecialiser::work() {
 }
 
 bool ProgramSpecialiser::params_changed(Renderer& renderer, const GeneratedShader& uniform, const Graph& graph,
-                                        double now) {
+                                        const NodeLibrary& library, double now) {
   // A job the worker has not taken yet still finishes: the schedule drops it if it is stale.
-  if (!schedule_.params_changed(now, editor::program_values(graph))) return false;
+  editor::ProgramValues values = editor::program_values(graph);
+  if (!schedule_.params_changed(now, values)) return false;
   const auto t0 = Clock::now();
+  const auto& edited = schedule_.last_edit();
+  if (context_ != nullptr && edited && schedule_.has_warm(*edited)) {
+    // The first edit of a drag whose program was made while the graph was still.
+    try {
+      CodegenOptions options{Target::GlslBaked, false};
+      options.live_params = live_params(*edited);
+      GeneratedShader shader = generate_shader(graph, library, options);
+      if (renderer.has_program(shader.hash)) {
+        renderer.set_shader(shader);  // from the cache: no compile
+        schedule_.take_warm(*edited);
+        active_made_ = {std::move(values), *edited};
+        active_name_ = "drag: " + joined(*edited);
+        slowest_swap_seconds_ = std::max(slowest_swap_seconds_, since(t0));
+        swapped_at_ = Clock::now();
+        ++warm_swaps_;
+        if (log_)
+          std::cerr << "fxplorer view: program: " << active_name_ << " (warm, swap "
+                    << static_cast<int>(since(t0) * 1e3) << " ms)\n";
+        return true;
+      }
+    } catch (const std::exception& e) {
+      if (log_) std::cerr << "fxplorer view: warm drag program not used: " << e.what() << '\n';
+    }
+  }
   renderer.set_shader(uniform);  // cached since the rebuild: no compile
   slowest_swap_seconds_ = std::max(slowest_swap_seconds_, since(t0));
   active_name_ = "uniform";
   if (log_) std::cerr << "fxplorer view: program: uniform (a param changed)\n";
   return true;
+}
+
+void ProgramSpecialiser::set_selection(const Graph& graph, const NodeLibrary& library,
+                                       const std::set<std::string>& selection) {
+  if (context_ == nullptr || !warm_ || selection_ == selection) return;
+  selection_ = selection;
+  schedule_.set_warm_hints(editor::drag_hints(graph, library, selection, editor::kMaxWarmPrograms));
 }
 
 bool ProgramSpecialiser::swap_in(Renderer& renderer, long ticket, GeneratedShader shader, PreparedProgram program,
@@ -157,7 +190,15 @@ bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const Nod
     if (!done->error.empty() && log_) std::cerr << "fxplorer view: bake failed: " << done->error << '\n';
     slowest_validate_seconds_ = std::max(slowest_validate_seconds_, done->validate_seconds);
     slowest_compile_seconds_ = std::max(slowest_compile_seconds_, done->compile_seconds);
-    if (!done->error.empty()) schedule_.finished(done->ticket, false);
+    if (done->warm) {
+      if (!done->error.empty() && log_) std::cerr << "fxplorer view: warm drag program failed: " << done->error << '\n';
+      if (schedule_.warm_finished(done->ticket, done->error.empty())) {
+        renderer.keep_program(done->shader, std::move(done->program));
+        if (log_)
+          std::cerr << "fxplorer view: warm drag program ready: " << joined(pending_.live) << " (compile "
+                    << static_cast<int>(done->compile_seconds * 1e3) << " ms on the worker)\n";
+      }
+    } else if (!done->error.empty()) schedule_.finished(done->ticket, false);
     else
       swapped = swap_in(renderer, done->ticket, std::move(done->shader), std::move(done->program),
                         "glslang " + std::to_string(static_cast<int>(done->validate_seconds * 1e3)) + " ms, compile " +
@@ -169,7 +210,16 @@ bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const Nod
       options.live_params = live_params(request->live);
       GeneratedShader shader = generate_shader(graph, library, options);
       pending_ = {editor::program_values(graph), request->live};
-      if (renderer.has_program(shader.hash)) {
+      if (request->warm) {
+        if (renderer.has_program(shader.hash)) schedule_.warm_finished(request->ticket, true);  // kept already
+        else {
+          {
+            std::lock_guard lock(mutex_);
+            job_ = Job{request->ticket, std::move(shader), true};
+          }
+          wake_.notify_one();
+        }
+      } else if (renderer.has_program(shader.hash)) {
         // Made before with these constants (its uniforms are the live params): no worker.
         if (swap_in(renderer, request->ticket, std::move(shader), {}, "reused from the cache")) {
           swapped = true;
@@ -183,7 +233,8 @@ bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const Nod
         wake_.notify_one();
       }
     } catch (const std::exception& e) {
-      schedule_.finished(request->ticket, false);
+      if (request->warm) schedule_.warm_finished(request->ticket, false);
+      else schedule_.finished(request->ticket, false);
       if (log_) std::cerr << "fxplorer view: bake failed: " << e.what() << '\n';
     }
   }
@@ -201,8 +252,9 @@ std::string ProgramSpecialiser::report(const Renderer& renderer) const {
     << static_cast<int>(slowest_validate_seconds_ * 1e3) << " ms, compile "
     << static_cast<int>(slowest_compile_seconds_ * 1e3) << " ms, slowest frame that swapped one in "
     << static_cast<int>(slowest_first_frame_seconds_ * 1e3) << " ms; drag programs: " << c.drag_started << " started, "
-    << c.drag_swapped_in << " swapped in (" << drag_reused_ << " reused from the cache), " << drag_frames_
-    << " frames drawn with one";
+    << c.drag_swapped_in << " swapped in (" << drag_reused_ << " reused from the cache, " << warm_swaps_ << " warm), "
+    << drag_frames_ << " frames drawn with one; warm drag programs: " << c.warm_started << " started, " << c.warm_kept
+    << " kept";
   return s.str();
 }
 

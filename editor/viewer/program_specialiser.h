@@ -37,7 +37,8 @@ class ProgramSpecialiser {
   // Makes the worker's context (a hidden window sharing `share`'s objects); call on the thread
   // that owns `share`, with its context current. `enabled` false: never bakes (--no-bake).
   // `log`: each swap on stderr (test mode).
-  ProgramSpecialiser(GLFWwindow* share, bool enabled, bool log);
+  // `warm` false: no warm drag programs (--no-warm).
+  ProgramSpecialiser(GLFWwindow* share, bool enabled, bool log, bool warm = true);
   ~ProgramSpecialiser();  // joins the worker; the renderer's context must still be alive
   ProgramSpecialiser(const ProgramSpecialiser&) = delete;
   ProgramSpecialiser& operator=(const ProgramSpecialiser&) = delete;
@@ -46,7 +47,13 @@ class ProgramSpecialiser {
   // the renderer draws the uniform program again unless the active drag program has the edited
   // params as uniforms. Returns true when it swapped (the caller writes the params and the
   // camera again: set_shader reset them to the table's).
-  bool params_changed(Renderer& renderer, const GeneratedShader& uniform, const Graph& graph, double now);
+  // A warm drag program of the edited params (made before the drag, kept in the renderer's
+  // cache) is swapped in instead of the uniform one, with no compile.
+  bool params_changed(Renderer& renderer, const GeneratedShader& uniform, const Graph& graph,
+                      const NodeLibrary& library, double now);
+  // The params the user may drag next (the selected node's: editor::drag_hints): their drag
+  // programs are made once the graph is still and baked. Cheap when the selection is the same.
+  void set_selection(const Graph& graph, const NodeLibrary& library, const std::set<std::string>& selection);
   // Each frame, before drawing: starts a drag program or a bake of `graph` when the schedule
   // says, swaps a finished one in. Returns true when a specialised program became the
   // renderer's (write the params, the live camera and the animated params: it starts at its
@@ -58,6 +65,7 @@ class ProgramSpecialiser {
   // glsl-live) are remembered (when they differ, a param edit is a rebuild).
   void rebuilding(const Graph& graph, const NodeLibrary& library, double now) {
     schedule_.graph_changed(now, editor::program_values(graph));
+    selection_.reset();  // the warm hints again from the new graph (set_selection)
     active_name_ = "uniform";
     remember_choices(graph, library);
   }
@@ -83,6 +91,7 @@ class ProgramSpecialiser {
   struct Job {
     long ticket = 0;
     GeneratedShader shader;
+    bool warm = false;
   };
   struct Result {
     long ticket = 0;
@@ -90,6 +99,7 @@ class ProgramSpecialiser {
     PreparedProgram program;
     std::string error;
     double validate_seconds = 0.0, compile_seconds = 0.0;
+    bool warm = false;
   };
   void work();
   // The schedule's verdict on a finished program: swapped in (`program`, or the renderer's
@@ -97,7 +107,7 @@ class ProgramSpecialiser {
   bool swap_in(Renderer& renderer, long ticket, GeneratedShader shader, PreparedProgram program,
                const std::string& how);
 
-  bool log_;
+  bool log_, warm_;
   GLFWwindow* context_ = nullptr;
   editor::BakeSchedule schedule_;
   // What the program in flight was generated from (its ticket and uniforms), and the active one.
@@ -108,6 +118,7 @@ class ProgramSpecialiser {
   Made pending_, active_made_;
   std::string active_name_ = "uniform";
   std::map<std::string, Value> choices_;
+  std::optional<std::set<std::string>> selection_;  // what the warm hints were made for
   std::mutex mutex_;
   std::condition_variable wake_;
   std::optional<Job> job_;
@@ -115,7 +126,7 @@ class ProgramSpecialiser {
   bool quit_ = false;
   std::thread worker_;
 
-  long stale_frames_ = 0, drag_reused_ = 0, drag_frames_ = 0;
+  long stale_frames_ = 0, drag_reused_ = 0, drag_frames_ = 0, warm_swaps_ = 0;
   std::chrono::steady_clock::time_point swapped_at_{};  // the frame of a swap, timed
   double slowest_first_frame_seconds_ = 0.0;
   double slowest_swap_seconds_ = 0.0, slowest_validate_seconds_ = 0.0, slowest_compile_seconds_ = 0.0;

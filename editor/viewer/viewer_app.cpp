@@ -53,8 +53,8 @@ int Viewer::run() {
   int code = 0;
   {
     renderer_ = std::make_unique<Renderer>();
-    specialiser_ =
-        std::make_unique<ProgramSpecialiser>(window_, options_.bake, options_.frames > 0 || !replay_.empty());
+    specialiser_ = std::make_unique<ProgramSpecialiser>(window_, options_.bake, options_.frames > 0 || !replay_.empty(),
+                                                        options_.warm);
     probe_ = std::make_unique<DistanceProbe>();
     progressive_ = std::make_unique<ProgressiveView>(*renderer_, options_.max_samples, options_.moving_scale);
     previews_ = std::make_unique<NodePreviews>();

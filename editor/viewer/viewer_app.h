@@ -27,6 +27,7 @@ struct ViewerOptions {
   bool node_previews = true;                  // View > Node previews at start
   bool ui_cache = true;                       // panels rasterised only when they change (viewer/ui_layer.h)
   bool bake = true;                           // a baked program once the graph is still (viewer/program_specialiser.h)
+  bool warm = true;                           // the selected node's drag programs made while still (the same)
   std::function<NodeLibrary()> load_library;  // built-in + user folders
   // Hot-reloaded node folders: the source tree's nodes/ of a development build (on a change it
   // replaces the built-in library, prelude included) and the user's --nodes folders.

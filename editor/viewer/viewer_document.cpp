@@ -97,6 +97,7 @@ void Viewer::rebuild() {
     ValidationResult checked = validate_generated(shader);
     if (!checked.ok) return fail("glslang", shader_error_diagnostics(shader, checked, file), "shader does not compile");
     renderer_->set_shader(shader);
+    renderer_->pin_program(shader.hash);  // every edit may swap it back: warm programs must not push it out
     set_display_program();
     ++shader_builds_;
     if (timeline_.playing()) ++shader_builds_playing_;  // the timeline test expects none
@@ -130,7 +131,7 @@ void Viewer::push_params() {
   if (specialiser_->choices_changed(doc_->graph(), library_)) return rebuild();  // an enum is a constant
   // An edit draws with the uniform program at once (a baked one holds the old values), or with
   // the drag program that has the edited params as uniforms.
-  const bool swapped = specialiser_->params_changed(*renderer_, shader_, doc_->graph(), glfwGetTime());
+  const bool swapped = specialiser_->params_changed(*renderer_, shader_, doc_->graph(), library_, glfwGetTime());
   write_params();
   if (swapped) push_camera();
   push_animation();  // animated params at the timeline's time over their static values

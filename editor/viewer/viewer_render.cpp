@@ -29,6 +29,7 @@ void Viewer::render_fractal(bool moving) {
   // A specialised program swapped in draws on into the same accumulation: the params (a drag
   // program's uniforms moved since it was generated), the live camera and the animated params at
   // the timeline's time, no restart.
+  specialiser_->set_selection(doc_->graph(), library_, doc_->selection);  // warm its sliders' drag programs
   if (specialiser_->frame(*renderer_, doc_->graph(), library_, glfwGetTime())) {
     write_params();
     push_camera();

@@ -139,8 +139,10 @@ class PreparedProgram {
 // the driver (glFinish). Throws ShaderBuildError.
 PreparedProgram prepare_program(const GeneratedShader& shader);
 
-// Programs a renderer keeps compiled; the least recently used beyond this are deleted.
-inline constexpr size_t kMaxCachedPrograms = 8;
+// Programs a renderer keeps compiled; the least recently used beyond this are deleted. The
+// viewer's share: its uniform program, baked and drag programs, and up to 6 warm drag programs
+// (editor/model/bake_schedule.h).
+inline constexpr size_t kMaxCachedPrograms = 16;
 
 class Renderer {
  public:
@@ -156,6 +158,11 @@ class Renderer {
   // here. Params reset to the shader's table; the progressive accumulation goes on.
   void set_shader(const GeneratedShader& shader, PreparedProgram prepared);
   bool has_shader() const;
+  // Puts a program prepared on a shared context into the cache without drawing it: a later
+  // set_shader of the same shader compiles nothing (the viewer's warm drag programs).
+  void keep_program(const GeneratedShader& shader, PreparedProgram prepared);
+  // The cache never lets the program of this hash go (the viewer's uniform program); one at a time.
+  void pin_program(std::uint64_t hash);
   // Sets a parameter without recompiling. Returns false when the shader has no such parameter;
   // throws std::invalid_argument when the number of components is wrong for its type.
   bool set_param(std::string_view uniform, const std::vector<double>& value);

@@ -241,7 +241,8 @@ void ProgramCache::trim(size_t most, const Program* keep) {
   while (programs_.size() > most) {
     auto oldest = programs_.end();
     for (auto it = programs_.begin(); it != programs_.end(); ++it)
-      if (it->second.program.get() != keep && (oldest == programs_.end() || it->second.used < oldest->second.used))
+      if (it->second.program.get() != keep && it->first != pinned_ &&
+          (oldest == programs_.end() || it->second.used < oldest->second.used))
         oldest = it;
     if (oldest == programs_.end()) return;
     programs_.erase(oldest);

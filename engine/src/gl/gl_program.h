@@ -77,6 +77,9 @@ class ProgramCache {
   // Deletes the least recently used programs but `keep` until at most `most` are left: baked
   // variants (one per set of param values) must not pile up.
   void trim(size_t most, const Program* keep);
+  // A program trim never deletes while it is cached (the viewer's uniform program, which every
+  // edit may need at once).
+  void pin(std::uint64_t hash) { pinned_ = hash; }
   size_t size() const { return programs_.size(); }
   bool contains(std::uint64_t hash) const { return programs_.count(hash) > 0; }
   long long compiled() const { return compiled_; }  // programs get() compiled (put's not counted)
@@ -90,6 +93,7 @@ class ProgramCache {
   };
   std::unordered_map<std::uint64_t, Entry> programs_;
   std::uint64_t use_clock_ = 0;
+  std::uint64_t pinned_ = 0;
   long long compiled_ = 0;
 };
 

@@ -316,6 +316,14 @@ void Renderer::set_shader(const GeneratedShader& shader, PreparedProgram prepare
   state_->use(state_->cache.put(shader, std::move(prepared.impl_->program)), shader);
 }
 
+void Renderer::keep_program(const GeneratedShader& shader, PreparedProgram prepared) {
+  if (!prepared) throw std::invalid_argument("Renderer::keep_program: an empty PreparedProgram");
+  state_->cache.put(shader, std::move(prepared.impl_->program));
+  state_->cache.trim(kMaxCachedPrograms, state_->program);
+}
+
+void Renderer::pin_program(std::uint64_t hash) { state_->cache.pin(hash); }
+
 void Renderer::set_display_shader(const GeneratedShader& display) {
   State& s = *state_;
   // The viewer sets it at every rebuild; most leave the display transform as it was (only the

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "fx/glsl_validator.h"
 
@@ -119,6 +120,7 @@ bool ProgramSpecialiser::params_changed(Renderer& renderer, const GeneratedShade
         active_name_ = "drag: " + joined(*edited);
         slowest_swap_seconds_ = std::max(slowest_swap_seconds_, since(t0));
         swapped_at_ = Clock::now();
+        swap_drawn_next_ = false;  // an edit swaps before this frame's draw: time that draw too
         ++warm_swaps_;
         if (log_)
           std::cerr << "fxplorer view: program: " << active_name_ << " (warm, swap "
@@ -163,7 +165,9 @@ bool ProgramSpecialiser::swap_in(Renderer& renderer, long ticket, GeneratedShade
 
 bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const NodeLibrary& library, double now) {
   if (context_ == nullptr) return false;
-  if (swapped_at_ != Clock::time_point{}) {
+  if (swapped_at_ != Clock::time_point{} && !std::exchange(swap_drawn_next_, true)) {
+    // not yet: the swap was made by this frame's edit (params_changed) and is drawn after this
+  } else if (swapped_at_ != Clock::time_point{}) {
     // The whole frame that drew the new program first (a driver may still compile at a first draw).
     const double seconds = since(swapped_at_);
     slowest_first_frame_seconds_ = std::max(slowest_first_frame_seconds_, seconds);

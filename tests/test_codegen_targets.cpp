@@ -272,4 +272,30 @@ TEST(DistanceProbe, MeasuresTheSceneDistanceAtEveryPoint) {
   EXPECT_NEAR(d[0], 2.0, 1e-4);
 }
 
+// The viewer rebuilds the probe at every topology or enum change: one that leaves the field's
+// program alone (a shading enum, another default) keeps it and takes the new defaults.
+TEST(DistanceProbe, ARebuildWithTheSameFieldLinksNothing) {
+  fx::test::gl_context();
+  auto scene = [](const char* ball, const char* shadows) {
+    return fx::parse_graph(std::string(R"({"format": "fxplorer-graph", "version": 1,
+      "nodes": [)") + ball + R"(, {"id": "sun", "type": "phong", "params": {"shadows": ")" +
+                               shadows +
+                               R"("}}, {"id": "render", "type": "render"}],
+      "links": [{"from": "ball.out", "to": "render.scene"}, {"from": "sun.out", "to": "render.light"}]})",
+                           "g.json", library());
+  };
+  fx::DistanceProbe probe;
+  ASSERT_TRUE(
+      probe.set_graph(scene(R"({"id": "ball", "type": "sphere", "params": {"radius": 0.5}})", "hard"), library()));
+  EXPECT_EQ(probe.linked_programs(), 1);
+  ASSERT_TRUE(
+      probe.set_graph(scene(R"({"id": "ball", "type": "sphere", "params": {"radius": 1.5}})", "soft"), library()));
+  EXPECT_EQ(probe.linked_programs(), 1) << "a shading enum and a default: the same field program";
+  std::vector<float> d = probe.distances({{{3.0, 0.0, 0.0}}});
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NEAR(d[0], 1.5, 1e-4) << "the kept program draws with the new graph's radius";
+  ASSERT_TRUE(probe.set_graph(scene(R"({"id": "ball", "type": "box"})", "soft"), library()));
+  EXPECT_EQ(probe.linked_programs(), 2) << "another field: linked again";
+}
+
 }  // namespace

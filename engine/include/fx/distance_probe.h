@@ -27,10 +27,15 @@ class DistanceProbe {
   void set_param(const std::string& uniform, const std::vector<double>& value);
   // Distances at the points, in order; empty when the probe is unusable.
   std::vector<float> distances(const std::vector<std::array<double, 3>>& points);
+  // Programs linked so far: set_graph of a graph whose probe shader is the same program (its
+  // uniform defaults aside) links none.
+  long long linked_programs() const { return links_; }
 
  private:
   unsigned program_ = 0, framebuffer_ = 0, texture_ = 0, points_texture_ = 0, vertex_array_ = 0;
   std::map<std::string, std::vector<double>> params_;
+  std::string source_;  // of program_: a graph whose probe shader is the same program keeps it
+  long long links_ = 0;
   void release_program();
   void draw_batch(const std::array<double, 3>* points, int n, std::vector<float>& out);
 };

@@ -36,18 +36,29 @@ DistanceProbe::~DistanceProbe() {
 void DistanceProbe::release_program() {
   if (program_) glDeleteProgram(program_);
   program_ = 0;
+  source_.clear();
 }
 
 bool DistanceProbe::set_graph(const Graph& graph, const NodeLibrary& library) {
-  release_program();
-  params_.clear();
   try {
     const GeneratedShader shader = generate_shader(graph, library, {Target::Probe, false});
-    program_ = gl::link_full_screen_program(shader);
+    // A rebuild that leaves the field alone (a colour or light enum, a link between shading
+    // nodes) keeps the program: on llvmpipe a link is a compile of its own on the UI thread.
+    if (!program_ || !same_program(source_, shader.source)) {
+      release_program();
+      program_ = gl::link_full_screen_program(shader);
+      source_ = shader.source;
+      ++links_;
+    }
+    params_.clear();
     for (const auto& p : shader.params) params_[p.uniform] = p.value;
   } catch (const InputError&) {  // a bad graph or a refused shader (ShaderBuildError)
-    return false;                // the viewer reports the graph's problems from its own rebuild
+    release_program();
+    params_.clear();
+    return false;  // the viewer reports the graph's problems from its own rebuild
   } catch (const GlError&) {
+    release_program();
+    params_.clear();
     return false;
   }
   if (!framebuffer_) {

@@ -128,7 +128,7 @@ class ProgramSpecialiser {
 
   long stale_frames_ = 0, drag_reused_ = 0, drag_frames_ = 0, warm_swaps_ = 0;
   std::chrono::steady_clock::time_point swapped_at_{};  // the frame of a swap, timed
-  bool swap_drawn_next_ = true;  // false: swapped_at_ is this frame's (a warm swap at an edit)
+  bool swap_drawn_next_ = true;                         // false: swapped_at_ is this frame's (a warm swap at an edit)
   double slowest_first_frame_seconds_ = 0.0;
   double slowest_swap_seconds_ = 0.0, slowest_validate_seconds_ = 0.0, slowest_compile_seconds_ = 0.0;
 };

@@ -10,12 +10,20 @@
 // Results and the command: docs/PERFORMANCE.md.
 //
 //   build/release/bench/bench_scenes [--frames N] [--size WxH] [--scene NAME] [--images DIR]
-//                                    [--no-probe-bound | --compare-probe]
+//                                    [--no-probe-bound | --compare-probe] [--compare-unroll]
+//                                    [--loop NODE_TYPE.PARAM]... [--no-loop NODE_TYPE.PARAM]...
 //
 // The generated side is what `fxplorer compile --target shadertoy` writes: where no node declares
 // a bound, the probed one (fx::apply_probed_bound, fx/bound_probe.h). --no-probe-bound leaves
 // it out; --compare-probe times a third shader, the export without it, interleaved with the
 // other two, and prints generated / unprobed.
+//
+// --compare-unroll times one more shader, the export with its loop counts plain constants
+// (CodegenOptions::opaque_loops off: what the bake wrote before round 5), and prints generated /
+// unrolled, whether the two pictures are the same and what each took to compile (program + the
+// first draw, where llvmpipe compiles; run with MESA_SHADER_CACHE_DISABLE=true). --loop and
+// --no-loop mark or unmark a param as a loop count ("loop": true) in this run's copy of the node
+// library, to measure a node before its file is marked (docs/PERFORMANCE.md, round 5).
 //
 // A plain main (not Google Benchmark), for the same reason as bench_raymarch.
 #include <epoxy/gl.h>
@@ -123,11 +131,13 @@ struct Side {
   GLuint program = 0, mask_program = 0;
   std::vector<double> ms, cpu;  // wall and process CPU time per frame
   std::vector<unsigned char> image, mask;
+  double compile_ms = 0.0;  // the programs built and the first draw (llvmpipe compiles there)
 };
 
 struct Scene {
   std::string name;
   Side hand, gen, unprobed;  // unprobed: the export without the probed bound (--compare-probe)
+  Side unrolled;             // the export with plain constant loop counts (--compare-unroll)
   std::string bound;         // where the generated side's bound came from (ProbedBound::line)
 };
 
@@ -139,21 +149,40 @@ void write_png(const std::vector<unsigned char>& rgba, int w, int h, const fs::p
   fx::write_image(image, path, fx::ImageFormat::Png);
 }
 
+// --loop / --no-loop: "mandelbox.iterations" marked (or unmarked) as a loop count in `library`.
+void mark_loop(fx::NodeLibrary& library, const std::string& key, bool loop) {
+  const size_t dot = key.find('.');
+  const fx::NodeDef* def = dot == std::string::npos ? nullptr : library.find(key.substr(0, dot));
+  const fx::ParamDef* param = def ? def->find_param(key.substr(dot + 1)) : nullptr;
+  if (!param || param->type != fx::ParamType::Int) {
+    std::fprintf(stderr, "--loop / --no-loop: %s is no int param of a node type\n", key.c_str());
+    std::exit(2);
+  }
+  fx::NodeDef copy = *def;
+  for (fx::ParamDef& p : copy.params)
+    if (p.name == param->name) p.loop = loop;
+  library.add(std::move(copy));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   fx::bench::SceneOptions o;
   std::string images_dir;
-  bool probe = true, compare = false;
+  bool probe = true, compare = false, compare_unroll = false;
+  std::vector<std::pair<std::string, bool>> loop_marks;
   for (int i = 1; i < argc; ++i) {
     if (fx::bench::scene_option(argc, argv, i, o)) continue;
     if (std::string(argv[i]) == "--images") images_dir = fx::bench::next_arg(argc, argv, i);
     else if (std::string(argv[i]) == "--no-probe-bound") probe = false;
     else if (std::string(argv[i]) == "--compare-probe") compare = true;
+    else if (std::string(argv[i]) == "--compare-unroll") compare_unroll = true;
+    else if (std::string(argv[i]) == "--loop") loop_marks.emplace_back(fx::bench::next_arg(argc, argv, i), true);
+    else if (std::string(argv[i]) == "--no-loop") loop_marks.emplace_back(fx::bench::next_arg(argc, argv, i), false);
     else {
       std::fprintf(stderr,
                    "usage: %s [--frames N] [--size WxH] [--scene NAME] [--images DIR] [--no-probe-bound | "
-                   "--compare-probe]\n",
+                   "--compare-probe] [--compare-unroll] [--loop|--no-loop NODE_TYPE.PARAM]...\n",
                    argv[0]);
       return 2;
     }
@@ -163,7 +192,8 @@ int main(int argc, char** argv) {
   const std::string only = o.only;
   const fs::path root = FX_SOURCE_DIR;
   const fs::path dir = root / "bench" / "scenes";
-  const fx::NodeLibrary library = fx::NodeLibrary::builtin();
+  fx::NodeLibrary library = fx::NodeLibrary::builtin();
+  for (const auto& [key, loop] : loop_marks) mark_loop(library, key, loop);
   fx::HeadlessGlContext context;
   std::printf("GL_RENDERER: %s\n", context.renderer().c_str());
   std::printf("%dx%d, Shadertoy wrapper, %d interleaved frames per shader after a warm-up\n\n", width, height, frames);
@@ -181,27 +211,34 @@ int main(int argc, char** argv) {
     scene.hand.program = host.program(hand, name + " (hand-written)");
     scene.hand.mask_program = host.program("#define HW_HITMASK 1\n" + hand, name + " (hand-written mask)");
     const fx::Graph file = fx::load_graph_file(dir / (name + ".json"), library);
-    const auto programs = [&](fx::Graph graph, Side& side, const std::string& what) {
-      side.program = host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source, what);
+    const auto programs = [&](fx::Graph graph, Side& side, const std::string& what, bool opaque_loops = true) {
+      fx::CodegenOptions options{fx::Target::Shadertoy, true};
+      options.opaque_loops = opaque_loops;
+      const auto start = std::chrono::steady_clock::now();
+      side.program = host.program(fx::generate_shader(graph, library, options).source, what);
+      side.compile_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       graph.find(graph.output)->params["debug"] = std::string("hit");
-      side.mask_program =
-          host.program(fx::generate_shader(graph, library, {fx::Target::Shadertoy, true}).source, what + " mask");
+      side.mask_program = host.program(fx::generate_shader(graph, library, options).source, what + " mask");
     };
     fx::Graph baked = file;
     scene.bound = fx::apply_probed_bound(baked, library, probe).line();
     programs(baked, scene.gen, name + " (generated)");
     if (compare) programs(file, scene.unprobed, name + " (generated, no probe)");
+    if (compare_unroll) programs(baked, scene.unrolled, name + " (generated, loop counts constants)", false);
     scenes.push_back(std::move(scene));
   }
   // Warm-up (the driver compiles lazily), pictures and hit masks.
-  const auto sides = [compare](Scene& s) {
+  const auto sides = [compare, compare_unroll](Scene& s) {
     std::vector<Side*> v{&s.hand, &s.gen};
     if (compare) v.push_back(&s.unprobed);
+    if (compare_unroll) v.push_back(&s.unrolled);
     return v;
   };
   for (Scene& s : scenes)
     for (Side* side : sides(s)) {
+      const auto start = std::chrono::steady_clock::now();
       side->image = host.draw(side->program);
+      side->compile_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       side->mask = host.draw(side->mask_program);
     }
   for (int f = 0; f < frames; ++f)
@@ -217,7 +254,7 @@ int main(int argc, char** argv) {
   std::printf("%-18s %10s %10s %8s %9s %10s %8s %8s %8s\n", "scene", "hand ms", "gen ms", "ratio", "cpu ratio",
               "hit agree", "hits hw", "hits gen", "col diff");
   double log_sum = 0.0, cpu_log_sum = 0.0, worst = 0.0, worst_agree = 100.0;
-  double probe_log_sum = 0.0, probe_cpu_log_sum = 0.0;
+  double probe_log_sum = 0.0, probe_cpu_log_sum = 0.0, unroll_log_sum = 0.0, unroll_cpu_log_sum = 0.0;
   const size_t n = size_t(width) * height;
   for (const Scene& s : scenes) {
     size_t agree = 0, hits_hand = 0, hits_gen = 0;
@@ -250,6 +287,16 @@ int main(int argc, char** argv) {
       std::printf("%-18s unprobed %.1f ms: gen / unprobed %.3f (cpu %.3f), hit masks agree %.2f%%\n", "",
                   median(s.unprobed.ms), probe_ratio, probe_cpu, 100.0 * double(same) / double(n));
     }
+    if (compare_unroll) {
+      size_t differ = 0;
+      for (size_t p = 0; p < n * 4; ++p) differ += s.gen.image[p] != s.unrolled.image[p];
+      const double ratio_u = gen_ms / median(s.unrolled.ms), cpu_u = median(s.gen.cpu) / median(s.unrolled.cpu);
+      unroll_log_sum += std::log(ratio_u);
+      unroll_cpu_log_sum += std::log(cpu_u);
+      std::printf("%-18s unrolled %.1f ms: gen / unrolled %.3f (cpu %.3f), %zu channel values differ; "
+                  "compile + first draw ms: gen %.0f, unrolled %.0f\n",
+                  "", median(s.unrolled.ms), ratio_u, cpu_u, differ, s.gen.compile_ms, s.unrolled.compile_ms);
+    }
     if (!images_dir.empty()) {
       fs::create_directories(images_dir);
       write_png(s.hand.image, width, height, fs::path(images_dir) / (s.name + "_hand.png"));
@@ -263,5 +310,8 @@ int main(int argc, char** argv) {
   if (compare && !scenes.empty())
     std::printf("geometric mean gen / unprobed %.3f (cpu %.3f)\n", std::exp(probe_log_sum / double(scenes.size())),
                 std::exp(probe_cpu_log_sum / double(scenes.size())));
+  if (compare_unroll && !scenes.empty())
+    std::printf("geometric mean gen / unrolled %.3f (cpu %.3f)\n", std::exp(unroll_log_sum / double(scenes.size())),
+                std::exp(unroll_cpu_log_sum / double(scenes.size())));
   return 0;
 }

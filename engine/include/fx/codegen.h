@@ -24,6 +24,10 @@ struct CodegenOptions {
   // An enum param stays a constant all the same: it picks code, and a choice is never dragged
   // (the viewer regenerates its programs on one).
   std::set<std::pair<std::string, std::string>> live_params;
+  // When baking: a param its node file marks "loop" (a loop count) is emitted as the constant
+  // plus a zero the driver cannot see (fx_loop_count), so it does not unroll the loop. Off:
+  // the plain constant, the program as before (bench_scenes --compare-unroll times both).
+  bool opaque_loops = true;
 
   // Not an aggregate, so that `{target, bake}` leaves live_params empty without a
   // missing-initializer warning at every call.

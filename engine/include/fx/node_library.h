@@ -49,6 +49,11 @@ struct ParamDef {
   bool logarithmic = false;          // "scale": "log": the slider moves in ratios
   std::vector<std::string> options;  // enum options, in index order
   std::string doc;
+  // "loop": true (int params): a loop count. Where it is baked, the code generator keeps it
+  // opaque to the driver's compiler (the constant plus a zero it cannot see), so a constant
+  // count does not unroll the loop: on llvmpipe the unrolled fold loops draw slower
+  // (docs/node-format.md, "Loop counts"; docs/PERFORMANCE.md, round 5).
+  bool loop = false;
 };
 
 struct NodeDef {

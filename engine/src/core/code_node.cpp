@@ -173,6 +173,7 @@ ojson code_to_json(const NodeDef& def) {
       o["soft_max"] = json_util::value_to_json(p.soft_max);
     }
     if (p.logarithmic) o["scale"] = "log";
+    if (p.loop) o["loop"] = true;
     o["doc"] = p.doc;
     params.push_back(std::move(o));
   }

@@ -182,8 +182,8 @@ class MetadataProblems {
 // Reads one param of the metadata block at `at` ("/params/2"), checking its default against its
 // own type and range.
 ParamDef parse_param(const json& j, const std::string& at, MetadataProblems& problems) {
-  static const std::vector<std::string> kKeys{"name", "type",     "doc",      "default", "min",
-                                              "max",  "soft_min", "soft_max", "scale",   "options"};
+  static const std::vector<std::string> kKeys{"name",     "type",     "doc",   "default", "min",  "max",
+                                              "soft_min", "soft_max", "scale", "options", "loop"};
   problems.unknown_fields(j, at, kKeys);
   ParamDef p;
   p.name = problems.string(j, "name", at);
@@ -245,6 +245,14 @@ ParamDef parse_param(const json& j, const std::string& at, MetadataProblems& pro
     if (scale == "log") p.logarithmic = true;
     else if (scale != "linear")
       problems.add(at + "/scale", "param '" + p.name + "': \"scale\" is \"linear\" or \"log\"");
+  }
+  if (j.contains("loop")) {
+    if (!j["loop"].is_boolean())
+      problems.add(at + "/loop", "param '" + p.name + "': \"loop\" must be true or false, not " +
+                                     json_util::describe_json(j["loop"]));
+    else if (j["loop"].get<bool>() && p.type != ParamType::Int)
+      problems.add(at + "/loop", "param '" + p.name + "': \"loop\" marks an int param (a loop count)");
+    else p.loop = j["loop"].get<bool>();
   }
   if (!j.contains("default")) {
     problems.add(at, "param '" + p.name + "' has no \"default\"");

@@ -215,6 +215,34 @@ std::string substitute(const NodeDef& def, const std::string& text, const std::m
   return body;
 }
 
+// A baked loop count the driver's compiler cannot see as a constant: fx_frame (the sample index;
+// Shadertoy's iFrame) is never negative, so this is n, but only at run time. With a constant
+// count LLVM unrolls a fold loop, and on llvmpipe the unrolled loop draws slower than the loop
+// (docs/PERFORMANCE.md, round 5). Written before the node functions that call it.
+constexpr std::string_view kLoopCount = "fx_loop_count";
+
+// `body` (a node's substituted instance body) with each use of a baked loop count (`opaque`:
+// the constants' names, u_<id>_<param>) wrapped in fx_loop_count(...). Done on the substituted
+// text, identifier by identifier, so that substitute() stays as it is.
+std::string opaque_loop_counts(const std::string& body, const std::set<std::string>& opaque) {
+  if (opaque.empty()) return body;
+  std::string out;
+  for (size_t k = 0; k < body.size();) {
+    const auto word = [&](size_t at) { return std::isalnum(static_cast<unsigned char>(body[at])) || body[at] == '_'; };
+    if (!word(k)) {
+      out += body[k++];
+      continue;
+    }
+    size_t end = k;
+    while (end < body.size() && word(end)) ++end;
+    const std::string name = body.substr(k, end - k);
+    if (opaque.count(name) && (k == 0 || body[k - 1] != '.')) out += std::string(kLoopCount) + "(" + name + ")";
+    else out += name;
+    k = end;
+  }
+  return out;
+}
+
 // The lines of a node body, trailing blank lines dropped.
 std::vector<std::string_view> body_lines(std::string_view text) {
   std::vector<std::string_view> lines = split_lines(text);
@@ -378,6 +406,9 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
 
   // Params: uniforms (or constants), in schedule order, each with its range or options.
   out.line(bake ? "// ---- params (baked)" : "// ---- params");
+  // The baked loop counts (fx_loop_count); only where the target has the fx_frame it reads.
+  std::set<std::string> opaque_loops;
+  const bool can_hide_loops = options.opaque_loops && target.interface.find("fx_frame") != std::string_view::npos;
   for (int i : order) {
     const Node& node = graph.nodes[i];
     const NodeDef& def = *index.defs[i];
@@ -404,6 +435,7 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
                  {node.id, def.source_path, 0});
       }
       if (as_uniform) result.params.push_back({uniform, node.id, p.name, p.type, value, p.min, p.max, p.has_range});
+      else if (p.loop && can_hide_loops && !track_in_glsl) opaque_loops.insert(uniform);
     }
   }
 
@@ -425,7 +457,8 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
   for (int i : order) {
     const Node& node = graph.nodes[i];
     const NodeDef& def = *index.defs[i];
-    const std::string body = substitute(def, hoist::split_instance(def.instance_glsl).body, index.feeds[i], names, i);
+    const std::string body = opaque_loop_counts(
+        substitute(def, hoist::split_instance(def.instance_glsl).body, index.feeds[i], names, i), opaque_loops);
     const LineOrigin origin{node.id, def.source_path, def.instance_line, node.code != nullptr};
     const std::string heading = "// [" + node.id + "] " + def.name;
     if (def.output == PortType::None) pieces.push_back(cut_piece(heading, body, origin));
@@ -459,6 +492,11 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
                       "fx_hoist", "void fx_hoist()", hoist_body, {}));
     entry = with_hoist_call(entry);
   }
+  if (!opaque_loops.empty())
+    pieces.insert(pieces.begin() + static_cast<std::ptrdiff_t>(first_node),
+                  node_function("// a baked loop count the compiler cannot unroll (docs/node-format.md, Loop counts)",
+                                std::string(kLoopCount), "int " + std::string(kLoopCount) + "(int n)",
+                                "return n + min(fx_frame, 0);", {}));
   std::set<std::string> roots;
   collect_identifiers(entry, roots);
   keep_reachable(pieces, std::move(roots));

@@ -293,9 +293,10 @@ int main(int argc, char** argv) {
       const double ratio_u = gen_ms / median(s.unrolled.ms), cpu_u = median(s.gen.cpu) / median(s.unrolled.cpu);
       unroll_log_sum += std::log(ratio_u);
       unroll_cpu_log_sum += std::log(cpu_u);
-      std::printf("%-18s unrolled %.1f ms: gen / unrolled %.3f (cpu %.3f), %zu channel values differ; "
-                  "compile + first draw ms: gen %.0f, unrolled %.0f\n",
-                  "", median(s.unrolled.ms), ratio_u, cpu_u, differ, s.gen.compile_ms, s.unrolled.compile_ms);
+      std::printf(
+          "%-18s unrolled %.1f ms: gen / unrolled %.3f (cpu %.3f), %zu channel values differ; "
+          "compile + first draw ms: gen %.0f, unrolled %.0f\n",
+          "", median(s.unrolled.ms), ratio_u, cpu_u, differ, s.gen.compile_ms, s.unrolled.compile_ms);
     }
     if (!images_dir.empty()) {
       fs::create_directories(images_dir);

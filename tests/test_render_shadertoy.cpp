@@ -121,4 +121,41 @@ TEST(RenderShadertoy, ExportedTracksAtITimeMatchTheHostsEvaluation) {
   EXPECT_GT(apart.fraction_off, 0.05);
 }
 
+// Round 5 of issue 12: the export writes the twisted Mandelbox's baked iterate count as
+// fx_loop_count(...) (n + min(iFrame, 0), so the driver does not unroll the loop). At any iFrame
+// it draws what the export with the plain constant draws, and what the native bake draws.
+TEST(RenderShadertoy, ExportWithOpaqueLoopCountsDrawsThePlainExportsPicture) {
+  constexpr int kWidth = 128, kHeight = 72;
+  const fx::Graph graph =
+      fx::load_graph_file(std::string(FX_SOURCE_DIR) + "/bench/scenes/twisted_box.json", fx::test::builtin_library());
+  const fx::GeneratedShader opaque =
+      fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Shadertoy, true});
+  fx::CodegenOptions off{fx::Target::Shadertoy, true};
+  off.opaque_loops = false;
+  const fx::GeneratedShader plain = fx::generate_shader(graph, fx::test::builtin_library(), off);
+  ASSERT_NE(opaque.source.find("fx_loop_count(u_fractal_iterations)"), std::string::npos);
+  ASSERT_EQ(plain.source.find("fx_loop_count"), std::string::npos);
+  fx::test::gl_context();
+  fx::Renderer renderer;
+  const fx::RenderSettings settings = one_sample(kWidth, kHeight);
+  const auto frame = [&](const fx::GeneratedShader& exported, double iframe) {
+    renderer.set_shader(shadertoy_host(exported.source));
+    renderer.set_param("iResolution", {double(kWidth), double(kHeight), 1.0});
+    renderer.set_param("iTime", {0.0});
+    renderer.set_param("iFrame", {iframe});
+    renderer.set_param("iMouse", {0.0, 0.0, 0.0, 0.0});
+    return renderer.render(settings);
+  };
+  const fx::Image expected = frame(plain, 0.0);
+  for (double iframe : {0.0, 37.0}) {
+    SCOPED_TRACE(iframe);
+    const fx::test::ImageDifference d = fx::test::measure_difference(frame(opaque, iframe), expected, 1.0 / 255.0);
+    EXPECT_LE(d.worst, 1.0 / 255.0) << "at " << d.worst_x << ", " << d.worst_y;
+  }
+  const fx::Image exported = frame(opaque, 0.0);
+  renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, true}));
+  const fx::Image native = renderer.render(settings);
+  EXPECT_TRUE(fx::test::images_similar(exported, native, "shadertoy_loop_counts", {0.005, 0.1, 0.005}));
+}
+
 }  // namespace

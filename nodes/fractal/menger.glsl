@@ -7,7 +7,7 @@
   "params": [
     {"name": "scale", "type": "float", "default": 3.0, "min": 1.1, "max": 5.0, "doc": "Scale factor (3 for the true sponge)."},
     {"name": "offset", "type": "vec3", "default": [1.0, 1.0, 1.0], "min": -4.0, "max": 4.0, "doc": "IFS centre: where the corner cubes go."},
-    {"name": "iterations", "type": "int", "default": 6, "min": 1, "max": 16, "doc": "Levels of holes."},
+    {"name": "iterations", "type": "int", "default": 6, "min": 1, "max": 16, "loop": true, "doc": "Levels of holes."},
     {"name": "trap", "type": "enum", "options": ["axes", "point", "plane", "shell"], "default": "axes", "doc": "Orbit trap in the w channel: min r^2, or min distance to a point, a plane or a sphere shell (xyz: min |x|, |y|, |z|)."},
     {"name": "trap_shape", "type": "vec4", "default": [0.0, 0.0, 0.0, 1.0], "min": -8.0, "max": 8.0, "doc": "Trap shape: point xyz; plane normal xyz and offset w; shell centre xyz and radius w."}
   ]

@@ -89,8 +89,7 @@ TEST(LoopCounts, ABadMarkIsOneLineNamingTheFileTheParamAndTheField) {
     fx::parse_node_file(text, "counter.glsl");
     ADD_FAILURE() << "expected an error for a float marked as a loop count";
   } catch (const fx::InputError& e) {
-    EXPECT_NE(first_message(e).find("at /params/1/loop: param 'laps': \"loop\" marks an int param"),
-              std::string::npos)
+    EXPECT_NE(first_message(e).find("at /params/1/loop: param 'laps': \"loop\" marks an int param"), std::string::npos)
         << first_message(e);
   }
 }

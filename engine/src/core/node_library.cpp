@@ -182,7 +182,7 @@ class MetadataProblems {
 // Reads one param of the metadata block at `at` ("/params/2"), checking its default against its
 // own type and range.
 ParamDef parse_param(const json& j, const std::string& at, MetadataProblems& problems) {
-  static const std::vector<std::string> kKeys{"name",     "type",     "doc",   "default", "min",  "max",
+  static const std::vector<std::string> kKeys{"name",     "type",     "doc",   "default", "min", "max",
                                               "soft_min", "soft_max", "scale", "options", "loop"};
   problems.unknown_fields(j, at, kKeys);
   ParamDef p;

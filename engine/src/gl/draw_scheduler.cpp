@@ -41,6 +41,11 @@ DrawSizer::DrawSizer(double budget_seconds, int start_side, int max_side, bool m
   stats_.sides.push_back(side_);
 }
 
+void DrawSizer::record_other(double seconds) {
+  ++stats_.draws;
+  stats_.slowest_draw_seconds = std::max(stats_.slowest_draw_seconds, seconds);
+}
+
 bool DrawSizer::record(const Tile& piece, double seconds) {
   ++stats_.draws;
   const int piece_side = std::max(piece.width, piece.height);

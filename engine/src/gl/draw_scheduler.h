@@ -49,6 +49,9 @@ class DrawSizer {
   void set_budget(double seconds) { budget_ = seconds; }  // the side learnt so far stays
   // Records a timed draw of `piece`; returns true when the side shrank.
   bool record(const Tile& piece, double seconds);
+  // A draw that is no piece of the pass (the viewer's cone pre-pass): counted and timed in the
+  // stats, not used to size pieces.
+  void record_other(double seconds);
   void pass_done();  // grows the side when every draw of the pass was far under the budget
   // The time a draw of `piece` should take, from the cost per pixel of the recent draws (0 before any).
   double predict(const Tile& piece) const { return seconds_per_pixel_ * static_cast<double>(piece.pixels()); }

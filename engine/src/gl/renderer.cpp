@@ -189,8 +189,9 @@ void Renderer::State::bind_progressive_textures(const gl::RenderTarget& unit0, c
   glBindTexture(GL_TEXTURE_2D, unit0.texture());
 }
 
-void Renderer::State::prepare_progressive_draws() {
+bool Renderer::State::prepare_progressive_draws() {
   const bool cone = has_cone_prepass(*program);
+  bool drew = false;
   // One cone pass serves every sample until a restart: the cones are as wide as a block's
   // widest ray with any jitter (fx_cone_pass), and a pass is 1/64 of a sample's rays.
   if (cone && !progressive_cone_valid) {
@@ -201,11 +202,13 @@ void Renderer::State::prepare_progressive_draws() {
     bind_progressive_textures(progressive_display, progressive_accum);  // neither is read, nor drawn into
     draw_cone_pass(*program, progressive_cone, {0, 0, progressive_accum.width(), progressive_accum.height()}, true);
     progressive_cone_valid = true;
+    drew = true;
   }
   // The samples: the display at unit 0 (fx_accum, not read by them), the cones (or any float
   // texture) at unit 1.
   bind_progressive_textures(progressive_display, cone ? progressive_cone : progressive_display);
   if (cone) read_cone(*program, &progressive_cone);
+  return drew;
 }
 
 void Renderer::State::begin_resolving(const gl::RenderTarget& accum) const {
@@ -401,11 +404,18 @@ double Renderer::advance_accumulation(double budget_seconds, double draw_budget,
   gl::GlStateGuard guard;
   drain_gl_errors();
   s.begin_draws(*s.program, whole.width, whole.height, s.progressive_time);
-  s.prepare_progressive_draws();
+  // The cone pass after a restart is this call's first draw: timed like the samples' (a draw
+  // waits to be timed), and the budget checked after it, as after any draw.
+  const auto cone_t0 = std::chrono::steady_clock::now();
+  const bool cone_drawn = s.prepare_progressive_draws();
+  if (cone_drawn && timed) {
+    glFinish();
+    s.progressive_sizer.record_other(seconds_between(cone_t0, std::chrono::steady_clock::now()));
+  }
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.progressive_accum.framebuffer());
   s.begin_accumulating();
   int failures = 0;
-  for (long long drawn = 0; s.progressive_samples < max_samples; ++drawn) {
+  for (long long drawn = cone_drawn ? 1 : 0; s.progressive_samples < max_samples; ++drawn) {
     if (s.progressive_pass.empty())
       s.progressive_pass.start(whole, timed ? s.progressive_sizer.side() : kDefaultTileSize);
     const gl::Tile piece = s.progressive_pass.front();

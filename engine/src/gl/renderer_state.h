@@ -87,8 +87,8 @@ struct Renderer::State {
   static void read_cone(const gl::Program& p, const gl::RenderTarget* cone);
   // Before the progressive path's sample draws: binds the textures they see in the state
   // prepare_program compiled the program for, marches progressive_cone when it is stale and has
-  // the program read it.
-  void prepare_progressive_draws();
+  // the program read it. True when it drew that cone pass.
+  bool prepare_progressive_draws();
   void bind_progressive_textures(const gl::RenderTarget& unit0, const gl::RenderTarget& unit1) const;
 };
 

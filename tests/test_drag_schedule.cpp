@@ -235,4 +235,38 @@ TEST(DragSchedule, DragHintsAreTheSelectedNodesSliders) {
     EXPECT_FALSE(h.begin()->starts_with(g.output + ".camera_")) << *h.begin();
 }
 
+TEST(DragSchedule, EnumHintsAreTheSelectedNodesOtherComboOptions) {
+  fx::Graph g = fx::load_graph_file(std::filesystem::path(FX_SOURCE_DIR) / "graphs/examples/mandelbulb.json",
+                                    fx::test::builtin_library());
+  const auto& lib = fx::test::builtin_library();
+  auto options = [](const std::vector<fx::editor::EnumHint>& hints) {
+    std::vector<std::string> out;
+    for (const auto& h : hints) out.push_back(h.node + "." + h.param + "=" + std::get<std::string>(h.option));
+    return out;
+  };
+  EXPECT_EQ(options(fx::editor::enum_hints(g, lib, {"bulb"}, 6)),
+            (std::vector<std::string>{"bulb.trap=point", "bulb.trap=plane", "bulb.trap=shell"}))
+      << "the current option (axes, the default) left out";
+  g.find("bulb")->params["trap"] = std::string("plane");
+  EXPECT_EQ(options(fx::editor::enum_hints(g, lib, {"bulb"}, 2)),
+            (std::vector<std::string>{"bulb.trap=axes", "bulb.trap=point"}));
+  EXPECT_TRUE(fx::editor::enum_hints(g, lib, {"bulb", "sun"}, 6).empty());
+  EXPECT_EQ(options(fx::editor::enum_hints(g, lib, {"sun"}, 6)),
+            (std::vector<std::string>{"sun.shadows=none", "sun.shadows=soft"}));
+}
+
+TEST(DragSchedule, SettledOnlyOnceBakedAndEveryWarmHintServed) {
+  BakeSchedule s = baked_at_power_8();
+  EXPECT_TRUE(s.settled(1.0));
+  s.set_warm_hints({{"bulb.power"}});
+  EXPECT_FALSE(s.settled(1.0)) << "a drag program to warm first";
+  auto power = s.start(1.0);
+  ASSERT_TRUE(power);
+  EXPECT_FALSE(s.settled(1.1)) << "one in flight";
+  ASSERT_TRUE(s.warm_finished(power->ticket, true));
+  EXPECT_TRUE(s.settled(1.2));
+  s.params_changed(2.0, values(8.0, 3.0));
+  EXPECT_FALSE(s.settled(2.1)) << "an edit: the bake again first";
+}
+
 }  // namespace

@@ -875,6 +875,32 @@ TEST(ViewerWindow, ReplayDragOfASelectedNodeStartsOnItsWarmDragProgram) {
   fs::remove_all(dir);
 }
 
+// Warm enum programs (tests/viewer/warm_enum.replay): with the bulb selected and the graph still,
+// the uniform programs of its trap combo's other options are made on the worker; picking "point"
+// with quick clicks then rebuilds from the renderer's cache, compiling nothing on the UI thread.
+TEST(ViewerWindow, ReplayComboChoiceOfASelectedNodeFindsItsWarmProgram) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch_with_mandelbulb("warm_enum");
+  std::string log;
+  const int rc = run_viewer_syncing(
+      dir, "warm_enum.replay", "",
+      {{"warm_ready", "warm enum program ready: bulb.trap = point"}, {"baked_2", "program: baked (", 2}}, log);
+  ASSERT_EQ(rc, 0) << log;
+  const size_t ready = log.find("warm enum program ready: bulb.trap = point");
+  ASSERT_NE(ready, std::string::npos) << "the combo's program was never warmed:\n" << log;
+  EXPECT_LT(log.find("program: baked ("), ready) << "warm programs come after the bake:\n" << log;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      log, m, std::regex(R"(the renderer compiled (\d+) programs itself.*warm enum programs: (\d+) kept)")))
+      << log;
+  EXPECT_EQ(m[1], "1") << "the uniform program of open; the combo's came from the cache:\n" << log;
+  EXPECT_GE(std::stoi(m[2]), 1);
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"((\d+) shader builds)"))) << log;
+  EXPECT_EQ(m[1], "2") << "open and the combo choice";
+  EXPECT_NE(read_text(dir / "g.json").find(R"("trap": "point")"), std::string::npos) << read_text(dir / "g.json");
+  fs::remove_all(dir);
+}
+
 // The timeline through the real UI, with quick clicks as on slow hardware
 // (tests/viewer/timeline_keys.replay): View > Timeline, select the bulb, key its power at 0 s with
 // the inspector's key button, click the bar at ~2 s, click the power slider (an animated param:

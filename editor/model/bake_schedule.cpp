@@ -52,6 +52,28 @@ std::vector<std::set<std::string>> drag_hints(const Graph& graph, const NodeLibr
   return out;
 }
 
+std::vector<EnumHint> enum_hints(const Graph& graph, const NodeLibrary& library, const std::set<std::string>& selection,
+                                 size_t max) {
+  std::vector<EnumHint> out;
+  if (selection.size() != 1) return out;
+  const Node* node = graph.find(*selection.begin());
+  const NodeDef* def = node ? node_def_of(*node, library) : nullptr;
+  if (def == nullptr) return out;
+  for (const ParamDef& p : def->params) {
+    if (p.type != ParamType::Enum) continue;
+    const bool driven = std::any_of(graph.links.begin(), graph.links.end(),
+                                    [&](const Link& l) { return l.to.node == node->id && l.to.port == p.name; });
+    if (driven) continue;
+    auto it = node->params.find(p.name);
+    const Value current = it == node->params.end() ? p.default_value : it->second;
+    for (const std::string& option : p.options) {
+      if (out.size() >= max) return out;
+      if (Value(option) != current) out.push_back({node->id, p.name, Value(option)});
+    }
+  }
+  return out;
+}
+
 std::optional<std::set<std::string>> changed_params(const ProgramValues& before, const ProgramValues& after) {
   if (before.animated != after.animated || before.definitions != after.definitions) return std::nullopt;
   std::set<std::string> out;
@@ -115,6 +137,11 @@ const BakeSchedule::Spec* BakeSchedule::warm_for(const std::set<std::string>& li
 }
 
 bool BakeSchedule::has_warm(const std::set<std::string>& live) const { return warm_for(live) != nullptr; }
+
+bool BakeSchedule::settled(double now) const {
+  if (in_flight_ || now - changed_at_ < still_seconds_ || !(failed_ || active_ == Program::Baked)) return false;
+  return drag_failed_ || std::all_of(hints_.begin(), hints_.end(), [&](const auto& h) { return has_warm(h); });
+}
 
 void BakeSchedule::take_warm(const std::set<std::string>& live) {
   const Spec* spec = warm_for(live);

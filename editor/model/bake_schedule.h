@@ -51,6 +51,18 @@ ProgramValues program_values(const Graph& graph);
 std::vector<std::set<std::string>> drag_hints(const Graph& graph, const NodeLibrary& library,
                                               const std::set<std::string>& selection, size_t max);
 inline constexpr size_t kMaxWarmPrograms = 6;
+
+// A combo of the selected node set to another option: the uniform program of that graph (target
+// glsl-live has enums as constants) is made while still, so choosing it compiles nothing.
+struct EnumHint {
+  std::string node, param;
+  Value option;
+};
+// The selected node's enum params (those no link drives), each option but the current one, in
+// the inspector's order, at most `max`.
+std::vector<EnumHint> enum_hints(const Graph& graph, const NodeLibrary& library, const std::set<std::string>& selection,
+                                 size_t max);
+inline constexpr size_t kMaxWarmEnumPrograms = 6;
 // The "node.param"s whose values differ (set, changed or reset), or none when more than values
 // differ (nodes, animated params, definitions).
 std::optional<std::set<std::string>> changed_params(const ProgramValues& before, const ProgramValues& after);
@@ -101,6 +113,9 @@ class BakeSchedule {
   // The active program's uniforms besides the camera and animated params (Drag), else empty.
   const std::set<std::string>& active_live() const { return active_spec_.live; }
   bool in_flight() const { return in_flight_.has_value(); }
+  // Nothing left to make: still, the baked program in (or failed), every warm hint served (or
+  // warming failed). The worker is free for other programs (the viewer's warm enum programs).
+  bool settled(double now) const;
   // The params the last edit changed (params_changed), if it changed params only.
   const std::optional<std::set<std::string>>& last_edit() const { return last_edit_; }
 

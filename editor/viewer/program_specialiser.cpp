@@ -74,7 +74,8 @@ void ProgramSpecialiser::work() {
     Job job;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return quit_ || job_.has_value(); });
+      // One result at a time: the frame takes it before the worker starts another job.
+      wake_.wait(lock, [&] { return quit_ || (job_.has_value() && !result_.has_value()); });
       if (quit_) break;
       job = std::move(*job_);
       job_.reset();
@@ -143,6 +144,35 @@ void ProgramSpecialiser::set_selection(const Graph& graph, const NodeLibrary& li
   if (context_ == nullptr || !warm_ || selection_ == selection) return;
   selection_ = selection;
   schedule_.set_warm_hints(editor::drag_hints(graph, library, selection, editor::kMaxWarmPrograms));
+  enum_hints_ = editor::enum_hints(graph, library, selection, editor::kMaxWarmEnumPrograms);
+  enum_next_ = 0;
+}
+
+void ProgramSpecialiser::start_enum_warming(Renderer& renderer, const Graph& graph, const NodeLibrary& library,
+                                            double now) {
+  if (enum_in_flight_ || !schedule_.settled(now)) return;
+  while (enum_next_ < enum_hints_.size()) {
+    const editor::EnumHint& hint = enum_hints_[enum_next_++];
+    Graph variant = graph;
+    Node* node = variant.find(hint.node);
+    if (node == nullptr) continue;
+    node->params[hint.param] = hint.option;
+    try {
+      GeneratedShader shader = generate_shader(variant, library, {Target::GlslLive, false});
+      if (renderer.has_program(shader.hash)) continue;  // the uniform program of a choice made before
+      enum_in_flight_ = true;
+      enum_rebuild_ = rebuilds_;
+      enum_name_ = hint.node + "." + hint.param + " = " + std::get<std::string>(hint.option);
+      {
+        std::lock_guard lock(mutex_);
+        job_ = Job{--enum_ticket_, std::move(shader), true};
+      }
+      wake_.notify_one();
+      return;
+    } catch (const std::exception&) {
+      // a choice that does not generate: choosing it reports the problem itself
+    }
+  }
 }
 
 bool ProgramSpecialiser::swap_in(Renderer& renderer, long ticket, GeneratedShader shader, PreparedProgram program,
@@ -189,6 +219,19 @@ bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const Nod
     std::lock_guard lock(mutex_);
     done.swap(result_);
   }
+  if (done) wake_.notify_one();  // the worker may take the next job
+  if (done && done->ticket < 0) {
+    // A warm enum program: into the cache if it is still of this graph.
+    enum_in_flight_ = false;
+    if (done->error.empty() && enum_rebuild_ == rebuilds_) {
+      renderer.keep_program(done->shader, std::move(done->program));
+      ++enum_kept_;
+      if (log_)
+        std::cerr << "fxplorer view: warm enum program ready: " << enum_name_ << " (compile "
+                  << static_cast<int>(done->compile_seconds * 1e3) << " ms on the worker)\n";
+    }
+    done.reset();
+  }
   bool swapped = false;
   if (done) {
     if (!done->error.empty() && log_) std::cerr << "fxplorer view: bake failed: " << done->error << '\n';
@@ -219,6 +262,7 @@ bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const Nod
         else {
           {
             std::lock_guard lock(mutex_);
+            if (job_ && job_->ticket < 0) enum_in_flight_ = false;  // a warm enum job not started: dropped
             job_ = Job{request->ticket, std::move(shader), true};
           }
           wake_.notify_one();
@@ -232,6 +276,7 @@ bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const Nod
       } else {
         {
           std::lock_guard lock(mutex_);
+          if (job_ && job_->ticket < 0) enum_in_flight_ = false;  // a warm enum job not started: dropped
           job_ = Job{request->ticket, std::move(shader)};
         }
         wake_.notify_one();
@@ -242,6 +287,7 @@ bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const Nod
       if (log_) std::cerr << "fxplorer view: bake failed: " << e.what() << '\n';
     }
   }
+  start_enum_warming(renderer, graph, library, now);
   return swapped;
 }
 
@@ -258,7 +304,8 @@ std::string ProgramSpecialiser::report(const Renderer& renderer) const {
     << static_cast<int>(slowest_first_frame_seconds_ * 1e3) << " ms; drag programs: " << c.drag_started << " started, "
     << c.drag_swapped_in << " swapped in (" << drag_reused_ << " reused from the cache, " << warm_swaps_ << " warm), "
     << drag_frames_ << " frames drawn with one; warm drag programs: " << c.warm_started << " started, " << c.warm_kept
-    << " kept";
+    << " kept"
+    << "; warm enum programs: " << enum_kept_ << " kept";
   return s.str();
 }
 

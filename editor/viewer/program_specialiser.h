@@ -66,6 +66,7 @@ class ProgramSpecialiser {
   void rebuilding(const Graph& graph, const NodeLibrary& library, double now) {
     schedule_.graph_changed(now, editor::program_values(graph));
     selection_.reset();  // the warm hints again from the new graph (set_selection)
+    ++rebuilds_;         // a warm enum program in flight is of the old graph
     active_name_ = "uniform";
     remember_choices(graph, library);
   }
@@ -102,6 +103,8 @@ class ProgramSpecialiser {
     bool warm = false;
   };
   void work();
+  // Worker jobs of the warm enum programs have negative tickets (the schedule's are positive).
+  void start_enum_warming(Renderer& renderer, const Graph& graph, const NodeLibrary& library, double now);
   // The schedule's verdict on a finished program: swapped in (`program`, or the renderer's
   // cached one when empty) or not.
   bool swap_in(Renderer& renderer, long ticket, GeneratedShader shader, PreparedProgram program,
@@ -119,6 +122,12 @@ class ProgramSpecialiser {
   std::string active_name_ = "uniform";
   std::map<std::string, Value> choices_;
   std::optional<std::set<std::string>> selection_;  // what the warm hints were made for
+  std::vector<editor::EnumHint> enum_hints_;        // the selected node's other combo options
+  size_t enum_next_ = 0;                            // the next of them to make
+  long rebuilds_ = 0, enum_ticket_ = 0, enum_rebuild_ = 0;
+  bool enum_in_flight_ = false;
+  std::string enum_name_;  // "sun.shadows = soft", for the log
+  long enum_kept_ = 0;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::optional<Job> job_;

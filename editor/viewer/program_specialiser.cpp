@@ -139,6 +139,15 @@ bool ProgramSpecialiser::params_changed(Renderer& renderer, const GeneratedShade
   return true;
 }
 
+void ProgramSpecialiser::post(Job job) {
+  {
+    std::lock_guard lock(mutex_);
+    if (job_ && job_->ticket < 0) enum_in_flight_ = false;  // a warm enum job not started: dropped
+    job_ = std::move(job);
+  }
+  wake_.notify_one();
+}
+
 void ProgramSpecialiser::set_selection(const Graph& graph, const NodeLibrary& library,
                                        const std::set<std::string>& selection) {
   if (context_ == nullptr || !warm_ || selection_ == selection) return;
@@ -163,11 +172,7 @@ void ProgramSpecialiser::start_enum_warming(Renderer& renderer, const Graph& gra
       enum_in_flight_ = true;
       enum_rebuild_ = rebuilds_;
       enum_name_ = hint.node + "." + hint.param + " = " + std::get<std::string>(hint.option);
-      {
-        std::lock_guard lock(mutex_);
-        job_ = Job{--enum_ticket_, std::move(shader), true};
-      }
-      wake_.notify_one();
+      post(Job{--enum_ticket_, std::move(shader), true});
       return;
     } catch (const std::exception&) {
       // a choice that does not generate: choosing it reports the problem itself
@@ -260,12 +265,7 @@ bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const Nod
       if (request->warm) {
         if (renderer.has_program(shader.hash)) schedule_.warm_finished(request->ticket, true);  // kept already
         else {
-          {
-            std::lock_guard lock(mutex_);
-            if (job_ && job_->ticket < 0) enum_in_flight_ = false;  // a warm enum job not started: dropped
-            job_ = Job{request->ticket, std::move(shader), true};
-          }
-          wake_.notify_one();
+          post(Job{request->ticket, std::move(shader), true});
         }
       } else if (renderer.has_program(shader.hash)) {
         // Made before with these constants (its uniforms are the live params): no worker.
@@ -274,12 +274,7 @@ bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const Nod
           if (!request->live.empty()) ++drag_reused_;
         }
       } else {
-        {
-          std::lock_guard lock(mutex_);
-          if (job_ && job_->ticket < 0) enum_in_flight_ = false;  // a warm enum job not started: dropped
-          job_ = Job{request->ticket, std::move(shader)};
-        }
-        wake_.notify_one();
+        post(Job{request->ticket, std::move(shader)});
       }
     } catch (const std::exception& e) {
       if (request->warm) schedule_.warm_finished(request->ticket, false);

@@ -103,6 +103,9 @@ class ProgramSpecialiser {
     bool warm = false;
   };
   void work();
+  // The worker's next job, replacing one it has not taken yet (a warm enum job so replaced is
+  // dropped until the next selection or rebuild).
+  void post(Job job);
   // Worker jobs of the warm enum programs have negative tickets (the schedule's are positive).
   void start_enum_warming(Renderer& renderer, const Graph& graph, const NodeLibrary& library, double now);
   // The schedule's verdict on a finished program: swapped in (`program`, or the renderer's

@@ -269,4 +269,30 @@ TEST(DragSchedule, SettledOnlyOnceBakedAndEveryWarmHintServed) {
   EXPECT_FALSE(s.settled(2.1)) << "an edit: the bake again first";
 }
 
+// An undo back to values baked before: the viewer finds their baked program in the renderer's
+// cache and takes it at that edit (take_cached_bake); nothing is baked again, and a drag program
+// still in flight cannot take its place.
+TEST(DragSchedule, ACachedBakeTakenAtAnEditIsTheBakeOfItsValues) {
+  BakeSchedule s = baked_at_power_8();
+  const BakeSchedule::Request drag = drag_power(s);
+  EXPECT_TRUE(s.dragging()) << "the second edit of the power continues a drag";
+  ASSERT_FALSE(drag.live.empty());
+  s.params_changed(10.2, values(8.0));  // the undo, 150 ms later: another set of edits...
+  EXPECT_TRUE(s.dragging()) << "...of the same param, soon after: still a drag";
+  s.params_changed(11.0, values(8.0, 3.0));
+  EXPECT_FALSE(s.dragging()) << "another param: no drag";
+  s.params_changed(11.6, values(8.0, 2.0));  // back to the values baked at open, a moment later
+  EXPECT_FALSE(s.dragging());
+  s.take_cached_bake();
+  EXPECT_EQ(s.active(), Program::Baked);
+  EXPECT_TRUE(s.active_live().empty());
+  EXPECT_FALSE(s.finished(drag.ticket, true)) << "the drag program in flight is stale";
+  EXPECT_EQ(s.active(), Program::Baked);
+  EXPECT_FALSE(s.start(11.7)) << "not still yet, no drag: nothing to make";
+  EXPECT_FALSE(s.start(12.1)) << "still: the cached bake is the bake of these values";
+  EXPECT_EQ(s.counts().cached_bakes, 1);
+  EXPECT_TRUE(s.params_changed(12.5, values(8.3))) << "an edit leaves it as it leaves any bake";
+  EXPECT_EQ(s.active(), Program::Uniform);
+}
+
 }  // namespace

@@ -875,6 +875,42 @@ TEST(ViewerWindow, ReplayDragOfASelectedNodeStartsOnItsWarmDragProgram) {
   fs::remove_all(dir);
 }
 
+// An undo back to baked values (issue 12, tests/viewer/undo_cached_bake.replay): the baked
+// program of the values before a drag is still in the renderer's cache, so the undo draws it at
+// once: no frame of the uniform program waits for the graph to be still, no bake is made again.
+TEST(ViewerWindow, ReplayUndoBackToBakedValuesDrawsTheirBakedProgramAtOnce) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  fs::path dir = scratch_with_mandelbulb("undo_cached_bake");
+  std::string log;
+  const int rc = run_viewer_syncing(dir, "undo_cached_bake.replay", "--no-warm",
+                                    {{"baked_1", "program: baked (", 1},
+                                     {"baked_2", "program: baked (", 2},
+                                     {"cached", "program: baked (from the cache at an edit"}},
+                                    log);
+  ASSERT_EQ(rc, 0) << log;
+  const size_t cached = log.find("program: baked (from the cache at an edit");
+  ASSERT_NE(cached, std::string::npos) << "the undo did not find the baked program of its values:\n" << log;
+  ASSERT_LT(log.rfind("program: baked (", cached - 1), cached) << log;
+  EXPECT_EQ(log.find("program: baked (", cached + 1), std::string::npos)
+      << "baked again after the undo: the cached program was not taken as the bake\n"
+      << log.substr(cached);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      log, m,
+      std::regex(R"(program: (\w+); (\d+) bakes started.* (\d+) baked frames with stale values; the renderer )"
+                 R"(compiled (\d+) programs itself.*baked programs taken from the cache at an edit: (\d+))")))
+      << log;
+  EXPECT_EQ(m[1], "baked") << "the graph ends on the baked program";
+  EXPECT_EQ(m[3], "0") << "every frame drew a program that has the graph's values";
+  EXPECT_EQ(m[4], "1") << "the uniform program compiled once (at open)";
+  EXPECT_EQ(m[5], "1");
+  const std::string saved = read_text(dir / "g.json");
+  std::smatch p;
+  ASSERT_TRUE(std::regex_search(saved, p, std::regex(R"("power": ([0-9.]+))"))) << saved;
+  EXPECT_NEAR(std::stod(p[1]), 8.0, 1e-9) << "the undo put the power back";
+  fs::remove_all(dir);
+}
+
 // Warm enum programs (tests/viewer/warm_enum.replay): with the bulb selected and the graph still,
 // the uniform programs of its trap combo's other options are made on the worker; picking "point"
 // with quick clicks then rebuilds from the renderer's cache, compiling nothing on the UI thread.

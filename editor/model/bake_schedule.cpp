@@ -98,6 +98,7 @@ bool BakeSchedule::graph_changed(double now, ProgramValues values) {
   warm_.clear();  // of another topology
   last_edit_.reset();
   drag_wanted_.reset();
+  dragging_ = false;
   const bool was_specialised = active_ != Program::Uniform;
   active_ = Program::Uniform;
   active_spec_ = {};
@@ -113,7 +114,8 @@ bool BakeSchedule::params_changed(double now, ProgramValues values) {
   changed_at_ = now;
   failed_ = false;
   // A slider moves in every frame of a drag; a click or an undo changes a set once.
-  if (last_edit_ == changed && now - last_edit_at_ < still_seconds_) drag_wanted_ = changed;
+  dragging_ = last_edit_ == changed && now - last_edit_at_ < still_seconds_;
+  if (dragging_) drag_wanted_ = changed;
   else drag_wanted_.reset();
   last_edit_ = changed;
   last_edit_at_ = now;
@@ -151,6 +153,17 @@ void BakeSchedule::take_warm(const std::set<std::string>& live) {
   ++counts_.warm_taken;
   ++counts_.swapped_in;
   ++counts_.drag_swapped_in;
+}
+
+void BakeSchedule::take_cached_bake() {
+  active_ = Program::Baked;
+  active_spec_ = {0, generation_, {}, values_};
+  failed_ = false;
+  // A bake or drag program in flight would take its place when it finishes: stale. A warm one
+  // is still of use.
+  if (in_flight_ && !in_flight_->warm) in_flight_->generation = -1;
+  ++counts_.swapped_in;
+  ++counts_.cached_bakes;
 }
 
 std::optional<BakeSchedule::Request> BakeSchedule::start(double now) {

@@ -108,6 +108,13 @@ class BakeSchedule {
   // drag program (the caller swaps it in from the renderer's cache).
   bool has_warm(const std::set<std::string>& live) const;
   void take_warm(const std::set<std::string>& live);
+  // Whether the last params_changed continued a drag (the same params again soon after): no
+  // edit to look for a cached baked program at (its values were never still).
+  bool dragging() const { return dragging_; }
+  // The renderer's cache still holds the baked program of the graph's values now (an undo or a
+  // redo back to values that were baked before, a click back to them): it is the active program
+  // from now on, with nothing to bake; a bake in flight is stale.
+  void take_cached_bake();
 
   Program active() const { return active_; }
   // The active program's uniforms besides the camera and animated params (Drag), else empty.
@@ -125,6 +132,7 @@ class BakeSchedule {
     long started = 0, swapped_in = 0, stale = 0, failed = 0, back_to_uniform = 0;
     long drag_started = 0, drag_swapped_in = 0;
     long warm_started = 0, warm_kept = 0, warm_taken = 0;
+    long cached_bakes = 0;  // take_cached_bake
   };
   const Counts& counts() const { return counts_; }
 
@@ -152,6 +160,7 @@ class BakeSchedule {
   // The params the last edit changed and when: the same set again soon after is a drag.
   std::optional<std::set<std::string>> last_edit_, drag_wanted_;
   double last_edit_at_ = -1e9;
+  bool dragging_ = false;  // the last edit continued a drag
   Program active_ = Program::Uniform;
   Spec active_spec_;
   std::vector<std::set<std::string>> hints_;

@@ -139,6 +139,29 @@ bool ProgramSpecialiser::params_changed(Renderer& renderer, const GeneratedShade
   return true;
 }
 
+bool ProgramSpecialiser::take_cached_bake(Renderer& renderer, const Graph& graph, const NodeLibrary& library) {
+  if (context_ == nullptr || schedule_.active() != editor::BakeSchedule::Program::Uniform || schedule_.dragging())
+    return false;
+  const auto t0 = Clock::now();
+  try {
+    GeneratedShader shader = generate_shader(graph, library, {Target::GlslBaked, false});
+    if (!renderer.has_program(shader.hash)) return false;
+    renderer.set_shader(shader);  // from the cache: no compile
+    schedule_.take_cached_bake();
+  } catch (const std::exception&) {
+    return false;  // the bake reports it, once the graph is still
+  }
+  active_made_ = {editor::program_values(graph), {}};
+  active_name_ = "baked";
+  slowest_swap_seconds_ = std::max(slowest_swap_seconds_, since(t0));
+  swapped_at_ = Clock::now();
+  swap_drawn_next_ = false;  // swapped before this frame's draw: time that draw too
+  if (log_)
+    std::cerr << "fxplorer view: program: baked (from the cache at an edit, swap " << static_cast<int>(since(t0) * 1e3)
+              << " ms)\n";
+  return true;
+}
+
 void ProgramSpecialiser::post(Job job) {
   {
     std::lock_guard lock(mutex_);
@@ -300,7 +323,8 @@ std::string ProgramSpecialiser::report(const Renderer& renderer) const {
     << c.drag_swapped_in << " swapped in (" << drag_reused_ << " reused from the cache, " << warm_swaps_ << " warm), "
     << drag_frames_ << " frames drawn with one; warm drag programs: " << c.warm_started << " started, " << c.warm_kept
     << " kept"
-    << "; warm enum programs: " << enum_kept_ << " kept";
+    << "; warm enum programs: " << enum_kept_
+    << " kept; baked programs taken from the cache at an edit: " << c.cached_bakes;
   return s.str();
 }
 

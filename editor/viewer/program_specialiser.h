@@ -51,6 +51,11 @@ class ProgramSpecialiser {
   // cache) is swapped in instead of the uniform one, with no compile.
   bool params_changed(Renderer& renderer, const GeneratedShader& uniform, const Graph& graph,
                       const NodeLibrary& library, double now);
+  // After an edit that is no drag (an undo or redo, a rebuild, a click) while the uniform program
+  // is drawn: when the renderer's cache still holds the baked program of the graph's values now
+  // (they were baked before), it is swapped in at once, with no worker and no wait for the graph
+  // to be still. Returns true when it swapped (the caller writes the params and the camera).
+  bool take_cached_bake(Renderer& renderer, const Graph& graph, const NodeLibrary& library);
   // The params the user may drag next (the selected node's: editor::drag_hints): their drag
   // programs are made once the graph is still and baked. Cheap when the selection is the same.
   void set_selection(const Graph& graph, const NodeLibrary& library, const std::set<std::string>& selection);

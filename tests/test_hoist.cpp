@@ -3,7 +3,9 @@
 // in every target's entry, instead of at each field evaluation inside the march and fold loops.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
@@ -96,6 +98,41 @@ TEST(Hoist, RotationsAreComputedOnceBeforeTheMarchInEveryTarget) {
     "output": "render", "nodes": [{"id": "ball", "type": "sphere"}, {"id": "render", "type": "render"}],
     "links": [{"from": "ball.out", "to": "render.scene"}]})");
   EXPECT_EQ(plain.source.find("fx_hoist"), std::string::npos);
+}
+
+// The fold steps' terms that depend on params alone (a plane's unit normal, the abs fold's mask,
+// the sphere fold's inner scale, the scale-offset terms) are computed in fx_hoist, not in the
+// fold loop: llvmpipe moves nothing out of a loop (docs/PERFORMANCE.md, round 6).
+TEST(Hoist, FoldStepTermsAreComputedOnceOutsideTheFoldLoop) {
+  const fx::NodeLibrary& library = fx::test::builtin_library();
+  struct Case {
+    const char* file;
+    std::vector<std::string> reads, computes;
+  };
+  const Case cases[] = {
+      {"graphs/composed/menger-from-folds.json",
+       {"fx_fold_plane(s, nh_zfold_unit_normal, u_zfold_offset);", "fx_fold_abs(s, nh_absfold_mask);",
+        "fx_fold_scale_offset(s, u_scaleshift_scale, u_scaleshift_mode, nh_scaleshift_terms);"},
+       {"nh_zfold_unit_normal = normalize(u_zfold_normal);",
+        "nh_scaleshift_terms = fx_scale_offset_terms(u_scaleshift_scale, u_scaleshift_mode, u_scaleshift_offset);"}},
+      {"graphs/composed/mandelbox-from-folds.json",
+       {"fx_fold_sphere(s, u_spherefold_min_radius2, u_spherefold_fixed_radius2, nh_spherefold_inner_scale);"},
+       {"nh_spherefold_inner_scale = u_spherefold_fixed_radius2 / u_spherefold_min_radius2;"}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file);
+    const fx::Graph graph = fx::load_graph_file(std::filesystem::path(FX_SOURCE_DIR) / c.file, library);
+    const fx::GeneratedShader shader = fx::generate_shader(graph, library, {fx::Target::GlslLive, false});
+    const std::string& s = shader.source;
+    const size_t hoist = s.find("void fx_hoist() {");
+    ASSERT_NE(hoist, std::string::npos);
+    for (const std::string& r : c.reads) EXPECT_NE(s.find(r), std::string::npos) << r << "\n" << s;
+    for (const std::string& v : c.computes) {
+      EXPECT_GT(s.find(v), hoist) << v;
+      EXPECT_EQ(s.find(v.substr(v.find(" = ") + 3)), s.find(v) + v.find(" = ") + 3) << "computed elsewhere too: " << v;
+    }
+    EXPECT_TRUE(fx::validate_generated(shader).ok) << fx::validate_generated(shader).log;
+  }
 }
 
 // The hoisted matrix follows its uniforms (the viewer's drag, no recompile): a long box turned

@@ -34,34 +34,45 @@ float fx_fold_radius(FoldState s) { return sqrt(dot(s.z, s.z) + s.w * s.w); }
 // Box fold (Mandelbox): reflect each component about +-limit when it lies beyond it.
 void fx_fold_box(inout FoldState s, float limit) { s.z = clamp(s.z, -limit, limit) * 2.0 - s.z; }
 
-// Sphere fold (Mandelbox): inside min_r2 scale by fixed_r2 / min_r2, inside fixed_r2 invert.
-void fx_fold_sphere(inout FoldState s, float min_r2, float fixed_r2) {
+// Sphere fold (Mandelbox): inside min_r2 scale by inner = fixed_r2 / min_r2, inside fixed_r2
+// invert. The four-argument form takes inner computed once by its caller, before the loop (a
+// hoist): llvmpipe moves nothing out of a loop, so with the radii uniforms (the viewer's program)
+// the division ran in every iteration of every field evaluation.
+void fx_fold_sphere(inout FoldState s, float min_r2, float fixed_r2, float inner) {
   float r2 = dot(s.z, s.z);
   if (r2 < min_r2) {
-    float k = fixed_r2 / min_r2;
-    s.z *= k;
-    s.dr *= k;
+    s.z *= inner;
+    s.dr *= inner;
   } else if (r2 < fixed_r2) {
     float k = fixed_r2 / r2;
     s.z *= k;
     s.dr *= k;
   }
 }
+void fx_fold_sphere(inout FoldState s, float min_r2, float fixed_r2) {
+  fx_fold_sphere(s, min_r2, fixed_r2, fixed_r2 / min_r2);
+}
 
 // Scale and offset. mode 0: z = scale * z + c (Mandelbrot style; dr = dr |scale| + 1);
 // 1: z = scale * z + offset (Julia style); 2: z = scale * z - offset (scale - 1) (IFS about
 // the centre `offset`). Modes 1 and 2: dr = dr |scale|.
-void fx_fold_scale_offset(inout FoldState s, float scale, int mode, vec3 offset) {
+// The terms that depend on the params alone (x: |scale|; yzw: what is added to scale * z in
+// modes 1 and 2) come from fx_scale_offset_terms, computed once by the caller before the loop (a
+// hoist), for the reason given at the sphere fold; the vec3 form computes them in place.
+vec4 fx_scale_offset_terms(float scale, int mode, vec3 offset) {
+  return vec4(abs(scale), mode == 2 ? -(offset * (scale - 1.0)) : offset);
+}
+void fx_fold_scale_offset(inout FoldState s, float scale, int mode, vec4 terms) {
   if (mode == 0) {
     s.z = scale * s.z + s.c;
-    s.dr = s.dr * abs(scale) + 1.0;
-  } else if (mode == 1) {
-    s.z = scale * s.z + offset;
-    s.dr = s.dr * abs(scale);
+    s.dr = s.dr * terms.x + 1.0;
   } else {
-    s.z = scale * s.z - offset * (scale - 1.0);
-    s.dr = s.dr * abs(scale);
+    s.z = scale * s.z + terms.yzw;
+    s.dr = s.dr * terms.x;
   }
+}
+void fx_fold_scale_offset(inout FoldState s, float scale, int mode, vec3 offset) {
+  fx_fold_scale_offset(s, scale, mode, fx_scale_offset_terms(scale, mode, offset));
 }
 
 // Absolute-value fold on the axes whose mask component is > 0.5.

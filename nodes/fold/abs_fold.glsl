@@ -16,4 +16,8 @@
 */
 //--- instance
 @prev(s);
-fx_fold_abs(s, vec3($x ? 1.0 : 0.0, $y ? 1.0 : 0.0, $z ? 1.0 : 0.0));
+// The axis mask is hoisted: built once per pixel, not in every iteration (the toggles are uniforms
+// in the viewer's uniform program).
+fx_fold_abs(s, $mask);
+//--- hoist
+vec3 mask = vec3($x ? 1.0 : 0.0, $y ? 1.0 : 0.0, $z ? 1.0 : 0.0);

@@ -15,4 +15,8 @@
 */
 //--- instance
 @prev(s);
-fx_fold_plane(s, normalize($normal), $offset);
+// The unit normal is hoisted (the //--- hoist section): llvmpipe moves nothing out of a loop, so a
+// normalize here ran in every iteration of every field evaluation while the normal is a uniform.
+fx_fold_plane(s, $unit_normal, $offset);
+//--- hoist
+vec3 unit_normal = normalize($normal);

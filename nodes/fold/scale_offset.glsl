@@ -16,4 +16,8 @@
 */
 //--- instance
 @prev(s);
-fx_fold_scale_offset(s, $scale, $mode, $offset);
+// The param-only terms are hoisted (the //--- hoist section): computed once per pixel, not in
+// every iteration (nodes/core/folds.glsl).
+fx_fold_scale_offset(s, $scale, $mode, $terms);
+//--- hoist
+vec4 terms = fx_scale_offset_terms($scale, $mode, $offset);

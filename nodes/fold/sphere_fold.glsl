@@ -15,4 +15,8 @@
 */
 //--- instance
 @prev(s);
-fx_fold_sphere(s, $min_radius2, $fixed_radius2);
+// The inner scale is hoisted (the //--- hoist section): computed once per pixel, not in every
+// iteration (nodes/core/folds.glsl).
+fx_fold_sphere(s, $min_radius2, $fixed_radius2, $inner_scale);
+//--- hoist
+float inner_scale = $fixed_radius2 / $min_radius2;

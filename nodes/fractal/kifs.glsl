@@ -22,12 +22,13 @@
 Sdf fx_kifs(vec3 p, int sym, float scale, vec3 offset, int iterations, mat3 m1, mat3 m2, int est,
             int trap, vec4 shape) {
   FoldState s = fx_fold_begin(p, 0.0);
+  vec4 terms = fx_scale_offset_terms(scale, 2, offset);  // out of the loop (nodes/core/folds.glsl)
   for (int i = 0; i < iterations; i++) {
     fx_fold_rotate(s, m1);
     if (sym == 0) fx_fold_sierpinski(s);
     else if (sym == 1) { fx_fold_abs(s, vec3(1.0)); fx_fold_menger(s); }
     else fx_fold_icosahedral(s);
-    fx_fold_scale_offset(s, scale, 2, offset);
+    fx_fold_scale_offset(s, scale, 2, terms);
     fx_fold_rotate(s, m2);
     s.trap = fx_trap_apply(s.trap, s.z, trap, shape);
     if (dot(s.z, s.z) > 1e4) break;

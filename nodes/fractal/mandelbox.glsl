@@ -22,10 +22,12 @@ Sdf fx_mandelbox(vec3 p, float scale, float min_r2, float fixed_r2, float limit,
                  float bailout, int trap, vec4 shape) {
   FoldState s = fx_fold_begin(p, 0.0);
   float bail2 = bailout * bailout;
+  float inner = fixed_r2 / min_r2;  // out of the loop (nodes/core/folds.glsl, the sphere fold)
+  vec4 terms = fx_scale_offset_terms(scale, 0, vec3(0.0));
   for (int i = 0; i < iterations; i++) {
     fx_fold_box(s, limit);
-    fx_fold_sphere(s, min_r2, fixed_r2);
-    fx_fold_scale_offset(s, scale, 0, vec3(0.0));
+    fx_fold_sphere(s, min_r2, fixed_r2, inner);
+    fx_fold_scale_offset(s, scale, 0, terms);
     s.trap = fx_trap_apply(s.trap, s.z, trap, shape);
     if (bail2 > 0.0 && dot(s.z, s.z) + s.w * s.w > bail2) break;
   }

@@ -18,10 +18,11 @@
 Sdf fx_menger(vec3 p, float scale, vec3 offset, int iterations, int trap, vec4 shape) {
   FoldState s = fx_fold_begin(p, 0.0);
   float plane = -0.5 * offset.z * (scale - 1.0);
+  vec4 terms = fx_scale_offset_terms(scale, 2, offset);  // out of the loop (nodes/core/folds.glsl)
   for (int i = 0; i < iterations; i++) {
     fx_fold_abs(s, vec3(1.0));
     fx_fold_menger(s);
-    fx_fold_scale_offset(s, scale, 2, offset);
+    fx_fold_scale_offset(s, scale, 2, terms);
     fx_fold_plane(s, vec3(0.0, 0.0, 1.0), plane);
     s.trap = fx_trap_apply(s.trap, s.z, trap, shape);
   }

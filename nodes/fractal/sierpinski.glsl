@@ -22,10 +22,11 @@ Sdf fx_sierpinski(vec3 p, float scale, vec3 offset, int iterations, float bailou
                   float angle, int trap, vec4 shape) {
   FoldState s = fx_fold_begin(p, 0.0);
   float bail2 = bailout * bailout;
+  vec4 terms = fx_scale_offset_terms(scale, 2, offset);  // out of the loop (nodes/core/folds.glsl)
   for (int i = 0; i < iterations; i++) {
     fx_fold_sierpinski(s);
     if (angle != 0.0) fx_fold_rotate(s, m);
-    fx_fold_scale_offset(s, scale, 2, offset);
+    fx_fold_scale_offset(s, scale, 2, terms);
     s.trap = fx_trap_apply(s.trap, s.z, trap, shape);
     if (bail2 > 0.0 && dot(s.z, s.z) + s.w * s.w > bail2) break;
   }

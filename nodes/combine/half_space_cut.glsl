@@ -16,5 +16,7 @@
 */
 //--- instance
 Sdf a = @in(p);
-float h = dot(p, normalize($normal)) - $offset;
+float h = dot(p, $unit_normal) - $offset;  // hoisted: once per pixel, not per field evaluation
 return h > a.d ? Sdf(h, a.trap) : a;
+//--- hoist
+vec3 unit_normal = normalize($normal);

@@ -44,7 +44,7 @@ float transmittance = 1.0;
 float jitter = fx_rand();
 for (int i = 0; i < $steps; i++) {
   vec3 p = s.ro + s.rd * ((float(i) + jitter) * dt);
-  vec3 l = $light == 0 ? normalize($direction) : normalize($position - p);
+  vec3 l = $light == 0 ? $unit_direction : normalize($position - p);  // hoisted: not once per step
   float reach = $light == 0 ? FX_FAR : length($position - p);
   float tm = min(reach, fx_scene_bounds(p, l).y);
   fx_shadow_exhausted = 0.0;  // out of steps is in shadow (core/pathtrace.glsl)
@@ -57,3 +57,5 @@ for (int i = 0; i < $steps; i++) {
   transmittance *= step_t;
 }
 return c * transmittance + inscatter;
+//--- hoist
+vec3 unit_direction = normalize($direction);

@@ -11,4 +11,8 @@
 }
 */
 //--- instance
-return Sdf(dot(p, normalize($normal)) - $height, fx_trap_update(fx_trap_init(), p));
+// The unit normal is hoisted (the //--- hoist section): computed once per pixel, not at every
+// field evaluation of the march.
+return Sdf(dot(p, $unit_normal) - $height, fx_trap_update(fx_trap_init(), p));
+//--- hoist
+vec3 unit_normal = normalize($normal);

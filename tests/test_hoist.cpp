@@ -77,6 +77,8 @@ TEST(Hoist, RotationsAreComputedOnceBeforeTheMarchInEveryTarget) {
     const std::string& s = shader.source;
     if (t.target == fx::Target::Display) {  // the display transform alone: no scene, no fold step
       EXPECT_EQ(s.find("Sdf fx_scene(vec3 p) {"), std::string::npos);
+      EXPECT_EQ(s.find("fx_hoist"), std::string::npos) << "no hoisted value to compute per resolved pixel";
+      EXPECT_TRUE(fx::validate_generated(shader).ok) << fx::validate_generated(shader).log;
       continue;
     }
     // The entry's first statement; the fold step reads the global, the matrix is built in fx_hoist.

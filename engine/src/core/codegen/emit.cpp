@@ -484,7 +484,9 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
     }
   }
   std::string entry(target.entry);
-  if (!hoisted_globals.empty()) {
+  // The display transform (the viewer's resolve) evaluates no node that reads a hoisted value:
+  // hoisting there would only compute them for every resolved pixel.
+  if (!hoisted_globals.empty() && target.target != Target::Display) {
     pieces.insert(pieces.begin() + static_cast<std::ptrdiff_t>(first_node), hoisted_globals.begin(),
                   hoisted_globals.end());
     pieces.push_back(

@@ -330,6 +330,10 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   // EXR holds light, not a picture: the linear mean, which a compositor grades itself.
   settings.linear = format == ImageFormat::Exr;
   settings.aovs = aovs;
+  // Tiles resolve with the display transform alone (RenderSettings::display).
+  settings.display = naming_file(o.input, [&] {
+    return generate_shader(graph, library, {Target::Display, !o.uniforms});
+  });
   if (o.bench > 0) {
     run_bench(renderer, settings, o.bench);
     std::printf("%s\n", bound.line().c_str());

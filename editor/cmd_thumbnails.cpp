@@ -84,7 +84,7 @@ int thumbnails_command(const GlobalOptions& global, const ThumbnailOptions& o) {
         renderer = std::make_unique<Renderer>();
       }
       naming_file(e.path.string(), [&] { renderer->set_shader(shader); });
-      RenderJob job(*renderer, thumbnail_settings(width, height, o.samples));
+      RenderJob job(*renderer, thumbnail_settings(*e.graph, library, width, height, o.samples));
       while (!job.step(1e9)) {
       }
       Image image = job.take_image();

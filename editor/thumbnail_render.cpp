@@ -42,8 +42,9 @@ GeneratedShader thumbnail_shader(const Graph& graph, const NodeLibrary& library)
   return generate_shader(graph, library, {Target::Glsl, true});
 }
 
-RenderSettings thumbnail_settings(int width, int height, int samples) {
+RenderSettings thumbnail_settings(const Graph& graph, const NodeLibrary& library, int width, int height, int samples) {
   RenderSettings settings;
+  settings.display = generate_shader(graph, library, {Target::Display, true});  // as thumbnail_shader bakes
   settings.width = width;
   settings.height = height;
   settings.samples = samples;

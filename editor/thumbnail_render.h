@@ -20,6 +20,8 @@ std::optional<Image> read_cached_thumbnail(const std::filesystem::path& path, in
 void write_thumbnail(const Image& image, const std::filesystem::path& path, const std::string& graph_json);
 // A thumbnail's program: every param baked (a thumbnail never changes one).
 GeneratedShader thumbnail_shader(const Graph& graph, const NodeLibrary& library);
-RenderSettings thumbnail_settings(int width, int height, int samples);
+// Its settings: the size, the samples, small tiles, and the graph's display program to resolve
+// them (RenderSettings::display).
+RenderSettings thumbnail_settings(const Graph& graph, const NodeLibrary& library, int width, int height, int samples);
 
 }  // namespace fx::cli

@@ -1,6 +1,6 @@
 // The viewer's resolve through a program of its own (Target::Display, Renderer::set_display_shader):
 // the same picture as the scene program's mode 1, following the display params as they are set,
-// without any of the scene's code in it.
+// without any of the scene's code in it; and the tiles of a render (RenderSettings::display).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,6 +65,35 @@ TEST(DisplayProgram, ResolvesTheScenesPictureAndFollowsItsParams) {
   ASSERT_TRUE(renderer.set_param("u_render_exposure", {0.4}));
   renderer.set_display_shader({});  // back to the scene's mode 1, with the same exposure
   EXPECT_LT(max_difference(fx::test::resolve_progressive(renderer, kW, kH), darker), 1e-5f);
+}
+
+// A render's tiles resolve with the display program when the settings carry one: the same
+// picture as the scene program's mode 1 (samples jittered and not), at the params the renderer
+// holds (an exposure set after the shader), and the renderer compiled it beside the scene's.
+TEST(DisplayProgram, ResolvesTheTilesOfARender) {
+  fx::test::gl_context();
+  const fx::Graph graph = bulb();
+  fx::Renderer renderer;
+  renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, false}));
+  const fx::GeneratedShader display =
+      fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Display, false});
+  for (int samples : {1, 3}) {
+    SCOPED_TRACE(samples);
+    ASSERT_TRUE(renderer.set_param("u_render_exposure", {0.6}));
+    fx::RenderSettings settings;
+    settings.width = kW;
+    settings.height = kH;
+    settings.samples = samples;
+    settings.tile_size = 32;     // several tiles: the scene's program draws again after each resolve
+    settings.draw_budget = 0.0;  // untimed: the same pieces in both renders
+    const fx::Image by_scene = renderer.render(settings);
+    settings.display = display;
+    const fx::Image by_display = renderer.render(settings);
+    EXPECT_EQ(renderer.compiled_programs(), 2) << "the display program resolved the tiles";
+    EXPECT_LT(max_difference(by_scene, by_display), 1e-5f);
+    ASSERT_TRUE(renderer.set_param("u_render_exposure", {1.7}));
+    EXPECT_GT(max_difference(renderer.render(settings), by_display), 0.05f) << "the display program took the exposure";
+  }
 }
 
 }  // namespace

@@ -215,7 +215,7 @@ void LibraryPanel::start(const LibraryEntry& entry, const NodeLibrary& library) 
   job_graph_json_ = serialize_graph(*entry.graph);
   if (!renderer_) renderer_ = std::make_unique<Renderer>();
   renderer_->set_shader(cli::thumbnail_shader(*entry.graph, library));
-  RenderSettings settings = cli::thumbnail_settings(kW, kH, cli::kThumbnailSamples);
+  RenderSettings settings = cli::thumbnail_settings(*entry.graph, library, kW, kH, cli::kThumbnailSamples);
   settings.draw_budget = kStepBudget;  // pieces shrink until one fits the step
   job_ = std::make_unique<RenderJob>(*renderer_, settings);
 }

@@ -89,6 +89,8 @@ void NodePreviews::start_next(const NodeLibrary& library) {
   settings.samples = 4;
   settings.tile_size = 32;
   settings.draw_budget = kStepBudget;  // pieces shrink until one fits the step
+  // The resolve's own program: the scene's would compile again on the UI thread (RenderSettings::display).
+  settings.display = generate_shader(next->second, library, {Target::Display, false});
   job_ = std::make_unique<RenderJob>(*renderer_, settings);
 }
 

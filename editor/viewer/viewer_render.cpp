@@ -77,6 +77,8 @@ void Viewer::screenshot(const fs::path& path, int w, int h, int samples) {
     // Small tiles and a draw budget under the frame's: no draw holds a UI frame up for long.
     settings.tile_size = 128;
     settings.draw_budget = editor::kMinFrameBudget;
+    // The resolve's own program: the scene's would compile again on the UI thread (RenderSettings::display).
+    settings.display = generate_shader(doc_->graph(), library_, {Target::Display, false});
     auto job = std::make_unique<ScreenshotJob>();
     job->job = std::make_unique<RenderJob>(*renderer_, settings);
     job->path = path;

@@ -90,6 +90,12 @@ struct RenderSettings {
   // Also draws the glsl target's AOV mode (4) for every sample, with its jitter, into three
   // more targets: RenderJob::aovs() (fx/render_passes.h). About doubles the camera-ray work.
   bool aovs = false;
+  // The display transform's own program (target `display` of the same graph, baked as the scene
+  // is) resolves each tile instead of the scene's program in mode 1. llvmpipe compiles a program
+  // again for each draw state, so a resolve with the scene's program cost a second compile of the
+  // whole march, and its draw ran a masked pass of it; the display program costs neither. Empty:
+  // the scene's program resolves.
+  GeneratedShader display;
 };
 
 // Added to a pixel's mean luminance before dividing its standard error by it, so that near-black

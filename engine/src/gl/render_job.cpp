@@ -111,8 +111,17 @@ struct RenderJob::State {
   void finish_tile(const gl::Program& p, const gl::Tile& tile, std::vector<float>& pixels) {
     const gl::Tile local{0, 0, tile.width, tile.height};
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, renderer.tile_resolve.framebuffer());
-    renderer.begin_resolving(renderer.tile_accum.layer(0));
-    renderer.draw(p, local, tile.x, tile.y, settings.samples, 1);
+    if (!settings.display.source.empty()) {  // RenderSettings::display
+      gl::Program& display = renderer.cache.get(settings.display);
+      renderer.write_params(display, values);  // exposure, gamma: animated ones too
+      renderer.begin_draws(display, settings.width, settings.height, settings.time);
+      renderer.begin_resolving(renderer.tile_accum.layer(0));
+      renderer.draw(display, local, tile.x, tile.y, settings.samples, 1);
+      renderer.begin_draws(p, settings.width, settings.height, settings.time);  // the next tile's samples
+    } else {
+      renderer.begin_resolving(renderer.tile_accum.layer(0));
+      renderer.draw(p, local, tile.x, tile.y, settings.samples, 1);
+    }
     // Stats are read raw: the resolve's display transform would mangle the counts. So is the
     // linear mean, divided here by the count each pixel's alpha holds.
     const bool raw = settings.stats || settings.linear;

@@ -18,17 +18,29 @@
 */
 // The same arithmetic, in the same order, as iterate(sierpinski_fold [-> rotate_fold] ->
 // scale_offset(ifs)) with the linear estimate; the rotation only runs when its angle is not 0.
+// One iteration; returns true when z escaped. `turn` is a constant at each call below.
+bool fx_sierpinski_step(inout FoldState s, float scale, vec4 terms, mat3 m, bool turn, float bail2, int trap,
+                        vec4 shape) {
+  fx_fold_sierpinski(s);
+  if (turn) fx_fold_rotate(s, m);
+  fx_fold_scale_offset(s, scale, 2, terms);
+  s.trap = fx_trap_apply(s.trap, s.z, trap, shape);
+  return bail2 > 0.0 && dot(s.z, s.z) + s.w * s.w > bail2;
+}
 Sdf fx_sierpinski(vec3 p, float scale, vec3 offset, int iterations, float bailout, mat3 m,
                   float angle, int trap, vec4 shape) {
   FoldState s = fx_fold_begin(p, 0.0);
   float bail2 = bailout * bailout;
   vec4 terms = fx_scale_offset_terms(scale, 2, offset);  // out of the loop (nodes/core/folds.glsl)
-  for (int i = 0; i < iterations; i++) {
-    fx_fold_sierpinski(s);
-    if (angle != 0.0) fx_fold_rotate(s, m);
-    fx_fold_scale_offset(s, scale, 2, terms);
-    s.trap = fx_trap_apply(s.trap, s.z, trap, shape);
-    if (bail2 > 0.0 && dot(s.z, s.z) + s.w * s.w > bail2) break;
+  // The angle's test is outside the loops, one loop per case: llvmpipe runs both sides of a test
+  // on a uniform, so inside the loop the rotation ran in every iteration while the angle is 0
+  // (the viewer's uniform program); the loop no pixel takes ends after one masked pass.
+  if (angle != 0.0) {
+    for (int i = 0; i < iterations; i++)
+      if (fx_sierpinski_step(s, scale, terms, m, true, bail2, trap, shape)) break;
+  } else {
+    for (int i = 0; i < iterations; i++)
+      if (fx_sierpinski_step(s, scale, terms, m, false, bail2, trap, shape)) break;
   }
   return Sdf(fx_fold_de(s, 0, 1.0), s.trap);
 }

@@ -877,12 +877,13 @@ TEST(ViewerWindow, ReplayDragOfASelectedNodeStartsOnItsWarmDragProgram) {
 
 // An undo back to baked values (issue 12, tests/viewer/undo_cached_bake.replay): the baked
 // program of the values before a drag is still in the renderer's cache, so the undo draws it at
-// once: no frame of the uniform program waits for the graph to be still, no bake is made again.
+// once, before the power's warm drag program and the uniform one: nothing waits for the graph to
+// be still, no bake is made again.
 TEST(ViewerWindow, ReplayUndoBackToBakedValuesDrawsTheirBakedProgramAtOnce) {
   ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   fs::path dir = scratch_with_mandelbulb("undo_cached_bake");
   std::string log;
-  const int rc = run_viewer_syncing(dir, "undo_cached_bake.replay", "--no-warm",
+  const int rc = run_viewer_syncing(dir, "undo_cached_bake.replay", "",
                                     {{"baked_1", "program: baked (", 1},
                                      {"baked_2", "program: baked (", 2},
                                      {"cached", "program: baked (from the cache at an edit"}},

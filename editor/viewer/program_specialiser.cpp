@@ -105,7 +105,10 @@ bool ProgramSpecialiser::params_changed(Renderer& renderer, const GeneratedShade
                                         const NodeLibrary& library, double now) {
   // A job the worker has not taken yet still finishes: the schedule drops it if it is stale.
   editor::ProgramValues values = editor::program_values(graph);
-  if (!schedule_.params_changed(now, values)) return false;
+  const bool back_to_uniform = schedule_.params_changed(now, values);
+  // Values baked before (an undo): their baked program beats a warm drag program or the uniform one.
+  if (take_cached_bake(renderer, graph, library)) return true;
+  if (!back_to_uniform) return false;
   const auto t0 = Clock::now();
   const auto& edited = schedule_.last_edit();
   if (context_ != nullptr && edited && schedule_.has_warm(*edited)) {
@@ -140,7 +143,7 @@ bool ProgramSpecialiser::params_changed(Renderer& renderer, const GeneratedShade
 }
 
 bool ProgramSpecialiser::take_cached_bake(Renderer& renderer, const Graph& graph, const NodeLibrary& library) {
-  if (context_ == nullptr || schedule_.active() != editor::BakeSchedule::Program::Uniform || schedule_.dragging())
+  if (context_ == nullptr || schedule_.active() == editor::BakeSchedule::Program::Baked || schedule_.dragging())
     return false;
   const auto t0 = Clock::now();
   try {

@@ -45,14 +45,15 @@ class ProgramSpecialiser {
 
   // A param edit (the caller has the uniform program's shader as `uniform`, `graph` as edited):
   // the renderer draws the uniform program again unless the active drag program has the edited
-  // params as uniforms. Returns true when it swapped (the caller writes the params and the
-  // camera again: set_shader reset them to the table's).
+  // params as uniforms, or the edit (no drag: an undo, a click, a rebuild's) is back to values
+  // whose baked program the cache holds (take_cached_bake). Returns true when it swapped (the
+  // caller writes the params and the camera again: set_shader reset them to the table's).
   // A warm drag program of the edited params (made before the drag, kept in the renderer's
   // cache) is swapped in instead of the uniform one, with no compile.
   bool params_changed(Renderer& renderer, const GeneratedShader& uniform, const Graph& graph,
                       const NodeLibrary& library, double now);
-  // After an edit that is no drag (an undo or redo, a rebuild, a click) while the uniform program
-  // is drawn: when the renderer's cache still holds the baked program of the graph's values now
+  // After an edit that is no drag (an undo or redo, a rebuild, a click) while no baked program is
+  // drawn: when the renderer's cache still holds the baked program of the graph's values now
   // (they were baked before), it is swapped in at once, with no worker and no wait for the graph
   // to be still. Returns true when it swapped (the caller writes the params and the camera).
   bool take_cached_bake(Renderer& renderer, const Graph& graph, const NodeLibrary& library);

@@ -131,9 +131,7 @@ void Viewer::push_params() {
   if (specialiser_->choices_changed(doc_->graph(), library_)) return rebuild();  // an enum is a constant
   // An edit draws with the uniform program at once (a baked one holds the old values), or with
   // the drag program that has the edited params as uniforms.
-  bool swapped = specialiser_->params_changed(*renderer_, shader_, doc_->graph(), library_, glfwGetTime());
-  // An undo or redo back to values baked before draws their baked program at once.
-  if (specialiser_->take_cached_bake(*renderer_, doc_->graph(), library_)) swapped = true;
+  const bool swapped = specialiser_->params_changed(*renderer_, shader_, doc_->graph(), library_, glfwGetTime());
   write_params();
   if (swapped) push_camera();
   push_animation();  // animated params at the timeline's time over their static values

@@ -1,6 +1,7 @@
 #include "model/bake_schedule.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "fx/code_node.h"
 #include "fx/group.h"
@@ -34,20 +35,35 @@ ProgramValues program_values(const Graph& graph) {
   return out;
 }
 
+namespace {
+
+// The one node the inspector shows (a selection of one) and its definition, or nulls.
+std::pair<const Node*, const NodeDef*> inspected(const Graph& graph, const NodeLibrary& library,
+                                                 const std::set<std::string>& selection) {
+  if (selection.size() != 1) return {nullptr, nullptr};
+  const Node* node = graph.find(*selection.begin());
+  const NodeDef* def = node ? node_def_of(*node, library) : nullptr;
+  return {def ? node : nullptr, def};
+}
+
+// A link drives the param: the inspector shows no widget for it.
+bool driven(const Graph& graph, const Node& node, const ParamDef& p) {
+  return std::any_of(graph.links.begin(), graph.links.end(),
+                     [&](const Link& l) { return l.to.node == node.id && l.to.port == p.name; });
+}
+
+}  // namespace
+
 std::vector<std::set<std::string>> drag_hints(const Graph& graph, const NodeLibrary& library,
                                               const std::set<std::string>& selection, size_t max) {
   std::vector<std::set<std::string>> out;
-  if (selection.size() != 1) return out;  // the inspector shows one node's params
-  const Node* node = graph.find(*selection.begin());
-  const NodeDef* def = node ? node_def_of(*node, library) : nullptr;
+  const auto [node, def] = inspected(graph, library, selection);
   if (def == nullptr) return out;
   for (const ParamDef& p : def->params) {
     if (out.size() >= max) break;
     if (p.type == ParamType::Enum || p.type == ParamType::Bool) continue;     // a combo or a click, not a drag
     if (node->id == graph.output && p.name.starts_with("camera_")) continue;  // a uniform in every program
-    const bool driven = std::any_of(graph.links.begin(), graph.links.end(),
-                                    [&](const Link& l) { return l.to.node == node->id && l.to.port == p.name; });
-    if (!driven) out.push_back({node->id + "." + p.name});
+    if (!driven(graph, *node, p)) out.push_back({node->id + "." + p.name});
   }
   return out;
 }
@@ -55,15 +71,10 @@ std::vector<std::set<std::string>> drag_hints(const Graph& graph, const NodeLibr
 std::vector<EnumHint> enum_hints(const Graph& graph, const NodeLibrary& library, const std::set<std::string>& selection,
                                  size_t max) {
   std::vector<EnumHint> out;
-  if (selection.size() != 1) return out;
-  const Node* node = graph.find(*selection.begin());
-  const NodeDef* def = node ? node_def_of(*node, library) : nullptr;
+  const auto [node, def] = inspected(graph, library, selection);
   if (def == nullptr) return out;
   for (const ParamDef& p : def->params) {
-    if (p.type != ParamType::Enum) continue;
-    const bool driven = std::any_of(graph.links.begin(), graph.links.end(),
-                                    [&](const Link& l) { return l.to.node == node->id && l.to.port == p.name; });
-    if (driven) continue;
+    if (p.type != ParamType::Enum || driven(graph, *node, p)) continue;
     auto it = node->params.find(p.name);
     const Value current = it == node->params.end() ? p.default_value : it->second;
     for (const std::string& option : p.options) {

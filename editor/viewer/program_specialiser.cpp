@@ -120,15 +120,9 @@ bool ProgramSpecialiser::params_changed(Renderer& renderer, const GeneratedShade
       if (renderer.has_program(shader.hash)) {
         renderer.set_shader(shader);  // from the cache: no compile
         schedule_.take_warm(*edited);
-        active_made_ = {std::move(values), *edited};
-        active_name_ = "drag: " + joined(*edited);
-        slowest_swap_seconds_ = std::max(slowest_swap_seconds_, since(t0));
-        swapped_at_ = Clock::now();
-        swap_drawn_next_ = false;  // an edit swaps before this frame's draw: time that draw too
         ++warm_swaps_;
-        if (log_)
-          std::cerr << "fxplorer view: program: " << active_name_ << " (warm, swap "
-                    << static_cast<int>(since(t0) * 1e3) << " ms)\n";
+        note_swap({std::move(values), *edited}, "warm", t0);
+        swap_drawn_next_ = false;  // an edit swaps before this frame's draw: time that draw too
         return true;
       }
     } catch (const std::exception& e) {
@@ -154,14 +148,8 @@ bool ProgramSpecialiser::take_cached_bake(Renderer& renderer, const Graph& graph
   } catch (const std::exception&) {
     return false;  // the bake reports it, once the graph is still
   }
-  active_made_ = {editor::program_values(graph), {}};
-  active_name_ = "baked";
-  slowest_swap_seconds_ = std::max(slowest_swap_seconds_, since(t0));
-  swapped_at_ = Clock::now();
+  note_swap({editor::program_values(graph), {}}, "from the cache at an edit", t0);
   swap_drawn_next_ = false;  // swapped before this frame's draw: time that draw too
-  if (log_)
-    std::cerr << "fxplorer view: program: baked (from the cache at an edit, swap " << static_cast<int>(since(t0) * 1e3)
-              << " ms)\n";
   return true;
 }
 
@@ -214,14 +202,18 @@ bool ProgramSpecialiser::swap_in(Renderer& renderer, long ticket, GeneratedShade
   else renderer.set_shader(shader);  // the cache holds it: no compile
   // Its uniforms start at the values it was generated with (a drag has moved them since): the
   // caller writes the graph's (frame returns true).
+  note_swap(std::move(pending_), how, t0);
+  return true;
+}
+
+void ProgramSpecialiser::note_swap(Made made, const std::string& how, Clock::time_point t0) {
   slowest_swap_seconds_ = std::max(slowest_swap_seconds_, since(t0));
-  active_made_ = std::move(pending_);
+  active_made_ = std::move(made);
   active_name_ = active_made_.live.empty() ? "baked" : "drag: " + joined(active_made_.live);
   swapped_at_ = Clock::now();
   if (log_)
     std::cerr << "fxplorer view: program: " << active_name_ << " (" << how << ", swap "
               << static_cast<int>(since(t0) * 1e3) << " ms)\n";
-  return true;
 }
 
 bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const NodeLibrary& library, double now) {

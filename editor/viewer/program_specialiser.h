@@ -128,6 +128,10 @@ class ProgramSpecialiser {
     std::set<std::string> live;
   };
   Made pending_, active_made_;
+  // A specialised program became the renderer's at `t0`: what it was made from, its name for the
+  // status line, the slowest swap, the frame to time, the test-mode line ("program: NAME (HOW,
+  // swap .. ms)").
+  void note_swap(Made made, const std::string& how, std::chrono::steady_clock::time_point t0);
   std::string active_name_ = "uniform";
   std::map<std::string, Value> choices_;
   std::optional<std::set<std::string>> selection_;  // what the warm hints were made for

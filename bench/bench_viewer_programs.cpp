@@ -1,5 +1,7 @@
 // The viewer's programs of one graph (issue 12): the uniform one (target glsl-live: every param a
-// uniform but enums, what a drag edits), the plain glsl target (enums uniforms too, what the
+// uniform but enums and those at a fast value, what an edit draws first), the general uniform
+// one (glsl-live with CodegenOptions::fast_values off: what the viewer draws once an edit has
+// moved a param off its fast value), the plain glsl target (enums uniforms too, what the
 // viewer drew before) and the baked one (target glsl-baked: params constants but the camera and
 // animated ones, what the viewer swaps in once the graph is still). Draws the same frames with
 // each, interleaved frame by frame in one process, at the viewer's size, and prints the median
@@ -102,9 +104,11 @@ int main(int argc, char** argv) {
   fx::HeadlessGlContext context;
   const fx::NodeLibrary library = fx::NodeLibrary::builtin();
   std::printf("%dx%d, %d frames each, interleaved; %s\n\n", width, height, frames, context.renderer().c_str());
-  std::printf("| graph | glsl ms | glsl-live ms | glsl-baked ms | glsl / baked | live / baked |%s\n",
-              try_file.empty() ? "" : " tried ms | tried / baked |");
-  std::printf("|---|---|---|---|---|---|%s\n", try_file.empty() ? "" : "---|---|");
+  std::printf(
+      "| graph | glsl ms | glsl-live ms | general ms | glsl-baked ms | glsl / baked | live / baked | general / "
+      "baked |%s\n",
+      try_file.empty() ? "" : " tried ms | tried / baked |");
+  std::printf("|---|---|---|---|---|---|---|---|%s\n", try_file.empty() ? "" : "---|---|");
   std::string drag_rows;
   for (const auto& path : graphs) {
     const fx::Graph graph = fx::load_graph_file(path, library);
@@ -112,9 +116,12 @@ int main(int argc, char** argv) {
         {"glsl", fx::generate_shader(graph, library, {fx::Target::Glsl, false}), {}, {}},
         {"live", fx::generate_shader(graph, library, {fx::Target::GlslLive, false}), {}, {}},
         {"baked", fx::generate_shader(graph, library, {fx::Target::GlslBaked, false}), {}, {}}};
+    fx::CodegenOptions general{fx::Target::GlslLive, false};
+    general.fast_values = false;
+    variants.push_back({"general", fx::generate_shader(graph, library, general), {}, {}});
     std::vector<std::string> lists = live_lists;
     if (live_all)
-      for (const fx::ParamSlot& slot : variants[1].shader.params)
+      for (const fx::ParamSlot& slot : variants[3].shader.params)
         if (!(slot.node_id == graph.output && slot.param.starts_with("camera_")))
           lists.push_back(slot.node_id + "." + slot.param);
     const size_t first_drag = variants.size() + (try_file.empty() ? 0 : 1);
@@ -126,7 +133,7 @@ int main(int argc, char** argv) {
       }
     }
     if (!try_file.empty()) {
-      Variant tried{"tried", variants[1].shader, {}, {}};
+      Variant tried{"tried", variants[3].shader, {}, {}};  // every uniform
       tried.shader.source = fx::bench::read_text(try_file);
       tried.shader.hash = std::hash<std::string>{}(tried.shader.source);  // its own program
       variants.push_back(std::move(tried));
@@ -157,12 +164,12 @@ int main(int argc, char** argv) {
         draw_frame(renderer, width, height, &v);
       }
     const double g = fx::bench::median(variants[0].frames), u = fx::bench::median(variants[1].frames),
-                 b = fx::bench::median(variants[2].frames);
-    std::printf("| %s | %.1f | %.1f | %.1f | %.2f | %.2f |",
-                std::filesystem::relative(path, FX_SOURCE_DIR).string().c_str(), g * 1e3, u * 1e3, b * 1e3, g / b,
-                u / b);
+                 b = fx::bench::median(variants[2].frames), n = fx::bench::median(variants[3].frames);
+    std::printf("| %s | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f | %.2f |",
+                std::filesystem::relative(path, FX_SOURCE_DIR).string().c_str(), g * 1e3, u * 1e3, n * 1e3, b * 1e3,
+                g / b, u / b, n / b);
     if (!try_file.empty()) {
-      const double t = fx::bench::median(variants[3].frames);
+      const double t = fx::bench::median(variants[4].frames);
       std::printf(" %.1f | %.2f |", t * 1e3, t / b);
     }
     // Process CPU time (llvmpipe's threads draw in it): the work, less the neighbours' load.

@@ -780,6 +780,19 @@ TEST(ViewerWindow, ReplayDragSwapsToTheUniformProgramAndStillBakesAgain) {
   EXPECT_EQ(m[6], "0") << "every frame after an edit drew the uniform program";
   EXPECT_EQ(m[7], "1") << "the uniform program compiled once (at open), never during the drag";
   EXPECT_LE(std::stoi(m[8]), 8);
+  // The power's 8 is a fast value: a constant of the uniform program at open. The drag's first
+  // edit moved it, so the viewer took the general uniform program, which the worker had made.
+  const size_t ready = log.find("general uniform program ready");
+  ASSERT_NE(ready, std::string::npos) << "the worker did not make the general uniform program:\n" << log;
+  const size_t general = log.find("uniform program: general (bulb.power left its fast value; from the cache)");
+  ASSERT_NE(general, std::string::npos) << "the drag did not take the general uniform program:\n" << log;
+  EXPECT_LT(ready, general);
+  EXPECT_LT(general, uniform) << "the swap back drew the general program";
+  EXPECT_NE(log.find("general uniform programs: 1 made on the worker, 1 taken from the cache, 0 compiled on the UI "
+                     "thread"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("; 0 uniform frames with a moved fast constant"), std::string::npos) << log;
   fs::remove_all(dir);
 }
 

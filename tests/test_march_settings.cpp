@@ -178,8 +178,9 @@ BoundPair render_bound_pair(fx::Graph graph, double debug) {
   // The debug view as a constant (glsl-live, as the viewer draws it): the shader holds that view
   // and not the shading, lens or path integrator it skips, so it compiles and draws quickly.
   graph.find(graph.output)->params["debug"] = std::string(debug == 3.0 ? "hit" : "steps");
-  const fx::GeneratedShader shader =
-      fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::GlslLive, false});
+  fx::CodegenOptions options{fx::Target::GlslLive, false};
+  options.fast_values = false;  // the bound radius a uniform, set below (its 0 is a fast value)
+  const fx::GeneratedShader shader = fx::generate_shader(graph, fx::test::builtin_library(), options);
   fx::test::gl_context();
   fx::Renderer r;
   r.set_shader(shader);

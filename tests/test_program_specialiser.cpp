@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <string>
 
 #include "image_compare.h"
@@ -93,7 +94,8 @@ TEST(GlslLiveTarget, EnumsAreConstantsAndEveryOtherParamAUniform) {
   EXPECT_EQ(s.find_param(g.output, "threshold"), nullptr) << "an enum picks code: a constant";
   EXPECT_NE(s.source.find("const int u_render_threshold = 1;"), std::string::npos);
   EXPECT_NE(s.find_param(g.output, "max_steps"), nullptr) << "an int slider stays a uniform";
-  EXPECT_NE(s.find_param("bulb", "power"), nullptr);
+  EXPECT_EQ(s.find_param("bulb", "power"), nullptr) << "at its fast value 8: a constant";
+  EXPECT_NE(s.find_param("bulb", "bailout"), nullptr) << "2 is no fast value of it";
   EXPECT_NE(s.find_param(g.output, "camera_position"), nullptr);
   // What the viewer compares to know that an edit needs the program generated again.
   const auto before = fx::editor::enum_choices(g, lib);
@@ -104,6 +106,41 @@ TEST(GlslLiveTarget, EnumsAreConstantsAndEveryOtherParamAUniform) {
   for (fx::Node& n : g.nodes)
     if (n.id == "render") n.params["normals"] = std::string("central");
   EXPECT_NE(fx::editor::enum_choices(g, lib), before);
+}
+
+// A param at one of its node file's fast values (the Mandelbulb's power 8, the render node's
+// aperture and bound radius 0, relaxation 1) is a constant of the uniform program, listed with
+// its value; off its fast value, or with fast values off (the viewer's general uniform program),
+// or kept live, it is a uniform. A group's exposed param is named as the graph names it.
+TEST(GlslLiveTarget, ParamsAtAFastValueAreConstantsAndListed) {
+  const auto& lib = fx::test::builtin_library();
+  fx::Graph g = example("examples/mandelbulb.json");
+  const fx::GeneratedShader fast = fx::generate_shader(g, lib, {fx::Target::GlslLive, false});
+  std::set<std::string> listed;
+  for (const fx::ParamSlot& c : fast.fast_constants) {
+    listed.insert(c.node_id + "." + c.param);
+    EXPECT_EQ(fast.find_param(c.node_id, c.param), nullptr) << c.uniform << " is a constant, not a uniform";
+    EXPECT_NE(fast.source.find("const float " + c.uniform + " = "), std::string::npos) << c.uniform;
+  }
+  EXPECT_EQ(listed,
+            (std::set<std::string>{"bulb.power", "render.aperture", "render.bound_radius", "render.relaxation"}));
+  EXPECT_EQ(fast.fast_constants.front().value, std::vector<double>{8.0});
+
+  fx::CodegenOptions general{fx::Target::GlslLive, false};
+  general.fast_values = false;
+  const fx::GeneratedShader all = fx::generate_shader(g, lib, general);
+  EXPECT_TRUE(all.fast_constants.empty());
+  EXPECT_NE(all.find_param("bulb", "power"), nullptr);
+  EXPECT_NE(all.hash, fast.hash);
+  fx::CodegenOptions kept{fx::Target::GlslLive, false};
+  kept.live_params = {{"bulb", "power"}};
+  EXPECT_NE(fx::generate_shader(g, lib, kept).find_param("bulb", "power"), nullptr) << "live: a uniform";
+  g.find("bulb")->params["power"] = 7.5;
+  const fx::GeneratedShader moved = fx::generate_shader(g, lib, {fx::Target::GlslLive, false});
+  EXPECT_NE(moved.find_param("bulb", "power"), nullptr) << "off its fast value: a uniform";
+  EXPECT_EQ(moved.fast_constants.size(), 3u);
+  EXPECT_TRUE(fx::generate_shader(g, lib, {fx::Target::GlslBaked, false}).fast_constants.empty())
+      << "a bake lists nothing: every param is a constant there";
 }
 
 // A small picture with two samples: enough to see any difference in the code drawn.
@@ -267,3 +304,22 @@ TEST(GlslBakedTarget, DragProgramsDrawTheBakedPicture) {
 }
 
 }  // namespace
+
+// The uniform program with its fast constants draws the general one's picture (same values).
+TEST(GlslLiveTarget, FastConstantsDrawTheGeneralProgramsPicture) {
+  const auto& lib = fx::test::builtin_library();
+  for (const char* name : {"examples/mandelbulb.json", "composed/sierpinski-node.json", "composed/bulb-box.json"}) {
+    SCOPED_TRACE(name);
+    const fx::Graph g = example(name);
+    const fx::GeneratedShader fast = fx::generate_shader(g, lib, {fx::Target::GlslLive, false});
+    ASSERT_FALSE(fast.fast_constants.empty());
+    fx::CodegenOptions general{fx::Target::GlslLive, false};
+    general.fast_values = false;
+    fx::test::gl_context();
+    fx::Renderer r;
+    r.set_shader(fast);
+    const fx::Image a = draw(r);
+    r.set_shader(fx::generate_shader(g, lib, general));
+    EXPECT_LT(mean_abs_diff(a, draw(r)), 1e-4);
+  }
+}

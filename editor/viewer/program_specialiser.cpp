@@ -83,6 +83,7 @@ void ProgramSpecialiser::work() {
     Result r;
     r.ticket = job.ticket;
     r.warm = job.warm;
+    r.general = job.general;
     auto t0 = Clock::now();
     try {
       const ValidationResult checked = validate_generated(job.shader);
@@ -153,10 +154,23 @@ bool ProgramSpecialiser::take_cached_bake(Renderer& renderer, const Graph& graph
   return true;
 }
 
+void ProgramSpecialiser::took_general(const std::string& moved, bool cached) {
+  ++(cached ? general_taken_ : general_compiled_);
+  if (log_)
+    std::cerr << "fxplorer view: uniform program: general (" << moved << " left its fast value; "
+              << (cached ? "from the cache" : "compiled on the UI thread") << ")\n";
+}
+
 void ProgramSpecialiser::post(Job job) {
   {
     std::lock_guard lock(mutex_);
-    if (job_ && job_->ticket < 0) enum_in_flight_ = false;  // a warm enum job not started: dropped
+    if (job_ && job_->general) {
+      // Not started: made again once the worker is free, unless a rebuild came since.
+      general_in_flight_ = false;
+      if (general_rebuild_ == rebuilds_ && !general_) general_ = std::move(job_->shader);
+    } else if (job_ && job_->ticket < 0) {
+      enum_in_flight_ = false;  // a warm enum job not started: dropped
+    }
     job_ = std::move(job);
   }
   wake_.notify_one();
@@ -243,7 +257,19 @@ bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const Nod
     done.swap(result_);
   }
   if (done) wake_.notify_one();  // the worker may take the next job
-  if (done && done->ticket < 0) {
+  if (done && done->general) {
+    general_in_flight_ = false;
+    if (done->error.empty() && general_rebuild_ == rebuilds_) {
+      renderer.keep_program(done->shader, std::move(done->program));
+      ++general_kept_;
+      if (log_)
+        std::cerr << "fxplorer view: general uniform program ready (compile "
+                  << static_cast<int>(done->compile_seconds * 1e3) << " ms on the worker)\n";
+    } else if (!done->error.empty() && log_) {
+      std::cerr << "fxplorer view: general uniform program failed on the worker: " << done->error << '\n';
+    }
+    done.reset();
+  } else if (done && done->ticket < 0) {
     // A warm enum program: into the cache if it is still of this graph.
     enum_in_flight_ = false;
     if (done->error.empty() && enum_rebuild_ == rebuilds_) {
@@ -273,6 +299,18 @@ bool ProgramSpecialiser::frame(Renderer& renderer, const Graph& graph, const Nod
       swapped = swap_in(renderer, done->ticket, std::move(done->shader), std::move(done->program),
                         "glslang " + std::to_string(static_cast<int>(done->validate_seconds * 1e3)) + " ms, compile " +
                             std::to_string(static_cast<int>(done->compile_seconds * 1e3)) + " ms on the worker");
+  }
+  // The general uniform program goes first: the worker is free (nothing of the schedule's in
+  // flight, no warm enum program), and the bake waits 0.4 s of stillness anyway.
+  if (general_ && !general_in_flight_ && !enum_in_flight_ && !schedule_.in_flight()) {
+    if (renderer.has_program(general_->hash)) general_.reset();  // made before (an undo of a rebuild)
+    else {
+      general_in_flight_ = true;
+      Job job{--enum_ticket_, std::move(*general_), true};
+      job.general = true;
+      general_.reset();
+      post(std::move(job));
+    }
   }
   if (auto request = schedule_.start(now)) {
     try {
@@ -319,7 +357,9 @@ std::string ProgramSpecialiser::report(const Renderer& renderer) const {
     << drag_frames_ << " frames drawn with one; warm drag programs: " << c.warm_started << " started, " << c.warm_kept
     << " kept"
     << "; warm enum programs: " << enum_kept_
-    << " kept; baked programs taken from the cache at an edit: " << c.cached_bakes;
+    << " kept; baked programs taken from the cache at an edit: " << c.cached_bakes
+    << "; general uniform programs: " << general_kept_ << " made on the worker, " << general_taken_
+    << " taken from the cache, " << general_compiled_ << " compiled on the UI thread";
   return s.str();
 }
 

@@ -73,6 +73,7 @@ class ProgramSpecialiser {
     schedule_.graph_changed(now, editor::program_values(graph));
     selection_.reset();  // the warm hints again from the new graph (set_selection)
     ++rebuilds_;         // a warm enum program in flight is of the old graph
+    general_.reset();    // the rebuild says again (make_general)
     active_name_ = "uniform";
     remember_choices(graph, library);
   }
@@ -84,6 +85,19 @@ class ProgramSpecialiser {
   bool choices_changed(const Graph& graph, const NodeLibrary& library) const {
     return editor::enum_choices(graph, library) != choices_;
   }
+
+  // The rebuild's uniform program has fast constants (GeneratedShader::fast_constants): its
+  // general form (every param but enums a uniform, what an edit that moves one of them off its
+  // fast value draws, Viewer::use_general_uniform_program) is made on the worker as soon as it is
+  // free, before the bake, and left in the renderer's cache (one drag later finds it there
+  // instead of compiling on the UI thread).
+  void make_general(GeneratedShader general) {
+    general_ = std::move(general);
+    general_rebuild_ = rebuilds_;
+  }
+  // An edit moved a fast constant: the viewer's uniform program is the general one from now on
+  // (`cached`: the renderer's cache held it). For the log and the report.
+  void took_general(const std::string& moved, bool cached);
 
   editor::BakeSchedule::Program active() const { return schedule_.active(); }
   // "uniform", "drag: bulb.power" or "baked", for the status line.
@@ -99,6 +113,7 @@ class ProgramSpecialiser {
     long ticket = 0;
     GeneratedShader shader;
     bool warm = false;
+    bool general = false;  // the general uniform program (make_general)
   };
   struct Result {
     long ticket = 0;
@@ -106,7 +121,7 @@ class ProgramSpecialiser {
     PreparedProgram program;
     std::string error;
     double validate_seconds = 0.0, compile_seconds = 0.0;
-    bool warm = false;
+    bool warm = false, general = false;
   };
   void work();
   // The worker's next job, replacing one it has not taken yet (a warm enum job so replaced is
@@ -141,6 +156,10 @@ class ProgramSpecialiser {
   bool enum_in_flight_ = false;
   std::string enum_name_;  // "sun.shadows = soft", for the log
   long enum_kept_ = 0;
+  std::optional<GeneratedShader> general_;  // to make when the worker is free
+  long general_rebuild_ = 0;                // the rebuild it is of
+  bool general_in_flight_ = false;
+  long general_kept_ = 0, general_taken_ = 0, general_compiled_ = 0;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::optional<Job> job_;

@@ -153,6 +153,7 @@ class Viewer {
   long animated_revision_ = -1;
   std::uint64_t animated_shader_hash_ = 0;
   long long shader_builds_ = 0, shader_builds_playing_ = 0, frames_played_ = 0;  // test mode reports them
+  long long stale_fast_frames_ = 0;  // frames of the uniform program with a moved fast constant (0)
 
   // panels
   bool show_nodes_ = true, show_inspector_ = true, show_status_ = true, show_problems_ = false;
@@ -195,6 +196,14 @@ class Viewer {
   void rebuild();
   void set_display_program();  // after each rebuild: the renderer resolves with it
   void push_params();
+  // The uniform program's fast constants (GeneratedShader::fast_constants) still hold the
+  // graph's values; when an edit has moved one, "node.param" of it (else "").
+  std::string moved_fast_constant() const;
+  // The uniform program without fast constants, of the graph as it is.
+  GeneratedShader general_uniform_program() const;
+  // An edit moved a fast constant: the general uniform program becomes the viewer's (drawn at
+  // once when the uniform program is), until the next rebuild.
+  void use_general_uniform_program(const std::string& moved);
   void write_params();
   void push_camera();
   void on_change(Change change);

@@ -179,7 +179,8 @@ int Viewer::run() {
                 << " still frames composed, the others copied\n";
       std::cerr << "fxplorer view: " << specialiser_->report(*renderer_) << '\n';
       std::cerr << "fxplorer view: timeline: " << frames_played_ << " frames played; " << shader_builds_
-                << " shader builds, " << shader_builds_playing_ << " while playing\n";
+                << " shader builds, " << shader_builds_playing_ << " while playing; " << stale_fast_frames_
+                << " uniform frames with a moved fast constant\n";
     }
     if (recovery_) recovery_->remove();  // a clean exit: nothing to recover
   }

@@ -103,6 +103,8 @@ void Viewer::rebuild() {
     if (timeline_.playing()) ++shader_builds_playing_;  // the timeline test expects none
     shader_ = std::move(shader);
     has_shader_ = true;
+    // Its general form, on the worker, for the first edit that moves a fast constant.
+    if (!shader_.fast_constants.empty()) specialiser_->make_general(general_uniform_program());
     if (!probe_->set_graph(doc_->graph(), library_))
       std::cerr << "fxplorer view: the distance probe did not build; fly speed follows the target distance\n";
     push_params();
@@ -129,6 +131,7 @@ void Viewer::set_display_program() {
 void Viewer::push_params() {
   if (!has_shader_) return;
   if (specialiser_->choices_changed(doc_->graph(), library_)) return rebuild();  // an enum is a constant
+  if (const std::string moved = moved_fast_constant(); !moved.empty()) use_general_uniform_program(moved);
   // An edit draws with the uniform program at once (a baked one holds the old values), or with
   // the drag program that has the edited params as uniforms.
   const bool swapped = specialiser_->params_changed(*renderer_, shader_, doc_->graph(), library_, glfwGetTime());
@@ -136,6 +139,46 @@ void Viewer::push_params() {
   if (swapped) push_camera();
   push_animation();  // animated params at the timeline's time over their static values
   restart_ = true;
+}
+
+std::string Viewer::moved_fast_constant() const {
+  const Graph& g = doc_->graph();
+  for (const ParamSlot& slot : shader_.fast_constants) {
+    const Node* node = g.find(slot.node_id);
+    const NodeDef* def = node ? node_def_of(*node, library_) : nullptr;
+    const ParamDef* p = def ? def->find_param(slot.param) : nullptr;
+    if (p == nullptr) continue;  // inside a group and not exposed: only a rebuild changes it
+    if (value_components(editor::param_value(*node, *p), p->options) != slot.value)
+      return slot.node_id + "." + slot.param;
+  }
+  return {};
+}
+
+GeneratedShader Viewer::general_uniform_program() const {
+  CodegenOptions options{Target::GlslLive, false};
+  options.fast_values = false;
+  return generate_shader(doc_->graph(), library_, options);
+}
+
+// The general program, not the uniform program of the new values: a slider dragged across its
+// fast value would otherwise rebuild at each crossing. The next rebuild (a link, an enum) makes
+// the fast one again.
+void Viewer::use_general_uniform_program(const std::string& moved) {
+  try {
+    GeneratedShader general = general_uniform_program();
+    const bool cached = renderer_->has_program(general.hash);
+    // Drawn now only where the uniform program is; else the next swap back to it draws it.
+    const bool drawn = specialiser_->active() == editor::BakeSchedule::Program::Uniform;
+    if (drawn) renderer_->set_shader(general);
+    renderer_->pin_program(general.hash);
+    shader_ = std::move(general);
+    specialiser_->took_general(moved, cached);
+    if (drawn) push_camera();
+  } catch (const std::exception& e) {
+    // It should not happen (the same graph's program with more uniforms): build afresh.
+    std::cerr << "fxplorer view: the general uniform program did not build (" << e.what() << ")\n";
+    rebuild();
+  }
 }
 
 // Every param's value into the program drawn (a specialised one ignores those it baked) and the

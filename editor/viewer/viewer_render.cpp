@@ -35,6 +35,9 @@ void Viewer::render_fractal(bool moving) {
     push_camera();
     push_animated_uniforms();
   }
+  // Every edit goes through push_params, which leaves the fast constants behind when one moved.
+  if (specialiser_->active() == editor::BakeSchedule::Program::Uniform && !moved_fast_constant().empty())
+    ++stale_fast_frames_;
   progressive_->frame({{fw, fh, moving, popup_open, job_turn && !moving, last_frame_seconds_}, glfwGetTime()});
   restart_ = false;
   if (show_previews_)

@@ -8,7 +8,7 @@
     {"name": "prev", "type": "fold", "optional": true, "doc": "The step that runs before this one (chain steps here)."}
   ],
   "params": [
-    {"name": "power", "type": "float", "default": 8.0, "min": 1.0, "max": 16.0, "doc": "Exponent of the triplex power."}
+    {"name": "power", "type": "float", "default": 8.0, "fast_values": [8.0], "min": 1.0, "max": 16.0, "doc": "Exponent of the triplex power."}
   ]
 }
 */

@@ -9,7 +9,7 @@
   ],
   "params": [
     {"name": "iterations", "type": "int", "default": 10, "min": 1, "max": 64, "loop": true, "doc": "How many times the chain runs."},
-    {"name": "bailout", "type": "float", "default": 0.0, "min": 0.0, "max": 1000.0, "doc": "Stop once |z| exceeds this (0: never; escape-time chains want about 2 to 10)."},
+    {"name": "bailout", "type": "float", "default": 0.0, "fast_values": [0.0], "min": 0.0, "max": 1000.0, "doc": "Stop once |z| exceeds this (0: never; escape-time chains want about 2 to 10)."},
     {"name": "estimate", "type": "enum", "options": ["linear", "log", "box", "tetra", "sphere"], "default": "linear", "doc": "Distance estimate: |z|/dr (boxes, IFS), log (bulbs, Julia), box, tetrahedron or sphere of de_size over dr."},
     {"name": "de_size", "type": "float", "default": 1.0, "min": 0.0, "max": 8.0, "doc": "Half size of the box, size of the tetrahedron or radius of the sphere estimate."},
     {"name": "de_scale", "type": "float", "default": 1.0, "min": 0.05, "max": 2.0, "doc": "Factor on the estimate; lower it when a hybrid chain overshoots (holes, noise)."},

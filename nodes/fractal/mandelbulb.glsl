@@ -6,7 +6,7 @@
   "bound": "vec4(0.0, 0.0, 0.0, fx_mandelbulb_bound($power, $bailout))",
   "doc": "The Mandelbulb (White, Nylander): the power-n triplex iteration z = z^n + p with its log distance estimate.",
   "params": [
-    {"name": "power", "type": "float", "default": 8.0, "min": 1.0, "max": 16.0, "doc": "Exponent of the triplex power; 8 is the classic bulb."},
+    {"name": "power", "type": "float", "default": 8.0, "fast_values": [8.0], "min": 1.0, "max": 16.0, "doc": "Exponent of the triplex power; 8 is the classic bulb."},
     {"name": "iterations", "type": "int", "default": 10, "min": 1, "max": 64, "loop": true, "doc": "Iterations of the formula."},
     {"name": "bailout", "type": "float", "default": 2.0, "min": 1.0, "max": 16.0, "doc": "Escape radius."},
     {"name": "trap", "type": "enum", "options": ["axes", "point", "plane", "shell"], "default": "axes", "doc": "Orbit trap in the w channel: min r^2, or min distance to a point, a plane or a sphere shell (xyz: min |x|, |y|, |z|)."},

@@ -28,6 +28,11 @@ struct CodegenOptions {
   // plus a zero the driver cannot see (fx_loop_count), so it does not unroll the loop. Off:
   // the plain constant, the program as before (bench_scenes --compare-unroll times both).
   bool opaque_loops = true;
+  // Target glsl-live: a param at one of its node file's "fast_values" (and not in live_params)
+  // is a constant, listed in GeneratedShader::fast_constants. Off: every param but enums a
+  // uniform, whatever its value (the viewer's general uniform program, once a drag has moved
+  // such a param off its fast value).
+  bool fast_values = true;
 
   // Not an aggregate, so that `{target, bake}` leaves live_params empty without a
   // missing-initializer warning at every call.
@@ -49,6 +54,9 @@ struct ParamSlot {
 struct GeneratedShader {
   std::string source;
   std::vector<ParamSlot> params;
+  // Target glsl-live: the params made constants because they were at a fast value (their slot's
+  // value is the constant's). The program is the graph's while each still has that value.
+  std::vector<ParamSlot> fast_constants;
   // Where each line of source came from: line_origins[i] describes line i+1.
   struct LineOrigin {
     std::string node_id;  // the node instance ("" for generator-written lines)

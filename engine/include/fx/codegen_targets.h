@@ -53,6 +53,7 @@ struct TargetInfo {
   bool camera_uniform = false;
   // Without `bakes`: enum params are constants all the same. They pick code paths, and a CPU
   // rasteriser (llvmpipe) runs both sides of a branch on a uniform; a choice is never dragged.
+  // So are params at one of their fast values (CodegenOptions::fast_values).
   bool enums_baked = false;
 };
 

@@ -174,6 +174,7 @@ ojson code_to_json(const NodeDef& def) {
     }
     if (p.logarithmic) o["scale"] = "log";
     if (p.loop) o["loop"] = true;
+    if (!p.fast_values.empty()) o["fast_values"] = p.fast_values;
     o["doc"] = p.doc;
     params.push_back(std::move(o));
   }

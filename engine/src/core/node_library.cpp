@@ -182,8 +182,8 @@ class MetadataProblems {
 // Reads one param of the metadata block at `at` ("/params/2"), checking its default against its
 // own type and range.
 ParamDef parse_param(const json& j, const std::string& at, MetadataProblems& problems) {
-  static const std::vector<std::string> kKeys{"name",     "type",     "doc",   "default", "min", "max",
-                                              "soft_min", "soft_max", "scale", "options", "loop"};
+  static const std::vector<std::string> kKeys{"name",     "type",     "doc",   "default", "min",  "max",
+                                              "soft_min", "soft_max", "scale", "options", "loop", "fast_values"};
   problems.unknown_fields(j, at, kKeys);
   ParamDef p;
   p.name = problems.string(j, "name", at);
@@ -253,6 +253,27 @@ ParamDef parse_param(const json& j, const std::string& at, MetadataProblems& pro
     else if (j["loop"].get<bool>() && p.type != ParamType::Int)
       problems.add(at + "/loop", "param '" + p.name + "': \"loop\" marks an int param (a loop count)");
     else p.loop = j["loop"].get<bool>();
+  }
+  if (j.contains("fast_values")) {
+    const json& fast = j["fast_values"];
+    if (p.type != ParamType::Float && p.type != ParamType::Int)
+      problems.add(at + "/fast_values", "param '" + p.name + "': \"fast_values\" marks a float or int param");
+    else if (!fast.is_array() || fast.empty() || fast.size() > 8)
+      problems.add(at + "/fast_values", "param '" + p.name + "': \"fast_values\" is an array of 1 to 8 numbers, not " +
+                                            json_util::describe_json(fast));
+    else
+      for (size_t k = 0; k < fast.size(); ++k) {
+        const double v = fast[k].is_number() ? fast[k].get<double>() : 0.0;
+        if (!fast[k].is_number() || (p.has_range && (v < p.min || v > p.max)) ||
+            (p.type == ParamType::Int && v != static_cast<double>(static_cast<long long>(v)))) {
+          problems.add(at + "/fast_values/" + std::to_string(k),
+                       "param '" + p.name + "': a fast value is a number of its type within its range, not " +
+                           json_util::describe_json(fast[k]));
+          p.fast_values.clear();
+          break;
+        }
+        p.fast_values.push_back(v);
+      }
   }
   if (!j.contains("default")) {
     problems.add(at, "param '" + p.name + "' has no \"default\"");

@@ -47,9 +47,10 @@ GeneratedShader generate_shader(const Graph& graph, const NodeLibrary& library, 
     throw InputError(std::move(moved), e.omitted());
   }
   // An exposed param's uniform is set through the group node's param, as the editor shows it.
-  for (ParamSlot& slot : shader.params)
-    if (auto it = flat.exposed.find({slot.node_id, slot.param}); it != flat.exposed.end())
-      std::tie(slot.node_id, slot.param) = it->second;
+  for (auto* slots : {&shader.params, &shader.fast_constants})
+    for (ParamSlot& slot : *slots)
+      if (auto it = flat.exposed.find({slot.node_id, slot.param}); it != flat.exposed.end())
+        std::tie(slot.node_id, slot.param) = it->second;
   return shader;
 }
 

@@ -244,7 +244,7 @@ TEST(NodeFileDiagnostics, TyposGetDidYouMean) {
       node_file_errors(text),
       (Lines{"n.glsl:3:36: at /inputs/0/type: input 'in' has unknown type 'sfd' (did you mean 'sdf'?)",
              "n.glsl:4:55: at /params/0/defualt: unknown field 'defualt' (did you mean 'default'?); expected name, "
-             "type, doc, default, min, max, soft_min, soft_max, scale, options or loop",
+             "type, doc, default, min, max, soft_min, soft_max, scale, options, loop or fast_values",
              "n.glsl:4:35: at /params/0/type: unknown param type 'flaot' (did you mean 'float'?) (expected float, "
              "int, bool, vec2, vec3, vec4, color or enum)",
              "n.glsl:4:13: at /params/0: param 'r' has no \"default\""}));

@@ -308,7 +308,8 @@ TEST(GlslBakedTarget, DragProgramsDrawTheBakedPicture) {
 // The uniform program with its fast constants draws the general one's picture (same values).
 TEST(GlslLiveTarget, FastConstantsDrawTheGeneralProgramsPicture) {
   const auto& lib = fx::test::builtin_library();
-  for (const char* name : {"examples/mandelbulb.json", "composed/sierpinski-node.json", "composed/bulb-box.json"}) {
+  for (const char* name : {"examples/mandelbulb.json", "composed/sierpinski-node.json", "composed/bulb-box.json",
+                           "composed/menger-from-folds.json", "composed/marble-marcher.json"}) {
     SCOPED_TRACE(name);
     const fx::Graph g = example(name);
     const fx::GeneratedShader fast = fx::generate_shader(g, lib, {fx::Target::GlslLive, false});

@@ -9,7 +9,7 @@
     {"name": "in", "type": "sdf", "doc": "The field to cut."}
   ],
   "params": [
-    {"name": "normal", "type": "vec3", "default": [0.0, 0.0, -1.0], "min": -1.0, "max": 1.0, "doc": "The removed side is where this points (normalised here; must not be zero)."},
+    {"name": "normal", "type": "vec3", "default": [0.0, 0.0, -1.0], "fast_values": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]], "min": -1.0, "max": 1.0, "doc": "The removed side is where this points (normalised here; must not be zero)."},
     {"name": "offset", "type": "float", "default": 0.0, "min": -100.0, "max": 100.0, "doc": "Position of the cut plane along the normal."}
   ]
 }

@@ -8,9 +8,9 @@
     {"name": "prev", "type": "fold", "optional": true, "doc": "The step that runs before this one (chain steps here)."}
   ],
   "params": [
-    {"name": "x", "type": "bool", "default": true, "doc": "Fold the x axis."},
-    {"name": "y", "type": "bool", "default": true, "doc": "Fold the y axis."},
-    {"name": "z", "type": "bool", "default": true, "doc": "Fold the z axis."}
+    {"name": "x", "type": "bool", "default": true, "fast_values": [true], "doc": "Fold the x axis."},
+    {"name": "y", "type": "bool", "default": true, "fast_values": [true], "doc": "Fold the y axis."},
+    {"name": "z", "type": "bool", "default": true, "fast_values": [true], "doc": "Fold the z axis."}
   ]
 }
 */

@@ -8,7 +8,7 @@
     {"name": "prev", "type": "fold", "optional": true, "doc": "The step that runs before this one (chain steps here)."}
   ],
   "params": [
-    {"name": "normal", "type": "vec3", "default": [1.0, 0.0, 0.0], "min": -1.0, "max": 1.0, "doc": "Plane normal (normalised here; must not be zero); the kept side is where it points."},
+    {"name": "normal", "type": "vec3", "default": [1.0, 0.0, 0.0], "fast_values": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]], "min": -1.0, "max": 1.0, "doc": "Plane normal (normalised here; must not be zero); the kept side is where it points."},
     {"name": "offset", "type": "float", "default": 0.0, "min": -8.0, "max": 8.0, "doc": "Signed distance of the plane from the origin along the normal."}
   ]
 }

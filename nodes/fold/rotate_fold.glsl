@@ -8,7 +8,7 @@
     {"name": "prev", "type": "fold", "optional": true, "doc": "The step that runs before this one (chain steps here)."}
   ],
   "params": [
-    {"name": "axis", "type": "vec3", "default": [0.0, 0.0, 1.0], "min": -1.0, "max": 1.0, "doc": "Rotation axis (normalised here; must not be zero)."},
+    {"name": "axis", "type": "vec3", "default": [0.0, 0.0, 1.0], "fast_values": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]], "min": -1.0, "max": 1.0, "doc": "Rotation axis (normalised here; must not be zero)."},
     {"name": "angle", "type": "float", "default": 15.0, "min": -180.0, "max": 180.0, "doc": "Rotation per iteration in degrees."}
   ]
 }

@@ -5,7 +5,7 @@
   "output": "sdf",
   "doc": "An infinite plane (a floor): signed distance to dot(p, n) = height, solid below.",
   "params": [
-    {"name": "normal", "type": "vec3", "default": [0.0, 1.0, 0.0], "min": -1.0, "max": 1.0, "doc": "Direction the plane faces (normalised here; must not be zero)."},
+    {"name": "normal", "type": "vec3", "default": [0.0, 1.0, 0.0], "fast_values": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]], "min": -1.0, "max": 1.0, "doc": "Direction the plane faces (normalised here; must not be zero)."},
     {"name": "height", "type": "float", "default": -1.0, "min": -100.0, "max": 100.0, "doc": "Offset of the plane from the origin along its normal."}
   ]
 }

@@ -9,7 +9,7 @@
     {"name": "in", "type": "sdf", "doc": "The field to rotate."}
   ],
   "params": [
-    {"name": "axis", "type": "vec3", "default": [0.0, 1.0, 0.0], "min": -1.0, "max": 1.0, "doc": "Rotation axis (normalised here; must not be zero)."},
+    {"name": "axis", "type": "vec3", "default": [0.0, 1.0, 0.0], "fast_values": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]], "min": -1.0, "max": 1.0, "doc": "Rotation axis (normalised here; must not be zero)."},
     {"name": "angle", "type": "float", "default": 45.0, "min": -360.0, "max": 360.0, "doc": "Rotation angle in degrees, right-handed about the axis."}
   ]
 }

@@ -53,12 +53,13 @@ bool has(const std::string& source, const std::string& text) { return source.fin
 
 TEST(FastValues, TheNodeFileFieldIsRead) {
   const fx::NodeDef def = fx::parse_node_file(kGate, "gate.glsl");
-  EXPECT_EQ(def.find_param("bump")->fast_values, std::vector<double>{0.0});
+  EXPECT_EQ(def.find_param("bump")->fast_values, (std::vector<std::vector<double>>{{0.0}}));
   EXPECT_TRUE(def.find_param("radius")->fast_values.empty());
   // The library's marks (node-format.md lists them).
   const fx::NodeLibrary& lib = fx::NodeLibrary::builtin();
-  EXPECT_EQ(lib.find("mandelbulb")->find_param("power")->fast_values, std::vector<double>{8.0});
-  EXPECT_EQ(lib.find("render")->find_param("aperture")->fast_values, std::vector<double>{0.0});
+  EXPECT_EQ(lib.find("mandelbulb")->find_param("power")->fast_values, (std::vector<std::vector<double>>{{8.0}}));
+  EXPECT_EQ(lib.find("render")->find_param("aperture")->fast_values, (std::vector<std::vector<double>>{{0.0}}));
+  EXPECT_EQ(lib.find("plane_fold")->find_param("normal")->fast_values.size(), 6u) << "the six axis directions";
 }
 
 TEST(FastValues, ABadMarkIsOneLineNamingTheFileTheParamAndTheField) {
@@ -66,7 +67,7 @@ TEST(FastValues, ABadMarkIsOneLineNamingTheFileTheParamAndTheField) {
   for (const auto& [replacement, message] : std::vector<std::pair<std::string, std::string>>{
            {R"("fast_values": 0.0,)",
             "at /params/0/fast_values: param 'bump': \"fast_values\" is an array of 1 to 8 "
-            "numbers, not a number"},
+            "values, not a number"},
            {R"("fast_values": [],)", "at /params/0/fast_values: param 'bump': \"fast_values\" is an array"},
            {R"("fast_values": ["0"],)",
             "at /params/0/fast_values/0: param 'bump': a fast value is a number of its "
@@ -87,9 +88,26 @@ TEST(FastValues, ABadMarkIsOneLineNamingTheFileTheParamAndTheField) {
       EXPECT_EQ(first_message(e).find('\n'), std::string::npos);
     }
   }
-  // Only a float or an int has a fast value; an int's is whole.
+  // A vector's fast value is an array of its components.
+  {
+    std::string text = kGate;
+    const std::string radius = R"("name": "radius", "type": "float", "default": 1.0,)";
+    text.replace(text.find(radius), radius.size(),
+                 R"("name": "radius", "type": "vec3", "default": [1.0, 1.0, 1.0], "fast_values": [[1.0, 1.0]],)");
+    try {
+      fx::parse_node_file(text, "gate.glsl");
+      ADD_FAILURE() << "expected an error for a vec3 fast value of two numbers";
+    } catch (const fx::InputError& e) {
+      EXPECT_NE(first_message(e).find("at /params/1/fast_values/0: param 'radius': a fast value is an array of 3 "
+                                      "numbers within its range, not an array"),
+                std::string::npos)
+          << first_message(e);
+    }
+  }
+  // Only a float, an int or a vector has a fast value; an int's is whole.
   for (const std::string& param :
        {std::string(R"("name": "bump", "type": "bool", "default": false, "fast_values": [0.0],)"),
+        std::string(R"("name": "bump", "type": "color", "default": [0, 0, 0], "fast_values": [[0, 0, 0]],)"),
         std::string(R"("name": "bump", "type": "int", "default": 0, "fast_values": [0.5],)")}) {
     std::string text = kGate;
     const std::string bump = R"("name": "bump", "type": "float", "default": 0.0, "fast_values": [0.0],)";

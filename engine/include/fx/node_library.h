@@ -54,11 +54,13 @@ struct ParamDef {
   // count does not unroll the loop: on llvmpipe the unrolled fold loops draw slower
   // (docs/node-format.md, "Loop counts"; docs/PERFORMANCE.md, round 5).
   bool loop = false;
-  // "fast_values" (float and int params): values at which the node's code takes a cheaper path
-  // (the Mandelbulb's power 8, a bailout or angle of 0). The viewer's uniform program (target
+  // "fast_values" (float, int and vector params): values at which the node's code is much
+  // cheaper as a constant: a path it takes (the Mandelbulb's power 8, a bailout or angle of 0)
+  // or arithmetic that folds away (an axis-aligned normal). The viewer's uniform program (target
   // glsl-live) makes a param at one of them a constant: a CPU rasteriser runs both sides of a
   // test on a uniform, so a uniform pays for the path it does not take (docs/node-format.md).
-  std::vector<double> fast_values;
+  // Each entry is one value's components.
+  std::vector<std::vector<double>> fast_values;
 };
 
 struct NodeDef {

@@ -174,7 +174,12 @@ ojson code_to_json(const NodeDef& def) {
     }
     if (p.logarithmic) o["scale"] = "log";
     if (p.loop) o["loop"] = true;
-    if (!p.fast_values.empty()) o["fast_values"] = p.fast_values;
+    if (!p.fast_values.empty()) {
+      ojson fast = ojson::array();
+      for (const std::vector<double>& v : p.fast_values)
+        fast.push_back(p.type == ParamType::Bool ? ojson(v[0] != 0.0) : v.size() == 1 ? ojson(v[0]) : ojson(v));
+      o["fast_values"] = std::move(fast);
+    }
     o["doc"] = p.doc;
     params.push_back(std::move(o));
   }

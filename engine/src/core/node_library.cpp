@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -256,23 +258,46 @@ ParamDef parse_param(const json& j, const std::string& at, MetadataProblems& pro
   }
   if (j.contains("fast_values")) {
     const json& fast = j["fast_values"];
-    if (p.type != ParamType::Float && p.type != ParamType::Int)
-      problems.add(at + "/fast_values", "param '" + p.name + "': \"fast_values\" marks a float or int param");
+    const bool vector = p.type == ParamType::Vec2 || p.type == ParamType::Vec3 || p.type == ParamType::Vec4;
+    const size_t n = static_cast<size_t>(component_count(p.type));
+    const std::string what = vector                      ? "an array of " + std::to_string(n) + " numbers"
+                             : p.type == ParamType::Bool ? "true or false"
+                                                         : "a number of its type";
+    // One value: its components (a scalar's one number, a vector's array), each within the range.
+    auto components = [&](const json& v) -> std::optional<std::vector<double>> {
+      std::vector<double> out;
+      if (p.type == ParamType::Bool) {
+        if (!v.is_boolean()) return std::nullopt;
+        return std::vector<double>{v.get<bool>() ? 1.0 : 0.0};  // value_components' form
+      }
+      for (const json& c : vector ? v : json::array({v})) {
+        if (!c.is_number()) return std::nullopt;
+        const double x = c.get<double>();
+        if ((p.has_range && (x < p.min || x > p.max)) ||
+            (p.type == ParamType::Int && (std::trunc(x) != x || std::abs(x) > 2147483647.0)))
+          return std::nullopt;
+        out.push_back(x);
+      }
+      if (vector && (!v.is_array() || out.size() != n)) return std::nullopt;
+      return out;
+    };
+    if (p.type != ParamType::Float && p.type != ParamType::Int && p.type != ParamType::Bool && !vector)
+      problems.add(at + "/fast_values",
+                   "param '" + p.name + "': \"fast_values\" marks a float, int, bool or vector param");
     else if (!fast.is_array() || fast.empty() || fast.size() > 8)
-      problems.add(at + "/fast_values", "param '" + p.name + "': \"fast_values\" is an array of 1 to 8 numbers, not " +
+      problems.add(at + "/fast_values", "param '" + p.name + "': \"fast_values\" is an array of 1 to 8 values, not " +
                                             json_util::describe_json(fast));
     else
       for (size_t k = 0; k < fast.size(); ++k) {
-        const double v = fast[k].is_number() ? fast[k].get<double>() : 0.0;
-        if (!fast[k].is_number() || (p.has_range && (v < p.min || v > p.max)) ||
-            (p.type == ParamType::Int && v != static_cast<double>(static_cast<long long>(v)))) {
-          problems.add(at + "/fast_values/" + std::to_string(k),
-                       "param '" + p.name + "': a fast value is a number of its type within its range, not " +
-                           json_util::describe_json(fast[k]));
+        auto value = components(fast[k]);
+        if (!value) {
+          problems.add(at + "/fast_values/" + std::to_string(k), "param '" + p.name + "': a fast value is " + what +
+                                                                     " within its range, not " +
+                                                                     json_util::describe_json(fast[k]));
           p.fast_values.clear();
           break;
         }
-        p.fast_values.push_back(v);
+        p.fast_values.push_back(std::move(*value));
       }
   }
   if (!j.contains("default")) {

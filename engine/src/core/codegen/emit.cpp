@@ -422,8 +422,8 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
       const AnimationTrack* track = animated_track(graph, node.id, p.name);
       const bool track_in_glsl = track && options.target == Target::Shadertoy;
       const bool camera_kept = target.camera_uniform && node.id == graph.output && p.name.starts_with("camera_");
-      const bool fast = target.enums_baked && options.fast_values && value.size() == 1 &&
-                        std::find(p.fast_values.begin(), p.fast_values.end(), value[0]) != p.fast_values.end();
+      const bool fast = target.enums_baked && options.fast_values &&
+                        std::find(p.fast_values.begin(), p.fast_values.end(), value) != p.fast_values.end();
       const bool baked = bake || (target.enums_baked && p.type == ParamType::Enum) || fast;
       const bool live = p.type != ParamType::Enum && options.live_params.count({node.id, p.name}) > 0;
       const bool as_uniform = !baked || (track && !track_in_glsl) || camera_kept || live;

@@ -6,10 +6,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <string>
 
+#include "fx/codegen.h"
+#include "fx/graph_io.h"
 #include "fx/render_checkpoint.h"
+#include "image_compare.h"
 #include "render_test_support.h"
 
 namespace {
@@ -171,6 +175,32 @@ TEST(RenderJob, StepsKeepTheirOwnParamsAndLeaveTheRenderersAlone) {
     renderer.set_param("u_scale", {3.0});
     return renderer.render(settings);
   }()));
+}
+
+// A stepped render of a scene with the cone pre-pass, the viewer's progressive picture drawn
+// between its steps (as F12's job is), is the whole render's picture: the progressive path binds
+// its own cones where the tile's samples read theirs, so each step binds the tile's cones again.
+// Before, the samples of a tile after a step's end read the other cones: wrong starts (a ray
+// could start past a thin feature), and renders differed from run to run with the step timing.
+TEST(RenderJob, ASteppedConeRenderBesideTheProgressivePictureIsTheWholeRender) {
+  const fx::Graph graph = fx::load_graph_file(
+      std::filesystem::path(FX_SOURCE_DIR) / "graphs" / "examples" / "mandelbulb.json", fx::test::builtin_library());
+  const fx::GeneratedShader shader = fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::GlslBaked});
+  fx::RenderSettings settings = settings_for(320, 180, 2, 128, 0.0);  // cones that save steps
+  fx::test::gl_context();
+  fx::Renderer renderer;
+  renderer.set_shader(shader);
+  const fx::Image whole = renderer.render(settings);
+  fx::RenderJob job(renderer, settings);
+  renderer.begin_accumulation(160, 90);  // another size: other cones
+  int steps = 0;
+  while (!job.step(0.0)) {  // one draw a step
+    renderer.advance_accumulation(1e9, 10.0, 1);
+    ++steps;
+  }
+  EXPECT_GT(steps, 8);
+  EXPECT_GT(renderer.accumulated_samples(), 0);
+  EXPECT_TRUE(identical(job.image(), whole)) << fx::test::measure_difference(job.image(), whole, 0.1).mean_abs_error;
 }
 
 TEST(RenderJob, CancelStopsIt) {

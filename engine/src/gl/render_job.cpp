@@ -103,9 +103,13 @@ struct RenderJob::State {
 
   // Marches the tile's cones into tile_cone and has the tile's samples read it.
   void draw_cone_pass(const gl::Program& p, const gl::Tile& tile) {
-    if (!settings.cone_prepass) return Renderer::State::read_cone(p, nullptr);
-    renderer.draw_cone_pass(p, renderer.tile_cone, tile);
-    Renderer::State::read_cone(p, &renderer.tile_cone);
+    if (settings.cone_prepass) renderer.draw_cone_pass(p, renderer.tile_cone, tile);
+    read_cone(p);
+  }
+  // Has the samples read tile_cone (or no cone). Again at each step that goes on with a tile:
+  // what ran between two steps may have bound another texture there.
+  void read_cone(const gl::Program& p) const {
+    Renderer::State::read_cone(p, settings.cone_prepass ? &renderer.tile_cone : nullptr);
   }
 
   void finish_tile(const gl::Program& p, const gl::Tile& tile, std::vector<float>& pixels) {
@@ -249,6 +253,7 @@ bool RenderJob::step(double budget_seconds) {
   gl::GlStateGuard guard;
   drain_gl_errors();
   gl::Program* p = &s.prepare();
+  if (s.tile_started && has_cone_prepass(*p)) s.read_cone(*p);  // the last step left no cone (below)
   std::vector<float> pixels;
   for (long long drawn = 0; !s.tiles.empty(); ++drawn) {
     const gl::Tile tile = s.tiles.front();

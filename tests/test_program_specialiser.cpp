@@ -305,6 +305,27 @@ TEST(GlslBakedTarget, DragProgramsDrawTheBakedPicture) {
 
 }  // namespace
 
+// What the viewer asks before an edit is drawn by the uniform program: a fast constant moved by
+// the edit (its value, or a track that animates it now) needs the general program.
+TEST(GlslLiveTarget, AFastConstantMovesWithItsValueOrATrack) {
+  const auto& lib = fx::test::builtin_library();
+  const fx::Graph g = example("examples/mandelbulb.json");
+  const std::vector<fx::ParamSlot> fast = fx::generate_shader(g, lib, {fx::Target::GlslLive, false}).fast_constants;
+  ASSERT_FALSE(fast.empty());
+  EXPECT_EQ(fx::editor::moved_fast_constant(g, lib, fast), "");
+  fx::Graph edited = g;
+  edited.find("bulb")->params["bailout"] = 3.0;  // no fast constant
+  edited.find("bulb")->params["power"] = 8.0;    // set, to the value it had
+  EXPECT_EQ(fx::editor::moved_fast_constant(edited, lib, fast), "");
+  edited.find("bulb")->params["power"] = 7.5;
+  EXPECT_EQ(fx::editor::moved_fast_constant(edited, lib, fast), "bulb.power");
+  fx::Graph animated = g;
+  animated.animation = fx::Animation{};
+  animated.animation->tracks.push_back({"bulb", "power", {{0.0, fx::Value(8.0)}, {1.0, fx::Value(9.0)}}});
+  EXPECT_EQ(fx::editor::moved_fast_constant(animated, lib, fast), "bulb.power") << "a track sets a uniform";
+  EXPECT_NE(fx::generate_shader(animated, lib, {fx::Target::GlslLive, false}).find_param("bulb", "power"), nullptr);
+}
+
 // The uniform program with its fast constants draws the general one's picture (same values).
 TEST(GlslLiveTarget, FastConstantsDrawTheGeneralProgramsPicture) {
   const auto& lib = fx::test::builtin_library();

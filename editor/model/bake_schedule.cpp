@@ -22,6 +22,24 @@ std::map<std::string, Value> enum_choices(const Graph& graph, const NodeLibrary&
   return out;
 }
 
+std::string moved_fast_constant(const Graph& graph, const NodeLibrary& library,
+                                const std::vector<ParamSlot>& fast_constants) {
+  for (const ParamSlot& slot : fast_constants) {
+    const Node* node = graph.find(slot.node_id);
+    const NodeDef* def = node ? node_def_of(*node, library) : nullptr;  // a group's exposed params too
+    const ParamDef* p = def ? def->find_param(slot.param) : nullptr;
+    if (p == nullptr) continue;
+    auto it = node->params.find(slot.param);
+    const std::string key = slot.node_id + "." + slot.param;
+    if (value_components(it == node->params.end() ? p->default_value : it->second, p->options) != slot.value)
+      return key;
+    if (graph.animation)
+      for (const AnimationTrack& t : graph.animation->tracks)
+        if (t.node == slot.node_id && t.param == slot.param) return key;
+  }
+  return {};
+}
+
 ProgramValues program_values(const Graph& graph) {
   ProgramValues out;
   for (const Node& n : graph.nodes) {

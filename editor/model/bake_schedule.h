@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "fx/codegen.h"
 #include "fx/graph.h"
 #include "fx/node_library.h"
 
@@ -32,6 +33,14 @@ inline constexpr double kBakeStillSeconds = 0.4;
 // The viewer's uniform program (target glsl-live) has them as constants: when these change, it
 // is generated again (a combo change, never a drag).
 std::map<std::string, Value> enum_choices(const Graph& graph, const NodeLibrary& library);
+
+// The first of a uniform program's fast constants (GeneratedShader::fast_constants) that the
+// graph no longer has: its value moved, or a track animates it now (the host would set a uniform
+// the program does not have). "node.param", or "" while every one holds. An inner param of a
+// group that the group does not expose is not the graph's to move (an edit inside a group is a
+// rebuild).
+std::string moved_fast_constant(const Graph& graph, const NodeLibrary& library,
+                                const std::vector<ParamSlot>& fast_constants);
 
 // What a specialised program is generated from, besides the topology (a topology change
 // rebuilds everything): every param value the graph sets ("node.param"; the output node's

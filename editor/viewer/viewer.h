@@ -197,7 +197,7 @@ class Viewer {
   void set_display_program();  // after each rebuild: the renderer resolves with it
   void push_params();
   // The uniform program's fast constants (GeneratedShader::fast_constants) still hold the
-  // graph's values; when an edit has moved one, "node.param" of it (else "").
+  // graph's values; when an edit has moved one or animated it, "node.param" of it (else "").
   std::string moved_fast_constant() const;
   // The uniform program without fast constants, of the graph as it is.
   GeneratedShader general_uniform_program() const;

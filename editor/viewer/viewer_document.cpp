@@ -142,16 +142,7 @@ void Viewer::push_params() {
 }
 
 std::string Viewer::moved_fast_constant() const {
-  const Graph& g = doc_->graph();
-  for (const ParamSlot& slot : shader_.fast_constants) {
-    const Node* node = g.find(slot.node_id);
-    const NodeDef* def = node ? node_def_of(*node, library_) : nullptr;
-    const ParamDef* p = def ? def->find_param(slot.param) : nullptr;
-    if (p == nullptr) continue;  // inside a group and not exposed: only a rebuild changes it
-    if (value_components(editor::param_value(*node, *p), p->options) != slot.value)
-      return slot.node_id + "." + slot.param;
-  }
-  return {};
+  return editor::moved_fast_constant(doc_->graph(), library_, shader_.fast_constants);
 }
 
 GeneratedShader Viewer::general_uniform_program() const {

@@ -5,6 +5,7 @@
 
 #include "fx/code_node.h"
 #include "fx/group.h"
+#include "model/editor_document.h"
 
 namespace fx::editor {
 
@@ -29,10 +30,8 @@ std::string moved_fast_constant(const Graph& graph, const NodeLibrary& library,
     const NodeDef* def = node ? node_def_of(*node, library) : nullptr;  // a group's exposed params too
     const ParamDef* p = def ? def->find_param(slot.param) : nullptr;
     if (p == nullptr) continue;
-    auto it = node->params.find(slot.param);
     const std::string key = slot.node_id + "." + slot.param;
-    if (value_components(it == node->params.end() ? p->default_value : it->second, p->options) != slot.value)
-      return key;
+    if (value_components(param_value(*node, *p), p->options) != slot.value) return key;
     if (graph.animation)
       for (const AnimationTrack& t : graph.animation->tracks)
         if (t.node == slot.node_id && t.param == slot.param) return key;

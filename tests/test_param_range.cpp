@@ -53,3 +53,13 @@ TEST(ParamRange, ModestRangesAreTheHardRange) {
 }
 
 }  // namespace
+
+TEST(ParamRange, EditedFloatsAreSavedAsTheirShortestDecimal) {
+  // The inspector's widgets edit 32-bit floats; a file must read 1.3, not 1.2999999523162842.
+  EXPECT_EQ(edited_float(1.3f, 0.5), 1.3);
+  EXPECT_EQ(edited_float(0.1f, 0.0), 0.1);
+  EXPECT_EQ(edited_float(-2.75f, 0.0), -2.75);
+  EXPECT_EQ(static_cast<float>(edited_float(1.0f / 3.0f, 0.0)), 1.0f / 3.0f) << "still the same float";
+  // A component the widget did not move keeps its exact double, even one no float holds.
+  EXPECT_EQ(edited_float(static_cast<float>(0.123456789012), 0.123456789012), 0.123456789012);
+}

@@ -2,6 +2,7 @@
 #include "model/param_range.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 namespace fx::editor {
@@ -34,6 +35,16 @@ std::optional<SliderRange> slider_range(const ParamDef& def, double current) {
 
 double clamp_to_hard_range(const ParamDef& def, double value) {
   return def.has_range ? std::clamp(value, def.min, def.max) : value;
+}
+
+double edited_float(float edited, double before) {
+  if (static_cast<float>(before) == edited) return before;
+  if (!std::isfinite(edited)) return edited;
+  char text[32];
+  const auto written = std::to_chars(text, text + sizeof text, edited);  // shortest round-trip form
+  double shortest = edited;
+  std::from_chars(text, written.ptr, shortest);
+  return shortest;
 }
 
 }  // namespace fx::editor

@@ -22,4 +22,10 @@ std::optional<SliderRange> slider_range(const ParamDef& def, double current);
 // A typed or dragged value brought inside the hard range.
 double clamp_to_hard_range(const ParamDef& def, double value);
 
+// The value an inspector widget edited as a 32-bit float, as the double a graph file should hold:
+// the shortest decimal that reads back as the same float (1.3f is 1.3, not 1.2999999523162842),
+// so a saved file carries no float noise. `before` is kept when the widget did not change it (a
+// vec3 whose x was dragged keeps its y and z exactly as they were).
+double edited_float(float edited, double before);
+
 }  // namespace fx::editor

@@ -2,6 +2,7 @@
 #include "viewer/inspector.h"
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,15 @@
 namespace fx::viewer {
 
 namespace {
+// A vector widget's floats as the param's components: the edited ones as their shortest decimal,
+// the others exactly as they were (editor::edited_float).
+std::vector<double> edited_floats(const float* f, int n, const std::vector<double>& before) {
+  std::vector<double> out(n);
+  for (int i = 0; i < n; ++i)
+    out[i] = editor::edited_float(f[i], i < static_cast<int>(before.size()) ? before[i] : 0.0);
+  return out;
+}
+
 // Drag speed for an unbounded value: a hundredth of its size, at least 0.001.
 float drag_speed(const ParamDef& p, const std::vector<double>& v) {
   if (p.has_range) return static_cast<float>(std::max(1e-4, (p.max - p.min) / 400.0));
@@ -44,11 +54,34 @@ bool key_button(bool animated, bool on_key) {
 }
 }  // namespace
 
-InspectorResult draw_inspector(const editor::EditorDocument& doc, double seconds) {
+// With nothing selected the inspector edits the graph itself: its title (the window's title and
+// the Library's name for it), description and author, as saved in the file.
+InspectorResult draw_graph_info(const editor::EditorDocument& doc) {
   InspectorResult result;
+  ImGui::TextDisabled("Select a node to edit its parameters. The graph:");
+  editor::SetGraphInfo info{doc.graph().title, doc.graph().description, doc.graph().author};
+  bool changed = ImGui::InputText("title", &info.title);
+  const bool title_done = ImGui::IsItemDeactivatedAfterEdit();
+  changed |= ImGui::InputTextMultiline("description", &info.description, {-FLT_MIN, ImGui::GetTextLineHeight() * 5});
+  const bool description_done = ImGui::IsItemDeactivatedAfterEdit();
+  changed |= ImGui::InputText("author", &info.author);
+  if (changed) {
+    result.commands.push_back(std::move(info));
+    result.merge = true;  // the keystrokes of one field are one undo step
+  }
+  result.seal = title_done || description_done || ImGui::IsItemDeactivatedAfterEdit();
+  return result;
+}
+
+InspectorResult draw_inspector(const editor::EditorDocument& doc, double seconds, bool graph_info) {
+  InspectorResult result;
+  if (doc.selection.empty() && graph_info) return draw_graph_info(doc);
+  if (doc.selection.empty()) {
+    ImGui::TextDisabled("Select a node to edit its parameters.");
+    return result;
+  }
   if (doc.selection.size() != 1) {
-    ImGui::TextDisabled(doc.selection.empty() ? "Select a node to edit its parameters." : "%d nodes selected.",
-                        static_cast<int>(doc.selection.size()));
+    ImGui::TextDisabled("%d nodes selected.", static_cast<int>(doc.selection.size()));
     return result;
   }
   const Node* node = doc.graph().find(*doc.selection.begin());
@@ -105,7 +138,7 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc, double seconds
         } else {
           changed = ImGui::DragFloat(label, f, drag_speed(p, v));
         }
-        next = editor::clamp_to_hard_range(p, f[0]);
+        next = editor::clamp_to_hard_range(p, editor::edited_float(f[0], v.empty() ? 0.0 : v[0]));
         break;
       }
       case ParamType::Int: {
@@ -133,12 +166,12 @@ InspectorResult draw_inspector(const editor::EditorDocument& doc, double seconds
         changed = n == 2   ? ImGui::DragFloat2(label, f, speed, dlo, dhi, "%.4g")
                   : n == 3 ? ImGui::DragFloat3(label, f, speed, dlo, dhi, "%.4g")
                            : ImGui::DragFloat4(label, f, speed, dlo, dhi, "%.4g");
-        next = std::vector<double>(f, f + n);
+        next = edited_floats(f, n, v);
         break;
       }
       case ParamType::Color:
         changed = ImGui::ColorEdit3(label, f, ImGuiColorEditFlags_Float);
-        next = std::vector<double>(f, f + 3);
+        next = edited_floats(f, 3, v);
         break;
       case ParamType::Enum: {
         int index = v.empty() ? 0 : static_cast<int>(v[0]);

@@ -131,8 +131,12 @@ TEST_F(GraphSaver, CanonicalKeyOrderAndFormatting) {
   // Whole numbers are written without a fraction (ints stay ints); others exactly.
   EXPECT_NE(text.find("\"iterations\": 12,"), std::string::npos);
   EXPECT_NE(text.find("\"power\": 8.3,"), std::string::npos);
-  // A link: from, then to.
-  EXPECT_NE(text.find("\"from\": \"bulb.out\",\n      \"to\": \"move.in\""), std::string::npos) << text;
+  // A link: from, then to, on one line; a node's short params too; a node too long for a line opens up.
+  EXPECT_NE(text.find("\n    {\"from\": \"bulb.out\", \"to\": \"move.in\"}"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n    {\"id\": \"sun\", \"type\": \"phong\", \"position\": [0, 400], \"params\": {}}"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\n      \"id\": \"bulb\",\n"), std::string::npos) << text;
   // No trailing spaces anywhere.
   EXPECT_EQ(text.find(" \n"), std::string::npos);
 }
@@ -207,3 +211,18 @@ TEST_F(GraphSaver, EveryExampleGraphRoundTrips) {
 }
 
 }  // namespace
+
+TEST_F(GraphSaver, FilesAreReadableOneNodeAndOneVectorPerLine) {
+  // A saved file keeps the shape of the hand-written examples: short objects and arrays on one
+  // line, so a load and save does not double its size with one number per line.
+  const fs::path example = fs::path(FX_SOURCE_DIR) / "graphs/examples/mandelbulb.json";
+  const std::string original = fx::test::read_file_bytes(example);
+  const std::string saved = fx::serialize_graph(fx::load_graph_file(example, library()));
+  EXPECT_LT(saved.size(), original.size() * 5 / 4) << "one number a line doubled it (1 147 -> 2 377 bytes):\n" << saved;
+  EXPECT_NE(saved.find("\"position\": [10, 10, -10]"), std::string::npos) << "a vec3 on one line:\n" << saved;
+  std::istringstream lines(saved);
+  int count = 0;
+  for (std::string line; std::getline(lines, line);) ++count;
+  const size_t nodes = fx::load_graph_file(example, library()).nodes.size();
+  EXPECT_LT(count, 4 * static_cast<int>(nodes) + 25) << "a few lines a node, not one a number:\n" << saved;
+}

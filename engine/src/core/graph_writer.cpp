@@ -53,7 +53,7 @@ std::string serialize_graph(const Graph& g) {
   if (!g.exposed.empty()) root["exposed"] = exposed_to_json(g.exposed);
   // Text edited in memory may hold invalid UTF-8 (file text never does: the reader checks it);
   // it is written as U+FFFD rather than failing the save.
-  return root.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
+  return json_util::dump_readable(root) + "\n";
 }
 
 void save_graph_file(const Graph& graph, const std::filesystem::path& path) {

@@ -174,7 +174,7 @@ std::string serialize_group_file(const Group& group) {
   root["version"] = kGroupFileVersion;
   const ojson body = group_to_json(group);
   for (const auto& [key, value] : body.items()) root[key] = value;
-  return root.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
+  return json_util::dump_readable(root) + "\n";
 }
 
 std::string group_hash(const Group& group) {

@@ -151,4 +151,64 @@ nlohmann::ordered_json value_to_json(const Value& v) {
   return arr;
 }
 
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+std::string dump_scalar(const ojson& j) { return j.dump(-1, ' ', false, ojson::error_handler_t::replace); }
+
+// The length of dump_flat(j), or something over `budget` as soon as it is clear that it does not
+// fit: a huge nodes array is never written out flat only to be measured.
+long flat_length(const ojson& j, long budget) {
+  if (j.is_primitive()) return static_cast<long>(dump_scalar(j).size());
+  long length = 2;
+  for (auto it = j.begin(); it != j.end() && length <= budget; ++it) {
+    if (it != j.begin()) length += 2;
+    if (j.is_object()) length += static_cast<long>(dump_scalar(it.key()).size()) + 2;
+    length += flat_length(*it, budget - length);
+  }
+  return length;
+}
+
+// One line, with a space after ',' and ':' (nlohmann's one-line form has none).
+void dump_flat(const ojson& j, std::string& out) {
+  if (j.is_primitive()) {
+    out += dump_scalar(j);
+    return;
+  }
+  out += j.is_object() ? '{' : '[';
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (it != j.begin()) out += ", ";
+    if (j.is_object()) out += dump_scalar(it.key()) + ": ";
+    dump_flat(*it, out);
+  }
+  out += j.is_object() ? '}' : ']';
+}
+
+// `column`: where on its line this value starts. The top level always opens up, so each section
+// of a graph file starts a line.
+void dump_into(const ojson& j, int indent, int column, int width, bool top, std::string& out) {
+  if (j.is_primitive() || j.empty() || (!top && column + flat_length(j, width) + 1 <= width)) {  // + 1: a comma
+    dump_flat(j, out);
+    return;
+  }
+  out += j.is_object() ? "{\n" : "[\n";
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (it != j.begin()) out += ",\n";
+    const size_t line_start = out.size();
+    out += std::string(static_cast<size_t>(indent + 2), ' ');
+    if (j.is_object()) out += dump_scalar(it.key()) + ": ";
+    dump_into(*it, indent + 2, static_cast<int>(out.size() - line_start), width, false, out);
+  }
+  out += "\n" + std::string(static_cast<size_t>(indent), ' ') + (j.is_object() ? '}' : ']');
+}
+
+}  // namespace
+
+std::string dump_readable(const nlohmann::ordered_json& j, int width) {
+  std::string out;
+  dump_into(j, 0, 0, width, true, out);
+  return out;
+}
+
 }  // namespace fx::json_util

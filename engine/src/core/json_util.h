@@ -24,6 +24,12 @@ bool check_value(const Value& v, const ParamDef& param, std::string& problem, Di
 
 nlohmann::ordered_json value_to_json(const Value& v);
 
+// JSON as people read and diff it: two-space indents, but an object or array that fits on one
+// line within `width` columns (indent included) stays on that line, so a node or a vec3 is one
+// line and a saved file keeps the shape of the hand-written examples. Deterministic; invalid
+// UTF-8 in strings is written as U+FFFD. Ends without a newline.
+std::string dump_readable(const nlohmann::ordered_json& j, int width = 120);
+
 // "number", "array of 2 numbers", ... for messages.
 std::string describe_json(const nlohmann::json& j);
 

@@ -111,6 +111,13 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       v.shot_samples = o->shot_samples;
       v.until_still = o->until_still;
       v.graph_file = o->file;
+      // A graph file that does not exist yet is a new graph to create there (if its folder can
+      // take it: a missing or read-only folder is refused now, as every writing command does).
+      if (std::error_code ec;
+          !v.graph_file.empty() && !fs::exists(v.graph_file, ec) && !ec && v.graph_file.extension() == ".json") {
+        check_output_writable(v.graph_file.string());
+        v.create_graph_file = true;
+      }
       if (v.graph_file.empty()) {
         v.graph_file = find_in_source("graphs/examples/mandelbulb.json");
         if (v.graph_file.empty())

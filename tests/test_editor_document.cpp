@@ -48,6 +48,29 @@ TEST(EditorDocument, AddNodeUndoRedo) {
   EXPECT_FALSE(doc.can_redo()) << "a new edit drops the redo branch";
 }
 
+TEST(EditorDocument, GraphInfoEditsAreOneUndoStepPerFieldAndSaved) {
+  EditorDocument doc(library(), mandelbulb());
+  const std::string title = doc.graph().title;
+  SetGraphInfo info{doc.graph().title, doc.graph().description, doc.graph().author};
+  for (const char* typed : {"M", "My", "My box"}) {  // keystrokes merge while the field is edited
+    info.title = typed;
+    EXPECT_EQ(doc.apply(info, /*merge=*/true), Change::Layout) << "no pixel depends on the title";
+  }
+  doc.seal();
+  info.author = "me";
+  doc.apply(info, true);
+  EXPECT_EQ(doc.graph().title, "My box");
+  EXPECT_EQ(doc.graph().author, "me");
+  EXPECT_EQ(doc.apply(info, true), Change::None) << "the same text is no edit";
+  doc.undo();
+  EXPECT_EQ(doc.graph().author, mandelbulb().author);
+  EXPECT_EQ(doc.graph().title, "My box");
+  doc.undo();
+  EXPECT_EQ(doc.graph().title, title) << "the typed title was one step";
+  doc.redo();
+  EXPECT_NE(serialize_graph(doc.graph()).find("\"title\": \"My box\""), std::string::npos);
+}
+
 TEST(EditorDocument, RefusesUnknownTypeAndSecondOutput) {
   EditorDocument doc(library(), mandelbulb());
   EXPECT_THROW(doc.apply(AddNode{"no_such_node", {0, 0}, ""}), std::invalid_argument);

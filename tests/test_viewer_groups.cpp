@@ -15,29 +15,18 @@
 
 #include "fx/group.h"
 #include "render_test_support.h"
+#include "viewer_process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string text_of(const fs::path& p) { return fx::test::file_text(p); }
 
 // `fxplorer view ARGS` under a 1920x1080 Xvfb in `dir`, its XDG folders (data: the per-user
 // node folder "save group as node" writes to) under `xdg`; stderr in `log`.
 int view_in(const fs::path& dir, const fs::path& xdg, const std::string& args, std::string& log) {
-  const std::string cmd = "cd '" + dir.string() + "' && env -u FXPLORER_NODES XDG_CONFIG_HOME='" +
-                          (xdg / "config").string() + "' XDG_STATE_HOME='" + (xdg / "state").string() +
-                          "' XDG_DATA_HOME='" + (xdg / "data").string() +
-                          "' timeout 240 xvfb-run -a -s '-screen 0 1920x1080x24' '" FX_BINARY "' view " + args +
-                          " > stdout.txt 2> stderr.txt";
-  const int rc = std::system(cmd.c_str());
-  log = text_of(dir / "stderr.txt");
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return fx::test::run_view_in(dir, xdg, args, log);
 }
 
 const nlohmann::json* node_with(const nlohmann::json& graph, const std::string& key, const std::string& value) {

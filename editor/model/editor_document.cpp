@@ -109,6 +109,7 @@ std::string command_label(const Command& command) {
           [](const SetCamera&) { return std::string("camera"); },
           [](const ReplaceGraph& c) { return c.label; },
           [](const SetAnimation& c) { return c.label; },
+          [](const SetGraphInfo&) { return std::string("graph info"); },
       },
       command);
 }
@@ -316,6 +317,13 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
             return Change::Topology | Change::Params | Change::Layout;
           },
           [&](const SetAnimation& c) { return apply_animation(g, *library_, c); },
+          [&](const SetGraphInfo& c) {
+            if (g.title == c.title && g.description == c.description && g.author == c.author) return Change::None;
+            g.title = c.title;
+            g.description = c.description;
+            g.author = c.author;
+            return Change::Layout;  // no pixel depends on it
+          },
       },
       command);
 }
@@ -382,6 +390,7 @@ std::string merge_key(const Command& command) {
   if (std::holds_alternative<SetCamera>(command)) return "camera";
   if (auto* a = std::get_if<SetAnimation>(&command)) return a->merge_key;
   if (auto* r = std::get_if<ReplaceGraph>(&command)) return r->merge_key;
+  if (std::holds_alternative<SetGraphInfo>(command)) return "graph info";
   return "";
 }
 }  // namespace

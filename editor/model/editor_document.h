@@ -72,8 +72,13 @@ struct SetAnimation {
   std::string label = "keys";
   std::string merge_key;  // edits with the same key merge (dragging a key, an animated slider)
 };
+// The graph's own text: the inspector's title, description and author fields (typing merges into
+// one step per field).
+struct SetGraphInfo {
+  std::string title, description, author;
+};
 using Command = std::variant<AddNode, DeleteNodes, MoveNodes, Connect, Disconnect, SetParam, ResetParam, DuplicateNodes,
-                             Paste, SetCamera, ReplaceGraph, SetAnimation>;
+                             Paste, SetCamera, ReplaceGraph, SetAnimation, SetGraphInfo>;
 
 std::string command_label(const Command& command);
 

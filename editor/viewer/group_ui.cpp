@@ -128,7 +128,7 @@ InspectorResult draw_inspector_in_scope(editor::EditorDocument& top, editor::Gro
   auto inner = scope.open(top);
   editor::EditorDocument& shown = inner ? *inner : top;
   if (inner) inner->focused_param = top.focused_param;
-  InspectorResult r = draw_inspector(shown, seconds);
+  InspectorResult r = draw_inspector(shown, seconds, /*graph_info=*/!inner);
   std::vector<editor::Command> exposes;
   try {
     const Node* n = shown.selection.size() == 1 ? shown.graph().find(*shown.selection.begin()) : nullptr;

@@ -17,6 +17,8 @@ struct InspectorResult {
 // `seconds`: the timeline's time. An animatable param has a key button (a diamond: hollow when
 // not animated, half-lit when animated between keys, lit on a key) that sets or replaces its key
 // at that time; an animated param shows its value at that time, and editing it keys it there.
-InspectorResult draw_inspector(const editor::EditorDocument& doc, double seconds = 0.0);
+// With no node selected and `graph_info`, it edits the graph's title, description and author
+// (editor::SetGraphInfo); inside a group (`graph_info` false) it says to select a node.
+InspectorResult draw_inspector(const editor::EditorDocument& doc, double seconds = 0.0, bool graph_info = true);
 
 }  // namespace fx::viewer

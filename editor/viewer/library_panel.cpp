@@ -34,6 +34,18 @@ std::string clip_to(const std::string& text, float width) {
   return cut + "...";
 }
 
+// A name as two lines under its thumbnail, broken after the last '-' or '_' that fits (else where
+// the width ends) and the rest clipped: "fig17-julia-" / "quaternion", so two long names that
+// start alike stay apart.
+std::string two_lines(const std::string& text, float width) {
+  if (ImGui::CalcTextSize(text.c_str()).x <= width) return text;
+  size_t fits = 0;
+  while (fits < text.size() && ImGui::CalcTextSize(text.substr(0, fits + 1).c_str()).x <= width) ++fits;
+  size_t cut = text.find_last_of("-_ ", fits ? fits - 1 : 0);
+  if (cut == std::string::npos || cut == 0) cut = fits ? fits - 1 : 0;
+  return text.substr(0, cut + 1) + "\n" + clip_to(text.substr(cut + 1), width);
+}
+
 }  // namespace
 
 LibraryPanel::LibraryPanel() : cache_dir_(editor::thumbnail_cache_dir()) {}
@@ -161,7 +173,10 @@ std::optional<LibraryChoice> LibraryPanel::draw(const NodeLibrary& library, cons
       if (auto f = failed_.find(e.key); f != failed_.end()) tip += "\n" + f->second;
       ImGui::SetTooltip("%s", tip.substr(0, 1500).c_str());
     }
-    ImGui::TextUnformatted(clip_to(e.name, kW + 2 * style.FramePadding.x).c_str());
+    const float text_w = kW + 2 * style.FramePadding.x;
+    ImGui::TextUnformatted(two_lines(e.name, text_w).c_str());
+    // The folder tells apart graphs of the same name (seed/ and pathtraced/ both hold fig17-...).
+    if (!e.category.empty()) ImGui::TextDisabled("%s", clip_to(e.category, text_w).c_str());
     ImGui::EndGroup();
     ImGui::PopID();
     if (clicked) {

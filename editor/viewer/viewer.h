@@ -62,6 +62,9 @@ inline double seconds_since(Clock::time_point t) { return std::chrono::duration<
 std::optional<fs::file_time_type> mtime(const fs::path& p);
 // The user's fxplorer config folder ($XDG_CONFIG_HOME/fxplorer or ~/.config/fxplorer).
 fs::path config_dir();
+// The shipped example graphs' folder (library_index.h's find_examples_dir from the executable;
+// viewer_library.cpp), found once.
+const fs::path& examples_dir();
 // A fingerprint of every node file in the watched folders (paths + mtimes).
 std::string node_dirs_stamp(const std::vector<fs::path>& dirs);
 
@@ -92,6 +95,7 @@ class Viewer {
   bool status_is_error_ = false;
   Clock::time_point status_time_ = Clock::now();
   std::string title_;
+  fs::path template_source_;  // the shipped graph the untitled document was opened from
 
   // The live camera goes into the document when a gesture ends (commit_camera).
   bool camera_gesture_ = false;
@@ -99,7 +103,7 @@ class Viewer {
   std::optional<editor::SetCamera> file_camera_;  // the camera the graph file holds
 
   // What waits on the unsaved-changes prompt, and whether a Save As goes on with it.
-  enum class Pending { None, Close, Open };
+  enum class Pending { None, Close, Open, New };
   Pending pending_ = Pending::None;
   fs::path pending_path_;
   bool want_unsaved_prompt_ = false, continue_after_save_as_ = false;
@@ -181,8 +185,15 @@ class Viewer {
     if (error || options_.frames > 0 || !options_.replay.empty()) std::cerr << "fxplorer view: " << s << '\n';
   }
   void open_document(Graph graph, const fs::path& path);
+  // A graph file read from `path`: a shipped example opens as a template (no path: Ctrl+S goes
+  // to Save As, model/new_graph.h), any other as itself.
+  void open_loaded(Graph graph, const fs::path& path);
   bool open_file(const fs::path& path);
   void request_open(const fs::path& path);
+  void request_new();  // File > New (Ctrl+N), through the unsaved-changes prompt
+  void new_document();
+  // Save As's first suggestion: the document's path, else beside the user's graphs.
+  fs::path save_as_suggestion() const;
   void continue_pending();
   void commit_camera();
   void reload_node_library();

@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "fx/graph_io.h"
+#include "model/new_graph.h"
 #include "viewer/viewer_window.h"
 
 namespace fx::viewer {
@@ -29,7 +30,9 @@ int Viewer::run() {
   if (!options_.source_node_dir.empty()) watched_dirs_.push_back(options_.source_node_dir);
   watched_dirs_.insert(watched_dirs_.end(), options_.user_node_dirs.begin(), options_.user_node_dirs.end());
   if (!options_.replay.empty()) replay_.load(options_.replay);
-  Graph first = load_graph_file(options_.graph_file, library_);  // bad input: exit 2 before a window opens
+  // Bad input: exit 2 before a window opens.
+  Graph first =
+      options_.create_graph_file ? editor::new_graph_template() : load_graph_file(options_.graph_file, library_);
 
   ViewerWindow window(options_.width, options_.height, options_.frames > 0 || !replay_.empty());
   window_ = window.get();
@@ -63,7 +66,14 @@ int Viewer::run() {
     shot_size_[1] = options_.shot_height;
     shot_samples_ = options_.shot_samples;
     load_recent();
-    open_document(std::move(first), options_.graph_file);
+    if (options_.create_graph_file) {
+      open_document(std::move(first), options_.graph_file);
+      // Unsaved from the start, titled after its file: closing asks, Ctrl+S creates it.
+      apply({editor::SetGraphInfo{options_.graph_file.stem().string(), "", ""}}, false, "");
+      set_status(options_.graph_file.string() + " does not exist yet: a new graph; Ctrl+S creates it", false);
+    } else {
+      open_loaded(std::move(first), options_.graph_file);
+    }
     if (!fonts_.message().empty()) set_status(fonts_.message(), false);
     node_stamp_ = node_dirs_stamp(watched_dirs_);
     offer_recovery();

@@ -11,6 +11,9 @@ namespace fx::viewer {
 
 struct ViewerOptions {
   std::filesystem::path graph_file;
+  // graph_file does not exist yet: the window opens the new-graph template with that path, so
+  // Ctrl+S creates it (`fxplorer view new.json`).
+  bool create_graph_file = false;
   int width = 1280, height = 720;
   int max_samples = 64;       // accumulation cap when still
   double moving_scale = 0.0;  // resolution scale while moving; 0 = adapt to ~30 fps

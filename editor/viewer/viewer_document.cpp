@@ -13,6 +13,8 @@
 #include "fx/group.h"
 #include "fx/image_io.h"
 #include "model/keyframe_edits.h"
+#include "model/library_index.h"
+#include "model/new_graph.h"
 
 namespace fx::viewer {
 
@@ -24,14 +26,15 @@ constexpr double kCameraMergeSeconds = 0.6;
 }  // namespace
 
 void Viewer::open_document(Graph graph, const fs::path& path) {
+  template_source_.clear();
   doc_ = std::make_unique<editor::EditorDocument>(library_, std::move(graph), path);
   if (previews_) previews_->document_replaced();
   graph_mtime_ = path.empty() ? std::nullopt : mtime(path);
   camera_gesture_ = false;
   file_camera_ = doc_->camera();
   if (file_camera_) camera_.set(file_camera_->position, file_camera_->target);
-  timeline_.reset();  // a hot reload keeps the time: it is an edit, not an open
-  show_timeline_ = show_timeline_ || doc_->graph().animation.has_value();
+  timeline_.reset();                                     // a hot reload keeps the time: it is an edit, not an open
+  show_timeline_ = doc_->graph().animation.has_value();  // View > Timeline shows it for any graph
   problems_.clear("reload");
   problems_.clear("load");
   if (!path.empty()) add_recent(path);
@@ -51,9 +54,7 @@ bool Viewer::open_file(const fs::path& path) {
       open_document(std::move(g), {});
       set_status("opened the graph embedded in " + path.string() + " (Save As to keep it)", false);
     } else {
-      g = load_graph_file(path, library_);
-      open_document(std::move(g), path);
-      set_status("opened " + path.string(), false);
+      open_loaded(load_graph_file(path, library_), path);
     }
     return true;
   } catch (const InputError& e) {
@@ -66,8 +67,38 @@ bool Viewer::open_file(const fs::path& path) {
   return false;
 }
 
+void Viewer::open_loaded(Graph graph, const fs::path& path) {
+  if (!editor::is_shipped_graph(path, examples_dir())) {
+    open_document(std::move(graph), path);
+    set_status("opened " + path.string(), false);
+    return;
+  }
+  open_document(std::move(graph), {});
+  template_source_ = path;
+  set_status("opened the example " + path.filename().string() + " as a template: Ctrl+S saves a copy", false);
+}
+
+void Viewer::request_new() {
+  commit_camera();
+  if (!doc_->dirty()) return new_document();
+  pending_ = Pending::New;
+  want_unsaved_prompt_ = true;
+}
+
+void Viewer::new_document() {
+  open_document(editor::new_graph_template(), {});
+  set_status("a new graph: Ctrl+S saves it", false);
+}
+
+fs::path Viewer::save_as_suggestion() const {
+  if (!doc_->path().empty()) return doc_->path();
+  return editor::suggested_save_path(template_source_, editor::user_graphs_dir());
+}
+
 void Viewer::update_title() {
-  std::string name = doc_->path().empty() ? "untitled" : doc_->path().filename().string();
+  std::string name = !doc_->path().empty()       ? doc_->path().filename().string()
+                     : !template_source_.empty() ? template_source_.filename().string() + " (example, read-only)"
+                                                 : "untitled";
   std::string title = "fxplorer - " + name + (doc_->dirty() ? " *" : "");
   if (title != title_) {
     glfwSetWindowTitle(window_, title.c_str());
@@ -266,7 +297,13 @@ void Viewer::redo() {
 void Viewer::save(const fs::path& path) {
   try {
     commit_camera();
+    // The user's graphs folder is ours to make (Save As suggests it for an example's copy).
+    if (const fs::path dir = editor::user_graphs_dir(); !path.empty() && !dir.empty() && path.parent_path() == dir) {
+      std::error_code ignore;
+      fs::create_directories(dir, ignore);
+    }
     doc_->save(path);
+    template_source_.clear();
     file_camera_ = doc_->camera();
     if (recovery_) recovery_->remove();
     graph_mtime_ = mtime(doc_->path());

@@ -7,13 +7,14 @@
 
 namespace fx::viewer {
 
-namespace {
-fs::path examples_dir() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path{} : editor::find_examples_dir(exe.parent_path());
+const fs::path& examples_dir() {
+  static const fs::path dir = [] {
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? fs::path{} : editor::find_examples_dir(exe.parent_path());
+  }();
+  return dir;
 }
-}  // namespace
 
 void Viewer::toggle_library() {
   show_library_ = !show_library_;
@@ -30,9 +31,8 @@ void Viewer::draw_library_panel(float menu_h) {
   if (ImGui::Begin("Library", &show_library_)) {
     record_panel();
     if (!library_panel_) library_panel_ = std::make_unique<LibraryPanel>();
-    static const fs::path examples = examples_dir();
-    const auto choice =
-        library_panel_->draw(doc_->library(), recent_, examples, library_appearing_ || ImGui::IsWindowAppearing());
+    const auto choice = library_panel_->draw(doc_->library(), recent_, examples_dir(),
+                                             library_appearing_ || ImGui::IsWindowAppearing());
     library_appearing_ = false;
     // Thumbnails render as the node previews do: only while the main view is still.
     const bool popup = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);

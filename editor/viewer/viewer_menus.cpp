@@ -15,6 +15,7 @@ namespace fx::viewer {
 void Viewer::draw_menu() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New", "Ctrl+N")) request_new();
     if (ImGui::MenuItem("Open...", "Ctrl+O")) want_open_ = true;
     if (ImGui::BeginMenu("Open Recent", !recent_.empty())) {
       for (const auto& r : recent_)
@@ -70,7 +71,7 @@ void Viewer::draw_popups() {
   auto path_popup = [&](bool& want, const char* id, const char* button, auto&& action) {
     if (want) {
       ImGui::OpenPopup(id);
-      std::string init = doc_->path().empty() ? "untitled.json" : doc_->path().string();
+      std::string init = save_as_suggestion().string();
       if (std::string(id) == "Screenshot")
         init = (doc_->path().empty() ? fs::path("screenshot") : fs::path(doc_->path()).replace_extension("")).string() +
                "-shot.png";
@@ -152,6 +153,7 @@ void Viewer::continue_pending() {
   pending_ = Pending::None;
   if (what == Pending::Close) glfwSetWindowShouldClose(window_, GLFW_TRUE);
   if (what == Pending::Open) open_file(pending_path_);
+  if (what == Pending::New) new_document();
 }
 
 // Save / Discard / Cancel before anything replaces the document (open, open recent, a dropped
@@ -161,6 +163,7 @@ void Viewer::draw_unsaved_prompt() {
   const std::string name = doc_->path().empty() ? "the graph" : doc_->path().filename().string();
   if (pending_ == Pending::Open)
     ImGui::Text("Save the changes to %s before opening %s?", name.c_str(), pending_path_.filename().string().c_str());
+  else if (pending_ == Pending::New) ImGui::Text("Save the changes to %s before starting a new graph?", name.c_str());
   else ImGui::Text("Save the changes to %s before closing?", name.c_str());
   const bool keys = !ImGui::GetIO().WantTextInput;
   if (ImGui::Button("Save (Enter)") || (keys && ImGui::IsKeyPressed(GLFW_KEY_ENTER, false))) {

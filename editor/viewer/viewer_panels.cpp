@@ -188,6 +188,7 @@ void Viewer::global_shortcuts() {
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false))
       (shift || doc_->path().empty()) ? void(want_save_as_ = true) : save({});
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) want_open_ = true;
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_N, false)) request_new();
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) glfwSetWindowShouldClose(window_, GLFW_TRUE);
     if (ctrl && shift && ImGui::IsKeyPressed(GLFW_KEY_M, false)) show_problems_ = !show_problems_;
     if (ctrl && !shift && ImGui::IsKeyPressed(GLFW_KEY_L, false)) toggle_library();

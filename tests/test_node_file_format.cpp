@@ -117,7 +117,7 @@ TEST(NodeFileFormat, BoundExpressionsAreChecked) {
   EXPECT_EQ(message(with_bound("vec4($radios)")),
             "shell.glsl:5: '$radios' is not a param of node type 'shell' (did you mean 'radius'?)");
   EXPECT_EQ(message(with_bound("vec4(1.0)", "color")),
-            "shell.glsl:5:31: at /bound: \"bound\" belongs to sdf nodes only");
+            "shell.glsl:5:31: at /bound: \"bound\" belongs to sdf and fold nodes only");
 }
 
 TEST(NodeFileFormat, MissingInstanceMarkerIsReported) {

@@ -165,3 +165,40 @@ float fx_fold_de(FoldState s, int mode, float size) {
   if (mode == 3) return fx_tetra_dist(s.z, size) / dr;
   return (r - size) / dr;
 }
+
+// Fold-chain bounds: a fold step's "bound" (docs/node-format.md, Scene bounds) says what `iterate`
+// knows of the chain that ends at the step, from its params and its prev's chain bound. Only a
+// chain whose escape radius is known gives a sphere: box fold -> sphere fold -> scale-offset with
+// + c, the Mandelbox, whose bound is the mandelbox node's (the same arithmetic on the same params,
+// so the composed and the monolithic Mandelbox march in the same sphere and render the same
+// bits). The codes below 0 are private to the fold steps and iterate, never a scene bound:
+// FX_BOUND_NONE the empty chain (an unconnected prev), FX_BOUND_ALL nothing known (every step
+// without a bound, and any step after the Mandelbox's three), and these two prefixes.
+const float FX_FOLD_BOUND_BOX = -3.0;         // a box fold alone (x: its limit)
+const float FX_FOLD_BOUND_BOX_SPHERE = -4.0;  // a box fold, then a sphere fold (x: limit, y: fixed_r2)
+
+// The Mandelbox's bound: for |scale| > 1 it lies in the cube of half side 2 (|s| + 1) / (|s| - 1)
+// (6 for the classic scale 2), scaled by the fold limit and the fixed radius where they exceed 1;
+// the sphere around that cube. |scale| near 1 or below: unbounded.
+float fx_mandelbox_bound(float scale, float fixed_r2, float limit) {
+  float s = abs(scale);
+  if (s < 1.05) return -1.0;
+  return 1.7320508 * 2.0 * max(limit, 1.0) * max(sqrt(fixed_r2), 1.0) * (s + 1.0) / (s - 1.0);
+}
+
+vec4 fx_fold_bound_box(vec4 prev, float limit) {
+  return prev.w == FX_BOUND_NONE.w ? vec4(limit, 0.0, 0.0, FX_FOLD_BOUND_BOX) : FX_BOUND_ALL;
+}
+vec4 fx_fold_bound_sphere(vec4 prev, float fixed_r2) {
+  return prev.w == FX_FOLD_BOUND_BOX ? vec4(prev.x, fixed_r2, 0.0, FX_FOLD_BOUND_BOX_SPHERE) : FX_BOUND_ALL;
+}
+vec4 fx_fold_bound_scale_offset(vec4 prev, float scale, int mode) {
+  if (prev.w != FX_FOLD_BOUND_BOX_SPHERE || mode != 0) return FX_BOUND_ALL;
+  return vec4(0.0, 0.0, 0.0, fx_mandelbox_bound(scale, prev.y, prev.x));
+}
+// iterate's scene bound from its chain's: a sphere only for a complete known chain, and only with
+// the estimate that bound was made for (linear, not scaled down: a lower de_scale thickens the
+// surface beyond it).
+vec4 fx_fold_bound_iterate(vec4 chain, int estimate, float de_scale) {
+  return chain.w >= 0.0 && estimate == 0 && de_scale >= 1.0 ? chain : FX_BOUND_ALL;
+}

@@ -3,6 +3,7 @@
   "name": "box_fold",
   "category": "fold",
   "output": "fold",
+  "bound": "fx_fold_bound_box(@prev.bound, $limit)",
   "doc": "Box fold (Mandelbox): reflects each component of z about +-limit when it lies beyond it.",
   "inputs": [
     {"name": "prev", "type": "fold", "optional": true, "doc": "The step that runs before this one (chain steps here)."}

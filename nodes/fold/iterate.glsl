@@ -3,6 +3,7 @@
   "name": "iterate",
   "category": "fold",
   "output": "sdf",
+  "bound": "fx_fold_bound_iterate(@steps.bound, $estimate, $de_scale)",
   "doc": "Runs a chain of fold steps N times from z = p (bailout optional) and ends with a chosen distance estimate.",
   "inputs": [
     {"name": "steps", "type": "fold", "doc": "The last step of the chain (steps link through their prev inputs)."}

@@ -3,6 +3,7 @@
   "name": "scale_offset",
   "category": "fold",
   "output": "fold",
+  "bound": "fx_fold_bound_scale_offset(@prev.bound, $scale, $mode)",
   "doc": "Scale and offset: z = scale z + c (Mandelbrot), + offset (Julia), or - offset (scale - 1) (IFS); updates dr.",
   "inputs": [
     {"name": "prev", "type": "fold", "optional": true, "doc": "The step that runs before this one (chain steps here)."}

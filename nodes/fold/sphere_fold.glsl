@@ -3,6 +3,7 @@
   "name": "sphere_fold",
   "category": "fold",
   "output": "fold",
+  "bound": "fx_fold_bound_sphere(@prev.bound, $fixed_radius2)",
   "doc": "Sphere fold (Mandelbox): scales z and dr up inside the minimum radius and inverts between it and the fixed radius.",
   "inputs": [
     {"name": "prev", "type": "fold", "optional": true, "doc": "The step that runs before this one (chain steps here)."}

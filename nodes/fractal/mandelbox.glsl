@@ -34,14 +34,8 @@ Sdf fx_mandelbox(vec3 p, float scale, float min_r2, float fixed_r2, float limit,
   return Sdf(fx_fold_de(s, 0, 1.0), s.trap);
 }
 
-// The scene bound ("bound" above): for |scale| > 1 the Mandelbox lies in the cube of half side
-// 2 (|s| + 1) / (|s| - 1) (6 for the classic scale 2), scaled by the fold limit and the fixed
-// radius where they exceed 1; the sphere around that cube. |scale| near 1 or below: unbounded.
-float fx_mandelbox_bound(float scale, float fixed_r2, float limit) {
-  float s = abs(scale);
-  if (s < 1.05) return -1.0;
-  return 1.7320508 * 2.0 * max(limit, 1.0) * max(sqrt(fixed_r2), 1.0) * (s + 1.0) / (s - 1.0);
-}
+// Its bound ("bound" above), fx_mandelbox_bound, is in nodes/core/folds.glsl: iterate gives the
+// same sphere to the same chain built from fold steps.
 
 //--- instance
 return fx_mandelbox(p, $scale, $min_radius2, $fixed_radius2, $fold_limit, $iterations, $bailout, $trap, $trap_shape);

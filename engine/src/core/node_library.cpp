@@ -109,10 +109,11 @@ void check_placeholders(const NodeDef& def, std::string_view glsl, int first_lin
            "'@" + name + "' is not an input of node type '" + def.name + "'" + did_you_mean(name, input_names(def)),
            DiagnosticKind::NodeFile});
     } else if (sigil == '@' && glsl.substr(j).starts_with(".bound")) {
-      // The input's scene bound (codegen/bounds.cpp): only sdf inputs have one.
-      if (def.find_input(name)->type != PortType::Sdf)
-        problems.push_back({def.source_path, line, 0, "", "", "'@" + name + ".bound': only sdf inputs have a bound",
-                            DiagnosticKind::NodeFile});
+      // The input's scene bound (codegen/bounds.cpp), or a fold chain's (nodes/core/folds.glsl).
+      const PortType type = def.find_input(name)->type;
+      if (type != PortType::Sdf && type != PortType::Fold)
+        problems.push_back({def.source_path, line, 0, "", "",
+                            "'@" + name + ".bound': only sdf and fold inputs have a bound", DiagnosticKind::NodeFile});
       j += 6;
     } else if (sigil == '@' && (bound_expression || j >= glsl.size() || glsl[j] != '(')) {
       problems.push_back({def.source_path, line, 0, "", "",
@@ -466,8 +467,9 @@ NodeDef parse_node_file(std::string_view text, const std::string& path) {
 
   read_ports_and_params(meta, def, problems);
   def.bound_glsl = problems.string(meta, "bound", "", false);
-  if (!def.bound_glsl.empty() && def.output != PortType::Sdf)
-    problems.add("/bound", "\"bound\" belongs to sdf nodes only");
+  // A fold step's bound is what `iterate` can say about the chain ending at it (nodes/core/folds.glsl).
+  if (!def.bound_glsl.empty() && def.output != PortType::Sdf && def.output != PortType::Fold)
+    problems.add("/bound", "\"bound\" belongs to sdf and fold nodes only");
   if (!problems.empty()) throw InputError(std::move(problems.items()));
 
   size_t code_begin = close + kMetadataClose.size();

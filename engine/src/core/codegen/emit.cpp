@@ -469,7 +469,8 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
     else
       pieces.push_back(
           node_function(heading, "n_" + names[i], instance_signature(def.output, "n_" + names[i]), body, origin));
-    if (def.output == PortType::Sdf)
+    // Fold steps have one too: the chain's, which `iterate` reads (nodes/core/folds.glsl).
+    if (def.output == PortType::Sdf || def.output == PortType::Fold)
       pieces.push_back(one_line_function(
           "nb_" + names[i], bound_function(names[i], substitute(def, def.bound_glsl, index.feeds[i], names, i)),
           origin));

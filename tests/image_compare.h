@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -65,6 +66,20 @@ inline ImageDifference measure_difference(const Image& a, const Image& b, double
   d.mean_abs_error = pixels > 0 ? sum / (3.0 * pixels) : 0.0;
   d.fraction_off = pixels > 0 ? static_cast<double>(off) / pixels : 0.0;
   return d;
+}
+
+// Peak signal-to-noise ratio of b against a over RGB, in dB, for values in 0..1: infinity for
+// identical pictures (the composed fractals against their monolithic nodes must be).
+inline double psnr(const Image& a, const Image& b) {
+  double sum = 0.0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double e = static_cast<double>(a.pixel(x, y)[c]) - static_cast<double>(b.pixel(x, y)[c]);
+        sum += e * e;
+      }
+  const double mse = sum / (3.0 * static_cast<double>(a.width) * static_cast<double>(a.height));
+  return mse == 0.0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(1.0 / mse);
 }
 
 // |a - b| amplified so that small errors show, alpha 1.

@@ -3,9 +3,11 @@
 // blank; and the composed fractals (built from fold steps inside iterate) render the same image
 // as their monolithic nodes, the two graphs being identical apart from the scene subgraph.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -136,22 +138,61 @@ TEST_P(ComposedPair, FromFoldsMatchesTheMonolithicNode) {
   for (const std::string& id : scene_b) has_iterate = has_iterate || folds.find(id)->type == "iterate";
   EXPECT_TRUE(has_iterate);
 
-  // The same picture, within a tight tolerance (both run the same fold arithmetic in the same order).
-  // The monolithic node declares a scene bound and `iterate` does not (codegen/bounds.cpp): with
-  // the bound off on both the march is the same too.
-  fx::Graph node_unbounded = node, folds_unbounded = folds;
-  node_unbounded.find(node.output)->params["bound_radius"] = -1.0;
-  folds_unbounded.find(folds.output)->params["bound_radius"] = -1.0;
-  const fx::Image a = render_graph(node_unbounded, 128, 72, 1);
-  const fx::Image b = render_graph(folds_unbounded, 128, 72, 1);
-  fx::test::ImageTolerance tight;
-  tight.max_mean_abs_error = 0.002;
-  tight.pixel_threshold = 0.05;
-  tight.max_fraction_off = 0.002;
-  EXPECT_TRUE(fx::test::images_similar(b, a, "composed-" + f, tight));
+  // The same picture on the path users take: `fxplorer render` with its defaults (params baked,
+  // the automatic scene bound, probed where the nodes declare none, the cone pre-pass, 16
+  // samples). Bit for bit: both run the same fold arithmetic in the same order and march in the
+  // same bounding sphere (iterate gives the Mandelbox chain the mandelbox node's bound,
+  // nodes/core/folds.glsl). A different sphere moves where each march starts, and on the
+  // Mandelbox's orbit-trap colours that alone took the pair to 36 dB here (37 dB at 160x90, where
+  // 24% of the pixels of a 1-sample picture were off by more than 0.05), while the test before
+  // this one turned both bounds off and saw nothing.
+  const fs::path dir = fs::temp_directory_path() / ("fx_composed_" + f + "_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto render = [&](const std::string& name) {
+    const fs::path out = dir / (name + ".png");
+    const std::string command = "\"" FX_BINARY "\" render \"" +
+                                (graphs_dir() / "composed" / (name + ".json")).string() + "\" --size 96x54 -q -o \"" +
+                                out.string() + "\"";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    return fx::read_image(out);
+  };
+  const fx::Image a = render(f + "-node");
+  const fx::Image b = render(f + "-from-folds");
+  fs::remove_all(dir);
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  const double psnr = fx::test::psnr(a, b);
+  EXPECT_GE(psnr, 60.0) << f << ": PSNR " << psnr << " dB, "
+                        << 100.0 * fx::test::measure_difference(a, b, 0.05).fraction_off
+                        << "% of the pixels off by more than 0.05";
 }
 
-INSTANTIATE_TEST_SUITE_P(Graphs, ComposedPair, ::testing::Values("mandelbox", "sierpinski", "menger"));
+// Every from-folds/node pair under graphs/composed (a new pair is covered by adding its files).
+std::vector<std::string> composed_pairs() {
+  std::vector<std::string> pairs;
+  for (const auto& e : fs::directory_iterator(graphs_dir() / "composed")) {
+    const std::string name = e.path().filename().string();
+    const std::string suffix = "-node.json";
+    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const std::string base = name.substr(0, name.size() - suffix.size());
+    if (fs::exists(graphs_dir() / "composed" / (base + "-from-folds.json"))) pairs.push_back(base);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+TEST(ComposedPairs, EveryFromFoldsGraphHasItsNodeTwin) {
+  const std::vector<std::string> pairs = composed_pairs();
+  EXPECT_GE(pairs.size(), 3u);
+  for (const auto& e : fs::directory_iterator(graphs_dir() / "composed")) {
+    const std::string name = e.path().filename().string();
+    const size_t at = name.find("-from-folds.json");
+    if (at != std::string::npos)
+      EXPECT_NE(std::find(pairs.begin(), pairs.end(), name.substr(0, at)), pairs.end()) << name << " has no -node twin";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Graphs, ComposedPair, ::testing::ValuesIn(composed_pairs()));
 
 // A wrong fold must not pass as a match: the Menger chain without its z-plane fold differs.
 TEST(ComposedPairs, AChainMissingAStepDoesNotMatch) {

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -193,6 +194,44 @@ TEST(ComposedPairs, EveryFromFoldsGraphHasItsNodeTwin) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Graphs, ComposedPair, ::testing::ValuesIn(composed_pairs()));
+
+// Only the Mandelbox chain itself gets the mandelbox node's sphere (nodes/core/folds.glsl): the
+// composed graph renders differently with its bound off (the sphere is in use), while each
+// variant whose escape radius that sphere does not give renders exactly as with the bound off
+// (its chain bound is FX_BOUND_ALL: no sphere, right or wrong).
+TEST(ComposedPairs, OnlyTheMandelboxChainGetsTheMandelboxSphere) {
+  const fx::Graph box = fx::load_graph_file(graphs_dir() / "composed" / "mandelbox-from-folds.json", library());
+  const auto unbounded_match = [](fx::Graph g) {
+    const fx::Image bounded = render_graph(g, 64, 36, 1);
+    g.find(g.output)->params["bound_radius"] = -1.0;
+    return fx::test::measure_difference(bounded, render_graph(g, 64, 36, 1), 0.0).fraction_off;
+  };
+  EXPECT_GT(unbounded_match(box), 0.01) << "the composed Mandelbox marches in no sphere";
+
+  const auto node_of_type = [](fx::Graph& g, const std::string& type) -> fx::Node& {
+    for (fx::Node& n : g.nodes)
+      if (n.type == type) return n;
+    throw std::runtime_error("no " + type);
+  };
+  fx::Graph julia = box;  // z = 2 z + offset: another escape radius
+  node_of_type(julia, "scale_offset").params["mode"] = std::string("constant");
+  fx::Graph log_estimate = box;
+  node_of_type(log_estimate, "iterate").params["estimate"] = std::string("log");
+  fx::Graph thinner = box;  // a lower de_scale thickens the surface past the sphere
+  node_of_type(thinner, "iterate").params["de_scale"] = 0.5;
+  fx::Graph reordered = box;  // sphere fold before the box fold
+  const std::string boxfold = node_of_type(reordered, "box_fold").id;
+  const std::string spherefold = node_of_type(reordered, "sphere_fold").id;
+  for (fx::Link& l : reordered.links) {
+    if (l.from.node == boxfold && l.to.node == spherefold) l = {{spherefold, "out"}, {boxfold, "prev"}};
+    else if (l.from.node == spherefold) l.from.node = boxfold;
+  }
+  for (const auto& [name, g] : {std::pair{"constant offset", julia},
+                                {"log estimate", log_estimate},
+                                {"de_scale 0.5", thinner},
+                                {"sphere fold first", reordered}})
+    EXPECT_EQ(unbounded_match(g), 0.0) << name;
+}
 
 // A wrong fold must not pass as a match: the Menger chain without its z-plane fold differs.
 TEST(ComposedPairs, AChainMissingAStepDoesNotMatch) {

@@ -2,6 +2,7 @@
 // iResolution, iTime, iFrame, iMouse set by the host), must draw what the native renderer draws.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "fx/animation.h"
@@ -156,6 +157,69 @@ TEST(RenderShadertoy, ExportWithOpaqueLoopCountsDrawsThePlainExportsPicture) {
   renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Glsl, true}));
   const fx::Image native = renderer.render(settings);
   EXPECT_TRUE(fx::test::images_similar(exported, native, "shadertoy_loop_counts", {0.005, 0.1, 0.005}));
+}
+
+// The track tables (codegen/tracks.cpp) evaluated in GLSL at 2 304 times, key times, between
+// keys, after the last, against the host's fx::evaluate_track: a 256-key float track cycling
+// through every interpolation, and a 64-key vec3 track.
+TEST(RenderShadertoy, TrackTablesEvaluateAsTheHost) {
+  constexpr int kWidth = 64, kHeight = 36;
+  const char* kinds[] = {"smooth", "linear", "ease", "step"};
+  std::string radius, camera;
+  for (int k = 0; k < 256; ++k)  // times k / 4 s, exact in a float like every time asked below
+    radius += std::string(k ? "," : "") + "{\"time\": " + std::to_string(k * 0.25) +
+              ", \"value\": " + std::to_string(1.0 + 0.5 * std::sin(k * 0.7)) + ", \"interpolation\": \"" +
+              kinds[(k / 3) % 4] + "\"}";
+  for (int k = 0; k < 64; ++k)
+    camera += std::string(k ? "," : "") + "{\"time\": " + std::to_string(k) + ", \"value\": [" +
+              std::to_string(std::cos(k * 0.3)) + ", " + std::to_string(0.1 * k) + ", -" +
+              std::to_string(3.0 + std::sin(k)) + "], \"interpolation\": \"" + kinds[(k / 2) % 4] + "\"}";
+  const fx::Graph graph = fx::parse_graph(
+      R"({"format": "fxplorer-graph", "version": 1, "output": "render",
+          "nodes": [{"id": "ball", "type": "sphere"}, {"id": "render", "type": "render"}],
+          "links": [{"from": "ball.out", "to": "render.scene"}],
+          "animation": {"duration": 64, "tracks": [{"param": "ball.radius", "keys": [)" +
+          radius + R"(]}, {"param": "render.camera_position", "keys": [)" + camera + "]}]}}",
+      "tracks.json", fx::test::builtin_library());
+  const fx::GeneratedShader exported =
+      fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Shadertoy, true});
+  ASSERT_NE(exported.source.find("const float fx_track_u_ball_radius_t[256]"), std::string::npos);
+  ASSERT_EQ(exported.source.find("if (t < "), std::string::npos) << "no chain of segments";
+  // r: the radius track at t, g: t itself (pixel index / 32); then rgb: the camera track at t.
+  const auto host = [&](const std::string& value) {
+    fx::GeneratedShader shader = shadertoy_host(exported.source);
+    const std::string main = "void main() {";
+    shader.source.replace(shader.source.find(main), main.size(),
+                          "void main() {\n  ivec2 px = ivec2(gl_FragCoord.xy + fx_offset);\n"
+                          "  float t = float(px.x + px.y * " +
+                              std::to_string(kWidth) + ") / 32.0;\n  if (fx_mode == 0) { fx_out = " + value +
+                              "; return; }");
+    shader.hash = std::hash<std::string>{}(shader.source);
+    return shader;
+  };
+  fx::test::gl_context();
+  fx::Renderer renderer;
+  const fx::RenderSettings settings = one_sample(kWidth, kHeight);
+  renderer.set_shader(host("vec4(fx_track_u_ball_radius(t), t, 0.0, 1.0)"));
+  const fx::Image radii = renderer.render(settings);
+  renderer.set_shader(host("vec4(fx_track_u_render_camera_position(t), 1.0)"));
+  const fx::Image positions = renderer.render(settings);
+  const fx::AnimationTrack& radius_track = *graph.animation->find("ball", "radius");
+  const fx::AnimationTrack& camera_track = *graph.animation->find("render", "camera_position");
+  int checked = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const float* r = radii.pixel(x, y);
+      const float* c = positions.pixel(x, y);
+      const double t = r[1];
+      SCOPED_TRACE(t);
+      ASSERT_EQ(t * 32.0, std::floor(t * 32.0)) << "t is a pixel index / 32";
+      EXPECT_NEAR(r[0], fx::evaluate_track(radius_track, fx::ParamType::Float, t)[0], 2e-5);
+      const std::vector<double> expected = fx::evaluate_track(camera_track, fx::ParamType::Vec3, t);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], expected[k], 2e-5 * std::max(1.0, std::abs(expected[k])));
+      ++checked;
+    }
+  EXPECT_EQ(checked, kWidth * kHeight);
 }
 
 }  // namespace

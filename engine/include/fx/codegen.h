@@ -33,6 +33,11 @@ struct CodegenOptions {
   // uniform, whatever its value (the viewer's general uniform program, once a drag has moved
   // such a param off its fast value).
   bool fast_values = true;
+  // A graph of more nodes than this writes each sdf node that one other sdf node calls once
+  // inside its consumer's function, and its bound inside its consumer's bound: glslang's link
+  // checks are quadratic in the number of functions (codegen/inline_nodes.h). Smaller graphs
+  // keep one function per node, the shader as readable as the graph. Tests set 0 to inline all.
+  long long inline_above_nodes = 256;
 
   // Not an aggregate, so that `{target, bake}` leaves live_params empty without a
   // missing-initializer warning at every call.

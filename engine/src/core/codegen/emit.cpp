@@ -11,6 +11,7 @@
 #include "fx/codegen_fragments.h"
 #include "fx/codegen_passes.h"
 #include "hoist.h"
+#include "inline_nodes.h"
 #include "text_util.h"
 #include "tracks.h"
 
@@ -243,13 +244,6 @@ std::string opaque_loop_counts(const std::string& body, const std::set<std::stri
   return out;
 }
 
-// The lines of a node body, trailing blank lines dropped.
-std::vector<std::string_view> body_lines(std::string_view text) {
-  std::vector<std::string_view> lines = split_lines(text);
-  while (!lines.empty() && lines.back().find_first_not_of(" \t\r") == std::string_view::npos) lines.pop_back();
-  return lines;
-}
-
 // One piece of the shader between the params and the entry point, in emission order. A fixed
 // piece (a node's function) is one declaration, written whole if reached; a cut piece (a
 // prelude file, a node type's library code, the output node's functions) is written with the
@@ -276,37 +270,46 @@ Piece cut_piece(std::string heading, std::string text, LineOrigin origin) {
 }
 
 // A node's function: signature, the body indented, or one line when the body is one short line.
-Piece node_lines(const std::string& heading, const std::string& signature, std::string_view body,
+Piece node_lines(const std::string& heading, const std::string& signature, const OriginLines& lines,
                  const LineOrigin& origin) {
   Piece piece;
   // A code node's signature and braces are no line of its body.
   LineOrigin frame = origin;
   if (frame.code_body) frame.line = 0;
   piece.fixed.emplace_back(heading, frame);
-  std::vector<std::string_view> lines = body_lines(body);
+  const auto blank = [](const std::string& line) { return line.find_first_not_of(" \t\r") == std::string::npos; };
   size_t first = 0;
-  while (first < lines.size() && lines[first].find_first_not_of(" \t\r") == std::string_view::npos) ++first;
-  LineOrigin at = origin;
+  while (first < lines.size() && blank(lines[first].text)) ++first;
   if (lines.size() == first + 1) {
-    std::string_view only = lines[first].substr(lines[first].find_first_not_of(" \t"));
+    std::string_view only = lines[first].text;
+    only = only.substr(only.find_first_not_of(" \t"));
     if (signature.size() + only.size() + 5 <= 110) {
-      if (at.line > 0) at.line += static_cast<int>(first);
-      piece.fixed.emplace_back(signature + " { " + std::string(only) + " }", at);
+      piece.fixed.emplace_back(signature + " { " + std::string(only) + " }", lines[first].origin);
       return piece;
     }
   }
   piece.fixed.emplace_back(signature + " {", frame);
-  for (std::string_view line : lines) {
-    bool empty = line.find_first_not_of(" \t\r") == std::string_view::npos;
-    piece.fixed.emplace_back(empty ? std::string() : "  " + std::string(line), at);
-    if (at.line > 0) ++at.line;
-  }
+  for (const OriginLine& line : lines)
+    piece.fixed.emplace_back(blank(line.text) ? std::string() : std::string(2 + line.indent, ' ') + line.text,
+                             line.origin);
   piece.fixed.emplace_back("}", frame);
   return piece;
 }
 
+// A function of the given lines, kept when something calls it.
+Piece function_piece(const std::string& function, std::vector<std::pair<std::string, LineOrigin>> lines) {
+  Piece piece;
+  piece.fixed = std::move(lines);
+  Declaration decl;
+  decl.names = {function};
+  for (const auto& line : piece.fixed) collect_identifiers(line.first, decl.uses);
+  piece.decls.push_back(std::move(decl));
+  piece.keep.assign(1, 0);
+  return piece;
+}
+
 Piece node_function(const std::string& heading, const std::string& function, const std::string& signature,
-                    std::string_view body, const LineOrigin& origin) {
+                    const OriginLines& body, const LineOrigin& origin) {
   Piece piece = node_lines(heading, signature, body, origin);
   Declaration decl;
   decl.names = {function};
@@ -316,16 +319,14 @@ Piece node_function(const std::string& heading, const std::string& function, con
   return piece;
 }
 
+Piece node_function(const std::string& heading, const std::string& function, const std::string& signature,
+                    std::string_view body, const LineOrigin& origin) {
+  return node_function(heading, function, signature, origin_lines(body, origin), origin);
+}
+
 // A one-line function (a node's scene bound, nb_<name>), kept when something calls it.
 Piece one_line_function(const std::string& function, const std::string& line, const LineOrigin& origin) {
-  Piece piece;
-  piece.fixed.emplace_back(line, origin);
-  Declaration decl;
-  decl.names = {function};
-  collect_identifiers(line, decl.uses);
-  piece.decls.push_back(std::move(decl));
-  piece.keep.assign(1, 0);
-  return piece;
+  return function_piece(function, {{line, origin}});
 }
 
 // Marks the declarations of the pieces that `roots` reach, directly or through what the
@@ -456,23 +457,44 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
     pieces.push_back(cut_piece("// ---- library: " + def->name, def->library_glsl,
                                {graph.nodes[i].id, def->source_path, def->library_line}));
   }
-  // One function per node instance (global code for the output node), dependencies first.
+  // One function per node instance (global code for the output node), dependencies first; in a
+  // large graph, single-use sdf nodes inside their consumer's function (inline_nodes.h).
   const size_t first_node = pieces.size();
+  std::vector<std::string> bodies(graph.nodes.size());
+  std::vector<NodeCode> code(graph.nodes.size());
   for (int i : order) {
     const Node& node = graph.nodes[i];
     const NodeDef& def = *index.defs[i];
-    const std::string body = opaque_loop_counts(
+    bodies[i] = opaque_loop_counts(
         substitute(def, hoist::split_instance(def.instance_glsl).body, index.feeds[i], names, i), opaque_loops);
     const LineOrigin origin{node.id, def.source_path, def.instance_line, node.code != nullptr};
+    if (def.output == PortType::None) continue;
+    code[i].body = origin_lines(bodies[i], origin);
+    code[i].frame = origin;
+    if (origin.code_body) code[i].frame.line = 0;
+    code[i].heading = "// [" + node.id + "] " + def.name;
+    if (def.output == PortType::Sdf) code[i].bound = substitute(def, def.bound_glsl, index.feeds[i], names, i);
+  }
+  const bool inline_nodes = static_cast<long long>(order.size()) > options.inline_above_nodes;
+  const InlinePlan plan = plan_inlining(index, order, names, std::move(code), inline_nodes);
+  for (int i : order) {
+    const Node& node = graph.nodes[i];
+    const NodeDef& def = *index.defs[i];
+    const LineOrigin origin{node.id, def.source_path, def.instance_line, node.code != nullptr};
     const std::string heading = "// [" + node.id + "] " + def.name;
-    if (def.output == PortType::None) pieces.push_back(cut_piece(heading, body, origin));
-    else
-      pieces.push_back(
-          node_function(heading, "n_" + names[i], instance_signature(def.output, "n_" + names[i]), body, origin));
-    if (def.output == PortType::Sdf)
-      pieces.push_back(one_line_function(
-          "nb_" + names[i], bound_function(names[i], substitute(def, def.bound_glsl, index.feeds[i], names, i)),
-          origin));
+    if (def.output == PortType::None) pieces.push_back(cut_piece(heading, bodies[i], origin));
+    else if (!plan.inlined[i])
+      pieces.push_back(node_function(heading, "n_" + names[i], instance_signature(def.output, "n_" + names[i]),
+                                     plan.body[i], origin));
+    if (def.output != PortType::Sdf || plan.bound_inlined[i]) continue;
+    if (plan.bound_statements[i].empty()) {
+      pieces.push_back(one_line_function("nb_" + names[i], bound_function(names[i], plan.bound[i]), origin));
+    } else {
+      std::vector<std::pair<std::string, LineOrigin>> lines;
+      for (OriginLine& line : bound_function_lines(names[i], plan.bound_statements[i], plan.bound[i], origin))
+        lines.emplace_back(std::move(line.text), line.origin);
+      pieces.push_back(function_piece("nb_" + names[i], std::move(lines)));
+    }
   }
   // Hoisted values: their globals before the node functions that read them, fx_hoist (which may
   // call value nodes' functions) after every node, called first thing in the entry.

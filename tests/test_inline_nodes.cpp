@@ -12,6 +12,7 @@
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
 #include "image_compare.h"
+#include "random_graph.h"
 #include "render_test_support.h"
 #include "test_support.h"
 
@@ -82,19 +83,28 @@ TEST(InlineNodes, InlinedLinesStillNameTheirNode) {
 
 TEST(InlineNodes, AGlslangErrorInAnInlinedNodeNamesItAndItsLine) {
   fx::NodeLibrary library = fx::NodeLibrary::builtin();
-  library.add(fx::parse_node_file(R"(/* fxnode
-{"name": "broken_move", "category": "space", "output": "sdf", "bound": "@in.bound",
- "inputs": [{"name": "in", "type": "sdf"}], "params": []}
+  try {
+    library.add(fx::parse_node_file(R"(/* fxnode
+{"name": "broken_move", "category": "space", "output": "sdf", "bound": "@in.bound", "doc": "Reads a w of a vec3.",
+ "inputs": [{"name": "in", "type": "sdf", "doc": "The field."}], "params": []}
 */
 //--- instance
 vec3 q = p;
 return @in(q.w);
 )",
-                                  "broken_move.glsl"));
+                                    "broken_move.glsl"));
+  } catch (const fx::InputError& e) {
+    FAIL() << e.what();
+  }
   fx::Graph chain = fx::test::translate_chain("sphere", ids(300));
   chain.nodes[150].type = "broken_move";  // "t150", fed by t149, feeding t151
   chain.nodes[150].params.clear();
-  const fx::GeneratedShader shader = fx::generate_shader(chain, library, {fx::Target::Glsl, false});
+  fx::GeneratedShader shader;
+  try {
+    shader = fx::generate_shader(chain, library, {fx::Target::Glsl, false});
+  } catch (const fx::InputError& e) {
+    FAIL() << e.what();
+  }
   ASSERT_EQ(count(shader.source, "\nSdf n_t150("), 0) << "the broken node is inlined";
   const fx::ValidationResult result = fx::validate_generated(shader);
   ASSERT_FALSE(result.ok);
@@ -161,12 +171,47 @@ TEST(InlineNodes, EveryExampleInlinedValidatesAndMatchesItsGolden) {
     const fx::GeneratedShader plain =
         fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::GlslLive, false});
     if (live.source != plain.source) ++changed;
+
     renderer.set_shader(live);
     const fx::Image image = renderer.render(settings);
     const fs::path rel = fs::relative(path, fs::path(FX_SOURCE_DIR) / "graphs");
     EXPECT_TRUE(fx::test::matches_golden(image, rel.parent_path().string() + "-" + rel.stem().string()));
   }
-  EXPECT_GE(changed, static_cast<int>(graphs.size()) / 2) << "most examples have a node to inline";
+  // Most examples are a fractal feeding the render node: nothing to inline (the random graphs
+  // below have more chains).
+  EXPECT_GE(changed, 3) << "some examples have a node to inline";
+}
+
+// Random valid graphs (tests/random_graph.h: every node type, shared inputs, driven params):
+// inlined wherever it can be, each validates and draws what its plain shader draws.
+TEST(InlineNodes, RandomGraphsInlinedDrawThePlainPicture) {
+  fx::test::gl_context();
+  fx::Renderer renderer;
+  fx::RenderSettings settings;
+  settings.width = 48;
+  settings.height = 27;
+  settings.samples = 1;
+  fx::test::RandomGraphShape shape;
+  shape.max_nodes = 24;
+  int changed = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    SCOPED_TRACE(seed);
+    const fx::Graph graph = fx::test::random_valid_graph(fx::test::builtin_library(), seed, shape);
+    const fx::GeneratedShader inlined =
+        fx::generate_shader(graph, fx::test::builtin_library(), inline_everything(fx::Target::GlslLive));
+    const fx::GeneratedShader plain =
+        fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::GlslLive, false});
+    if (inlined.source == plain.source) continue;
+    ++changed;
+    const fx::ValidationResult result = fx::validate_generated(inlined);
+    ASSERT_TRUE(result.ok) << result.log.substr(0, 2000);
+    renderer.set_shader(plain);
+    const fx::Image expected = renderer.render(settings);
+    renderer.set_shader(inlined);
+    const fx::Image actual = renderer.render(settings);
+    EXPECT_TRUE(fx::test::images_similar(actual, expected, "inlined_random_" + std::to_string(seed)));
+  }
+  EXPECT_GE(changed, 10) << "most random graphs have a chain to inline";
 }
 
 }  // namespace

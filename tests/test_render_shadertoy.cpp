@@ -184,7 +184,12 @@ TEST(RenderShadertoy, TrackTablesEvaluateAsTheHost) {
   const fx::GeneratedShader exported =
       fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::Shadertoy, true});
   ASSERT_NE(exported.source.find("const float fx_track_u_ball_radius_t[256]"), std::string::npos);
-  ASSERT_EQ(exported.source.find("if (t < "), std::string::npos) << "no chain of segments";
+  // No chain of segments: one comparison with t in each track's binary search.
+  size_t comparisons = 0;
+  for (size_t at = exported.source.find("if (t < "); at != std::string::npos;
+       at = exported.source.find("if (t < ", at + 1))
+    ++comparisons;
+  ASSERT_EQ(comparisons, 2u);
   // r: the radius track at t, g: t itself (pixel index / 32); then rgb: the camera track at t.
   const auto host = [&](const std::string& value) {
     fx::GeneratedShader shader = shadertoy_host(exported.source);

@@ -34,7 +34,12 @@ NodeLibrary load_node_library(const GlobalOptions& global, std::vector<Diagnosti
   }
   dirs.insert(dirs.end(), global.node_dirs.begin(), global.node_dirs.end());
   for (const auto& dir : dirs) library.add_directory(dir, found);
-  print_diagnostics(found, 0, "warning: ", " (node file skipped)");
+  // A folder or file that cannot be read says what is skipped itself; a node file's own
+  // problem is the file's, and the file is left out.
+  std::vector<Diagnostic> unreadable, malformed;
+  for (const Diagnostic& d : found) (d.kind == DiagnosticKind::Io ? unreadable : malformed).push_back(d);
+  print_diagnostics(unreadable, 0, "warning: ");
+  print_diagnostics(malformed, 0, "warning: ", " (node file skipped)");
   if (problems) problems->insert(problems->end(), found.begin(), found.end());
   return library;
 }

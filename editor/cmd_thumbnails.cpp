@@ -54,8 +54,11 @@ int thumbnails_command(const GlobalOptions& global, const ThumbnailOptions& o) {
 
   const NodeLibrary library = load_node_library(global);
   std::vector<editor::LibraryEntry> entries;
-  if (!o.dir.empty())
-    entries = editor::list_graph_entries(o.dir, editor::LibrarySection::Examples, library, width, height);
+  if (!o.dir.empty()) {
+    std::vector<Diagnostic> skipped;  // unreadable parts of the folder: warned, the rest rendered
+    entries = editor::list_graph_entries(o.dir, editor::LibrarySection::Examples, library, width, height, &skipped);
+    print_diagnostics(skipped, 0, "warning: ");
+  }
   if (o.node_types)
     for (auto& e : editor::list_node_entries(library, width, height)) entries.push_back(std::move(e));
 

@@ -8,6 +8,7 @@
 
 #include "fx/codegen.h"
 #include "fx/diagnostics.h"
+#include "fx/folder_scan.h"
 #include "fx/graph_io.h"
 #include "fx/graph_validation.h"
 #include "model/node_preview.h"
@@ -126,20 +127,15 @@ bool png_header_matches(std::string_view bytes, int width, int height) {
 }
 
 std::vector<LibraryEntry> list_graph_entries(const fs::path& dir, LibrarySection section, const NodeLibrary& library,
-                                             int width, int height) {
-  std::vector<fs::path> files;
-  std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
-       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    const fs::path& p = it->path();
-    std::error_code type_ec;
-    if (p.extension() == ".json" && p.filename().string().find(".schema.") == std::string::npos &&
-        it->is_regular_file(type_ec))
-      files.push_back(p);
-  }
-  std::sort(files.begin(), files.end());
+                                             int width, int height, std::vector<Diagnostic>* skipped) {
+  // A folder it cannot read, a link to itself or a link loop is skipped with a warning and
+  // the rest is still listed (fx/folder_scan.h).
+  FolderScan scan = scan_folder(dir, {".json"});
+  if (skipped) skipped->insert(skipped->end(), scan.problems.begin(), scan.problems.end());
   std::vector<LibraryEntry> entries;
-  for (const fs::path& p : files) entries.push_back(graph_entry(p, dir, section, library, width, height));
+  for (const fs::path& p : scan.files)
+    if (p.filename().string().find(".schema.") == std::string::npos)
+      entries.push_back(graph_entry(p, dir, section, library, width, height));
   return entries;
 }
 

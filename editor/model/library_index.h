@@ -61,8 +61,11 @@ bool png_header_matches(std::string_view bytes, int width, int height);
 
 // The graph files under `dir` (recursively, *.json but the schema), sorted by path, each loaded
 // and keyed; one that does not load keeps its error and no key. A missing folder lists nothing.
+// What cannot be read (a folder without permission, a link to itself, a link loop) is skipped,
+// one warning each in `skipped` (when given), and the rest is listed.
 std::vector<LibraryEntry> list_graph_entries(const std::filesystem::path& dir, LibrarySection section,
-                                             const NodeLibrary& library, int width, int height);
+                                             const NodeLibrary& library, int width, int height,
+                                             std::vector<Diagnostic>* skipped = nullptr);
 // The recent files that still exist and are graphs (.json), as My graphs entries, in their order,
 // skipping `except` (the user graphs folder, listed on its own).
 std::vector<LibraryEntry> list_recent_entries(const std::vector<std::string>& recent,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iostream>
 
 #include "fx/graph_io.h"
 #include "thumbnail_render.h"
@@ -43,11 +44,23 @@ LibraryPanel::~LibraryPanel() {
   for (const auto& [key, texture] : textures_) glDeleteTextures(1, &texture);
 }
 
+namespace {
+// A folder the listing could not read (or a link loop in it): one line each on the viewer's log,
+// as the CLI's node folders warn; the rest is listed.
+void print_skipped(std::vector<Diagnostic>& skipped) {
+  for (const Diagnostic& d : skipped) std::cerr << "warning: " << d.to_string() << '\n';
+  skipped.clear();
+}
+}  // namespace
+
 void LibraryPanel::list(const NodeLibrary& library, const std::vector<std::string>& recent,
                         const fs::path& examples_dir) {
+  std::vector<Diagnostic> skipped;
+  auto warn_skipped = [&] { print_skipped(skipped); };
   entries_.clear();
   if (!examples_dir.empty())
-    entries_ = editor::list_graph_entries(examples_dir, LibrarySection::Examples, library, kW, kH);
+    entries_ = editor::list_graph_entries(examples_dir, LibrarySection::Examples, library, kW, kH, &skipped);
+  warn_skipped();
   for (auto& e : editor::list_node_entries(library, kW, kH)) entries_.push_back(std::move(e));
   list_mine(library, recent);
   listed_ = true;
@@ -59,12 +72,15 @@ void LibraryPanel::list(const NodeLibrary& library, const std::vector<std::strin
 
 // My graphs alone, when the recent files change (an open, a save as).
 void LibraryPanel::list_mine(const NodeLibrary& library, const std::vector<std::string>& recent) {
+  std::vector<Diagnostic> skipped;
+  auto warn_skipped = [&] { print_skipped(skipped); };
   std::erase_if(entries_, [](const LibraryEntry& e) { return e.section == LibrarySection::MyGraphs; });
   const fs::path mine = editor::user_graphs_dir();
   for (auto& e : editor::list_recent_entries(recent, mine, library, kW, kH)) entries_.push_back(std::move(e));
   if (!mine.empty())
-    for (auto& e : editor::list_graph_entries(mine, LibrarySection::MyGraphs, library, kW, kH))
+    for (auto& e : editor::list_graph_entries(mine, LibrarySection::MyGraphs, library, kW, kH, &skipped))
       entries_.push_back(std::move(e));
+  warn_skipped();
   listed_recent_ = recent;
   not_cached_.clear();  // a graph saved over may have a thumbnail now
 }

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "fx/folder_scan.h"
 #include "fx/graph_io.h"
 #include "fx/group.h"
 #include "fx/image_io.h"
@@ -24,17 +25,14 @@ std::optional<fs::file_time_type> mtime(const fs::path& p) {
   return t;
 }
 
-// A fingerprint of every node file in the watched folders (paths + mtimes).
+// A fingerprint of every node and group file in the watched folders (paths + mtimes), listed as
+// the library loads them (fx/folder_scan.h: an unreadable part or a link loop is skipped; the
+// library's reload warns about it).
 std::string node_dirs_stamp(const std::vector<fs::path>& dirs) {
   std::string stamp;
-  for (const auto& dir : dirs) {
-    std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec))
-      if (it->path().extension() == ".glsl")
-        if (auto t = mtime(it->path()))
-          stamp += it->path().string() + std::to_string(t->time_since_epoch().count()) + ";";
-  }
+  for (const auto& dir : dirs)
+    for (const fs::path& file : scan_folder(dir, {".glsl", ".json"}).files)
+      if (auto t = mtime(file)) stamp += file.string() + std::to_string(t->time_since_epoch().count()) + ";";
   return stamp;
 }
 

@@ -21,6 +21,10 @@ namespace fx {
 inline constexpr const char* kInlineGroupType = "group";
 inline constexpr const char* kGroupFileFormat = "fxplorer-group";
 inline constexpr int kGroupFileVersion = 1;
+// How deep groups may nest (a group node inside a group inside ... , inline or library groups):
+// flattening refuses a graph that goes deeper (docs/groups.md, "Limits"). A graph file's own
+// nesting limit allows about 30 levels of inline groups; this bounds chains of group files.
+inline constexpr int kMaxGroupDepth = 64;
 
 // An input port of the group: what it feeds inside (inner input ports, or inner params for a
 // float/vec3 value link). Every target has the same type.

@@ -119,16 +119,19 @@ class NodeLibrary {
   // The known node name closest to `name` (edit distance), for "did you mean" hints.
   std::string nearest(std::string_view name) const;
 
+  // Group files (path, text): each becomes a node; one that uses another group is added after it
+  // (group.cpp). A malformed file, one that would contain itself (named like a type its graph
+  // uses) and files that use each other in a circle are reported in `problems` and skipped.
+  // add_directory reads its .json files into this; the group fuzz harness calls it directly.
+  void add_group_files(const std::vector<std::pair<std::string, std::string>>& files,
+                       std::vector<Diagnostic>& problems);
+
  private:
   std::map<std::string, NodeDef, std::less<>> defs_;
   std::string prelude_;
   std::vector<PreludeFragment> prelude_fragments_;
   std::vector<Diagnostic> problems_;
 
-  // Group files (path, text): each becomes a node; one that uses another group is added after it
-  // (group.cpp).
-  void add_group_files(const std::vector<std::pair<std::string, std::string>>& files,
-                       std::vector<Diagnostic>& problems);
   void add_file(std::string_view text, const std::string& path, bool is_prelude_fragment,
                 std::vector<Diagnostic>& problems);
 };

@@ -376,6 +376,15 @@ std::optional<NodeDef> group_node_def(const Group& group, const NodeLibrary& lib
   return def;
 }
 
+namespace {
+std::string missing_group_message(const std::string& type, const std::string& hash) {
+  return "unknown node type '" + type + "': a saved group (group_hash " + hash +
+         ") that is not installed here; get its group file " + type +
+         ".json from whoever sent the graph and put it in " + user_node_folder().string() +
+         " (or pass its folder with --nodes DIR)";
+}
+}  // namespace
+
 const NodeDef* resolve_node_def(
     const Node& node, const std::string& at, const NodeLibrary& library, const std::string& filename,
     std::vector<std::unique_ptr<NodeDef>>& storage,
@@ -387,6 +396,13 @@ const NodeDef* resolve_node_def(
       return nullptr;
     }
     const NodeDef* def = library.find(node.type);
+    if (!def && !node.group_hash.empty()) {
+      // A saved group ("save group as node") that this machine does not have: how a shared
+      // graph meets someone else. Reported here, since the caller skips a node this returns
+      // null for.
+      error(K::UnknownNodeType, node.id, at + "/type", missing_group_message(node.type, node.group_hash));
+      return nullptr;
+    }
     if (def && !node.group_hash.empty()) {
       if (!def->group) {
         error(K::Structure, node.id, at + "/group_hash",
@@ -418,11 +434,58 @@ const NodeDef* resolve_node_def(
 
 namespace fx {
 
+namespace {
+
+// The node types a group's graph names, its inline groups' inner graphs included (iterative:
+// nesting in memory has no JSON depth limit).
+std::set<std::string> types_used(const Group& group) {
+  std::set<std::string> types;
+  std::vector<const Graph*> todo{&group.graph};
+  while (!todo.empty()) {
+    const Graph* g = todo.back();
+    todo.pop_back();
+    for (const Node& n : g->nodes) {
+      if (n.group) todo.push_back(&n.group->graph);
+      else types.insert(n.type);
+    }
+  }
+  return types;
+}
+
+// Whether `group`, added to `library` as type `name`, would contain itself: its graph (through
+// inline groups and the library groups it uses, as the library resolves them now) names `name`.
+// Walked breadth first, each library group once and no deeper than flattening goes (a chain
+// past kMaxGroupDepth is refused when a graph uses it), so a long chain of group files costs
+// linear time per file.
+bool would_contain_itself(const Group& group, const std::string& name, const NodeLibrary& library) {
+  std::set<const Group*> seen;
+  std::vector<const Graph*> level{&group.graph};
+  for (int depth = 0; depth < kMaxGroupDepth && !level.empty(); ++depth) {
+    std::vector<const Graph*> next;
+    for (size_t k = 0; k < level.size(); ++k)
+      for (const Node& n : level[k]->nodes) {
+        if (n.group) {
+          level.push_back(&n.group->graph);  // inline: the same depth of library groups
+          continue;
+        }
+        if (n.type == name) return true;
+        const NodeDef* def = library.find(n.type);
+        if (def && def->group && seen.insert(def->group.get()).second) next.push_back(&def->group->graph);
+      }
+    level = std::move(next);
+  }
+  return false;
+}
+
+}  // namespace
+
 void NodeLibrary::add_group_files(const std::vector<std::pair<std::string, std::string>>& files,
                                   std::vector<Diagnostic>& problems) {
   struct Pending {
     std::string path;
     Group group;
+    std::vector<size_t> dependents;  // pending groups that use this one's name
+    size_t waiting_for = 0;          // pending groups this one uses, not added yet
   };
   std::vector<Pending> pending;
   for (const auto& [path, text] : files) {
@@ -434,44 +497,61 @@ void NodeLibrary::add_group_files(const std::vector<std::pair<std::string, std::
                             DiagnosticKind::NodeFile});
         continue;
       }
-      pending.push_back({path, std::move(g)});
+      pending.push_back({path, std::move(g), {}, 0});
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
     }
   }
-  // A group built on another group file waits for it: rounds until nothing more can be added.
-  auto waits = [&](const Pending& p) {
-    for (const Node& n : p.group.graph.nodes)
-      if (!n.group && !find(n.type))
-        for (const Pending& other : pending)
-          if (&other != &p && other.group.name == n.type) return true;
-    return false;
-  };
-  for (bool progress = true; progress && !pending.empty();) {
-    progress = false;
-    for (size_t i = 0; i < pending.size();) {
-      if (waits(pending[i])) {
-        ++i;
-        continue;
-      }
-      Pending p = std::move(pending[i]);
-      pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(i));
-      progress = true;
-      std::vector<Diagnostic> found;
-      if (auto def = group_node_def(p.group, *this, p.group.name + "/", "", p.path, found)) {
-        def->source_path = p.path;
-        def->group_hash = group_hash(p.group);
-        def->group = std::make_shared<const Group>(std::move(p.group));
-        add(std::move(*def));
-      } else {
-        problems.insert(problems.end(), found.begin(), found.end());
-      }
+  // A group built on another group file of this set waits for it, even when the library already
+  // has a type of that name: the file replaces it, so that is the type the graph will get. One
+  // pass of Kahn's algorithm, the ready ones in file order (a later file of the same name wins).
+  std::map<std::string, std::vector<size_t>> by_name;
+  for (size_t i = 0; i < pending.size(); ++i) by_name[pending[i].group.name].push_back(i);
+  for (size_t i = 0; i < pending.size(); ++i)
+    for (const std::string& type : types_used(pending[i].group))
+      if (auto it = by_name.find(type); it != by_name.end())
+        for (size_t used : it->second)
+          if (used != i) {
+            pending[used].dependents.push_back(i);
+            ++pending[i].waiting_for;
+          }
+  std::set<size_t> ready;
+  for (size_t i = 0; i < pending.size(); ++i)
+    if (pending[i].waiting_for == 0) ready.insert(i);
+  std::vector<bool> done(pending.size(), false);
+  while (!ready.empty()) {
+    const size_t i = *ready.begin();
+    ready.erase(ready.begin());
+    done[i] = true;
+    Pending& p = pending[i];
+    for (size_t d : p.dependents)
+      if (--pending[d].waiting_for == 0) ready.insert(d);
+    if (would_contain_itself(p.group, p.group.name, *this)) {
+      // A group file named like a type its own graph uses (sphere.json holding a sphere): once
+      // added, that type would be the group itself and flattening would never end. Refused;
+      // the library keeps the type it had.
+      problems.push_back({p.path, 0, 0, "", "/name",
+                          "group '" + p.group.name + "' uses the node type '" + p.group.name +
+                              "' (directly or through other groups), which it would replace: a group cannot contain "
+                              "itself; give the group another name",
+                          DiagnosticKind::Cycle});
+      continue;
+    }
+    std::vector<Diagnostic> found;
+    if (auto def = group_node_def(p.group, *this, p.group.name + "/", "", p.path, found)) {
+      def->source_path = p.path;
+      def->group_hash = group_hash(p.group);
+      def->group = std::make_shared<const Group>(std::move(p.group));
+      add(std::move(*def));
+    } else {
+      problems.insert(problems.end(), found.begin(), found.end());
     }
   }
-  for (const Pending& p : pending)  // groups that use each other in a circle
-    problems.push_back({p.path, 0, 0, "", "/nodes",
-                        "group '" + p.group.name + "' uses a group file that uses it (directly or not)",
-                        DiagnosticKind::Cycle});
+  for (size_t i = 0; i < pending.size(); ++i)  // groups that use each other in a circle
+    if (!done[i])
+      problems.push_back({pending[i].path, 0, 0, "", "/nodes",
+                          "group '" + pending[i].group.name + "' uses a group file that uses it (directly or not)",
+                          DiagnosticKind::Cycle});
 }
 
 }  // namespace fx

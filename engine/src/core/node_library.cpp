@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "embedded_nodes.h"
+#include "fx/folder_scan.h"
 #include "fx/graph.h"
 #include "fx/json_reader.h"
 #include "hoist.h"
@@ -551,14 +552,14 @@ void NodeLibrary::add_directory(const std::filesystem::path& dir, std::vector<Di
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
     problems.push_back(
-        {dir.string(), 0, 0, "", "", "node folder does not exist or is not a folder", DiagnosticKind::Io});
+        {dir.string(), 0, 0, "", "", "node folder does not exist or is not a folder; skipped", DiagnosticKind::Io});
     return;
   }
-  std::vector<fs::path> files;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec))
-    if (it->is_regular_file() && (it->path().extension() == ".glsl" || it->path().extension() == ".json"))
-      files.push_back(it->path());
+  // Never throws, and a part it cannot read (a link to itself, a folder without permission) is
+  // one warning while the rest still loads (fx/folder_scan.h).
+  FolderScan scan = scan_folder(dir, {".glsl", ".json"});
+  problems.insert(problems.end(), scan.problems.begin(), scan.problems.end());
+  std::vector<fs::path> files = std::move(scan.files);
   // A prelude.glsl first, as builtin() does: the other fragments (core/folds.glsl) build on it.
   std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
     const bool pa = a.filename() == "prelude.glsl", pb = b.filename() == "prelude.glsl";
@@ -578,7 +579,7 @@ void NodeLibrary::add_directory(const std::filesystem::path& dir, std::vector<Di
     std::stringstream buffer;
     buffer << in.rdbuf();
     if (!in && !in.eof()) {
-      problems.push_back({path.string(), 0, 0, "", "", "cannot read node file", DiagnosticKind::Io});
+      problems.push_back({path.string(), 0, 0, "", "", "cannot read this node file; skipped", DiagnosticKind::Io});
       continue;
     }
     std::string text = buffer.str();

@@ -26,10 +26,18 @@ GraphIndex index_valid_graph(const Graph& graph, const NodeLibrary& library) {
   index.feeds.resize(n);
   std::unordered_map<std::string, int> by_id;
   by_id.reserve(n);
+  DiagnosticSink unknown;
   for (size_t i = 0; i < n; ++i) {
     by_id.emplace(graph.nodes[i].id, static_cast<int>(i));
     index.defs[i] = definition_of(graph.nodes[i], library);
+    // Validation reports unknown types; a flattened library group whose file used a type that a
+    // later node folder took away (or a caller that skipped validation) must not reach a null
+    // definition below.
+    if (!index.defs[i])
+      unknown.add({"", 0, 0, graph.nodes[i].id, "/nodes/" + std::to_string(i) + "/type",
+                   "unknown node type '" + graph.nodes[i].type + "'", DiagnosticKind::UnknownNodeType});
   }
+  unknown.throw_if_any();
   for (const Link& l : graph.links) index.feeds[by_id.at(l.to.node)][l.to.port] = by_id.at(l.from.node);
   std::string output = graph.output;
   if (output.empty())  // in-memory graphs may leave it to the single output node

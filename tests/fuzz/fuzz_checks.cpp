@@ -10,6 +10,7 @@
 #include "fx/codegen.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
+#include "fx/group.h"
 #include "fx/image_io.h"
 #include "fx/node_library.h"
 #include "model/editor_document.h"
@@ -147,11 +148,103 @@ void check_image_bytes(std::string_view bytes) {
   }
 }
 
+namespace {
+
+// A node type of `library` with output `type` and no required input: what feeds a group's
+// required input of that type in check_group_file_text.
+const NodeDef* source_of(const NodeLibrary& library, PortType type) {
+  for (const NodeDef* def : library.all())
+    if (def->output == type && !def->group && !def->name.empty() &&
+        std::none_of(def->inputs.begin(), def->inputs.end(), [](const PortDef& p) { return !p.optional; }))
+      return def;
+  return nullptr;
+}
+
+// A node type with an sdf output whose one required input takes `type` (a fold: iterate-like
+// consumers), to bring a group of another output type to the render node.
+const NodeDef* consumer_of(const NodeLibrary& library, PortType type, std::string& port) {
+  for (const NodeDef* def : library.all()) {
+    if (def->output != PortType::Sdf || def->group) continue;
+    const PortDef* required = nullptr;
+    int count = 0;
+    for (const PortDef& p : def->inputs)
+      if (!p.optional) {
+        required = &p;
+        ++count;
+      }
+    if (count == 1 && required->type == type) {
+      port = required->name;
+      return def;
+    }
+  }
+  return nullptr;
+}
+
+// `code`: the graph holds a code node (a group file may too): an error in its body is the
+// author's (docs/code-node.md).
+void generate_and_validate(const Graph& graph, const NodeLibrary& lib, const std::string& what, bool code = false) {
+  if (!validate_graph(graph, lib).empty()) return;
+  GeneratedShader shader;
+  try {
+    shader = generate_shader(graph, lib, {Target::Glsl, false});
+  } catch (const InputError&) {
+    return;
+  }
+  const ValidationResult result = validate_generated(shader, GlslDialect::Desktop450);
+  if (!result.ok && !code && !has_code_node(graph))
+    throw FuzzFinding("glslang refuses the shader of " + what + ": " +
+                      (result.errors.empty() ? result.log : result.errors.front().message));
+}
+
+}  // namespace
+
+void check_group_file_text(std::string_view text) {
+  NodeLibrary lib = library();
+  std::vector<Diagnostic> problems;
+  lib.add_group_files({{"fuzz.json", std::string(text)}}, problems);
+  const NodeDef* def = nullptr;
+  for (const NodeDef* d : lib.all())
+    if (d->group && d->source_path == "fuzz.json") def = d;
+  Graph ball = parse_graph(kPasteBase, "base.json", library());
+  const bool code = def && has_code_node(def->group->graph);
+  generate_and_validate(ball, lib, "a graph with a sphere, beside the group file", code);
+  if (!def) return;
+  const std::string again = group_hash(parse_group_file(serialize_group_file(*def->group), "saved.json"));
+  if (again != def->group_hash) throw FuzzFinding("a saved group file reloads with another content hash");
+  // The group by name, fed what it requires, into the render node (through a consumer when its
+  // output is not an sdf).
+  Graph g;
+  g.output = "render";
+  Node group_node{"grp", def->name, {}, {0, 0}};
+  group_node.group_hash = def->group_hash;
+  g.nodes.push_back(group_node);
+  for (const PortDef& in : def->inputs) {
+    if (in.optional) continue;
+    const NodeDef* feed = in.type == PortType::None ? nullptr : source_of(lib, in.type);
+    if (!feed) return;  // nothing in the library can feed it alone
+    g.nodes.push_back({"feed_" + in.name, feed->name, {}, {0, 0}});
+    g.links.push_back({{"feed_" + in.name, "out"}, {"grp", in.name}});
+  }
+  std::string from = "grp";
+  if (def->output != PortType::Sdf) {
+    std::string port;
+    const NodeDef* consumer = def->output == PortType::None ? nullptr : consumer_of(lib, def->output, port);
+    if (!consumer) return;
+    g.nodes.push_back({"use", consumer->name, {}, {0, 0}});
+    g.links.push_back({{"grp", "out"}, {"use", port}});
+    from = "use";
+  }
+  g.nodes.push_back({"render", "render", {}, {0, 0}});
+  g.links.push_back({{from, "out"}, {"render", "scene"}});
+  generate_and_validate(g, lib, "a graph using the group '" + def->name + "'", has_code_node(def->group->graph));
+}
+
 void check_by_harness(std::string_view harness, std::string_view input) {
   if (harness == "graph") return check_graph_text(input);
   if (harness == "node_file") return check_node_file_text(input);
   if (harness == "paste") return check_paste_text(input);
   if (harness == "image") return check_image_bytes(input);
+  if (harness == "group") return check_group_file_text(input);
   throw std::invalid_argument("no fuzz harness named '" + std::string(harness) + "'");
 }
 

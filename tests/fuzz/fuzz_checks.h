@@ -52,8 +52,15 @@ void check_paste_text(std::string_view text);
 // InputError only.
 void check_image_bytes(std::string_view bytes);
 
+// A group file's text as a library node (NodeLibrary::add_group_files, as a node folder loads
+// it): loading throws nothing; a group it accepts saves and reloads to the same content hash, and
+// a graph using it by name (its required inputs fed) flattens and generates or is refused with
+// InputError, and glslang accepts the shader; a plain graph with a sphere still generates or is
+// refused with InputError (the file may replace a built-in, never hang or crash the others).
+void check_group_file_text(std::string_view text);
+
 // The harness names (the folders under tests/fuzz/corpus and tests/fuzz/regressions).
-inline constexpr const char* kHarnessNames[] = {"graph", "node_file", "paste", "image"};
+inline constexpr const char* kHarnessNames[] = {"graph", "node_file", "paste", "image", "group"};
 // Runs the check of the named harness.
 void check_by_harness(std::string_view harness, std::string_view input);
 

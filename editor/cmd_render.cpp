@@ -244,6 +244,20 @@ bool run_job(RenderJob& job, const RenderOptions& o) {
   return true;
 }
 
+// The code nodes whose loop guard fired in this render (fx/code_node.h), one line each on stderr.
+// The picture is written, but it is not the one the graph asks for: exit 1 (docs/code-node.md).
+int report_loop_guards(const Renderer& renderer, const std::string& input, int exit_code) {
+  const std::vector<LoopGuardHit> hits = renderer.loop_guard_hits();
+  for (const LoopGuardHit& hit : hits) {
+    Diagnostic d;
+    d.file = input;
+    d.node_id = hit.node_id;
+    d.message = loop_guard_message(hit);
+    std::cerr << d.to_string() << '\n';  // g.json: node 'ball': a loop ran past ...
+  }
+  return hits.empty() ? exit_code : kExitFailure;
+}
+
 int render_command(const GlobalOptions& global, const RenderOptions& o) {
   if (o.list_gpus) return list_devices();
   if (o.input.empty()) bad_input("", "render needs a graph file or an image carrying one");
@@ -344,7 +358,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
     sequence->format = *format;
     sequence->quiet = o.quiet;
     sequence->generator = std::string("fxplorer ") + FX_VERSION + " (" + kGeneratorVersion + ")";
-    return render_sequence(renderer, graph, shader, settings, *sequence);
+    return report_loop_guards(renderer, o.input, render_sequence(renderer, graph, shader, settings, *sequence));
   }
 
   // One picture of an animated graph shows its tracks at --time.
@@ -395,7 +409,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
     std::cerr << o.output << ": note: " << image_format_name(*format)
               << " files do not carry the graph (png and exr do)\n";
   }
-  return kExitOk;
+  return report_loop_guards(renderer, o.input, kExitOk);
 }
 
 }  // namespace

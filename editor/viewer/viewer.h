@@ -220,6 +220,11 @@ class Viewer {
   void frame_fractal();
   editor::Viewport visible_viewport() const;
   void render_fractal(bool moving);
+  // The code nodes whose loop guard fired in the picture (fx/code_node.h), kept while the document
+  // stays at one revision: listed as problems ("loop guard") and on the status line.
+  void report_loop_guards();
+  std::vector<LoopGuardHit> loop_guard_hits_;
+  long loop_guard_revision_ = -1;
   void write_window_screenshot(const fs::path& path);
   void screenshot(const fs::path& path, int w, int h, int samples);
   void step_screenshot(double budget_seconds);

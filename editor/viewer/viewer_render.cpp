@@ -40,10 +40,34 @@ void Viewer::render_fractal(bool moving) {
     ++stale_fast_frames_;
   progressive_->frame({{fw, fh, moving, popup_open, job_turn && !moving, last_frame_seconds_}, glfwGetTime()});
   restart_ = false;
+  report_loop_guards();
   if (show_previews_)
     previews_->update(doc_->graph(), doc_->library(), doc_->revision(),
                       !moving && !shot_ && !popup_open && progressive_->scale() >= 1.0);
   if (job_turn && !popup_open) step_screenshot(progressive_->budget());
+}
+
+void Viewer::report_loop_guards() {
+  // The programs an edit swaps between (uniform, drag, baked) each hold their own flags: the
+  // hits of one revision are gathered, so the message does not blink at a swap.
+  std::vector<LoopGuardHit> hits =
+      doc_->revision() == loop_guard_revision_ ? loop_guard_hits_ : std::vector<LoopGuardHit>{};
+  for (const LoopGuardHit& hit : renderer_->loop_guard_hits())
+    if (std::find(hits.begin(), hits.end(), hit) == hits.end()) hits.push_back(hit);
+  loop_guard_revision_ = doc_->revision();
+  if (hits == loop_guard_hits_) return;
+  loop_guard_hits_ = std::move(hits);
+  std::vector<Diagnostic> problems;
+  for (const LoopGuardHit& hit : loop_guard_hits_) {
+    Diagnostic d;
+    d.file = doc_->path().string();
+    d.node_id = hit.node_id;
+    d.message = loop_guard_message(hit);
+    problems.push_back(std::move(d));
+  }
+  problems_.set("loop guard", problems);
+  node_errors_ = problems_.by_node();
+  if (!problems.empty()) set_status(problems.front().to_string(), true);
 }
 
 void Viewer::write_window_screenshot(const fs::path& path) {

@@ -18,6 +18,17 @@ inline constexpr const char* kCodeNodeType = "code";
 inline constexpr std::size_t kMaxCodeBodyBytes = 64 * 1024;
 inline constexpr std::size_t kMaxCodeParams = 64;
 inline constexpr std::size_t kMaxCodeInputs = 16;
+// What a code node's body may cost the machine that draws it (docs/code-node.md, "What a shared
+// graph's code can and cannot do"). The generator guards every loop of a body: one call of the
+// node's function runs at most kCodeLoopCap iterations (all its loops together), one pixel sample
+// at most kCodePixelLoopCap in all code nodes together; past either, every code-node loop of that
+// sample stops at once and the node's flag is raised (GeneratedShader::loop_guards).
+// Under llvmpipe's own cap of 65535 iterations a loop, past which it drops the pixel (black).
+inline constexpr int kCodeLoopCap = 1 << 15;
+inline constexpr int kCodePixelLoopCap = 1 << 22;
+// The elements of any one array a body declares (glslang's types: dimensions multiplied, struct
+// members counted): a driver given float[100000000] spends minutes and gigabytes compiling it.
+inline constexpr long long kMaxCodeArrayElements = 4096;
 
 // The definition a node stands on: a code node's own, else its library type's (null if unknown).
 const NodeDef* definition_of(const Node& node, const NodeLibrary& library);

@@ -70,12 +70,30 @@ struct GeneratedShader {
   std::uint64_t hash = 0;        // of the source less uniform defaults: keys the program cache
   int node_count = 0;            // nodes reachable from the output
   Target target = Target::Glsl;  // what it was generated for (target_info(target): its dialect)
+  // The code nodes whose loops the generator guarded (fx/code_node.h, kCodeLoopCap), by guard
+  // slot. On the glsl, glsl-baked and glsl-live targets a fired guard sets its slot's word in
+  // the buffer at kLoopGuardBinding (1: the per-call cap, 2: the per-pixel one), which the
+  // renderer reads back (Renderer::loop_guard_hits); the other targets only break out.
+  std::vector<std::string> loop_guards;
 
   const ParamSlot* find_param(std::string_view node_id, std::string_view param) const;
   // The node that produced a 1-based line, "" if none.
   const std::string& node_at_line(int line) const;
   const LineOrigin* origin_of_line(int line) const;
 };
+
+// The shader storage binding of the loop guards' flags (GeneratedShader::loop_guards).
+inline constexpr int kLoopGuardBinding = 0;
+
+// A code node whose loop guard fired while drawing: the node and which cap stopped it.
+struct LoopGuardHit {
+  std::string node_id;
+  bool pixel_cap = false;  // kCodePixelLoopCap (all code nodes in one pixel), else kCodeLoopCap
+  bool operator==(const LoopGuardHit&) const = default;
+};
+// What happened, for a diagnostic naming the node: "a loop ran past 65536 iterations; the picture
+// is cut short".
+std::string loop_guard_message(const LoopGuardHit& hit);
 
 // The same program: equal sources but for uniforms' default values (what GeneratedShader::hash
 // leaves out; the renderer sets every uniform from the param table at set_shader). The program

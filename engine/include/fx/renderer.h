@@ -164,6 +164,11 @@ class Renderer {
   // here. Params reset to the shader's table; the progressive accumulation goes on.
   void set_shader(const GeneratedShader& shader, PreparedProgram prepared);
   bool has_shader() const;
+  // The code nodes of the current program whose loop guard fired (fx/code_node.h, kCodeLoopCap)
+  // in its draws since it was compiled or cleared: what `render` and the viewer report. Waits
+  // for the GPU where the program has guards (its graph's code nodes loop); free otherwise.
+  std::vector<LoopGuardHit> loop_guard_hits() const;
+  void clear_loop_guards();
   // Puts a program prepared on a shared context into the cache without drawing it: a later
   // set_shader of the same shader compiles nothing (the viewer's warm drag programs).
   void keep_program(const GeneratedShader& shader, PreparedProgram prepared);

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "code_node_io.h"
+#include "codegen/code_guard.h"
 #include "fx/group.h"
 #include "json_util.h"
 #include "node_metadata.h"
@@ -243,6 +244,17 @@ const NodeDef* resolve_code_def(
   }
   if (!def.bound_glsl.empty() && def.output != PortType::Sdf)
     fail(K::Structure, "/bound", "\"bound\" belongs to sdf nodes only");
+  // Text the loop guard could not see through (code_guard.h), refused at its line: the first of
+  // each text, with a count of the rest (a body of 64 KiB of '#' is one line of message).
+  for (const auto& [text, pointer, bound] :
+       {std::tuple{&def.instance_glsl, "/body", false}, std::tuple{&def.bound_glsl, "/bound", true}}) {
+    const std::vector<code_guard::Refused> refused = code_guard::refused_text(*text);
+    if (refused.empty()) continue;
+    const std::string more =
+        refused.size() > 1 ? " (and " + std::to_string(refused.size() - 1) + " more like it)" : std::string();
+    fail(K::NodeFile, pointer,
+         (bound ? "" : "body line " + std::to_string(refused[0].line) + ": ") + refused[0].message + more);
+  }
   if (!ok) return nullptr;
   // Placeholders at the body line they stand on (a bound is one line).
   for (const auto& [text, pointer, bound] :

@@ -1,5 +1,6 @@
 #include "gl/gl_program.h"
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <stdexcept>
@@ -107,6 +108,15 @@ std::vector<Diagnostic> driver_log_diagnostics(std::string_view log, const Gener
 }
 
 GLuint link_full_screen_program(const GeneratedShader& shader) {
+  // A code node's body is a shared graph's own text: glslang checks it before the driver sees it,
+  // whoever builds the program (render, thumbnails, mesh, the viewer), since a driver given an
+  // array of 1e8 floats spends minutes on it (validate_glsl refuses it at its body line). Graphs
+  // without a code node skip this: their code is the library's.
+  if (std::any_of(shader.line_origins.begin(), shader.line_origins.end(),
+                  [](const GeneratedShader::LineOrigin& o) { return o.code_body; })) {
+    const ValidationResult checked = validate_generated(shader);
+    if (!checked.ok) throw ShaderBuildError(shader_error_diagnostics(shader, checked, "", ""), checked.log);
+  }
   const GLuint vertex = compile_stage(GL_VERTEX_SHADER, kFullScreenVertexShader, nullptr);
   GLuint fragment = 0;
   try {
@@ -206,10 +216,41 @@ Program::Program(const GeneratedShader& shader) : source_(shader.source) {
     d.kind = DiagnosticKind::Shader;
     throw ShaderBuildError({d}, "");
   }
+  guard_nodes_ = shader.loop_guards;
+  const bool records = glGetProgramResourceIndex(id_, GL_SHADER_STORAGE_BLOCK, "FxLoopGuards") != GL_INVALID_INDEX;
+  if (records && !guard_nodes_.empty()) {
+    // One word per guarded code node, zero until its guard fires (emit.cpp, loop_guard_piece).
+    const std::vector<GLuint> zeros(guard_nodes_.size(), 0u);
+    glCreateBuffers(1, &guard_buffer_);
+    glNamedBufferData(guard_buffer_, static_cast<GLsizeiptr>(zeros.size() * sizeof(GLuint)), zeros.data(),
+                      GL_DYNAMIC_READ);
+  }
 }
 
 Program::~Program() {
   if (id_ != 0) glDeleteProgram(id_);
+  if (guard_buffer_ != 0) glDeleteBuffers(1, &guard_buffer_);
+}
+
+void Program::bind_loop_guards() const {
+  if (guard_buffer_ != 0) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLoopGuardBinding, guard_buffer_);
+}
+
+std::vector<LoopGuardHit> Program::loop_guard_hits() const {
+  std::vector<LoopGuardHit> hits;
+  if (guard_buffer_ == 0) return hits;
+  std::vector<GLuint> words(guard_nodes_.size(), 0u);
+  // Waits for the draws that write it: only programs of graphs whose code nodes loop pay this.
+  glGetNamedBufferSubData(guard_buffer_, 0, static_cast<GLsizeiptr>(words.size() * sizeof(GLuint)), words.data());
+  for (size_t k = 0; k < words.size(); ++k) {
+    if (words[k] & 1u) hits.push_back({guard_nodes_[k], false});
+    if (words[k] & 2u) hits.push_back({guard_nodes_[k], true});
+  }
+  return hits;
+}
+
+void Program::clear_loop_guards() {
+  if (guard_buffer_ != 0) glClearNamedBufferData(guard_buffer_, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
 }
 
 const UniformInfo* Program::find_uniform(std::string_view name) const {

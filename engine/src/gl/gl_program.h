@@ -50,16 +50,28 @@ class Program {
 
   GLuint id() const { return id_; }
   // Forgets the program without deleting it: its context is gone (see Renderer::set_context_reset).
-  void abandon() { id_ = 0; }
+  void abandon() {
+    id_ = 0;
+    guard_buffer_ = 0;
+  }
   const std::string& source() const { return source_; }
   // The active uniform called `name`, nullptr when absent or optimised away.
   const UniformInfo* find_uniform(std::string_view name) const;
+
+  // The flags of its code nodes' loop guards (GeneratedShader::loop_guards), a buffer of its own
+  // so that a flag always names a node of this program: bound at kLoopGuardBinding before its
+  // draws; read back (a wait for the GPU); zeroed. Nothing where no guard records.
+  void bind_loop_guards() const;
+  std::vector<LoopGuardHit> loop_guard_hits() const;
+  void clear_loop_guards();
 
   // The renderer contract's uniforms (-1 where the shader does not use one).
   GLint resolution = -1, offset = -1, time = -1, frame = -1, mode = -1, accum = -1;
 
  private:
   GLuint id_ = 0;
+  GLuint guard_buffer_ = 0;
+  std::vector<std::string> guard_nodes_;
   std::string source_;
   std::map<std::string, UniformInfo, std::less<>> uniforms_;
 };

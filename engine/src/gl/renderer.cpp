@@ -148,6 +148,7 @@ void Renderer::State::draw(const gl::Program& p, const gl::Tile& viewport, doubl
 void Renderer::State::begin_draws(const gl::Program& p, int width, int height, double time) const {
   glBindVertexArray(vertex_array);
   glUseProgram(p.id());
+  p.bind_loop_guards();
   glProgramUniform2f(p.id(), p.resolution, static_cast<float>(width), static_cast<float>(height));
   glProgramUniform1f(p.id(), p.time, static_cast<float>(time));
   glProgramUniform1i(p.id(), p.accum, 0);
@@ -259,6 +260,7 @@ PreparedProgram prepare_program(const GeneratedShader& shader) {
   glCreateVertexArrays(1, &vertex_array);
   glBindVertexArray(vertex_array);
   glUseProgram(p.id());
+  p.bind_loop_guards();  // binding points are the context's own, the buffer is shared
   glViewport(0, 0, 1, 1);
   glProgramUniform2f(p.id(), p.resolution, 1.0f, 1.0f);
   glProgramUniform1i(p.id(), p.accum, 0);
@@ -350,6 +352,14 @@ void Renderer::set_display_shader(const GeneratedShader& display) {
 }
 
 bool Renderer::has_shader() const { return state_->program != nullptr; }
+
+std::vector<LoopGuardHit> Renderer::loop_guard_hits() const {
+  return state_->program ? state_->program->loop_guard_hits() : std::vector<LoopGuardHit>{};
+}
+
+void Renderer::clear_loop_guards() {
+  if (state_->program) state_->program->clear_loop_guards();
+}
 
 bool Renderer::set_param(std::string_view uniform, const std::vector<double>& value) {
   state_->require_program();

@@ -13,7 +13,7 @@ namespace fx::validation_cache {
 namespace {
 
 // Bump when validate_glsl changes what it accepts (messages, resource limits, the wrapper).
-constexpr std::string_view kRecordVersion = "fxplorer-valid-glsl 1";
+constexpr std::string_view kRecordVersion = "fxplorer-valid-glsl 2";
 
 std::uint64_t fnv1a(std::string_view text, std::uint64_t hash) {
   for (unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ull;

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "code_guard.h"
+#include "fx/code_node.h"
 #include "fx/codegen_fragments.h"
 #include "fx/codegen_passes.h"
 #include "hoist.h"
@@ -383,6 +385,36 @@ void write_piece(SourceWriter& out, const Piece& piece) {
   }
 }
 
+// The loop guard of code node bodies (code_guard.h, fx/code_node.h): `n` counts one call's
+// iterations, fx_loop_total the pixel sample's in every code node; once either passes its cap
+// every guarded loop of the sample stops at its next test. The glsl targets the renderer draws
+// also raise the node's flag in the buffer it reads back (GeneratedShader::loop_guards).
+Piece loop_guard_piece(bool records) {
+  const std::string call_cap = std::to_string(kCodeLoopCap), pixel_cap = std::to_string(kCodePixelLoopCap);
+  Piece piece;
+  piece.fixed.emplace_back("// guards every loop of a code node's body (docs/code-node.md)", LineOrigin{});
+  std::vector<std::string> lines;
+  if (records)
+    lines.push_back("layout(std430, binding = " + std::to_string(kLoopGuardBinding) +
+                    ") buffer FxLoopGuards { uint fx_loop_guard_fired[]; };");
+  lines.push_back("int fx_loop_total = 0;");
+  lines.push_back("bool fx_loop_guard(inout int n, int slot) {");
+  lines.push_back("  if (fx_loop_total < 0) return false;");
+  lines.push_back("  ++n;");
+  lines.push_back("  ++fx_loop_total;");
+  lines.push_back("  if (n <= " + call_cap + " && fx_loop_total <= " + pixel_cap + ") return true;");
+  if (records) lines.push_back("  atomicOr(fx_loop_guard_fired[slot], n > " + call_cap + " ? 1u : 2u);");
+  lines.push_back("  fx_loop_total = -1;");
+  lines.push_back("  return false;");
+  lines.push_back("}");
+  for (std::string& line : lines) piece.fixed.emplace_back(std::move(line), LineOrigin{});
+  Declaration decl;
+  decl.names = {"fx_loop_guard"};
+  piece.decls.push_back(std::move(decl));
+  piece.keep.assign(1, 0);
+  return piece;
+}
+
 }  // namespace
 
 GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, const std::vector<std::string>& names,
@@ -461,8 +493,19 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
   for (int i : order) {
     const Node& node = graph.nodes[i];
     const NodeDef& def = *index.defs[i];
-    const std::string body = opaque_loop_counts(
+    std::string body = opaque_loop_counts(
         substitute(def, hoist::split_instance(def.instance_glsl).body, index.feeds[i], names, i), opaque_loops);
+    if (node.code) {
+      // A shared graph's loops cannot run unbounded: each condition also tests the guard, whose
+      // counter the body's first line declares (on that line, so the body's lines stay its own).
+      int loops = 0;
+      std::string guarded = code_guard::guard_loops(
+          body, "fx_loop_guard(fx_loop_n, " + std::to_string(result.loop_guards.size()) + ")", loops);
+      if (loops > 0) {
+        body = "int fx_loop_n = 0; " + guarded;
+        result.loop_guards.push_back(node.id);
+      }
+    }
     const LineOrigin origin{node.id, def.source_path, def.instance_line, node.code != nullptr};
     const std::string heading = "// [" + node.id + "] " + def.name;
     if (def.output == PortType::None) pieces.push_back(cut_piece(heading, body, origin));
@@ -497,6 +540,11 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
         node_function("// values of the params alone, once per pixel (the //--- hoist sections of node files)",
                       "fx_hoist", "void fx_hoist()", hoist_body, {}));
     entry = with_hoist_call(entry);
+  }
+  if (!result.loop_guards.empty()) {
+    const bool records =
+        options.target == Target::Glsl || options.target == Target::GlslBaked || options.target == Target::GlslLive;
+    pieces.insert(pieces.begin() + static_cast<std::ptrdiff_t>(first_node), loop_guard_piece(records));
   }
   if (!opaque_loops.empty())
     pieces.insert(pieces.begin() + static_cast<std::ptrdiff_t>(first_node),

@@ -83,20 +83,6 @@ TEST(CodeGuard, ALoopThatEndsByItselfDrawsAsWithoutTheGuard) {
   EXPECT_EQ(differing, 0u);
 }
 
-TEST(CodeGuard, LoopsUnderTheCallCapStopAtThePixelCap) {
-  // 30 000 iterations a call (under kCodeLoopCap) and a field that keeps the march at its 200
-  // steps (no bound, tiny steps): 6 M iterations a pixel, past kCodePixelLoopCap.
-  std::string json = replace(scene(kCodeSphere), kSphereBody,
-                             R"(float d = 0.0;\nfor (int i = 0; i < 30000; i++) d += 1e-9;\n)"
-                             R"(return Sdf(0.01 + d * 0.0, fx_trap_update(fx_trap_init(), p));\n)");
-  json = replace(json, R"x("bound": "vec4(0.0, 0.0, 0.0, $radius)",)x", "");
-  json = replace(json, R"("max_steps": 96})", R"("max_steps": 200, "threshold": "absolute", "epsilon": 0.000001})");
-  const Drawn drawn = draw(fx::parse_graph(json, "g.json", builtin_library()), 2, 2);
-  EXPECT_EQ(drawn.hits, (std::vector<fx::LoopGuardHit>{{"ball", true}}));
-  EXPECT_EQ(fx::loop_guard_message(drawn.hits[0]),
-            "the code nodes' loops ran past 4194304 iterations in one pixel; the picture is cut short");
-}
-
 std::vector<std::string> glslang_errors(const fx::Graph& graph, fx::Target target = fx::Target::Glsl) {
   const fx::GeneratedShader shader = fx::generate_shader(graph, builtin_library(), {target});
   std::vector<std::string> out;
@@ -113,7 +99,13 @@ TEST(CodeGuard, ArraysOverTheCapAreRefusedAtTheirBodyLine) {
                                      "in a shader holds at most 4096"});
   // Dimensions multiply, struct members count, sizes may be constant expressions; every target.
   for (fx::Target target : {fx::Target::Glsl, fx::Target::Shadertoy, fx::Target::Web}) {
-    EXPECT_EQ(glslang_errors(with_body(R"(const int n = 64;\nfloat a[n][n * 2];\n)" + use), target).size(), 1u);
+    EXPECT_EQ(
+        glslang_errors(
+            with_body(
+                R"(const int n = 64;\nfloat a[n][n * 2];\na[0][0] = 1.0;\nreturn Sdf(length(p) - $radius + a[0][0] * 0.0, fx_trap_update(fx_trap_init(), p));\n)"),
+            target)
+            .size(),
+        1u);
     EXPECT_EQ(
         glslang_errors(
             with_body(

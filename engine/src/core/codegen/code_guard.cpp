@@ -65,7 +65,10 @@ size_t closing_paren(std::string_view text, size_t open, std::vector<size_t>& se
 std::string guarded_condition(std::string_view cond, std::string_view guard) {
   if (cond.empty()) return " " + std::string(guard);  // for (;;): for (; guard;)
   if (skip_blank(cond, 0) == cond.size()) return std::string(cond) + std::string(guard);
-  return "(" + std::string(cond) + ") && " + std::string(guard);
+  // Leading white space stays outside: "for (int i = 0; (i < 10) && guard; ++i)".
+  size_t lead = 0;
+  while (lead < cond.size() && (cond[lead] == ' ' || cond[lead] == '\t')) ++lead;
+  return std::string(cond.substr(0, lead)) + "(" + std::string(cond.substr(lead)) + ") && " + std::string(guard);
 }
 
 }  // namespace

@@ -159,7 +159,7 @@ TEST(LoopCounts, ACodeNodeMarksACountTooAndKeepsTheMarkWhenSaved) {
   EXPECT_NE(text.find("\"loop\": true"), std::string::npos);
   EXPECT_EQ(fx::serialize_graph(fx::parse_graph(text, "g.json", fx::test::builtin_library())), text);
   EXPECT_TRUE(has(fx::generate_shader(g, fx::test::builtin_library(), {fx::Target::GlslBaked, false}).source,
-                  "i < fx_loop_count(u_ball_n);"));
+                  "(i < fx_loop_count(u_ball_n)) && fx_loop_guard(fx_loop_n, 0);"));  // and guarded
   // A bad mark in a code node: at its pointer in the graph file.
   const std::string bad = fx::test::replace(code, "\"loop\": true", "\"loop\": \"on\"");
   try {

@@ -35,6 +35,12 @@ gtest_discover_tests(fx_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DI
 add_test(NAME slurm_render
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_render.sh" "$<TARGET_FILE:fxplorer>" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(slurm_render PROPERTIES LABELS slurm TIMEOUT 180)
+# The same script against a stub sbatch (no Slurm, no root): quoting of OUT_DIR in the job
+# scripts, names it refuses, and the clone's fxplorer found without FXPLORER or PATH.
+add_test(NAME slurm_script
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_script.sh" "$<TARGET_FILE:fxplorer>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(slurm_script PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "FXPLORER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache")
 
 # The exported web page in Debian's headless Chromium (ctest -L web runs it alone): the page of
 # `fxplorer export` against `fxplorer render`, driven by tests/web/drive_page.mjs (node).

@@ -3,6 +3,8 @@
 # temporary slurm.conf with no systemd: munged, slurmctld and slurmd as root, their state, logs
 # and sockets in a temporary folder. A short animation goes through scripts/slurm-render.sh;
 # every frame must come back byte-identical to a local render and the video must have them all.
+# Its output folder has a space and a '#' in its name: Slurm reads the quoted #SBATCH --output
+# line of the job scripts itself, and the logs must land there.
 # The daemons this script started are stopped by their pids on any exit.
 #   test_slurm_render.sh FXPLORER SOURCE_DIR
 set -euo pipefail
@@ -19,6 +21,7 @@ for tool in munged slurmctld slurmd sbatch squeue sinfo ffprobe; do
 done
 
 tmp=$(mktemp -d /tmp/fx-slurm.XXXXXX)
+out="$tmp/out dir #1"
 pids=()
 cleanup() {
   local status=$?
@@ -29,7 +32,7 @@ cleanup() {
     kill -9 "$pid" 2>/dev/null || true
   done
   if [ $status -ne 0 ]; then
-    for log in "$tmp"/*.log "$tmp"/out/slurm/*.log; do [ -f "$log" ] && { echo "--- $log" >&2; tail -n 20 "$log" >&2; }; done
+    for log in "$tmp"/*.log "$out"/slurm/*.log; do [ -f "$log" ] && { echo "--- $log" >&2; tail -n 20 "$log" >&2; }; done
   fi
   rm -rf "$tmp"
   exit $status
@@ -102,29 +105,34 @@ until sinfo -h -N -o '%t' 2>/dev/null | grep -Eq '^(idle|mix|alloc)'; do
 done
 
 # Submit through the script, with an sbatch argument passed through.
-FXPLORER=$fxplorer "$src/scripts/slurm-render.sh" "$graph" "$tmp/out" --frames "$frames" --chunk 3 "${render_args[@]}" \
+FXPLORER=$fxplorer "$src/scripts/slurm-render.sh" "$graph" "$out" --frames "$frames" --chunk 3 "${render_args[@]}" \
   -- --time=5 >"$tmp/submit.txt"
 cat "$tmp/submit.txt"
 grep -q "3 task(s)" "$tmp/submit.txt" || fail "expected 3 array tasks for 7 frames in chunks of 3"
+render_id=$(sed -n 's/^render: job array \([0-9]*\) .*/\1/p' "$tmp/submit.txt")
+encode_id=$(sed -n 's/^encode: job \([0-9]*\) .*/\1/p' "$tmp/submit.txt")
 
 deadline=$((SECONDS + 90))
 until [ -z "$(squeue -h -o %i)" ]; do
   [ $SECONDS -lt $deadline ] || fail "jobs still queued after 90 s: $(squeue 2>&1)"
   sleep 0.5
 done
-[ -f "$tmp/out/video.mp4" ] || fail "the encode job wrote no video"
+[ -f "$out/video.mp4" ] || fail "the encode job wrote no video"
+for log in render-"$render_id"_0.log render-"$render_id"_2.log encode-"$encode_id".log; do
+  [ -f "$out/slurm/$log" ] || fail "no log $log in '$out/slurm' (Slurm read #SBATCH --output otherwise): $(ls "$out/slurm")"
+done
 
 # Every frame there, and the same bytes as a local render.
 "$fxplorer" render "$graph" -o "$tmp/local/f_%05d.png" --frames "$frames" "${render_args[@]}" -q
 n=0
 for f in "$tmp"/local/f_*.png; do
   name=$(basename "$f")
-  [ -f "$tmp/out/frames/$name" ] || fail "frame $name missing from the farm's output"
-  cmp -s "$f" "$tmp/out/frames/$name" || fail "frame $name differs from the local render"
+  [ -f "$out/frames/$name" ] || fail "frame $name missing from the farm's output"
+  cmp -s "$f" "$out/frames/$name" || fail "frame $name differs from the local render"
   n=$((n + 1))
 done
 [ $n -eq 7 ] || fail "expected 7 local frames, got $n"
-[ "$(ls "$tmp/out/frames" | wc -l)" -eq 7 ] || fail "the farm wrote other files: $(ls "$tmp/out/frames")"
-count=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/out/video.mp4")
+[ "$(ls "$out/frames" | wc -l)" -eq 7 ] || fail "the farm wrote other files: $(ls "$out/frames")"
+count=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$out/video.mp4")
 [ "$count" -eq 7 ] || fail "the video has $count frames, expected 7"
 echo "test_slurm_render: ok: 7 frames from 3 array tasks identical to a local render; video of 7 frames"

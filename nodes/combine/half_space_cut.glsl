@@ -17,6 +17,7 @@
 //--- instance
 Sdf a = @in(p);
 float h = dot(p, $unit_normal) - $offset;  // hoisted: once per pixel, not per field evaluation
-return h > a.d ? Sdf(h, a.trap) : a;
+if (h > a.d) return Sdf(h, a.trap);  // not ?: : WebGL refuses it on structures
+return a;
 //--- hoist
 vec3 unit_normal = normalize($normal);

@@ -14,4 +14,5 @@
 //--- instance
 Sdf a = @a(p);
 Sdf b = @b(p);
-return -b.d > a.d ? Sdf(-b.d, b.trap) : a;
+if (-b.d > a.d) return Sdf(-b.d, b.trap);  // not ?: : WebGL refuses it on structures
+return a;

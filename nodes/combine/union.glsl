@@ -14,4 +14,5 @@
 //--- instance
 Sdf a = @a(p);
 Sdf b = @b(p);
-return a.d < b.d ? a : b;
+if (a.d < b.d) return a;  // not ?: : WebGL refuses it on structures
+return b;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "validation_cache.h"
+#include "webgl_rules.h"
 
 namespace fx {
 
@@ -68,7 +69,12 @@ ValidationResult validate_glsl(const std::string& source, GlslDialect dialect) {
   const bool es = shadertoy || dialect == GlslDialect::Es300;
   const std::string text = shadertoy ? wrap_shadertoy(source) : source;
   // A shader this user's glslang accepted before is not parsed again (validation_cache.h).
-  const auto record = validation_cache::entry_for(shadertoy ? "shadertoy-es300" : es ? "es300" : "desktop-450", text);
+  // "+webgl": the ES records are checked against ANGLE's rules too (webgl_rules.h), so a record
+  // from before those rules does not let a shader WebGL refuses pass.
+  const auto record = validation_cache::entry_for(shadertoy ? "shadertoy-es300+webgl"
+                                                  : es      ? "es300+webgl"
+                                                            : "desktop-450",
+                                                  text);
   if (record && validation_cache::known_valid(*record)) return ValidationResult{true, {}, ""};
   initialise_glslang_once();
   const int line_offset = shadertoy ? shadertoy_wrapper_lines() : 0;
@@ -94,6 +100,10 @@ ValidationResult validate_glsl(const std::string& source, GlslDialect dialect) {
       collect_errors(program.getInfoLog(), 0, result);
       if (result.errors.empty()) result.errors.push_back({0, "", "link failed"});
     }
+    // Both ES dialects run in a browser (the page and Shadertoy): ANGLE's rules as well.
+    if (es && result.errors.empty())
+      for (ShaderMessage& m : webgl_rules::check(shader, result.log, line_offset))
+        result.errors.push_back(std::move(m));
   } else {
     collect_errors(result.log, line_offset, result);
     if (result.errors.empty()) result.errors.push_back({0, "", "parse failed"});

@@ -1,8 +1,10 @@
-// fxplorer extract: the graph a render carries in its metadata, byte for byte.
+// fxplorer extract: the graph a render or a page carries, byte for byte once it reads as a graph
+// (a file someone sent may carry anything: fx/extracted_graph.h).
 #include <filesystem>
 #include <iostream>
 
 #include "commands.h"
+#include "fx/extracted_graph.h"
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
 #include "web/web_page.h"
@@ -35,10 +37,13 @@ int extract_command(const ExtractOptions& o) {
     }
   }
   if (!graph) bad_input(o.image, "the image carries no fxplorer graph");
+  // Not JSON, nested past the reader's limit, not a graph: exit 2 here rather than hand it on.
+  // The text written holds no control character a terminal would act on.
+  const std::string text = checked_extracted_graph(*graph, o.image);
   if (o.output == "-") {
-    std::cout << *graph;
+    std::cout << text;
   } else {
-    write_output(o.output, *graph);
+    write_output(o.output, text);
   }
   return kExitOk;
 }

@@ -8,9 +8,11 @@
 
 #include "fx/code_node.h"
 #include "fx/codegen.h"
+#include "fx/extracted_graph.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
+#include "fx/json_reader.h"
 #include "fx/node_library.h"
 #include "model/editor_document.h"
 
@@ -144,6 +146,23 @@ void check_image_bytes(std::string_view bytes) {
       (void)parse_graph(*graph, path.string(), library());
     } catch (const InputError&) {
     }
+    // What extract writes: refused with InputError only, else the same JSON without a byte a
+    // terminal acts on.
+    std::string extracted;
+    try {
+      extracted = checked_extracted_graph(*graph, path.string());
+    } catch (const InputError&) {
+      return;
+    }
+    for (size_t i = 0; i < extracted.size(); ++i) {
+      const auto c = static_cast<unsigned char>(extracted[i]);
+      const bool c1 = c == 0xc2 && i + 1 < extracted.size() && static_cast<unsigned char>(extracted[i + 1]) >= 0x80 &&
+                      static_cast<unsigned char>(extracted[i + 1]) <= 0x9f;
+      if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f || c1)
+        throw FuzzFinding("extract would write control byte " + std::to_string(c) + " at " + std::to_string(i));
+    }
+    if (parse_json_bounded(extracted, "extracted") != parse_json_bounded(*graph, "embedded"))
+      throw FuzzFinding("extract would write other JSON than the image carries");
   }
 }
 

@@ -22,6 +22,10 @@ Graph parse_graph(std::string_view text, const std::string& filename, const Node
 // The same reader for a piece of a graph (the editor's clipboard): the header is optional and
 // nothing semantic is checked (no output node needed); validate the graph it is merged into.
 Graph parse_graph_fragment(std::string_view text, const std::string& filename);
+// The reader's own checks alone (JSON within the nesting limit, format, header, fields), no node
+// library: what `extract` asks of a graph taken out of a file, so that a graph naming a node type
+// this machine lacks still comes out. Throws InputError.
+Graph parse_graph_structure(std::string_view text, const std::string& filename);
 Graph load_graph_file(const std::filesystem::path& path, const NodeLibrary& library);
 
 // Canonical JSON: stable key order and formatting, so equal graphs give equal bytes.

@@ -364,6 +364,15 @@ Graph parse_graph_fragment(std::string_view text, const std::string& filename) {
   return g;
 }
 
+Graph parse_graph_structure(std::string_view text, const std::string& filename) {
+  std::vector<Diagnostic> problems;
+  size_t omitted = 0;
+  bool structure_sound = true;
+  Graph g = read_graph_text(text, filename, false, problems, omitted, structure_sound);
+  if (!problems.empty()) throw InputError(std::move(problems), omitted);
+  return g;
+}
+
 Graph parse_graph(std::string_view text, const std::string& filename, const NodeLibrary& library) {
   std::vector<Diagnostic> problems;
   size_t omitted = 0;

@@ -43,9 +43,10 @@ TEST(WebglRules, TernaryOnAStructOrArrayIsRefusedAtItsLineAndIfElseIsNot) {
   EXPECT_TRUE(fx::validate_glsl("#version 450 core\nout vec4 o;\n" + ternary, fx::GlslDialect::Desktop450).ok);
   // A scalar ?: is fine; an array one is not.
   EXPECT_TRUE(es("uniform float u;\nvoid main() { o = vec4(u < 0.5 ? 1.0 : 2.0); }\n").ok);
-  EXPECT_TRUE(refused_with(es("uniform float u;\nvoid main() { float a[2] = float[2](1.0, 2.0);\n"
-                              "  float b[2] = float[2](3.0, 4.0);\n  float c[2] = u < 0.5 ? a : b; o = vec4(c[0]); }\n"),
-                           "'?:' on an array"));
+  EXPECT_TRUE(
+      refused_with(es("uniform float u;\nvoid main() { float a[2] = float[2](1.0, 2.0);\n"
+                      "  float b[2] = float[2](3.0, 4.0);\n  float c[2] = u < 0.5 ? a : b; o = vec4(c[0]); }\n"),
+                   "'?:' on an array"));
   // Shadertoy runs in WebGL too: the same rule, at the body's own line.
   const fx::ValidationResult toy = fx::validate_glsl(
       "struct Sdf { float d; };\nSdf pick(Sdf a, Sdf b) { return a.d < b.d ? a : b; }\n"
@@ -100,7 +101,8 @@ TEST(WebglRules, TreesAsDeepAsAngleRefusesAreRefused) {
   // Chromium's edges ("Expression too complex."): a sum nested 250 deep compiles, 251 does not;
   // ifs nested 126 deep compile, 127 do not.
   EXPECT_TRUE(es(nested_sum(250)).ok) << messages(es(nested_sum(250)));
-  EXPECT_TRUE(refused_with(es(nested_sum(251)), "nest 257 deep: WebGL refuses more than 256")) << messages(es(nested_sum(251)));
+  EXPECT_TRUE(refused_with(es(nested_sum(251)), "nest 257 deep: WebGL refuses more than 256"))
+      << messages(es(nested_sum(251)));
   EXPECT_TRUE(es(nested_ifs(126)).ok) << messages(es(nested_ifs(126)));
   EXPECT_TRUE(refused_with(es(nested_ifs(127)), "Expression too complex"));
 }

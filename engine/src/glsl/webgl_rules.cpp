@@ -34,8 +34,7 @@ class Scan : public glslang::TIntermTraverser {
       report(node->getLoc(), "'?:' on a structure (" + std::string(type.getTypeName().c_str()) +
                                  "): WebGL refuses it (ANGLE: \"ternary operator is not allowed for structures\"); "
                                  "write if/else");
-    else if (type.isArray())
-      report(node->getLoc(), "'?:' on an array: WebGL refuses it (ANGLE); write if/else");
+    else if (type.isArray()) report(node->getLoc(), "'?:' on an array: WebGL refuses it (ANGLE); write if/else");
     return true;
   }
 
@@ -56,8 +55,8 @@ class Scan : public glslang::TIntermTraverser {
             params && params->getOp() == glslang::EOpParameters &&
             static_cast<int>(params->getSequence().size()) > kMaxFunctionParameters)
           report(node->getLoc(), "'" + plain_name(node->getName()) + "' has " +
-                                     std::to_string(params->getSequence().size()) +
-                                     " parameters: WebGL allows " + std::to_string(kMaxFunctionParameters));
+                                     std::to_string(params->getSequence().size()) + " parameters: WebGL allows " +
+                                     std::to_string(kMaxFunctionParameters));
     } else if (node->getOp() == glslang::EOpFunctionCall && !current_.empty()) {
       functions_[current_].callees.insert(node->getName().c_str());
     }
@@ -147,7 +146,8 @@ class Scan : public glslang::TIntermTraverser {
 // glslang: "WARNING: 0:12: 'a__b' : identifiers containing consecutive underscores ("__") are
 // reserved"; ANGLE makes that an error. (A macro name with "__" is only a warning in both.)
 void double_underscores(const std::string& log, int line_offset, std::vector<ShaderMessage>& out) {
-  static const std::regex kWarning(R"(^WARNING: (?:\d+|\w+):(\d+): '([^']*)' : identifiers containing consecutive underscores.*$)");
+  static const std::regex kWarning(
+      R"(^WARNING: (?:\d+|\w+):(\d+): '([^']*)' : identifiers containing consecutive underscores.*$)");
   std::istringstream lines(log);
   std::string line;
   std::set<std::string> seen;

@@ -45,12 +45,18 @@ namespace {
 std::string one_line(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  for (char c : text) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
     if (c == '\n') out += "\\n";
     else if (c == '\r') out += "\\r";
     else if (c == '\t') out += "\\t";
     else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) out += '?';
-    else out += c;
+    // A C1 control in UTF-8 (U+0080..U+009F): some terminals read U+009B as ESC [.
+    else if (static_cast<unsigned char>(c) == 0xc2 && i + 1 < text.size() &&
+             (static_cast<unsigned char>(text[i + 1]) & 0xe0) == 0x80) {
+      out += '?';
+      ++i;
+    } else out += c;
   }
   return out;
 }

@@ -102,11 +102,17 @@ class Extract : public ::testing::Test {
 TEST_F(Extract, AnEmbeddedGraphThatIsNotAGraphIsRefusedInOneLine) {
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   const std::string raw_escape =  // invalid JSON: a raw ESC in a string
-      R"({"format": "fxplorer-graph", "version": 1, "title": ")" "\x1b]0;owned\x07\x1b[2J" R"(", "nodes": []})";
-  for (const auto& [text, why] : std::initializer_list<std::pair<std::string, std::string>>{
-           {"garbage \x1b[2J not json {", "garbage"},
-           {deep, "100000 levels deep"},
-           {raw_escape, "a raw escape sequence"}}) {
+      R"({"format": "fxplorer-graph", "version": 1, "title": ")"
+      "\x1b]0;owned\x07\x1b[2J"
+      R"(", "nodes": []})";
+  for (const auto& [text, why] :
+       std::initializer_list<std::pair<std::string, std::string>>{{"garbage \x1b[2J not json {", "garbage"},
+                                                                  {"\xc2\x9b"
+                                                                   "2J\xc2\x9b"
+                                                                   "2J",
+                                                                   "C1 controls the JSON reader's message quotes"},
+                                                                  {deep, "100000 levels deep"},
+                                                                  {raw_escape, "a raw escape sequence"}}) {
     expect_refused(png_carrying(text), "PNG: " + why);
     expect_refused(page_carrying(text), "page: " + why);
   }
@@ -122,7 +128,10 @@ TEST_F(Extract, EscapeSequencesInAValidGraphComeOutHarmlessAndTheSameJson) {
   nlohmann::json j = nlohmann::json::parse(fx::test::read_file_bytes(kBulb));
   // ESC and BEL escaped in JSON (harmless text as written) and raw C1 controls (valid JSON:
   // U+009B is CSI, U+009D OSC for terminals that read 8-bit controls) and DEL.
-  j["title"] = "\x1b]0;owned\x07 \xc2\x9b" "2J \xc2\x9d" "0;owned\xc2\x9c \x7f";
+  j["title"] =
+      "\x1b]0;owned\x07 \xc2\x9b"
+      "2J \xc2\x9d"
+      "0;owned\xc2\x9c \x7f";
   const std::string text = j.dump(2, ' ', false, nlohmann::json::error_handler_t::strict);
   ASSERT_TRUE(has_terminal_control(text)) << "the test's input holds raw C1 controls";
   for (const std::string& file : {png_carrying(text), page_carrying(text)}) {

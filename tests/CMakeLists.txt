@@ -49,7 +49,13 @@ target_include_directories(fx_web_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(fx_web_tests PRIVATE fx_engine fx_warnings GTest::gtest_main PkgConfig::OIIO)
 target_compile_definitions(fx_web_tests PRIVATE FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FX_BINARY="$<TARGET_FILE:fxplorer>")
 add_dependencies(fx_web_tests fxplorer fxplorer-gl)
-# One CTest test for the executable (not one per TEST): its tests share one browser run.
-add_test(NAME web_page COMMAND fx_web_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+# One CTest test for the WebPage suite (not one per TEST): its tests share one browser run.
+add_test(NAME web_page COMMAND fx_web_tests --gtest_filter=WebPage.* WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(web_page PROPERTIES LABELS web TIMEOUT 300
+                     ENVIRONMENT "FXPLORER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache")
+# Every example graph's page, one browser with FX_WEB_JOBS tabs (default half the cores): SwiftShader's
+# compile of each shader is most of it (docs/web-export.md, "Tested in a real browser").
+add_test(NAME web_every_graph COMMAND fx_web_tests --gtest_filter=EveryExampleGraph.*
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(web_every_graph PROPERTIES LABELS web TIMEOUT 1500
                      ENVIRONMENT "FXPLORER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache")

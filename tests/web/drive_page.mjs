@@ -16,14 +16,23 @@
 // One browser serves every step: its start is most of the time a run takes.
 // Prints one JSON line: {"formats": [the target format of each shot], "shots": n}. Exit 1 with the
 // page's error.
+//
+//   node drive_page.mjs --pages LIST.txt SAMPLES
+//
+// Loads every page named in LIST.txt (one path a line) in one browser, FX_WEB_JOBS tabs at a time
+// (default half the cores), each until it has shown SAMPLES samples or failed, and prints one JSON line per page: {"page", "ok", "error"
+// (the page's status line, a script exception or a time-out), "samples", "format", "ms"}. Exit 0
+// when every page drew, 1 otherwise.
 import { spawn } from "node:child_process";
-import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { cpus, tmpdir } from "node:os";
 import { join, resolve } from "node:path";
 import { pathToFileURL } from "node:url";
 
-const [page, outDir, samplesText, ...stepArgs] = process.argv.slice(2);
-if (!page || !outDir || !samplesText) {
+const pagesMode = process.argv[2] === "--pages";
+const [page, outDir, samplesText, ...stepArgs] = pagesMode
+  ? [process.argv[3], null, process.argv[4]] : process.argv.slice(2);
+if (!page || (!outDir && !pagesMode) || !samplesText) {
   console.error("usage: node drive_page.mjs PAGE.html OUT_DIR SAMPLES [STEP...]");
   process.exit(2);
 }
@@ -35,7 +44,8 @@ const browser = spawn(
   chromium,
   ["--headless", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox",
    "--remote-debugging-pipe", "--no-first-run", "--no-default-browser-check", "--disable-extensions",
-   "--hide-scrollbars", "--mute-audio", `--user-data-dir=${profile}`, "--window-size=1024,1024", "about:blank"],
+   "--hide-scrollbars", "--mute-audio", "--disable-background-timer-throttling",
+   "--disable-renderer-backgrounding", "--disable-backgrounding-occluded-windows", `--user-data-dir=${profile}`, "--window-size=1024,1024", "about:blank"],
   // Its own process group: the renderer, GPU and crashpad children outlive a kill of the browser
   // alone and keep writing into the profile, so the end kills the whole group.
   { stdio: ["ignore", "ignore", "pipe", "pipe", "pipe"], detached: true });
@@ -43,6 +53,7 @@ let stderr = "";
 browser.stderr.on("data", (d) => { stderr += d; });
 
 let nextId = 1;
+const exceptions = new Map();  // sessionId -> Runtime.exceptionThrown texts of its current page (--pages)
 const pending = new Map();
 let buffer = Buffer.alloc(0);
 browser.stdio[4].on("data", (chunk) => {
@@ -52,8 +63,11 @@ browser.stdio[4].on("data", (chunk) => {
     buffer = buffer.subarray(end + 1);
     const waiter = message.id && pending.get(message.id);
     if (!waiter) {
-      if (message.method === "Runtime.exceptionThrown")
-        console.error("page exception:", JSON.stringify(message.params.exceptionDetails));
+      if (message.method === "Runtime.exceptionThrown") {
+        const details = message.params.exceptionDetails;
+        exceptions.get(message.sessionId)?.push(details.exception?.description || details.text);
+        if (!pagesMode) console.error("page exception:", JSON.stringify(details));
+      }
       continue;
     }
     pending.delete(message.id);
@@ -82,6 +96,33 @@ try {
     if (r.exceptionDetails) throw new Error(r.exceptionDetails.exception?.description || r.exceptionDetails.text);
     return r.result.value;
   };
+  if (pagesMode) exitCode = await drivePages();
+  else await driveSteps(call, evaluate);
+} catch (e) {
+  console.error("drive_page:", e.message);
+  if (stderr) console.error(stderr.split("\n").slice(-5).join("\n"));
+  exitCode = 1;
+} finally {
+  const exited = browser.exitCode !== null || browser.signalCode !== null;
+  const exit = exited ? Promise.resolve() : new Promise((r) => browser.once("exit", r));
+  try {
+    process.kill(-browser.pid, "SIGKILL");
+  } catch {
+    browser.kill("SIGKILL");  // the group is gone already
+  }
+  await exit;
+  // A child may still be closing a file in the profile for a moment after the kill: retry, and a
+  // profile left in /tmp is not a failure of the page.
+  try {
+    rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
+  } catch (e) {
+    console.error("drive_page: left the profile " + profile + ": " + e.code);
+  }
+}
+process.exit(exitCode);
+
+// The steps of one page (see the top), a screenshot after each.
+async function driveSteps(call, evaluate) {
   let rect = null;
   const load = async (options) => {
     const url = pathToFileURL(resolve(page)).href + "#" + ["samples=" + samples, ...options].join("&");
@@ -143,25 +184,57 @@ try {
     formats.push(await evaluate("fxplorerPage.format"));
   }
   console.log(JSON.stringify({ formats, shots: steps.length + 1 }));
-} catch (e) {
-  console.error("drive_page:", e.message);
-  if (stderr) console.error(stderr.split("\n").slice(-5).join("\n"));
-  exitCode = 1;
-} finally {
-  const exited = browser.exitCode !== null || browser.signalCode !== null;
-  const exit = exited ? Promise.resolve() : new Promise((r) => browser.once("exit", r));
-  try {
-    process.kill(-browser.pid, "SIGKILL");
-  } catch {
-    browser.kill("SIGKILL");  // the group is gone already
-  }
-  await exit;
-  // A child may still be closing a file in the profile for a moment after the kill: retry, and a
-  // profile left in /tmp is not a failure of the page.
-  try {
-    rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
-  } catch (e) {
-    console.error("drive_page: left the profile " + profile + ": " + e.code);
-  }
 }
-process.exit(exitCode);
+
+// --pages: the pages of the list, FX_WEB_JOBS tabs at a time (default: half the cores; SwiftShader
+// compiles a shader on one core, which is most of a page's time), each tab its own session.
+async function drivePages() {
+  const list = readFileSync(page, "utf8").split("\n").filter(Boolean);
+  const jobs = Math.max(1, Math.min(list.length, Number(process.env.FX_WEB_JOBS) || Math.floor(cpus().length / 2)));
+  let next = 0, failed = 0;
+  const tab = async () => {
+    // A window each: a page in a background tab gets no animation frames, so it would never draw.
+    const { targetId } = await send("Target.createTarget", { url: "about:blank", newWindow: true });
+    const { sessionId } = await send("Target.attachToTarget", { targetId, flatten: true });
+    const call = (method, params) => send(method, params, sessionId);
+    await call("Runtime.enable");
+    await call("Page.enable");
+    const evaluate = async (expression) => {
+      const r = await call("Runtime.evaluate", { expression, awaitPromise: true, returnByValue: true });
+      if (r.exceptionDetails) throw new Error(r.exceptionDetails.exception?.description || r.exceptionDetails.text);
+      return r.result.value;
+    };
+    while (next < list.length) {
+      const path = list[next++];
+      const t0 = Date.now();
+      const url = pathToFileURL(resolve(path)).href + "#samples=" + samples;
+      const thrown = [];
+      exceptions.set(sessionId, thrown);
+      let result;
+      try {
+        await call("Page.navigate", { url });
+        // The page's own verdict: its samples, or the error its status line shows (a shader the
+        // browser refused, a WebGL error), within two minutes (SwiftShader compiles slowly, the
+        // more so on a loaded machine).
+        result = await evaluate(`new Promise((ok) => { const t0 = Date.now(); (function poll() {
+            const p = window.fxplorerPage;
+            if (p && location.href === ${JSON.stringify(url)}) {
+              p.whenSamples(${samples}).then(
+                () => ok({ samples: p.samples, format: p.format, error: p.error }),
+                (e) => ok({ samples: p.samples, format: p.format, error: String(e.message || e) }));
+            } else if (Date.now() - t0 > 30000) ok({ error: "no fxplorerPage after 30 s" });
+            else setTimeout(poll, 20); })();
+            setTimeout(() => ok({ error: "not " + ${samples} + " samples after 120 s" }), 120000); })`);
+      } catch (e) {
+        result = { error: "drive_page: " + e.message };
+      }
+      if (!result.error && thrown.length) result.error = "exception: " + thrown[0];
+      const ok = !result.error && result.samples >= samples;
+      if (!ok) ++failed;
+      console.log(JSON.stringify({ page: path, ok, error: result.error || null, samples: result.samples ?? 0,
+                                   format: result.format || "", ms: Date.now() - t0 }));
+    }
+  };
+  await Promise.all(Array.from({ length: jobs }, tab));
+  return failed ? 1 : 0;
+}

@@ -1,16 +1,22 @@
 // The page of `fxplorer export` for real, in Debian's headless Chromium (WebGL2 through ANGLE's
 // SwiftShader), driven over the DevTools protocol by tests/web/drive_page.mjs: its picture after
 // n samples matches `fxplorer render --samples n` of the same graph, and a slider, a drag and the
-// wheel change it. `ctest -L web` runs these alone (fx_web_tests).
+// wheel change it; and the page of every example graph draws there without an error. `ctest -L web`
+// runs these alone (fx_web_tests).
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "fx/image_io.h"
 #include "image_compare.h"
@@ -146,6 +152,56 @@ TEST_F(WebPage, TheFallbackTargetsStillMatch) {
   EXPECT_TRUE(fx::test::images_similar(shot(kHalfFloat), native(), "web_page_half_vs_native", kMatch));
   EXPECT_GE(eight_bit, kMinPsnrEightBit);
   EXPECT_TRUE(fx::test::images_similar(shot(kEightBit), native(), "web_page_8bit_vs_native", {0.02, 0.2, 0.03}));
+}
+
+// Every example graph's page in one browser run: exported tiny (16x9, one sample; what is
+// tested is that the browser compiles the shader and draws, which the size does not change),
+// each page loaded until it has drawn its sample or shown an error. A page ANGLE refuses shows
+// only its error (three graphs did: '?:' on the Sdf struct in the combine nodes).
+TEST(EveryExampleGraph, ItsPageDrawsInChromium) {
+  const fs::path dir = fs::temp_directory_path() / ("fx_web_graphs_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::vector<fs::path> graphs;
+  for (const auto& entry : fs::recursive_directory_iterator(FX_SOURCE_DIR "/graphs"))
+    if (entry.is_regular_file() && entry.path().extension() == ".json" &&
+        !entry.path().filename().string().ends_with(".schema.json"))
+      graphs.push_back(entry.path());
+  std::sort(graphs.begin(), graphs.end());
+  ASSERT_GE(graphs.size(), 45u) << "the example graphs were not found";
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::ofstream list(dir / "pages.txt");
+  for (const fs::path& graph : graphs) {
+    std::string name = fs::relative(graph, FX_SOURCE_DIR "/graphs").replace_extension(".html").string();
+    std::replace(name.begin(), name.end(), '/', '_');
+    const fs::path page = dir / name;
+    const Result r = shell(std::string(FX_BINARY) + " export " + graph.string() + " -o " + page.string() +
+                           " --size 16x9 --samples 1");
+    EXPECT_EQ(r.code, 0) << "export " << graph << ": " << r.out;
+    if (r.code == 0) list << page.string() << "\n";
+  }
+  list.close();
+  const auto t1 = std::chrono::steady_clock::now();
+  const Result r =
+      shell("node " FX_SOURCE_DIR "/tests/web/drive_page.mjs --pages " + (dir / "pages.txt").string() + " 1");
+  const auto t2 = std::chrono::steady_clock::now();
+  // One line per page: {"page":...,"ok":true|false,"error":...}.
+  std::istringstream lines(r.out);
+  size_t drawn = 0, reported = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (!line.starts_with("{\"page\":")) continue;
+    ++reported;
+    if (line.find("\"ok\":true") != std::string::npos) ++drawn;
+    else ADD_FAILURE() << line;
+  }
+  EXPECT_EQ(reported, graphs.size()) << r.out;
+  EXPECT_EQ(drawn, graphs.size());
+  EXPECT_EQ(r.code, 0) << r.out;
+  using seconds = std::chrono::duration<double>;
+  std::cout << graphs.size() << " example graphs: " << drawn << " pages drew in Chromium; export "
+            << seconds(t1 - t0).count() << " s, browser " << seconds(t2 - t1).count() << " s\n";
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ struct ViewCliOptions {
   std::string shot_size = "1920x1080";
   int shot_samples = 16;
   bool until_still = false;
-  double autosave_seconds = 20.0;
+  double autosave_seconds = 1.0;
+  int frame_ms = 0;
 };
 
 std::pair<int, int> parse_window_size(const std::string& option, const std::string& text) {
@@ -94,9 +95,13 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
   cmd->add_flag("--no-warm", o->no_warm,
                 "Make drag programs only once a drag starts, not for the selected node's sliders while still");
   cmd->add_option("--autosave-seconds", o->autosave_seconds,
-                  "Seconds between autosaves of unsaved changes (default 20)")
+                  "Seconds after the last edit before unsaved changes go to the recovery file (default 1; "
+                  "during a run of edits every 1.5 times as long)")
       ->group(test)
       ->check(CLI::Range(0.1, 3600.0));
+  cmd->add_option("--frame-ms", o->frame_ms, "Make every frame take at least this long (a slow machine)")
+      ->group(test)
+      ->check(CLI::Range(0, 10000));
   cmd->callback([&run, &global, o] {
     run = [&global, o] {
       viewer::ViewerOptions v;
@@ -125,6 +130,7 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       v.replay = o->replay;
       v.orbit_demo = o->orbit_demo;
       v.autosave_seconds = o->autosave_seconds;
+      v.min_frame_ms = o->frame_ms;
       v.node_previews = !o->no_previews;
       v.ui_cache = !o->no_ui_cache;
       v.bake = !o->no_bake;

@@ -4,9 +4,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <string>
 
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
 #include "model/autosave_schedule.h"
+#include "model/autosaver.h"
 #include "model/input_queue.h"
 #include "model/key_routing.h"
 
@@ -173,8 +182,7 @@ TEST(InputQueue, TypingIsSeenWhereItWasTyped) {
   const InputFrame first = q.take_frame();
   ASSERT_EQ(first.chars.size(), 1u);
   EXPECT_EQ(q.cursor_x(), 800) << "the x goes to the field under the mouse, not to where F is pressed";
-  q.take_frame();
-  q.take_frame();
+  q.take_frame();  // X's release, the move, F's press
   EXPECT_TRUE(q.key_down(kF));
   EXPECT_EQ(q.cursor_x(), 450);
 }
@@ -265,6 +273,38 @@ TEST(AutosaveSchedule, UndoBackToWhatIsOnDiskWritesNothing) {
   EXPECT_TRUE(s.pending());
   s.due(2.1, 5, true);
   EXPECT_FALSE(s.pending());
+}
+
+// The thread writes the recovery file on its own, without the caller calling again: a slow
+// frame does not delay it. remove() takes it away and nothing is written until the next edit.
+TEST(Autosaver, WritesOnItsThreadAfterTheQuietTimeAndRemoves) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("fx_autosaver_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fx::editor::RecoveryFile file(dir);
+  const fs::path path = file.path();
+  fx::editor::Autosaver saver(file, 0.3, 0.45);
+  fx::Graph graph;
+  graph.title = "autosaved";
+  saver.update(1, false, "", graph);
+  saver.update(2, true, dir / "g.json", graph);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!saver.on_disk() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(saver.on_disk());
+  EXPECT_GE(took, 0.25) << "not before the quiet time";
+  EXPECT_LT(took, 1.5);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("autosaved"), std::string::npos) << text.str();
+  saver.remove();
+  EXPECT_FALSE(fs::exists(path));
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  EXPECT_FALSE(fs::exists(path)) << "nothing new to write after remove()";
+  EXPECT_EQ(saver.take_error(), "");
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
     state.clipboard.clear();
     state.throw_message.clear();
     state.dropped.clear();
+    state.bursts.clear();
   };
   std::istringstream lines(text);
   std::string line;
@@ -102,6 +103,34 @@ std::vector<ReplayFrame> parse_replay(const std::string& text, const std::string
       state.text = rest;
       emit();
       state.keys.erase(name);
+      emit();
+    } else if (op == "tap") {
+      ReplayBurst tap;
+      if (!(in >> tap.key)) fail("tap needs a key name");
+      for (std::string mod; in >> mod;) {
+        if (mod == "ctrl") tap.ctrl = true;
+        else if (mod == "shift") tap.shift = true;
+        else fail("unknown modifier '" + mod + "'");
+      }
+      state.bursts.push_back(tap);
+      emit();
+    } else if (op == "type") {
+      std::string rest;
+      std::getline(in >> std::ws, rest);
+      ReplayBurst typing;
+      for (size_t i = 0; i < rest.size(); ++i) {
+        if (rest[i] != '\\' || i + 1 == rest.size()) {
+          typing.text += rest[i];
+          continue;
+        }
+        const char c = rest[++i];
+        if (c == 'n') typing.text += '\n';
+        else if (c == 't') typing.text += '\t';
+        else if (c == '\\') typing.text += '\\';
+        else fail(std::string("unknown escape '\\") + c + "' (\\n, \\t and \\\\ are known)");
+      }
+      if (typing.text.empty()) fail("type needs text");
+      state.bursts.push_back(typing);
       emit();
     } else if (op == "text") {
       std::string rest;

@@ -14,7 +14,13 @@
 //                           backspace, tab, enter, escape, space, f1..f12, up/down/left/right,
 //                           home, end
 //   hold NAME N [shift]     hold a key for N frames (fly with w, a, s, d, q, e)
-//   text STRING             typed characters (search boxes)
+//   text STRING             typed characters (search boxes), all seen on one frame
+//   tap NAME [ctrl] [shift] a press and its release (and the modifiers') arriving together
+//                           between two frames, as a 0 ms tap does: the input queue shows the
+//                           press on one frame and the release on the next
+//   type STRING             typing as a keyboard makes it, all arriving between two frames: for
+//                           each character its key's press, the character and the release
+//                           (Shift around capitals); "\n" is Enter, "\t" Tab, "\\" a backslash
 //   key-text NAME STRING    press NAME and type STRING on the same frame (a slow frame that
 //                           caught a key and the typing after it), release on the next
 //   screenshot PATH         write a screenshot of the window at this frame
@@ -31,6 +37,13 @@
 
 namespace fx::editor {
 
+// A tap (key NAME with modifiers) or typing (text) queued whole before one frame.
+struct ReplayBurst {
+  std::string key;  // "" for typing
+  bool ctrl = false, shift = false;
+  std::string text;  // typing, escapes resolved
+};
+
 struct ReplayFrame {
   double mouse_x = 0, mouse_y = 0;
   std::array<bool, 3> buttons{false, false, false};  // left, right, middle
@@ -43,8 +56,9 @@ struct ReplayFrame {
   double sleep_seconds = 0;   // hold this frame for this long
   bool set_clipboard = false;
   std::string clipboard;
-  std::string throw_message;  // "" = none
-  std::string dropped;        // a file dropped onto the window ("" = none)
+  std::string throw_message;        // "" = none
+  std::string dropped;              // a file dropped onto the window ("" = none)
+  std::vector<ReplayBurst> bursts;  // taps and typing queued before this frame
 };
 
 // Throws std::invalid_argument naming the line on a malformed command.

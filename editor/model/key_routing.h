@@ -23,9 +23,9 @@ enum class KeyTarget {
 };
 
 struct RoutingState {
-  bool popup_open = false;           // a popup, a menu or a modal prompt is open
-  bool text_field_active = false;    // a text field is being edited (the code editor included)
-  bool code_editor_active = false;   // ...and it is the code editor
+  bool popup_open = false;                 // a popup, a menu or a modal prompt is open
+  bool text_field_active = false;          // a text field is being edited (the code editor included)
+  bool code_editor_active = false;         // ...and it is the code editor
   KeyTarget hovered = KeyTarget::Picture;  // the panel under the mouse (Picture when none)
 };
 

@@ -2,6 +2,7 @@
 #include "viewer/code_editor.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // the active item's id (editing())
 
 #include <algorithm>
 #include <cmath>
@@ -45,6 +46,8 @@ bool ready(const std::future<CodeEditor::Check>& f) {
 }
 
 }  // namespace
+
+bool CodeEditor::editing() const { return field_id_ != 0 && ImGui::GetActiveID() == field_id_; }
 
 CodeEditor::Check check_code_body(Graph graph, const NodeLibrary& library, const std::string& id, std::string body) {
   CodeEditor::Check check;
@@ -158,6 +161,7 @@ InspectorResult CodeEditor::draw(const editor::EditorDocument& doc, ImFont* mono
   ImGui::PopFont();
   // Typing, then leaving the field, ends the burst: the next typing is a new undo step.
   field_active_ = ImGui::IsItemActive();
+  field_id_ = ImGui::GetItemID();
   if (ImGui::IsItemDeactivated()) result.seal = true;
 
   const bool checking = edited_ || pending_.valid() || restart_;

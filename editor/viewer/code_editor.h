@@ -28,6 +28,8 @@ class CodeEditor {
   // Draws the editor when one code node is selected; the edits it makes leave as commands.
   // `mono`: the font of the text field (CanvasFonts::mono()).
   InspectorResult draw(const editor::EditorDocument& doc, ImFont* mono);
+  // Whether the text field is being edited (ImGui's active item), for the viewer's key routing.
+  bool editing() const;
 
   // One glslang error inside the body: its line there (0: no line, e.g. a missing return).
   struct BodyError {
@@ -52,6 +54,7 @@ class CodeEditor {
   std::chrono::steady_clock::time_point last_edit_{};
   std::future<Check> pending_;
   bool field_active_ = false;  // the text field has the keyboard (an editing burst goes on)
+  ImGuiID field_id_ = 0;       // the text field's ImGui id, once drawn
   bool restart_ = false;       // typed again while a check ran: check again when it ends
   Check last_;                 // the last check's result (for the text it checked)
   std::string param_problem_;

@@ -469,11 +469,11 @@ void group_edit(editor::EditorDocument& doc, bool ungroup, CanvasResult& result)
 }
 }  // namespace
 
-// Keys while the canvas is focused and nothing takes text.
+// Keys the viewer routes to the canvas (pressed with the mouse over it) while nothing takes text.
 void NodeCanvas::key_input(editor::EditorDocument& doc, const Frame& f, CanvasResult& result) {
   ImGuiIO& io = ImGui::GetIO();
   const Graph& g = doc.graph();
-  if (f.focused && !io.WantTextInput) {
+  if (keys && !io.WantTextInput) {
     std::vector<std::string> sel(doc.selection.begin(), doc.selection.end());
     // Edits fire on the press only: a held key does not repeat them.
     if (!sel.empty() && (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false) ||

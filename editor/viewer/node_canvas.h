@@ -49,6 +49,9 @@ class NodeCanvas {
   std::set<std::string> collapsed;
   // Every drivable param as a port row, linked or not (View > Param ports).
   bool show_param_ports = false;
+  // Whether this frame's keys are the canvas's: the viewer routes keys to the panel under the
+  // mouse (editor/model/key_routing.h).
+  bool keys = true;
   // A node's thumbnail (View > Node previews), drawn left of its title; 0 = none. Unset = off.
   std::function<ImTextureID(const std::string& node_id)> thumbnail;
   static constexpr float kThumbnailWidth = 72.0f, kThumbnailHeight = 48.0f, kThumbnailGap = 6.0f;

@@ -21,7 +21,32 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int glfw_key(const std::string& name) {
+void push_typing(const std::string& text, editor::InputQueue& q) {
+  using editor::InputEvent;
+  using editor::KeyKind;
+  for (unsigned char c : text) {
+    if (c == '\n' || c == '\t') {
+      const int key = c == '\n' ? GLFW_KEY_ENTER : GLFW_KEY_TAB;
+      q.push(InputEvent::key(key, true, KeyKind::Other));
+      q.push(InputEvent::key(key, false, KeyKind::Other));
+      continue;
+    }
+    int key = -1;
+    if (std::isalpha(c)) key = GLFW_KEY_A + (std::tolower(c) - 'a');
+    else if (std::isdigit(c)) key = GLFW_KEY_0 + (c - '0');
+    else if (c == ' ') key = GLFW_KEY_SPACE;
+    const bool shift = std::isupper(c);
+    if (shift) q.push(InputEvent::key(GLFW_KEY_LEFT_SHIFT, true, KeyKind::Modifier));
+    if (key >= 0) q.push(InputEvent::key(key, true, KeyKind::Text));
+    q.push(InputEvent::character(c));  // punctuation: the character alone (its key varies by layout)
+    if (key >= 0) q.push(InputEvent::key(key, false, KeyKind::Text));
+    if (shift) q.push(InputEvent::key(GLFW_KEY_LEFT_SHIFT, false, KeyKind::Modifier));
+  }
+}
+
+}  // namespace
+
+int ReplayDriver::key_code(const std::string& name) {
   if (name.size() == 1 && std::isalpha(static_cast<unsigned char>(name[0])))
     return GLFW_KEY_A + (std::tolower(name[0]) - 'a');
   if (name.size() == 1 && std::isdigit(static_cast<unsigned char>(name[0]))) return GLFW_KEY_0 + (name[0] - '0');
@@ -38,8 +63,6 @@ int glfw_key(const std::string& name) {
   return it == named.end() ? -1 : it->second;
 }
 
-}  // namespace
-
 void ReplayDriver::load(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError({{file.string(), 0, 0, "", "", "cannot open the replay file"}});
@@ -51,20 +74,50 @@ void ReplayDriver::load(const fs::path& file) {
     throw InputError({{file.string(), 0, 0, "", "", e.what()}});
   }
   at_ = 0;
+  pushed_ = 0;
+  last_ = {};
 }
 
-void ReplayDriver::apply_input(const editor::ReplayFrame& f) {
-  ImGuiIO& io = ImGui::GetIO();
-  io.MousePos = {static_cast<float>(f.mouse_x), static_cast<float>(f.mouse_y)};
-  for (int i = 0; i < 3; ++i) io.MouseDown[i] = f.buttons[i];
-  io.MouseWheel = static_cast<float>(f.wheel);
-  std::fill(std::begin(io.KeysDown), std::end(io.KeysDown), false);
+void ReplayDriver::push_input(const editor::ReplayFrame& f, editor::InputQueue& q) {
+  using editor::InputEvent;
+  using editor::KeyKind;
+  if (pushed_ > at_) return;  // a held step: queued on its first frame
+  const bool first = pushed_ == 0;
+  pushed_ = at_ + 1;
+  auto modifier = [&](int key, bool was, bool now) {
+    if (was != now || (first && now)) q.push(InputEvent::key(key, now, KeyKind::Modifier));
+  };
+  modifier(GLFW_KEY_LEFT_CONTROL, last_.ctrl, f.ctrl);
+  modifier(GLFW_KEY_LEFT_SHIFT, last_.shift, f.shift);
+  if (first || f.mouse_x != last_.mouse_x || f.mouse_y != last_.mouse_y) q.push(InputEvent::move(f.mouse_x, f.mouse_y));
+  for (int b = 0; b < 3; ++b)
+    if (f.buttons[b] != last_.buttons[b]) q.push(InputEvent::button(b, f.buttons[b]));
+  auto kind = [](const std::string& name, int code) {
+    return name.size() == 1 || code == GLFW_KEY_SPACE ? KeyKind::Text : KeyKind::Other;
+  };
+  for (const auto& k : last_.keys)
+    if (!f.keys.count(k))
+      if (int code = key_code(k); code >= 0) q.push(InputEvent::key(code, false, kind(k, code)));
   for (const auto& k : f.keys)
-    if (int code = glfw_key(k); code >= 0) io.KeysDown[code] = true;
-  io.KeyCtrl = f.ctrl;
-  io.KeyShift = f.shift;
-  io.KeyAlt = io.KeySuper = false;
-  if (!f.text.empty()) io.AddInputCharactersUTF8(f.text.c_str());
+    if (!last_.keys.count(k))
+      if (int code = key_code(k); code >= 0) q.push(InputEvent::key(code, true, kind(k, code)));
+  if (f.wheel != 0) q.push(InputEvent::scroll(0, f.wheel));
+  for (unsigned char c : f.text) q.push(InputEvent::character(c));
+  for (const editor::ReplayBurst& b : f.bursts) {
+    if (b.key.empty()) {
+      push_typing(b.text, q);
+      continue;
+    }
+    const int code = key_code(b.key);
+    if (code < 0) continue;
+    if (b.ctrl) q.push(InputEvent::key(GLFW_KEY_LEFT_CONTROL, true, KeyKind::Modifier));
+    if (b.shift) q.push(InputEvent::key(GLFW_KEY_LEFT_SHIFT, true, KeyKind::Modifier));
+    q.push(InputEvent::key(code, true, kind(b.key, code)));
+    q.push(InputEvent::key(code, false, kind(b.key, code)));
+    if (b.shift) q.push(InputEvent::key(GLFW_KEY_LEFT_SHIFT, false, KeyKind::Modifier));
+    if (b.ctrl) q.push(InputEvent::key(GLFW_KEY_LEFT_CONTROL, false, KeyKind::Modifier));
+  }
+  last_ = f;
   if (f.set_clipboard) ImGui::SetClipboardText(f.clipboard.c_str());
 }
 

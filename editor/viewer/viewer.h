@@ -5,6 +5,7 @@
 //   viewer_document.cpp  the document: open, save, rebuild the shader, params, camera, undo/redo
 //   viewer_files.cpp     recent files, file watching and hot reload, autosave and recovery
 //   viewer_camera.cpp    mouse and keys on the fractal, F (frame the fractal)
+//   viewer_input.cpp     the input queue's frame into ImGui, keys routed to the panel under the mouse
 //   viewer_render.cpp    the progressive picture each frame, F12 jobs, window screenshots, export
 //   viewer_menus.cpp     the main menu, path popups, the unsaved-changes and recovery prompts
 //   viewer_panels.cpp    layout and the panels drawn each frame, status line, global shortcuts
@@ -30,9 +31,12 @@
 #include "fx/codegen.h"
 #include "fx/distance_probe.h"
 #include "fx/renderer.h"
+#include "model/autosaver.h"
 #include "model/camera.h"
 #include "model/editor_document.h"
 #include "model/framing.h"
+#include "model/input_queue.h"
+#include "model/key_routing.h"
 #include "model/progressive_schedule.h"
 #include "model/recovery.h"
 #include "viewer/code_editor.h"
@@ -105,13 +109,16 @@ class Viewer {
   bool want_unsaved_prompt_ = false, continue_after_save_as_ = false;
 
   // Autosave and recovery.
-  std::optional<editor::RecoveryFile> recovery_;
-  long autosaved_revision_ = -1;
-  Clock::time_point last_autosave_{};
+  std::unique_ptr<editor::Autosaver> autosaver_;  // this process's recovery file, written on its thread
   std::optional<editor::Recovery> offered_recovery_;
   bool want_recovery_prompt_ = false;
   std::string injected_throw_;  // replay `throw`: tests the exception boundary
   ReplayDriver replay_;
+
+  // input (viewer_input.cpp): this frame's events and where its keys go
+  editor::InputFrame input_frame_;
+  editor::KeyTarget key_target_ = editor::KeyTarget::Picture;
+  editor::KeyOwners key_owners_;
 
   // progressive display
   std::unique_ptr<ProgressiveView> progressive_;
@@ -187,6 +194,7 @@ class Viewer {
   void commit_camera();
   void reload_node_library();
   void autosave();
+  void remove_recovery();  // after a save, a discard, a clean exit (waits for a write in flight)
   void offer_recovery();
   void recover(const editor::Recovery& r);
   void draw_unsaved_prompt();
@@ -228,6 +236,12 @@ class Viewer {
   void draw_screenshot_progress();
   void export_shader(const fs::path& path, Target target, bool bake);
   void apply_replay(const editor::ReplayFrame& frame);
+  void begin_input_frame();
+  void after_new_frame();
+  // A key held since it was pressed over the picture (the camera's keys).
+  bool camera_key(int glfw_key) const;
+  // Keys for the panels that take them by hover: this frame's presses go to `t`.
+  bool keys_for(editor::KeyTarget t) const { return key_target_ == t; }
   void load_recent();
   // The panels drawn each frame, in this order (draw_ui); a new panel adds a flag above and a
   // line there.

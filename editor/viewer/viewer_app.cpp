@@ -12,6 +12,7 @@
 #include <imgui_internal.h>  // ErrorCheckEndFrameRecover: the frame's exception boundary
 
 #include <iostream>
+#include <thread>
 
 #include "fx/graph_io.h"
 #include "viewer/viewer_window.h"
@@ -19,7 +20,7 @@
 namespace fx::viewer {
 
 void Viewer::apply_replay(const editor::ReplayFrame& f) {
-  ReplayDriver::apply_input(f);
+  replay_.push_input(f, ViewerWindow::input());
   if (!f.throw_message.empty()) injected_throw_ = f.throw_message;
   if (!f.dropped.empty()) ViewerWindow::queue_dropped(f.dropped);
 }
@@ -33,6 +34,7 @@ int Viewer::run() {
 
   ViewerWindow window(options_.width, options_.height, options_.frames > 0 || !replay_.empty());
   window_ = window.get();
+  ViewerWindow::ignore_window_input(!replay_.empty());  // a replay is the only input
   fonts_.load(15.0f);
   canvas_.set_fonts(&fonts_);
   window.start_backends();
@@ -78,7 +80,8 @@ int Viewer::run() {
       glfwPollEvents();
       if (glfwWindowShouldClose(window_)) {
         commit_camera();
-        if (doc_->dirty() && total_frames == 0) {
+        // --frames runs end without asking; a replay asks, as a user is asked.
+        if (doc_->dirty() && (total_frames == 0 || !replay_.empty())) {
           glfwSetWindowShouldClose(window_, GLFW_FALSE);
           pending_ = Pending::Close;
           want_unsaved_prompt_ = true;
@@ -96,7 +99,6 @@ int Viewer::run() {
         if (auto dropped = window.take_dropped(); !dropped.empty())
           request_open(dropped.back());  // one document at a time
         watch_files();
-        autosave();
         poll_screenshot_write();
       } catch (const std::exception& e) {
         survive(e);
@@ -109,7 +111,9 @@ int Viewer::run() {
       ImGui_ImplGlfw_NewFrame();
       const editor::ReplayFrame* step = replay_.step();
       if (step) apply_replay(*step);
+      begin_input_frame();
       ImGui::NewFrame();
+      after_new_frame();
       bool moving = false;
       auto t0 = Clock::now();
       try {
@@ -126,6 +130,11 @@ int Viewer::run() {
         survive(e);
       }
       ImGui::Render();
+      try {
+        autosave();  // this frame's edits, handed to the autosave thread at once
+      } catch (const std::exception& e) {
+        survive(e);
+      }
       // A still picture's frame is kept whole and copied while nothing in it changes.
       const bool still_picture = !moving && progressive_->has_picture() && has_shader_;
       ui_layer_->present(ImGui::GetDrawData(), options_.ui_cache, still_picture, progressive_->picture_serial(),
@@ -146,6 +155,8 @@ int Viewer::run() {
       if (total_frames > 0 && frames_ >= total_frames && !options_.screenshot.empty())
         write_window_screenshot(options_.screenshot);
       glfwSwapBuffers(window_);
+      if (options_.min_frame_ms > 0)  // --frame-ms: as slow as a loaded machine; input queues up meanwhile
+        std::this_thread::sleep_until(last + std::chrono::milliseconds(options_.min_frame_ms));
       presented_.add(moving ? editor::PresentedFrames::Moving
                             : (shot_ ? editor::PresentedFrames::Screenshot : editor::PresentedFrames::Still),
                      seconds_since(last));
@@ -182,7 +193,7 @@ int Viewer::run() {
                 << " shader builds, " << shader_builds_playing_ << " while playing; " << stale_fast_frames_
                 << " uniform frames with a moved fast constant\n";
     }
-    if (recovery_) recovery_->remove();  // a clean exit: nothing to recover
+    remove_recovery();  // a clean exit: nothing to recover
   }
   window_ = nullptr;
   return code;

@@ -22,8 +22,11 @@ struct ViewerOptions {
   bool orbit_demo = false;
   bool until_still = false;  // exit once still with every sample and no F12 job (frames caps it)
   int shot_width = 1920, shot_height = 1080, shot_samples = 16;  // what the F12 dialog starts with
-  // Unsaved changes are autosaved this often to a recovery file (editor/model/recovery.h).
-  double autosave_seconds = 20.0;
+  // Unsaved changes go to a recovery file (editor/model/recovery.h) this long after the last
+  // edit, and every 1.5 times as long during a run of edits (editor/model/autosave_schedule.h).
+  double autosave_seconds = 1.0;
+  // Testing: every frame takes at least this long (a slow machine, for the input queue's tests).
+  int min_frame_ms = 0;
   bool node_previews = true;                  // View > Node previews at start
   bool ui_cache = true;                       // panels rasterised only when they change (viewer/ui_layer.h)
   bool bake = true;                           // a baked program once the graph is still (viewer/program_specialiser.h)

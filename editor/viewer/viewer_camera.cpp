@@ -86,29 +86,31 @@ bool Viewer::camera_input(double dt) {
       moved = true;
     }
   }
+  // Keys pressed over the picture (viewer_input.cpp), held since: a key that answered a prompt
+  // or went to a panel never moves the camera.
   if (!io.WantTextInput && !io.KeyCtrl) {
     editor::FlyKeys keys;
-    keys.forward = ImGui::IsKeyDown(GLFW_KEY_W);
-    keys.back = ImGui::IsKeyDown(GLFW_KEY_S);
-    keys.left = ImGui::IsKeyDown(GLFW_KEY_A);
-    keys.right = ImGui::IsKeyDown(GLFW_KEY_D);
-    keys.up = ImGui::IsKeyDown(GLFW_KEY_E);
-    keys.down = ImGui::IsKeyDown(GLFW_KEY_Q);
+    keys.forward = camera_key(GLFW_KEY_W);
+    keys.back = camera_key(GLFW_KEY_S);
+    keys.left = camera_key(GLFW_KEY_A);
+    keys.right = camera_key(GLFW_KEY_D);
+    keys.up = camera_key(GLFW_KEY_E);
+    keys.down = camera_key(GLFW_KEY_Q);
     keys.fast = io.KeyShift;
     if (keys.any()) {
       camera_.fly(keys, std::min(dt, 0.1), surface_distance());
       moved = true;
     }
-    const bool zoom_in =
-        ImGui::IsKeyDown(GLFW_KEY_EQUAL) || ImGui::IsKeyDown(GLFW_KEY_KP_ADD) || ImGui::IsKeyDown(GLFW_KEY_PAGE_UP);
-    const bool zoom_out = ImGui::IsKeyDown(GLFW_KEY_MINUS) || ImGui::IsKeyDown(GLFW_KEY_KP_SUBTRACT) ||
-                          ImGui::IsKeyDown(GLFW_KEY_PAGE_DOWN);
+    const bool zoom_in = camera_key(GLFW_KEY_EQUAL) || camera_key(GLFW_KEY_KP_ADD) || camera_key(GLFW_KEY_PAGE_UP);
+    const bool zoom_out =
+        camera_key(GLFW_KEY_MINUS) || camera_key(GLFW_KEY_KP_SUBTRACT) || camera_key(GLFW_KEY_PAGE_DOWN);
     if (zoom_in || zoom_out) {
       camera_.zoom((zoom_in ? 3.0 : -3.0) * std::min(dt, 0.1));
       moved = true;
     }
-    if (ImGui::IsKeyPressed(GLFW_KEY_F, false) && !ImGui::IsAnyItemActive() && !canvas_.hovered()) frame_fractal();
-    if (ImGui::IsKeyPressed(GLFW_KEY_V, false)) {
+    const bool picture = keys_for(editor::KeyTarget::Picture);
+    if (picture && ImGui::IsKeyPressed(GLFW_KEY_F, false) && !ImGui::IsAnyItemActive()) frame_fractal();
+    if (picture && ImGui::IsKeyPressed(GLFW_KEY_V, false)) {
       camera_.mode =
           camera_.mode == editor::Camera::Mode::Orbit ? editor::Camera::Mode::Fly : editor::Camera::Mode::Orbit;
       set_status(

@@ -268,7 +268,7 @@ void Viewer::save(const fs::path& path) {
     commit_camera();
     doc_->save(path);
     file_camera_ = doc_->camera();
-    if (recovery_) recovery_->remove();
+    remove_recovery();
     graph_mtime_ = mtime(doc_->path());
     add_recent(doc_->path());
     set_status("saved " + doc_->path().string(), false);

@@ -142,30 +142,27 @@ void Viewer::reload_node_library() {
   rebuild();
 }
 
-// While the document has unsaved changes, its current state is written to this process's
-// recovery file at most every autosave_seconds; once it is clean again the file goes.
+// While the document has unsaved changes, its current state goes to this process's recovery
+// file within about two seconds of an edit, written on the autosaver's thread
+// (editor/model/autosaver.h: 1 s after the last edit, every 1.5 s during a run of edits, by
+// default); once the document is clean again the file goes.
 void Viewer::autosave() {
-  if (!recovery_) return;
-  if (!doc_->dirty()) {
-    if (recovery_->written()) recovery_->remove();
-    autosaved_revision_ = -1;
-    return;
-  }
-  if (doc_->revision() == autosaved_revision_ || seconds_since(last_autosave_) < options_.autosave_seconds) return;
-  last_autosave_ = Clock::now();
-  autosaved_revision_ = doc_->revision();
-  try {
-    recovery_->write(doc_->path(), serialize_graph(doc_->graph()));
-  } catch (const std::exception& e) {
-    set_status(std::string("autosave failed: ") + e.what(), true);
-  }
+  if (!autosaver_) return;
+  if (std::string error = autosaver_->take_error(); !error.empty()) set_status("autosave failed: " + error, true);
+  autosaver_->update(doc_->revision(), doc_->dirty(), doc_->path(), doc_->graph());
+  if (!doc_->dirty() && autosaver_->on_disk()) autosaver_->remove();
+}
+
+void Viewer::remove_recovery() {
+  if (autosaver_) autosaver_->remove();
 }
 
 // On start: the newest recovery file a crashed viewer left is offered.
 void Viewer::offer_recovery() {
   const fs::path dir = editor::recovery_dir();
   if (dir.empty()) return;
-  recovery_.emplace(dir);
+  autosaver_ = std::make_unique<editor::Autosaver>(editor::RecoveryFile(dir), options_.autosave_seconds,
+                                                   1.5 * options_.autosave_seconds);
   auto orphans = editor::orphaned_recoveries(dir);
   if (orphans.empty()) return;
   offered_recovery_ = std::move(orphans.front());
@@ -188,8 +185,7 @@ void Viewer::recover(const editor::Recovery& r) {
     open_document(recovered, r.document);
   }
   on_change(doc_->apply(editor::ReplaceGraph{std::move(recovered), "recover unsaved changes"}));
-  fs::remove(r.file, ec);
-  last_autosave_ = {};  // this process's own recovery file takes over at once
+  fs::remove(r.file, ec);  // this process's own recovery file takes over a second later
   set_status("recovered the unsaved changes to " + name + " (Ctrl+S saves them, Ctrl+Z shows the file)", false);
 }
 

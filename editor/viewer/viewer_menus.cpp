@@ -177,7 +177,7 @@ void Viewer::draw_unsaved_prompt() {
   ImGui::SameLine();
   if (ImGui::Button("Discard (D)") || (keys && ImGui::IsKeyPressed(GLFW_KEY_D, false))) {
     ImGui::CloseCurrentPopup();
-    if (recovery_) recovery_->remove();
+    remove_recovery();
     if (pending_ == Pending::Close) doc_->mark_saved();
     set_status("discarded the unsaved changes", false);
     continue_pending();

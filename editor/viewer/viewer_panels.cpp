@@ -121,6 +121,7 @@ void Viewer::draw_nodes_panel(ImGuiCond layout, float status_h, float inspector_
       canvas_.thumbnail = [this](const std::string& id) {
         return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(previews_->texture(id)));
       };
+    canvas_.keys = keys_for(editor::KeyTarget::Canvas);
     CanvasResult r = canvas_.draw(*doc_, node_errors_);
     if (r.reload_library) reload_node_library();  // a group saved as a node: its type first
     if (!r.note.empty()) set_status(r.note, false);
@@ -181,7 +182,8 @@ void Viewer::draw_problems_panel(float menu_h) {
 
 void Viewer::global_shortcuts() {
   const ImGuiIO& io = ImGui::GetIO();
-  if (!io.WantTextInput) {
+  // Anywhere but in a text field being edited or a popup (which take their keys).
+  if (!io.WantTextInput && !keys_for(editor::KeyTarget::TextField) && !keys_for(editor::KeyTarget::Popup)) {
     const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) shift ? redo() : undo();
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) redo();

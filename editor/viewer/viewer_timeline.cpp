@@ -13,8 +13,11 @@ void Viewer::draw_timeline_panel(ImGuiCond layout, float status_h, float inspect
   bool changed = timeline_.advance(last_frame_seconds_, timing);
   if (timeline_.playing()) ++frames_played_;
   const bool popup_open = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
-  // Space over the canvas opens its add menu; elsewhere it plays and pauses.
-  changed |= timeline_.shortcuts(timing, !popup_open && !canvas_.hovered() && !ImGui::IsAnyItemActive());
+  // Space over the canvas opens its add menu; over the picture and the other panels it plays and
+  // pauses (viewer_input.cpp routes keys by hover).
+  const bool keys = !keys_for(editor::KeyTarget::Canvas) && !keys_for(editor::KeyTarget::TextField) &&
+                    !keys_for(editor::KeyTarget::Popup);
+  changed |= timeline_.shortcuts(timing, keys && !popup_open && !ImGui::IsAnyItemActive());
   if (show_timeline_) {
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     const ImGuiStyle& style = ImGui::GetStyle();

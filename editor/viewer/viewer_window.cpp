@@ -19,6 +19,29 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) dropped_files.emplace_back(paths[i]);
 }
 
+editor::InputQueue input_queue;
+bool window_input_ignored = false;
+
+// These replace the ImGui backend's key, char, button and scroll callbacks (they are not chained:
+// the backend's would write the state at once); its focus, cursor-enter and monitor callbacks
+// stay. GLFW's key repeats are dropped: ImGui repeats held keys itself.
+void on_key(GLFWwindow*, int key, int, int action, int) {
+  if (window_input_ignored || action == GLFW_REPEAT) return;
+  input_queue.push(editor::InputEvent::key(key, action == GLFW_PRESS, ViewerWindow::key_kind(key)));
+}
+void on_char(GLFWwindow*, unsigned int c) {
+  if (!window_input_ignored) input_queue.push(editor::InputEvent::character(c));
+}
+void on_button(GLFWwindow*, int button, int action, int) {
+  if (!window_input_ignored) input_queue.push(editor::InputEvent::button(button, action == GLFW_PRESS));
+}
+void on_scroll(GLFWwindow*, double dx, double dy) {
+  if (!window_input_ignored) input_queue.push(editor::InputEvent::scroll(dx, dy));
+}
+void on_cursor(GLFWwindow*, double x, double y) {
+  if (!window_input_ignored) input_queue.push(editor::InputEvent::move(x, y));
+}
+
 }  // namespace
 
 ViewerWindow::ViewerWindow(int width, int height, bool no_vsync) {
@@ -44,6 +67,11 @@ ViewerWindow::ViewerWindow(int width, int height, bool no_vsync) {
 
 void ViewerWindow::start_backends() {
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  glfwSetKeyCallback(window_, on_key);
+  glfwSetCharCallback(window_, on_char);
+  glfwSetMouseButtonCallback(window_, on_button);
+  glfwSetScrollCallback(window_, on_scroll);
+  glfwSetCursorPosCallback(window_, on_cursor);
   ImGui_ImplOpenGL3_Init("#version 450 core");
   backends_ = true;
 }
@@ -60,5 +88,14 @@ ViewerWindow::~ViewerWindow() {
 
 std::vector<std::string> ViewerWindow::take_dropped() { return std::exchange(dropped_files, {}); }
 void ViewerWindow::queue_dropped(const std::string& path) { dropped_files.push_back(path); }
+editor::InputQueue& ViewerWindow::input() { return input_queue; }
+void ViewerWindow::ignore_window_input(bool ignore) { window_input_ignored = ignore; }
+
+editor::KeyKind ViewerWindow::key_kind(int key) {
+  if (key >= GLFW_KEY_LEFT_SHIFT && key <= GLFW_KEY_RIGHT_SUPER) return editor::KeyKind::Modifier;
+  if (key >= GLFW_KEY_SPACE && key <= GLFW_KEY_WORLD_2) return editor::KeyKind::Text;
+  if (key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_EQUAL && key != GLFW_KEY_KP_ENTER) return editor::KeyKind::Text;
+  return editor::KeyKind::Other;
+}
 
 }  // namespace fx::viewer

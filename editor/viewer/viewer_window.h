@@ -1,9 +1,14 @@
 #pragma once
 // The viewer's window: GLFW with an OpenGL 4.5 core context, the ImGui context and its GLFW and
 // OpenGL backends, and the files dropped on the window. One per process (GLFW's callbacks are
-// global); everything GL is made after it and destroyed before it.
+// global); everything GL is made after it and destroyed before it. Keys, characters, mouse
+// buttons, the wheel and the cursor do not go to ImGui's GLFW backend, which writes them into
+// ImGui's state at once (a tap between two frames was lost): they go into the input queue
+// (editor/model/input_queue.h), which the frame loop hands to ImGui a frame at a time.
 #include <string>
 #include <vector>
+
+#include "model/input_queue.h"
 
 struct GLFWwindow;
 
@@ -24,6 +29,12 @@ class ViewerWindow {
   // Paths dropped on the window since the last call (and those a replay queued).
   std::vector<std::string> take_dropped();
   static void queue_dropped(const std::string& path);
+  // The window's input events, in order; a replay pushes its own here.
+  static editor::InputQueue& input();
+  // Replays: the window's own input events are dropped (the replay is the only input).
+  static void ignore_window_input(bool ignore);
+  // The kind of a GLFW key for the queue's ordering rules.
+  static editor::KeyKind key_kind(int glfw_key);
 
  private:
   GLFWwindow* window_ = nullptr;

@@ -50,7 +50,8 @@ fs::path scratch(const std::string& name, const std::string& graph) {
 
 std::string viewer_command(const fs::path& dir, const std::string& args) {
   return "cd '" + dir.string() + "' && XDG_CONFIG_HOME='" + (dir / "xdg" / "config").string() + "' XDG_STATE_HOME='" +
-         (dir / "xdg" / "state").string() + "' timeout 240 xvfb-run -a -s '-screen 0 1280x800x24' '" FX_BINARY
+         (dir / "xdg" / "state").string() +
+         "' timeout 240 xvfb-run -a -s '-screen 0 1280x800x24' '" FX_BINARY
          "' view g.json --size 960x540 --samples 2 " +
          args + " > stdout.txt 2> stderr.txt";
 }
@@ -59,9 +60,10 @@ std::string viewer_command(const fs::path& dir, const std::string& args) {
 ViewerRun replay(const std::string& name, const std::string& graph, const std::string& extra = "") {
   ViewerRun run;
   run.dir = scratch(name, graph);
-  const int rc = std::system(
-      viewer_command(run.dir, "--frame-ms 150 " + extra + " --replay '" FX_SOURCE_DIR "/tests/viewer/" + name + ".replay'")
-          .c_str());
+  const int rc =
+      std::system(viewer_command(run.dir, "--frame-ms 150 " + extra + " --replay '" FX_SOURCE_DIR "/tests/viewer/" +
+                                              name + ".replay'")
+                      .c_str());
   run.rc = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   run.log = read_text(run.dir / "stderr.txt");
   return run;

@@ -50,7 +50,8 @@ void Viewer::begin_input_frame() {
   editor::InputQueue& queue = ViewerWindow::input();
   input_frame_ = queue.take_frame();
   ImGuiIO& io = ImGui::GetIO();
-  for (int k = 0; k < editor::InputQueue::kKeys && k < IM_ARRAYSIZE(io.KeysDown); ++k) io.KeysDown[k] = queue.key_down(k);
+  for (int k = 0; k < editor::InputQueue::kKeys && k < IM_ARRAYSIZE(io.KeysDown); ++k)
+    io.KeysDown[k] = queue.key_down(k);
   io.KeyCtrl = queue.key_down(GLFW_KEY_LEFT_CONTROL) || queue.key_down(GLFW_KEY_RIGHT_CONTROL);
   io.KeyShift = queue.key_down(GLFW_KEY_LEFT_SHIFT) || queue.key_down(GLFW_KEY_RIGHT_SHIFT);
   io.KeyAlt = queue.key_down(GLFW_KEY_LEFT_ALT) || queue.key_down(GLFW_KEY_RIGHT_ALT);

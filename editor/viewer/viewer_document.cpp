@@ -305,7 +305,7 @@ void Viewer::save(const fs::path& path) {
     doc_->save(path);
     template_source_.clear();
     file_camera_ = doc_->camera();
-    if (recovery_) recovery_->remove();
+    remove_recovery();
     graph_mtime_ = mtime(doc_->path());
     add_recent(doc_->path());
     set_status("saved " + doc_->path().string(), false);

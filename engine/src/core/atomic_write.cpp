@@ -1,13 +1,16 @@
 #include "fx/atomic_write.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace fx {
 
@@ -22,32 +25,164 @@ std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
   return dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
 }
 
+// FX_INJECT_WRITE_FAILURE (atomic_write.h): the bytes this process may write before write_all
+// fails with ENOSPC; -1 when off. The variable is read at the first write unless a test set it.
+constexpr long long kBudgetUnread = -2;
+std::atomic<long long> write_budget{kBudgetUnread};
+std::atomic<long long> bytes_written{0};
+
+long long injected_write_budget() {
+  long long budget = write_budget.load();
+  if (budget != kBudgetUnread) return budget;
+  const char* text = std::getenv("FX_INJECT_WRITE_FAILURE");
+  budget = -1;
+  if (text != nullptr && *text != '\0') {
+    char* end = nullptr;
+    errno = 0;
+    budget = std::strtoll(text, &end, 10);
+    if (*end != '\0' || budget < 0 || errno != 0)
+      throw std::runtime_error(std::string("FX_INJECT_WRITE_FAILURE=") + text +
+                               ": expected the number of bytes to write before a write fails");
+  }
+  write_budget = budget;
+  return budget;
+}
+
+// Closes a descriptor on scope exit unless released (the checked close is the caller's).
+class FileDescriptor {
+ public:
+  explicit FileDescriptor(int fd) : fd_(fd) {}
+  FileDescriptor(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(const FileDescriptor&) = delete;
+  ~FileDescriptor() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  int get() const { return fd_; }
+  // The close whose error matters: on NFS and some FUSE file systems a full disk shows only here.
+  void close_checked(const std::filesystem::path& target) {
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) throw_write_error(target, std::strerror(errno));
+  }
+
+ private:
+  int fd_;
+};
+
+void sync_file(const std::filesystem::path& file, const std::filesystem::path& target) {
+  FileDescriptor fd(::open(file.c_str(), O_RDONLY | O_CLOEXEC));
+  if (fd.get() < 0) throw_write_error(target, std::strerror(errno));
+  if (::fsync(fd.get()) != 0) throw_write_error(target, std::strerror(errno));
+  fd.close_checked(target);
+}
+
+// After the rename: the folder's entry reaches the disk too. Best effort: the file is in place
+// and whole whatever this says, and some file systems refuse fsync on a folder.
+void sync_folder_of(const std::filesystem::path& path) {
+  const std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+void check_size(const std::filesystem::path& file, std::uintmax_t expected, const std::filesystem::path& target) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) throw_write_error(target, ec.message());
+  if (size != expected)
+    throw_write_error(
+        target, "the file on disk has " + std::to_string(size) + " of its " + std::to_string(expected) + " bytes");
+}
+
+int create_file(const std::filesystem::path& file, const std::filesystem::path& target) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw_write_error(target, std::strerror(errno));
+  return fd;
+}
+
 }  // namespace
 
+void inject_write_failure_after(long long bytes) {
+  bytes_written = 0;
+  write_budget = bytes < 0 ? -1 : bytes;
+}
+
+void throw_write_error(const std::filesystem::path& path, const std::string& why) {
+  throw std::runtime_error(path.string() + ": cannot write: " + why);
+}
+
+void write_all(int fd, const char* data, std::size_t size, const std::filesystem::path& target) {
+  const long long budget = injected_write_budget();
+  while (size > 0) {
+    std::size_t chunk = size;
+    if (budget >= 0) {
+      const long long left = budget - bytes_written.load();
+      if (left <= 0) throw_write_error(target, std::strerror(ENOSPC));
+      chunk = std::min<std::size_t>(chunk, static_cast<std::size_t>(left));
+    }
+    const ssize_t n = ::write(fd, data, chunk);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw_write_error(target, std::strerror(errno));
+    }
+    if (n == 0) throw_write_error(target, std::strerror(ENOSPC));  // no progress and no error: nothing fits
+    bytes_written += n;
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+}
+
 void write_atomically(const std::filesystem::path& path,
-                      const std::function<void(const std::filesystem::path& temporary)>& write) {
+                      const std::function<void(const std::filesystem::path& temporary)>& write,
+                      const std::function<void(const std::filesystem::path& temporary)>& verify) {
   const std::filesystem::path tmp = temporary_sibling(path);
   try {
     write(tmp);
+    sync_file(tmp, path);
+    if (verify) verify(tmp);
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
-    if (ec) throw std::runtime_error(path.string() + ": cannot write: " + ec.message());
+    if (ec) throw_write_error(path, ec.message());
   } catch (...) {
     std::error_code ignore;
     std::filesystem::remove(tmp, ignore);
     throw;
   }
+  sync_folder_of(path);
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    auto fail = [&] { throw std::runtime_error(path.string() + ": cannot write: " + std::strerror(errno)); };
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) fail();
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) fail();
-  });
+  write_atomically(
+      path,
+      [&](const std::filesystem::path& tmp) {
+        FileDescriptor fd(create_file(tmp, path));
+        write_all(fd.get(), bytes.data(), bytes.size(), path);
+        if (::fsync(fd.get()) != 0) throw_write_error(path, std::strerror(errno));
+        fd.close_checked(path);
+      },
+      [&](const std::filesystem::path& tmp) { check_size(tmp, bytes.size(), path); });
+}
+
+std::size_t copy_fd_to_file(int from_fd, const std::filesystem::path& to, const std::filesystem::path& target) {
+  FileDescriptor out(create_file(to, target));
+  std::vector<char> buffer(1 << 20);
+  std::size_t total = 0;
+  for (off_t offset = 0;;) {
+    const ssize_t n = ::pread(from_fd, buffer.data(), buffer.size(), offset);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw_write_error(target, std::string("cannot read the encoded file back: ") + std::strerror(errno));
+    }
+    if (n == 0) break;
+    write_all(out.get(), buffer.data(), static_cast<std::size_t>(n), target);
+    offset += n;
+    total += static_cast<std::size_t>(n);
+  }
+  if (::fsync(out.get()) != 0) throw_write_error(target, std::strerror(errno));
+  out.close_checked(target);
+  check_size(to, total, target);
+  return total;
 }
 
 }  // namespace fx

@@ -39,8 +39,12 @@ struct ImageMetadata {
   bool linear = false;
 };
 
-// Writes atomically: a temporary file in the same folder, renamed over `path` at the end, so
-// an error leaves no partial file. 8-bit formats get the values quantised with rounding; EXR
+// Writes atomically (fx/atomic_write.h): the image is encoded in memory, every byte written to
+// a temporary file in the same folder is checked, the file is flushed to the disk, its size and
+// its header read back are verified, and only then is it renamed over `path`; so a full disk,
+// an encoder error or a short write leaves the old file whole and no temporary. An embedded
+// graph is at most kMaxGraphFileBytes (what every reader accepts); a larger one is refused
+// (std::invalid_argument) before anything is written. 8-bit formats get the values quantised with rounding; EXR
 // keeps them as half floats (`render` hands it the linear mean, PNG/TIFF/JPEG display values). Throws
 // std::runtime_error naming the path on failure.
 void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
@@ -81,6 +85,16 @@ std::optional<std::string> read_embedded_graph(const std::filesystem::path& path
 // A string attribute of the image's header (kValuesAttribute, "oiio:ColorSpace", ...), nullopt
 // when it has none. Throws std::runtime_error when the file cannot be read as an image.
 std::optional<std::string> read_image_attribute(const std::filesystem::path& path, std::string_view name);
+
+// What is wrong with an image file that should hold a `width`x`height` render in `format`
+// (`render --resume` frames, `video` frames), nullopt when nothing: it must decode to its last
+// pixel (a truncated file fails), and have that size and the format's channels and pixel type
+// (nullopt `format`: any image OpenImageIO reads, any channels). With `expected`, a
+// graph-carrying format must also carry exactly its graph_json and its frame (when >= 0). The
+// reason is a few words, without the path ("it is truncated or corrupt (...)").
+std::optional<std::string> image_file_problem(const std::filesystem::path& path, int width, int height,
+                                              std::optional<ImageFormat> format,
+                                              const ImageMetadata* expected = nullptr);
 
 // Whether the file starts like a PNG or an OpenEXR image (so `render` takes it as a graph
 // carrier rather than as JSON).

@@ -1,15 +1,23 @@
 #include "fx/image_io.h"
 
 #include <OpenImageIO/imageio.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include "fx/atomic_write.h"
+#include "fx/graph_io.h"
 
 namespace fx {
 namespace {
@@ -133,17 +141,133 @@ bool format_carries_graph(ImageFormat format) {
 
 namespace {
 
-// OpenImageIO writes the file at `tmp` itself; messages name the file the user asked for.
-// `pixels` are floats, `pixel_stride` bytes apart, of which the writer takes spec.nchannels.
-void write_pixels_to(OIIO::ImageSpec spec, const float* pixels, OIIO::stride_t pixel_stride,
-                     const std::filesystem::path& tmp, const std::filesystem::path& path, ImageFormat format,
-                     const ImageMetadata& metadata) {
+// An image library's message as one line: OpenImageIO joins every error posted (the PNG writer
+// posts one per failed buffer), and a message may end in a newline.
+std::string first_line(const std::string& text) {
+  const size_t start = text.find_first_not_of(" \t\r\n");
+  if (start == std::string::npos) return "unknown error";
+  std::string line = text.substr(start, text.find_first_of("\r\n", start) - start);
+  while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.pop_back();
+  return line;
+}
+
+// An anonymous in-memory file (memfd) the image is encoded into, by its /proc path: the
+// encoders then never meet a full disk. That matters because they do not all say so: libpng
+// through OpenImageIO posts an error but write_image still returns true, and libjpeg's write
+// error ends the process from inside the library (exit(1), its own line on stderr, the
+// temporary left behind). OpenImageIO's in-memory IOProxy would do for PNG, JPEG and EXR, but
+// its TIFF writer makes unreadable files through it (OIIO 2.4), while a memfd is a real file
+// to every plugin. The bytes are then copied to the disk by fx::copy_fd_to_file, every write
+// checked.
+class EncodedImage {
+ public:
+  explicit EncodedImage(const std::filesystem::path& target) : fd_(::memfd_create("fxplorer-image", MFD_CLOEXEC)) {
+    if (fd_ < 0) throw_write_error(target, std::string("cannot make an in-memory file: ") + std::strerror(errno));
+  }
+  EncodedImage(const EncodedImage&) = delete;
+  EncodedImage& operator=(const EncodedImage&) = delete;
+  ~EncodedImage() { ::close(fd_); }
+  std::string path() const { return "/proc/self/fd/" + std::to_string(fd_); }
+  int fd() const { return fd_; }
+
+ private:
+  int fd_;
+};
+
+// libpng's default error handler, which OpenImageIO's PNG reader keeps, prints "libpng error:
+// ..." on stderr before OpenImageIO turns the error into its own message, which fxplorer already
+// puts into its one line; so while an image is read, stderr goes into an in-memory file, and
+// afterwards anything else that landed there (another thread's line) goes on to stderr. One
+// thread at a time (the redirection is the process's); nested uses share the outer one.
+class QuietImageLibraries {
+ public:
+  QuietImageLibraries() : lock_(mutex()) {
+    if (depth()++ > 0) return;
+    std::fflush(stderr);
+    capture_ = ::memfd_create("fxplorer-stderr", MFD_CLOEXEC);
+    if (capture_ < 0) return;  // nothing to redirect into: the library's line shows, nothing worse
+    saved_ = ::dup(STDERR_FILENO);
+    if (saved_ < 0 || ::dup2(capture_, STDERR_FILENO) < 0) {
+      if (saved_ >= 0) ::close(saved_);
+      ::close(capture_);
+      saved_ = capture_ = -1;
+    }
+  }
+  QuietImageLibraries(const QuietImageLibraries&) = delete;
+  QuietImageLibraries& operator=(const QuietImageLibraries&) = delete;
+  ~QuietImageLibraries() {
+    if (--depth() > 0 || capture_ < 0) return;
+    std::fflush(stderr);
+    ::dup2(saved_, STDERR_FILENO);
+    ::close(saved_);
+    std::string captured;
+    char buffer[4096];
+    for (off_t at = 0;;) {
+      const ssize_t n = ::pread(capture_, buffer, sizeof buffer, at);
+      if (n <= 0) break;
+      captured.append(buffer, static_cast<size_t>(n));
+      at += n;
+    }
+    ::close(capture_);
+    for (size_t start = 0; start < captured.size();) {
+      size_t end = captured.find('\n', start);
+      end = end == std::string::npos ? captured.size() : end + 1;
+      const std::string_view line(captured.data() + start, end - start);
+      if (!line.starts_with("libpng ") && ::write(STDERR_FILENO, line.data(), line.size()) < 0) break;
+      start = end;
+    }
+  }
+
+ private:
+  static std::recursive_mutex& mutex() {
+    static std::recursive_mutex m;
+    return m;
+  }
+  static int& depth() {  // guarded by mutex()
+    static int d = 0;
+    return d;
+  }
+  std::unique_lock<std::recursive_mutex> lock_;
+  int capture_ = -1, saved_ = -1;
+};
+
+// The header of the file on disk read back: it opens as the format written, with the size and
+// channels written (a file cut short or overwritten by something else does not).
+void verify_written_header(const std::filesystem::path& tmp, const std::filesystem::path& path,
+                           const OIIO::ImageSpec& written, const char* oiio_name) {
+  const QuietImageLibraries quiet;
+  auto in = OIIO::ImageInput::create(oiio_name);
+  OIIO::ImageSpec spec;
+  if (!in || !in->open(tmp.string(), spec))
+    throw_write_error(path,
+                      "the file written does not read back: " + first_line(in ? in->geterror() : OIIO::geterror()));
+  in->close();
+  if (spec.width != written.width || spec.height != written.height || spec.nchannels != written.nchannels)
+    throw_write_error(
+        path, "the file written reads back as " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                  " with " + std::to_string(spec.nchannels) + " channels, not the " + std::to_string(written.width) +
+                  "x" + std::to_string(written.height) + " with " + std::to_string(written.nchannels) + " written");
+}
+
+void check_embeddable(const std::filesystem::path& path, ImageFormat format, const ImageMetadata& metadata) {
+  if (format_carries_graph(format) && metadata.graph_json.size() > kMaxGraphFileBytes)
+    throw std::invalid_argument(
+        path.string() + ": the graph is " + std::to_string(metadata.graph_json.size() / (1024 * 1024)) +
+        " MiB as compact JSON, more than the " + std::to_string(kMaxGraphFileBytes / (1024 * 1024)) +
+        " MiB a graph file may be, so the image could not give it back: write a tif or jpg, "
+        "which carry no graph");
+}
+
+// Encodes the image (in memory, see EncodedImage), writes it atomically to `path` and verifies
+// the file. `pixels` are floats, `pixel_stride` bytes apart, of which the writer takes
+// spec.nchannels. Every message names `path`, the file the user asked for.
+void write_pixels(OIIO::ImageSpec spec, const float* pixels, OIIO::stride_t pixel_stride,
+                  const std::filesystem::path& path, ImageFormat format, const ImageMetadata& metadata) {
+  check_embeddable(path, format, metadata);
   auto fail = [&](const std::string& what) {
-    throw std::runtime_error(path.string() + ": cannot write image: " + what);
+    throw std::runtime_error(path.string() + ": cannot write image: " + first_line(what));
   };
   const FormatInfo info = format_info(format);
-  auto out = OIIO::ImageOutput::create(info.oiio_name);
-  if (!out) fail("no OpenImageIO writer for " + std::string(info.oiio_name) + " (" + OIIO::geterror() + ")");
   if (format_carries_graph(format)) {
     if (!metadata.graph_json.empty()) spec.attribute(kGraphAttribute, metadata.graph_json);
     if (!metadata.generator.empty()) spec.attribute(kGeneratorAttribute, metadata.generator);
@@ -158,13 +282,23 @@ void write_pixels_to(OIIO::ImageSpec spec, const float* pixels, OIIO::stride_t p
   spec.attribute("oiio:ColorSpace", metadata.linear ? "Linear" : "sRGB");
   spec.attribute(kValuesAttribute, metadata.linear ? "scene-linear" : "display");
 
-  if (!out->open(tmp.string(), spec)) fail(out->geterror());
-  if (!out->write_image(OIIO::TypeDesc::FLOAT, pixels, pixel_stride)) {
-    const std::string error = out->geterror();
-    out->close();
-    fail(error);
+  EncodedImage encoded(path);
+  {
+    auto out = OIIO::ImageOutput::create(info.oiio_name);
+    if (!out) fail("no OpenImageIO writer for " + std::string(info.oiio_name) + " (" + OIIO::geterror() + ")");
+    if (!out->open(encoded.path(), spec)) fail(out->geterror());
+    // Both the result and has_error(): some plugins post an error and still return true.
+    const bool wrote = out->write_image(OIIO::TypeDesc::FLOAT, pixels, pixel_stride);
+    if (!wrote || out->has_error()) {
+      const std::string error = out->geterror();
+      out->close();
+      fail(error);
+    }
+    if (!out->close() || out->has_error()) fail(out->geterror());
   }
-  if (!out->close()) fail(out->geterror());
+  write_atomically(
+      path, [&](const std::filesystem::path& tmp) { copy_fd_to_file(encoded.fd(), tmp, path); },
+      [&](const std::filesystem::path& tmp) { verify_written_header(tmp, path, spec, info.oiio_name); });
 }
 
 void check_image(const Image& image, const std::filesystem::path& path) {
@@ -206,9 +340,7 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
   const FormatInfo info = format_info(format);
   const OIIO::ImageSpec spec(image.width, image.height, info.channels, info.pixel_type);
   // The image is RGBA; a stride of 4 floats hands the writer only the channels it keeps.
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    write_pixels_to(spec, image.rgba.data(), 4 * sizeof(float), tmp, path, format, metadata);
-  });
+  write_pixels(spec, image.rgba.data(), 4 * sizeof(float), path, format, metadata);
 }
 
 void write_exr_passes(const Image& beauty, const AovImage& aovs, PassSet passes, const std::filesystem::path& path,
@@ -239,12 +371,11 @@ void write_exr_passes(const Image& beauty, const AovImage& aovs, PassSet passes,
                                                  ? beauty.rgba[i * 4 + static_cast<size_t>(source)]
                                                  : aovs.values[i * kAovChannels + static_cast<size_t>(source - 4)];
     }
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    write_pixels_to(spec, interleaved.data(), OIIO::AutoStride, tmp, path, ImageFormat::Exr, metadata);
-  });
+  write_pixels(spec, interleaved.data(), OIIO::AutoStride, path, ImageFormat::Exr, metadata);
 }
 
 ImageChannels read_image_channels(const std::filesystem::path& path) {
+  const QuietImageLibraries quiet;
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw std::runtime_error(path.string() + ": cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
@@ -261,6 +392,7 @@ ImageChannels read_image_channels(const std::filesystem::path& path) {
 }
 
 Image read_image(const std::filesystem::path& path) {
+  const QuietImageLibraries quiet;
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw std::runtime_error(path.string() + ": cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
@@ -279,6 +411,7 @@ Image read_image(const std::filesystem::path& path) {
 }
 
 std::optional<std::string> read_image_attribute(const std::filesystem::path& path, std::string_view name) {
+  const QuietImageLibraries quiet;
   if (carrier_kind(path) == CarrierKind::Exr) check_exr_attribute_sizes(path);
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw std::runtime_error(path.string() + ": cannot read image: " + OIIO::geterror());
@@ -291,6 +424,67 @@ std::optional<std::string> read_image_attribute(const std::filesystem::path& pat
 
 std::optional<std::string> read_embedded_graph(const std::filesystem::path& path) {
   return read_image_attribute(path, kGraphAttribute);
+}
+
+std::optional<std::string> image_file_problem(const std::filesystem::path& path, int width, int height,
+                                              std::optional<ImageFormat> format, const ImageMetadata* expected) {
+  const QuietImageLibraries quiet;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return "it is not a file";
+  if (std::filesystem::file_size(path, ec) == 0 || ec) return "it is empty";
+  // An OpenEXR header's attribute sizes are checked before OpenEXR allocates them (fuzz_image).
+  if (carrier_kind(path) == CarrierKind::Exr) {
+    try {
+      check_exr_attribute_sizes(path);
+    } catch (const std::exception& e) {
+      return std::string("it is corrupt (") + e.what() + ")";
+    }
+  }
+  std::unique_ptr<OIIO::ImageInput> in;
+  OIIO::ImageSpec spec;
+  if (format) {
+    in = OIIO::ImageInput::create(format_info(*format).oiio_name);
+    if (!in || !in->open(path.string(), spec))
+      return "it does not open as " + std::string(image_format_name(*format)) + " (" +
+             first_line(in ? in->geterror() : OIIO::geterror()) + ")";
+  } else {
+    in = OIIO::ImageInput::open(path.string());
+    if (!in) return "it does not open as an image (" + first_line(OIIO::geterror()) + ")";
+    spec = in->spec();
+  }
+  if (spec.width != width || spec.height != height)
+    return "it is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", not " +
+           std::to_string(width) + "x" + std::to_string(height);
+  if (format) {
+    const FormatInfo info = format_info(*format);
+    if (spec.nchannels != info.channels || spec.format != info.pixel_type)
+      return "it has " + std::to_string(spec.nchannels) + " channels of " + spec.format.c_str() + ", not " +
+             std::to_string(info.channels) + " of " + info.pixel_type.c_str();
+  }
+  if (expected != nullptr && format && format_carries_graph(*format)) {
+    const OIIO::ParamValue* graph = spec.find_attribute(kGraphAttribute, OIIO::TypeDesc::STRING);
+    if (graph == nullptr || graph->get_string_indexed(0) != expected->graph_json)
+      return graph == nullptr ? "it carries no graph" : "it carries another graph";
+    if (expected->frame >= 0) {
+      const OIIO::ParamValue* frame = spec.find_attribute(kFrameAttribute, OIIO::TypeDesc::STRING);
+      const std::string number = frame == nullptr ? "" : std::string(frame->get_string_indexed(0));
+      if (number != std::to_string(expected->frame))
+        return frame == nullptr ? "it carries no frame number"
+                                : "it is frame " + number + ", not " + std::to_string(expected->frame);
+    }
+  }
+  // Every pixel, a strip at a time (memory stays small whatever the size): a file cut short
+  // anywhere fails here.
+  const int strip = 64;
+  std::vector<unsigned char> rows(spec.scanline_bytes() * static_cast<size_t>(strip));
+  for (int y = spec.y; y < spec.y + spec.height; y += strip) {
+    const int end = std::min(y + strip, spec.y + spec.height);
+    if (!in->read_scanlines(0, 0, y, end, 0, 0, spec.nchannels, spec.format, rows.data()))
+      return "it is truncated or corrupt (" + first_line(in->geterror()) + ")";
+  }
+  if (in->has_error()) return "it is truncated or corrupt (" + first_line(in->geterror()) + ")";
+  in->close();
+  return std::nullopt;
 }
 
 bool looks_like_image_file(const std::filesystem::path& path) { return carrier_kind(path) != CarrierKind::None; }

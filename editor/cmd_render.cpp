@@ -201,10 +201,24 @@ void run_bench(Renderer& renderer, const RenderSettings& settings, int frames) {
 std::optional<RenderCheckpoint> read_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) bad_input(path, "cannot open the checkpoint", DiagnosticKind::Io);
-  std::stringstream bytes;
-  bytes << in.rdbuf();
   try {
-    return decode_checkpoint(bytes.str());
+    // The header says how long the file must be: compared with its size before the rest is read.
+    std::string bytes(kCheckpointHeaderBytes, '\0');
+    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    bytes.resize(static_cast<size_t>(in.gcount()));
+    const std::uint64_t expected = checkpoint_file_size(bytes);
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec) bad_input(path, "cannot read the checkpoint: " + ec.message(), DiagnosticKind::Io);
+    if (size != expected)
+      bad_input(path,
+                std::string(size < expected ? "the checkpoint is truncated" : "the checkpoint has trailing bytes") +
+                    ": its header claims " + std::to_string(expected) + " bytes, the file has " + std::to_string(size));
+    bytes.resize(static_cast<size_t>(expected));
+    in.read(bytes.data() + kCheckpointHeaderBytes, static_cast<std::streamsize>(expected - kCheckpointHeaderBytes));
+    if (static_cast<std::uint64_t>(in.gcount()) != expected - kCheckpointHeaderBytes)
+      bad_input(path, "cannot read the checkpoint: it changed while it was read", DiagnosticKind::Io);
+    return decode_checkpoint(bytes);
   } catch (const std::invalid_argument& e) {
     bad_input(path, e.what());
   }
@@ -291,6 +305,16 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   NodeLibrary library = load_node_library(global);
   Graph graph = load_input(o.input, library);
   if (!o.camera.empty()) apply_camera(graph, library, parse_camera(o.camera));
+  // What the image will carry must be what a reader takes back (image_io.h): refused before the render.
+  if (format && format_carries_graph(*format)) {
+    const size_t graph_bytes = serialize_graph_compact(graph).size();
+    if (graph_bytes > kMaxGraphFileBytes)
+      bad_input(o.input, "the graph is " + std::to_string(graph_bytes / (1024 * 1024)) +
+                             " MiB as compact JSON, more than the " +
+                             std::to_string(kMaxGraphFileBytes / (1024 * 1024)) + " MiB a graph file may be, so a " +
+                             std::string(image_format_name(*format)) +
+                             " could not carry it back: write a tif or jpg, which carry no graph");
+  }
   // A final render never changes a param, so bake them: constants let the GLSL compiler fold
   // and unroll the fractal loops (0.6 -> 0.4 of a hand-written shader's time; PERFORMANCE.md).
   GeneratedShader shader = naming_file(o.input, [&] {
@@ -382,7 +406,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   const AovImage aov_image = job.take_aovs();
 
   ImageMetadata metadata;
-  metadata.graph_json = serialize_graph(graph);
+  metadata.graph_json = serialize_graph_compact(graph);
   metadata.generator = version_line();
   metadata.linear = settings.linear;
   if (aovs) write_exr_passes(image, aov_image, passes, o.output, metadata);

@@ -89,7 +89,7 @@ int thumbnails_command(const GlobalOptions& global, const ThumbnailOptions& o) {
       }
       Image image = job.take_image();
       for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 1.0f;
-      write_thumbnail(image, target, serialize_graph(*e.graph));
+      write_thumbnail(image, target, serialize_graph_compact(*e.graph));
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       char took[32];
       std::snprintf(took, sizeof took, " (%.2f s)", seconds);

@@ -127,7 +127,7 @@ TEST(RenderCommand, RenderExtractGivesTheIdenticalGraph) {
   EXPECT_EQ(image.height, 27);
   ASSERT_EQ(run_fxplorer("extract \"" + png.string() + "\" -o \"" + extracted.string() + "\"", &err), 0) << err;
   const fx::Graph original = fx::load_graph_file(kExample, fx::test::builtin_library());
-  EXPECT_EQ(fx::test::read_file_bytes(extracted), fx::serialize_graph(original));
+  EXPECT_EQ(fx::test::read_file_bytes(extracted), fx::serialize_graph_compact(original));
 
   // The render is a shareable graph: rendering the PNG gives the same picture again.
   const fs::path again = dir.path() / "again.png";

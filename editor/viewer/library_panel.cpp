@@ -212,7 +212,7 @@ void LibraryPanel::update(const NodeLibrary& library, bool idle) {
 
 void LibraryPanel::start(const LibraryEntry& entry, const NodeLibrary& library) {
   job_key_ = entry.key;
-  job_graph_json_ = serialize_graph(*entry.graph);
+  job_graph_json_ = serialize_graph_compact(*entry.graph);
   if (!renderer_) renderer_ = std::make_unique<Renderer>();
   renderer_->set_shader(cli::thumbnail_shader(*entry.graph, library));
   RenderSettings settings = cli::thumbnail_settings(*entry.graph, library, kW, kH, cli::kThumbnailSamples);

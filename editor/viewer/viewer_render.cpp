@@ -59,7 +59,7 @@ void Viewer::write_window_screenshot(const fs::path& path) {
     std::copy_n(rows.data() + static_cast<size_t>(h - 1 - y) * w * 4, static_cast<size_t>(w) * 4, image.pixel(0, y));
   for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 1.0f;
   try {
-    write_image(image, path, ImageFormat::Png, {serialize_graph(doc_->graph()), std::string("fxplorer view")});
+    write_image(image, path, ImageFormat::Png, {serialize_graph_compact(doc_->graph()), std::string("fxplorer view")});
     set_status("window screenshot " + path.string(), false);
   } catch (const std::exception& e) {
     set_status(e.what(), true);
@@ -85,7 +85,7 @@ void Viewer::screenshot(const fs::path& path, int w, int h, int samples) {
     auto job = std::make_unique<ScreenshotJob>();
     job->job = std::make_unique<RenderJob>(*renderer_, settings);
     job->path = path;
-    job->graph_json = serialize_graph(doc_->graph());
+    job->graph_json = serialize_graph_compact(doc_->graph());
     job->started = Clock::now();
     shot_ = std::move(job);
     set_status("rendering " + path.string() + " (" + std::to_string(w) + "x" + std::to_string(h) + ", " +

@@ -26,6 +26,9 @@ Graph load_graph_file(const std::filesystem::path& path, const NodeLibrary& libr
 
 // Canonical JSON: stable key order and formatting, so equal graphs give equal bytes.
 std::string serialize_graph(const Graph& graph);
+// The same JSON on one line (and its newline): what images embed (ImageMetadata::graph_json),
+// so a frame carries the graph in the fewest bytes. Read back by the same parse_graph.
+std::string serialize_graph_compact(const Graph& graph);
 // Writes atomically (write_file_atomically). Throws std::runtime_error.
 void save_graph_file(const Graph& graph, const std::filesystem::path& path);
 

@@ -28,7 +28,9 @@ ojson node_json(const Node& n) {
   return node;
 }
 
-std::string serialize_graph(const Graph& g) {
+namespace {
+
+ojson graph_json(const Graph& g) {
   ojson root;
   root["format"] = "fxplorer-graph";
   const bool groups =
@@ -51,9 +53,21 @@ std::string serialize_graph(const Graph& g) {
   root["links"] = std::move(links);
   if (g.animation) root["animation"] = animation_to_json(*g.animation);
   if (!g.exposed.empty()) root["exposed"] = exposed_to_json(g.exposed);
+  return root;
+}
+
+}  // namespace
+
+std::string serialize_graph(const Graph& g) {
   // Text edited in memory may hold invalid UTF-8 (file text never does: the reader checks it);
   // it is written as U+FFFD rather than failing the save.
-  return root.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
+  return graph_json(g).dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
+}
+
+std::string serialize_graph_compact(const Graph& g) {
+  // No indentation: a graph of long arrays (tracks, many nodes) is several times its size
+  // pretty-printed, and every frame of a sequence carries it.
+  return graph_json(g).dump(-1, ' ', false, ojson::error_handler_t::replace) + "\n";
 }
 
 void save_graph_file(const Graph& graph, const std::filesystem::path& path) {

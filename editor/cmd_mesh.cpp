@@ -126,7 +126,11 @@ int mesh_command(const GlobalOptions& global, const MeshOptions& o) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    bad_input(o.output, std::string("cannot write: ") + e.what(), DiagnosticKind::Io);
+    // A failure while writing (a full disk) is exit 1, its message naming the file already; a
+    // mesh the format cannot hold (over 4 GiB in a .glb) is the request's problem.
+    const std::string what = e.what();
+    if (what.starts_with(output.string() + ": ") || what.starts_with(o.output + ": ")) throw;
+    bad_input(o.output, "cannot write: " + what, DiagnosticKind::Io);
   }
   if (!o.quiet) {
     const Box3& b = result.bounds;

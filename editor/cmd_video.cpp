@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "frame_sequence.h"
 #include "fx/graph_io.h"
+#include "fx/image.h"
 #include "fx/image_io.h"
 
 namespace fx::cli {
@@ -58,6 +59,27 @@ Sequence find_sequence(const std::string& folder) {
   return s;
 }
 
+// Every frame decodes to its last pixel at the first frame's size, so a frame cut short (a full
+// disk, a killed copy) stops the encode with its name instead of a video that lacks it.
+void check_frames(const std::string& pattern, const std::vector<long long>& frames) {
+  const std::string first = frame_file(pattern, frames.front());
+  Image image;
+  try {
+    image = read_image(first);
+  } catch (const std::exception& e) {
+    std::string message = e.what();
+    if (message.starts_with(first + ": ")) message.erase(0, first.size() + 2);
+    throw std::runtime_error(first + ": a bad frame: " + message +
+                             "; render it again (render --resume redraws bad frames)");
+  }
+  for (long long frame : frames) {
+    const std::string file = frame_file(pattern, frame);
+    if (auto problem = image_file_problem(file, image.width, image.height, std::nullopt))
+      throw std::runtime_error(file + ": a bad frame: " + *problem +
+                               "; render it again (render --resume redraws bad frames)");
+  }
+}
+
 int video_command(const VideoOptions& o) {
   if (o.output.empty()) bad_input("", "video needs -o OUT.mp4");
   std::error_code ec;
@@ -81,7 +103,8 @@ int video_command(const VideoOptions& o) {
       // A frame without a readable graph gets the default rate; ffmpeg reports unreadable frames.
     }
   }
-  encode_video(pattern, s.frames.front(), fps, o.output, o.quiet);
+  check_frames(pattern, s.frames);
+  encode_video(pattern, s.frames.front(), static_cast<long long>(s.frames.size()), fps, o.output, o.quiet);
   return kExitOk;
 }
 

@@ -2,9 +2,11 @@
 #include "frame_sequence.h"
 
 #include <spawn.h>
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -13,6 +15,7 @@
 #include <cstring>
 #include <iostream>
 #include <regex>
+#include <sstream>
 
 #include "commands.h"
 #include "fx/graph_io.h"
@@ -57,14 +60,6 @@ std::string find_in_path(const std::string& program) {
     start = end + 1;
   }
   return "";
-}
-
-// A frame file from an earlier run is whole if it is there at all: every write renames a
-// finished temporary file into place, so a killed render leaves only a hidden .tmp file.
-bool frame_complete(const std::string& path) {
-  std::error_code ec;
-  return std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > 0 && !ec &&
-         looks_like_image_file(path);
 }
 
 std::string ffmpeg_missing(const std::string& output) {
@@ -157,20 +152,34 @@ int render_sequence(Renderer& renderer, const Graph& graph, const GeneratedShade
   const Animation animation = graph.animation.value_or(Animation{});
   const AnimatedUniforms uniforms(graph, shader);
   ImageMetadata metadata;
-  metadata.graph_json = serialize_graph(graph);  // every frame carries the whole graph
+  metadata.graph_json = serialize_graph_compact(graph);  // every frame carries the whole graph
   metadata.generator = o.generator;
   metadata.linear = settings.linear;  // EXR frames hold the linear mean (cmd_render.cpp)
   const bool tty = !o.quiet && ::isatty(STDERR_FILENO);
   ProgressLine bar;
   const auto start = Clock::now();
   auto last_note = start;
-  long long rendered = 0, skipped = 0;
+  long long rendered = 0, skipped = 0, redrawn = 0;
   const long long total = static_cast<long long>(o.frames.size());
   for (long long frame : o.frames) {
     const std::string path = frame_file(o.pattern, frame);
-    if (o.resume && frame_complete(path)) {
-      ++skipped;
-      continue;
+    metadata.frame = frame;
+    std::error_code ec;
+    if (o.resume && std::filesystem::exists(path, ec)) {
+      // A frame is complete only if it is this render's: it decodes to its last pixel, at this
+      // size and format, carrying this graph and this frame number. Anything else (a file cut
+      // short by a full disk or a copy, another render's frame, a stray file) is drawn again.
+      const std::optional<std::string> problem =
+          image_file_problem(path, settings.width, settings.height, o.format, &metadata);
+      if (!problem) {
+        ++skipped;
+        continue;
+      }
+      ++redrawn;
+      if (!o.quiet) {
+        bar.finish();
+        std::cerr << path << ": note: drawing the frame again: " << *problem << '\n';
+      }
     }
     const double seconds = animation.frame_time(frame);
     uniforms.apply(renderer, seconds);
@@ -178,8 +187,12 @@ int render_sequence(Renderer& renderer, const Graph& graph, const GeneratedShade
     RenderJob job(renderer, settings);
     while (!job.step(0.25)) {
     }
-    metadata.frame = frame;
-    write_image(job.take_image(), path, o.format, metadata);
+    try {
+      write_image(job.take_image(), path, o.format, metadata);
+    } catch (...) {
+      bar.finish();  // the one line of the failure starts a line of its own
+      throw;
+    }
     ++rendered;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     const double rate = rendered / std::max(elapsed, 1e-9);
@@ -198,14 +211,16 @@ int render_sequence(Renderer& renderer, const Graph& graph, const GeneratedShade
   bar.finish();
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   if (!o.quiet) {
-    char line[200];
+    char line[240];
+    const std::string over_bad = redrawn > 0 ? " (" + std::to_string(redrawn) + " over bad files)" : "";
     std::snprintf(line, sizeof line,
-                  "fxplorer render: %lld frame(s) rendered, %lld already complete, in %s (%.2f frames/s)", rendered,
-                  skipped, format_duration(elapsed).c_str(), rendered / std::max(elapsed, 1e-9));
+                  "fxplorer render: %lld frame(s) rendered%s, %lld already complete, in %s (%.2f frames/s)", rendered,
+                  over_bad.c_str(), skipped, format_duration(elapsed).c_str(), rendered / std::max(elapsed, 1e-9));
     std::cerr << line << '\n';
   }
   if (!o.video.empty())
-    encode_video(o.pattern, o.frames.empty() ? 0 : o.frames.front(), animation.fps, o.video, o.quiet);
+    encode_video(o.pattern, o.frames.empty() ? 0 : o.frames.front(), static_cast<long long>(o.frames.size()),
+                 animation.fps, o.video, o.quiet);
   return kExitOk;
 }
 
@@ -240,6 +255,11 @@ std::optional<SequenceOptions> plan_sequence(const Graph& graph, const std::stri
     const auto [index, count] = parse_shard(shard);
     o.frames = shard_of(o.frames, index, count);
   }
+  for (size_t i = 1; !video.empty() && i < o.frames.size(); ++i)
+    if (o.frames[i] != o.frames[i - 1] + 1)
+      bad_input("", "--video with --frames " + frames +
+                        ": a video is made of consecutive frames; render them without a step (or encode such a "
+                        "folder with fxplorer video)");
   o.resume = resume;
   o.video = video;
   return o;
@@ -257,8 +277,60 @@ void make_sequence_folder(const std::string& output) {
   if (is_frame_pattern(output) && !parent.empty()) std::filesystem::create_directories(parent, ec);
 }
 
-void encode_video(const std::string& pattern, long long first_frame, double fps, const std::string& output,
-                  bool quiet) {
+namespace {
+
+// An anonymous in-memory file a child process writes into (its stderr, its -progress report).
+class CapturedOutput {
+ public:
+  CapturedOutput() : fd_(::memfd_create("fxplorer-ffmpeg", 0)) {
+    if (fd_ < 0) throw std::runtime_error(std::string("cannot capture ffmpeg's output: ") + std::strerror(errno));
+  }
+  CapturedOutput(const CapturedOutput&) = delete;
+  CapturedOutput& operator=(const CapturedOutput&) = delete;
+  ~CapturedOutput() { ::close(fd_); }
+  int fd() const { return fd_; }
+  std::string text() const {
+    std::string out;
+    char buffer[4096];
+    for (off_t at = 0;;) {
+      const ssize_t n = ::pread(fd_, buffer, sizeof buffer, at);
+      if (n <= 0) break;
+      out.append(buffer, static_cast<size_t>(n));
+      at += n;
+    }
+    return out;
+  }
+
+ private:
+  int fd_;
+};
+
+// ffmpeg's first message as one printable line, without its "[png @ 0x55d...] " context prefix.
+std::string first_message(const std::string& text) {
+  std::stringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with('[')) {
+      if (auto close = line.find("] "); close != std::string::npos) line.erase(0, close + 2);
+    }
+    for (char& c : line) c = std::isprint(static_cast<unsigned char>(c)) ? c : ' ';
+    if (line.find_first_not_of(' ') != std::string::npos) return line.substr(line.find_first_not_of(' '));
+  }
+  return "";
+}
+
+// The last "frame=N" of ffmpeg's -progress report: the frames it encoded.
+long long frames_encoded(const std::string& progress) {
+  long long frames = -1;
+  std::stringstream lines(progress);
+  for (std::string line; std::getline(lines, line);)
+    if (line.starts_with("frame=")) frames = std::atoll(line.c_str() + 6);
+  return frames;
+}
+
+}  // namespace
+
+void encode_video(const std::string& pattern, long long first_frame, long long frame_count, double fps,
+                  const std::string& output, bool quiet) {
   const std::string ffmpeg = find_in_path("ffmpeg");
   if (ffmpeg.empty()) throw std::runtime_error(ffmpeg_missing(output));
   namespace fs = std::filesystem;
@@ -267,6 +339,11 @@ void encode_video(const std::string& pattern, long long first_frame, double fps,
   const std::string tmp = (dir / ("." + out.filename().string() + ".tmp" + std::to_string(::getpid()))).string();
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.6g", fps);
+  // ffmpeg's messages and its progress report go to in-memory files, not the terminal: with
+  // -loglevel error it still exits 0 after a frame it could not decode (the video then lacks
+  // it), so any message is a failure, told in one line, and the frames it encoded are counted.
+  CapturedOutput messages, progress;
+  constexpr int kProgressFd = 3;
   // yuv420p needs even sides: pad by one pixel rather than fail on an odd size. The muxer is
   // named because the temporary file's extension does not tell ffmpeg.
   std::string format = out.extension() == ".mkv" ? "matroska" : out.extension() == ".mov" ? "mov" : "mp4";
@@ -275,6 +352,9 @@ void encode_video(const std::string& pattern, long long first_frame, double fps,
                                 "-y",
                                 "-loglevel",
                                 "error",
+                                "-nostats",
+                                "-progress",
+                                "pipe:" + std::to_string(kProgressFd),
                                 "-framerate",
                                 rate,
                                 "-start_number",
@@ -295,16 +375,31 @@ void encode_video(const std::string& pattern, long long first_frame, double fps,
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, messages.fd(), STDERR_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, progress.fd(), kProgressFd);
   pid_t pid = 0;
-  if (int err = ::posix_spawn(&pid, ffmpeg.c_str(), nullptr, nullptr, argv.data(), environ); err != 0)
-    throw std::runtime_error("cannot run " + ffmpeg + ": " + std::strerror(err));
+  const int spawn_error = ::posix_spawn(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawn_error != 0) throw std::runtime_error("cannot run " + ffmpeg + ": " + std::strerror(spawn_error));
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   std::error_code ec;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  const std::string message = first_message(messages.text());
+  const long long encoded = frames_encoded(progress.text());
+  std::string failure;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !message.empty())
+    failure = message.empty()
+                  ? "ffmpeg exited with status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1)
+                  : "ffmpeg: " + message;
+  else if (encoded != frame_count)
+    failure = "ffmpeg encoded " + std::to_string(std::max(encoded, 0LL)) + " of the " + std::to_string(frame_count) +
+              " frames";
+  if (!failure.empty()) {
     fs::remove(tmp, ec);
-    throw std::runtime_error("ffmpeg failed encoding " + pattern + " into " + output + " (its message is above)");
+    throw std::runtime_error(output + ": cannot encode " + pattern + ": " + failure);
   }
   fs::rename(tmp, output, ec);
   if (ec) {

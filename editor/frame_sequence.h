@@ -52,7 +52,7 @@ class AnimatedUniforms {
 struct SequenceOptions {
   std::string pattern;            // output path with %0Nd
   std::vector<long long> frames;  // already sharded
-  bool resume = false;            // skip frames whose files are complete
+  bool resume = false;            // skip frames whose files are complete (image_file_problem finds none)
   bool quiet = false;
   ImageFormat format = ImageFormat::Png;
   std::string generator;  // image metadata
@@ -64,8 +64,10 @@ int render_sequence(Renderer& renderer, const Graph& graph, const GeneratedShade
                     const SequenceOptions& options);
 
 // ffmpeg -framerate FPS -i PATTERN -c:v libx264 -pix_fmt yuv420p OUT, written atomically.
-// Throws std::runtime_error (exit 1) when ffmpeg is missing or fails.
-void encode_video(const std::string& pattern, long long first_frame, double fps, const std::string& output, bool quiet);
+// Throws std::runtime_error (exit 1, one line) when ffmpeg is missing, fails, prints any error
+// (a frame it cannot decode) or encodes other than `frame_count` frames.
+void encode_video(const std::string& pattern, long long first_frame, long long frame_count, double fps,
+                  const std::string& output, bool quiet);
 
 }  // namespace fx::cli
 

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <thread>
@@ -129,10 +130,85 @@ TEST_F(RenderSequence, AFrameCarriesItsGraphAndNumber) {
   EXPECT_NE(png.find(std::string("fxplorer:frame\0007", 16)), std::string::npos);
   ASSERT_EQ(sh(std::string(FX_BINARY) + " extract one.png -o carried.json").code, 0);
   const std::string graph = fx::test::read_file_bytes(dir_ / "carried.json");
-  EXPECT_NE(graph.find("\"param\": \"bulb.power\""), std::string::npos) << graph;
+  EXPECT_NE(graph.find("\"param\":\"bulb.power\""), std::string::npos) << graph;
+  EXPECT_EQ(std::count(graph.begin(), graph.end(), '\n'), 1) << "embedded compactly, on one line";
   // The same frame rendered from the graph the image carries gives the same bytes.
   ASSERT_EQ(fxplorer("render one.png -o again.png --frames 7 --size 16x9 --samples 1 -q").code, 0);
   EXPECT_EQ(fx::test::read_file_bytes(dir_ / "again.png"), png);
+}
+
+// A frame on disk is complete only if it is this render's: tests/data/writes/truncated-frame.png
+// is frame 1 of this sequence cut in half (as a full disk or a killed copy leaves it), and a frame
+// of another size, one of another number and bytes that only start like a PNG are redrawn too.
+TEST_F(RenderSequence, ResumeRedrawsEveryFrameThatIsNotWhole) {
+  const std::string args = " --frames 0-4 --size 32x18 --samples 1 -q";
+  ASSERT_EQ(fxplorer("render " + kMorph + " -o ref/f_%04d.png" + args).code, 0);
+  const auto reference = frames_in("ref");
+  ASSERT_EQ(reference.size(), 5u);
+  fs::create_directories(dir_ / "frames");
+  fs::copy_file(dir_ / "ref" / "f_0000.png", dir_ / "frames" / "f_0000.png");
+  fs::copy_file(fs::path(FX_TEST_DATA_DIR) / "writes" / "truncated-frame.png", dir_ / "frames" / "f_0001.png");
+  ASSERT_EQ(fxplorer("render " + kMorph + " -o frames/f_0002.png --frames 2 --size 16x9 --samples 1 -q").code, 0);
+  std::ofstream(dir_ / "frames" / "f_0003.png", std::ios::binary) << "\x89PNG\r\n\x1a\nnot a picture";
+  fs::copy_file(dir_ / "ref" / "f_0000.png", dir_ / "frames" / "f_0004.png");  // frame 0's file
+
+  Outcome r = fxplorer("render " + kMorph + " -o frames/f_%04d.png --resume" + args.substr(0, args.size() - 3));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("4 frame(s) rendered (4 over bad files), 1 already complete"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("frames/f_0001.png: note: drawing the frame again: it is truncated or corrupt"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("frames/f_0002.png: note: drawing the frame again: it is 16x9, not 32x18"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("frames/f_0003.png: note: drawing the frame again: it does not open as png"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("frames/f_0004.png: note: drawing the frame again: it is frame 0, not 4"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(frames_in("frames"), reference);
+  // And now everything is complete.
+  r = fxplorer("render " + kMorph + " -o frames/f_%04d.png --resume" + args.substr(0, args.size() - 3));
+  EXPECT_NE(r.err.find("0 frame(s) rendered, 5 already complete"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderSequence, VideoRefusesABadFrameWithOneLine) {
+  ASSERT_EQ(fxplorer("render " + kMorph + " -o frames/f_%04d.png --frames 0-3 --size 32x18 --samples 1 -q").code, 0);
+  fs::copy_file(fs::path(FX_TEST_DATA_DIR) / "writes" / "truncated-frame.png", dir_ / "frames" / "f_0001.png",
+                fs::copy_options::overwrite_existing);
+  Outcome r = fxplorer("video frames -o v.mp4");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("frames/f_0001.png: a bad frame: it is truncated or corrupt"), std::string::npos) << r.err;
+  EXPECT_EQ(fx::test::file_names_in(dir_), (std::vector<std::string>{"frames", "stderr"})) << "no video, no temporary";
+}
+
+// ffmpeg -loglevel error exits 0 after frames it could not decode: `video` reads what it says and
+// counts what it encoded. A stand-in ffmpeg on PATH says each of those things.
+TEST_F(RenderSequence, VideoFailsWhenFfmpegReportsAnErrorOrEncodesFewerFrames) {
+  ASSERT_EQ(fxplorer("render " + kMorph + " -o frames/f_%04d.png --frames 0-3 --size 32x18 --samples 1 -q").code, 0);
+  fs::create_directories(dir_ / "bin");
+  auto fake_ffmpeg = [&](const std::string& body) {
+    std::ofstream(dir_ / "bin" / "ffmpeg") << "#!/bin/sh\nfor a; do last=$a; done\necho fake > \"$last\"\n"
+                                           << body << "\nexit 0\n";
+    fs::permissions(dir_ / "bin" / "ffmpeg", fs::perms::owner_all);
+  };
+  const std::string path = "PATH=" + (dir_ / "bin").string() + ":$PATH ";
+  fake_ffmpeg(
+      "echo '[png @ 0x55d0c0] inflate returned error -5' >&2\n"
+      "echo 'Error while decoding stream #0:0: Invalid data found when processing input' >&2\n"
+      "echo frame=4 >&3");
+  Outcome r = sh(path + FX_BINARY + " video frames -o v.mp4");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("v.mp4: cannot encode frames/f_%04d.png: ffmpeg: inflate returned error -5"), std::string::npos)
+      << r.err;
+  fake_ffmpeg("echo frame=2 >&3\necho frame=3 >&3\necho progress=end >&3");
+  r = sh(path + FX_BINARY + " video frames -o v.mp4");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("ffmpeg encoded 3 of the 4 frames"), std::string::npos) << r.err;
+  fake_ffmpeg("echo frame=4 >&3\necho progress=end >&3");
+  r = sh(path + FX_BINARY + " video frames -o v.mp4 -q");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(fx::test::file_names_in(dir_), (std::vector<std::string>{"bin", "frames", "stderr", "v.mp4"}));
 }
 
 TEST_F(RenderSequence, BadSequenceOptionsAreExit2WithOneLine) {

@@ -309,8 +309,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   if (format && format_carries_graph(*format)) {
     const size_t graph_bytes = serialize_graph_compact(graph).size();
     if (graph_bytes > kMaxGraphFileBytes)
-      bad_input(o.input, "the graph is " + std::to_string(graph_bytes / (1024 * 1024)) +
-                             " MiB as compact JSON, more than the " +
+      bad_input(o.input, "the graph is " + std::to_string(graph_bytes) + " bytes as compact JSON, more than the " +
                              std::to_string(kMaxGraphFileBytes / (1024 * 1024)) + " MiB a graph file may be, so a " +
                              std::string(image_format_name(*format)) +
                              " could not carry it back: write a tif or jpg, which carry no graph");

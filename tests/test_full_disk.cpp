@@ -22,6 +22,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "fx/graph_io.h"
+#include "fx/image.h"
+#include "fx/image_io.h"
 #include "test_support.h"
 
 namespace {
@@ -47,10 +52,10 @@ struct WriteCase {
 std::vector<WriteCase> write_cases() {
   const std::string still = " --size 160x90 --samples 1 -q";
   auto render = [&](const std::string& file, const std::string& extra) {
-    return WriteCase{"render " + file + extra, {{file, "previous picture\n"}}, file,
-                     [=](const fs::path& d, const fs::path&) {
-                       return "render " + kBulb + " -o " + (d / file).string() + extra + still;
-                     }};
+    return WriteCase{
+        "render " + file + extra, {{file, "previous picture\n"}}, file, [=](const fs::path& d, const fs::path&) {
+          return "render " + kBulb + " -o " + (d / file).string() + extra + still;
+        }};
   };
   std::vector<WriteCase> cases{
       render("out.png", ""),
@@ -96,14 +101,14 @@ std::vector<WriteCase> write_cases() {
        }},
   };
   // tidy rewrites the graph in place: a graph whose nodes all sit at 0,0 is untidy.
-  std::string untidy = fx::test::read_file_bytes(kBulb);
-  for (size_t at = 0; (at = untidy.find("\"position\"", at)) != std::string::npos;) {
-    const size_t open = untidy.find('[', at), close = untidy.find(']', open);
-    untidy.replace(open, close - open + 1, "[0, 0]");
-    at = open;
-  }
-  cases.push_back({"tidy", {{"g.json", untidy}}, "g.json",
-                   [](const fs::path& d, const fs::path&) { return "tidy " + (d / "g.json").string(); }, 0});
+  nlohmann::json graph = nlohmann::json::parse(fx::test::read_file_bytes(kBulb));
+  for (auto& node : graph["nodes"]) node["position"] = {0, 0};
+  const std::string untidy = graph.dump(2) + "\n";
+  cases.push_back({"tidy",
+                   {{"g.json", untidy}},
+                   "g.json",
+                   [](const fs::path& d, const fs::path&) { return "tidy " + (d / "g.json").string(); },
+                   0});
   return cases;
 }
 
@@ -248,6 +253,34 @@ TEST(CheckpointFiles, DamagedCheckpointsAreOneLineAndExit2BeforeAllocating) {
     EXPECT_FALSE(fs::exists(out));
   }
   fs::remove(err);
+}
+
+}  // namespace
+
+namespace {
+
+// An image never carries more graph than a reader takes back (kMaxGraphFileBytes): a bigger one
+// is refused before anything is written, naming the file, rather than written unreadable.
+TEST(EmbeddedGraphs, AGraphOverTheReadLimitIsRefusedBeforeWriting) {
+  const fs::path dir = fs::temp_directory_path() / ("fx_embed_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fx::ImageMetadata metadata;
+  metadata.graph_json.assign(fx::kMaxGraphFileBytes + 1, ' ');
+  try {
+    fx::write_image(fx::Image(4, 4), dir / "big.png", fx::ImageFormat::Png, metadata);
+    ADD_FAILURE() << "written";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "big.png").string() + ": the graph is 67108865 bytes as compact JSON, "
+                                                                      "more than the 64 MiB a graph file may be"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(fx::test::file_names_in(dir).empty());
+  // A format that carries no graph takes the same metadata: nothing is embedded.
+  fx::write_image(fx::Image(4, 4), dir / "big.tif", fx::ImageFormat::Tiff, metadata);
+  EXPECT_EQ(fx::test::file_names_in(dir), std::vector<std::string>{"big.tif"});
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -103,9 +103,8 @@ TEST(CheckpointValidation, AHeaderClaimingMoreThanTheFileIsRefusedBeforeAllocati
   const std::string bytes = read_bytes(kData / "checkpoint-claims-16384-squared.ckpt");
   ASSERT_EQ(bytes.size(), 46u);
   EXPECT_EQ(fx::checkpoint_file_size(bytes), 46u + 16384ull * 16384ull * 16ull);
-  EXPECT_EQ(decode_error(bytes),
-            "the checkpoint is truncated: its header claims " + std::to_string(46ull + 16384ull * 16384ull * 16ull) +
-                " bytes, the file has 46");
+  EXPECT_EQ(decode_error(bytes), "the checkpoint is truncated: its header claims " +
+                                     std::to_string(46ull + 16384ull * 16384ull * 16ull) + " bytes, the file has 46");
 }
 
 TEST(CheckpointValidation, ANaNPixelIsRefused) {

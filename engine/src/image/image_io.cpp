@@ -251,11 +251,11 @@ void verify_written_header(const std::filesystem::path& tmp, const std::filesyst
 
 void check_embeddable(const std::filesystem::path& path, ImageFormat format, const ImageMetadata& metadata) {
   if (format_carries_graph(format) && metadata.graph_json.size() > kMaxGraphFileBytes)
-    throw std::invalid_argument(
-        path.string() + ": the graph is " + std::to_string(metadata.graph_json.size() / (1024 * 1024)) +
-        " MiB as compact JSON, more than the " + std::to_string(kMaxGraphFileBytes / (1024 * 1024)) +
-        " MiB a graph file may be, so the image could not give it back: write a tif or jpg, "
-        "which carry no graph");
+    throw std::invalid_argument(path.string() + ": the graph is " + std::to_string(metadata.graph_json.size()) +
+                                " bytes as compact JSON, more than the " +
+                                std::to_string(kMaxGraphFileBytes / (1024 * 1024)) +
+                                " MiB a graph file may be, so the image could not give it back: write a tif or jpg, "
+                                "which carry no graph");
 }
 
 // Encodes the image (in memory, see EncodedImage), writes it atomically to `path` and verifies

@@ -128,11 +128,13 @@ TEST(Animation, ValidGraphLoadsAndSavesCanonically) {
       {
         "param": "bulb.power",
         "keys": [
-          {
-            "time": 0,
-            "value": 2,
-            "interpolation": "linear"
-          },)"),
+          {"time": 0, "value": 2, "interpolation": "linear"},
+          {"time": 4, "value": 8, "interpolation": "smooth"}
+        ]
+      },
+      {"param": "render.camera_position", "keys": [{"time": 1, "value": [0, 0, -3], "interpolation": "ease"}]}
+    ]
+  })"),
             std::string::npos)
       << saved;
   EXPECT_EQ(fx::serialize_graph(fx::parse_graph(saved, "b.json", fx::test::builtin_library())), saved);

@@ -90,6 +90,9 @@ TEST(CodeNode, ACodeSphereDrawsTheBuiltinSphere) {
 TEST(CodeNode, ACodeFoldInIterateDrawsTheBuiltinBoxFold) {
   fx::Graph reference =
       fx::load_graph_file(std::string(FX_SOURCE_DIR) + "/graphs/composed/mandelbox-from-folds.json", builtin_library());
+  // The built-in fold chain declares the Mandelbox's bounding sphere and a code fold declares
+  // none: both march inside the same sphere here, so the fold alone is compared.
+  reference.find(reference.output)->params["bound_radius"] = 10.392304;
   fx::Graph code = reference;
   fx::Node* fold = code.find("boxfold");
   fold->type = fx::kCodeNodeType;

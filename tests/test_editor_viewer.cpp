@@ -209,7 +209,7 @@ TEST(ViewerWindow, ReplayDragConnectsPortsAndUndoRemovesTheLink) {
   std::ifstream in(dir / "g.json");
   std::stringstream s;
   s << in.rdbuf();
-  EXPECT_NE(s.str().find("\"from\": \"paint.out\",\n      \"to\": \"render.color\""), std::string::npos)
+  EXPECT_NE(s.str().find("{\"from\": \"paint.out\", \"to\": \"render.color\"}"), std::string::npos)
       << "the link made by dragging was saved:\n"
       << s.str();
   // The sphere's middle, above the node panel: red once linked, the default grey after undo.

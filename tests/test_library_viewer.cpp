@@ -58,7 +58,8 @@ TEST(LibraryViewer, ReplayFiltersAddsANodeAndOpensAGraph) {
   EXPECT_TRUE(added) << saved.dump(2);
 
   // "sierp" retyped, the Examples tab: its first match (sorted by path) opens.
-  EXPECT_NE(log.find("opened " FX_SOURCE_DIR "/graphs/animations/sierpinski-dive.json"), std::string::npos) << log;
+  // A shipped example opens as a read-only template (Ctrl+S saves a copy; model/new_graph.h).
+  EXPECT_NE(log.find("opened the example sierpinski-dive.json as a template"), std::string::npos) << log;
 
   // The thumbnails the grid showed were rendered into the cache, as `fxplorer thumbnails` would.
   size_t cached = 0;

@@ -26,7 +26,7 @@ Graph new_graph_template() {
   node("light", "phong", 120, 274, {{"position", std::vector<double>{10.0, 10.0, -10.0}}});
   node("sky", "background_gradient", 120, 345, {});
   node("render", "render", 400, 220,
-       {{"camera_position", std::vector<double>{2.4, 1.2, -2.4}},
+       {{"camera_position", std::vector<double>{3.6, 2.2, -3.6}},
         {"camera_target", std::vector<double>{0.0, 0.0, 0.0}}});
   g.links = {{{"shape", "out"}, {"render", "scene"}},
              {{"light", "out"}, {"render", "light"}},

@@ -62,7 +62,8 @@ InspectorResult draw_graph_info(const editor::EditorDocument& doc) {
   editor::SetGraphInfo info{doc.graph().title, doc.graph().description, doc.graph().author};
   bool changed = ImGui::InputText("title", &info.title);
   const bool title_done = ImGui::IsItemDeactivatedAfterEdit();
-  changed |= ImGui::InputTextMultiline("description", &info.description, {-FLT_MIN, ImGui::GetTextLineHeight() * 5});
+  ImGui::TextDisabled("description");
+  changed |= ImGui::InputTextMultiline("##description", &info.description, {-FLT_MIN, ImGui::GetTextLineHeight() * 5});
   const bool description_done = ImGui::IsItemDeactivatedAfterEdit();
   changed |= ImGui::InputText("author", &info.author);
   if (changed) {

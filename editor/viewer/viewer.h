@@ -194,7 +194,7 @@ class Viewer {
   void open_document(Graph graph, const fs::path& path);
   // A graph file read from `path`: a shipped example opens as a template (no path: Ctrl+S goes
   // to Save As, model/new_graph.h), any other as itself.
-  void open_loaded(Graph graph, const fs::path& path);
+  void open_loaded(Graph graph, const fs::path& path, bool at_start = false);
   bool open_file(const fs::path& path);
   void request_open(const fs::path& path);
   void request_new();  // File > New (Ctrl+N), through the unsaved-changes prompt

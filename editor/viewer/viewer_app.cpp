@@ -74,7 +74,7 @@ int Viewer::run() {
       apply({editor::SetGraphInfo{options_.graph_file.stem().string(), "", ""}}, false, "");
       set_status(options_.graph_file.string() + " does not exist yet: a new graph; Ctrl+S creates it", false);
     } else {
-      open_loaded(std::move(first), options_.graph_file);
+      open_loaded(std::move(first), options_.graph_file, /*at_start=*/true);
     }
     if (!fonts_.message().empty()) set_status(fonts_.message(), false);
     node_stamp_ = node_dirs_stamp(watched_dirs_);

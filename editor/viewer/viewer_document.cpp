@@ -67,10 +67,10 @@ bool Viewer::open_file(const fs::path& path) {
   return false;
 }
 
-void Viewer::open_loaded(Graph graph, const fs::path& path) {
+void Viewer::open_loaded(Graph graph, const fs::path& path, bool at_start) {
   if (!editor::is_shipped_graph(path, examples_dir())) {
     open_document(std::move(graph), path);
-    set_status("opened " + path.string(), false);
+    if (!at_start) set_status("opened " + path.string(), false);  // the window's first file says nothing
     return;
   }
   open_document(std::move(graph), {});

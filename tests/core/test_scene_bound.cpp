@@ -46,9 +46,10 @@ TEST(SceneBoundSource, NodesWithoutBoundMetadataLeaveTheSceneUnbounded) {
             fx::SceneBoundSource::Automatic);
   EXPECT_EQ(fx::scene_bound_source(parse(fx::test::scene(unbounded_code_sphere())), lib),
             fx::SceneBoundSource::Unbounded);
-  // Groups are flattened first: the from-folds Mandelbox is a group of fold steps.
+  // Groups are flattened first: the from-folds Mandelbox is a group of fold steps, whose chain
+  // (box fold, sphere fold, scale and offset) declares the Mandelbox node's sphere.
   EXPECT_EQ(fx::scene_bound_source(load("graphs/composed/mandelbox-from-folds.json"), lib),
-            fx::SceneBoundSource::Unbounded);
+            fx::SceneBoundSource::Automatic);
 }
 
 TEST(SceneBoundSource, AnIntersectionNeedsOneBoundedSideAUnionBoth) {

@@ -188,8 +188,9 @@ TEST(ComposedPairs, EveryFromFoldsGraphHasItsNodeTwin) {
   for (const auto& e : fs::directory_iterator(graphs_dir() / "composed")) {
     const std::string name = e.path().filename().string();
     const size_t at = name.find("-from-folds.json");
-    if (at != std::string::npos)
+    if (at != std::string::npos) {
       EXPECT_NE(std::find(pairs.begin(), pairs.end(), name.substr(0, at)), pairs.end()) << name << " has no -node twin";
+    }
   }
 }
 

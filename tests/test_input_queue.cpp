@@ -129,7 +129,9 @@ TEST(InputQueue, ACharacterNeverFollowsAnEditingKeyInOneFrame) {
   for (int f = 0; f < 100 && q.pending() > 0; ++f) {
     const InputFrame frame = q.take_frame();
     for (int k : frame.pressed)
-      if (k == kEnter || k == kBackspace) EXPECT_TRUE(frame.chars.empty()) << "frame " << f;
+      if (k == kEnter || k == kBackspace) {
+        EXPECT_TRUE(frame.chars.empty()) << "frame " << f;
+      }
   }
 }
 

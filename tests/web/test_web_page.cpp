@@ -43,17 +43,7 @@ Result shell(const std::string& command) {
   return r;
 }
 
-double psnr(const fx::Image& a, const fx::Image& b) {
-  double sum = 0.0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x)
-      for (int c = 0; c < 3; ++c) {
-        const double e = static_cast<double>(a.pixel(x, y)[c]) - static_cast<double>(b.pixel(x, y)[c]);
-        sum += e * e;
-      }
-  const double mse = sum / (3.0 * a.width * a.height);
-  return mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : 99.0;
-}
+using fx::test::psnr;  // image_compare.h: infinity for identical pictures
 
 // One browser run for the whole suite (its start is most of the time): the page exported from
 // the example, the native render beside it, and a screenshot after each step, in order.

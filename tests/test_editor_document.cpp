@@ -71,6 +71,18 @@ TEST(EditorDocument, GraphInfoEditsAreOneUndoStepPerFieldAndSaved) {
   EXPECT_NE(serialize_graph(doc.graph()).find("\"title\": \"My box\""), std::string::npos);
 }
 
+TEST(EditorDocument, NodePositionsCarryNoFloatNoise) {
+  // The canvas hands over float mouse coordinates: 269.1f is 269.1000061035156 as a double.
+  EditorDocument doc(library(), mandelbulb());
+  doc.apply(AddNode{"torus", {244.0, static_cast<double>(269.1f)}, "t"});
+  EXPECT_EQ(doc.graph().find("t")->position[1], 269.1);
+  doc.apply(MoveNodes{{"t"}, {static_cast<double>(0.3f), static_cast<double>(-0.7f)}});
+  EXPECT_EQ(doc.graph().find("t")->position[0], 244.3);
+  EXPECT_EQ(doc.graph().find("t")->position[1], 268.4);
+  EXPECT_NE(serialize_graph(doc.graph()).find("\"position\": [244.3, 268.4]"), std::string::npos)
+      << serialize_graph(doc.graph());
+}
+
 TEST(EditorDocument, RefusesUnknownTypeAndSecondOutput) {
   EditorDocument doc(library(), mandelbulb());
   EXPECT_THROW(doc.apply(AddNode{"no_such_node", {0, 0}, ""}), std::invalid_argument);

@@ -2,6 +2,7 @@
 #include "model/editor_document.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string_view>
 #include <unordered_map>
@@ -89,6 +90,10 @@ std::vector<Node> copy_nodes(const Graph& g, const std::vector<std::string>& ids
       links.push_back(l);
   return nodes;
 }
+
+// A node position to a hundredth of a canvas unit (far below a pixel at any zoom): the canvas's
+// float mouse coordinates would otherwise leave 269.1000061035156 in the saved file.
+double canvas_units(double v) { return std::round(v * 100.0) / 100.0; }
 
 }  // namespace
 
@@ -237,7 +242,7 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
             std::string id = c.id.empty() ? fresh_id(c.type) : c.id;
             if (!is_identifier_safe(id)) refuse("id '" + id + "' is not identifier-safe");
             if (g.find(id)) refuse("a node '" + id + "' already exists");
-            g.nodes.push_back({id, c.type, {}, c.position});
+            g.nodes.push_back({id, c.type, {}, {canvas_units(c.position[0]), canvas_units(c.position[1])}});
             g.nodes.back().group_hash = def->group_hash;  // a library group: the version it was added at
             g.nodes.back().code = c.code;
             if (def->output == PortType::None) g.output = id;
@@ -261,8 +266,8 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
           [&](const MoveNodes& c) {
             for (const auto& id : c.ids) {
               Node& n = node_or_throw(g, id);
-              n.position[0] += c.delta[0];
-              n.position[1] += c.delta[1];
+              n.position[0] = canvas_units(n.position[0] + c.delta[0]);
+              n.position[1] = canvas_units(n.position[1] + c.delta[1]);
             }
             return Change::Layout;
           },

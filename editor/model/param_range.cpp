@@ -37,14 +37,19 @@ double clamp_to_hard_range(const ParamDef& def, double value) {
   return def.has_range ? std::clamp(value, def.min, def.max) : value;
 }
 
-double edited_float(float edited, double before) {
-  if (static_cast<float>(before) == edited) return before;
-  if (!std::isfinite(edited)) return edited;
+namespace {
+double shortest_decimal(float value) {
+  if (!std::isfinite(value)) return value;
   char text[32];
-  const auto written = std::to_chars(text, text + sizeof text, edited);  // shortest round-trip form
-  double shortest = edited;
+  const auto written = std::to_chars(text, text + sizeof text, value);  // shortest round-trip form
+  double shortest = value;
   std::from_chars(text, written.ptr, shortest);
   return shortest;
+}
+}  // namespace
+
+double edited_float(float edited, double before) {
+  return static_cast<float>(before) == edited ? before : shortest_decimal(edited);
 }
 
 }  // namespace fx::editor

@@ -18,6 +18,7 @@
 #include "fx/extracted_graph.h"
 #include "fx/graph_io.h"
 #include "fx/image_io.h"
+#include "render_cli_test.h"
 #include "test_support.h"
 
 namespace {
@@ -38,26 +39,8 @@ bool has_terminal_control(const std::string& s) {
   return false;
 }
 
-class Extract : public ::testing::Test {
+class Extract : public fx::test::FolderCliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / (std::string("fx_extract_") + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  int fxplorer(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
-    const std::string line = "cd '" + dir_.string() + "' && '" FX_BINARY "' " + args + " >stdout 2>stderr";
-    const int status = std::system(line.c_str());
-    if (out) *out = fx::test::read_file_bytes(dir_ / "stdout");
-    if (err) *err = fx::test::read_file_bytes(dir_ / "stderr");
-    fs::remove(dir_ / "stdout");
-    fs::remove(dir_ / "stderr");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
   // A tiny PNG carrying `graph` as its embedded graph, as a render's would.
   std::string png_carrying(const std::string& graph) {
     fx::Image image(4, 4);
@@ -95,8 +78,6 @@ class Extract : public ::testing::Test {
     EXPECT_EQ(fxplorer("extract " + file + " -o back.json", &out, &err), 2) << why;
     EXPECT_FALSE(fs::exists(dir_ / "back.json")) << why;
   }
-
-  fs::path dir_;
 };
 
 TEST_F(Extract, AnEmbeddedGraphThatIsNotAGraphIsRefusedInOneLine) {

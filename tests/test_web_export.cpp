@@ -20,6 +20,7 @@
 #include "fx/graph_io.h"
 #include "fx/graph_validation.h"
 #include "model/editor_document.h"
+#include "render_cli_test.h"
 #include "test_support.h"
 
 namespace {
@@ -28,27 +29,8 @@ namespace fs = std::filesystem;
 
 const std::string kBulb = std::string(FX_SOURCE_DIR) + "/graphs/examples/mandelbulb.json";
 
-class WebExport : public ::testing::Test {
+class WebExport : public fx::test::FolderCliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / (std::string("fx_export_") + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs fxplorer with `args` in the test's folder; stdout and stderr apart.
-  int fxplorer(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
-    const std::string line = "cd '" + dir_.string() + "' && '" FX_BINARY "' " + args + " >stdout 2>stderr";
-    const int status = std::system(line.c_str());
-    if (out) *out = fx::test::read_file_bytes(dir_ / "stdout");
-    if (err) *err = fx::test::read_file_bytes(dir_ / "stderr");
-    fs::remove(dir_ / "stdout");
-    fs::remove(dir_ / "stderr");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
   // The bulb example with `edit` applied to its JSON, written as g.json.
   std::string bulb_with(const std::function<void(nlohmann::json&)>& edit) {
     nlohmann::json j = nlohmann::json::parse(fx::test::read_file_bytes(kBulb));
@@ -65,8 +47,6 @@ class WebExport : public ::testing::Test {
     const size_t end = page.find("</script>", begin);
     return nlohmann::json::parse(page.substr(begin + open.size(), end - begin - open.size()));
   }
-
-  fs::path dir_;
 };
 
 TEST_F(WebExport, ThePageIsSelfContainedAndCarriesTheWebglShaderAndParams) {

@@ -16,6 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using fx::editor::orphaned_recoveries;
+using fx::editor::remove_dead_temporaries;
 using fx::editor::RecoveryFile;
 
 // The pid of a process that has exited (and been reaped), so no process runs with it.
@@ -57,6 +58,19 @@ TEST(EditorRecovery, OffersOnlyTheFilesOfProcessesThatAreGone) {
   EXPECT_EQ(found[1].graph_text, "older");
   EXPECT_EQ(found[0].document, fs::path("/somewhere/g.json"));
   EXPECT_EQ(found[0].pid, gone);
+
+  // A crash between writing a temporary and renaming it: the dead writer's temporary goes, a
+  // live one's (this process's) stays.
+  const std::string tmp_dead = ".recovery-" + std::to_string(gone) + ".json.tmp" + std::to_string(gone) + "-3";
+  const std::string tmp_live = ".recovery-9.json.tmp" + std::to_string(::getpid()) + "-0";
+  std::ofstream(dir / tmp_dead) << "{";
+  std::ofstream(dir / tmp_live) << "{";
+  std::ofstream(dir / ".recovery-1.json.tmpXY-1") << "{";
+  EXPECT_EQ(remove_dead_temporaries(dir), 1);
+  EXPECT_FALSE(fs::exists(dir / tmp_dead));
+  EXPECT_TRUE(fs::exists(dir / tmp_live));
+  EXPECT_TRUE(fs::exists(dir / ".recovery-1.json.tmpXY-1")) << "not a pid: left alone";
+  EXPECT_EQ(orphaned_recoveries(dir).size(), 2u) << "the recovery files themselves stay";
 
   mine.remove();
   EXPECT_FALSE(fs::exists(mine.path()));

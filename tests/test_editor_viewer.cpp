@@ -415,6 +415,10 @@ TEST(ViewerWindow, ReplayRecoversAnEditAfterSigkill) {
   for (int i = 0; i < 1800 && pid == 0; ++i) {
     std::error_code ec;
     for (auto it = fs::directory_iterator(recovery_dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+      // Only the finished file: a kill while the writer's temporary (.recovery-N.json.tmp…) is
+      // not yet renamed leaves nothing to recover, which is right but not what this test checks.
+      const std::string name = it->path().filename().string();
+      if (name.rfind("recovery-", 0) != 0 || it->path().extension() != ".json") continue;
       const std::string text = read_text(it->path());
       if (text.find("sphere_fold") == std::string::npos) continue;
       try {

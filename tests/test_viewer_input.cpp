@@ -183,6 +183,9 @@ TEST(ViewerInput, AutosaveWritesTheEditWithinTwoSecondsOfIt) {
   std::string recovered;
   std::error_code ec;
   for (auto it = fs::directory_iterator(recovery_dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    // The finished file, not the writer's temporary: only recovery-<pid>.json is ever offered.
+    const std::string name = it->path().filename().string();
+    if (name.rfind("recovery-", 0) != 0 || it->path().extension() != ".json") continue;
     const auto j = nlohmann::json::parse(read_text(it->path()), nullptr, false);
     if (j.is_object() && j.contains("pid")) pid = j["pid"].get<long>(), recovered = j["graph"].get<std::string>();
   }

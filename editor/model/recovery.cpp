@@ -83,6 +83,25 @@ std::vector<Recovery> orphaned_recoveries(const fs::path& dir) {
   return out;
 }
 
+int remove_dead_temporaries(const fs::path& dir) {
+  int removed = 0;
+  std::vector<fs::path> dead;
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(".recovery-", 0) != 0) continue;
+    const size_t tmp = name.rfind(".tmp");
+    const size_t dash = tmp == std::string::npos ? tmp : name.find('-', tmp);
+    if (dash == std::string::npos) continue;
+    const std::string digits = name.substr(tmp + 4, dash - tmp - 4);
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(digits);
+    if (pid != ::getpid() && !process_alive(pid)) dead.push_back(it->path());
+  }
+  for (const fs::path& p : dead) removed += fs::remove(p, ec) ? 1 : 0;
+  return removed;
+}
+
 std::string describe_time(std::time_t t) {
   std::tm local{};
   localtime_r(&t, &local);

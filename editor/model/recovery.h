@@ -40,6 +40,11 @@ class RecoveryFile {
 // are skipped (and left alone).
 std::vector<Recovery> orphaned_recoveries(const std::filesystem::path& dir);
 
+// Removes the temporaries (.recovery-<pid>.json.tmp<pid>-<n>) of writers that no longer run: a
+// crash between writing one and renaming it leaves it behind, and nothing else ever would.
+// Returns how many went.
+int remove_dead_temporaries(const std::filesystem::path& dir);
+
 // "14:05 on 2026-12-14" (local time), for the recovery prompt.
 std::string describe_time(std::time_t t);
 

@@ -161,6 +161,7 @@ void Viewer::offer_recovery() {
   if (dir.empty()) return;
   autosaver_ = std::make_unique<editor::Autosaver>(editor::RecoveryFile(dir), options_.autosave_seconds,
                                                    1.5 * options_.autosave_seconds);
+  editor::remove_dead_temporaries(dir);
   auto orphans = editor::orphaned_recoveries(dir);
   if (orphans.empty()) return;
   offered_recovery_ = std::move(orphans.front());

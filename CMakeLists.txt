@@ -1,5 +1,16 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.25)
-project(fxplorer VERSION 0.1.0 LANGUAGES CXX)
+# The one version: `fxplorer --version`, the graphs' "generator", renders' metadata, the manual
+# page and the Debian package all read it from here (CHANGELOG.md says what each one brought).
+project(fxplorer VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "A node-graph fractal composer: graphs of fractal, fold and shading nodes become one GLSL shader"
+        HOMEPAGE_URL "https://github.com/fxplorer/fxplorer")
+set(FX_RELEASE_DATE "2026-12-24")  # of this version: the manual page's date,
+set(FX_RELEASE_DATE_RFC2822 "Thu, 24 Dec 2026 00:00:00 +0000")  # and the Debian changelog's
+include(GNUInstallDirs)
+# `cmake --install` and cpack install what is built and do not build `all` first (the tests and
+# benchmarks): scripts/package.sh builds the executables it packages.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY TRUE)
 
 # fxplorer: a node-graph fractal composer. engine/ is the library (graph model, node library,
 # code generator, glslang validation, GL renderer), nodes/ the node library as data files,
@@ -19,6 +30,10 @@ option(FX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 option(FX_WERROR "Treat warnings as errors" OFF)
 option(FX_BUILD_APP "Build the fxplorer executable (CLI and viewer)" ON)
 option(FX_BUILD_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only; docs/fuzzing.md)" OFF)
+
+# Full RELRO for the executables (lintian's hardening-no-bindnow): the dynamic relocations are
+# resolved at start and then made read-only. Link flags only, so objects and ccache are unchanged.
+add_link_options(LINKER:-z,relro LINKER:-z,now)
 
 add_library(fx_warnings INTERFACE)
 target_compile_options(fx_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${FX_WERROR}>:-Werror>
@@ -70,4 +85,8 @@ if(FX_BUILD_BENCH)
 endif()
 if(FX_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+if(FX_BUILD_APP)
+  include(cmake/install.cmake)    # cmake --install: the layout docs/packaging.md describes
+  include(cmake/packaging.cmake)  # cpack: the Debian package (scripts/package.sh)
 endif()

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Google Benchmarks (Debian's libbenchmark-dev). Results and commands: docs/PERFORMANCE.md.
 find_package(benchmark REQUIRED)
 file(GLOB FX_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")

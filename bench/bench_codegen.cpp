@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Code generation and glslang validation cost on synthetic graphs of 10 .. 10 000 nodes, and
 // warm validation of the Mandelbulb example. Run: build/release/bench/bench_codegen
 // (docs/PERFORMANCE.md records the figures and the exact command).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The cone pre-pass (multi-resolution first hit) in the CLI renderer: for each scene in
 // bench/scenes/ (render defaults), the baked glsl target drawn by fx::Renderer (tiled, as
 // `fxplorer render` draws, the probed bound included) with RenderSettings::cone_prepass on and off, interleaved frame

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Editor edits on big graphs: paste into a graph that already holds every pasted id, so each
 // pasted node needs a fresh id (the case issue 11 found quadratic). Run:
 // build/release/bench/bench_editor (docs/PERFORMANCE.md records the figures and the command).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Ray marching, generated vs hand-written (issue 6). For each scene it draws, in one process
 // and interleaved frame by frame, the naive hand-written shader in bench/handwritten/ and the
 // generated shader of the equivalent graph in graphs/bench/, once per march configuration

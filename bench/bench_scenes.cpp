@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Render defaults vs a hand-written shader (issue 12). For each scene in bench/scenes/ (graphs
 // whose render nodes are left at their defaults: only the camera is set), the graph is exported
 // for the Shadertoy target (params baked) and the hand-written seed-style shader of the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Helpers shared by the plain-main benchmarks (bench_raymarch, bench_scenes, bench_cone).
 #include <time.h>

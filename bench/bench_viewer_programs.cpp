@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's programs of one graph (issue 12): the uniform one (target glsl-live: every param a
 // uniform but enums and those at a fast value, what an edit draws first), the general uniform
 // one (glsl-live with CodegenOptions::fast_values off: what the viewer draws once an edit has

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The "Graph size" table of docs/PERFORMANCE.md: `check` and `compile` of chains of 1 000, 8 000
 # and 20 000 sdf nodes and of a graph with a 1e5-key track, each capped at 300 s, without the
 # validation cache (FXPLORER_CACHE_DIR= : glslang runs every time).

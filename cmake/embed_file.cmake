@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Writes a C++ source defining `std::string_view fx::FUNCTION()` that returns one file's bytes, so
 # an executable carries a data file (the web page template, editor/web/) as it carries nodes/.
 # Invoked at build time with -DINPUT=<file> -DOUTPUT=<file.cpp> -DFUNCTION=<name>.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Writes a C++ source holding every node file as a byte array, so the fxplorer executable
 # carries its node library and runs from any folder. Invoked at build time with
 #   -DNODES_DIR=<nodes/> -DOUTPUT=<file.cpp>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # editor/model: the editor's logic (commands, undo/redo, connect validation, clipboard), with no
 # window, so tests drive it directly. editor/viewer: the GLFW + ImGui window. editor/*.cpp: the
 # fxplorer executable's subcommands (cmd_*.cpp) and main.
@@ -31,6 +32,7 @@ list(REMOVE_ITEM FX_CLI_SOURCES ${FX_GL_COMMAND_SOURCES} "${CMAKE_CURRENT_SOURCE
 add_library(fx_cli STATIC ${FX_CLI_SOURCES})
 target_include_directories(fx_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(fx_cli PUBLIC FX_VERSION="${PROJECT_VERSION}")
+set_source_files_properties(main.cpp PROPERTIES COMPILE_DEFINITIONS "FX_RELEASE_DATE=\"${FX_RELEASE_DATE}\"")
 target_link_libraries(fx_cli PUBLIC fx_core fx_glsl fx_editor_model CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE fx_warnings)
 # The page template of fxplorer export (editor/web/), embedded at build time as nodes/ are.
@@ -45,6 +47,10 @@ target_sources(fx_cli PRIVATE "${FX_WEB_TEMPLATE_CPP}")
 
 add_executable(fxplorer main.cpp gl_forward.cpp)
 target_link_libraries(fxplorer PRIVATE fx_cli fx_warnings)
+# Installed, fxplorer-gl is no command of its own: <prefix>/libexec/fxplorer/ (cmake/install.cmake),
+# which fxplorer finds relative to itself, so the prefix can move.
+file(RELATIVE_PATH FX_GL_DIR_FROM_BINDIR "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBEXECDIR}/fxplorer")
+set_source_files_properties(gl_forward.cpp PROPERTIES COMPILE_DEFINITIONS "FX_GL_DIR_FROM_BINDIR=\"${FX_GL_DIR_FROM_BINDIR}\"")
 
 file(GLOB_RECURSE FX_VIEWER_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp")
 # main.cpp alone differs between the two (FX_CLI_GL: no forwarding), so the other sources keep
@@ -56,3 +62,16 @@ add_executable(fxplorer-gl ${FX_GL_COMMAND_SOURCES} ${FX_VIEWER_SOURCES})
 target_link_libraries(fxplorer-gl PRIVATE fxplorer_gl_main fx_cli fx_engine fx_editor_model fx_warnings glfw
                       PkgConfig::IMGUI PkgConfig::EPOXY)
 add_dependencies(fxplorer fxplorer-gl)  # fxplorer is not whole without it
+
+# The manual page and the bash completion, from the command line's own definitions (cli_docs.h),
+# so they never drift from --help. Part of `all`: the install and the package take them from here.
+set(FX_MAN_PAGE "${CMAKE_CURRENT_BINARY_DIR}/fxplorer.1")
+set(FX_BASH_COMPLETION "${CMAKE_CURRENT_BINARY_DIR}/fxplorer.bash-completion")
+add_custom_command(
+  OUTPUT "${FX_MAN_PAGE}" "${FX_MAN_PAGE}.gz" "${FX_BASH_COMPLETION}"
+  COMMAND fxplorer-gl --man-page > "${FX_MAN_PAGE}"
+  COMMAND gzip -9 -n -c "${FX_MAN_PAGE}" > "${FX_MAN_PAGE}.gz"
+  COMMAND fxplorer-gl --bash-completion > "${FX_BASH_COMPLETION}"
+  DEPENDS fxplorer-gl
+  COMMENT "Writing the manual page and the bash completion from fxplorer's command line")
+add_custom_target(fxplorer_cli_docs ALL DEPENDS "${FX_MAN_PAGE}.gz" "${FX_BASH_COMPLETION}")

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer-gl's graph_to_bake (baked_bound.h): a headless context made only when the graph
 // needs a probe, so a compile of a bounded graph costs no EGL start.
 #include "baked_bound.h"

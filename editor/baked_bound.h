@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The probed scene bound for the commands that bake (fx/bound_probe.h, issue 12). Defined twice,
 // as the heavy commands are (docs/architecture.md, "Libraries and what they link"): in the light

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the subcommands share: loading the node library, printing and raising input errors,
 // checking outputs, parsing option values.
 #include <unistd.h>
@@ -120,7 +121,8 @@ void write_output(const std::string& output, std::string_view bytes) {
   write_file_atomically(output, bytes);
 }
 
-std::string version_line() { return std::string("fxplorer ") + FX_VERSION + " (" + kGeneratorVersion + ")"; }
+std::string program_version() { return std::string("fxplorer ") + FX_VERSION; }
+std::string version_line() { return program_version() + " (" + kGeneratorVersion + ")"; }
 
 std::vector<double> parse_number_list(const std::string& option, const std::string& text) {
   std::vector<double> values;

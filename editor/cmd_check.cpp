@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer check: load, generate and validate graphs without rendering (CI, pre-commit hooks).
 #include <iostream>
 

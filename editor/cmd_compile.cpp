@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer compile: write the generated shader of a graph for one of the codegen's targets.
 #include <iostream>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer export: one self-contained HTML page that plays a graph in WebGL2 (docs/web-export.md).
 // The page is editor/web/page_template.html with three markers filled: the title, the graph
 // (canonical JSON, what `fxplorer extract page.html` gives back) and the config (the "webgl2"

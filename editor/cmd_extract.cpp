@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer extract: the graph a render or a page carries, byte for byte once it reads as a graph
 // (a file someone sent may carry anything: fx/extracted_graph.h).
 #include <filesystem>

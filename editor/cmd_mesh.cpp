@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer mesh: a graph's distance field -> a glTF 2.0 triangle mesh (.glb, or .gltf + .bin).
 #include <unistd.h>
 

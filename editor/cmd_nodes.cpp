@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer nodes: the node library with its docs, as text, JSON or Markdown (docs/nodes.md).
 #include <iostream>
 #include <nlohmann/json.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer render: a graph (or an image carrying one) -> an image file, headless through EGL.
 #include <unistd.h>
 
@@ -106,20 +107,6 @@ ImageFormat choose_format(const RenderOptions& o) {
                             "' (png, exr, tif, jpg); use --format");
   }
   return *from_path;
-}
-
-Graph load_input(const std::string& input, const NodeLibrary& library) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(input, ec)) bad_input(input, "no such file", DiagnosticKind::Io);
-  if (!looks_like_image_file(input)) return load_graph_file(input, library);
-  std::optional<std::string> embedded;
-  try {
-    embedded = read_embedded_graph(input);
-  } catch (const std::exception& e) {
-    bad_input(input, e.what());
-  }
-  if (!embedded) bad_input(input, "the image carries no fxplorer graph (only fxplorer's PNG and EXR renders do)");
-  return parse_graph(*embedded, input, library);
 }
 
 // Writes the override into the graph itself, so the picture and the graph it carries agree.
@@ -317,7 +304,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   // Everything about the input is checked before a GL context is made: bad input is exit 2
   // whether or not this machine can render.
   NodeLibrary library = load_node_library(global);
-  Graph graph = load_input(o.input, library);
+  Graph graph = load_graph_input(o.input, library);
   if (!o.camera.empty()) apply_camera(graph, library, parse_camera(o.camera));
   // What the image will carry must be what a reader takes back (image_io.h): refused before the render.
   if (format && format_carries_graph(*format)) {
@@ -380,7 +367,7 @@ int render_command(const GlobalOptions& global, const RenderOptions& o) {
   if (sequence) {
     sequence->format = *format;
     sequence->quiet = o.quiet;
-    sequence->generator = std::string("fxplorer ") + FX_VERSION + " (" + kGeneratorVersion + ")";
+    sequence->generator = version_line();
     return report_loop_guards(renderer, o.input, render_sequence(renderer, graph, shader, settings, *sequence));
   }
 
@@ -506,6 +493,20 @@ void register_render(CLI::App& app, const GlobalOptions& global, CommandBody& ru
     options->resume_frames = resume->count() > 0 && options->resume.empty();
     run = [&global, options] { return render_command(global, *options); };
   });
+}
+
+Graph load_graph_input(const std::string& input, const NodeLibrary& library) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(input, ec)) bad_input(input, "no such file", DiagnosticKind::Io);
+  if (!looks_like_image_file(input)) return load_graph_file(input, library);
+  std::optional<std::string> embedded;
+  try {
+    embedded = read_embedded_graph(input);
+  } catch (const std::exception& e) {
+    bad_input(input, e.what());
+  }
+  if (!embedded) bad_input(input, "the image carries no fxplorer graph (only fxplorer's PNG and EXR renders do)");
+  return parse_graph(*embedded, input, library);
 }
 
 }  // namespace fx::cli

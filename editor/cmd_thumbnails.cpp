@@ -1,5 +1,8 @@
+// SPDX-License-Identifier: MIT
 // fxplorer thumbnails: the Library panel's thumbnails rendered headless into its cache (or a
 // folder), for every graph under a folder and, with --node-types, every node type that previews.
+// fxplorer thumbnail: one graph's picture at a size, the freedesktop thumbnailer's command
+// (editor/desktop/fxplorer.thumbnailer: file managers show graph files by their picture).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -114,7 +117,52 @@ int thumbnails_command(const GlobalOptions& global, const ThumbnailOptions& o) {
   return bad ? kExitBadInput : failed ? kExitFailure : kExitOk;
 }
 
+struct SingleThumbnailOptions {
+  std::string input, output;
+  int size = 256;
+  int samples = 4;
+};
+
+// The file manager asks for a size (its longest side, 128 to 1024 in practice) and reads a PNG:
+// the picture is 4:3 like the Library's, so a 4:3 graph fills it.
+int thumbnail_command(const GlobalOptions& global, const SingleThumbnailOptions& o) {
+  if (o.size < 8 || o.size > kMaxThumbnailSide)
+    bad_input("", "--size " + std::to_string(o.size) + ": expected 8.." + std::to_string(kMaxThumbnailSide));
+  if (o.samples < 1 || o.samples > kMaxThumbnailSamples)
+    bad_input("", "--samples " + std::to_string(o.samples) + ": expected 1.." + std::to_string(kMaxThumbnailSamples));
+  check_output_writable(o.output);
+  const NodeLibrary library = load_node_library(global);
+  const Graph graph = load_graph_input(o.input, library);
+  const int width = o.size, height = std::max(1, (o.size * 3 + 2) / 4);
+  const GeneratedShader shader = naming_file(o.input, [&] { return thumbnail_shader(graph, library); });
+  HeadlessGlContext context;
+  Renderer renderer;
+  naming_file(o.input, [&] { renderer.set_shader(shader); });
+  RenderJob job(renderer, thumbnail_settings(graph, library, width, height, o.samples));
+  while (!job.step(1e9)) {
+  }
+  Image image = job.take_image();
+  for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 1.0f;
+  write_thumbnail(image, o.output, serialize_graph_compact(graph));
+  return kExitOk;
+}
+
 }  // namespace
+
+void register_thumbnail(CLI::App& app, const GlobalOptions& global, CommandBody& run) {
+  auto options = std::make_shared<SingleThumbnailOptions>();
+  CLI::App* cmd = app.add_subcommand("thumbnail", kThumbnailAbout);
+  cmd->footer(
+      "The freedesktop thumbnailer entry (share/thumbnailers/fxplorer.thumbnailer) runs\n"
+      "`fxplorer thumbnail --size %s %i %o`; the PNG is SIZE wide and 3/4 as tall, and carries the graph.");
+  cmd->add_option("input", options->input, "Graph file, or a PNG or EXR render that carries one")
+      ->required()
+      ->type_name("GRAPH.json|IMAGE.png");
+  cmd->add_option("output", options->output, "The thumbnail to write")->required()->type_name("OUT.png");
+  cmd->add_option("-s,--size", options->size, "Width in pixels (the height is 3/4 of it)")->capture_default_str();
+  cmd->add_option("--samples", options->samples, "Jittered samples per pixel")->capture_default_str();
+  cmd->callback([&run, &global, options] { run = [&global, options] { return thumbnail_command(global, *options); }; });
+}
 
 void register_thumbnails(CLI::App& app, const GlobalOptions& global, CommandBody& run) {
   auto options = std::make_shared<ThumbnailOptions>();

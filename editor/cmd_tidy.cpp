@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer tidy: rewrite graph files with the editor's layered layout (Edit > Tidy layout). Only
 // the "position" arrays change, in place in the file's own text (hand-written files keep their
 // formatting, so diffs show just the moves); the result is checked by loading it again, and the

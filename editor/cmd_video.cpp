@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer video: a folder of numbered frames (render --frames) -> one H.264 video through ffmpeg.
 #include <algorithm>
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer view: the window with the node editor (editor/viewer/).
 #include <filesystem>
 #include <iostream>
@@ -6,6 +7,7 @@
 #include <unistd.h>
 
 #include "commands.h"
+#include "model/library_index.h"
 #include "viewer/viewer_app.h"
 
 namespace fx::cli {
@@ -116,6 +118,7 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       v.shot_samples = o->shot_samples;
       v.until_still = o->until_still;
       v.graph_file = o->file;
+      v.generator = program_version();
       // A graph file that does not exist yet is a new graph to create there (if its folder can
       // take it: a missing or read-only folder is refused now, as every writing command does).
       if (std::error_code ec;
@@ -125,6 +128,9 @@ void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run)
       }
       if (v.graph_file.empty()) {
         v.graph_file = find_in_source("graphs/examples/mandelbulb.json");
+        if (const fs::path shipped = editor::find_examples_dir(executable_dir());
+            v.graph_file.empty() && !shipped.empty())
+          v.graph_file = shipped / "examples" / "mandelbulb.json";
         if (v.graph_file.empty())
           throw InputError(
               {{"", 0, 0, "", "", "no graph given and graphs/examples/mandelbulb.json not found; pass a graph file",

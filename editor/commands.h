@@ -1,8 +1,10 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The fxplorer subcommands. Each lives in its own cmd_<name>.cpp and registers itself on the
 // CLI11 app; main.cpp only wires them up and maps exceptions to exit codes.
 #include <CLI/CLI.hpp>
 
+#include "fx/graph.h"
 #include "fx/node_library.h"
 
 #include <functional>
@@ -57,6 +59,8 @@ auto naming_file(const std::string& file, Body&& body) -> decltype(body()) {
 
 // "fxplorer 0.1.0 (generator version)": --version, and the generator written into renders and meshes.
 std::string version_line();
+// "fxplorer 0.1.0": the generator field of the graphs the viewer saves.
+std::string program_version();
 
 // Throws an InputError (exit 2) with one diagnostic about `file` ("" for an option: kind Option
 // unless told otherwise).
@@ -86,6 +90,13 @@ inline constexpr const char* kThumbnailsAbout =
 inline constexpr const char* kMeshAbout =
     "Mesh a graph's distance field to glTF 2.0 (headless; llvmpipe without a GPU)";
 
+// A graph file, or a PNG/EXR render carrying one (bad input otherwise): render and thumbnail's
+// input. fxplorer-gl only (cmd_render.cpp: it reads images).
+Graph load_graph_input(const std::string& input, const NodeLibrary& library);
+
+inline constexpr const char* kThumbnailAbout =
+    "Render one graph (or a PNG that carries one) to a thumbnail PNG: the file managers' thumbnailer";
+
 // In the light fxplorer: when the command line names render, extract, view or mesh, replaces
 // this process with fxplorer-gl next to it (same arguments); returns otherwise.
 void run_gl_command_if_named(int argc, char** argv);
@@ -101,5 +112,6 @@ void register_tidy(CLI::App& app, const GlobalOptions& global, CommandBody& run)
 void register_video(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_export(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_thumbnails(CLI::App& app, const GlobalOptions& global, CommandBody& run);
+void register_thumbnail(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 
 }  // namespace fx::cli

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Frame sequences and video encoding for `render --frames` and `fxplorer video`.
 #include "frame_sequence.h"
 

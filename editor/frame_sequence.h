@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Frame sequences for `render` (docs/animation.md): which frames (--frames, --shard), where
 // (a printf-style %0Nd pattern), skipping complete ones (--resume), one GL context and one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The light fxplorer's side of the executable split: check, compile, nodes and tidy run here
 // (JSON, the code generator and glslang only, so it starts in milliseconds); render, extract,
 // view, mesh and video run in fxplorer-gl, which links GL, OpenImageIO, GLFW and the viewer. This file
@@ -20,19 +21,29 @@
 namespace fx::cli {
 namespace {
 
-constexpr std::string_view kGlCommands[] = {"render", "extract", "view", "mesh", "video", "thumbnails"};
+constexpr std::string_view kGlCommands[] = {"render", "extract", "view", "mesh", "video", "thumbnails", "thumbnail"};
 
+// Beside fxplorer in a build tree; in an installed prefix, <prefix>/libexec/fxplorer/fxplorer-gl
+// (FX_GL_DIR_FROM_BINDIR, relative, so the prefix can move): it is no command of its own.
+std::filesystem::path installed_gl_binary(const std::filesystem::path& dir) {
+  return (dir / FX_GL_DIR_FROM_BINDIR / "fxplorer-gl").lexically_normal();
+}
 std::filesystem::path gl_binary(char** argv) {
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return (ec ? std::filesystem::path(argv[0]) : self).parent_path() / "fxplorer-gl";
+  const std::filesystem::path dir = (ec ? std::filesystem::path(argv[0]) : self).parent_path();
+  if (!std::filesystem::exists(dir / "fxplorer-gl", ec) && std::filesystem::exists(installed_gl_binary(dir), ec))
+    return installed_gl_binary(dir);
+  return dir / "fxplorer-gl";  // also what the error names when neither is there
 }
 
 [[noreturn]] void exec_gl_binary(char** argv) {
   const std::filesystem::path gl = gl_binary(argv);
   // argv[0] stays as the user typed it: CLI11 names the program after it in usage lines.
   ::execv(gl.c_str(), argv);
-  print_failure("cannot start " + gl.string() + ": " + std::strerror(errno));
+  const int error = errno;
+  print_failure("cannot start " + gl.string() + " (or " + installed_gl_binary(gl.parent_path()).string() +
+                "): " + std::strerror(error));
   std::exit(kExitFailure);
 }
 
@@ -52,6 +63,9 @@ void run_gl_command_if_named(int argc, char** argv) {
   g_argv = argv;
   // CLI11 takes a token that equals a subcommand name as that subcommand wherever it stands (an
   // option value included), so any such token before "--" means fxplorer-gl must parse the line.
+  // The manual page and the completion list every command's options: fxplorer-gl defines them.
+  if (argc == 2 && (std::string_view(argv[1]) == "--man-page" || std::string_view(argv[1]) == "--bash-completion"))
+    exec_gl_binary(argv);
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (arg == "--") break;
@@ -87,6 +101,9 @@ void register_mesh(CLI::App& app, const GlobalOptions&, CommandBody& run) {
 }
 void register_video(CLI::App& app, const GlobalOptions&, CommandBody& run) {
   register_forward(app, "video", kVideoAbout, run);
+}
+void register_thumbnail(CLI::App& app, const GlobalOptions&, CommandBody& run) {
+  register_forward(app, "thumbnail", kThumbnailAbout, run);
 }
 void register_thumbnails(CLI::App& app, const GlobalOptions&, CommandBody& run) {
   register_forward(app, "thumbnails", kThumbnailsAbout, run);

@@ -1,9 +1,11 @@
+// SPDX-License-Identifier: MIT
 // fxplorer: the command-line entry point. Subcommands live in cmd_<name>.cpp; this file wires
 // them up and maps failures to exit codes (0 ok, 1 failure while working, 2 bad input).
 #include <iostream>
 #include <new>
 #include <nlohmann/json.hpp>
 
+#include "cli_docs.h"
 #include "commands.h"
 #include "fx/codegen.h"
 #include "fx/diagnostics.h"
@@ -34,7 +36,10 @@ int main(int argc, char** argv) {
   register_video(app, global, run);
   register_export(app, global, run);
   register_thumbnails(app, global, run);
+  register_thumbnail(app, global, run);
 
+  // --man-page and --bash-completion: the build installs what they print (cli_docs.h).
+  if (print_cli_docs_if_asked(argc, argv, app, {FX_VERSION, FX_RELEASE_DATE})) return kExitOk;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

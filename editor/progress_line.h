@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The one-line progress bar long commands (render, mesh) draw on stderr: redrawn at most ten
 // times a second so it costs nothing measurable. Callers show it only on a terminal.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "thumbnail_render.h"
 
 #include <fstream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Rendering and caching library thumbnails (model/library_index.h keys and lists them), shared by
 // `fxplorer thumbnails` and the viewer's Library panel, both in fxplorer-gl.

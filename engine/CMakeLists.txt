@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The engine, one static library per dependency (docs/architecture.md, "Libraries and what they
 # link"): a library's sources are the .cpp files under its folder src/<lib>/, so a new file lands
 # in the library of the folder it is put in. Public headers for all of them are in include/fx.

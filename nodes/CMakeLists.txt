@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The node library is data: one .glsl file per node. This target embeds them all into the
 # binary; the engine also reads user folders (--nodes DIR, FXPLORER_NODES) at run time.
 file(GLOB_RECURSE FX_NODE_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.glsl"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The node library files compiled into the binary (see cmake/embed_nodes.cmake).
 #include <span>

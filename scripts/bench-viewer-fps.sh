@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Presented frames per second of `fxplorer view` under Xvfb: while still (accumulating), while
 # orbiting (--orbit-demo) and while an F12 screenshot (1920x1080, 16 samples) renders in the
 # background, at 960x540 and 1920x1080. The viewer's own tally is quoted (test-mode report on

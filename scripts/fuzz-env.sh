@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Sourced by scripts/fuzz.sh and scripts/fuzz-smoke.sh: where each harness's seeds, dictionary
 # and working corpus live, and the libFuzzer flags every run uses (docs/fuzzing.md).
 FUZZ_BUILD=build/fuzz

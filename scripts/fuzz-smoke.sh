@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # CI's fuzz smoke run: builds the fuzz preset (clang-14, ASan + UBSan) and runs every harness
 # for FX_FUZZ_SMOKE_SECONDS (default 20) from its seeds, two at a time, with a fixed random seed
 # (FX_FUZZ_SEED, default 1) so that CI replays the same mutations; fails on any crash,

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # A long fuzz run of one harness: scripts/fuzz.sh HARNESS SECONDS [libFuzzer flags...]
 # e.g. scripts/fuzz.sh graph 600, or scripts/fuzz.sh paste 600 -fork=1 -ignore_crashes=1.
 # The corpus grows in build/fuzz/corpus/HARNESS (kept between runs); crashes, timeouts and

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs every package fxplorer needs on Debian 12 (bookworm). Idempotent: re-running
 # only installs what is missing. All third-party code comes from Debian; nothing is vendored.
 set -euo pipefail
@@ -26,6 +27,9 @@ packages=(
   chromium nodejs
   # iinfo: the EXR passes test reads the channel names as a compositor's tools list them
   openimageio-tools
+  # the Debian package (scripts/package.sh, scripts/test-package.sh): dpkg-shlibdeps and file for
+  # CPack's computed Depends, lintian, and what the installed package's test reads with
+  dpkg-dev file lintian man-db desktop-file-utils shared-mime-info libglib2.0-bin
 )
 
 missing=()

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # docs/images/animation-contact-sheet.png: four frames (first, one third, two thirds, last) of
 # each graphs/animations/*.json at 240x135, one animation a row, tiled by ffmpeg.
 #   scripts/make-contact-sheet.sh [build/release/editor/fxplorer]

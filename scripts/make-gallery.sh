@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Regenerates docs/gallery.md and docs/gallery/*.png: a small render of every example graph,
 # made by fxplorer's own render command. Usage: scripts/make-gallery.sh [build dir]
 set -euo pipefail

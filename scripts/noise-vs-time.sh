@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Time to a noise level, direct vs path integrator (docs/PERFORMANCE.md, "time to noise"). Each
 # graph is rendered with its render node's integrator set to direct and to path (the same camera,
 # lights and material; a temporary copy of the graph), in one run so the two are timed under the

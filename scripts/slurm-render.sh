@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Renders an fxplorer animation on a Slurm cluster (docs/animation.md): a job array whose tasks
 # each render a chunk of frames with --resume (a requeued or resubmitted task redoes only the
 # frames it lacks), then a job that waits for every task (afterok) and encodes the video.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # GoogleTest executables, one per set of libraries; every TEST becomes a CTest test
 # (gtest_discover_tests). tests/core/*.cpp: fx_core_tests, linked with fx_core alone (the graph
 # model, graph files, node library and code generator build without GL, glslang or OpenImageIO).
@@ -23,12 +24,20 @@ target_link_libraries(fx_tests PRIVATE fx_engine fx_editor_model fx_warnings GTe
 target_compile_definitions(fx_tests PRIVATE
   FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  FX_BINARY="$<TARGET_FILE:fxplorer>")
+  FX_BINARY="$<TARGET_FILE:fxplorer>"
+  FX_VERSION_FOR_TESTS="${PROJECT_VERSION}")
 add_dependencies(fx_tests fxplorer fxplorer-gl)
 # The record of shaders glslang accepted (engine/src/glsl/validation_cache.h) goes to the build
 # folder, not the user's ~/.cache.
 gtest_discover_tests(fx_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "FXPLORER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache")
+
+# `cmake --install` into a temporary prefix, then the installed program run from there and from
+# the prefix moved elsewhere (nothing names the build tree). scripts/test-package.sh does the same
+# for the Debian package, as root.
+add_test(NAME install_tree
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/install/test_install_tree.sh" "${PROJECT_BINARY_DIR}")
+set_tests_properties(install_tree PROPERTIES LABELS install TIMEOUT 240)
 
 # The render farm for real (ctest -L slurm runs it alone): a single-node Slurm started by the
 # script from a temporary slurm.conf (root: munged, slurmctld, slurmd), scripts/slurm-render.sh.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The code node's test scenes, shared by tests/core/test_code_node.cpp and
 // tests/test_code_node_render.cpp: one sdf node 'ball' (a code sphere or the built-in one) lit and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Image comparison for render tests: a tolerance that a wrong picture cannot pass (mean absolute
 // error AND the fraction of pixels off by more than a threshold), failures that say where the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "random_graph.h"
 
 #include "model/editor_document.h"  // param_port_type: which value ports drive a param

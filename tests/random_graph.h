@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Random VALID graphs built from the node library's own types, for property tests: node types
 // picked by the port they feed, params within their ranges (sometimes exactly at an end) or

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Shared by the CLI tests: a fresh folder per test and `fxplorer` run with its output captured
 // (RenderCliTest: the render output tests, stderr only; FolderCliTest: run inside the folder,

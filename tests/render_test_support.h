@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Shared by the render tests: one headless GL context per test process, shaders written by
 // hand to the renderer contract (so renderer tests do not depend on the node library), and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Keyframe animation (fx/animation.h, docs/animation.md): interpolation, the "animation"
 // section's validation (one line each, with the JSON pointer), format migration and canonical
 // saving, and the generator keeping animated params as uniforms when it bakes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The probed scene bound (fx/bound_probe.h, issue 12): where no node declares a bound, shells of
 // field samples on the GPU give a sphere that holds the surface (a known answer: a code sphere
 // without "bound"), refuse fields that are near everywhere (a plane, a repetition), keep the hit

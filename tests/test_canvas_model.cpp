@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The canvas's window-free logic: link hit tests, framing nodes, placing new nodes, tidy layout,
 // and the file browser's listing.
 #include <gtest/gtest.h>

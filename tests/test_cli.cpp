@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The fxplorer executable: exit codes (0 ok, 2 bad input or usage), messages on stderr and
 // nothing on stdout for bad input, compile output that Debian's glslangValidator accepts as a
 // file, and no file left behind on failure.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A shared graph's code node cannot hang the GPU or go silent (docs/code-node.md, "What a shared
 // graph's code can and cannot do"): each loop form that never ends renders in bounded time with
 // its guard's flag naming the node, the picture drawn past the loop; `render` says so and exits

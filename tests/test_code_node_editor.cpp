@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The editor's code-node edits without a window (model/code_commands.h): the add menu's entries
 // add a working code node, a burst of body edits is one undo step, float params are added and
 // removed (refused while the body uses them), a bad edit is refused with the reason. The

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The code node with glslang and the renderer (docs/code-node.md): its shaders compile in every
 // dialect, glslang errors point at the line inside its body, and pictures: a code sphere draws
 // the built-in sphere (its params reach the shader), a code fold inside `iterate` the built-in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The code generator: each pass on its own, then the emitted shader's shape, determinism,
 // injection safety and the line -> node map that lets errors name their node.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The codegen's table of targets (fx/codegen_targets.h) and what each target emits: only the
 // prelude fragments and output functions its entry point and the scheduled nodes reach, node
 // bodies indented, uniforms annotated; the CLI lists the table; every example graph compiles for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The cone pre-pass (multi-resolution first hit: per tile in render_job.cpp, over the whole
 // progressive picture in renderer.cpp) and the stats mode
 // (fx/render_stats.h): the pre-pass starts rays later without changing what they hit, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Typed diagnostics: every kind of bad input carries its DiagnosticKind (code reacts to the kind,
 // never to a message's words); node-file metadata problems name their exact line, column and
 // JSON pointer; the generator's schedule relies on validation for cycles; an atomic write that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's resolve through a program of its own (Target::Display, Renderer::set_display_shader):
 // the same picture as the scene program's mode 1, following the display params as they are set,
 // without any of the scene's code in it; and the tiles of a render (RenderSettings::display).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Generated documentation stays true to the code: docs/nodes.md is what `fxplorer nodes
 // --markdown` prints today. Regenerate with:
 //   build/release/editor/fxplorer nodes --markdown > docs/nodes.md

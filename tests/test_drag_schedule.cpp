@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's drag programs (issue 12) in the schedule, no GL (editor/model/bake_schedule.h):
 // which params an edit changed, when a drag program is asked for, when it is swapped in and out,
 // and the baked program once still. The viewer carrying it out is tests/test_editor_viewer.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The editor model without a window: commands, undo/redo, connect rules, clipboard, save.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The editor's group edits without a window (editor/model/group_commands.h): Ctrl+G on the
 // composed Mandelbox's fold chain, exposing a param, editing inside the group (Tab), undo and
 // redo, Ctrl+Alt+G, and "save group as node" used from a new graph.

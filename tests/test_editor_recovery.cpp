@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Recovery files without a window: this process's autosave is never offered to itself, files of
 // processes that are gone are, newest first, and anything unreadable is skipped.
 #include <gtest/gtest.h>
@@ -16,8 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using fx::editor::orphaned_recoveries;
-using fx::editor::remove_dead_temporaries;
 using fx::editor::RecoveryFile;
+using fx::editor::remove_dead_temporaries;
 
 // The pid of a process that has exited (and been reaped), so no process runs with it.
 long finished_pid() {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer in a real window under Xvfb: screenshots of the whole window, hot reload, and
 // scripted input (replay files in tests/viewer/) through the real UI.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The example graphs under graphs/: each loads, carries a title and a one-line description,
 // compiles for both targets and validates with glslang; each renders a picture that is not
 // blank; and the composed fractals (built from fold steps inside iterate) render the same image

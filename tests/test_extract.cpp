@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer extract on files someone sent (editor/cmd_extract.cpp, fx/extracted_graph.h): what a
 // PNG or a page carries must read as a graph (the bounded JSON reader, the graph format) or the
 // command says so in one line naming the file and exits 2, writing nothing; and what it writes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Framing the fractal (editor/model/framing.h) against CPU ports of the example graphs' distance
 // estimates: the measured extent must match the surface found by a brute-force scan.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every command that writes, on a disk that fills up: exit 1, one line on stderr naming the file
 // and the OS error, the previous file byte for byte, no temporary file left (atomic_write.h).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Replays every input in tests/fuzz/regressions/<harness>/ through that harness's checks
 // (tests/fuzz/fuzz_checks.h), so the minimised inputs of fixed fuzz findings run in every build,
 // with or without clang.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Group files and node folders through the real binary (issue 25): a shared graph naming a saved
 // group the recipient does not have, a group file named like a built-in, a deep chain of group
 // files, and a per-user node folder with a link loop or an unreadable part. Each was a segfault

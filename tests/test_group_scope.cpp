@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Editing inside a group as the canvas and the inspector do (model/group_commands.h, GroupScope):
 // each edit on the inner document is one undo step of the top document, a drag merges, nested
 // groups, a problem's path enters the groups, and the exposed param's fields.

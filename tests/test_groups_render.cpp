@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Grouping changes no pixel: the composed Mandelbox rendered as it is, with its fold chain as an
 // inline group, as the library's mandelbox_step, nested, and ungrouped again; an exposed param
 // changes the picture exactly as the inner param it stands for.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Regression tests for the hostile inputs of issue 11, each with its minimised input: nesting
 // that overflowed the stack, exceptions that escaped as nlohmann errors, undefined casts, paths
 // that were quadratic, wrong positions, and the CLI's output of many or unexpected problems.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Hoisted values (issue 12): a node file's `//--- hoist` section names values of its params alone
 // (a rotation matrix) that the code generator computes once per pixel in fx_hoist(), called first
 // in every target's entry, instead of at each field evaluation inside the march and fold loops.

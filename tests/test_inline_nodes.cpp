@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Large graphs write single-use sdf nodes inside their consumer (codegen/inline_nodes.h): a
 // chain of 8 000 nodes is a few hundred functions, not 16 000, each inlined line still names its
 // node, and every example graph draws the same picture with everything inlined that can be.

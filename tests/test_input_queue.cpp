@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's input queue, key routing and autosave timing without a window: a tap of any
 // length is seen exactly once, typed text keeps its order and its newlines, keys go where they
 // were pressed, and the recovery file is due within two seconds of an edit.

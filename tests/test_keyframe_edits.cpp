@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Keyframe edits as document commands (editor/model/keyframe_edits.h), no window: set, replace,
 // delete and move keys, key the camera, timing; undo/redo; the graph stays valid and saves its tracks.
 #include <gtest/gtest.h>

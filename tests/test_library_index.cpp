@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Library panel's model (editor/model/library_index.h), without GL: thumbnail keys follow
 // what a thumbnail shows and nothing else, cached PNG headers are checked before a read, graph
 // folders and the node library are listed, and the search filters by name, doc and category.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Library panel through the real UI (tests/viewer/library.replay) at 1920x1080 under Xvfb:
 // typing right after Ctrl+L filters, a click on a node's thumbnail adds it, a click on a graph's
 // opens it, and the thumbnails rendered on the way are in the (test's own) cache.

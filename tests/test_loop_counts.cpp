@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Loop counts the bake does not unroll (issue 12, round 5; the codegen: tests/core/test_loop_counts.cpp):
 // every target that bakes validates with the marked counts wrapped, a bad mark in a user node
 // file is a warning naming it and `check` exits 2, and the baked picture is the plain bake's.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The march settings of the render node (issue 6): each technique is a param, so it must be
 // switchable without a recompile, and each must keep the picture: the bounding sphere and
 // over-relaxation keep the hit mask, the two normal estimates agree, the debug views show what

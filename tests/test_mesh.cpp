@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Mesh export: the streamed isosurface (closed, on the surface, the right volume), the GL field
 // sampler on real graphs, the glTF 2.0 files (parsed here byte by byte) and `fxplorer mesh`'s
 // bad-input handling.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // File > New's template and the shipped graphs opened as templates (editor/model/new_graph.h).
 #include <gtest/gtest.h>
 #include <unistd.h>

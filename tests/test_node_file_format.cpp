@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The node file parser: metadata, sections, placeholders, and the errors a node author sees.
 #include <algorithm>
 #include <gtest/gtest.h>

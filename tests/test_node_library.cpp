@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The node library: every node's metadata is complete and GPU-safe, and every node compiles in
 // isolation, through the real code generator and glslang, for both targets (GL 4.5 core with
 // uniforms, Shadertoy GLSL ES 3.00 baked), with its optional inputs unconnected and connected.

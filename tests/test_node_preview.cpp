@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Node previews (editor/model/node_preview.h): every previewable node of the example graphs
 // gets a preview graph that validates, generates and passes glslang; the cache key follows the
 // node's upstream params and ignores the rest of the graph; the bulb's preview draws a picture.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Inspector slider ranges (editor/model/param_range.h) on the real node library's params.
 #include <gtest/gtest.h>
 

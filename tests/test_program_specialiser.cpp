@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's specialised program (issue 12) without a window: the schedule of bakes and swaps
 // (editor/model/bake_schedule.h), the glsl-baked target (params constants, the camera and
 // animated params uniforms) drawing the uniform program's picture, a program prepared on a

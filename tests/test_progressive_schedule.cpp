@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's render budget without a window: what a still frame may spend, the moving scale,
 // and the report the viewer test reads.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The random-valid-graph property: every graph the generator builds from the node library's
 // types (tests/random_graph.h) validates, saves and reloads, generates for every target, glslang
 // accepts every shader, and a tiny render of a subset has only finite pixels.

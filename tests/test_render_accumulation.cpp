@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The renderer itself: jitter, accumulation, tiles, the progressive (viewer) path, parameters
 // without recompiling, and driver errors named on their node.
 #include <epoxy/gl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Adaptive sampling (`render --noise T`): in one picture the tiles of flat sky stop at the
 // minimum while the tiles of fractal detail go on (their anti-aliasing is noise); --noise 0
 // draws every tile's maximum; a render stopped and resumed from its checkpoint with --noise

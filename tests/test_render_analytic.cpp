@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Analytic checks of the whole render path (graph -> generated camera and march -> renderer ->
 // read-back orientation) against geometry that cannot be tuned: a pinhole camera's image of a
 // sphere and of a ground plane's horizon.

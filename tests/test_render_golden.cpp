@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Golden images: every graph under graphs/ rendered small and compared with its reference under
 // tests/golden/. Regenerate deliberately with FX_UPDATE_GOLDEN=1 (then look at the images).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Image files: every format writes, PNG and EXR carry the graph, writes are atomic, and the
 // `render` / `extract` commands turn a render back into its graph.
 #include <sys/wait.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // render's outputs beyond the display picture: EXR holds the scene-linear mean (PNG stays
 // display-referred, and each file says which), the AOV passes of `--passes` (Z, N, P, albedo,
 // steps and alpha of an analytic sphere against the ray-sphere values), their channel names as

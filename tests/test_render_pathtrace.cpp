@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Physics checks of the render node's thin lens and path integrator (nodes/core/pathtrace.glsl)
 // against closed forms: the circle of confusion of a thin lens, furnaces whose radiance is a
 // geometric series, the irradiance under a sphere light, and the Monte Carlo error falling with

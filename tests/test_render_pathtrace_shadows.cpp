@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shadow rays that run out of march steps (core/pathtrace.glsl, fx_shadow_exhausted): the path
 // integrator's lights and the volumetric fog count them as blocked, the direct integrator keeps
 // the seed's lit. A roof blocks all light here, and a shadow ray of one step cannot finish (it

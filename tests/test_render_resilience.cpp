@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Renders that survive the GPU: draws kept under a time budget by cutting tiles into smaller
 // pieces, a failed draw recovered from with the same picture, a render stepped a little at a
 // time, cancelled, checkpointed and resumed, and the progressive path advanced by a budget.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // render --frames: shards that cover a range exactly once with the same bytes as one render,
 // --resume after a kill finishing with every frame whole, frames carrying their graph and
 // number, the option errors (exit 2), and the video encoder (ffprobe counts frames and fps).

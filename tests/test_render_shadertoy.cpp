@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Shadertoy export, run the way Shadertoy runs it (mainImage called per pixel with
 // iResolution, iTime, iFrame, iMouse set by the host), must draw what the native renderer draws.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The executable split (editor/gl_forward.cpp): the light fxplorer links neither GL, a window
 // nor OpenImageIO, and hands render, extract, view and mesh to fxplorer-gl beside it so that
 // help, errors and exit codes read exactly as from the whole CLI.
@@ -102,7 +103,10 @@ TEST(Startup, MissingGlExecutableIsOneLineAndExitCodeOne) {
   fs::copy_file(kLight, dir / "fxplorer");
   const Output out = run(shell_quoted(dir / "fxplorer") + " render x.json");
   EXPECT_EQ(out.code, 1);
-  EXPECT_EQ(out.text, "fxplorer: cannot start " + (dir / "fxplorer-gl").string() + ": No such file or directory\n");
+  // Where a build keeps it and where an install does (../libexec/fxplorer/), both named.
+  EXPECT_EQ(out.text, "fxplorer: cannot start " + (dir / "fxplorer-gl").string() + " (or " +
+                          (dir.parent_path() / "libexec" / "fxplorer" / "fxplorer-gl").string() +
+                          "): No such file or directory\n");
   // The light commands need nothing beside them.
   const Output nodes = run(shell_quoted(dir / "fxplorer") + " nodes");
   EXPECT_EQ(nodes.code, 0) << nodes.text;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Helpers every kind of test shares: the example graph files and reading a file whole.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `fxplorer thumbnails DIR` through the light executable (forwarded to fxplorer-gl): one PNG per
 // good graph at the asked size, named by content hash; a second run finds them cached and renders
 // nothing; a corrupt cached file is rendered again; a bad graph is named and the exit code is 2.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The record of shaders glslang accepted (engine/src/glsl/validation_cache.h): successes are
 // recorded once per text and dialect, errors never, and switching it off writes nothing.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The issue's replayed-input group test (issue 15, "Done when"): through the real UI at
 // 1920x1080, the composed Mandelbox's fold chain is box-selected, grouped with a Ctrl+G tap, a
 // param exposed with the inspector's box, the group entered and left with Tab, saved as a node

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's input through the real window under Xvfb at a forced slow frame (--frame-ms 150):
 // 0 ms taps and typed text all land (the input queue), keys go to the panel under the mouse,
 // the close prompt's D closes the window without reaching the camera, Escape closes menus, and

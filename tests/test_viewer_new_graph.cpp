@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Issue 26's new-graph and read-only-example tests, through the real UI under Xvfb: a shipped
 // example opens as a template that Ctrl+S never writes over, File > New (Ctrl+N) goes through
 // the unsaved-changes prompt, and `fxplorer view missing.json` starts a new graph there.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's render budget under Xvfb: a still picture whose full-resolution sample spans many
 // UI frames, each frame's render work within its budget, accumulation reaching its samples; and
 // F12 as a background job that finishes while frames keep coming, or is cancelled.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fxplorer export (editor/cmd_export.cpp) without a browser: the page is self-contained, carries
 // the "webgl2" target's shader and its param table, gives its graph back to `fxplorer extract`
 // byte for byte, and refuses bad "exposed" lists and outputs with one line and exit 2. The page

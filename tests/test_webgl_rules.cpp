@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The WebGL rules glslang does not apply (engine/src/glsl/webgl_rules.h): each shader here was
 // compiled in Debian's Chromium (WebGL2 through ANGLE) when the rule was written, and the edges
 // are the ones measured there: ANGLE refused exactly the shaders these tests expect refused. The

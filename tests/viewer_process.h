@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Runs `fxplorer view` as a user would, in a real window under Xvfb, for the replayed-input tests:
 // in its own folder, with its XDG folders (config: recent files; state: recovery files; data: the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Layers by longest path, barycentre ordering sweeps, then top-down placement.
 #include "model/auto_layout.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Edit > Tidy layout: a layered layout (Sugiyama-style, kept simple). Each node's column is its
 // longest path to a sink (the render node on the right, its inputs to the left); within a column

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The autosave's timing (autosave_schedule.h).
 #include "model/autosave_schedule.h"
 

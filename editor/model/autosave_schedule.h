@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // When the viewer writes its recovery file (editor/model/recovery.h): once the document has been
 // still for `quiet` seconds after an edit, and during a run of edits (a slider dragged on and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The autosave thread (autosaver.h).
 #include "model/autosaver.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's autosave: the document's state is handed over at each edit (a copy of the graph,
 // made on the UI thread only when the revision changed), and a thread of its own writes the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/bake_schedule.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // When the viewer swaps its specialised programs in and out, with no GL: the state machine
 // editor/viewer/program_specialiser.* carries out. Three programs draw the graph:

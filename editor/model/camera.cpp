@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Camera motion in spherical coordinates around the target (orbit) or the eye (fly), y up.
 #include "model/camera.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's camera, window-free: the seed's orbit (drag rotates around a target, wheel/keys
 // zoom) and a free-flying world camera (WASD/QE + mouse look) whose speed follows the distance to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Canvas geometry: sizes, Bezier hit tests, framing.
 #include "model/canvas_geometry.h"
 

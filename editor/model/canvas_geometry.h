@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The node canvas's geometry without a window: node box sizes, link curves and their hit tests,
 // and the zoom and scroll that frame a set of nodes. The canvas (editor/viewer/node_canvas.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Code-node edits as commands (model/code_commands.h).
 #include "model/code_commands.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The editor's code-node edits (fx/code_node.h), no window code: the add menu's three code
 // entries, a new body (one undo step per editing burst: ReplaceGraph commands merge by node),

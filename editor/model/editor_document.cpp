@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // EditorDocument: commands, undo/redo by graph snapshots, connect rules, clipboard.
 #include "model/editor_document.h"
 
@@ -478,9 +479,10 @@ Change EditorDocument::redo() {
   return s.change;
 }
 
-void EditorDocument::save(const std::filesystem::path& path) {
+void EditorDocument::save(const std::filesystem::path& path, const std::string& generator) {
   if (!path.empty()) path_ = path;
   if (path_.empty()) throw std::runtime_error("no file name to save to");
+  if (!generator.empty()) graph_.generator = generator;  // informational: no undo step, no edit
   save_graph_file(graph_, path_);
   mark_saved();
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The editor's document: a graph, its file, the selection, and every edit as a command with
 // undo/redo. No window code: the canvas and the inspector turn user input into commands and the
@@ -129,7 +130,8 @@ class EditorDocument {
   long revision() const { return revision_; }
   void mark_saved() { saved_revision_ = revision_; }
   // Writes the file atomically; a new path becomes the document's path (Save As).
-  void save(const std::filesystem::path& path = {});
+  // `generator` ("fxplorer 0.1.0"), when given, becomes the graph's generator field first.
+  void save(const std::filesystem::path& path = {}, const std::string& generator = {});
 
   ConnectCheck check_connect(const Endpoint& from, const Endpoint& to) const;
   // Node types with a port that could link to an output of type `type` (dragging from an output:

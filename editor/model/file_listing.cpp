@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Folder listing for the file browser.
 #include "model/file_listing.h"
 

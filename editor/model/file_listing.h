@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The Open / Save As browser's listing, without a window: a folder's subfolders and the files the
 // viewer opens (graphs .json, renders .png carrying a graph), folders first, names sorted.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Sphere tracing on the CPU side through batched distance queries, and the pinhole camera of the
 // render node (nodes/output/render.glsl: uv = (2 fragCoord - resolution) / resolution.y, y up).
 #include "model/framing.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Framing the fractal without a window: find the surface's extent by sphere tracing rays through a
 // distance field given as a batched callback (the viewer's GPU distance probe; a CPU estimate in

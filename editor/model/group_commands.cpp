@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The editor's group edits as ReplaceGraph commands (group_commands.h).
 #include "model/group_commands.h"
 

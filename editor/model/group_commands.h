@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The editor's group edits (Ctrl+G, Ctrl+Alt+G, exposing params, Tab into a group, "save group as
 // node"), each one ReplaceGraph command: one undo step like any edit, no window code. The graph

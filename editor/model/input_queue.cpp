@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The input queue's frame rules (input_queue.h).
 #include "model/input_queue.h"
 

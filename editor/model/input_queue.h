@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's input queue: every key, character, mouse button, scroll and cursor event the
 // window system delivers (or a replay file makes) is queued in order and handed to the UI a frame

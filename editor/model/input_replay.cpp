@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Replay files -> per-frame input states.
 #include "model/input_replay.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Scripted input for tests: a replay file of mouse and key events, turned into the complete
 // input state of each frame, which the viewer feeds to ImGui and the camera in place of GLFW's.

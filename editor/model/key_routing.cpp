@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Key routing rules (key_routing.h).
 #include "model/key_routing.h"
 

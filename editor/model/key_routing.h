@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Where the viewer's keys go (docs/viewer.md, "Keys go where the mouse is"): an open popup or
 // prompt takes every key; a one-line text field being edited keeps them wherever the mouse is;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Keyframe edits: each builds the animation section after the edit; apply_animation checks it with
 // the engine's validation, so the editor refuses exactly what the loader would refuse.
 #include "model/keyframe_edits.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Keyframe edits for the viewer's timeline and inspector (docs/viewer.md, "Timeline"): set or
 // replace a key, delete one, move one in time, key the camera, change the duration, fps or loop.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/library_index.h"
 
 #include <algorithm>
@@ -81,7 +82,11 @@ fs::path find_examples_dir(const fs::path& executable_dir) {
   fs::path dir = executable_dir;
   for (int up = 0; up < 5 && !dir.empty(); ++up, dir = dir.parent_path()) {
     std::error_code ec;
-    if (fs::is_directory(dir / "graphs" / "examples", ec)) return dir / "graphs";
+    if (fs::is_directory(dir / "graphs" / "examples", ec)) return dir / "graphs";  // a build in a clone
+    // An installed prefix: <prefix>/bin/fxplorer and <prefix>/libexec/fxplorer/fxplorer-gl
+    // both reach <prefix>/share/fxplorer (cmake --install, the .deb).
+    if (fs::is_directory(dir / "share" / "fxplorer" / "graphs" / "examples", ec))
+      return dir / "share" / "fxplorer" / "graphs";
     if (dir == dir.parent_path()) break;
   }
   return {};

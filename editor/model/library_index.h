@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The library browser's data without a window (viewer: Library panel; CLI: fxplorer thumbnails):
 // what it lists (example graphs, the user's graphs, every node type that previews), the search
@@ -38,9 +39,10 @@ std::filesystem::path thumbnail_cache_dir();
 // The folder of the user's own graphs: $XDG_DATA_HOME/fxplorer/graphs, else
 // ~/.local/share/fxplorer/graphs; "" when neither is set.
 std::filesystem::path user_graphs_dir();
-// The example graphs' folder: `graphs/` beside the executable (an install) or in the source tree
-// of a development build (build/<preset>/editor/fxplorer: up to four folders up), the first
-// that holds graphs/examples. "" when there is none.
+// The example graphs' folder, searched from the executable's folder up to four folders up: the
+// source tree of a development build (build/<preset>/editor/fxplorer: <clone>/graphs) or an
+// installed prefix (<prefix>/bin, <prefix>/libexec/fxplorer: <prefix>/share/fxplorer/graphs),
+// the first that holds examples/. "" when there is none.
 std::filesystem::path find_examples_dir(const std::filesystem::path& executable_dir);
 
 // 32 hex digits (two 64-bit FNV-1a with different seeds) of the bytes: a file name, not a secret.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The new-graph template and the shipped-graph test (new_graph.h).
 #include "model/new_graph.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Where a new document comes from: File > New (Ctrl+N) and `fxplorer view missing.json` start
 // from a small template graph, and the shipped example graphs open as templates too — read-only,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/node_preview.h"
 
 #include <algorithm>

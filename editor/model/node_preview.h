@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Node previews without a window: for a node whose output is an sdf, a colour or a fold step,
 // a small graph that shows what that output does (its upstream subgraph under a fixed camera,

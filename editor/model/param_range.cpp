@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Soft slider ranges from metadata or from the default's magnitude.
 #include "model/param_range.h"
 

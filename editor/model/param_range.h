@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What an inspector slider spans: a param's hard range (metadata min/max) is what the shader
 // accepts; the slider covers a soft range of useful values (metadata soft_min/soft_max, or, for a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model/progressive_schedule.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's render budget, with no GL: how much of a UI frame the progressive accumulation
 // (or an F12 job) may spend, the resolution that keeps a moving camera fluid, and the numbers the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Recovery files: one JSON object per process {format, document, pid, saved_at, graph}.
 #include "model/recovery.h"
 

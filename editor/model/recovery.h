@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Autosave for crashes: while a document has unsaved changes the viewer writes it now and then to
 // a recovery file of its own in the user's state folder (never beside the user's file). A save,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The few vector operations the camera and the framing need (doubles, no GLM in the model).
 #include <array>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The code node's editor in the inspector (viewer/code_editor.h).
 #include "viewer/code_editor.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The inspector's code editor for a selected code node (fx/code_node.h, docs/code-node.md): a
 // multi-line, monospace text field sized to the panel, checked with glslang as you type on a

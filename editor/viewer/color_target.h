@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // An RGBA8 texture with a framebuffer drawing into it, the size of the window: the kept still
 // frame (progressive_view.cpp) and the panel layer (ui_layer.cpp) are both one.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The browser list; relisted when the folder changes or a second has passed (files written meanwhile).
 #include "viewer/file_browser.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The Open / Save As file browser: an ImGui list of the folders and .json/.png files in the
 // folder of the path being edited (editor/model/file_listing.h does the listing).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Font discovery and the size ladder of the canvas fonts.
 #include "viewer/fonts.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // TrueType text for the UI and the node canvas: DejaVu Sans (Debian's fonts-dejavu-core)
 // rasterised at several pixel sizes, so canvas labels are drawn at the size nearest the zoom

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The group parts of the canvas and the inspector (group_ui.h).
 #include "viewer/group_ui.h"
 

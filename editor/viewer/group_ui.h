@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The group parts of the canvas and the inspector (model/group_commands.h does the edits): the
 // breadcrumb bar inside a group, the "Save group as node" name popup, and the inspector's expose

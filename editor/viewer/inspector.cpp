@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Inspector widgets per ParamType.
 #include "viewer/inspector.h"
 

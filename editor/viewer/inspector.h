@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The inspector: the selected node's params as sliders, drags, checkboxes, colour pickers and
 // enum combos with the node metadata's ranges, and its doc line. Edits leave as commands.

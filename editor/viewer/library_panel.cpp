@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewer/library_panel.h"
 
 #include <imgui.h>

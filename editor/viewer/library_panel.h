@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The Library panel (View > Library, Ctrl+L): the example graphs, the user's graphs and the node
 // library as a grid of thumbnails with names, a search field, and open / add on click. What it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The node canvas (after the canvas example in imgui_demo.cpp): links in one draw-list channel,
 // node bodies over them in another; every edit leaves as a command.
 #include "viewer/node_canvas.h"

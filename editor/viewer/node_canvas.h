@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The node canvas: draws the document's graph with ImDrawList and turns mouse and keys into
 // commands (imnodes-style: the canvas owns no graph state; the caller applies what it returns).

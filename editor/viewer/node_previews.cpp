@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewer/node_previews.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Node thumbnails (View > Node previews): each previewable node's preview graph
 // (model/node_preview.h) rendered small by a renderer of its own, a little per UI frame and only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The problems panel and the list behind it.
 #include "viewer/problems_panel.h"
 

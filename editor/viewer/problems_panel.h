@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The problems panel: every current diagnostic (load, validation, glslang, GL driver, reload, node
 // files), one line each; a click selects the node it names and focuses the param.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewer/program_specialiser.h"
 
 #define GLFW_INCLUDE_NONE

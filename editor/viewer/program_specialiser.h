@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's specialised programs (issue 12): after an edit the renderer draws the uniform
 // program (target glsl-live: a drag sets uniforms, never recompiles); during a drag, a program

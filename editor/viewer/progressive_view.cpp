@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewer/progressive_view.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The fractal behind the panels, accumulated a frame budget at a time: while the camera moves,
 // one whole pass at a reduced resolution per frame; when still, back to full resolution in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewer/replay_driver.h"
 
 #define GLFW_INCLUDE_NONE

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The replay driver: a replay file (editor/model/input_replay.h) fed in place of GLFW's input, one
 // step per frame; a held step (wait-file, sleep) repeats until its condition is met. Each step

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The timeline panel: transport, timing fields and the scrub bar with the selected node's keys.
 #include "viewer/timeline_panel.h"
 

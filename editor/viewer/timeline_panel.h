@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The timeline (View > Timeline): play/pause, loop, the current frame and time, duration and fps,
 // a scrub bar with the selected node's keys (click selects a column of keys, drag moves it in

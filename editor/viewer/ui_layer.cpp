@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewer/ui_layer.h"
 
 #include <backends/imgui_impl_opengl3.h>

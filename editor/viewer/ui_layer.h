@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The panels drawn over the fractal, rasterised only when they change. ImGui still runs every
 // frame (input, widgets, tessellation), so no click or key is ever skipped; what is skipped is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's state and its jobs, one file each (private to editor/viewer):
 //   viewer_app.cpp       run_viewer and the frame loop (events, UI, camera, render, present)

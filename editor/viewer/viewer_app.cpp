@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer: one loop that polls input (GLFW or a replay file), draws the ImGui panels, applies
 // their commands to the document, regenerates the shader on topology changes (keeping the last
 // good one on errors), and accumulates the fractal progressively behind the panels.

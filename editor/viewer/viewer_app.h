@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // `fxplorer view`: the GLFW window with the fractal filling it and the editor panels over it.
 #include <filesystem>
@@ -14,6 +15,7 @@ struct ViewerOptions {
   // graph_file does not exist yet: the window opens the new-graph template with that path, so
   // Ctrl+S creates it (`fxplorer view new.json`).
   bool create_graph_file = false;
+  std::string generator;  // written into every graph the viewer saves ("fxplorer 0.1.0")
   int width = 1280, height = 720;
   int max_samples = 64;       // accumulation cap when still
   double moving_scale = 0.0;  // resolution scale while moving; 0 = adapt to ~30 fps

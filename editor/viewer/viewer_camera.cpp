@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The camera on the fractal: mouse and keys outside the panels (orbit, look, zoom, fly), and F,
 // which frames the fractal through the distance probe.
 #include "viewer/viewer.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's document: open and save, the shader rebuilt on topology changes (keeping the last
 // good one on errors), params and camera pushed to the renderer, edits, undo and redo.
 #include "viewer/viewer.h"
@@ -302,7 +303,7 @@ void Viewer::save(const fs::path& path) {
       std::error_code ignore;
       fs::create_directories(dir, ignore);
     }
-    doc_->save(path);
+    doc_->save(path, options_.generator);
     template_source_.clear();
     file_camera_ = doc_->camera();
     remove_recovery();

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's files: the recent list, the graph file and node folders watched for hot reload,
 // autosave to a recovery file and the recovery offered after a crash.
 #include "viewer/viewer.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The frame's input: the input queue's next frame handed to ImGui, and where its keys go (the
 // panel under the mouse: editor/model/key_routing.h). Escape closes menus and popups.
 #include <cfloat>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Library panel's window (library_panel.*): where it sits, when its thumbnails may render,
 // and what a click does (open through the unsaved-changes prompt, or add the node as the add
 // menu does).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The main menu, the path popups (Open, Save As, Screenshot, Export shader), and the prompts that
 // guard the document: unsaved changes (Save / Discard / Cancel) and crash recovery.
 #include "viewer/viewer.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The panels over the fractal, laid out on the window's edges, the status line and the global
 // shortcuts.
 #include "viewer/viewer.h"

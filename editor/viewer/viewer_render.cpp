@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the viewer renders: the progressive picture each frame, F12 screenshots as background jobs
 // stepped a frame budget at a time, window screenshots (tests) and shader export.
 #include "viewer/viewer.h"

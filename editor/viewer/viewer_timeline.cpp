@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The timeline in the viewer: the panel's window, playback (the animated params set as uniforms
 // each time the time changes: no recompile), and keying the live camera.
 #include "viewer/viewer.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewer/viewer_window.h"
 
 #include <epoxy/gl.h>

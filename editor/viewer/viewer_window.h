@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's window: GLFW with an OpenGL 4.5 core context, the ImGui context and its GLFW and
 // OpenGL backends, and the files dropped on the window. One per process (GLFW's callbacks are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The core of "writes that cannot lie" (fx/atomic_write.h) and the checkpoint reader
 // (fx/render_checkpoint.h): a write that fails half-way leaves the old file and no temporary;
 // a checkpoint is refused for its length before anything is allocated, and for a NaN.

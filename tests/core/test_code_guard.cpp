@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What a code node's body cannot do to the machine (docs/code-node.md, "What a shared graph's code
 // can and cannot do"), in the core: every loop form gets the generator's guard, the body's lines
 // stay its own, and preprocessor directives and line continuations are refused at their body

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The code node in the core (docs/code-node.md): its format (read, validated at JSON pointers,
 // written canonically, bounded, versioned) and its codegen (a library node's treatment: uniforms,
 // baking, `// [id] code`). glslang errors at their body line and pictures:

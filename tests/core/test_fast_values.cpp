@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fast values (issue 12): a param's node file may list values its code takes a cheaper path at;
 // the viewer's uniform program (target glsl-live) makes a param at one of them a constant and
 // lists it in GeneratedShader::fast_constants. GL-free: the node-file field and the generated

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The graph loader: every bad input gets one clear line (file, node id, JSON pointer, what is
 // wrong and what was expected); good and migrated files load; huge graphs load without stack
 // overflow or quadratic work.

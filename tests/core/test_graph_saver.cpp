@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The graph saver: canonical bytes (stable key order and formatting), load -> save -> load is
 // the identity, and writes are atomic.
 #include <gtest/gtest.h>

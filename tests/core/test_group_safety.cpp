@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Group files and node folders from someone else (issue 25): a saved group the library does not
 // have, a group file named like a type it uses, cycles, chains deeper than kMaxGroupDepth, and
 // node folders with link loops and unreadable parts. Each was a crash, a hang or a raw

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Node groups in the core: the format (read, validated, written, versioned), the flatten pass
 // (names, exposed params, nesting, diagnostics by path), group files as library nodes, and
 // group/ungroup on a graph. Rendered pictures of grouped graphs: tests/test_groups_render.cpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's drag program (issue 12): glsl-baked with a given set of params left uniforms
 // (CodegenOptions::live_params), GL-free.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Loop counts the bake does not unroll (issue 12, round 5): a param marked "loop" in its node file
 // is emitted, where it is baked, as the constant wrapped in fx_loop_count(...) (the constant plus
 // a zero the driver's compiler cannot see), so a constant count does not unroll the loop.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The host side of the probed bound (fx/scene_bound.h, issue 12), without GL: where a graph's
 // bound comes from, how far a render's rays reach, and the shell arithmetic that makes the probe
 // sound. The probe on the GPU is tested in tests/test_bound_probe.cpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // graphs/fxplorer-graph.schema.json: every example graph validates against it, and bad
 // documents do not. The checker below implements the subset of JSON Schema 2020-12 the schema
 // uses, and refuses any other keyword, so the schema cannot say more than is checked.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # libFuzzer harnesses (the fuzz preset; docs/fuzzing.md): fuzz_<name> for every input surface.
 # The checks live in fuzz_checks.cpp, which the normal test build also compiles to replay
 # tests/fuzz/regressions/ (tests/test_fuzz_regressions.cpp).

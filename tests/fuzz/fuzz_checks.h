@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The properties each fuzz harness checks on one input, shared by the libFuzzer harnesses
 // (tests/fuzz/fuzz_*.cpp) and by the regression test that replays tests/fuzz/regressions/ in the

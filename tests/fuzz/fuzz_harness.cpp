@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One libFuzzer entry point, built once per harness with FX_FUZZ_HARNESS naming the check
 // (tests/fuzz/CMakeLists.txt). An exception escaping the check ends the run as a crash.
 #include <cstddef>

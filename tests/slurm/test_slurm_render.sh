@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # CTest "slurm" (ctest -L slurm): a real single-node Slurm on this machine, started from a
 # temporary slurm.conf with no systemd: munged, slurmctld and slurmd as root, their state, logs
 # and sockets in a temporary folder. A short animation goes through scripts/slurm-render.sh;

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # CTest "slurm_script": scripts/slurm-render.sh against a stub sbatch on PATH that records each
 # job script it is given (no Slurm needed). An OUT_DIR with a space and a '#' is written so that
 # the job runs (the recorded render script is run here with bash, as a task would be, and renders

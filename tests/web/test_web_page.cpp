@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The page of `fxplorer export` for real, in Debian's headless Chromium (WebGL2 through ANGLE's
 // SwiftShader), driven over the DevTools protocol by tests/web/drive_page.mjs: its picture after
 // n samples matches `fxplorer render --samples n` of the same graph, and a slider, a drag and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Keyframe animation of node params (docs/animation.md): the model, its evaluation on the host,
 // and the checks of a graph's tracks. JSON and numbers only: no GL, so the CLI, the viewer and

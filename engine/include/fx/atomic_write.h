@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The one way fxplorer writes a user's file: into a temporary sibling, checked and renamed over
 // the target only when it is verified whole, so a failed or interrupted write (a full disk, a

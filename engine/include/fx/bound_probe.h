@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The probed scene bound (issue 12): for a graph whose nodes declare no bound (an `iterate`
 // chain of fold steps, a code node) and whose render node leaves bound_radius at 0, the field

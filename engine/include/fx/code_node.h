@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The code node (docs/code-node.md): a node whose definition lives in the graph, not in a node
 // file: `"type": "code"` with a `"code"` object declaring what a node file's metadata declares

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The code generator: graph -> one GLSL fragment shader plus its parameter table.
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The prelude (nodes/core/*.glsl), node library code and the output node's functions, cut into
 // their top-level declarations, so the emitter writes only those the target's entry point and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The code generator's passes, exposed one by one so each can be tested on its own.
 // generate_shader() (codegen.h) runs them in this order:

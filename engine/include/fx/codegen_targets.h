@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The code generator's targets, one row each in one table (engine/src/core/codegen/targets.cpp): the
 // name, the GLSL dialect glslang validates it as, the interface it declares (renderer or sampler

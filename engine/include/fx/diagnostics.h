@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Problems found in user input (graph files, node files), reported one line each.
 #include <stdexcept>

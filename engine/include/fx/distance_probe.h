@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Evaluates a graph's distance field at a few points on the GPU, through the codegen's `probe`
 // target (fx/codegen_targets.h): the viewer's fly speed follows the distance to the surface and

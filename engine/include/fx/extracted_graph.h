@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What `fxplorer extract` hands on: the graph text a render or a page someone sent carries.
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Listing the files of a folder tree that someone else filled (node folders, the per-user node
 // folder every command loads, the Library panel's graph folders): it never throws, and a part it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A headless OpenGL 4.5 core context through EGL: no window, no display server.
 // The renderer works with any current GL 4.5 context; this is the one used by `fxplorer render`,

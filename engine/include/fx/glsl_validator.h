@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // In-process GLSL validation with glslang (parse + link), errors mapped back to nodes.
 #include <string>

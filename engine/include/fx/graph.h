@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The graph model: nodes with typed params, links between ports, one output node.
 #include <array>
@@ -51,7 +52,8 @@ struct Graph {
   std::string title;
   std::string description;
   std::string author;
-  std::string output;  // id of the output node that roots the scene
+  std::string generator;  // the program that last saved it ("fxplorer 0.1.0"); informational
+  std::string output;     // id of the output node that roots the scene
   std::vector<Node> nodes;
   std::vector<Link> links;
   std::optional<Animation> animation;  // keyframe tracks (fx/animation.h), version 2

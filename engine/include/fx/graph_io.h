@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading and writing graph files (docs/graph-format.md): the reader is graph_reader.cpp, the
 // writer graph_writer.cpp. The semantic checks have their own header (graph_validation.h,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The semantic checks of a graph, shared by the loader, the code generator and the editor (so
 // graphs built in memory get the same messages as files). JSON-free: only the model and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Node groups (docs/graph-format.md, "Groups"): a subgraph in the graph format that stands as one
 // node. Inline in a graph (`"type": "group"` with a `"group"` object) or a group file in the node

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A rendered picture in memory: what the renderer produces and the image writers consume.
 #include <cstddef>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Writing rendered images (OpenImageIO) and the graph they carry in their metadata, so that a
 // render is a shareable graph: `fxplorer extract image.png` gets it back.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The one way fxplorer reads JSON that comes from outside (graph files, node-file metadata, the
 // clipboard, the graph embedded in an image): nesting is bounded while parsing, so nothing

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Mesh export: a graph's distance field sampled on a grid (by the generated Target::Field
 // shader, through the current GL context), a streamed isosurface extraction on the CPU and a

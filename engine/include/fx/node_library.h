@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The node library: node definitions read from data files (nodes/<category>/<name>.glsl).
 // See docs/node-format.md for the file format.

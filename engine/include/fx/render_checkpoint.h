@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A long render's finished work on disk, so a render killed by a crash, a driver reset or a
 // reboot continues where it stopped (`fxplorer render --checkpoint FILE` / `--resume FILE`).

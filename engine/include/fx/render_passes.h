@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The passes `render --passes` writes into a multi-layer EXR, and the AOV values the renderer
 // accumulates for them (RenderSettings::aovs: the glsl target's mode 4, one draw per sample

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the march did over a picture, from the glsl target's stats mode (RenderSettings::stats,
 // fx_mode 3: per pixel camera-ray steps, shadow-ray steps, steps the cone pre-pass saved, flags).

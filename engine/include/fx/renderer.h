@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The GL renderer: draws a generated shader (the Target::Glsl contract, see codegen.h) one
 // jittered sample per pass into a float accumulation target, tile by tile, and resolves the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Where a graph's scene bound comes from, and the host side of the probed bound (issue 12): no
 // GL here, so the light fxplorer can tell whether a graph needs a GL context for its bound, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Keyframe tracks: interpolation (docs/animation.md says why a monotone cubic), and the graph
 // file's "animation" section.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The graph file's "animation" section: read, written and checked. Kept apart from graph_io.cpp,
 // which calls these three functions as hooks.

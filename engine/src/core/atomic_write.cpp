@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fx/atomic_write.h"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Code nodes: the definition a graph carries for a node of type "code" (fx/code_node.h), read,
 // written and checked (code_node_io.h: one hook each in the graph reader, writer and
 // validation), and the add menu's default bodies. docs/graph-format.md, "Code nodes".

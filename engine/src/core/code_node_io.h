@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The JSON side of code nodes (fx/code_node.h), kept apart from the graph reader, writer and
 // validation, which call these as one hook each.

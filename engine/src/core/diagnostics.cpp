@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fx/diagnostics.h"
 
 namespace fx {

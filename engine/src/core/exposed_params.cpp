@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The "exposed" section of a graph file (exposed_params.h).
 #include "exposed_params.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The graph file's "exposed" list: the params its author offers as sliders in the page that
 // `fxplorer export` writes (docs/graph-format.md, docs/web-export.md). Read, written and checked

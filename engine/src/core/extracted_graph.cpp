@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extract's checks of a graph taken out of a file (fx/extracted_graph.h).
 #include "fx/extracted_graph.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // scan_folder (fx/folder_scan.h): an explicit stack of folders, only the non-throwing
 // std::filesystem overloads, and each folder known by (device, inode) so that a link cycle is
 // seen.

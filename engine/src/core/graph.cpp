@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fx/graph.h"
 
 namespace fx {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Topological ordering of a dependency graph, shared by graph validation and the generator.
 #include <vector>

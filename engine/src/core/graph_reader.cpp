@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The graph reader: JSON text -> Graph (format check, migration of old versions, every reader
 // problem with its pointer), graph files and clipboard fragments. The semantic checks are
 // graph_validation.cpp, the writer graph_writer.cpp.
@@ -78,7 +79,7 @@ class GraphReader {
     }
     read_header(root);
     sink_.throw_if_any();  // a wrong format or version makes everything else noise
-    static const std::set<std::string> kTopKeys{"format", "version", "title", "description", "author",
+    static const std::set<std::string> kTopKeys{"format", "version", "title", "description", "author", "generator",
                                                 "output", "nodes",   "links", "animation",   "exposed"};
     for (const auto& [key, _] : root.items())
       if (!kTopKeys.count(key))
@@ -87,6 +88,7 @@ class GraphReader {
     g.title = optional_string(root, "title");
     g.description = optional_string(root, "description");
     g.author = optional_string(root, "author");
+    g.generator = optional_string(root, "generator");
     g.output = optional_string(root, "output");
     if (!root.contains("nodes")) {
       error("", "/nodes", "missing \"nodes\": a graph needs at least its output node");

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // validate_graph: the semantic checks of a graph (docs/architecture.md, "Errors").
 #include "fx/graph_validation.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Graph -> canonical JSON, saved atomically.
 #include "fx/graph_io.h"
 
@@ -39,6 +40,7 @@ ojson graph_json(const Graph& g) {
   root["title"] = g.title;
   root["description"] = g.description;
   root["author"] = g.author;
+  if (!g.generator.empty()) root["generator"] = g.generator;
   root["output"] = g.output;
   ojson nodes = ojson::array();
   for (const auto& n : g.nodes) nodes.push_back(node_json(n));

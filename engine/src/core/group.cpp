@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Node groups: the group JSON (read, written, hashed), the definition a group presents to its
 // graph, and validate_graph's hook for group nodes (docs/graph-format.md, "Groups").
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Making and undoing groups on a graph (fx/group.h): what the editor's Ctrl+G and Ctrl+Alt+G do,
 // kept in the core so that tests and tools group graphs the same way.
 #include <algorithm>

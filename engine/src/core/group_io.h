@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The JSON side of node groups (fx/group.h), kept apart from the graph reader, writer and
 // validation, which call these as hooks.

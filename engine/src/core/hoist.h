@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Hoisted values (issue 12, docs/node-format.md "Hoisted values"): a node's instance text may end
 // with a `//--- hoist` section of lines `TYPE NAME = EXPRESSION;`, values of the node's params

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fx/json_reader.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // JSON helpers for reading node metadata and graph files.
 #include <nlohmann/json.hpp>

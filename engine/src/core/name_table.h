@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Lookups in the small constexpr tables that pair an enum with its file-format name (port types,
 // param types): one implementation for both directions.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fx/node_library.h"
 
 #include <algorithm>

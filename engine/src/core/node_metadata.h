@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The node-file metadata vocabulary (docs/node-format.md) for metadata that lives elsewhere: a
 // code node's object inside a graph (code_node.cpp) reads its inputs and params with the node

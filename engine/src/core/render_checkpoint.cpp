@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fx/render_checkpoint.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fx/render_passes.h"
 
 #include <array>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fx/value.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The probed scene bound (fx/bound_probe.h): shells of field samples through the probe target,
 // each proving the space between its radius and a smaller one empty (scene_bound.cpp derives
 // why), until a shell gains little.

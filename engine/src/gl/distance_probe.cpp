@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // DistanceProbe (fx/distance_probe.h): the graph's probe-target program, linked with the
 // engine's full-screen vertex shader, drawn into a kPoints x 1 float target per batch of points.
 #include "fx/distance_probe.h"

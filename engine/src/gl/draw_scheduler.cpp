@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "gl/draw_scheduler.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // How a sample pass is cut into draws: rectangles of a target, drawn a piece at a time, with the
 // piece side adapted to a per-draw time budget. No GL here: the renderer times the draws and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "gl/gl_program.h"
 
 #include <algorithm>

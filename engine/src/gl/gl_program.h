@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A linked GL program built from a generated fragment shader plus the renderer's full-screen
 // triangle vertex shader, with its active uniforms looked up once.

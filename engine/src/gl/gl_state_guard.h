@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Saves and restores the GL state the renderer touches, so it can draw inside the viewer's frame
 // (ImGui and the window keep their own state).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Headless GL 4.5 core contexts through EGL. Two platforms need no display server: EGL devices
 // (EGL_EXT_platform_device: NVIDIA's driver and Mesa's DRM render nodes) and Mesa's surfaceless
 // platform (llvmpipe on machines with no GPU, as in CI).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tiled renders a budget at a time: each tile accumulates its samples in its own float target,
 // drawn in pieces that the draw budget sizes, then is resolved and read back into the image.
 // A failed draw rebuilds the renderer and redraws the tile it was in; finished tiles are kept.

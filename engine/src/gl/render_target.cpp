@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "gl/render_target.h"
 
 #include <cstdio>

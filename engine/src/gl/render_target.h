@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A colour texture with a framebuffer around it: the accumulation target (RGBA32F, summed by
 // additive blending) and the resolve targets the display transform draws into.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The renderer: the shader and its params, the progressive (viewer) accumulation drawn a budget
 // at a time, and the rebuild after a lost context. Tiled renders are RenderJob (render_job.cpp).
 #include "fx/renderer.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The renderer's GL objects and the draw primitives shared by Renderer (the progressive path)
 // and RenderJob (tiled renders), with what it takes to rebuild them after a lost context.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "gl/target_set.h"
 
 #include <stdexcept>

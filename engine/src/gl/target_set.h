@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Several float targets drawn at once (multiple render targets): the tile's accumulation with
 // the squares of its samples beside it (adaptive sampling's variance, RenderSettings::noise) and

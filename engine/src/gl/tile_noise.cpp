@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "gl/tile_noise.h"
 
 #include <algorithm>

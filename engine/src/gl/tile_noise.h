@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Adaptive sampling's stopping rule (RenderSettings::noise, `render --noise T`), without GL: the
 // noise of a tile from its accumulation (per pixel: sum of samples, count in alpha) and the

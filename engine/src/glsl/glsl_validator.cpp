@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // In-process GLSL validation with glslang's C++ API. glslang's built-in symbol tables cost
 // ~100 ms to set up on first use, so the process initialises once and reuses them.
 #include "fx/glsl_validator.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "validation_cache.h"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A record of the shaders glslang accepted, kept across processes: one empty file per shader,
 // named by a 128-bit hash of what was validated. glslang sets up its built-in symbol tables in

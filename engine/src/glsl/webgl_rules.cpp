@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The WebGL rules glslang does not apply (webgl_rules.h), read from glslang's parse tree. Each one
 // was seen to fail a real page in Chromium before it was added here.
 #include "webgl_rules.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What WebGL refuses in a shader glslang accepts as GLSL ES 3.00. Browsers compile WebGL shaders
 // with ANGLE, which is stricter than the ES 3.00 specification in a few places; a page (or a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fx/image_io.h"
 
 #include <OpenImageIO/imageio.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // mesh_graph: the graph's Target::Field shader run through the current GL context, one slice of
 // grid points per draw (mode 0), then the normals and albedos of the vertices (mode 1).
 #include <epoxy/gl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // glTF 2.0 output: the model and its JSON through tinygltf (Debian's shared libtinygltf: no
 // implementation macro here); the GLB container and the .bin assembled from the mesh directly.
 #include <tiny_gltf.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Streamed isosurface extraction: cubes split into six tetrahedra (Freudenthal), two slices of
 // samples and the edge -> vertex maps of two slices at a time.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Automatic scene bounds (issue 12). Each sdf node declares in its metadata ("bound") a GLSL
 // expression for a sphere holding its surface, as a function of its params and of its inputs'
 // bounds (@in.bound): fractals from their escape radius, primitives exactly, space nodes and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Loop guards and refused text of code node bodies (code_guard.h), and the message a fired
 // guard gives (fx/codegen.h, LoopGuardHit).
 #include "code_guard.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the generator does to a code node's body so that a shared graph cannot hang the GPU
 // (docs/code-node.md, "What a shared graph's code can and cannot do"): every loop's condition

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The emit pass: writes the one fragment shader, recording which node produced each line.
 #include <algorithm>
 #include <cmath>

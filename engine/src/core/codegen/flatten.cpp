@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The flatten pass: every group node (inline or a library group) replaced by its inner nodes,
 // before the other passes (docs/architecture.md, "The passes"). Inner nodes take their path as
 // id ("hybrid/fold1"), so later passes' diagnostics and the shader's line map name the path and

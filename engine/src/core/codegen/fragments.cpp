@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Top-level GLSL declarations and the identifiers they use (fx/codegen_fragments.h). A small scanner, not a
 // parser: it tracks comments, braces and parentheses, which is all the shape the node library's
 // top level has (functions, prototypes, structs, constants, globals, preprocessor lines).

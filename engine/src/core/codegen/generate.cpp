@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // generate_shader: the passes in order (codegen_passes.h), and GeneratedShader's look-ups.
 #include "fx/codegen.h"
 #include "fx/codegen_passes.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Single-use sdf nodes written inside their consumer's function (inline_nodes.h: why, and
 // which shapes). Works on the substituted bodies, line by line, with comments blanked out so
 // that a word in a comment is never taken for code and offsets stay those of the line.

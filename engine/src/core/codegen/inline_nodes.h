@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Large graphs: single-use sdf nodes written inside their consumer's function (issue 25).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The analysis passes of the code generator: index, reachability, type check, schedule, naming.
 #include <algorithm>
 #include <stdexcept>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The host side of scene bounds (fx/scene_bound.h): whether the nodes declare one, how far the
 // rays of a baked render reach, and the shell arithmetic of the probed bound (issue 12).
 //

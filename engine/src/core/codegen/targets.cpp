@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The table of codegen targets (fx/codegen_targets.h). Each row is everything that differs
 // between targets: the emitter writes version, interface, params, used prelude, nodes, entry.
 #include "fx/codegen_targets.h"

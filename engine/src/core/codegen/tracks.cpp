@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tracks as GLSL: one function per animated param over constant tables of its segments (a
 // binary search for the segment, then the cubic Hermite with the tangents the host computed,
 // fx/animation.h, track_segments), so the exported Shadertoy plays the curve the host evaluates.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Animated params in the generated shader (docs/animation.md). The Glsl target keeps them as
 // uniforms the host sets per frame, even when everything else is baked; the Shadertoy target

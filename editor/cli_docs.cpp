@@ -207,7 +207,9 @@ std::string bash_completion(const CLI::App& app) {
          "  for ((i = 1; i < COMP_CWORD; i++)); do\n"
          "    local w=${COMP_WORDS[i]}\n"
          "    if [ -z \"$cmd\" ]; then\n"
-         "      case \"$w\" in " << alternatives << ") cmd=$w ;; esac\n"
+         "      case \"$w\" in "
+      << alternatives
+      << ") cmd=$w ;; esac\n"
          "    elif [[ $w != -* ]] && ! _fxplorer_takes_value \"$cmd\" \"${COMP_WORDS[i-1]}\"; then\n"
          "      npos=$((npos + 1))\n"
          "    fi\n"
@@ -227,12 +229,13 @@ std::string bash_completion(const CLI::App& app) {
       const auto c = choices(*o);
       const std::string kind = file_kind(plain_type(*o));
       std::string patterns;
-      for (const std::string& s : o->get_snames()) patterns += (patterns.empty() ? "" : "|") + ("'" + cmd->get_name() + " -" + s + "'");
-      for (const std::string& l : o->get_lnames()) patterns += (patterns.empty() ? "" : "|") + ("'" + cmd->get_name() + " --" + l + "'");
+      for (const std::string& s : o->get_snames())
+        patterns += (patterns.empty() ? "" : "|") + ("'" + cmd->get_name() + " -" + s + "'");
+      for (const std::string& l : o->get_lnames())
+        patterns += (patterns.empty() ? "" : "|") + ("'" + cmd->get_name() + " --" + l + "'");
       if (!c.empty())
         out << "    " << patterns << ") COMPREPLY=($(compgen -W \"" << words(c) << "\" -- \"$cur\")); return 0 ;;\n";
-      else
-        out << "    " << patterns << ") _fxplorer_files '" << kind << "'; return 0 ;;\n";
+      else out << "    " << patterns << ") _fxplorer_files '" << kind << "'; return 0 ;;\n";
     }
   out << "  esac\n"
          "  case \"$cmd\" in\n";
@@ -243,7 +246,8 @@ std::string bash_completion(const CLI::App& app) {
     std::vector<std::string> kinds;  // the last one stands for every later word (tidy a.json b.json)
     for (const CLI::Option* p : visible_options(*cmd, true)) kinds.push_back(file_kind(plain_type(*p)));
     out << "    " << cmd->get_name() << ")\n"
-        << "      if [[ $cur == -* ]]; then COMPREPLY=($(compgen -W \"" << words(opts) << "\" -- \"$cur\")); return 0; fi\n";
+        << "      if [[ $cur == -* ]]; then COMPREPLY=($(compgen -W \"" << words(opts)
+        << "\" -- \"$cur\")); return 0; fi\n";
     if (!kinds.empty()) {
       out << "      case $npos in\n";
       for (size_t k = 0; k < kinds.size(); ++k) {
@@ -264,8 +268,10 @@ std::string bash_completion(const CLI::App& app) {
   for (const CLI::App* cmd : commands(app))
     for (const CLI::Option* o : visible_options(*cmd, false)) {
       if (o->get_expected_max() == 0) continue;
-      for (const std::string& s : o->get_snames()) takes += (takes.empty() ? "" : "|") + ("'" + cmd->get_name() + " -" + s + "'");
-      for (const std::string& l : o->get_lnames()) takes += (takes.empty() ? "" : "|") + ("'" + cmd->get_name() + " --" + l + "'");
+      for (const std::string& s : o->get_snames())
+        takes += (takes.empty() ? "" : "|") + ("'" + cmd->get_name() + " -" + s + "'");
+      for (const std::string& l : o->get_lnames())
+        takes += (takes.empty() ? "" : "|") + ("'" + cmd->get_name() + " --" + l + "'");
     }
   if (!takes.empty()) out << "    " << takes << ") return 0 ;;\n";
   out << "  esac\n"

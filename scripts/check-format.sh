@@ -19,7 +19,7 @@ mapfile -t sources < <(git ls-files -- '*.cpp' '*.h' '*.sh' '*.cmake' 'CMakeList
                                        editor/web/page_template.html | grep -v '^tests/data/')
 missing=0
 for f in "${sources[@]}"; do
-  if ! head -n 3 "$f" | grep -q 'SPDX-License-Identifier: MIT'; then
+  if ! head -n 3 "$f" | grep 'SPDX-License-Identifier: MIT' > /dev/null; then
     echo "$f: no 'SPDX-License-Identifier: MIT' line in its first three lines (LICENSE)" >&2
     missing=1
   fi

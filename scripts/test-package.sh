@@ -12,6 +12,9 @@ root="$(pwd)"
 SUDO=""
 [ "$(id -u)" -ne 0 ] && SUDO="sudo"
 fail() { echo "test-package: FAILED: $*" >&2; exit 1; }
+# grep that reads to the end: `grep -q` stops at the first match, and under pipefail the writer's
+# SIGPIPE would fail the pipeline.
+has() { grep "$@" > /dev/null; }
 step() { echo "test-package: $*"; }
 
 deb="$(scripts/package.sh | tail -n 1)"
@@ -36,7 +39,7 @@ step "lintian: ${lintian_out:-clean}"
 rm "$work/$(basename "$deb")"
 
 # A package of the same name already installed (by hand) would hide what this one leaves.
-if dpkg-query -W -f='${Status}' fxplorer 2>/dev/null | grep -q "install ok installed"; then
+if dpkg-query -W -f='${Status}' fxplorer 2>/dev/null | has "install ok installed"; then
   $SUDO apt-get remove -y -qq --purge fxplorer >/dev/null
 fi
 $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "./$deb" >/dev/null
@@ -49,23 +52,23 @@ step "installed $(wc -l < "$installed_files") paths"
 example=/usr/share/fxplorer/graphs/examples/mandelbulb.json
 cd "$work"
 
-as_user fxplorer --version | grep -q "^fxplorer $(dpkg-deb --field "$root/$deb" Version) " ||
+as_user fxplorer --version | has "^fxplorer $(dpkg-deb --field "$root/$deb" Version) " ||
   fail "--version does not say the package's version"
 as_user fxplorer check "$example" >/dev/null || fail "fxplorer check $example"
 as_user fxplorer render "$example" -o "$work/mandelbulb.png" --size 320x180 --samples 2 >/dev/null ||
   fail "fxplorer render $example"
-file "$work/mandelbulb.png" | grep -q "PNG image data, 320 x 180" || fail "the render is not a 320x180 PNG"
+file "$work/mandelbulb.png" | has "PNG image data, 320 x 180" || fail "the render is not a 320x180 PNG"
 as_user fxplorer extract "$work/mandelbulb.png" -o "$work/carried.json" >/dev/null || fail "extract the render's graph"
 step "check, render and extract of the installed example as $(as_user id -un)"
 
-as_user man -P cat fxplorer 2>/dev/null | grep -q "fxplorer render" || fail "man fxplorer has no render section"
+as_user man -P cat fxplorer 2>/dev/null | has "fxplorer render" || fail "man fxplorer has no render section"
 step "man fxplorer: $(as_user man -P cat fxplorer 2>/dev/null | wc -l) lines"
 
 completion=/usr/share/bash-completion/completions/fxplorer
 words="$(as_user bash -c "source $completion; COMP_WORDS=(fxplorer ren); COMP_CWORD=1; _fxplorer; echo \${COMPREPLY[*]}")"
 [ "$words" = render ] || fail "completing 'fxplorer ren' gave '$words'"
 words="$(as_user bash -c "source $completion; COMP_WORDS=(fxplorer compile --target ''); COMP_CWORD=3; _fxplorer; echo \${COMPREPLY[*]}")"
-echo "$words" | grep -qw shadertoy || fail "completing 'fxplorer compile --target' gave '$words'"
+echo "$words" | has -w shadertoy || fail "completing 'fxplorer compile --target' gave '$words'"
 step "bash completion: 'fxplorer ren' -> render; --target -> $words"
 
 # The thumbnailer as a file manager runs it: the entry's Exec line with %s %i %o filled in.
@@ -74,7 +77,7 @@ cmd="${exec_line//%s/128}"
 cmd="${cmd//%i/$work/carried.json}"
 cmd="${cmd//%o/$work/thumb.png}"
 as_user bash -c "$cmd" || fail "the thumbnailer: $cmd"
-file "$work/thumb.png" | grep -q "PNG image data, 128 x 96" || fail "the thumbnail is not 128x96: $(file "$work/thumb.png")"
+file "$work/thumb.png" | has "PNG image data, 128 x 96" || fail "the thumbnail is not 128x96: $(file "$work/thumb.png")"
 step "thumbnailer: $cmd -> 128x96 PNG"
 
 type="$(as_user gio info -a standard::content-type "$work/carried.json" 2>/dev/null | sed -n 's/.*standard::content-type: //p')"
@@ -87,7 +90,7 @@ exec_line="$(sed -n 's/^Exec=//p' /usr/share/applications/fxplorer.desktop)"
 cmd="${exec_line//%f/$example} --size 960x540 --frames 40 --screenshot $work/viewer.png"
 as_user xvfb-run -a -s "-screen 0 1280x800x24" bash -c "$cmd" >/dev/null 2>"$work/viewer.log" ||
   { cat "$work/viewer.log" >&2; fail "the desktop entry's viewer: $cmd"; }
-file "$work/viewer.png" | grep -q "PNG image data, 960 x 540" || fail "no 960x540 viewer screenshot"
+file "$work/viewer.png" | has "PNG image data, 960 x 540" || fail "no 960x540 viewer screenshot"
 if [ -n "${FX_PACKAGE_SHOTS:-}" ]; then mkdir -p "$FX_PACKAGE_SHOTS" && cp "$work/viewer.png" "$FX_PACKAGE_SHOTS/"; fi
 step "viewer from the desktop entry: $cmd"
 

@@ -79,7 +79,8 @@ TEST_F(CliDocs, TheManualPageHasEveryCommandAndEveryOptionItsHelpLists) {
         continue;  // a mention in running text (a footer's example), not an option of this command
       std::string roff;
       for (char c : option) roff += c == '-' ? std::string("\\-") : std::string(1, c);
-      EXPECT_NE(section.find("\\-\\-" + roff), std::string::npos) << name << " --" << option << " is not in its section";
+      EXPECT_NE(section.find("\\-\\-" + roff), std::string::npos)
+          << name << " --" << option << " is not in its section";
     }
   }
   EXPECT_NE(page.find(".SH EXIT STATUS"), std::string::npos);
@@ -91,8 +92,8 @@ TEST_F(CliDocs, TheManualPageIsValidRoffThatManRenders) {
   std::string out;
   // man's own check: -l reads the file, -Tutf8 formats it, warnings go to the output.
   // (sed drops the overstrikes man makes bold with, so the text can be searched.)
-  ASSERT_EQ(fxplorer_shell("bash -o pipefail -c \"MANWIDTH=100 man --warnings -l -Tutf8 ./fxplorer.1 | sed 's/.\\x08//g'\"",
-                           &out),
+  ASSERT_EQ(fxplorer_shell(
+                "bash -o pipefail -c \"MANWIDTH=100 man --warnings -l -Tutf8 ./fxplorer.1 | sed 's/.\\x08//g'\"", &out),
             0)
       << out;
   EXPECT_EQ(out.find("warning"), std::string::npos) << out.substr(0, 2000);

@@ -440,6 +440,8 @@ TEST(ViewerWindow, ReplayRecoversAnEditAfterSigkill) {
   EXPECT_NE(log.find("recovered the unsaved changes"), std::string::npos) << log;
   EXPECT_NE(read_text(dir / "g.json").find("\"type\": \"sphere_fold\""), std::string::npos)
       << "the recovered edit was saved";
+  EXPECT_NE(read_text(dir / "g.json").find("\"generator\": \"fxplorer " FX_VERSION_FOR_TESTS "\""), std::string::npos)
+      << "the viewer names itself in what it saves";
   std::error_code ec;
   EXPECT_TRUE(fs::is_empty(recovery_dir, ec)) << "saving and a clean exit remove the recovery files";
   fs::remove_all(dir);

@@ -71,10 +71,11 @@ TEST(ViewerGroups, ReplayGroupsTheFoldChainSavesItAsANodeAndUsesItInAnotherGraph
   ASSERT_EQ(rc, 0) << log;
 
   const fx::NodeLibrary& builtin = fx::test::builtin_library();
-  // Undo of the group gives the file's graph back exactly.
-  EXPECT_EQ(fx::serialize_graph(fx::load_graph_file(dir / "u.json", builtin)),
-            fx::serialize_graph(fx::load_graph_file(source, builtin)))
-      << log;
+  // Undo of the group gives the file's graph back exactly; saving names the viewer as its generator.
+  fx::Graph saved = fx::load_graph_file(dir / "u.json", builtin);
+  EXPECT_EQ(saved.generator, "fxplorer " FX_VERSION_FOR_TESTS);
+  saved.generator.clear();
+  EXPECT_EQ(fx::serialize_graph(saved), fx::serialize_graph(fx::load_graph_file(source, builtin))) << log;
 
   // The group file in the per-user folder, with the exposed param.
   const fs::path file = xdg / "data/fxplorer/nodes/mbox_step.json";

@@ -293,19 +293,18 @@ TEST(GraphLoader, StructuralProblemsAreAllReported) {
   auto errors = text_errors(
       R"({"format": "fxplorer-graph", "version": 1, "titel": "x", "author": 3, "nodes": [7, {"type": "sphere", "pos": [0, 0]},
           {"id": "r", "type": "render", "position": [1], "params": []}], "links": {}})");
-  EXPECT_EQ(
-      errors,
-      (Lines{
-          "g.json: at /titel: unknown field 'titel' (expected animation, author, description, exposed, format, links, "
-          "nodes, output, title or version)",
-          "g.json: at /author: \"author\" must be a string",
-          "g.json: at /nodes/0: a node must be an object with \"id\" and \"type\", not a number",
-          "g.json: at /nodes/1/id: missing \"id\"",
-          "g.json: at /nodes/1/pos: unknown field 'pos'",
-          "g.json: node 'r' at /nodes/2/position: \"position\" must be an array of 2 finite numbers",
-          "g.json: node 'r' at /nodes/2/params: \"params\" must be an object of name: value",
-          "g.json: at /links: \"links\" must be an array",
-      }));
+  EXPECT_EQ(errors,
+            (Lines{
+                "g.json: at /titel: unknown field 'titel' (expected animation, author, description, exposed, format, "
+                "generator, links, nodes, output, title or version)",
+                "g.json: at /author: \"author\" must be a string",
+                "g.json: at /nodes/0: a node must be an object with \"id\" and \"type\", not a number",
+                "g.json: at /nodes/1/id: missing \"id\"",
+                "g.json: at /nodes/1/pos: unknown field 'pos'",
+                "g.json: node 'r' at /nodes/2/position: \"position\" must be an array of 2 finite numbers",
+                "g.json: node 'r' at /nodes/2/params: \"params\" must be an object of name: value",
+                "g.json: at /links: \"links\" must be an array",
+            }));
 }
 
 TEST(GraphLoader, DeeplyNestedJsonIsRefusedWhileParsing) {

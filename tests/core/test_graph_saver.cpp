@@ -51,6 +51,7 @@ void expect_same_graph(const fx::Graph& a, const fx::Graph& b, const std::string
   EXPECT_EQ(a.title, b.title) << what;
   EXPECT_EQ(a.description, b.description) << what;
   EXPECT_EQ(a.author, b.author) << what;
+  EXPECT_EQ(a.generator, b.generator) << what;
   EXPECT_EQ(a.output, b.output) << what;
   ASSERT_EQ(a.nodes.size(), b.nodes.size()) << what;
   for (size_t i = 0; i < a.nodes.size(); ++i) {
@@ -92,6 +93,22 @@ TEST_F(GraphSaver, LoadSaveLoadIsTheIdentity) {
   fx::Graph back = fx::load_graph_file(file, library());
   expect_same_graph(g, back, "awkward graph");
   EXPECT_EQ(fx::serialize_graph(back), fx::test::read_file_bytes(file));
+}
+
+// The generator field: kept when a graph has one (after author), absent when it has none, so
+// graphs that never met the viewer's save stay byte for byte as they were.
+TEST_F(GraphSaver, TheGeneratorIsWrittenOnlyWhenTheGraphNamesOne) {
+  fx::Graph g = awkward_graph();
+  const std::string without = fx::serialize_graph(g);
+  EXPECT_EQ(without.find("generator"), std::string::npos) << without;
+  g.generator = "fxplorer 9.8.7";
+  const std::string with = fx::serialize_graph(g);
+  ASSERT_NE(with.find("\"generator\": \"fxplorer 9.8.7\""), std::string::npos) << with;
+  EXPECT_LT(with.find("\"author\""), with.find("\"generator\""));
+  EXPECT_LT(with.find("\"generator\""), with.find("\"output\""));
+  fs::path file = dir_ / "g.json";
+  fx::save_graph_file(g, file);
+  expect_same_graph(g, fx::load_graph_file(file, library()), "with a generator");
 }
 
 TEST_F(GraphSaver, SavingTwiceGivesTheSameBytes) {

@@ -7,6 +7,9 @@
 set -euo pipefail
 build="$1"
 fail() { echo "install_tree: FAILED: $*" >&2; exit 1; }
+# grep that reads to the end: `grep -q` stops at the first match, and under pipefail the writer's
+# SIGPIPE would fail the pipeline.
+has() { grep "$@" > /dev/null; }
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 cmake --install "$build" --prefix "$tmp/prefix" > "$tmp/install.log" || { cat "$tmp/install.log" >&2; fail "cmake --install"; }
@@ -30,18 +33,18 @@ run_installed() {
   local fx="$prefix/bin/fxplorer" example="$prefix/share/fxplorer/graphs/examples/mandelbulb.json"
   # An empty environment but for PATH and HOME: no FXPLORER_NODES, no cache of the build.
   local env=(env -i PATH=/usr/bin:/bin HOME="$work" FXPLORER_CACHE_DIR=)
-  "${env[@]}" "$fx" --version | grep -q '^fxplorer ' || fail "$fx --version"
+  "${env[@]}" "$fx" --version | has '^fxplorer ' || fail "$fx --version"
   "${env[@]}" "$fx" check "$example" > /dev/null || fail "$fx check"
   "${env[@]}" "$fx" render "$example" -o "$work/m.png" --size 96x54 --samples 1 > /dev/null 2> "$work/render.log" ||
     { cat "$work/render.log" >&2; fail "$fx render (finds libexec/fxplorer/fxplorer-gl)"; }
-  file "$work/m.png" | grep -q "PNG image data, 96 x 54" || fail "render: $(file "$work/m.png")"
+  file "$work/m.png" | has "PNG image data, 96 x 54" || fail "render: $(file "$work/m.png")"
   "${env[@]}" "$fx" thumbnail --size 64 "$work/m.png" "$work/t.png" > /dev/null || fail "thumbnail of a render"
-  file "$work/t.png" | grep -q "PNG image data, 64 x 48" || fail "thumbnail: $(file "$work/t.png")"
-  "${env[@]}" "$fx" --man-page | grep -q '^\.TH FXPLORER 1' || fail "--man-page through the light fxplorer"
+  file "$work/t.png" | has "PNG image data, 64 x 48" || fail "thumbnail: $(file "$work/t.png")"
+  "${env[@]}" "$fx" --man-page | has '^\.TH FXPLORER 1' || fail "--man-page through the light fxplorer"
   # The viewer with no graph named, from an empty folder: the installed example, not a clone's.
   "${env[@]}" xvfb-run -a -s "-screen 0 1280x800x24" "$fx" view --size 480x270 --frames 12 --screenshot "$work/v.png" \
     > /dev/null 2> "$work/view.log" || { cat "$work/view.log" >&2; fail "$fx view (the default graph)"; }
-  file "$work/v.png" | grep -q "PNG image data, 480 x 270" || fail "view: $(file "$work/v.png")"
+  file "$work/v.png" | has "PNG image data, 480 x 270" || fail "view: $(file "$work/v.png")"
   cd - > /dev/null
 }
 run_installed "$tmp/prefix" "$tmp/work1"

@@ -7,6 +7,7 @@
 
 #include "fx/codegen.h"
 #include "fx/graph_io.h"
+#include "fx/graph_validation.h"
 #include "model/editor_document.h"
 #include "test_support.h"
 
@@ -70,6 +71,40 @@ TEST(EditorDocument, GraphInfoEditsAreOneUndoStepPerFieldAndSaved) {
   EXPECT_EQ(doc.graph().title, title) << "the typed title was one step";
   doc.redo();
   EXPECT_NE(serialize_graph(doc.graph()).find("\"title\": \"My box\""), std::string::npos);
+}
+
+// F2's rename: everything that names the node follows it (links, the output, animation tracks,
+// exposed params, the selection), one undo step; bad and taken ids are refused.
+TEST(EditorDocument, RenameCarriesEveryReferenceAndUndoes) {
+  Graph g = mandelbulb();
+  g.animation = Animation{};
+  g.animation->tracks.push_back({"bulb", "power", {{0.0, 8.0}, {1.0, 9.0}}});
+  g.exposed = {"bulb.power", "sun.position"};
+  EditorDocument doc(library(), g);
+  doc.selection = {"bulb"};
+  const Change c = doc.apply(RenameNode{"bulb", "hero"});
+  EXPECT_TRUE(has(c, Change::Topology)) << "the uniforms are named after the id";
+  EXPECT_EQ(doc.graph().find("bulb"), nullptr);
+  ASSERT_NE(doc.graph().find("hero"), nullptr);
+  EXPECT_TRUE(linked(doc.graph(), "hero", "render", "scene"));
+  EXPECT_EQ(doc.graph().animation->tracks[0].node, "hero");
+  EXPECT_EQ(doc.graph().exposed, (std::vector<std::string>{"hero.power", "sun.position"}));
+  EXPECT_EQ(doc.selection, std::set<std::string>{"hero"});
+  EXPECT_EQ(doc.undo_label(), "rename bulb to hero");
+  EXPECT_TRUE(validate_graph(doc.graph(), library()).empty());
+
+  doc.apply(RenameNode{"render", "out"});
+  EXPECT_EQ(doc.graph().output, "out") << "the output follows";
+  doc.undo();
+  doc.undo();
+  EXPECT_EQ(serialize_graph(doc.graph()), serialize_graph(g)) << "undo gives the graph back exactly";
+
+  for (const char* bad : {"", "2bulb", "bulb-2", "a b"})
+    EXPECT_THROW(doc.apply(RenameNode{"bulb", bad}), std::invalid_argument) << "'" << bad << "'";
+  EXPECT_THROW(doc.apply(RenameNode{"bulb", "sun"}), std::invalid_argument) << "taken";
+  EXPECT_THROW(doc.apply(RenameNode{"nobody", "x"}), std::invalid_argument);
+  EXPECT_EQ(doc.apply(RenameNode{"bulb", "bulb"}), Change::None);
+  EXPECT_EQ(serialize_graph(doc.graph()), serialize_graph(g)) << "nothing refused changed anything";
 }
 
 TEST(EditorDocument, NodePositionsCarryNoFloatNoise) {

@@ -99,6 +99,22 @@ TEST(ViewerInput, ReplayZeroMsTapsAllLand) {
   fs::remove_all(run.dir);
 }
 
+// F2 over a node, its new id typed at once, Enter: the node and its links carry the new id into
+// the saved file; a taken id is refused in one status line and changes nothing.
+TEST(ViewerInput, ReplayF2RenamesTheNodeUnderTheMouse) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  ViewerRun run = replay("rename", kMandelbulb);
+  ASSERT_EQ(run.rc, 0) << run.log;
+  const auto g = saved(run);
+  bool hero = false, bulb = false, linked = false;
+  for (const auto& n : g["nodes"]) hero |= n["id"] == "hero", bulb |= n["id"] == "bulb";
+  for (const auto& l : g["links"]) linked |= l["from"] == "hero.out" && l["to"] == "render.scene";
+  EXPECT_TRUE(hero && !bulb && linked) << g.dump(1) << "\n" << run.log;
+  EXPECT_NE(run.log.find("a node 'paint' already exists"), std::string::npos) << run.log;
+  for (const auto& n : g["nodes"]) EXPECT_NE(n["id"], "paint_2");
+  fs::remove_all(run.dir);
+}
+
 // A three-line body typed into the code editor in one burst arrives whole, newlines included;
 // F over the picture then frames the fractal instead of typing "f".
 TEST(ViewerInput, ReplayTypedTextKeepsItsNewlinesAndFOverThePictureFrames) {

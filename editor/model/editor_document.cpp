@@ -116,6 +116,7 @@ std::string command_label(const Command& command) {
           [](const ReplaceGraph& c) { return c.label; },
           [](const SetAnimation& c) { return c.label; },
           [](const SetGraphInfo&) { return std::string("graph info"); },
+          [](const RenameNode& c) { return "rename " + c.from + " to " + c.to; },
       },
       command);
 }
@@ -330,8 +331,37 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
             g.author = c.author;
             return Change::Layout;  // no pixel depends on it
           },
+          [&](const RenameNode& c) { return rename_node(g, c); },
       },
       command);
+}
+
+Change EditorDocument::rename_node(Graph& g, const RenameNode& c) {
+  node_or_throw(g, c.from);
+  if (c.to == c.from) return Change::None;
+  if (!is_identifier_safe(c.to))
+    refuse("'" + c.to + "' is not a node id: 1 to 64 letters, digits and _, not starting with a digit");
+  if (g.find(c.to)) refuse("a node '" + c.to + "' already exists");
+  std::set<std::pair<std::string, std::string>> known;  // (pointer, message) of problems already there
+  for (const auto& d : validate_graph(g, *library_)) known.insert({d.pointer, d.message});
+  Graph renamed = g;
+  node_or_throw(renamed, c.from).id = c.to;
+  for (Link& l : renamed.links) {
+    if (l.from.node == c.from) l.from.node = c.to;
+    if (l.to.node == c.from) l.to.node = c.to;
+  }
+  if (renamed.output == c.from) renamed.output = c.to;
+  if (renamed.animation)
+    for (AnimationTrack& t : renamed.animation->tracks)
+      if (t.node == c.from) t.node = c.to;
+  for (std::string& e : renamed.exposed)
+    if (e.rfind(c.from + ".", 0) == 0) e = c.to + e.substr(c.from.size());
+  // Two ids that differ only in runs of _ name the same GLSL identifiers: validate_graph says so.
+  for (const auto& d : validate_graph(renamed, *library_))
+    if (!known.count({d.pointer, d.message})) refuse("cannot rename: " + d.to_string());
+  g = std::move(renamed);
+  if (selection.erase(c.from)) selection.insert(c.to);
+  return Change::Topology | Change::Layout;  // the uniforms are named after the id
 }
 
 // The clipboard goes through the graph reader (every shape problem named by its pointer; nesting

@@ -78,8 +78,14 @@ struct SetAnimation {
 struct SetGraphInfo {
   std::string title, description, author;
 };
+// A node's new id (F2 on the canvas): its links, the output, animation tracks, exposed params and
+// the selection follow it. Refused when the id is not identifier-safe, is taken, or would add any
+// problem validate_graph reports.
+struct RenameNode {
+  std::string from, to;
+};
 using Command = std::variant<AddNode, DeleteNodes, MoveNodes, Connect, Disconnect, SetParam, ResetParam, DuplicateNodes,
-                             Paste, SetCamera, ReplaceGraph, SetAnimation, SetGraphInfo>;
+                             Paste, SetCamera, ReplaceGraph, SetAnimation, SetGraphInfo, RenameNode>;
 
 std::string command_label(const Command& command);
 
@@ -170,6 +176,7 @@ class EditorDocument {
 
   Change apply_one(Graph& g, const Command& command);
   Change paste_into(Graph& g, const Paste& paste);
+  Change rename_node(Graph& g, const RenameNode& rename);
   void push(Step step, bool merge);
 };
 

@@ -14,19 +14,49 @@
 
 namespace fx::viewer {
 
+namespace {
+
+// ImGui 1.86 selects all of a single-line field's text when code gives it the keyboard, so a key
+// typed after that replaces what was typed before it. Until the field has been active for a frame,
+// typed characters are taken here (out of ImGui's queue) and the cursor is put after them.
+struct EarlyTyping {
+  bool was_active = false;
+  bool collapse = false;  // put the cursor at the end on the frame the field takes the keyboard
+};
+int cursor_to_end_once(ImGuiInputTextCallbackData* data) {
+  auto* early = static_cast<EarlyTyping*>(data->UserData);
+  if (!early->was_active && early->collapse)
+    data->CursorPos = data->SelectionStart = data->SelectionEnd = data->BufTextLen;
+  return 0;
+}
+// Appends the characters typed this frame to `buf` (replacing it first when `replace`) and takes
+// them out of ImGui's queue. Returns whether there were any.
+bool take_typed(char* buf, size_t size, bool replace) {
+  ImVector<ImWchar>& queue = ImGui::GetIO().InputQueueCharacters;
+  size_t len = replace ? 0 : std::strlen(buf);
+  bool any = false;
+  for (ImWchar c : queue)
+    if (c > ' ' && c < 127 && len + 1 < size) {
+      buf[len++] = static_cast<char>(c);
+      any = true;
+    }
+  if (any) buf[len] = '\0';
+  queue.resize(0);
+  return any;
+}
+
+}  // namespace
+
 bool focused_text_field(const char* id, const char* hint, char* buf, size_t size, bool& active,
                         ImGuiInputTextFlags flags) {
   if (ImGui::IsWindowAppearing()) {
     ImGui::SetKeyboardFocusHere();
     active = false;
   }
-  if (!active) {
-    size_t len = std::strlen(buf);
-    for (ImWchar c : ImGui::GetIO().InputQueueCharacters)
-      if (c > ' ' && c < 127 && len + 1 < size) buf[len++] = static_cast<char>(c);
-    buf[len] = '\0';
-  }
-  const bool result = ImGui::InputTextWithHint(id, hint, buf, size, flags);
+  EarlyTyping early{active, false};
+  if (!active) early.collapse = take_typed(buf, size, false) || buf[0] != '\0';
+  const bool result = ImGui::InputTextWithHint(id, hint, buf, size, flags | ImGuiInputTextFlags_CallbackAlways,
+                                               cursor_to_end_once, &early);
   active = ImGui::IsItemActive();
   return result;
 }
@@ -67,6 +97,45 @@ std::optional<std::string> SaveGroupPopup::draw() {
   const bool enter = focused_text_field("##name", "node type name (letters, digits, _)", name_, sizeof name_, active_,
                                         ImGuiInputTextFlags_EnterReturnsTrue);
   if ((ImGui::Button("Save") || enter) && name_[0]) {
+    chosen = name_;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+  return chosen;
+}
+
+void RenamePopup::open(const std::string& node_id) {
+  id_ = node_id;
+  want_open_ = true;
+  typed_ = false;
+  std::snprintf(name_, sizeof name_, "%s", node_id.c_str());
+}
+
+std::optional<std::string> RenamePopup::draw() {
+  constexpr const char* kTitle = "Rename node";
+  if (want_open_) {
+    ImGui::OpenPopup(kTitle);
+    want_open_ = false;
+  }
+  std::optional<std::string> chosen;
+  if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return chosen;
+  ImGui::Text("New id for '%s' (letters, digits and _; its links follow)", id_.c_str());
+  if (ImGui::IsWindowAppearing()) {
+    ImGui::SetKeyboardFocusHere();
+    active_ = false;
+  }
+  // Until the field has the keyboard, what is typed replaces the old id (as typing over the
+  // selected id does once it has), and the keys after it add to it.
+  EarlyTyping early{active_, false};
+  if (!active_ && take_typed(name_, sizeof name_, !typed_)) typed_ = true;
+  early.collapse = typed_;
+  const bool enter = ImGui::InputText("##id", name_, sizeof name_,
+                                      ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackAlways,
+                                      cursor_to_end_once, &early);
+  active_ = ImGui::IsItemActive();
+  if ((ImGui::Button("OK") || enter) && name_[0]) {
     chosen = name_;
     ImGui::CloseCurrentPopup();
   }

@@ -18,8 +18,10 @@ namespace fx::viewer {
 // The text field of a popup or menu that has the keyboard as it opens, keeping what is typed
 // before ImGui gives it the keyboard: on the frame the window appears and on the next (where
 // the focus request activates it), the characters typed are appended to `buf` by hand (control
-// characters and space, the key that opens the add menu, left out). `active`: the caller's flag,
-// kept between frames. Returns what ImGui::InputTextWithHint returns.
+// characters and space, the key that opens the add menu, left out) and taken out of ImGui's
+// queue, and the cursor goes after them (ImGui would select them all, so the next key replaced
+// the first). `active`: the caller's flag, kept between frames. Returns what
+// ImGui::InputTextWithHint returns.
 bool focused_text_field(const char* id, const char* hint, char* buf, size_t size, bool& active,
                         ImGuiInputTextFlags flags = 0);
 
@@ -40,6 +42,20 @@ class SaveGroupPopup {
   bool want_open_ = false;
   char name_[64] = "";
   bool active_ = false;
+};
+
+// F2's popup: a node's new id, the old one selected so typing at once replaces it (even keys typed
+// in the frame before the field takes the keyboard); Enter or OK returns it, Escape cancels.
+class RenamePopup {
+ public:
+  void open(const std::string& node_id);
+  std::optional<std::string> draw();
+  const std::string& for_id() const { return id_; }
+
+ private:
+  std::string id_;
+  bool want_open_ = false, typed_ = false, active_ = false;
+  char name_[72] = "";
 };
 
 // The inspector at the canvas's level: inside a group it edits the inner node the canvas selected

@@ -3,6 +3,8 @@
 // node bodies over them in another; every edit leaves as a command.
 #include "viewer/node_canvas.h"
 
+#include <GLFW/glfw3.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -136,6 +138,8 @@ CanvasResult NodeCanvas::draw_level(editor::EditorDocument& doc, const std::map<
   tooltips(f, errors);
   node_menu(doc, result);
   add_menu(doc, result);
+  if (const std::optional<std::string> id = rename_popup_.draw())
+    result.commands.push_back(editor::RenameNode{rename_popup_.for_id(), *id});
   return result;
 }
 
@@ -492,6 +496,11 @@ void NodeCanvas::key_input(editor::EditorDocument& doc, const Frame& f, CanvasRe
       for (const auto& n : g.nodes) doc.selection.insert(n.id);
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home), false)) fit_ = Fit::All;
     if (!io.KeyCtrl && f.hovered && ImGui::IsKeyPressed('F', false)) fit_ = Fit::Selected;
+    // F2: rename the node under the mouse, else the one selected node.
+    if (ImGui::IsKeyPressed(GLFW_KEY_F2, false)) {
+      if (f.box_under) rename_popup_.open(f.box_under->node->id);
+      else if (sel.size() == 1) rename_popup_.open(sel.front());
+    }
     if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space)) && f.hovered) {
       add_from_.reset();
       add_at_ = to_canvas(f.origin, f.mouse);
@@ -628,8 +637,20 @@ void NodeCanvas::tooltips(const Frame& f, const std::map<std::string, std::strin
     ImGui::SetTooltip("%s.%s : %s", f.port_under->node.c_str(), f.port_under->name.c_str(),
                       std::string(port_type_name(f.port_under->type)).c_str());
   } else if (f.box_under && drag_ == Drag::None && f.box_under->def) {
-    auto err = errors.find(f.box_under->node->id);
-    if (err != errors.end()) ImGui::SetTooltip("%s\n\n%s", f.box_under->def->doc.c_str(), err->second.c_str());
+    // A node's type and doc once the mouse rests on it for half a second (at once with an error).
+    const std::string& id = f.box_under->node->id;
+    const double now = ImGui::GetTime();
+    if (id != hover_id_ || ImGui::GetIO().MouseDelta.x != 0 || ImGui::GetIO().MouseDelta.y != 0)
+      hover_id_ = id, hover_since_ = now;
+    auto err = errors.find(id);
+    const std::string& type = f.box_under->node->type;
+    if (err != errors.end())
+      ImGui::SetTooltip("%s (%s)\n%s\n\n%s", id.c_str(), type.c_str(), f.box_under->def->doc.c_str(),
+                        err->second.c_str());
+    else if (now - hover_since_ >= 0.5)
+      ImGui::SetTooltip("%s (%s)\n%s\n\nF2 renames", id.c_str(), type.c_str(), f.box_under->def->doc.c_str());
+  } else {
+    hover_id_.clear();
   }
 }
 
@@ -645,6 +666,7 @@ void NodeCanvas::node_menu(editor::EditorDocument& doc, CanvasResult& result) {
       if (n->group && ImGui::MenuItem("Save group as node")) save_popup_.open(n->id);
       if (n->group && ImGui::MenuItem("Enter group", "Tab")) enter_ = n->id;
     }
+    if (sel.size() == 1 && ImGui::MenuItem("Rename", "F2")) rename_popup_.open(sel.front());
     if (ImGui::MenuItem("Delete", "Del")) result.commands.push_back(editor::DeleteNodes{sel});
     if (ImGui::MenuItem("Disconnect all")) {
       for (const auto& l : g.links)

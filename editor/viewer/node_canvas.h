@@ -108,6 +108,9 @@ class NodeCanvas {
   bool search_active_ = false;  // the search box has the keyboard (focused_text_field)
   std::string context_node_;
   SaveGroupPopup save_popup_;
+  RenamePopup rename_popup_;
+  mutable std::string hover_id_;  // the node box the mouse rests on, and since when (its tooltip)
+  mutable double hover_since_ = 0;
   std::optional<std::string> enter_;  // Tab on a group node: enter it after this frame
   bool leave_ = false;                // Tab / Esc inside a group: up one level after this frame
 

@@ -13,5 +13,3 @@ add_custom_command(
 add_library(fx_nodes STATIC "${embedded_cpp}")
 target_include_directories(fx_nodes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(fx_nodes PUBLIC cxx_std_20)
-# Where the source tree's node folder is, so a development build can hot-reload node files.
-target_compile_definitions(fx_nodes PUBLIC FX_SOURCE_NODES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

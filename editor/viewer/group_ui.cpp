@@ -45,6 +45,30 @@ bool take_typed(char* buf, size_t size, bool replace) {
   return any;
 }
 
+// The name popups' frame (Save group as node, Rename node): opened on the frame after it was
+// asked for, then the modal begun. False while it is not open.
+bool begin_name_popup(const char* title, bool& want_open) {
+  if (want_open) {
+    ImGui::OpenPopup(title);
+    want_open = false;
+  }
+  return ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+}
+
+// Their buttons, then the popup's end: `confirm` or Enter in the field returns `text` when it is
+// not empty; Cancel or Escape closes without.
+std::optional<std::string> end_name_popup(const char* confirm, bool enter, const char* text) {
+  std::optional<std::string> chosen;
+  if ((ImGui::Button(confirm) || enter) && text[0]) {
+    chosen = text;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+  return chosen;
+}
+
 }  // namespace
 
 bool focused_text_field(const char* id, const char* hint, char* buf, size_t size, bool& active,
@@ -86,24 +110,11 @@ void SaveGroupPopup::open(const std::string& group_id) {
 }
 
 std::optional<std::string> SaveGroupPopup::draw() {
-  constexpr const char* kTitle = "Save group as node";
-  if (want_open_) {
-    ImGui::OpenPopup(kTitle);
-    want_open_ = false;
-  }
-  std::optional<std::string> chosen;
-  if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return chosen;
+  if (!begin_name_popup("Save group as node", want_open_)) return std::nullopt;
   ImGui::Text("Group '%s' as a node type in %s", id_.c_str(), user_node_folder().string().c_str());
   const bool enter = focused_text_field("##name", "node type name (letters, digits, _)", name_, sizeof name_, active_,
                                         ImGuiInputTextFlags_EnterReturnsTrue);
-  if ((ImGui::Button("Save") || enter) && name_[0]) {
-    chosen = name_;
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::SameLine();
-  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
-  ImGui::EndPopup();
-  return chosen;
+  return end_name_popup("Save", enter, name_);
 }
 
 void RenamePopup::open(const std::string& node_id) {
@@ -114,13 +125,7 @@ void RenamePopup::open(const std::string& node_id) {
 }
 
 std::optional<std::string> RenamePopup::draw() {
-  constexpr const char* kTitle = "Rename node";
-  if (want_open_) {
-    ImGui::OpenPopup(kTitle);
-    want_open_ = false;
-  }
-  std::optional<std::string> chosen;
-  if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return chosen;
+  if (!begin_name_popup("Rename node", want_open_)) return std::nullopt;
   ImGui::Text("New id for '%s' (letters, digits and _; its links follow)", id_.c_str());
   if (ImGui::IsWindowAppearing()) {
     ImGui::SetKeyboardFocusHere();
@@ -135,14 +140,7 @@ std::optional<std::string> RenamePopup::draw() {
                                       ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackAlways,
                                       cursor_to_end_once, &early);
   active_ = ImGui::IsItemActive();
-  if ((ImGui::Button("OK") || enter) && name_[0]) {
-    chosen = name_;
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::SameLine();
-  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
-  ImGui::EndPopup();
-  return chosen;
+  return end_name_popup("OK", enter, name_);
 }
 
 namespace {

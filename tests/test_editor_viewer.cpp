@@ -1033,6 +1033,19 @@ TEST(ViewerWindow, ReplayCodeNodeTypedCheckedFixedAndSaved) {
   for (const auto& l : saved["links"])
     linked |= l["from"] == (*code)["id"].get<std::string>() + ".out" && l["to"] == "render.color";
   EXPECT_TRUE(linked) << saved.dump(2);
+  // The gutter left of the code field numbers the lines: with the typo, line 1's number is red;
+  // fixed, it is grey (no red there at all).
+  const auto red_in_gutter = [](const fx::Image& img) {
+    int red = 0;
+    for (int y = 190; y < 212; ++y)
+      for (int x = 660; x < 684; ++x) {
+        const float* p = img.pixel(x, y);
+        red += p[0] > 0.5f && p[1] < 0.7f * p[0] && p[2] < 0.7f * p[0];
+      }
+    return red;
+  };
+  EXPECT_GT(red_in_gutter(fx::read_image((run.dir / "typo.png").string())), 6) << "line 1's number in red";
+  EXPECT_EQ(red_in_gutter(fx::read_image((run.dir / "fixed.png").string())), 0) << "no error line once fixed";
   // The sphere's middle in the window: red, not the default grey.
   const fx::Image fixed = fx::read_image((run.dir / "fixed.png").string());
   RegionStats red = stats(fixed, 440, 160, 520, 240);

@@ -3,10 +3,11 @@
 #include "viewer/code_editor.h"
 
 #include <imgui.h>
-#include <imgui_internal.h>  // the active item's id (editing())
+#include <imgui_internal.h>  // the active item's id (editing()), the field's scroll (line numbers)
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "fx/code_node.h"
@@ -40,6 +41,39 @@ bool input_multiline(const char* label, std::string& text, const ImVec2& size) {
   // ImGui keeps the buffer NUL-terminated; a shorter text leaves the string's size behind.
   if (changed) text.resize(std::char_traits<char>::length(text.c_str()));
   return changed;
+}
+
+// The gutter's width for `text`: its line count's digits (two at least) in the current font.
+float gutter_width(const std::string& text) {
+  const int lines = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  const int digits = std::max(2, static_cast<int>(std::to_string(lines).size()));
+  return ImGui::CalcTextSize("0").x * static_cast<float>(digits) + 2.0f * ImGui::GetStyle().ItemInnerSpacing.x;
+}
+
+// Line numbers left of the multiline field just drawn (the last item), in its font and scrolled
+// with it, so an error's "line 3" can be found; lines with an error are red. ImGui 1.86 keeps the
+// field's scroll in a child window named "<parent>/<label>_<id>".
+void draw_line_numbers(const std::string& text, const char* label, float gutter, const std::vector<int>& error_lines) {
+  const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+  char child_name[256];
+  std::snprintf(child_name, sizeof child_name, "%s/%s_%08X", ImGui::GetCurrentWindow()->Name, label,
+                ImGui::GetItemID());
+  const ImGuiWindow* child = ImGui::FindWindowByName(child_name);
+  const float scroll = child != nullptr ? child->Scroll.y : 0.0f;
+  const float line_h = ImGui::GetFontSize(), pad = ImGui::GetStyle().FramePadding.y;
+  const int lines = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect({min.x - gutter, min.y}, {min.x, max.y}, true);
+  const int first = std::max(0, static_cast<int>((scroll - pad) / line_h));
+  for (int i = first; i < lines; ++i) {
+    const float y = min.y + pad + static_cast<float>(i) * line_h - scroll;
+    if (y > max.y) break;
+    const std::string number = std::to_string(i + 1);
+    const bool bad = std::find(error_lines.begin(), error_lines.end(), i + 1) != error_lines.end();
+    const float x = min.x - ImGui::GetStyle().ItemInnerSpacing.x - ImGui::CalcTextSize(number.c_str()).x;
+    dl->AddText({x, y}, bad ? IM_COL32(255, 115, 115, 255) : ImGui::GetColorU32(ImGuiCol_TextDisabled), number.c_str());
+  }
+  dl->PopClipRect();
 }
 
 bool ready(const std::future<CodeEditor::Check>& f) {
@@ -155,10 +189,17 @@ InspectorResult CodeEditor::draw(const editor::EditorDocument& doc, ImFont* mono
   const float errors_h = line_h * static_cast<float>(std::min<size_t>(last_.errors.size(), 6) + 4);
   const float height = std::max(line_h * 6.0f, ImGui::GetContentRegionAvail().y - errors_h - line_h * 6.0f);
   ImGui::PushFont(mono);
+  const float gutter = gutter_width(text_);
+  ImGui::Indent(gutter);
   if (input_multiline("##code", text_, {-1.0f, height})) {
     edited_ = true;
     last_edit_ = now;
   }
+  ImGui::Unindent(gutter);
+  std::vector<int> error_lines;
+  if (last_.node_id == node_id_)
+    for (const BodyError& e : last_.errors) error_lines.push_back(e.line);
+  draw_line_numbers(text_, "##code", gutter, error_lines);
   ImGui::PopFont();
   // Typing, then leaving the field, ends the burst: the next typing is a new undo step.
   field_active_ = ImGui::IsItemActive();

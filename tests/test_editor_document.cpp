@@ -2,12 +2,14 @@
 // The editor model without a window: commands, undo/redo, connect rules, clipboard, save.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "fx/codegen.h"
 #include "fx/graph_io.h"
 #include "fx/graph_validation.h"
+#include "model/canvas_geometry.h"
 #include "model/editor_document.h"
 #include "test_support.h"
 
@@ -258,6 +260,40 @@ TEST(EditorDocument, DuplicateCopiesSelection) {
   EXPECT_NE(doc.graph().find("paint_2"), nullptr);
   EXPECT_EQ(doc.selection, (std::set<std::string>{"bulb_2", "paint_2"}));
   EXPECT_EQ(doc.graph().find("paint_2")->position[1], paint_y + 30.0);
+}
+
+// The canvas's duplicate and paste (free_space): the new nodes overlap none of the others, and a
+// paste is centred on the given point when that is free.
+TEST(EditorDocument, CanvasPastesAndDuplicatesLandInFreeSpace) {
+  const auto overlaps_any = [](const EditorDocument& d, const std::set<std::string>& ids) {
+    const auto mine = nodes_bounds(d.graph(), d.library(), ids);
+    for (const Node& n : d.graph().nodes) {
+      if (ids.count(n.id)) continue;
+      const auto r = nodes_bounds(d.graph(), d.library(), {n.id});
+      if (r->x0 < mine->x1 && mine->x0 < r->x1 && r->y0 < mine->y1 && mine->y0 < r->y1) return true;
+    }
+    return false;
+  };
+  EditorDocument doc(library(), mandelbulb());
+  doc.apply(DuplicateNodes{{"bulb", "paint"}, {30, 30}});
+  EXPECT_TRUE(overlaps_any(doc, doc.selection)) << "the plain duplicate lands on its originals (as before)";
+  doc.undo();
+  doc.apply(DuplicateNodes{{"bulb", "paint"}, {30, 30}, true});
+  EXPECT_EQ(doc.selection, (std::set<std::string>{"bulb_2", "paint_2"}));
+  EXPECT_FALSE(overlaps_any(doc, doc.selection));
+  EXPECT_EQ(doc.graph().find("paint_2")->position[0], doc.graph().find("paint")->position[0] + 30.0)
+      << "moved down, not sideways, when a place below is free";
+
+  const std::string clip = doc.copy_selection();
+  doc.apply(Paste{clip, {0, 0}, std::array<double, 2>{2000.0, 2000.0}, true});
+  const auto far = nodes_bounds(doc.graph(), doc.library(), doc.selection);
+  EXPECT_NEAR(0.5 * (far->x0 + far->x1), 2000.0, 0.01) << "centred on the view's centre, which is free";
+  EXPECT_NEAR(0.5 * (far->y0 + far->y1), 2000.0, 0.01);
+  const auto bulb = nodes_bounds(doc.graph(), doc.library(), {"bulb"});
+  doc.apply(Paste{clip, {0, 0}, std::array<double, 2>{0.5 * (bulb->x0 + bulb->x1), 0.5 * (bulb->y0 + bulb->y1)}, true});
+  EXPECT_FALSE(overlaps_any(doc, doc.selection)) << "over the bulb: moved on to free space";
+  for (const Node& n : doc.graph().nodes)
+    EXPECT_EQ(n.position[0], std::round(n.position[0] * 100.0) / 100.0) << n.id << ": to a hundredth";
 }
 
 TEST(EditorDocument, GroupIsOneStepAndRollsBackOnFailure) {

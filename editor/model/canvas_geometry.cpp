@@ -112,6 +112,21 @@ std::optional<Rect> nodes_bounds(const Graph& graph, const NodeLibrary& library,
   return box;
 }
 
+Point free_place_offset(const Rect& block, const std::vector<Rect>& taken, double step, double gap) {
+  const auto free_at = [&](double dx, double dy) {
+    for (const Rect& t : taken)
+      if (block.x0 + dx < t.x1 + gap && t.x0 < block.x1 + dx + gap && block.y0 + dy < t.y1 + gap &&
+          t.y0 < block.y1 + dy + gap)
+        return false;
+    return true;
+  };
+  // 40 steps down in each of 20 columns: a place within 800 x 800 canvas units, else the first try.
+  for (int column = 0; column < 20; ++column)
+    for (int row = 0; row < 40; ++row)
+      if (free_at(column * 10.0 * step, row * step)) return {column * 10.0 * step, row * step};
+  return {0, 0};
+}
+
 CanvasView frame_rect(const Rect& box, Point size, double margin, double min_zoom, double max_zoom) {
   const double w = std::max(1.0, box.x1 - box.x0), h = std::max(1.0, box.y1 - box.y0);
   const double avail_w = std::max(1.0, size.x - 2 * margin), avail_h = std::max(1.0, size.y - 2 * margin);

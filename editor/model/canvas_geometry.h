@@ -48,6 +48,11 @@ struct Rect {
 std::optional<Rect> nodes_bounds(const Graph& graph, const NodeLibrary& library, const std::set<std::string>& ids = {},
                                  const std::set<std::string>& collapsed = {});
 
+// The offset that moves `block` to the nearest place, searched downwards then in columns to the
+// right in steps of `step` canvas units, where it overlaps none of `taken` (with `gap` between);
+// {0, 0} when it is free already. Pasted and duplicated nodes land there, not on other nodes.
+Point free_place_offset(const Rect& block, const std::vector<Rect>& taken, double step = 20.0, double gap = 10.0);
+
 struct CanvasView {
   double zoom = 1;
   Point scroll;  // screen offset of canvas point (0, 0) from the canvas's top left

@@ -11,6 +11,7 @@
 
 #include "fx/graph_io.h"
 #include "fx/group.h"
+#include "model/canvas_geometry.h"
 #include "model/keyframe_edits.h"
 
 namespace fx::editor {
@@ -306,7 +307,7 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
           [&](const DuplicateNodes& c) {
             Graph clip;
             clip.nodes = copy_nodes(g, c.ids, clip.links);
-            return apply_one(g, Paste{serialize_graph(clip), c.offset});
+            return apply_one(g, Paste{serialize_graph(clip), c.offset, std::nullopt, c.free_space});
           },
           [&](const Paste& c) { return paste_into(g, c); },
           [&](const SetCamera& c) {
@@ -364,6 +365,28 @@ Change EditorDocument::rename_node(Graph& g, const RenameNode& c) {
   return Change::Topology | Change::Layout;  // the uniforms are named after the id
 }
 
+// The pasted block centred at `centre` (when given), then moved on to where it overlaps none of
+// the nodes that were there (canvas_geometry.h's free_place_offset); positions to a hundredth.
+void EditorDocument::place_pasted(Graph& g, const std::set<std::string>& pasted,
+                                  const std::optional<std::array<double, 2>>& centre) const {
+  std::optional<Rect> block = nodes_bounds(g, *library_, pasted);
+  if (!block) return;
+  double dx = 0, dy = 0;
+  if (centre) {
+    dx = (*centre)[0] - 0.5 * (block->x0 + block->x1);
+    dy = (*centre)[1] - 0.5 * (block->y0 + block->y1);
+  }
+  std::vector<Rect> taken;
+  for (const Node& n : g.nodes)
+    if (!pasted.count(n.id))
+      if (auto r = nodes_bounds(g, *library_, {n.id})) taken.push_back(*r);
+  const Rect moved{block->x0 + dx, block->y0 + dy, block->x1 + dx, block->y1 + dy};
+  const Point free = free_place_offset(moved, taken);
+  for (Node& n : g.nodes)
+    if (pasted.count(n.id))
+      n.position = {canvas_units(n.position[0] + dx + free.x), canvas_units(n.position[1] + dy + free.y)};
+}
+
 // The clipboard goes through the graph reader (every shape problem named by its pointer; nesting
 // past kMaxJsonDepth refused while parsing, so nothing recurses on anyone's text) and the
 // merged graph through validate_graph: a paste that would add any problem is refused whole.
@@ -413,6 +436,7 @@ Change EditorDocument::paste_into(Graph& g, const Paste& c) {
     g.links.push_back({{from->second, l.from.port}, {to->second, l.to.port}});
   }
   if (pasted.empty()) refuse("nothing to paste");
+  if (c.centre_at || c.free_space) place_pasted(g, pasted, c.centre_at);
   for (const auto& d : validate_graph(g, *library_))
     if (!known.count({d.pointer, d.message})) refuse(bounded("cannot paste: " + d.to_string()));
   selection = pasted;

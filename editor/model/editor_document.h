@@ -50,10 +50,15 @@ struct ResetParam {  // back to the node type's default
 struct DuplicateNodes {
   std::vector<std::string> ids;  // links among them are copied; the copies become the selection
   std::array<double, 2> offset{40.0, 40.0};
+  bool free_space = false;  // moved on from there to where they overlap no node (the canvas)
 };
 struct Paste {
   std::string clipboard;  // text from copy_selection()
   std::array<double, 2> offset{40.0, 40.0};
+  // The canvas's paste: the block centred here (canvas units; the view's centre), then moved on
+  // to where it overlaps no node. Unset: the clipboard's positions plus `offset`, as they are.
+  std::optional<std::array<double, 2>> centre_at{};
+  bool free_space = false;
 };
 // The view: the render node's camera_position / camera_target. The viewer sends one when a camera
 // gesture (an orbit drag, a fly, wheel steps) ends, with merge, so a burst of moves is one step.
@@ -177,6 +182,8 @@ class EditorDocument {
   Change apply_one(Graph& g, const Command& command);
   Change paste_into(Graph& g, const Paste& paste);
   Change rename_node(Graph& g, const RenameNode& rename);
+  void place_pasted(Graph& g, const std::set<std::string>& pasted,
+                    const std::optional<std::array<double, 2>>& centre) const;
   void push(Step step, bool merge);
 };
 

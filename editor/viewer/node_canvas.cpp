@@ -485,13 +485,17 @@ void NodeCanvas::key_input(editor::EditorDocument& doc, const Frame& f, CanvasRe
                          ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Backspace), false) ||
                          (!io.KeyCtrl && ImGui::IsKeyPressed('X', false))))
       result.commands.push_back(editor::DeleteNodes{sel});
+    // Duplicates and pastes land where they overlap no node: a paste in the middle of the view.
     if (io.KeyCtrl && ImGui::IsKeyPressed('D', false) && !sel.empty())
-      result.commands.push_back(editor::DuplicateNodes{sel});
+      result.commands.push_back(editor::DuplicateNodes{sel, {40.0, 40.0}, true});
     if (io.KeyCtrl && ImGui::IsKeyPressed('G', false) && !sel.empty()) group_edit(doc, io.KeyAlt, result);
     if (!io.KeyCtrl) group_keys(doc);
     if (io.KeyCtrl && ImGui::IsKeyPressed('C', false) && !sel.empty()) result.copy = true;
     if (io.KeyCtrl && ImGui::IsKeyPressed('V', false))
-      if (const char* clip = ImGui::GetClipboardText()) result.commands.push_back(editor::Paste{clip});
+      if (const char* clip = ImGui::GetClipboardText()) {
+        const ImVec2 centre = to_canvas(f.origin, {f.origin.x + 0.5f * f.size.x, f.origin.y + 0.5f * f.size.y});
+        result.commands.push_back(editor::Paste{clip, {0.0, 0.0}, std::array<double, 2>{centre.x, centre.y}, true});
+      }
     if (io.KeyCtrl && ImGui::IsKeyPressed('A'))
       for (const auto& n : g.nodes) doc.selection.insert(n.id);
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home), false)) fit_ = Fit::All;
@@ -658,7 +662,8 @@ void NodeCanvas::node_menu(editor::EditorDocument& doc, CanvasResult& result) {
   const Graph& g = doc.graph();
   if (ImGui::BeginPopup("node_menu")) {
     std::vector<std::string> sel(doc.selection.begin(), doc.selection.end());
-    if (ImGui::MenuItem("Duplicate", "Ctrl+D")) result.commands.push_back(editor::DuplicateNodes{sel});
+    if (ImGui::MenuItem("Duplicate", "Ctrl+D"))
+      result.commands.push_back(editor::DuplicateNodes{sel, {40.0, 40.0}, true});
     if (ImGui::MenuItem("Copy", "Ctrl+C")) result.copy = true;
     if (ImGui::MenuItem("Group", "Ctrl+G")) group_edit(doc, false, result);
     if (const Node* n = g.find(context_node_); n && group_of(*n, doc.library())) {

@@ -114,11 +114,18 @@ std::string file_kind(const std::string& type) {
   return kinds;
 }
 
-// A bash word list, quoted for a double-quoted string.
-std::string words(const std::vector<std::string>& items) {
+std::string join(const std::vector<std::string>& items, const char* separator = " ") {
   std::string out;
-  for (const std::string& w : items) out += (out.empty() ? "" : " ") + w;
+  for (const std::string& w : items) out += (out.empty() ? "" : separator) + w;
   return out;
+}
+
+// "'render -o'|'render --output'": the bash case patterns of an option's names after its command.
+std::string case_patterns(const CLI::App& cmd, const CLI::Option& o) {
+  std::vector<std::string> patterns;
+  for (const std::string& s : o.get_snames()) patterns.push_back("'" + cmd.get_name() + " -" + s + "'");
+  for (const std::string& l : o.get_lnames()) patterns.push_back("'" + cmd.get_name() + " --" + l + "'");
+  return join(patterns, "|");
 }
 
 }  // namespace
@@ -198,8 +205,6 @@ std::string bash_completion(const CLI::App& app) {
          "  [ ${#COMPREPLY[@]} -gt 0 ] && compopt -o filenames 2>/dev/null\n"
          "  return 0\n"
          "}\n\n";
-  std::string alternatives;
-  for (const std::string& n : names) alternatives += (alternatives.empty() ? "" : "|") + n;
   out << "_fxplorer() {\n"
          "  local cur=${COMP_WORDS[COMP_CWORD]} prev=${COMP_WORDS[COMP_CWORD-1]} cmd='' i npos=0\n"
          "  COMPREPLY=()\n"
@@ -208,7 +213,7 @@ std::string bash_completion(const CLI::App& app) {
          "    local w=${COMP_WORDS[i]}\n"
          "    if [ -z \"$cmd\" ]; then\n"
          "      case \"$w\" in "
-      << alternatives
+      << join(names, "|")
       << ") cmd=$w ;; esac\n"
          "    elif [[ $w != -* ]] && ! _fxplorer_takes_value \"$cmd\" \"${COMP_WORDS[i-1]}\"; then\n"
          "      npos=$((npos + 1))\n"
@@ -217,7 +222,7 @@ std::string bash_completion(const CLI::App& app) {
          "  if [ -z \"$cmd\" ]; then\n"
          "    case \"$prev\" in --nodes) _fxplorer_files dir; return 0 ;; esac\n"
          "    COMPREPLY=($(compgen -W \""
-      << words(names) << ' ' << words(globals)
+      << join(names) << ' ' << join(globals)
       << " --help --version\" -- \"$cur\"))\n"
          "    return 0\n"
          "  fi\n"
@@ -228,13 +233,9 @@ std::string bash_completion(const CLI::App& app) {
       if (o->get_expected_max() == 0) continue;
       const auto c = choices(*o);
       const std::string kind = file_kind(plain_type(*o));
-      std::string patterns;
-      for (const std::string& s : o->get_snames())
-        patterns += (patterns.empty() ? "" : "|") + ("'" + cmd->get_name() + " -" + s + "'");
-      for (const std::string& l : o->get_lnames())
-        patterns += (patterns.empty() ? "" : "|") + ("'" + cmd->get_name() + " --" + l + "'");
+      const std::string patterns = case_patterns(*cmd, *o);
       if (!c.empty())
-        out << "    " << patterns << ") COMPREPLY=($(compgen -W \"" << words(c) << "\" -- \"$cur\")); return 0 ;;\n";
+        out << "    " << patterns << ") COMPREPLY=($(compgen -W \"" << join(c) << "\" -- \"$cur\")); return 0 ;;\n";
       else out << "    " << patterns << ") _fxplorer_files '" << kind << "'; return 0 ;;\n";
     }
   out << "  esac\n"
@@ -246,7 +247,7 @@ std::string bash_completion(const CLI::App& app) {
     std::vector<std::string> kinds;  // the last one stands for every later word (tidy a.json b.json)
     for (const CLI::Option* p : visible_options(*cmd, true)) kinds.push_back(file_kind(plain_type(*p)));
     out << "    " << cmd->get_name() << ")\n"
-        << "      if [[ $cur == -* ]]; then COMPREPLY=($(compgen -W \"" << words(opts)
+        << "      if [[ $cur == -* ]]; then COMPREPLY=($(compgen -W \"" << join(opts)
         << "\" -- \"$cur\")); return 0; fi\n";
     if (!kinds.empty()) {
       out << "      case $npos in\n";
@@ -264,16 +265,11 @@ std::string bash_completion(const CLI::App& app) {
   // Which options take a value, so a value is not counted as a positional argument.
   out << "_fxplorer_takes_value() {  # $1 the command, $2 the word before\n"
          "  case \"$1 $2\" in\n";
-  std::string takes;
+  std::vector<std::string> takes;
   for (const CLI::App* cmd : commands(app))
-    for (const CLI::Option* o : visible_options(*cmd, false)) {
-      if (o->get_expected_max() == 0) continue;
-      for (const std::string& s : o->get_snames())
-        takes += (takes.empty() ? "" : "|") + ("'" + cmd->get_name() + " -" + s + "'");
-      for (const std::string& l : o->get_lnames())
-        takes += (takes.empty() ? "" : "|") + ("'" + cmd->get_name() + " --" + l + "'");
-    }
-  if (!takes.empty()) out << "    " << takes << ") return 0 ;;\n";
+    for (const CLI::Option* o : visible_options(*cmd, false))
+      if (o->get_expected_max() > 0) takes.push_back(case_patterns(*cmd, *o));
+  if (!takes.empty()) out << "    " << join(takes, "|") << ") return 0 ;;\n";
   out << "  esac\n"
          "  return 1\n"
          "}\n\n"

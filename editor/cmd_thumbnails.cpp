@@ -90,12 +90,8 @@ int thumbnails_command(const GlobalOptions& global, const ThumbnailOptions& o) {
         renderer = std::make_unique<Renderer>();
       }
       naming_file(e.path.string(), [&] { renderer->set_shader(shader); });
-      RenderJob job(*renderer, thumbnail_settings(*e.graph, library, width, height, o.samples));
-      while (!job.step(1e9)) {
-      }
-      Image image = job.take_image();
-      for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 1.0f;
-      write_thumbnail(image, target, serialize_graph_compact(*e.graph));
+      write_thumbnail(render_thumbnail(*renderer, *e.graph, library, width, height, o.samples), target,
+                      serialize_graph_compact(*e.graph));
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       char took[32];
       std::snprintf(took, sizeof took, " (%.2f s)", seconds);
@@ -138,12 +134,8 @@ int thumbnail_command(const GlobalOptions& global, const SingleThumbnailOptions&
   HeadlessGlContext context;
   Renderer renderer;
   naming_file(o.input, [&] { renderer.set_shader(shader); });
-  RenderJob job(renderer, thumbnail_settings(graph, library, width, height, o.samples));
-  while (!job.step(1e9)) {
-  }
-  Image image = job.take_image();
-  for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 1.0f;
-  write_thumbnail(image, o.output, serialize_graph_compact(graph));
+  write_thumbnail(render_thumbnail(renderer, graph, library, width, height, o.samples), o.output,
+                  serialize_graph_compact(graph));
   return kExitOk;
 }
 

@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "fx/atomic_write.h"
 #include "fx/graph_io.h"
 #include "progress_line.h"
 
@@ -290,17 +291,7 @@ class CapturedOutput {
   CapturedOutput& operator=(const CapturedOutput&) = delete;
   ~CapturedOutput() { ::close(fd_); }
   int fd() const { return fd_; }
-  std::string text() const {
-    std::string out;
-    char buffer[4096];
-    for (off_t at = 0;;) {
-      const ssize_t n = ::pread(fd_, buffer, sizeof buffer, at);
-      if (n <= 0) break;
-      out.append(buffer, static_cast<size_t>(n));
-      at += n;
-    }
-    return out;
-  }
+  std::string text() const { return read_whole_fd(fd_); }
 
  private:
   int fd_;

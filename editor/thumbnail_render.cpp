@@ -43,6 +43,20 @@ GeneratedShader thumbnail_shader(const Graph& graph, const NodeLibrary& library)
   return generate_shader(graph, library, {Target::Glsl, true});
 }
 
+void make_opaque(Image& image) {
+  for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 1.0f;
+}
+
+Image render_thumbnail(Renderer& renderer, const Graph& graph, const NodeLibrary& library, int width, int height,
+                       int samples) {
+  RenderJob job(renderer, thumbnail_settings(graph, library, width, height, samples));
+  while (!job.step(1e9)) {
+  }
+  Image image = job.take_image();
+  make_opaque(image);
+  return image;
+}
+
 RenderSettings thumbnail_settings(const Graph& graph, const NodeLibrary& library, int width, int height, int samples) {
   RenderSettings settings;
   settings.display = generate_shader(graph, library, {Target::Display, true});  // as thumbnail_shader bakes

@@ -24,5 +24,12 @@ GeneratedShader thumbnail_shader(const Graph& graph, const NodeLibrary& library)
 // Its settings: the size, the samples, small tiles, and the graph's display program to resolve
 // them (RenderSettings::display).
 RenderSettings thumbnail_settings(const Graph& graph, const NodeLibrary& library, int width, int height, int samples);
+// A thumbnail is opaque: the alpha the render leaves (coverage) would show the file manager's or
+// the panel's background through the sky.
+void make_opaque(Image& image);
+// The thumbnail of `graph` drawn whole with the program `renderer` holds (thumbnail_shader),
+// opaque: the command line's thumbnails (the Library panel steps its job between frames).
+Image render_thumbnail(Renderer& renderer, const Graph& graph, const NodeLibrary& library, int width, int height,
+                       int samples);
 
 }  // namespace fx::cli

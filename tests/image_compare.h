@@ -142,6 +142,13 @@ inline bool updating_goldens() {
 #ifdef FX_SOURCE_DIR
 inline std::filesystem::path golden_folder() { return std::filesystem::path(FX_SOURCE_DIR) / "tests" / "golden"; }
 
+// An example graph's golden: graphs/<folder>/<name>.json -> "<folder>-<name>" (test_render_golden,
+// and the inlined examples of test_inline_nodes that must draw the same).
+inline std::string example_golden_name(const std::filesystem::path& graph) {
+  const std::filesystem::path rel = std::filesystem::relative(graph, std::filesystem::path(FX_SOURCE_DIR) / "graphs");
+  return rel.parent_path().string() + "-" + rel.stem().string();
+}
+
 // Compares with tests/golden/<name>.png. With FX_UPDATE_GOLDEN=1 the reference is (re)written
 // from `actual` instead: regenerate deliberately, then look at the new images before committing.
 inline ::testing::AssertionResult matches_golden(const Image& actual, const std::string& name,

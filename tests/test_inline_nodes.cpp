@@ -175,8 +175,7 @@ TEST(InlineNodes, EveryExampleInlinedValidatesAndMatchesItsGolden) {
 
     renderer.set_shader(live);
     const fx::Image image = renderer.render(settings);
-    const fs::path rel = fs::relative(path, fs::path(FX_SOURCE_DIR) / "graphs");
-    EXPECT_TRUE(fx::test::matches_golden(image, rel.parent_path().string() + "-" + rel.stem().string()));
+    EXPECT_TRUE(fx::test::matches_golden(image, fx::test::example_golden_name(path)));
   }
   // Most examples are a fractal feeding the render node: nothing to inline (the random graphs
   // below have more chains).

@@ -35,11 +35,6 @@ namespace fs = std::filesystem;
 }
 
 // "graphs/seed/fig04-silhouette.json" -> "seed-fig04-silhouette".
-std::string golden_name(const fs::path& graph) {
-  const fs::path rel = fs::relative(graph, fs::path(FX_SOURCE_DIR) / "graphs");
-  return rel.parent_path().string() + "-" + rel.stem().string();
-}
-
 TEST(RenderGolden, EveryExampleMatchesItsReference) {
   const std::vector<fs::path> graphs = fx::test::example_graph_files();
   ASSERT_GE(graphs.size(), 25u);
@@ -57,7 +52,7 @@ TEST(RenderGolden, EveryExampleMatchesItsReference) {
     renderer.set_shader(fx::generate_shader(graph, fx::test::builtin_library(), {fx::Target::GlslLive, false}));
     const fx::Image image = renderer.render(settings);
     EXPECT_TRUE(has_contrast(image));
-    EXPECT_TRUE(fx::test::matches_golden(image, golden_name(path)));
+    EXPECT_TRUE(fx::test::matches_golden(image, fx::test::example_golden_name(path)));
   }
 }
 

@@ -255,7 +255,7 @@ void LibraryPanel::start(const LibraryEntry& entry, const NodeLibrary& library) 
 void LibraryPanel::finish() {
   Image image = job_->take_image();
   job_.reset();
-  for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 1.0f;
+  cli::make_opaque(image);
   textures_[job_key_] = upload(image);
   try {
     if (!cache_dir_.empty()) cli::write_thumbnail(image, editor::thumbnail_path(cache_dir_, job_key_), job_graph_json_);

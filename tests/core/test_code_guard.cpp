@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "../code_node_scene.h"
+#include "../test_support.h"
 #include "fx/code_node.h"
 #include "fx/codegen.h"
 #include "fx/graph_io.h"
@@ -18,10 +19,7 @@ using fx::test::kCodeSphere;
 using fx::test::replace;
 using fx::test::scene;
 
-const fx::NodeLibrary& builtin_library() {
-  static const fx::NodeLibrary lib = fx::NodeLibrary::builtin();
-  return lib;
-}
+using fx::test::builtin_library;
 
 const std::string kSphereBody = R"(return Sdf(length(p) - $radius, fx_trap_update(fx_trap_init(), p));\n)";
 

@@ -43,6 +43,10 @@ void write_atomically(const std::filesystem::path& path,
 // what was meant. Throws std::runtime_error "PATH: cannot write: why".
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
 
+// Every byte of `fd` from offset 0, read with pread (its file position is left alone): a memfd
+// that captured a library's or a child process's output. Stops at the first error.
+std::string read_whole_fd(int fd);
+
 // Copies the whole of the open file `from_fd` (read from its start) to a new file at `to`
 // through write_all, fsync'd and closed with every step checked. Returns the bytes copied.
 std::size_t copy_fd_to_file(int from_fd, const std::filesystem::path& to, const std::filesystem::path& target);

@@ -165,6 +165,18 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
       [&](const std::filesystem::path& tmp) { check_size(tmp, bytes.size(), path); });
 }
 
+std::string read_whole_fd(int fd) {
+  std::string out;
+  char buffer[4096];
+  for (off_t at = 0;;) {
+    const ssize_t n = ::pread(fd, buffer, sizeof buffer, at);
+    if (n <= 0) break;
+    out.append(buffer, static_cast<size_t>(n));
+    at += n;
+  }
+  return out;
+}
+
 std::size_t copy_fd_to_file(int from_fd, const std::filesystem::path& to, const std::filesystem::path& target) {
   FileDescriptor out(create_file(to, target));
   std::vector<char> buffer(1 << 20);

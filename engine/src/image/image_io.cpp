@@ -201,14 +201,7 @@ class QuietImageLibraries {
     std::fflush(stderr);
     ::dup2(saved_, STDERR_FILENO);
     ::close(saved_);
-    std::string captured;
-    char buffer[4096];
-    for (off_t at = 0;;) {
-      const ssize_t n = ::pread(capture_, buffer, sizeof buffer, at);
-      if (n <= 0) break;
-      captured.append(buffer, static_cast<size_t>(n));
-      at += n;
-    }
+    const std::string captured = read_whole_fd(capture_);
     ::close(capture_);
     for (size_t start = 0; start < captured.size();) {
       size_t end = captured.find('\n', start);

@@ -99,13 +99,17 @@ bool segment_crosses_curve(const LinkCurve& curve, Point a, Point b) {
   return false;
 }
 
+Rect node_rect(const Node& n, const Graph& graph, const NodeLibrary& library, bool collapsed) {
+  return {n.position[0], n.position[1], n.position[0] + kNodeWidth,
+          n.position[1] + node_height(n, node_def_of(n, library), graph, collapsed)};
+}
+
 std::optional<Rect> nodes_bounds(const Graph& graph, const NodeLibrary& library, const std::set<std::string>& ids,
                                  const std::set<std::string>& collapsed) {
   std::optional<Rect> box;
   for (const Node& n : graph.nodes) {
     if (!ids.empty() && !ids.count(n.id)) continue;
-    Rect r{n.position[0], n.position[1], n.position[0] + kNodeWidth,
-           n.position[1] + node_height(n, node_def_of(n, library), graph, collapsed.count(n.id) > 0)};
+    const Rect r = node_rect(n, graph, library, collapsed.count(n.id) > 0);
     if (!box) box = r;
     else box = Rect{std::min(box->x0, r.x0), std::min(box->y0, r.y0), std::max(box->x1, r.x1), std::max(box->y1, r.y1)};
   }

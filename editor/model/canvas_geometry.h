@@ -44,6 +44,8 @@ bool segment_crosses_curve(const LinkCurve& curve, Point a, Point b);
 struct Rect {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
+// One node's canvas-unit box (expanded unless `collapsed`).
+Rect node_rect(const Node& node, const Graph& graph, const NodeLibrary& library, bool collapsed = false);
 // The canvas-unit box around the nodes `ids` (all nodes when empty); empty when none match.
 std::optional<Rect> nodes_bounds(const Graph& graph, const NodeLibrary& library, const std::set<std::string>& ids = {},
                                  const std::set<std::string>& collapsed = {});

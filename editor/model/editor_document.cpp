@@ -378,8 +378,7 @@ void EditorDocument::place_pasted(Graph& g, const std::set<std::string>& pasted,
   }
   std::vector<Rect> taken;
   for (const Node& n : g.nodes)
-    if (!pasted.count(n.id))
-      if (auto r = nodes_bounds(g, *library_, {n.id})) taken.push_back(*r);
+    if (!pasted.count(n.id)) taken.push_back(node_rect(n, g, *library_));
   const Rect moved{block->x0 + dx, block->y0 + dy, block->x1 + dx, block->y1 + dy};
   const Point free = free_place_offset(moved, taken);
   for (Node& n : g.nodes)

@@ -294,6 +294,17 @@ TEST(EditorDocument, CanvasPastesAndDuplicatesLandInFreeSpace) {
   EXPECT_FALSE(overlaps_any(doc, doc.selection)) << "over the bulb: moved on to free space";
   for (const Node& n : doc.graph().nodes)
     EXPECT_EQ(n.position[0], std::round(n.position[0] * 100.0) / 100.0) << n.id << ": to a hundredth";
+
+  // A node from the add menu opened over the bulb: moved on to free space; a plain AddNode stays put.
+  const std::array<double, 2> at = doc.graph().find("bulb")->position;
+  AddNode add{"sphere", at, "ball"};
+  doc.apply(add);
+  EXPECT_TRUE(overlaps_any(doc, {"ball"})) << "the plain add lands where it is asked to";
+  doc.undo();
+  add.free_space = true;
+  doc.apply(add);
+  EXPECT_FALSE(overlaps_any(doc, {"ball"})) << "the canvas's add moves on to free space";
+  EXPECT_EQ(doc.graph().find("ball")->position[0], at[0]) << "below the place asked for, when that is free";
 }
 
 TEST(EditorDocument, GroupIsOneStepAndRollsBackOnFailure) {

@@ -94,9 +94,12 @@ double mean_abs_diff(const fx::Image& a, const fx::Image& b, int x0, int y0, int
   return d / ((x1 - x0) * (y1 - y0) * 3.0);
 }
 
-// The default layout at 960x540: the fractal behind everything, the node canvas in the bottom
-// 40% (left of the inspector), the inspector on the right.
+// The default layout at 960x540: the node canvas in the bottom 40% (left of the inspector), the
+// inspector on the right, the render's frame in the part they leave and the view going on under them.
 constexpr int kW = 960, kH = 540;
+// The middle of tests/viewer/connect.json's sphere at 960x540: the render's frame is the 653x276
+// part left of the inspector and above the canvas, and the sphere sits at its centre (326, 158).
+constexpr int kSphereMiddle[4] = {296, 128, 356, 188};
 void expect_fractal_and_editor(const fx::Image& img) {
   ASSERT_EQ(img.width, kW);
   ASSERT_EQ(img.height, kH);
@@ -216,8 +219,8 @@ TEST(ViewerWindow, ReplayDragConnectsPortsAndUndoRemovesTheLink) {
   // The sphere's middle, above the node panel: red once linked, the default grey after undo.
   const fx::Image connected = fx::read_image((dir / "connected.png").string());
   const fx::Image undone = fx::read_image((dir / "undone.png").string());
-  RegionStats red = stats(connected, 440, 160, 520, 240);
-  RegionStats grey = stats(undone, 440, 160, 520, 240);
+  RegionStats red = stats(connected, kSphereMiddle[0], kSphereMiddle[1], kSphereMiddle[2], kSphereMiddle[3]);
+  RegionStats grey = stats(undone, kSphereMiddle[0], kSphereMiddle[1], kSphereMiddle[2], kSphereMiddle[3]);
   EXPECT_GT(red.mean[0], red.mean[1] + 0.3) << "linked: the solid colour node paints the sphere";
   EXPECT_LT(std::fabs(grey.mean[0] - grey.mean[1]), 0.05) << "undone: back to the default grey albedo";
   fs::remove_all(dir);
@@ -1048,7 +1051,7 @@ TEST(ViewerWindow, ReplayCodeNodeTypedCheckedFixedAndSaved) {
   EXPECT_EQ(red_in_gutter(fx::read_image((run.dir / "fixed.png").string())), 0) << "no error line once fixed";
   // The sphere's middle in the window: red, not the default grey.
   const fx::Image fixed = fx::read_image((run.dir / "fixed.png").string());
-  RegionStats red = stats(fixed, 440, 160, 520, 240);
+  RegionStats red = stats(fixed, kSphereMiddle[0], kSphereMiddle[1], kSphereMiddle[2], kSphereMiddle[3]);
   EXPECT_GT(red.mean[0], 2.0 * red.mean[1]) << red.mean[0] << " " << red.mean[1];
   fs::remove_all(run.dir);
 }

@@ -130,6 +130,8 @@ TEST(Framing, SphereFillsAndIsCentredInTheVisibleRectangle) {
   const Vec3 centre{0.5, -0.2, 0.1};
   const double radius = 1.2;
   CameraPose pose = frame_sphere(centre, radius, {-2, -0.9, 1.1}, view);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(pose.target[c], centre[c], 1e-12) << "the orbit target is the subject's centre, not beside it";
   const double cx = 0.5 * (view.x0 + view.x1), cy = 0.5 * (view.y0 + view.y1);
   EXPECT_LT(distance_to_ray(centre, pose.position, pixel_ray(pose, view, cx, cy)), 1e-6)
       << "centre at the middle of the free part";
@@ -145,6 +147,22 @@ TEST(Framing, SphereFillsAndIsCentredInTheVisibleRectangle) {
       EXPECT_LT(distance_to_ray(centre, pose.position, pixel_ray(pose, view, hx, hy)), radius);
     }
   }
+}
+
+TEST(Framing, TheFrameIsTheRendersImage) {
+  // The frame's fractions (GL's way up) are what the progressive render is given, and a pixel at
+  // the frame's corner looks where the render's corner pixel does: uv (+-aspect, +-1).
+  Viewport view{1920, 1080, 0, 20, 1580, 750, 60};
+  const auto f = frame_fractions(view);
+  EXPECT_DOUBLE_EQ(f[0], 0.0);
+  EXPECT_DOUBLE_EQ(f[1], (1080.0 - 750.0) / 1080.0);
+  EXPECT_DOUBLE_EQ(f[2], 1580.0 / 1920.0);
+  EXPECT_DOUBLE_EQ(f[3], 730.0 / 1080.0);
+  const CameraPose pose{{0, 0, -5}, {0, 0, 0}};
+  const Vec3 corner = pixel_ray(pose, view, view.x1, view.y0);  // top right
+  const double focal = 1.0 / std::tan(30.0 * 3.14159265358979323846 / 180.0);
+  EXPECT_NEAR(corner[0] / corner[2], (1580.0 / 730.0) / focal, 1e-9);
+  EXPECT_NEAR(corner[1] / corner[2], 1.0 / focal, 1e-9);
 }
 
 }  // namespace

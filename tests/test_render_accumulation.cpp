@@ -123,6 +123,40 @@ TEST(RenderProgressive, AccumulatedPassesResolveToTheSameImageAsRender) {
   EXPECT_LT(max_abs_difference(shown, reference), 1.0 / 255.0 + 1e-4);
 }
 
+TEST(RenderProgressive, AFrameHoldsTheRendersImageAndTheViewGoesOnAroundIt) {
+  // The viewer lays the render's frame on the part of the window its panels leave: inside the
+  // frame the picture is the render's (the cone pre-pass included), and around it the camera looks
+  // on past the frame's edges. The frame is off centre both ways, so a flip or a lost origin shows.
+  constexpr int kWidth = 96, kHeight = 60, kFrameW = 48, kFrameH = 30, kFrameX = 12;
+  const fx::GeneratedShader shader = example_shader("mandelbulb.json");
+  fx::test::gl_context();
+  fx::Renderer renderer;
+  renderer.set_shader(shader);
+  fx::RenderSettings settings;
+  settings.width = kFrameW;
+  settings.height = kFrameH;
+  settings.samples = 1;
+  const fx::Image reference = renderer.render(settings);
+
+  renderer.begin_accumulation(kWidth, kHeight, 0.0, {double(kFrameX) / kWidth, 0.5, 0.5, 0.5});  // the top half
+  renderer.add_sample();
+  const fx::Image shown = fx::test::resolve_progressive(renderer, kWidth, kHeight);
+  fx::Image inside(kFrameW, kFrameH);
+  for (int y = 0; y < kFrameH; ++y)
+    for (int x = 0; x < kFrameW; ++x) std::copy_n(shown.pixel(kFrameX + x, y), 4, inside.pixel(x, y));
+  EXPECT_LT(mean_abs_difference(inside, reference), 0.01);
+  // Below the frame the fractal goes on (the bulb's lower half), not black or a copy.
+  double below = 0.0;
+  for (int y = kFrameH; y < kHeight; ++y)
+    for (int x = kFrameX; x < kFrameX + kFrameW; ++x) below += shown.pixel(x, y)[0];
+  EXPECT_GT(below / (kFrameW * (kHeight - kFrameH)), 0.05);
+  renderer.begin_accumulation(kWidth, kHeight);  // the whole target again
+  renderer.add_sample();
+  const fx::Image whole = fx::test::resolve_progressive(renderer, kWidth, kHeight);
+  EXPECT_GT(mean_abs_difference(whole, shown), 0.01) << "the frame moved the picture";
+  EXPECT_THROW(renderer.begin_accumulation(kWidth, kHeight, 0.0, {0, 0, 0, 1}), std::invalid_argument);
+}
+
 TEST(RenderParams, SetParamChangesTheImageWithoutRecompiling) {
   const fx::GeneratedShader shader = fx::test::shader_for_graph(R"({"format": "fxplorer-graph", "version": 1,
     "output": "render", "nodes": [{"id": "ball", "type": "sphere", "params": {"radius": 1.0}},

@@ -249,6 +249,7 @@ Change EditorDocument::apply_one(Graph& g, const Command& command) {
             g.nodes.back().group_hash = def->group_hash;  // a library group: the version it was added at
             g.nodes.back().code = c.code;
             if (def->output == PortType::None) g.output = id;
+            if (c.free_space) place_pasted(g, {id}, std::nullopt);
             selection = {id};
             return Change::Topology;
           },

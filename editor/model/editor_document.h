@@ -23,6 +23,7 @@ struct AddNode {
   std::array<double, 2> position{0.0, 0.0};
   std::string id;                         // "" = a fresh id made from the type
   std::shared_ptr<const NodeDef> code{};  // a code node's definition (type "code", fx/code_node.h)
+  bool free_space = false;                // moved on from `position` to where it overlaps no node (the canvas)
 };
 struct DeleteNodes {
   std::vector<std::string> ids;  // their links go too

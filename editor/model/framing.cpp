@@ -41,9 +41,10 @@ Basis camera_basis(const Vec3& forward) {
 
 double focal_length(double fov_degrees) { return 1.0 / std::tan(std::clamp(fov_degrees, 1.0, 179.0) * kPi / 360.0); }
 
-// Window pixel to the render node's uv (y up, one unit = half the image height).
+// Window pixel to the render node's uv over the frame (y up, one unit = half the frame's height).
 std::array<double, 2> pixel_uv(const Viewport& view, double px, double py) {
-  return {(2.0 * px - view.width) / view.height, (view.height - 2.0 * py) / view.height};
+  const double h = std::max(1e-9, view.y1 - view.y0);
+  return {(2.0 * px - (view.x0 + view.x1)) / h, ((view.y0 + view.y1) - 2.0 * py) / h};
 }
 
 }  // namespace
@@ -136,6 +137,11 @@ Viewport uncovered_part(double width, double height, double top, const std::vect
   return view;
 }
 
+std::array<double, 4> frame_fractions(const Viewport& view) {
+  const double w = std::max(1.0, view.width), h = std::max(1.0, view.height);
+  return {view.x0 / w, (h - view.y1) / h, (view.x1 - view.x0) / w, (view.y1 - view.y0) / h};
+}
+
 Vec3 pixel_ray(const CameraPose& pose, const Viewport& view, double px, double py) {
   const Basis b = camera_basis(sub(pose.target, pose.position));
   const auto uv = pixel_uv(view, px, py);
@@ -143,19 +149,15 @@ Vec3 pixel_ray(const CameraPose& pose, const Viewport& view, double px, double p
 }
 
 CameraPose frame_sphere(const Vec3& centre, double radius, const Vec3& forward, const Viewport& view) {
-  const Basis b = camera_basis(forward);
   const double focal = focal_length(view.fov_degrees);
-  const auto uv = pixel_uv(view, 0.5 * (view.x0 + view.x1), 0.5 * (view.y0 + view.y1));
-  // The visible rectangle's half size in uv units, less a 10% margin.
-  const double half = std::max(1e-3, std::min(view.x1 - view.x0, view.y1 - view.y0) / view.height / 1.1);
-  // Off the axis the image plane is further away along the ray: that distance sets the scale.
-  const double plane = std::sqrt(uv[0] * uv[0] + uv[1] * uv[1] + focal * focal);
-  const double r = std::max(radius, 1e-6);
-  const double distance = r * std::sqrt(1.0 + (plane / half) * (plane / half));
-  const Vec3 ray = norm(add(add(mul(b.right, uv[0]), mul(b.up, uv[1])), mul(b.forward, focal)));
+  // The frame's half size across its shorter side in uv units (1 is half its height), less a 10% margin.
+  const double w = view.x1 - view.x0, h = std::max(1e-9, view.y1 - view.y0);
+  const double half = std::max(1e-3, std::min(w, h) / h / 1.1);
+  // The sphere's tangent cone from the camera fits that half angle: sin = r / distance.
+  const double distance = std::max(radius, 1e-6) * std::sqrt(1.0 + (focal / half) * (focal / half));
   CameraPose pose;
-  pose.position = sub(centre, mul(ray, distance));
-  pose.target = add(pose.position, mul(b.forward, dot(sub(centre, pose.position), b.forward)));
+  pose.target = centre;
+  pose.position = sub(centre, mul(norm(forward), distance));
   return pose;
 }
 

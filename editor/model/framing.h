@@ -2,7 +2,8 @@
 #pragma once
 // Framing the fractal without a window: find the surface's extent by sphere tracing rays through a
 // distance field given as a batched callback (the viewer's GPU distance probe; a CPU estimate in
-// tests), then place the camera so that extent fills the part of the viewport the panels leave.
+// tests), then place the camera so that extent fills the render's frame, which the viewer lays on
+// the part of the window its panels leave.
 #include <array>
 #include <functional>
 #include <optional>
@@ -34,11 +35,13 @@ struct ExtentOptions {
 // A ray that reaches `around` without a hit counts as a miss. Empty when nothing is hit.
 std::optional<SurfaceExtent> measure_surface(const DistanceBatch& distances, const ExtentOptions& options = {});
 
-// Where the visible part of the viewport lies, in window pixels (y down).
+// Where the render's frame lies in the window, in window pixels (y down). The viewer draws the
+// camera's image into the part of the window its panels leave (the frame), so that part shows what
+// F12 and `fxplorer render` give; under the panels is the view beyond the frame's edges.
 struct Viewport {
-  double width = 1, height = 1;           // the whole rendered image
-  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;  // the part not covered by panels
-  double fov_degrees = 60;                // vertical, as the render node's camera
+  double width = 1, height = 1;           // the whole window
+  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;  // the frame
+  double fov_degrees = 60;                // vertical, across the frame (the render node's camera)
 };
 
 // The part of a width x height window below `top` (the menu bar) that the panels (x0, y0, x1, y1)
@@ -46,16 +49,21 @@ struct Viewport {
 // whole window when what is left is too small to frame into.
 Viewport uncovered_part(double width, double height, double top, const std::vector<std::array<double, 4>>& panels);
 
+// The frame as fractions of the window, GL's way up (y = 0 at the bottom): x, y, width, height
+// (fx::ImageFrame, for the progressive render).
+std::array<double, 4> frame_fractions(const Viewport& view);
+
 struct CameraPose {
   Vec3 position, target;
 };
 
-// A camera looking along `forward` (the current view direction) that shows the sphere
-// (centre, radius) whole, centred in the visible rectangle, with a small margin. The target is the
-// point on the view axis level with the centre, so orbiting keeps the sphere at the same depth.
+// A camera looking along `forward` (the current view direction) at the sphere (centre, radius):
+// the target is the centre (orbiting pivots about the subject), and the distance shows the
+// sphere whole in the frame, with a small margin.
 CameraPose frame_sphere(const Vec3& centre, double radius, const Vec3& forward, const Viewport& view);
 
-// Where a window pixel looks for a camera at `pose` (the render node's pinhole model, y up).
+// Where a window pixel looks for a camera at `pose` (the render node's pinhole model over the
+// frame; pixels outside the frame look past its edges).
 Vec3 pixel_ray(const CameraPose& pose, const Viewport& view, double px, double py);
 
 }  // namespace fx::editor

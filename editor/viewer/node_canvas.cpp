@@ -744,6 +744,7 @@ void NodeCanvas::add_menu(editor::EditorDocument& doc, CanvasResult& result) {
   if (chosen) {
     std::string id = doc.fresh_id(chosen->name);
     editor::AddNode add{chosen->name, {add_at_.x, add_at_.y}, id};
+    add.free_space = true;  // where the menu opened, or the nearest place below that is free
     if (editor::make_code_add(*chosen, doc, add)) id = add.id;
     if (add_from_) {
       Endpoint from = add_from_->output ? Endpoint{add_from_->node, "out"} : Endpoint{id, "out"};

@@ -36,7 +36,7 @@ void ProgressiveView::frame(const Frame& f) {
   if (step.restart) {
     if (step.keep_picture) keep_picture(f.width, f.height);
     renderer_.begin_accumulation(std::max(1, static_cast<int>(f.width * step.scale)),
-                                 std::max(1, static_cast<int>(f.height * step.scale)), f.time);
+                                 std::max(1, static_cast<int>(f.height * step.scale)), f.time, f.image);
     resolved_samples_ = -1;
     full_start_frames_ = step.scale >= 1.0 ? 0 : -1;
   }

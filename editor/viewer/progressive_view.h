@@ -28,6 +28,7 @@ class ProgressiveView {
 
   struct Frame : editor::ProgressiveFrame {
     double time = 0.0;  // fx_time
+    ImageFrame image;   // where the render's frame lies in the window (a change needs `moving`)
   };
   // Renders what fits this frame's budget and decides what present() shows.
   void frame(const Frame& f);

@@ -171,7 +171,10 @@ class Viewer {
   bool show_nodes_ = true, show_inspector_ = true, show_status_ = true, show_problems_ = false;
   bool show_library_ = false, library_appearing_ = false;  // View > Library (viewer_library.cpp)
   std::unique_ptr<LibraryPanel> library_panel_;
-  std::vector<std::array<float, 4>> panel_rects_;  // x0 y0 x1 y1 of the panels drawn this frame
+  // x0 y0 x1 y1 of the edge panels drawn this frame (Nodes, Inspector, Timeline, status line): the
+  // render's frame is the part of the window they leave (visible_viewport()).
+  std::vector<std::array<float, 4>> panel_rects_;
+  ImageFrame picture_frame_;  // where the progressive picture's frame lies now
   ImVec2 last_display_{0, 0};
   bool want_open_ = false, want_save_as_ = false, want_shot_ = false, want_export_ = false;
   char path_buf_[512] = "";

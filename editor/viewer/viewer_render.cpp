@@ -39,7 +39,15 @@ void Viewer::render_fractal(bool moving) {
   // Every edit goes through push_params, which leaves the fast constants behind when one moved.
   if (specialiser_->active() == editor::BakeSchedule::Program::Uniform && !moved_fast_constant().empty())
     ++stale_fast_frames_;
-  progressive_->frame({{fw, fh, moving, popup_open, job_turn && !moving, last_frame_seconds_}, glfwGetTime()});
+  // The render's frame on the part of the window the edge panels leave: a panel moved or
+  // resized, or shown or hidden, starts the picture again.
+  const auto frame = editor::frame_fractions(visible_viewport());
+  const ImageFrame image{frame[0], frame[1], frame[2], frame[3]};
+  if (!(image == picture_frame_)) {
+    picture_frame_ = image;
+    moving = true;
+  }
+  progressive_->frame({{fw, fh, moving, popup_open, job_turn && !moving, last_frame_seconds_}, glfwGetTime(), image});
   restart_ = false;
   report_loop_guards();
   if (show_previews_)

@@ -151,6 +151,12 @@ PreparedProgram prepare_program(const GeneratedShader& shader);
 // (editor/model/bake_schedule.h).
 inline constexpr size_t kMaxCachedPrograms = 16;
 
+// A rectangle of a render target as fractions of its size, GL's way up (y = 0 at the bottom).
+struct ImageFrame {
+  double x = 0.0, y = 0.0, width = 1.0, height = 1.0;
+  bool operator==(const ImageFrame&) const = default;
+};
+
 class Renderer {
  public:
   Renderer();  // a GL 4.5 core context must be current
@@ -185,8 +191,10 @@ class Renderer {
 
   // The progressive path (the viewer): accumulate into a width x height target one pass at a
   // time and show the running mean after each. begin_accumulation() is cheap when the size is
-  // unchanged (it only clears), so call it whenever the camera or a parameter moves.
-  void begin_accumulation(int width, int height, double time = 0.0);
+  // unchanged (it only clears), so call it whenever the camera or a parameter moves. `frame` is
+  // where the camera's image lies in the target: the viewer puts the render's frame on the part
+  // of the window its panels leave, and what lies outside it is the view beyond the frame.
+  void begin_accumulation(int width, int height, double time = 0.0, const ImageFrame& frame = {});
   void add_sample();  // finishes the pass in progress (a whole pass if none is), untimed
   // Draws pieces of passes until about `budget_seconds` are spent or `max_samples` passes are
   // complete; each draw is timed and its piece sized to take at most `draw_budget` seconds. A

@@ -146,7 +146,7 @@ void Renderer::State::draw(const gl::Program& p, const gl::Tile& viewport, doubl
   glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void Renderer::State::begin_draws(const gl::Program& p, int width, int height, double time) const {
+void Renderer::State::begin_draws(const gl::Program& p, double width, double height, double time) const {
   glBindVertexArray(vertex_array);
   glUseProgram(p.id());
   p.bind_loop_guards();
@@ -166,13 +166,13 @@ bool has_cone_prepass(const gl::Program& p) {
 }
 
 void Renderer::State::draw_cone_pass(const gl::Program& p, gl::RenderTarget& cone, const gl::Tile& area,
-                                     bool blended) const {
+                                     bool blended, std::array<double, 2> image_origin) const {
   const gl::Tile blocks{0, 0, cone_blocks(area.width), cone_blocks(area.height)};
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, cone.framebuffer());
   if (blended) begin_accumulating();
   else glDisable(GL_BLEND);
   glProgramUniform1i(p.id(), p.find_uniform("fx_cone_block")->location, kConeBlock);
-  draw(p, blocks, area.x, area.y, 0, 2);
+  draw(p, blocks, area.x - image_origin[0], area.y - image_origin[1], 0, 2);
 }
 
 void Renderer::State::read_cone(const gl::Program& p, const gl::RenderTarget* cone) {
@@ -202,7 +202,8 @@ bool Renderer::State::prepare_progressive_draws() {
     const float zero[4] = {0, 0, 0, 0};
     glClearNamedFramebufferfv(progressive_cone.framebuffer(), GL_COLOR, 0, zero);
     bind_progressive_textures(progressive_display, progressive_accum);  // neither is read, nor drawn into
-    draw_cone_pass(*program, progressive_cone, {0, 0, progressive_accum.width(), progressive_accum.height()}, true);
+    draw_cone_pass(*program, progressive_cone, {0, 0, progressive_accum.width(), progressive_accum.height()}, true,
+                   progressive_image_origin());
     progressive_cone_valid = true;
     drew = true;
   }
@@ -385,8 +386,11 @@ Image Renderer::render(const RenderSettings& settings) {
   return job.take_image();
 }
 
-void Renderer::begin_accumulation(int width, int height, double time) {
+void Renderer::begin_accumulation(int width, int height, double time, const ImageFrame& frame) {
   if (width < 1 || height < 1) throw std::invalid_argument("accumulation target must be at least 1x1");
+  if (!(frame.width > 0.0 && frame.height > 0.0 && std::isfinite(frame.x) && std::isfinite(frame.y) &&
+        std::isfinite(frame.width) && std::isfinite(frame.height)))
+    throw std::invalid_argument("the image frame must have a finite position and a positive size");
   if (width > state_->max_tile || height > state_->max_tile) {
     throw std::invalid_argument("accumulation target larger than the GL maximum (" + std::to_string(state_->max_tile) +
                                 ")");
@@ -397,6 +401,7 @@ void Renderer::begin_accumulation(int width, int height, double time) {
   glClearNamedFramebufferfv(state_->progressive_accum.framebuffer(), GL_COLOR, 0, zero);
   state_->progressive_samples = 0;
   state_->progressive_time = time;
+  state_->progressive_frame = frame;
   state_->progressive_pass.clear();
   state_->progressive_cone_valid = false;
 }
@@ -414,7 +419,9 @@ double Renderer::advance_accumulation(double budget_seconds, double draw_budget,
   const gl::Tile whole{0, 0, s.progressive_accum.width(), s.progressive_accum.height()};
   gl::GlStateGuard guard;
   drain_gl_errors();
-  s.begin_draws(*s.program, whole.width, whole.height, s.progressive_time);
+  const auto image = s.progressive_image_size();
+  const auto origin = s.progressive_image_origin();
+  s.begin_draws(*s.program, image[0], image[1], s.progressive_time);
   // The cone pass after a restart is this call's first draw: timed like the samples' (a draw
   // waits to be timed), and the budget checked after it, as after any draw.
   const auto cone_t0 = std::chrono::steady_clock::now();
@@ -432,17 +439,18 @@ double Renderer::advance_accumulation(double budget_seconds, double draw_budget,
     const gl::Tile piece = s.progressive_pass.front();
     const double elapsed = seconds_between(started, std::chrono::steady_clock::now());
     if (drawn > 0 && elapsed + (timed ? s.progressive_sizer.predict(piece) : 0.0) > budget_seconds) break;
-    // One target for the whole picture: gl_FragCoord is already global, fx_offset is the jitter.
+    // One target for the whole picture: gl_FragCoord is already global, fx_offset is the jitter
+    // less the frame's origin.
     const auto jitter = sample_jitter(s.progressive_samples);
     const auto t0 = std::chrono::steady_clock::now();
-    s.draw(*s.program, piece, jitter[0], jitter[1], s.progressive_samples, 0);
+    s.draw(*s.program, piece, jitter[0] - origin[0], jitter[1] - origin[1], s.progressive_samples, 0);
     if (timed) {
       if (draws_failed(false)) {
         // The accumulation is lost with the context: rebuilt cleared, it starts again.
         if (++failures > 2) throw_gl_failure("a progressive sample");
         s.progressive_sizer.count_recovery();
         s.rebuild();
-        s.begin_draws(*s.program, whole.width, whole.height, s.progressive_time);
+        s.begin_draws(*s.program, image[0], image[1], s.progressive_time);
         s.prepare_progressive_draws();
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.progressive_accum.framebuffer());
         s.begin_accumulating();

@@ -4,6 +4,7 @@
 // and RenderJob (tiled renders), with what it takes to rebuild them after a lost context.
 #include <epoxy/gl.h>
 
+#include <array>
 #include <chrono>
 #include <functional>
 #include <map>
@@ -53,6 +54,14 @@ struct Renderer::State {
   ParamValues display_values;
   int progressive_samples = 0;
   double progressive_time = 0.0;
+  ImageFrame progressive_frame;  // where the camera's image lies in the target
+  // The frame in the target's pixels: its size (fx_resolution) and its origin (taken off fx_offset).
+  std::array<double, 2> progressive_image_size() const {
+    return {progressive_frame.width * progressive_accum.width(), progressive_frame.height * progressive_accum.height()};
+  }
+  std::array<double, 2> progressive_image_origin() const {
+    return {progressive_frame.x * progressive_accum.width(), progressive_frame.y * progressive_accum.height()};
+  }
   gl::PassPieces progressive_pass;
   // Starts small: the viewer's first draw at a new size should not hold a UI frame up.
   gl::DrawSizer progressive_sizer{0.0, kDefaultTileSize / 2, kDefaultTileSize * 4, true};
@@ -73,7 +82,8 @@ struct Renderer::State {
 
   void draw(const gl::Program& p, const gl::Tile& viewport, double offset_x, double offset_y, int frame,
             int mode) const;
-  void begin_draws(const gl::Program& p, int width, int height, double time) const;
+  // `width` x `height`: the image the camera spans (fx_resolution), in pixels of the target.
+  void begin_draws(const gl::Program& p, double width, double height, double time) const;
   void begin_accumulating() const;
   void begin_resolving(const gl::RenderTarget& accum) const;
 
@@ -83,7 +93,9 @@ struct Renderer::State {
   // framebuffer and blending; the caller binds its accumulation target after it.
   // `blended`: onto a cleared target with the accumulation's blending (the progressive path's
   // one draw state), else blending off.
-  void draw_cone_pass(const gl::Program& p, gl::RenderTarget& cone, const gl::Tile& area, bool blended = false) const;
+  // `image_origin`: where the image's pixel (0, 0) lies in the target (the progressive frame's).
+  void draw_cone_pass(const gl::Program& p, gl::RenderTarget& cone, const gl::Tile& area, bool blended = false,
+                      std::array<double, 2> image_origin = {0.0, 0.0}) const;
   // The program's samples start from `cone` (texture unit 1), or from the camera (nullptr).
   static void read_cone(const gl::Program& p, const gl::RenderTarget* cone);
   // Before the progressive path's sample draws: binds the textures they see in the state

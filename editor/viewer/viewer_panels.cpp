@@ -86,7 +86,8 @@ void Viewer::draw_ui() {
   // extra room to the picture (at 1920x1080 the frame is 1580x730; at 960x540 the canvas keeps
   // the 216 rows it needs for a small graph at a readable zoom).
   const float inspector_w = std::min(340.0f, display.x * 0.32f);
-  const float nodes_h = std::floor(std::clamp(display.y * 0.28f, std::min(216.0f, display.y * 0.40f), display.y * 0.40f));
+  const float nodes_h =
+      std::floor(std::clamp(display.y * 0.28f, std::min(216.0f, display.y * 0.40f), display.y * 0.40f));
   // A new window size lays the panels out again on the edges they belong to.
   const ImGuiCond layout =
       display.x != last_display_.x || display.y != last_display_.y ? ImGuiCond_Always : ImGuiCond_FirstUseEver;

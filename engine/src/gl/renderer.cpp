@@ -165,8 +165,8 @@ bool has_cone_prepass(const gl::Program& p) {
   return p.find_uniform("fx_cone") != nullptr && p.find_uniform("fx_cone_block") != nullptr;
 }
 
-void Renderer::State::draw_cone_pass(const gl::Program& p, gl::RenderTarget& cone, const gl::Tile& area,
-                                     bool blended, std::array<double, 2> image_origin) const {
+void Renderer::State::draw_cone_pass(const gl::Program& p, gl::RenderTarget& cone, const gl::Tile& area, bool blended,
+                                     std::array<double, 2> image_origin) const {
   const gl::Tile blocks{0, 0, cone_blocks(area.width), cone_blocks(area.height)};
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, cone.framebuffer());
   if (blended) begin_accumulating();

@@ -170,6 +170,7 @@ class Viewer {
   // panels
   bool show_nodes_ = true, show_inspector_ = true, show_status_ = true, show_problems_ = false;
   bool show_library_ = false, library_appearing_ = false;  // View > Library (viewer_library.cpp)
+  bool show_shortcuts_ = false;                            // Help > Keyboard shortcuts (F1)
   std::unique_ptr<LibraryPanel> library_panel_;
   // x0 y0 x1 y1 of the edge panels drawn this frame (Nodes, Inspector, Timeline, status line): the
   // render's frame is the part of the window they leave (visible_viewport()).
@@ -268,6 +269,7 @@ class Viewer {
   void draw_nodes_panel(ImGuiCond layout, float status_h, float inspector_w, float nodes_h);
   void draw_inspector_panel(ImGuiCond layout, float menu_h, float status_h, float inspector_w);
   void draw_problems_panel(float menu_h);
+  void draw_shortcuts_window(float menu_h);
   void draw_library_panel(float menu_h);
   void toggle_library();
   void draw_timeline_panel(ImGuiCond layout, float status_h, float inspector_w, float nodes_h);

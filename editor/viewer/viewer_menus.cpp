@@ -65,6 +65,10 @@ void Viewer::draw_menu() {
     if (ImGui::MenuItem("Library", "Ctrl+L", show_library_)) toggle_library();
     ImGui::EndMenu();
   }
+  if (ImGui::BeginMenu("Help")) {
+    ImGui::MenuItem("Keyboard shortcuts", "F1", &show_shortcuts_);
+    ImGui::EndMenu();
+  }
   ImGui::EndMainMenuBar();
 }
 

@@ -9,8 +9,10 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 #include <utility>
 
+#include "model/shortcuts.h"
 #include "viewer/group_ui.h"
 #include "viewer/inspector.h"
 
@@ -98,6 +100,7 @@ void Viewer::draw_ui() {
   if (show_inspector_) draw_inspector_panel(layout, menu_h, status_h, inspector_w);
   if (show_problems_) draw_problems_panel(menu_h);
   if (show_library_) draw_library_panel(menu_h);
+  if (show_shortcuts_) draw_shortcuts_window(menu_h);
   draw_timeline_panel(layout, status_h, inspector_w, nodes_h);  // plays even when hidden
   if (show_status_) {
     draw_status_line(status_h);
@@ -185,6 +188,46 @@ void Viewer::draw_problems_panel(float menu_h) {
   ImGui::End();
 }
 
+// Help > Keyboard shortcuts: the tables of editor/model/shortcuts.h, which docs/viewer.md repeats.
+void Viewer::draw_shortcuts_window(float menu_h) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos({display.x * 0.5f, menu_h + 10}, ImGuiCond_FirstUseEver, {0.5f, 0.0f});
+  ImGui::SetNextWindowSize({std::min(1100.0f, display.x - 20), std::min(690.0f, display.y - menu_h - 20)},
+                           ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.95f);
+  if (ImGui::Begin("Keyboard shortcuts", &show_shortcuts_)) {
+    ImGui::TextDisabled("A key goes to the panel under the mouse; a text field being edited or a popup keeps them.");
+    constexpr ImGuiTableFlags flags =
+        ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp;
+    if (ImGui::BeginTable("panels", 5, flags)) {
+      for (const char* heading :
+           {"key", "over the picture", "over the Nodes canvas", "over the inspector", "over the timeline"})
+        ImGui::TableSetupColumn(heading);
+      ImGui::TableHeadersRow();
+      for (const editor::PanelShortcut& row : editor::panel_shortcuts())
+        for (std::string_view cell : {row.key, row.picture, row.canvas, row.inspector, row.timeline}) {
+          ImGui::TableNextColumn();
+          ImGui::TextWrapped("%.*s", static_cast<int>(cell.size()), cell.data());
+        }
+      ImGui::EndTable();
+    }
+    ImGui::Spacing();
+    ImGui::TextDisabled("Everywhere but in a text field being edited or a popup:");
+    if (ImGui::BeginTable("global", 2, flags)) {
+      ImGui::TableSetupColumn("key");
+      ImGui::TableSetupColumn("does");
+      ImGui::TableHeadersRow();
+      for (const editor::GlobalShortcut& row : editor::global_shortcuts())
+        for (std::string_view cell : {row.key, row.does}) {
+          ImGui::TableNextColumn();
+          ImGui::TextWrapped("%.*s", static_cast<int>(cell.size()), cell.data());
+        }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::End();
+}
+
 void Viewer::global_shortcuts() {
   const ImGuiIO& io = ImGui::GetIO();
   // Anywhere but in a text field being edited or a popup (which take their keys).
@@ -200,6 +243,7 @@ void Viewer::global_shortcuts() {
     if (ctrl && shift && ImGui::IsKeyPressed(GLFW_KEY_M, false)) show_problems_ = !show_problems_;
     if (ctrl && !shift && ImGui::IsKeyPressed(GLFW_KEY_L, false)) toggle_library();
     if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) want_shot_ = true;
+    if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) show_shortcuts_ = !show_shortcuts_;
   }
 }
 

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include <nlohmann/json.hpp>
 
@@ -69,6 +70,14 @@ TEST(LibraryViewer, ReplayFiltersAddsANodeAndOpensAGraph) {
     cached += e.path().extension() == ".png";
   EXPECT_GE(cached, 1u) << log;
   EXPECT_TRUE(fs::exists(dir / "XDG_CACHE_HOME" / "fxplorer" / "thumbnails" / (key + ".png")));
+  // Rendered off the UI thread (editor/viewer/thumbnail_worker.h), each shown at one sample first.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m,
+                                std::regex(R"(library: (\d+) thumbnails rendered on the worker \(each shown first )"
+                                           R"(at one sample: (\d+)\), 0 failed)")))
+      << log;
+  EXPECT_GE(std::stoi(m[1]), 1) << log;
+  EXPECT_GE(std::stoi(m[2]), std::stoi(m[1])) << log;
   fs::remove_all(dir);
 }
 

@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 
@@ -50,10 +51,11 @@ std::string two_lines(const std::string& text, float width) {
 
 }  // namespace
 
-LibraryPanel::LibraryPanel() : cache_dir_(editor::thumbnail_cache_dir()) {}
+LibraryPanel::LibraryPanel(GLFWwindow* share)
+    : cache_dir_(editor::thumbnail_cache_dir()), worker_(std::make_unique<ThumbnailWorker>(share)) {}
 
 LibraryPanel::~LibraryPanel() {
-  job_.reset();
+  worker_.reset();  // waits for a thumbnail in flight
   for (const auto& [key, texture] : textures_) glDeleteTextures(1, &texture);
 }
 
@@ -79,8 +81,7 @@ void LibraryPanel::list(const NodeLibrary& library, const std::vector<std::strin
   listed_ = true;
   // A changed library can change how a key's graph builds: failures are tried again.
   failed_.clear();
-  not_cached_.clear();
-  job_.reset();
+  not_cached_.clear();  // a thumbnail in flight still lands, under the key it was asked for
 }
 
 // My graphs alone, when the recent files change (an open, a save as).
@@ -208,64 +209,69 @@ std::optional<LibraryChoice> LibraryPanel::draw(const NodeLibrary& library, cons
 }
 
 void LibraryPanel::update(const NodeLibrary& library, bool idle) {
-  if (!idle || !listed_) return;
   GLint framebuffer = 0, viewport[4] = {0, 0, 0, 0};
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
   glGetIntegerv(GL_VIEWPORT, viewport);
-  // First the cached files of what the grid shows, a few per frame; then one missing render.
-  int reads = 0;
-  const LibraryEntry* missing = nullptr;
-  for (size_t i : shown_) {
-    const LibraryEntry& e = entries_[i];
-    if (e.key.empty() || textures_.count(e.key) || failed_.count(e.key)) continue;
-    if (!not_cached_.count(e.key)) {
-      if (reads++ == kCacheReadsPerFrame) break;
-      if (auto image = cli::read_cached_thumbnail(editor::thumbnail_path(cache_dir_, e.key), kW, kH)) {
-        textures_[e.key] = upload(*image);
-        continue;
+  while (auto result = worker_->take()) receive(std::move(*result));  // an upload is cheap: at any time
+  if (idle && listed_) {
+    // First the cached files of what the grid shows, a few per frame; then one missing render.
+    int reads = 0;
+    const LibraryEntry* missing = nullptr;
+    for (size_t i : shown_) {
+      const LibraryEntry& e = entries_[i];
+      if (e.key.empty() || textures_.count(e.key) || failed_.count(e.key)) continue;
+      if (!not_cached_.count(e.key)) {
+        if (reads++ == kCacheReadsPerFrame) break;
+        if (auto image = cli::read_cached_thumbnail(editor::thumbnail_path(cache_dir_, e.key), kW, kH)) {
+          textures_[e.key] = upload(*image);
+          continue;
+        }
+        not_cached_.insert(e.key);
       }
-      not_cached_.insert(e.key);
+      if (!missing) missing = &e;
     }
-    if (!missing) missing = &e;
-  }
-  try {
-    if (job_) {
-      if (job_->step(kStepBudget)) finish();
-    } else if (missing) {
-      start(*missing, library);
-    }
-  } catch (const std::exception& e) {
-    // A thumbnail that does not build or draw is shown as "!" with the reason; the panel goes on.
-    fail(job_key_, e.what());
+    if (missing && worker_->idle()) start(*missing, library);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(framebuffer));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
 }
 
 void LibraryPanel::start(const LibraryEntry& entry, const NodeLibrary& library) {
-  job_key_ = entry.key;
-  job_graph_json_ = serialize_graph_compact(*entry.graph);
-  if (!renderer_) renderer_ = std::make_unique<Renderer>();
-  renderer_->set_shader(cli::thumbnail_shader(*entry.graph, library));
-  RenderSettings settings = cli::thumbnail_settings(*entry.graph, library, kW, kH, cli::kThumbnailSamples);
-  settings.draw_budget = kStepBudget;  // pieces shrink until one fits the step
-  job_ = std::make_unique<RenderJob>(*renderer_, settings);
-}
-
-void LibraryPanel::finish() {
-  Image image = job_->take_image();
-  job_.reset();
-  cli::make_opaque(image);
-  textures_[job_key_] = upload(image);
   try {
-    if (!cache_dir_.empty()) cli::write_thumbnail(image, editor::thumbnail_path(cache_dir_, job_key_), job_graph_json_);
-  } catch (const std::exception&) {
-    // A cache that cannot be written costs a render next time, nothing else.
+    ThumbnailWorker::Request request;
+    request.key = entry.key;
+    request.shader = cli::thumbnail_shader(*entry.graph, library);
+    request.settings = cli::thumbnail_settings(*entry.graph, library, kW, kH, cli::kThumbnailSamples);
+    if (!cache_dir_.empty()) request.cache_file = editor::thumbnail_path(cache_dir_, entry.key);
+    request.graph_json = serialize_graph_compact(*entry.graph);
+    worker_->submit(std::move(request));
+  } catch (const std::exception& e) {
+    // A thumbnail that does not build is shown as "!" with the reason; the panel goes on.
+    fail(entry.key, e.what());
   }
 }
 
+std::string LibraryPanel::report() const {
+  const ThumbnailWorker::Counts& c = worker_->counts();
+  const auto mean = [&](double total) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f", c.final > 0 ? total / c.final : 0.0);
+    return std::string(text);
+  };
+  return std::to_string(c.final) + " thumbnails rendered " + (c.on_worker ? "on the worker" : "between frames") +
+         " (each shown first at one sample: " + std::to_string(c.first) + "), " + std::to_string(c.failed) +
+         " failed, " + std::to_string(textures_.size()) + " shown; seconds each: compile " + mean(c.compile) +
+         ", one sample " + mean(c.first_sample) + ", full " + mean(c.full);
+}
+
+// The one-sample picture first, then the full one in its place.
+void LibraryPanel::receive(ThumbnailWorker::Result result) {
+  if (!result.image) return fail(result.key, result.error);
+  if (auto old = textures_.find(result.key); old != textures_.end()) glDeleteTextures(1, &old->second);
+  textures_[result.key] = upload(*result.image);
+}
+
 void LibraryPanel::fail(const std::string& key, const std::string& why) {
-  job_.reset();
   failed_[key] = why.substr(0, why.find('\n'));
 }
 

@@ -3,8 +3,9 @@
 // The Library panel (View > Library, Ctrl+L): the example graphs, the user's graphs and the node
 // library as a grid of thumbnails with names, a search field, and open / add on click. What it
 // lists and filters is editor/model/library_index.h; the thumbnails come from the disk cache
-// (thumbnail_render.h, shared with `fxplorer thumbnails`) or are rendered by a renderer of its
-// own a step per UI frame while the main view is idle, as the node previews are.
+// (thumbnail_render.h, shared with `fxplorer thumbnails`) or are rendered off the UI thread
+// (thumbnail_worker.h), the entries the grid shows first, started while the main view is idle.
+// Each shows at one sample as soon as its program is compiled, then at the full samples.
 #include <epoxy/gl.h>
 
 #include <cstdint>
@@ -17,8 +18,10 @@
 #include <vector>
 
 #include "fx/node_library.h"
-#include "fx/renderer.h"
 #include "model/library_index.h"
+#include "viewer/thumbnail_worker.h"
+
+struct GLFWwindow;
 
 namespace fx::viewer {
 
@@ -30,10 +33,10 @@ struct LibraryChoice {
 
 class LibraryPanel {
  public:
-  static constexpr double kStepBudget = 0.004;   // seconds of thumbnail rendering per UI frame at most
   static constexpr int kCacheReadsPerFrame = 4;  // cached PNGs read and uploaded per UI frame at most
 
-  LibraryPanel();
+  // `share`: the viewer's window, whose context the thumbnail worker's shares (see ThumbnailWorker).
+  explicit LibraryPanel(GLFWwindow* share);
   ~LibraryPanel();
   LibraryPanel(const LibraryPanel&) = delete;
   LibraryPanel& operator=(const LibraryPanel&) = delete;
@@ -42,20 +45,22 @@ class LibraryPanel {
   // the viewer's recent files (My graphs lists them with the user graphs folder).
   std::optional<LibraryChoice> draw(const NodeLibrary& library, const std::vector<std::string>& recent,
                                     const std::filesystem::path& examples_dir, bool appearing);
-  // Once per UI frame while the panel is shown: when `idle`, reads a few cached thumbnails of the
-  // entries shown and advances the render of one missing one. A GL context must be current;
-  // leaves the bound framebuffer and the viewport as they were.
+  // Once per UI frame while the panel is shown: uploads what the worker finished; when `idle`,
+  // reads a few cached thumbnails of the entries shown and hands the first missing one to the
+  // worker once it is free. A GL context must be current; leaves the bound framebuffer and the
+  // viewport as they were.
   void update(const NodeLibrary& library, bool idle);
   // The node files were reloaded: the entries are listed again (their keys may differ).
   void library_changed() { listed_ = false; }
   int thumbnails() const { return static_cast<int>(textures_.size()); }
+  std::string report() const;  // what the worker rendered, for the viewer's exit summary
 
  private:
   void list(const NodeLibrary& library, const std::vector<std::string>& recent,
             const std::filesystem::path& examples_dir);
   void list_mine(const NodeLibrary& library, const std::vector<std::string>& recent);
   void start(const editor::LibraryEntry& entry, const NodeLibrary& library);
-  void finish();
+  void receive(ThumbnailWorker::Result result);
   void fail(const std::string& key, const std::string& why);
   GLuint upload(const Image& image);
 
@@ -70,9 +75,7 @@ class LibraryPanel {
   std::vector<size_t> shown_;  // the entries the grid shows this frame, in order
   std::filesystem::path cache_dir_;
 
-  std::unique_ptr<Renderer> renderer_;
-  std::unique_ptr<RenderJob> job_;
-  std::string job_key_, job_graph_json_;
+  std::unique_ptr<ThumbnailWorker> worker_;
   std::map<std::string, GLuint> textures_;     // by thumbnail key
   std::map<std::string, std::string> failed_;  // key -> why (shown as a tooltip)
   std::set<std::string> not_cached_;           // looked for on disk and missing

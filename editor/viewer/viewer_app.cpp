@@ -47,6 +47,7 @@ int Viewer::run() {
     Viewer& v;
     ~ReleaseGl() {
       v.specialiser_.reset();
+      v.library_panel_.reset();  // its worker's window and the thumbnails' textures
       v.shot_.reset();
       v.ui_layer_.reset();
       v.progressive_.reset();
@@ -203,6 +204,7 @@ int Viewer::run() {
       std::cerr << "fxplorer view: timeline: " << frames_played_ << " frames played; " << shader_builds_
                 << " shader builds, " << shader_builds_playing_ << " while playing; " << stale_fast_frames_
                 << " uniform frames with a moved fast constant\n";
+      if (library_panel_) std::cerr << "fxplorer view: library: " << library_panel_->report() << '\n';
     }
     remove_recovery();  // a clean exit: nothing to recover
   }

@@ -30,7 +30,7 @@ void Viewer::draw_library_panel(float menu_h) {
   ImGui::SetNextWindowBgAlpha(0.92f);
   if (library_appearing_) ImGui::SetNextWindowFocus();
   if (ImGui::Begin("Library", &show_library_)) {  // floating: it does not move the render's frame
-    if (!library_panel_) library_panel_ = std::make_unique<LibraryPanel>();
+    if (!library_panel_) library_panel_ = std::make_unique<LibraryPanel>(window_);
     const auto choice = library_panel_->draw(doc_->library(), recent_, examples_dir(),
                                              library_appearing_ || ImGui::IsWindowAppearing());
     library_appearing_ = false;

@@ -18,7 +18,14 @@ using fx::Interpolation;
 
 fx::AnimationTrack scalar_track(std::vector<std::pair<double, double>> keys, Interpolation i) {
   fx::AnimationTrack t{"bulb", "power", {}};
-  for (auto [time, value] : keys) t.keys.push_back({time, value, i});
+  for (auto [time, value] : keys) {
+    fx::AnimationKey
+        key;  // named, not a braced temporary: GCC 12 warns (falsely) that its variant may be uninitialised
+    key.time = time;
+    key.value = value;
+    key.interpolation = i;
+    t.keys.push_back(std::move(key));
+  }
   return t;
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "viewer/program_specialiser.h"
+#include "viewer/viewer_window.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -41,20 +42,12 @@ std::string joined(const std::set<std::string>& keys) {
 ProgramSpecialiser::ProgramSpecialiser(GLFWwindow* share, bool enabled, bool log, bool warm) : log_(log), warm_(warm) {
   if (!enabled) return;
   // GLFW windows are made on the main thread; the worker only makes this one's context current.
-  glfwDefaultWindowHints();
-  glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);  // the renderer's GL 4.5 core, as the viewer's
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  context_ = glfwCreateWindow(1, 1, "fxplorer baker", nullptr, share);
-  glfwDefaultWindowHints();
+  context_ = create_worker_context(share, "fxplorer baker");
   if (context_ == nullptr) {
     // Without a second context there is nothing to compile on; the uniform program stays.
     std::cerr << "fxplorer view: no shared GL context for baked programs; params stay uniforms\n";
     return;
   }
-  glfwMakeContextCurrent(share);
   worker_ = std::thread([this] { work(); });
 }
 

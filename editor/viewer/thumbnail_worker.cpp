@@ -9,19 +9,12 @@
 #include <iostream>
 
 #include "thumbnail_render.h"
+#include "viewer/viewer_window.h"
 
 namespace fx::viewer {
 
 ThumbnailWorker::ThumbnailWorker(GLFWwindow* share) {
-  glfwDefaultWindowHints();
-  glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);  // the renderer's GL 4.5 core, as the viewer's
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  context_ = share ? glfwCreateWindow(1, 1, "fxplorer thumbnails", nullptr, share) : nullptr;
-  glfwDefaultWindowHints();
-  if (share) glfwMakeContextCurrent(share);
+  context_ = create_worker_context(share, "fxplorer thumbnails");
   if (context_ == nullptr) {
     std::cerr << "fxplorer view: no second GL context for the Library's thumbnails; they render between frames\n";
     return;

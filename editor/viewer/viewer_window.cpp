@@ -87,6 +87,19 @@ ViewerWindow::~ViewerWindow() {
   glfwTerminate();
 }
 
+GLFWwindow* create_worker_context(GLFWwindow* share, const char* title) {
+  glfwDefaultWindowHints();
+  glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);  // the renderer's GL 4.5 core, as the viewer's
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* context = share ? glfwCreateWindow(1, 1, title, nullptr, share) : nullptr;
+  glfwDefaultWindowHints();
+  if (share) glfwMakeContextCurrent(share);
+  return context;
+}
+
 std::vector<std::string> ViewerWindow::take_dropped() { return std::exchange(dropped_files, {}); }
 void ViewerWindow::queue_dropped(const std::string& path) { dropped_files.push_back(path); }
 editor::InputQueue& ViewerWindow::input() { return input_queue; }

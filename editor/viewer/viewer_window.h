@@ -42,4 +42,9 @@ class ViewerWindow {
   bool backends_ = false;
 };
 
+// A hidden 1x1 window whose GL 4.5 core context shares `share`'s objects, for a worker thread to
+// make current (the baker, the Library's thumbnails). GLFW windows are made on the main thread:
+// call there, with `share` current; it is current again on return. nullptr when none can be made.
+GLFWwindow* create_worker_context(GLFWwindow* share, const char* title);
+
 }  // namespace fx::viewer

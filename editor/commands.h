@@ -109,6 +109,7 @@ void register_extract(CLI::App& app, const GlobalOptions& global, CommandBody& r
 void register_view(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_mesh(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_tidy(CLI::App& app, const GlobalOptions& global, CommandBody& run);
+void register_import(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_video(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_export(CLI::App& app, const GlobalOptions& global, CommandBody& run);
 void register_thumbnails(CLI::App& app, const GlobalOptions& global, CommandBody& run);

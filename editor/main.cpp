@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   register_view(app, global, run);
   register_mesh(app, global, run);
   register_tidy(app, global, run);
+  register_import(app, global, run);
   register_video(app, global, run);
   register_export(app, global, run);
   register_thumbnails(app, global, run);

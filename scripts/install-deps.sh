@@ -30,6 +30,9 @@ packages=(
   # the Debian package (scripts/package.sh, scripts/test-package.sh): dpkg-shlibdeps and file for
   # CPack's computed Depends, lintian, and what the installed package's test reads with
   dpkg-dev file lintian man-db desktop-file-utils shared-mime-info libglib2.0-bin
+  # fxplorer import's tests and docs/import.md: Mandelbulber2's example scenes and its own
+  # renders of them (mandelbulber2 --nogui) to compare against; only run, nothing of it is copied
+  mandelbulber2
 )
 
 missing=()

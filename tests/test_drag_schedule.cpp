@@ -232,8 +232,12 @@ TEST(DragSchedule, DragHintsAreTheSelectedNodesSliders) {
   EXPECT_TRUE(fx::editor::drag_hints(g, lib, {}, 6).empty());
   EXPECT_TRUE(fx::editor::drag_hints(g, lib, {"bulb", "sun"}, 6).empty()) << "the inspector shows one node";
   EXPECT_TRUE(fx::editor::drag_hints(g, lib, {"nosuchnode"}, 6).empty());
-  for (const auto& h : fx::editor::drag_hints(g, lib, {g.output}, 16))
-    EXPECT_FALSE(h.begin()->starts_with(g.output + ".camera_")) << *h.begin();
+  // The moving camera is a uniform in every program: no drag program for it (camera_up is an
+  // ordinary param and may have one).
+  for (const auto& h : fx::editor::drag_hints(g, lib, {g.output}, 16)) {
+    EXPECT_NE(*h.begin(), g.output + ".camera_position");
+    EXPECT_NE(*h.begin(), g.output + ".camera_target");
+  }
 }
 
 TEST(DragSchedule, EnumHintsAreTheSelectedNodesOtherComboOptions) {

@@ -48,7 +48,14 @@ std::string property_problem(const Graph& graph) {
 
 TEST(RandomGraphs, EveryGeneratedGraphCompilesForEveryTargetAndGlslangAcceptsIt) {
   std::set<std::string> types_used;
-  for (std::uint64_t seed = 1; seed <= kGraphs; ++seed) {
+  const auto all_drawn = [&] {
+    for (const NodeDef* def : builtin_library().all())
+      if (!types_used.count(def->name)) return false;
+    return true;
+  };
+  // kGraphs seeds, then more (up to 4x) while some node type has not been drawn: which types a
+  // seed draws moves whenever a node file gains a param (each param takes the dice once).
+  for (std::uint64_t seed = 1; seed <= kGraphs || (!all_drawn() && seed <= 4 * kGraphs); ++seed) {
     const Graph graph = random_valid_graph(builtin_library(), seed);
     for (const Node& n : graph.nodes) types_used.insert(n.type);
     const std::string problem = property_problem(graph);

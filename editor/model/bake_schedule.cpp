@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "fx/code_node.h"
+#include "fx/codegen_targets.h"
 #include "fx/group.h"
 #include "model/editor_document.h"
 
@@ -44,7 +45,7 @@ ProgramValues program_values(const Graph& graph) {
   ProgramValues out;
   for (const Node& n : graph.nodes) {
     for (const auto& [name, value] : n.params)
-      if (n.id != graph.output || !name.starts_with("camera_")) out.params[n.id + "." + name] = value;
+      if (n.id != graph.output || !is_moving_camera_param(name)) out.params[n.id + "." + name] = value;
     out.definitions.push_back(n.group.get());
     out.definitions.push_back(n.code.get());
   }
@@ -79,8 +80,8 @@ std::vector<std::set<std::string>> drag_hints(const Graph& graph, const NodeLibr
   if (def == nullptr) return out;
   for (const ParamDef& p : def->params) {
     if (out.size() >= max) break;
-    if (p.type == ParamType::Enum || p.type == ParamType::Bool) continue;     // a combo or a click, not a drag
-    if (node->id == graph.output && p.name.starts_with("camera_")) continue;  // a uniform in every program
+    if (p.type == ParamType::Enum || p.type == ParamType::Bool) continue;      // a combo or a click, not a drag
+    if (node->id == graph.output && is_moving_camera_param(p.name)) continue;  // a uniform in every program
     if (!driven(graph, *node, p)) out.push_back({node->id + "." + p.name});
   }
   return out;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The Open / Save As browser's listing, without a window: a folder's subfolders and the files the
-// viewer opens (graphs .json, renders .png carrying a graph), folders first, names sorted.
+// viewer opens (graphs .json, renders .png carrying a graph, Mandelbulber2 scenes .fract to
+// import), folders first, names sorted.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,6 +22,6 @@ struct Listing {
 
 // Hidden entries (a leading '.') are left out.
 Listing list_folder(const std::filesystem::path& folder,
-                    const std::vector<std::string>& extensions = {".json", ".png"});
+                    const std::vector<std::string>& extensions = {".json", ".png", ".fract"});
 
 }  // namespace fx::editor

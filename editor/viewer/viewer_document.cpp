@@ -9,8 +9,10 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "fx/fract_import.h"
 #include "fx/glsl_validator.h"
 #include "fx/graph_io.h"
+#include "fx/graph_validation.h"
 #include "fx/group.h"
 #include "fx/image_io.h"
 #include "model/keyframe_edits.h"
@@ -54,6 +56,20 @@ bool Viewer::open_file(const fs::path& path) {
       g = parse_graph(*json, path.string(), library_);
       open_document(std::move(g), {});
       set_status("opened the graph embedded in " + path.string() + " (Save As to keep it)", false);
+    } else if (path.extension() == ".fract") {
+      // A Mandelbulber2 scene: imported as `fxplorer import` does, into an untitled graph.
+      FractImport imported = import_fract(load_fract_file(path.string()), library_);
+      if (auto problems = validate_graph(imported.graph, library_, path.string()); !problems.empty())
+        throw InputError(problems);
+      open_document(std::move(imported.graph), {});
+      std::vector<Diagnostic> report;
+      for (const std::string& line : imported.report)
+        report.push_back({path.string(), 0, 0, "", "", "not imported: " + line});
+      problems_.set("import", report);  // what the graph does not carry, listed until the next import
+      set_status("imported " + path.filename().string() + ": " + imported.formula + "; " +
+                     std::to_string(imported.report.size()) +
+                     " settings not mapped (Problems lists them); Save As keeps it",
+                 false);
     } else {
       open_loaded(load_graph_file(path, library_), path);
     }
@@ -212,7 +228,7 @@ void Viewer::write_params() {
     const Node* node = g.find(slot.node_id);
     const NodeDef* def = node ? node_def_of(*node, library_) : nullptr;  // a code node's own params too
     const ParamDef* p = def ? def->find_param(slot.param) : nullptr;
-    if (!p || (slot.node_id == g.output && slot.param.rfind("camera_", 0) == 0)) continue;
+    if (!p || (slot.node_id == g.output && is_moving_camera_param(slot.param))) continue;  // push_camera's
     auto v = value_components(editor::param_value(*node, *p), p->options);
     try {
       renderer_->set_param(slot.uniform, v);

@@ -15,6 +15,7 @@
   "params": [
     {"name": "camera_position", "type": "vec3", "default": [0.0, 0.0, -3.0], "min": -100, "max": 100, "doc": "Where the camera is."},
     {"name": "camera_target", "type": "vec3", "default": [0.0, 0.0, 0.0], "min": -100, "max": 100, "doc": "The point the camera looks at."},
+    {"name": "camera_up", "type": "vec3", "default": [0.0, 1.0, 0.0], "min": -1, "max": 1, "doc": "Which way is up in the picture: rolls the camera about its view axis (normalised here; straight along the view, y up or z up is used). An imported Mandelbulber2 scene keeps its own."},
     {"name": "fov", "type": "float", "default": 60.0, "min": 5.0, "max": 170.0, "doc": "Vertical field of view in degrees."},
     {"name": "max_steps", "type": "int", "default": 128, "min": 1, "max": 4096, "scale": "log", "doc": "Most sphere-tracing steps per ray."},
     {"name": "threshold", "type": "enum", "options": ["absolute", "footprint"], "default": "footprint", "doc": "Hit when d < epsilon, or when d < footprint * t * pixel angle."},
@@ -237,10 +238,14 @@ vec3 fx_albedo_at(vec3 p, vec3 n) {
   return @color(s);
 }
 
-// The camera basis looking from camera_position at camera_target, y up.
+// The camera basis looking from camera_position at camera_target, camera_up up (y up, the
+// default, gives the same basis bit for bit as before the param existed).
 mat3 fx_camera_basis() {
   vec3 f = normalize($camera_target - $camera_position);
-  vec3 up = abs(f.y) > 0.999 ? vec3(0.0, 0.0, 1.0) : vec3(0.0, 1.0, 0.0);
+  vec3 up = $camera_up;
+  float up_len = length(up);
+  up = up_len > 0.0 ? up / up_len : vec3(0.0, 1.0, 0.0);
+  if (abs(dot(f, up)) > 0.999) up = abs(f.y) > 0.999 ? vec3(0.0, 0.0, 1.0) : vec3(0.0, 1.0, 0.0);
   vec3 r = normalize(cross(up, f));
   return mat3(r, cross(f, r), f);
 }

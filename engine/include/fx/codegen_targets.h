@@ -12,6 +12,13 @@
 
 namespace fx {
 
+// The output node's params that the viewer's camera moves every frame (orbit, fly, zoom) and
+// sets itself: camera_position and camera_target. Every other param, camera_up and fov
+// included, is an ordinary one (baked, edited, pushed like the rest).
+inline bool is_moving_camera_param(std::string_view name) {
+  return name == "camera_position" || name == "camera_target";
+}
+
 enum class Target {
   Glsl,       // #version 450 core, params as uniforms u_<node>_<param>, accumulation main()
   Shadertoy,  // mainImage(out vec4, in vec2) with everything baked; GLSL ES 3.00 compatible
@@ -49,8 +56,9 @@ struct TargetInfo {
   // The entry point, written after every node's code. The prelude fragments and the output
   // node's functions it does not reach (directly or through the nodes) are left out.
   std::string_view entry;
-  // With `bakes`: the output node's camera_* params stay uniforms, so an orbit moves the baked
-  // program without a recompile (last, with a default, so rows without it need not say it).
+  // With `bakes`: the output node's moving camera (is_moving_camera_param) stays uniforms, so an
+  // orbit moves the baked program without a recompile (last, with a default, so rows without it
+  // need not say it).
   bool camera_uniform = false;
   // Without `bakes`: enum params are constants all the same. They pick code paths, and a CPU
   // rasteriser (llvmpipe) runs both sides of a branch on a uniform; a choice is never dragged.

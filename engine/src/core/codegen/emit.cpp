@@ -455,7 +455,7 @@ GeneratedShader emit(const GraphIndex& index, const std::vector<int>& order, con
       // clock (Shadertoy's iTime) evaluates the track in GLSL instead.
       const AnimationTrack* track = animated_track(graph, node.id, p.name);
       const bool track_in_glsl = track && options.target == Target::Shadertoy;
-      const bool camera_kept = target.camera_uniform && node.id == graph.output && p.name.starts_with("camera_");
+      const bool camera_kept = target.camera_uniform && node.id == graph.output && is_moving_camera_param(p.name);
       const bool fast = target.enums_baked && options.fast_values &&
                         std::find(p.fast_values.begin(), p.fast_values.end(), value) != p.fast_values.end();
       const bool baked = bake || (target.enums_baked && p.type == ParamType::Enum) || fast;

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: MIT
+// Each convention fx/fract_import.h maps between Mandelbulber2 and fxplorer, on small scenes
+// written here: axes, roll, field of view, the Mandelbox's radii, defaults, the report, refusals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../test_support.h"
+#include "fx/codegen.h"
+#include "fx/diagnostics.h"
+#include "fx/fract_import.h"
+#include "fx/graph_validation.h"
+
+namespace {
+
+using fx::test::builtin_library;
+
+fx::FractImport import_text(const std::string& main, const std::string& fractal = "") {
+  return fx::import_fract(
+      fx::parse_fract("# version 2.20\n[main_parameters]\n" + main + "[fractal_1]\n" + fractal, "s.fract"),
+      builtin_library());
+}
+
+std::vector<double> vec(const fx::Graph& g, const std::string& node, const std::string& param) {
+  return std::get<std::vector<double>>(g.find(node)->params.at(param));
+}
+double num(const fx::Graph& g, const std::string& node, const std::string& param) {
+  return std::get<double>(g.find(node)->params.at(param));
+}
+
+std::string refusal(const std::string& main) {
+  try {
+    import_text(main);
+  } catch (const fx::InputError& e) {
+    return e.diagnostics().front().to_string();
+  }
+  return "";
+}
+
+TEST(FractImport, ZUpRightHandedPointsBecomeYUpLeftHanded) {
+  const auto r = import_text("formula_1 8;\ncamera 1 2 3;\ntarget -4 5 -6;\ncamera_top 0 0 1;\n");
+  EXPECT_EQ(vec(r.graph, "render", "camera_position"), (std::vector<double>{1, 3, 2}));
+  EXPECT_EQ(vec(r.graph, "render", "camera_target"), (std::vector<double>{-4, -6, 5}));
+  EXPECT_EQ(vec(r.graph, "render", "camera_up"), (std::vector<double>{0, 1, 0})) << "z up there is y up here";
+}
+
+TEST(FractImport, TheRollIsKeptAsTheCamerasUp) {
+  // Rolled 90 degrees: Mandelbulber2's up along +x.
+  const auto r = import_text("formula_1 8;\ncamera 0 -5 0;\ncamera_top 2 0 0;\n");
+  EXPECT_EQ(vec(r.graph, "render", "camera_up"), (std::vector<double>{1, 0, 0})) << "normalised";
+}
+
+TEST(FractImport, TheFieldOfViewFactorIsAVerticalAngle) {
+  EXPECT_NEAR(num(import_text("formula_1 8;\n").graph, "render", "fov"), 53.1301, 1e-3) << "the default factor 1";
+  EXPECT_NEAR(num(import_text("formula_1 8;\nfov 2;\n").graph, "render", "fov"), 90.0, 1e-9);
+}
+
+TEST(FractImport, TheMandelboxsRadiiAreSquaredAndDefaultsApply) {
+  const auto r = import_text("formula_1 8;\nN 20;\n", "mandelbox_scale -1,5;\nmandelbox_folding_min_radius 0,4;\n");
+  EXPECT_DOUBLE_EQ(num(r.graph, "fractal", "scale"), -1.5);
+  EXPECT_DOUBLE_EQ(num(r.graph, "fractal", "min_radius2"), 0.4 * 0.4);
+  EXPECT_DOUBLE_EQ(num(r.graph, "fractal", "fixed_radius2"), 1.0) << "Mandelbulber2's default fixed radius 1";
+  EXPECT_DOUBLE_EQ(num(r.graph, "fractal", "bailout"), 100.0) << "Mandelbulber2's default bailout";
+  EXPECT_DOUBLE_EQ(num(r.graph, "fractal", "iterations"), 20.0);
+  // No camera in the file: Mandelbulber2's default camera (3, -6, 2) looking at the origin.
+  EXPECT_EQ(vec(r.graph, "render", "camera_position"), (std::vector<double>{3, 2, -6}));
+  EXPECT_EQ(r.formula, "formula 8 (Mandelbox)");
+}
+
+TEST(FractImport, TheGraphIsAnOrdinaryOneForEveryTarget) {
+  const auto r = import_text("formula_1 7;\ncamera 2 -3 1;\n");
+  EXPECT_EQ(r.graph.find("fractal")->type, "menger");
+  EXPECT_TRUE(fx::validate_graph(r.graph, builtin_library()).empty());
+  for (fx::Target t : {fx::Target::Glsl, fx::Target::Shadertoy, fx::Target::Web})
+    EXPECT_FALSE(fx::generate_shader(r.graph, builtin_library(), {t, false}).source.empty());
+}
+
+TEST(FractImport, EverySettingNotInTheGraphIsInTheReport) {
+  const auto r = import_text("formula_1 8;\nN 250;\nglow_enabled false;\nfov 1;\n",
+                             "mandelbox_rotations_enabled true;\nmandelbox_folding_value 3;\n");
+  const auto has = [&](const std::string& line) {
+    return std::find(r.report.begin(), r.report.end(), line) != r.report.end();
+  };
+  EXPECT_TRUE(has("glow_enabled false: not mapped"));
+  EXPECT_TRUE(has("N 250: mandelbox.iterations goes from 1 to 64, so 64"));
+  EXPECT_TRUE(has("mandelbox_rotations_enabled true: not mapped (or another formula's setting, unused)"));
+  EXPECT_TRUE(has("mandelbox_folding_value 3: the box fold here reflects at the limit (value 2)"));
+  for (const auto& line : r.report) EXPECT_EQ(line.find("fov"), std::string::npos) << "fov is mapped: " << line;
+}
+
+TEST(FractImport, WhatItCannotExpressIsRefusedWithTheFormulasIdAndName) {
+  EXPECT_EQ(refusal("formula_1 10;\n"),
+            "s.fract:3: formula 10 (Kaleidoscopic IFS) has no fxplorer node yet; nothing written");
+  EXPECT_EQ(refusal(""), "s.fract: formula 2 (Mandelbulb) has no fxplorer node yet; nothing written")
+      << "no formula_1: Mandelbulber2's default, the Mandelbulb";
+  EXPECT_EQ(refusal("formula_1 9999;\n"), "s.fract:3: formula 9999 has no fxplorer node yet; nothing written");
+  EXPECT_NE(refusal("formula_1 8;\nformula_2 7;\nhybrid_fractal_enable true;\n").find("hybrids are not imported yet"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal("formula_1 8;\nformula_2 7;\nboolean_operators true;\n").find("boolean scenes are not imported yet"),
+      std::string::npos);
+  // A second formula with neither on: Mandelbulber2 draws the first alone, and so does the import.
+  EXPECT_EQ(refusal("formula_1 8;\nformula_2 7;\n"), "");
+}
+
+}  // namespace

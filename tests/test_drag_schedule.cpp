@@ -57,9 +57,10 @@ TEST(ProgramValues, AnEditNamesTheParamsItChangedAndAStructureChangeNone) {
   edited.find("render")->params["camera_position"] = std::vector<double>{1.0, 2.0, 3.0};
   edited.find("sky")->params["top"] = std::vector<double>{0.1, 0.2, 0.3};  // unset before: set now
   edited.find("bulb")->params.erase("bailout");                            // reset to its default
+  edited.find("render")->params["camera_up"] = std::vector<double>{0.0, 0.0, 1.0};  // a roll: an ordinary param
   auto changed = fx::editor::changed_params(before, fx::editor::program_values(edited));
   ASSERT_TRUE(changed);
-  EXPECT_EQ(*changed, (std::set<std::string>{"bulb.bailout", "bulb.power", "sky.top"}));
+  EXPECT_EQ(*changed, (std::set<std::string>{"bulb.bailout", "bulb.power", "render.camera_up", "sky.top"}));
   EXPECT_EQ(fx::editor::changed_params(before, before), std::set<std::string>{});
   // A track more changes which params are uniforms in every program: beyond values.
   fx::Graph animated = g;

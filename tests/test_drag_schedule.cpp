@@ -55,8 +55,8 @@ TEST(ProgramValues, AnEditNamesTheParamsItChangedAndAStructureChangeNone) {
   fx::Graph edited = g;
   edited.find("bulb")->params["power"] = 7.5;
   edited.find("render")->params["camera_position"] = std::vector<double>{1.0, 2.0, 3.0};
-  edited.find("sky")->params["top"] = std::vector<double>{0.1, 0.2, 0.3};  // unset before: set now
-  edited.find("bulb")->params.erase("bailout");                            // reset to its default
+  edited.find("sky")->params["top"] = std::vector<double>{0.1, 0.2, 0.3};           // unset before: set now
+  edited.find("bulb")->params.erase("bailout");                                     // reset to its default
   edited.find("render")->params["camera_up"] = std::vector<double>{0.0, 0.0, 1.0};  // a roll: an ordinary param
   auto changed = fx::editor::changed_params(before, fx::editor::program_values(edited));
   ASSERT_TRUE(changed);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -109,6 +110,12 @@ void check_output_writable(const std::string& output) {
   std::error_code ec;
   constexpr DiagnosticKind io = DiagnosticKind::Io;
   if (fs::is_directory(path, ec)) bad_input(output, "the output is a folder, not a file", io);
+  // A pipe, a terminal or a device (`-o /dev/stdout`) is written to, not replaced: its folder
+  // need not be writable, only it (write_atomically).
+  if (const auto status = fs::status(path, ec); !ec && fs::exists(status) && !fs::is_regular_file(status)) {
+    if (::access(path.c_str(), W_OK) != 0) bad_input(output, "cannot write: " + std::string(std::strerror(errno)), io);
+    return;
+  }
   if (!fs::is_directory(dir, ec)) bad_input(output, "cannot write: folder " + dir.string() + " does not exist", io);
   if (::access(dir.c_str(), W_OK) != 0)
     bad_input(output, "cannot write: folder " + dir.string() + " is not writable", io);

@@ -2,7 +2,9 @@
 // The core of "writes that cannot lie" (fx/atomic_write.h) and the checkpoint reader
 // (fx/render_checkpoint.h): a write that fails half-way leaves the old file and no temporary;
 // a checkpoint is refused for its length before anything is allocated, and for a NaN.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +15,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "fx/atomic_write.h"
@@ -100,6 +103,31 @@ std::string decode_error(const std::string& bytes) {
 
 // 46 bytes (the header alone) claiming a 16384x16384 picture: refused for its length; before,
 // the 4 GiB picture was allocated first.
+// `-o /dev/stdout` and FIFOs: the bytes go to the pipe, which stays a pipe (a rename would have put
+// a regular file in its place: as root, in place of /dev/stdout). Through a symlink too, as
+// /dev/stdout is one.
+TEST(AtomicWrite, APipeIsWrittenToNotReplaced) {
+  const fs::path dir = fs::temp_directory_path() / ("fx_fifo_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0) << std::strerror(errno);
+  fs::create_symlink(dir / "pipe", dir / "link");
+  std::string received;
+  std::thread reader([&] {
+    const int fd = ::open((dir / "pipe").c_str(), O_RDONLY);
+    char buffer[256];
+    for (ssize_t n; fd >= 0 && (n = ::read(fd, buffer, sizeof buffer)) > 0;) received.append(buffer, n);
+    if (fd >= 0) ::close(fd);
+  });
+  EXPECT_NO_THROW(fx::write_file_atomically(dir / "link", "a shader\n"));
+  reader.join();
+  EXPECT_EQ(received, "a shader\n");
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(dir / "pipe"))) << "still a pipe";
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "link"))) << "still a symlink";
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 2) << "no temporary left";
+  fs::remove_all(dir);
+}
+
 TEST(CheckpointValidation, AHeaderClaimingMoreThanTheFileIsRefusedBeforeAllocating) {
   const std::string bytes = read_bytes(kData / "checkpoint-claims-16384-squared.ckpt");
   ASSERT_EQ(bytes.size(), 46u);

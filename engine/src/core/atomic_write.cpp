@@ -70,10 +70,15 @@ class FileDescriptor {
   int fd_;
 };
 
+// fsync, which a pipe or a terminal refuses with EINVAL: nothing of theirs is on a disk.
+void flush_to_disk(int fd, const std::filesystem::path& target) {
+  if (::fsync(fd) != 0 && errno != EINVAL) throw_write_error(target, std::strerror(errno));
+}
+
 void sync_file(const std::filesystem::path& file, const std::filesystem::path& target) {
   FileDescriptor fd(::open(file.c_str(), O_RDONLY | O_CLOEXEC));
   if (fd.get() < 0) throw_write_error(target, std::strerror(errno));
-  if (::fsync(fd.get()) != 0) throw_write_error(target, std::strerror(errno));
+  flush_to_disk(fd.get(), target);
   fd.close_checked(target);
 }
 
@@ -137,6 +142,16 @@ void write_all(int fd, const char* data, std::size_t size, const std::filesystem
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path& temporary)>& write,
                       const std::function<void(const std::filesystem::path& temporary)>& verify) {
+  // A pipe, a terminal or a device (`-o /dev/stdout`, a FIFO), directly or through a symlink:
+  // there is no file to replace, and a rename would put a regular file where the device was
+  // (as root, /dev/stdout itself). The bytes go straight to it; nothing is read back.
+  std::error_code status_error;
+  const auto status = std::filesystem::status(path, status_error);
+  if (!status_error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status)) {
+    write(path);
+    return;
+  }
   const std::filesystem::path tmp = temporary_sibling(path);
   try {
     write(tmp);
@@ -159,7 +174,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
       [&](const std::filesystem::path& tmp) {
         FileDescriptor fd(create_file(tmp, path));
         write_all(fd.get(), bytes.data(), bytes.size(), path);
-        if (::fsync(fd.get()) != 0) throw_write_error(path, std::strerror(errno));
+        flush_to_disk(fd.get(), path);
         fd.close_checked(path);
       },
       [&](const std::filesystem::path& tmp) { check_size(tmp, bytes.size(), path); });
@@ -192,9 +207,10 @@ std::size_t copy_fd_to_file(int from_fd, const std::filesystem::path& to, const 
     offset += n;
     total += static_cast<std::size_t>(n);
   }
-  if (::fsync(out.get()) != 0) throw_write_error(target, std::strerror(errno));
+  flush_to_disk(out.get(), target);
   out.close_checked(target);
-  check_size(to, total, target);
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(to, ec)) check_size(to, total, target);  // a pipe has no size to compare
   return total;
 }
 

@@ -50,6 +50,7 @@ void Viewer::open_document(Graph graph, const fs::path& path) {
 bool Viewer::open_file(const fs::path& path) {
   try {
     Graph g;
+    problems_.set("import", {});  // an earlier import's report goes with its graph
     if (looks_like_image_file(path)) {
       auto json = read_embedded_graph(path);
       if (!json) throw std::runtime_error(path.string() + ": the image carries no fxplorer graph");
@@ -65,7 +66,7 @@ bool Viewer::open_file(const fs::path& path) {
       std::vector<Diagnostic> report;
       for (const std::string& line : imported.report)
         report.push_back({path.string(), 0, 0, "", "", "not imported: " + line});
-      problems_.set("import", report);  // what the graph does not carry, listed until the next import
+      problems_.set("import", report);  // what the graph does not carry, listed until the next open
       set_status("imported " + path.filename().string() + ": " + imported.formula + "; " +
                      std::to_string(imported.report.size()) +
                      " settings not mapped (Problems lists them); Save As keeps it",

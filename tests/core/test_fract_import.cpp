@@ -103,4 +103,41 @@ TEST(FractImport, WhatItCannotExpressIsRefusedWithTheFormulasIdAndName) {
   EXPECT_EQ(refusal("formula_1 8;\nformula_2 7;\n"), "");
 }
 
+// Hostile scenes: every byte of a small scene replaced, dropped or doubled in turn, and random
+// splices. Each either imports to a graph that validates or is refused with an InputError;
+// nothing else is thrown and nothing crashes (the ASan preset runs this too).
+TEST(FractImport, MutatedScenesImportOrAreRefusedInOneLine) {
+  const std::string scene =
+      "# version 2.20\n[main_parameters]\ncamera 1,5 -2 0,5;\ntarget 0 0 0;\ncamera_top 0 0 1;\nfov 1;\n"
+      "formula_1 8;\nN 20;\nbackground_color_1 ffff 8000 0;\n[fractal_1]\nmandelbox_scale -1,5;\n"
+      "[description]\n<b>x</b>\n[keyframes]\n0;1\n";
+  const std::string bytes = std::string("\0;[] ,.-9e#\n\xff", 13);
+  std::uint64_t state = 12345;
+  const auto next = [&] { return state = state * 6364136223846793005ull + 1442695040888963407ull; };
+  int imported = 0, refused = 0;
+  const auto attempt = [&](const std::string& text) {
+    try {
+      const auto r = fx::import_fract(fx::parse_fract(text, "m.fract"), builtin_library());
+      EXPECT_TRUE(fx::validate_graph(r.graph, builtin_library()).empty()) << text;
+      ++imported;
+    } catch (const fx::InputError& e) {
+      EXPECT_EQ(e.diagnostics().size(), 1u) << text;
+      ++refused;
+    }
+  };
+  for (size_t i = 0; i < scene.size(); ++i) {
+    std::string replaced = scene, dropped = scene, doubled = scene;
+    replaced[i] = bytes[next() % bytes.size()];
+    dropped.erase(i, 1);
+    doubled.insert(i, 1, scene[i]);
+    for (const std::string& t : {replaced, dropped, doubled}) attempt(t);
+  }
+  for (int k = 0; k < 500; ++k) {
+    const size_t a = next() % scene.size(), b = next() % scene.size(), n = next() % 40;
+    attempt(scene.substr(0, a) + scene.substr(b, n) + scene.substr(std::min(scene.size(), a + next() % 8)));
+  }
+  EXPECT_GT(imported, 0);
+  EXPECT_GT(refused, 0);
+}
+
 }  // namespace

@@ -6,6 +6,7 @@
 # masks compared: IoU = |both hit| / |either hit|; matched when IoU >= 0.9.
 #   scripts/import-study.sh [examples folder] > table.md     (needs a release build, mandelbulber2, oiiotool)
 # FXPLORER=path/to/fxplorer measures another build. Renders nothing of Mandelbulber2's into the tree.
+# The comparison of one scene is scripts/mb2-compare.sh.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 fx="${FXPLORER:-$root/build/release/editor/fxplorer}"
@@ -14,13 +15,6 @@ examples="${1:-/usr/share/mandelbulber2/examples}"
 command -v mandelbulber2 >/dev/null || { echo "import-study: mandelbulber2 is missing (scripts/install-deps.sh)" >&2; exit 2; }
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-export QT_QPA_PLATFORM=offscreen HOME="$work"  # Mandelbulber2 writes its settings folder under $HOME
-effects_off='glow_enabled=0#basic_fog_enabled=0#volumetric_fog_enabled=0#DOF_enabled=0'
-effects_off+='#ambient_occlusion_enabled=0#raytraced_reflections=0#iteration_fog_enable=0'
-
-# mask IN OUT: the image's alpha as 0/1 (hit or not)
-mask() { oiiotool "$1" --ch A --subc 0.5 --mulc 1000 --clamp:min=0:max=1 -o "$2"; }
-mean() { oiiotool --stats "$1" 2>&1 | sed -n 's/.*Stats Avg: \([-0-9.e]*\).*/\1/p' | head -1; }
 
 imported=0 refused=0 matched=0 total=0
 echo "| scene | formula | import | IoU | matched |"
@@ -31,18 +25,10 @@ for f in "$examples"/*.fract; do
   if out="$("$fx" import "$f" -o "$work/g.json" 2>&1)"; then
     imported=$((imported + 1))
     formula="$(printf '%s' "$out" | sed -n 's/.*: \(formula [^>]*\) ->.*/\1/p' | sed 's/ $//')"
-    rm -f "$work/mb.png"
-    if ! timeout 300 mandelbulber2 --nogui -r 128x72 -f png16alpha -O "$effects_off" -o "$work/mb.png" "$f" \
-         > "$work/mb.log" 2>&1 || [ ! -f "$work/mb.png" ]; then
+    if ! iou="$(FXPLORER="$fx" "$root/scripts/mb2-compare.sh" "$work/g.json" "$f" 128x72 2>/dev/null)"; then
       echo "| $name | $formula | imported | Mandelbulber2 did not render it | |"
       continue
     fi
-    "$fx" render "$work/g.json" -o "$work/fx.exr" --size 128x72 --samples 1 --passes alpha -q
-    mask "$work/fx.exr" "$work/a.exr"
-    mask "$work/mb.png" "$work/b.exr"
-    oiiotool "$work/a.exr" "$work/b.exr" --mul -o "$work/i.exr"
-    oiiotool "$work/a.exr" "$work/b.exr" --add "$work/i.exr" --sub -o "$work/u.exr"
-    iou="$(awk -v i="$(mean "$work/i.exr")" -v u="$(mean "$work/u.exr")" 'BEGIN { printf "%.3f", (u > 0 ? i / u : 1) }')"
     ok="$(awk -v x="$iou" 'BEGIN { print (x >= 0.9 ? "yes" : "no") }')"
     [ "$ok" = yes ] && matched=$((matched + 1))
     echo "| $name | $formula | imported | $iou | $ok |"

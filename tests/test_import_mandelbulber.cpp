@@ -47,7 +47,7 @@ TEST_F(ImportMandelbulber, ImportedScenesHitWhereMandelbulber2Hits) {
   ASSERT_EQ(std::system("command -v mandelbulber2 >/dev/null 2>&1"), 0)
       << "mandelbulber2 is missing: scripts/install-deps.sh installs it";
   for (const std::string scene : {"mandelbox001.fract", "mandelbox003.fract", "keyframe_anim_mandelbox_boxes.fract",
-                                  "flight_anim_menger sponge_3.fract"}) {
+                                  "flight_anim_menger sponge_3.fract", "boolean002.fract"}) {
     SCOPED_TRACE(scene);
     std::string out, err;
     ASSERT_EQ(fxplorer("import '" + std::string(kExamples) + scene + "' -o g.json --report", &out, &err), 0) << err;
@@ -70,8 +70,8 @@ TEST_F(ImportMandelbulber, AFormulaWithNoNodeIsRefusedInOneLineAndNothingIsWritt
                      "IFS_001.fract:26: formula 10 (Kaleidoscopic IFS) has no fxplorer node yet; "
                      "nothing written\n");
   EXPECT_FALSE(fs::exists(dir_ / "g.json"));
-  EXPECT_EQ(fxplorer("import '" + std::string(kExamples) + "hybrid002.fract' -o g.json", &out, &err), 2);
-  EXPECT_NE(err.find("hybrids are not imported yet"), std::string::npos) << err;
+  EXPECT_EQ(fxplorer("import '" + std::string(kExamples) + "hybrid007.fract' -o g.json", &out, &err), 2);
+  EXPECT_NE(err.find(": formula 71 has no fxplorer node yet; nothing written"), std::string::npos) << err;
   EXPECT_EQ(fxplorer("import missing.fract -o g.json", &out, &err), 2);
   EXPECT_EQ(err, "missing.fract: cannot read the file\n");
   EXPECT_FALSE(fs::exists(dir_ / "g.json"));
@@ -88,7 +88,7 @@ TEST_F(ImportMandelbulber, ASceneDroppedOnTheViewerOpensAsAnUntitledGraph) {
                                   "960x540x24"),
             0)
       << log;
-  EXPECT_NE(log.find("imported box.fract: formula 8 (Mandelbox); 17 settings not mapped"), std::string::npos) << log;
+  EXPECT_NE(log.find("imported box.fract: formula 8 (Mandelbox); 16 settings not mapped"), std::string::npos) << log;
   // Save As wrote the imported graph, the Mandelbox and the scene's camera in it.
   const std::string saved = fx::test::read_file_bytes(dir_ / "xdg/data/fxplorer/graphs/untitled.json");
   EXPECT_NE(saved.find("\"type\": \"mandelbox\""), std::string::npos) << log;

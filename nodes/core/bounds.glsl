@@ -32,6 +32,8 @@ vec4 fx_bound_intersect(vec4 a, vec4 b) {
 vec4 fx_bound_grow(vec4 b, float margin) { return b.w < 0.0 ? b : vec4(b.xyz, b.w + margin); }
 vec4 fx_bound_translate(vec4 b, vec3 offset) { return b.w < 0.0 ? b : vec4(b.xyz + offset, b.w); }
 vec4 fx_bound_scale(vec4 b, float factor) { return b.w < 0.0 ? b : b * factor; }
+// The z_up node's: a centre given z up, seen y up.
+vec4 fx_bound_z_up(vec4 b) { return b.w < 0.0 ? b : vec4(b.xzy, b.w); }
 
 // Centred on the origin: what any map that keeps |p| (rotations, twists about an axis through
 // the origin, mirrors through it) does to a sphere, whatever it does to the centre.

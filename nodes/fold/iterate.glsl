@@ -9,7 +9,7 @@
     {"name": "steps", "type": "fold", "doc": "The last step of the chain (steps link through their prev inputs)."}
   ],
   "params": [
-    {"name": "iterations", "type": "int", "default": 10, "min": 1, "max": 64, "loop": true, "doc": "How many times the chain runs."},
+    {"name": "iterations", "type": "int", "default": 10, "min": 1, "max": 250, "loop": true, "doc": "How many times the chain runs."},
     {"name": "bailout", "type": "float", "default": 0.0, "fast_values": [0.0], "min": 0.0, "max": 1000.0, "doc": "Stop once |z| exceeds this (0: never; escape-time chains want about 2 to 10)."},
     {"name": "estimate", "type": "enum", "options": ["linear", "log", "box", "tetra", "sphere"], "default": "linear", "doc": "Distance estimate: |z|/dr (boxes, IFS), log (bulbs, Julia), box, tetrahedron or sphere of de_size over dr."},
     {"name": "de_size", "type": "float", "default": 1.0, "min": 0.0, "max": 8.0, "doc": "Half size of the box, size of the tetrahedron or radius of the sphere estimate."},

@@ -8,7 +8,7 @@
     {"name": "symmetry", "type": "enum", "options": ["tetrahedral", "octahedral", "icosahedral"], "default": "octahedral", "doc": "The mirror group folded by each iteration."},
     {"name": "scale", "type": "float", "default": 2.0, "min": 1.1, "max": 4.0, "doc": "Scale factor."},
     {"name": "offset", "type": "vec3", "default": [1.0, 1.0, 1.0], "min": -4.0, "max": 4.0, "doc": "IFS centre (icosahedral looks best near 0.85, 0.53, 0)."},
-    {"name": "iterations", "type": "int", "default": 12, "min": 1, "max": 64, "loop": true, "doc": "Iterations."},
+    {"name": "iterations", "type": "int", "default": 12, "min": 1, "max": 250, "loop": true, "doc": "Iterations."},
     {"name": "rotation1_axis", "type": "vec3", "default": [1.0, 1.0, 0.0], "fast_values": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]], "min": -1.0, "max": 1.0, "doc": "Axis of the rotation before each fold."},
     {"name": "rotation1_angle", "type": "float", "default": 0.0, "min": -180.0, "max": 180.0, "doc": "Rotation before each fold, degrees."},
     {"name": "rotation2_axis", "type": "vec3", "default": [0.0, 0.0, 1.0], "fast_values": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]], "min": -1.0, "max": 1.0, "doc": "Axis of the rotation after each scale."},

@@ -10,7 +10,7 @@
     {"name": "min_radius2", "type": "float", "default": 0.25, "min": 0.0001, "max": 4.0, "doc": "Squared inner radius of the sphere fold."},
     {"name": "fixed_radius2", "type": "float", "default": 1.0, "min": 0.0001, "max": 8.0, "doc": "Squared outer radius of the sphere fold."},
     {"name": "fold_limit", "type": "float", "default": 1.0, "min": 0.01, "max": 4.0, "doc": "Box-fold limit."},
-    {"name": "iterations", "type": "int", "default": 12, "min": 1, "max": 64, "doc": "Iterations of the formula."},
+    {"name": "iterations", "type": "int", "default": 12, "min": 1, "max": 250, "doc": "Iterations of the formula."},
     {"name": "bailout", "type": "float", "default": 0.0, "fast_values": [0.0], "min": 0.0, "max": 1000.0, "doc": "Stop once |z| exceeds this (0: never)."},
     {"name": "trap", "type": "enum", "options": ["axes", "point", "plane", "shell"], "default": "axes", "doc": "Orbit trap in the w channel: min r^2, or min distance to a point, a plane or a sphere shell (xyz: min |x|, |y|, |z|)."},
     {"name": "trap_shape", "type": "vec4", "default": [0.0, 0.0, 0.0, 1.0], "min": -8.0, "max": 8.0, "doc": "Trap shape: point xyz; plane normal xyz and offset w; shell centre xyz and radius w."}

@@ -7,7 +7,7 @@
   "doc": "The Mandelbulb (White, Nylander): the power-n triplex iteration z = z^n + p with its log distance estimate.",
   "params": [
     {"name": "power", "type": "float", "default": 8.0, "fast_values": [8.0], "min": 1.0, "max": 16.0, "doc": "Exponent of the triplex power; 8 is the classic bulb."},
-    {"name": "iterations", "type": "int", "default": 10, "min": 1, "max": 64, "loop": true, "doc": "Iterations of the formula."},
+    {"name": "iterations", "type": "int", "default": 10, "min": 1, "max": 250, "loop": true, "doc": "Iterations of the formula."},
     {"name": "bailout", "type": "float", "default": 2.0, "min": 1.0, "max": 16.0, "doc": "Escape radius."},
     {"name": "trap", "type": "enum", "options": ["axes", "point", "plane", "shell"], "default": "axes", "doc": "Orbit trap in the w channel: min r^2, or min distance to a point, a plane or a sphere shell (xyz: min |x|, |y|, |z|)."},
     {"name": "trap_shape", "type": "vec4", "default": [0.0, 0.0, 0.0, 1.0], "min": -8.0, "max": 8.0, "doc": "Trap shape: point xyz; plane normal xyz and offset w; shell centre xyz and radius w."}

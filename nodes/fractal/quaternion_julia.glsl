@@ -7,7 +7,7 @@
   "doc": "A quaternion Julia set q = q^2 + c, sliced at a fixed w, with the estimate 0.25 sqrt(|q|^2/md2) ln |q|^2.",
   "params": [
     {"name": "c", "type": "vec4", "default": [0.3, 0.3, 0.3, 0.3], "min": -2.0, "max": 2.0, "doc": "The Julia constant (the seed: 0.3 in all four components)."},
-    {"name": "iterations", "type": "int", "default": 11, "min": 1, "max": 64, "loop": true, "doc": "Iterations of the formula."},
+    {"name": "iterations", "type": "int", "default": 11, "min": 1, "max": 250, "loop": true, "doc": "Iterations of the formula."},
     {"name": "w", "type": "float", "default": 0.0, "min": -2.0, "max": 2.0, "doc": "The w slice: the fourth component of every starting point."},
     {"name": "bailout", "type": "float", "default": 4.0, "min": 2.0, "max": 64.0, "doc": "Escape when |q|^2 exceeds this."},
     {"name": "trap", "type": "enum", "options": ["axes", "point", "plane", "shell"], "default": "axes", "doc": "Orbit trap in the w channel: min r^2, or min distance to a point, a plane or a sphere shell (xyz: min |x|, |y|, |z|)."},

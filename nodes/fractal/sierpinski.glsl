@@ -7,7 +7,7 @@
   "params": [
     {"name": "scale", "type": "float", "default": 2.0, "min": 1.1, "max": 4.0, "doc": "Scale factor (the seed: 2)."},
     {"name": "offset", "type": "vec3", "default": [1.0, 1.0, 1.0], "min": -4.0, "max": 4.0, "doc": "IFS centre: a vertex of the tetrahedron."},
-    {"name": "iterations", "type": "int", "default": 20, "min": 1, "max": 64, "loop": true, "doc": "Iterations (the seed: 20)."},
+    {"name": "iterations", "type": "int", "default": 20, "min": 1, "max": 250, "loop": true, "doc": "Iterations (the seed: 20)."},
     {"name": "bailout", "type": "float", "default": 0.0, "fast_values": [0.0], "min": 0.0, "max": 1000.0, "doc": "Stop once |z| exceeds this (0: never)."},
     {"name": "rotation_axis", "type": "vec3", "default": [0.0, 0.0, 1.0], "fast_values": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]], "min": -1.0, "max": 1.0, "doc": "Axis of the optional rotation after each fold."},
     {"name": "rotation_angle", "type": "float", "default": 0.0, "fast_values": [0.0], "min": -180.0, "max": 180.0, "doc": "Rotation per iteration in degrees (0: none, the plain tetrahedron)."},

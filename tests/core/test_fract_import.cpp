@@ -76,13 +76,13 @@ TEST(FractImport, TheGraphIsAnOrdinaryOneForEveryTarget) {
 }
 
 TEST(FractImport, EverySettingNotInTheGraphIsInTheReport) {
-  const auto r = import_text("formula_1 8;\nN 250;\nglow_enabled false;\nfov 1;\n",
+  const auto r = import_text("formula_1 8;\nN 400;\nglow_enabled false;\nfov 1;\n",
                              "mandelbox_rotations_enabled true;\nmandelbox_folding_value 3;\n");
   const auto has = [&](const std::string& line) {
     return std::find(r.report.begin(), r.report.end(), line) != r.report.end();
   };
   EXPECT_TRUE(has("glow_enabled false: not mapped"));
-  EXPECT_TRUE(has("N 250: mandelbox.iterations goes from 1 to 64, so 64"));
+  EXPECT_TRUE(has("N 400: mandelbox.iterations goes from 1 to 250, so 250"));
   EXPECT_TRUE(has("mandelbox_rotations_enabled true: not mapped (or another formula's setting, unused)"));
   EXPECT_TRUE(has("mandelbox_folding_value 3: the box fold here reflects at the limit (value 2)"));
   for (const auto& line : r.report) EXPECT_EQ(line.find("fov"), std::string::npos) << "fov is mapped: " << line;
@@ -94,13 +94,91 @@ TEST(FractImport, WhatItCannotExpressIsRefusedWithTheFormulasIdAndName) {
   EXPECT_EQ(refusal(""), "s.fract: formula 2 (Mandelbulb) has no fxplorer node yet; nothing written")
       << "no formula_1: Mandelbulber2's default, the Mandelbulb";
   EXPECT_EQ(refusal("formula_1 9999;\n"), "s.fract:3: formula 9999 has no fxplorer node yet; nothing written");
-  EXPECT_NE(refusal("formula_1 8;\nformula_2 7;\nhybrid_fractal_enable true;\n").find("hybrids are not imported yet"),
-            std::string::npos);
-  EXPECT_NE(
-      refusal("formula_1 8;\nformula_2 7;\nboolean_operators true;\n").find("boolean scenes are not imported yet"),
-      std::string::npos);
+  EXPECT_EQ(refusal("formula_1 8;\nformula_2 10;\nhybrid_fractal_enable true;\n"),
+            "s.fract:4: formula 10 (Kaleidoscopic IFS) has no fxplorer node yet (formula_2 of a hybrid); nothing "
+            "written")
+      << "a hybrid is refused for the formula it cannot chain, named with its slot";
   // A second formula with neither on: Mandelbulber2 draws the first alone, and so does the import.
   EXPECT_EQ(refusal("formula_1 8;\nformula_2 7;\n"), "");
+}
+
+const fx::Link* link_to(const fx::Graph& g, const std::string& node, const std::string& port) {
+  for (const auto& l : g.links)
+    if (l.to.node == node && l.to.port == port) return &l;
+  return nullptr;
+}
+std::string feeds(const fx::Graph& g, const std::string& node, const std::string& port) {
+  const fx::Link* l = link_to(g, node, port);
+  return l ? l->from.node : "";
+}
+
+TEST(FractImport, TheFractalStandsInMandelbulbersOwnAxesUnderAZUpNode) {
+  const auto r = import_text("formula_1 8;\n");
+  EXPECT_EQ(feeds(r.graph, "render", "scene"), "z_up");
+  EXPECT_EQ(feeds(r.graph, "z_up", "in"), "fractal");
+  EXPECT_EQ(r.graph.find("z_up")->type, "z_up");
+}
+
+// A hybrid is one iterate: each slot's chain (its steps and the + c) runs in an
+// iteration_window whose first / count / period say Mandelbulber2's sequence: formula 1 for
+// formula_iterations_1 iterations, then formula 2, and from the last back to repeat_from.
+TEST(FractImport, AHybridsSlotsRunInTurnInsideOneIterate) {
+  const auto r = import_text(
+      "formula_1 8;\nformula_2 7;\nformula_3 8;\nhybrid_fractal_enable true;\nformula_iterations_1 2;\n"
+      "formula_iterations_2 3;\nrepeat_from 2;\nformula_stop_iteration_3 20;\nN 40;\n");
+  const fx::Graph& g = r.graph;
+  ASSERT_EQ(g.find("fractal")->type, "iterate");
+  EXPECT_DOUBLE_EQ(num(g, "fractal", "iterations"), 40);
+  EXPECT_EQ(std::get<std::string>(g.find("fractal")->params.at("estimate")), "linear") << "the first formula's";
+  // Slot 1 once (iterations 0, 1); slots 2 and 3 from there every 3 + 1 iterations.
+  const std::string s3 = feeds(g, "fractal", "steps"), s2 = feeds(g, s3, "prev"), s1 = feeds(g, s2, "prev");
+  ASSERT_EQ(s1, "slot_1");
+  EXPECT_EQ(s2, "slot_2");
+  EXPECT_EQ(s3, "slot_3");
+  const auto window = [&](const std::string& id) {
+    return std::vector<double>{num(g, id, "first"), num(g, id, "count"), num(g, id, "period"), num(g, id, "stop")};
+  };
+  EXPECT_EQ(window("slot_1"), (std::vector<double>{0, 2, 0, 250}));
+  EXPECT_EQ(window("slot_2"), (std::vector<double>{2, 3, 4, 250}));
+  EXPECT_EQ(window("slot_3"), (std::vector<double>{5, 1, 4, 20}));
+  // The Mandelbox's chain takes the + c into its last scale; the sponge adds none.
+  const std::string box_scale = feeds(g, "slot_1", "step");
+  EXPECT_EQ(g.find(box_scale)->type, "scale_offset");
+  EXPECT_EQ(std::get<std::string>(g.find(box_scale)->params.at("mode")), "add_c");
+  EXPECT_EQ(g.find(feeds(g, "slot_2", "step"))->type, "plane_fold") << "the sponge's last step, no + c after it";
+  for (fx::Target t : {fx::Target::Glsl, fx::Target::Shadertoy, fx::Target::Web})
+    EXPECT_FALSE(fx::generate_shader(g, builtin_library(), {t, false}).source.empty());
+}
+
+TEST(FractImport, DontAddCAndJuliaModeChangeWhatFollowsTheFormula) {
+  auto r = import_text("formula_1 8;\nformula_2 8;\nhybrid_fractal_enable true;\ndont_add_c_constant_2 true;\n");
+  EXPECT_EQ(std::get<std::string>(r.graph.find(feeds(r.graph, "slot_2", "step"))->params.at("mode")), "constant");
+  r = import_text("formula_1 8;\njulia_mode true;\njulia_c 0,5 0 -1;\n");
+  ASSERT_EQ(r.graph.find("fractal")->type, "iterate") << "the mandelbox node has no Julia form";
+  const std::string c = feeds(r.graph, "fractal", "steps");
+  EXPECT_EQ(std::get<std::string>(r.graph.find(c)->params.at("mode")), "constant");
+  EXPECT_EQ(vec(r.graph, c, "offset"), (std::vector<double>{0.5, 0, -1})) << "in the formula's own (z-up) axes";
+}
+
+// A boolean scene: a fractal per slot, placed (formula_scale_k times as large, moved to
+// formula_position_k), joined in slot order by boolean_operator_k (0 and, 1 or, 2 and not).
+TEST(FractImport, ABooleanScenesSlotsArePlacedAndJoined) {
+  const auto r = import_text(
+      "formula_1 8;\nformula_2 7;\nformula_3 7;\nboolean_operators true;\nboolean_operator_1 0;\n"
+      "boolean_operator_2 2;\nformula_scale_2 2;\nformula_position_3 1 2 3;\n");
+  const fx::Graph& g = r.graph;
+  const std::string last = feeds(g, "z_up", "in");
+  ASSERT_EQ(g.find(last)->type, "subtraction");
+  const std::string first = feeds(g, last, "a");
+  ASSERT_EQ(g.find(first)->type, "intersection");
+  EXPECT_EQ(feeds(g, first, "a"), "fractal");
+  const std::string scaled = feeds(g, first, "b");
+  EXPECT_EQ(g.find(scaled)->type, "scale");
+  EXPECT_DOUBLE_EQ(num(g, scaled, "factor"), 2.0);
+  const std::string moved = feeds(g, last, "b");
+  EXPECT_EQ(g.find(moved)->type, "translate");
+  EXPECT_EQ(vec(g, moved, "offset"), (std::vector<double>{1, 2, 3}));
+  EXPECT_TRUE(fx::validate_graph(g, builtin_library()).empty());
 }
 
 // Hostile scenes: every byte of a small scene replaced, dropped or doubled in turn, and random

@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "fract_formulas.h"
+#include "fract_reader.h"
 #include "fx/diagnostics.h"
 
 namespace fx {
@@ -16,30 +18,12 @@ namespace fx {
 namespace {
 
 using Vec3 = std::array<double, 3>;
-
-// Formula ids and names as Mandelbulber2 2.20 lists them (the ones its examples use most).
-struct FormulaName {
-  int id;
-  const char* name;
-};
-constexpr FormulaName kFormulaNames[] = {
-    {1, "none"},
-    {2, "Mandelbulb"},
-    {3, "Mandelbulb power 2"},
-    {4, "Hypercomplex"},
-    {5, "Quaternion"},
-    {7, "Menger sponge"},
-    {8, "Mandelbox"},
-    {10, "Kaleidoscopic IFS"},
-    {16, "Box Fold Bulb Pow 2"},
-    {103, "Pseudo Kleinian"},
-    {110, "Sierpinski 3D"},
-    {113, "Menger Smooth"},
-};
+constexpr double kPi = 3.14159265358979323846;
 
 // Mandelbulber2's defaults for the keys this importer reads (`mandelbulber2 --list`): a file
 // stores only what differs from them.
 constexpr Vec3 kDefaultCamera{3, -6, 2}, kDefaultTarget{0, 0, 0}, kDefaultTop{-0.1277753, 0.2555506, 0.958314};
+constexpr int kSlots = 9;  // [fractal_1] .. [fractal_9]
 
 Vec3 to_fx(const Vec3& v) { return {v[0], v[2], v[1]}; }  // z up, right-handed -> y up, left-handed
 
@@ -51,6 +35,7 @@ Vec3 norm(const Vec3& v) {
 Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
+std::vector<double> vec(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
 // The [description]'s text without its HTML tags, whitespace runs as one space, at most 2000 bytes.
 std::string plain_text(const std::string& html) {
@@ -72,152 +57,251 @@ std::string plain_text(const std::string& html) {
   return out;
 }
 
-std::string show(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
+constexpr const char* kMain = "main_parameters";
+std::string slot_section(int k) { return "fractal_" + std::to_string(k); }
+std::string slot_key(const char* key, int k) { return key + std::to_string(k); }
+
+std::string formula_text(int id) {
+  const FractFormula* f = find_fract_formula(id);
+  return "formula " + std::to_string(id) + (f ? std::string(" (") + f->name + ")" : "");
 }
 
-// Reads the file's values through here: what is read is "used", the rest goes to the report.
-class Reader {
+// One formula slot of the scene: its number (1..9), formula and the fold steps of one iteration.
+struct Slot {
+  int k = 1;
+  int id = 2;
+  ImportedFormula formula;
+};
+
+// The graph under construction: nodes get ids from their types, unique in the graph.
+class GraphBuilder {
  public:
-  explicit Reader(const FractFile& file) : file_(file) {}
-
-  const FractValue* get(const std::string& section, const std::string& key) {
-    used_.insert(section + "/" + key);
-    return file_.find(section, key);
+  explicit GraphBuilder(Graph& g) : g_(g) {}
+  std::string add(const std::string& id_hint, const std::string& type, std::map<std::string, Value> params,
+                  std::array<double, 2> at) {
+    std::string id = id_hint;
+    for (int n = 2; taken(id); ++n) id = id_hint + "_" + std::to_string(n);
+    g_.nodes.push_back(Node{id, type, std::move(params), at});
+    return id;
   }
-  double number(const std::string& section, const std::string& key, double fallback) {
-    const FractValue* v = get(section, key);
-    return v ? fract_number(file_, *v, key) : fallback;
-  }
-  Vec3 vec3(const std::string& section, const std::string& key, const Vec3& fallback) {
-    const FractValue* v = get(section, key);
-    if (!v) return fallback;
-    const auto n = fract_numbers(file_, *v, key, 3);
-    return {n[0], n[1], n[2]};
-  }
-  bool flag(const std::string& section, const std::string& key, bool fallback) {
-    const FractValue* v = get(section, key);
-    return v ? fract_bool(file_, *v, key) : fallback;
-  }
-  std::array<double, 3> colour(const std::string& section, const std::string& key, const std::array<double, 3>& fb) {
-    const FractValue* v = get(section, key);
-    return v ? fract_colour(file_, *v, key) : fb;
-  }
-  // Marks a key read without using its value (one the graph gets another way, or refuses).
-  void take(const std::string& section, const std::string& key) { used_.insert(section + "/" + key); }
-  void note(const std::string& line) { notes_.push_back(line); }
-
-  // Every value of `section` nothing read, as report lines, in the file's order.
-  std::vector<std::string> unread(const std::string& section, const std::string& why) const {
-    std::vector<std::pair<int, std::string>> lines;
-    if (const FractSection* s = file_.section(section))
-      for (const auto& [key, value] : s->values)
-        if (!used_.count(section + "/" + key)) lines.push_back({value.line, key + " " + value.text + ": " + why});
-    std::sort(lines.begin(), lines.end());
-    std::vector<std::string> out;
-    for (auto& [line, text] : lines) out.push_back(std::move(text));
-    return out;
-  }
-  const std::vector<std::string>& notes() const { return notes_; }
-  [[noreturn]] void refuse(const std::string& section, const std::string& key, const std::string& message) const {
-    Diagnostic d;
-    d.file = file_.path;
-    if (const FractValue* v = file_.find(section, key)) d.line = v->line;
-    d.message = message;
-    throw InputError({d});
+  void link(const std::string& from, const std::string& to_node, const std::string& to_port) {
+    g_.links.push_back({{from, "out"}, {to_node, to_port}});
   }
 
  private:
-  const FractFile& file_;
-  std::set<std::string> used_;
-  std::vector<std::string> notes_;
+  bool taken(const std::string& id) const {
+    return std::any_of(g_.nodes.begin(), g_.nodes.end(), [&](const Node& n) { return n.id == id; });
+  }
+  Graph& g_;
 };
 
-// A param value inside the node's limits; a clamped one is reported.
-double within(Reader& r, const NodeLibrary& library, const std::string& type, const std::string& param, double v,
-              const std::string& key) {
-  const NodeDef* def = library.find(type);
-  const ParamDef* p = def ? def->find_param(param) : nullptr;
-  if (!p || !p->has_range) return v;
-  const double c = std::clamp(v, p->min, p->max);
-  if (c != v)
-    r.note(key + " " + show(v) + ": " + type + "." + param + " goes from " + show(p->min) + " to " + show(p->max) +
-           ", so " + show(c));
-  return c;
+// The slot's chain of one iteration, the formula's steps and then Mandelbulber2's + c (or the
+// Julia constant); returns the id of its last step. A last step that scales with nothing added
+// takes the + c itself (scale_offset add_c is z = scale z + c), so a Mandelbox stays three steps.
+std::string add_chain(GraphBuilder& b, FractReader& r, const Slot& slot, double y) {
+  std::vector<ImportedNode> steps = slot.formula.steps;
+  const bool julia = r.flag(kMain, "julia_mode", false);
+  const Vec3 julia_c = r.vec3(kMain, "julia_c", {0, 0, 0});
+  const bool add_c = slot.formula.adds_c && !r.flag(kMain, slot_key("dont_add_c_constant_", slot.k), false);
+  if (add_c) {
+    ImportedNode c{"scale_offset", {{"scale", 1.0}, {"mode", std::string("add_c")}}};
+    if (julia) c.params = {{"scale", 1.0}, {"mode", std::string("constant")}, {"offset", vec(julia_c)}};
+    ImportedNode* last = steps.empty() ? nullptr : &steps.back();
+    const auto zero = [](const Value& v) { return v == Value(std::vector<double>{0, 0, 0}); };
+    if (!julia && last && last->type == "scale_offset" && last->params.count("mode") &&
+        last->params["mode"] == Value(std::string("constant")) && zero(last->params["offset"])) {
+      last->params["mode"] = std::string("add_c");
+      last->params.erase("offset");
+    } else {
+      steps.push_back(std::move(c));
+    }
+  }
+  std::string prev;
+  double x = -140.0 * static_cast<double>(steps.size());
+  for (const ImportedNode& step : steps) {
+    const std::string id = b.add(step.type + "_" + std::to_string(slot.k), step.type, step.params, {x, y});
+    if (!prev.empty()) b.link(prev, id, "prev");
+    prev = id;
+    x += 140.0;
+  }
+  return prev;
 }
 
-constexpr const char* kMain = "main_parameters";
-constexpr const char* kFractal1 = "fractal_1";
-
-Node mandelbox_node(Reader& r, const NodeLibrary& library, int iterations, double bailout) {
-  Node n{"fractal", "mandelbox", {}, {120, 220}};
-  const double scale = r.number(kFractal1, "mandelbox_scale", 2.0);
-  const double min_r = r.number(kFractal1, "mandelbox_folding_min_radius", 0.5);
-  const double fixed_r = r.number(kFractal1, "mandelbox_folding_fixed_radius", 1.0);
-  const double limit = r.number(kFractal1, "mandelbox_folding_limit", 1.0);
-  if (const double value = r.number(kFractal1, "mandelbox_folding_value", 2.0); value != 2.0)
-    r.note("mandelbox_folding_value " + show(value) + ": the box fold here reflects at the limit (value 2)");
-  n.params["scale"] = within(r, library, "mandelbox", "scale", scale, "mandelbox_scale");
-  n.params["min_radius2"] =
-      within(r, library, "mandelbox", "min_radius2", min_r * min_r, "mandelbox_folding_min_radius");
-  n.params["fixed_radius2"] =
-      within(r, library, "mandelbox", "fixed_radius2", fixed_r * fixed_r, "mandelbox_folding_fixed_radius");
-  n.params["fold_limit"] = within(r, library, "mandelbox", "fold_limit", limit, "mandelbox_folding_limit");
-  n.params["iterations"] = within(r, library, "mandelbox", "iterations", iterations, "N");
-  n.params["bailout"] = within(r, library, "mandelbox", "bailout", bailout, "bailout");
-  return n;
+// Where each slot of a hybrid runs: Mandelbulber2 runs formula 1 for formula_iterations_1
+// iterations, then the next slot with a formula, and after the last goes back to repeat_from;
+// a slot's start/stop window skips the formula on the iterations outside it (the slot still
+// takes its turn). `iteration_window` says exactly that: first, count, period, start, stop.
+struct Window {
+  int first, count, period, start, stop;
+};
+std::vector<Window> hybrid_windows(FractReader& r, const std::vector<Slot>& slots) {
+  int repeat_from = static_cast<int>(r.number(kMain, "repeat_from", 1));
+  const int last = slots.back().k;
+  if (repeat_from < 1 || repeat_from > last) {
+    r.note("repeat_from " + std::to_string(repeat_from) + ": past the last formula, so repeat from 1");
+    repeat_from = 1;
+  }
+  std::vector<Window> out;
+  int offset = 0, before_repeat = 0, period = 0;
+  for (const Slot& s : slots) {
+    const int n = static_cast<int>(std::clamp(r.number(kMain, slot_key("formula_iterations_", s.k), 1), 1.0, 1000.0));
+    const int start =
+        static_cast<int>(std::clamp(r.number(kMain, slot_key("formula_start_iteration_", s.k), 0), 0.0, 1000.0));
+    const int stop =
+        static_cast<int>(std::clamp(r.number(kMain, slot_key("formula_stop_iteration_", s.k), 250), 0.0, 1000.0));
+    out.push_back({offset, n, 0, start, stop});
+    (s.k < repeat_from ? before_repeat : period) += n;
+    offset += n;
+  }
+  for (size_t i = 0; i < slots.size(); ++i)
+    if (slots[i].k >= repeat_from) out[i].period = period;
+  return out;
 }
 
-Node menger_node(Reader& r, const NodeLibrary& library, int iterations) {
-  Node n{"fractal", "menger", {}, {120, 220}};
-  // Mandelbulber2's Menger sponge is the classic one: scale 3, corner cubes at (1, 1, 1).
-  n.params["iterations"] = within(r, library, "menger", "iterations", iterations, "N");
-  return n;
+// The fractal of `slots` (one formula, or a hybrid's slots in turn): the formula's own node when
+// it is alone and fxplorer has one, else `iterate` over the chain, each hybrid slot in its window.
+std::string add_fractal(GraphBuilder& b, FractReader& r, const std::vector<Slot>& slots, int iterations, double bailout,
+                        const std::string& id, double y) {
+  const bool julia = r.flag(kMain, "julia_mode", false);
+  if (slots.size() == 1 && slots[0].formula.whole && !julia)
+    return b.add(id, slots[0].formula.whole->type, slots[0].formula.whole->params, {120, y});
+  const ImportedFormula& lead = slots.front().formula;
+  const std::string loop = b.add(id, "iterate",
+                                 {{"iterations", r.within("iterate", "iterations", iterations, "N")},
+                                  {"bailout", r.within("iterate", "bailout", bailout, "bailout")},
+                                  {"estimate", lead.estimate},
+                                  {"de_size", lead.de_size}},
+                                 {120, y});
+  if (slots.size() == 1) {
+    b.link(add_chain(b, r, slots[0], y), loop, "steps");
+    return loop;
+  }
+  const std::vector<Window> windows = hybrid_windows(r, slots);
+  std::string prev;
+  double row = y - 70.0 * static_cast<double>(slots.size());
+  for (size_t i = 0; i < slots.size(); ++i, row += 70.0) {
+    const Window& w = windows[i];
+    const std::string window = b.add("slot_" + std::to_string(slots[i].k), "iteration_window",
+                                     {{"first", double(w.first)},
+                                      {"count", double(w.count)},
+                                      {"period", double(w.period)},
+                                      {"start", double(w.start)},
+                                      {"stop", double(w.stop)}},
+                                     {-20, row});
+    b.link(add_chain(b, r, slots[i], row), window, "step");
+    if (!prev.empty()) b.link(prev, window, "prev");
+    prev = window;
+  }
+  b.link(prev, loop, "steps");
+  return loop;
+}
+
+// A boolean scene's slot where the scene puts it: formula_scale_k times as large, turned by
+// formula_rotation_k (degrees about z, then x, then y), moved to formula_position_k and repeated
+// every formula_repeat_k (0: once) — the space nodes around its fractal, outermost last.
+std::string add_placement(GraphBuilder& b, FractReader& r, int k, std::string sdf, double y) {
+  const double scale = r.number(kMain, slot_key("formula_scale_", k), 1.0);
+  const Vec3 rotation = r.vec3(kMain, slot_key("formula_rotation_", k), {0, 0, 0});
+  const Vec3 position = r.vec3(kMain, slot_key("formula_position_", k), {0, 0, 0});
+  const Vec3 repeat = r.vec3(kMain, slot_key("formula_repeat_", k), {0, 0, 0});
+  const auto wrap = [&](const std::string& type, std::map<std::string, Value> params) {
+    const std::string id = b.add(type + "_" + std::to_string(k), type, std::move(params), {160, y + 40});
+    b.link(sdf, id, "in");
+    sdf = id;
+  };
+  if (scale != 1.0 && scale > 0.0)
+    wrap("scale", {{"factor", r.within("scale", "factor", scale, slot_key("formula_scale_", k))}});
+  const Vec3 axes[3] = {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}};
+  for (int a = 0; a < 3; ++a)
+    if (rotation[a] != 0.0) wrap("rotate", {{"axis", vec(axes[a])}, {"angle", rotation[a]}});
+  if (position != Vec3{0, 0, 0}) wrap("translate", {{"offset", vec(position)}});
+  if (repeat != Vec3{0, 0, 0}) {
+    if (repeat[0] > 0 && repeat[1] > 0 && repeat[2] > 0) wrap("repeat", {{"period", vec(repeat)}});
+    else r.note(slot_key("formula_repeat_", k) + ": a repeat on only some axes is not imported");
+  }
+  return sdf;
 }
 
 }  // namespace
 
 std::string fract_formula_name(int id) {
-  for (const auto& f : kFormulaNames)
-    if (f.id == id) return f.name;
-  return "";
+  const FractFormula* f = find_fract_formula(id);
+  return f ? f->name : "";
 }
 
 FractImport import_fract(const FractFile& file, const NodeLibrary& library) {
-  Reader r(file);
+  FractReader r(file, library);
   if (!file.section(kMain)) r.refuse(kMain, "", "no [main_parameters] section: not a Mandelbulber2 scene");
   const std::string stem = std::filesystem::path(file.path).stem().string();
 
-  // The formula chain: one formula, no hybrid, no boolean.
-  const int formula = static_cast<int>(r.number(kMain, "formula_1", 2));
-  const std::string name = fract_formula_name(formula);
-  const std::string formula_text = "formula " + std::to_string(formula) + (name.empty() ? "" : " (" + name + ")");
-  for (int k = 2; k <= 9; ++k) {
-    const std::string key = "formula_" + std::to_string(k);
-    if (const int other = static_cast<int>(r.number(kMain, key, 0)); other > 1) {
-      if (r.flag(kMain, "hybrid_fractal_enable", false))
-        r.refuse(kMain, key,
-                 "a hybrid of formulas (" + formula_text + ", " + key + " " + std::to_string(other) +
-                     "): hybrids are not imported yet; nothing written");
-      if (r.flag(kMain, "boolean_operators", false))
-        r.refuse(kMain, key,
-                 "a boolean scene (" + formula_text + ", " + key + " " + std::to_string(other) +
-                     "): boolean scenes are not imported yet; nothing written");
-      r.note(key + " " + std::to_string(other) + ": not drawn by Mandelbulber2 either (no hybrid or boolean on)");
-    }
-  }
+  // The formula slots: formula_1 always (the Mandelbulb by default), the others when the scene
+  // is a hybrid or a boolean one (both on: the boolean scene, as Mandelbulber2 draws it).
+  const bool hybrid = r.flag(kMain, "hybrid_fractal_enable", false);
+  const bool boolean = r.flag(kMain, "boolean_operators", false);
   const int iterations = static_cast<int>(std::clamp(r.number(kMain, "N", 250), 1.0, 1e6));
   const double bailout = r.number(kMain, "bailout", 100);
-  Node fractal;
-  if (formula == 8) fractal = mandelbox_node(r, library, iterations, bailout);
-  else if (formula == 7) fractal = menger_node(r, library, iterations);
-  else r.refuse(kMain, "formula_1", formula_text + " has no fxplorer node yet; nothing written");
-  if (r.flag(kMain, "julia_mode", false)) r.note("julia_mode true: the Julia form of the formula is not imported");
-  r.take(kMain, "hybrid_fractal_enable");
-  r.take(kMain, "boolean_operators");
+  std::vector<Slot> slots;
+  std::string chain_text;
+  for (int k = 1; k <= kSlots; ++k) {
+    const std::string key = slot_key("formula_", k);
+    const int id = static_cast<int>(r.number(kMain, key, k == 1 ? 2 : 0));
+    if (id <= 1 && k > 1) continue;
+    if (k > 1 && !hybrid && !boolean) {
+      r.note(key + " " + std::to_string(id) + ": not drawn by Mandelbulber2 either (no hybrid or boolean on)");
+      continue;
+    }
+    const FractFormula* f = find_fract_formula(id);
+    if (!f || !f->build)
+      r.refuse(kMain, key,
+               formula_text(id) + " has no fxplorer node yet" + (k > 1 ? " (" + key + " of a hybrid)" : std::string()) +
+                   "; nothing written");
+    FormulaScene scene{r, slot_section(k), iterations, bailout};
+    slots.push_back({k, id, f->build(scene)});
+    chain_text += (chain_text.empty() ? "" : boolean ? " and " : " + ") + formula_text(id);
+  }
+  for (const Slot& s : slots)
+    r.expect(kMain, slot_key("formula_weight_", s.k), 1.0, "the formula's weight is not imported (1 is)");
+  if (const Vec3 f = r.vec3(kMain, "fractal_constant_factor", {1, 1, 1}); f != Vec3{1, 1, 1})
+    r.note("fractal_constant_factor: the constant's factor is not imported (1 1 1 is)");
+
+  FractImport out;
+  out.formula = chain_text;
+  Graph& g = out.graph;
+  GraphBuilder b(g);
+  // The fractal, in Mandelbulber2's own axes under a z_up node. A hybrid is one `iterate` over
+  // every slot; a boolean scene one fractal per slot, each moved, turned and scaled as the scene
+  // says, combined in slot order.
+  if (!boolean) {
+    add_fractal(b, r, slots, iterations, bailout, "fractal", 220);
+  } else {
+    std::string combined;
+    double y = 220.0;
+    for (const Slot& slot : slots) {
+      std::string sdf = add_fractal(b, r, {slot}, iterations, bailout,
+                                    slot.k == 1 ? "fractal" : "fractal_" + std::to_string(slot.k), y);
+      sdf = add_placement(b, r, slot.k, sdf, y);
+      if (combined.empty()) {
+        combined = sdf;
+      } else {
+        // boolean_operator_k joins the slots before it to slot k + 1: 0 and, 1 or, 2 and not (as
+        // boolean002.fract draws in Mandelbulber2: its 0 carves the Mandelbox out of the sponge).
+        const int op = static_cast<int>(r.number(kMain, slot_key("boolean_operator_", slot.k - 1), 1));
+        const char* type = op == 0 ? "intersection" : op == 2 ? "subtraction" : "union";
+        const std::string join = b.add(std::string(type) + "_" + std::to_string(slot.k), type, {}, {200, y});
+        b.link(combined, join, "a");
+        b.link(sdf, join, "b");
+        combined = join;
+      }
+      y += 110.0;
+    }
+    b.add("z_up", "z_up", {}, {260, 220});
+    b.link(combined, "z_up", "in");
+  }
+  for (const char* key : {"julia_mode", "julia_c", "repeat_from"}) r.take(kMain, key);
+  if (!boolean) {
+    b.add("z_up", "z_up", {}, {260, 220});
+    b.link("fractal", "z_up", "in");
+  }
 
   // The camera: positions mapped (x, y, z) -> (x, z, y), the roll kept as camera_up.
   const Vec3 camera = to_fx(r.vec3(kMain, "camera", kDefaultCamera));
@@ -225,21 +309,20 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library) {
   const Vec3 up = norm(to_fx(r.vec3(kMain, "camera_top", kDefaultTop)));
   const double fov = r.number(kMain, "fov", 1.0);
   if (const double type = r.number(kMain, "perspective_type", 0); type != 0)
-    r.note("perspective_type " + show(type) + ": only the three-point perspective is imported");
+    r.note("perspective_type " + fract_show(type) + ": only the three-point perspective is imported");
   // Derived from camera and target in Mandelbulber2 (it writes them too): nothing more to map.
   for (const char* derived : {"camera_distance_to_target", "camera_rotation"}) r.take(kMain, derived);
-  Node render{"render", "render", {}, {400, 200}};
-  render.params["camera_position"] = std::vector<double>(camera.begin(), camera.end());
-  render.params["camera_target"] = std::vector<double>(target.begin(), target.end());
-  render.params["camera_up"] = std::vector<double>(up.begin(), up.end());
-  render.params["fov"] =
-      within(r, library, "render", "fov", 2.0 * std::atan(0.5 * fov) * 180.0 / 3.14159265358979323846, "fov");
-  render.params["max_distance"] =
-      within(r, library, "render", "max_distance", r.number(kMain, "view_distance_max", 50), "view_distance_max");
+  std::map<std::string, Value> render;
+  render["camera_position"] = vec(camera);
+  render["camera_target"] = vec(target);
+  render["camera_up"] = vec(up);
+  render["fov"] = r.within("render", "fov", 2.0 * std::atan(0.5 * fov) * 180.0 / kPi, "fov");
+  render["max_distance"] =
+      r.within("render", "max_distance", r.number(kMain, "view_distance_max", 50), "view_distance_max");
 
   // The main light: given relative to the camera (alpha across, beta up, in degrees).
-  const double alpha = r.number(kMain, "main_light_alpha", -45) * 3.14159265358979323846 / 180.0;
-  const double beta = r.number(kMain, "main_light_beta", 45) * 3.14159265358979323846 / 180.0;
+  const double alpha = r.number(kMain, "main_light_alpha", -45) * kPi / 180.0;
+  const double beta = r.number(kMain, "main_light_beta", 45) * kPi / 180.0;
   if (!r.flag(kMain, "main_light_position_relative", true))
     r.note("main_light_position_relative false: the light's angles are taken as relative to the camera");
   const Vec3 f = norm({target[0] - camera[0], target[1] - camera[1], target[2] - camera[2]});
@@ -248,43 +331,42 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library) {
   for (int c = 0; c < 3; ++c)
     towards[c] = -f[c] * std::cos(alpha) * std::cos(beta) + right[c] * std::sin(alpha) * std::cos(beta) +
                  top[c] * std::sin(beta);
-  towards = norm(towards);
-  Node sun{"sun", "directional_light", {}, {120, 330}};
-  sun.params["direction"] = std::vector<double>(towards.begin(), towards.end());
   const auto light = r.colour(kMain, "main_light_colour", {1, 1, 1});
-  sun.params["color"] = std::vector<double>(light.begin(), light.end());
-  sun.params["intensity"] = within(r, library, "directional_light", "intensity",
-                                   r.number(kMain, "main_light_intensity", 1), "main_light_intensity");
-  sun.params["shadows"] = std::string(r.flag(kMain, "shadows_enabled", true) ? "hard" : "none");
+  b.add("sun", "directional_light",
+        {{"direction", vec(norm(towards))},
+         {"color", vec(light)},
+         {"intensity", r.within("directional_light", "intensity", r.number(kMain, "main_light_intensity", 1),
+                                "main_light_intensity")},
+         {"shadows", std::string(r.flag(kMain, "shadows_enabled", true) ? "hard" : "none")}},
+        {120, 330});
 
   // The background: Mandelbulber2's three-colour gradient, top and bottom.
   const auto sky_top = r.colour(kMain, "background_color_1", {0, 0x95a2 / 65535.0, 1});
   const auto sky_bottom = r.colour(kMain, "background_color_3", {0, 0x2710 / 65535.0, 0x01f4 / 65535.0});
-  Node sky{"sky", "background_gradient", {}, {120, 400}};
-  sky.params["top"] = std::vector<double>(sky_top.begin(), sky_top.end());
-  sky.params["bottom"] = std::vector<double>(sky_bottom.begin(), sky_bottom.end());
-  Node paint{"paint", "trap_color", {}, {120, 275}};
+  b.add("sky", "background_gradient", {{"top", vec(sky_top)}, {"bottom", vec(sky_bottom)}}, {120, 400});
+  b.add("paint", "trap_color", {}, {120, 275});
+  b.add("render", "render", std::move(render), {400, 200});
+  b.link("z_up", "render", "scene");
+  b.link("paint", "render", "color");
+  b.link("sun", "render", "light");
+  b.link("sky", "render", "background");
 
-  FractImport out;
-  out.formula = formula_text;
-  Graph& g = out.graph;
   g.title = stem;
   g.description = "Imported from the Mandelbulber2 scene " + std::filesystem::path(file.path).filename().string() +
-                  (file.version.empty() ? "" : " (settings version " + file.version + ")") + ": " + formula_text + ".";
+                  (file.version.empty() ? "" : " (settings version " + file.version + ")") + ": " + chain_text + ".";
   if (const std::string text = plain_text(file.description); !text.empty()) g.description += " " + text;
   g.output = "render";
-  g.nodes = {fractal, paint, sun, sky, render};
-  g.links = {{{"fractal", "out"}, {"render", "scene"}},
-             {{"paint", "out"}, {"render", "color"}},
-             {{"sun", "out"}, {"render", "light"}},
-             {{"sky", "out"}, {"render", "background"}}};
 
   out.report = r.notes();
   for (auto& line : r.unread(kMain, "not mapped")) out.report.push_back(std::move(line));
-  for (auto& line : r.unread(kFractal1, "not mapped (or another formula's setting, unused)"))
-    out.report.push_back(std::move(line));
+  std::set<std::string> read_sections;
+  for (const Slot& s : slots) {
+    read_sections.insert(slot_section(s.k));
+    for (auto& line : r.unread(slot_section(s.k), "not mapped (or another formula's setting, unused)"))
+      out.report.push_back(std::move(line));
+  }
   for (const auto& [section, s] : file.sections)
-    if (section != kMain && section != kFractal1 && !s.values.empty())
+    if (section != kMain && !read_sections.count(section) && !s.values.empty())
       out.report.push_back("[" + section + "]: " + std::to_string(s.values.size()) +
                            " settings not mapped (another formula slot, or a part not imported)");
   if (!file.raw_lines.empty())

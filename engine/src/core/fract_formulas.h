@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The Mandelbulber2 formulas the importer knows, each as the fold steps of one iteration in
+// Mandelbulber2's own z-up axes (the importer puts the whole fractal under a `z_up` node), so
+// that a hybrid chains them inside one `iterate` and a single formula runs them alone. Each
+// formula's mathematics is written here from its published form, never from Mandelbulber2's
+// code; its parameter keys and defaults are Mandelbulber2's (`mandelbulber2 --list`).
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fract_reader.h"
+#include "fx/value.h"
+
+namespace fx {
+
+struct ImportedNode {
+  std::string type;
+  std::map<std::string, Value> params;
+};
+
+struct ImportedFormula {
+  std::vector<ImportedNode> steps;    // one iteration, in order, without Mandelbulber2's + c
+  bool adds_c = true;                 // Mandelbulber2 adds the point (c) after it unless told not to
+  std::string estimate = "linear";    // the `iterate` estimate that ends a chain of this formula
+  double de_size = 1.0;               // that estimate's size (box, tetra, sphere)
+  std::optional<ImportedNode> whole;  // one sdf node drawing the formula alone the same way, if any
+};
+
+// What a formula's builder reads: its [fractal_N] section, the scene's iterations and bailout.
+struct FormulaScene {
+  FractReader& r;
+  std::string section;  // "fractal_1" .. "fractal_9"
+  int iterations;       // N
+  double bailout;
+};
+
+struct FractFormula {
+  int id;
+  const char* name;                         // Mandelbulber2's
+  ImportedFormula (*build)(FormulaScene&);  // null: known by name, no node yet
+};
+
+// The formula with this id, or null when the table does not list it.
+const FractFormula* find_fract_formula(int id);
+
+}  // namespace fx

@@ -1,0 +1,28 @@
+/* fxnode
+{
+  "name": "iteration_window",
+  "category": "fold",
+  "output": "fold",
+  "doc": "Runs its step only on some iterations of the loop: a hybrid's slot (count iterations from first, again every period) inside a start..stop window.",
+  "inputs": [
+    {"name": "prev", "type": "fold", "optional": true, "doc": "The step that runs before this one (chain steps here)."},
+    {"name": "step", "type": "fold", "doc": "The step (or chain of steps) run on the chosen iterations."}
+  ],
+  "params": [
+    {"name": "first", "type": "int", "default": 0, "min": 0, "max": 1000, "doc": "First iteration of the slot (iterations count from 0)."},
+    {"name": "count", "type": "int", "default": 1, "min": 1, "max": 1000, "doc": "How many iterations in a row the slot lasts."},
+    {"name": "period", "type": "int", "default": 0, "min": 0, "max": 1000, "doc": "The slot comes back every period iterations after first (0: once)."},
+    {"name": "start", "type": "int", "default": 0, "min": 0, "max": 1000, "doc": "No run before this iteration."},
+    {"name": "stop", "type": "int", "default": 1000, "min": 0, "max": 1000, "doc": "No run after this iteration."}
+  ]
+}
+*/
+//--- instance
+@prev(s);
+// Mandelbulber2's hybrid sequence is this: formula k for formula_iterations_k iterations, then
+// the next, cycling back to repeat_from; its start/stop window skips the formula, not the slot.
+int k = s.i - $first;
+bool in_slot = k >= 0 && ($period > 0 ? k % $period < $count : k < $count);
+if (in_slot && s.i >= $start && s.i <= $stop) {
+  @step(s);
+}

@@ -55,7 +55,10 @@ TEST(FractFile, ValuesAreKeptWhereTheFileSaysThem) {
   EXPECT_EQ(f.find("fractal_1", "N"), nullptr);
   EXPECT_EQ(f.description, "<h3>A scene</h3>\n<b>with</b> notes") << "free text, not keys";
   EXPECT_EQ(f.section("description"), nullptr);
-  EXPECT_EQ(f.raw_lines.size(), 2u) << "[keyframes] rows are kept as text";
+  ASSERT_EQ(f.tables.count("keyframes"), 1u);
+  EXPECT_EQ(f.tables.at("keyframes").size(), 2u) << "[keyframes] rows are kept as text";
+  EXPECT_EQ(f.tables.at("keyframes")[1].text, "0;1,5;2");
+  EXPECT_EQ(f.tables.at("keyframes")[1].line, 21);
 }
 
 TEST(FractFile, DecimalCommasHexColoursAndBooleans) {

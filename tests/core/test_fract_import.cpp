@@ -181,6 +181,58 @@ TEST(FractImport, ABooleanScenesSlotsArePlacedAndJoined) {
   EXPECT_TRUE(fx::validate_graph(g, builtin_library()).empty());
 }
 
+// [keyframes]: one row a keyframe, frames_per_keyframe frames apart at 30 fps; the camera's
+// columns become the render node's tracks in fxplorer's axes, a formula's own key its param's
+// track, the interpolation row each one's curve; a column nothing maps is reported.
+TEST(FractImport, KeyframesBecomeTracks) {
+  const auto r = fx::import_fract(
+      fx::parse_fract(
+          "# version 2.20\n[main_parameters]\nformula_1 8;\nframes_per_keyframe 15;\n[fractal_1]\n"
+          "[keyframes]\nframe;main_camera_x;main_camera_y;main_camera_z;fractal0_mandelbox_scale;main_DOF_focus\n"
+          "0;1;2;3;2;0,5\n1;1;4;3;-1,5;0,5\n2;1,5;4;3;2,5;0,5\n"
+          "interpolation;morphAkima;morphLinear;morphAkima\n",
+          "k.fract"),
+      builtin_library());
+  ASSERT_TRUE(r.graph.animation);
+  const fx::Animation& a = *r.graph.animation;
+  EXPECT_DOUBLE_EQ(a.fps, 30.0);
+  EXPECT_DOUBLE_EQ(a.duration, 1.0) << "keyframe 2 is frame 30";
+  const fx::AnimationTrack* camera = a.find("render", "camera_position");
+  ASSERT_NE(camera, nullptr);
+  ASSERT_EQ(camera->keys.size(), 3u);
+  EXPECT_DOUBLE_EQ(camera->keys[1].time, 0.5);
+  EXPECT_EQ(std::get<std::vector<double>>(camera->keys[1].value), (std::vector<double>{1, 3, 4})) << "(x, z, y)";
+  EXPECT_EQ(camera->keys[0].interpolation, fx::Interpolation::Smooth) << "morphAkima";
+  const fx::AnimationTrack* scale = a.find("fractal", "scale");
+  ASSERT_NE(scale, nullptr);
+  EXPECT_EQ(scale->keys[1].interpolation, fx::Interpolation::Linear) << "morphLinear";
+  EXPECT_DOUBLE_EQ(std::get<double>(scale->keys[1].value), -1.5);
+  EXPECT_NE(std::find(r.report.begin(), r.report.end(),
+                      "[keyframes] main_DOF_focus: not animated (the param is not imported, or not as it is)"),
+            r.report.end());
+  EXPECT_TRUE(fx::validate_graph(r.graph, builtin_library()).empty());
+}
+
+TEST(FractImport, AKeyframeRowThatIsNotOneIsRefusedWithItsLine) {
+  const auto refused = [](const std::string& rows) {
+    try {
+      fx::import_fract(
+          fx::parse_fract("[main_parameters]\nformula_1 8;\n[keyframes]\nframe;main_camera_x;main_camera_y;"
+                          "main_camera_z\n" +
+                              rows,
+                          "k.fract"),
+          builtin_library());
+    } catch (const fx::InputError& e) {
+      return e.diagnostics().front().to_string();
+    }
+    return std::string();
+  };
+  EXPECT_EQ(refused("0;1;2;3\n1;1;2\n"), "k.fract:6: [keyframes]: 3 cells where the header names 4");
+  EXPECT_EQ(refused("1;1;2;3\n1;1;2;4\n"), "k.fract:6: [keyframes]: frame 1 is not after the row before it");
+  EXPECT_NE(refused("0;1;x;3\n").find("k.fract:5:"), std::string::npos);
+  EXPECT_EQ(refused("0;1;2;3\n1;1;2;4\n"), "");
+}
+
 // Hostile scenes: every byte of a small scene replaced, dropped or doubled in turn, and random
 // splices. Each either imports to a graph that validates or is refused with an InputError;
 // nothing else is thrown and nothing crashes (the ASan preset runs this too).

@@ -37,8 +37,10 @@ struct FractFile {
   std::string path;     // for diagnostics
   std::string version;  // "2.02" from "# version 2.02"; "" when the file gives none
   std::map<std::string, FractSection> sections;
-  std::vector<std::string> raw_lines;  // [keyframes] and [frames]: kept as text, not parsed as keys
-  std::string description;             // [description]: free text (often HTML), its lines joined
+  // [keyframes] and [frames]: their rows as text (`frame;main_camera_x;...`, then `0;1,5;...`),
+  // not parsed as keys; fx/fract_import.h reads them as tracks.
+  std::map<std::string, std::vector<FractValue>> tables;
+  std::string description;  // [description]: free text (often HTML), its lines joined
 
   const FractSection* section(std::string_view name) const;
   // A value of [main_parameters] (or another section), none when the file does not set it.

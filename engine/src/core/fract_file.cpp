@@ -90,7 +90,8 @@ FractFile parse_fract(std::string_view text, const std::string& path) {
   FractFile file;
   file.path = path;
   FractSection* current = nullptr;
-  bool raw = false, description = false;  // inside [keyframes] / [frames], [description]
+  std::string table;  // inside [keyframes] or [frames]: its name
+  bool description = false;
   int line_no = 0;
   size_t at = 0;
   while (at <= text.size()) {
@@ -112,15 +113,15 @@ FractFile parse_fract(std::string_view text, const std::string& path) {
       if (line.back() != ']' || !is_key(line.substr(1, line.size() - 2)))
         refuse(path, line_no, "'" + std::string(line.substr(0, 60)) + "' is not a [section] line");
       const std::string name(line.substr(1, line.size() - 2));
-      raw = name == "keyframes" || name == "frames";
+      table = name == "keyframes" || name == "frames" ? name : "";
       description = name == "description";
       current = description ? nullptr : &file.sections[name];
       if (description) continue;
       if (current->line == 0) current->line = line_no;
       continue;
     }
-    if (raw) {
-      file.raw_lines.emplace_back(line);
+    if (!table.empty()) {
+      file.tables[table].push_back({std::string(line), line_no});
       continue;
     }
     if (description) {

@@ -20,16 +20,19 @@ ImportedFormula mandelbox(FormulaScene& f) {
   const double min_r2 = r.within("sphere_fold", "min_radius2", min_r * min_r, "mandelbox_folding_min_radius");
   const double fixed_r2 = r.within("sphere_fold", "fixed_radius2", fixed_r * fixed_r, "mandelbox_folding_fixed_radius");
   const double fold_limit = r.within("box_fold", "limit", limit, "mandelbox_folding_limit");
-  out.steps = {{"box_fold", {{"limit", fold_limit}}},
+  out.steps = {{"box_fold", {{"limit", fold_limit}}, {{"limit", "mandelbox_folding_limit"}}},
                {"sphere_fold", {{"min_radius2", min_r2}, {"fixed_radius2", fixed_r2}}},
-               {"scale_offset", {{"scale", scale}, {"mode", std::string("constant")}, {"offset", Vec{0, 0, 0}}}}};
+               {"scale_offset",
+                {{"scale", scale}, {"mode", std::string("constant")}, {"offset", Vec{0, 0, 0}}},
+                {{"scale", "mandelbox_scale"}}}};
   out.whole = ImportedNode{"mandelbox",
                            {{"scale", r.within("mandelbox", "scale", scale, "mandelbox_scale")},
                             {"min_radius2", min_r2},
                             {"fixed_radius2", fixed_r2},
                             {"fold_limit", fold_limit},
                             {"iterations", r.within("mandelbox", "iterations", f.iterations, "N")},
-                            {"bailout", r.within("mandelbox", "bailout", f.bailout, "bailout")}}};
+                            {"bailout", r.within("mandelbox", "bailout", f.bailout, "bailout")}},
+                           {{"scale", "mandelbox_scale"}, {"fold_limit", "mandelbox_folding_limit"}}};
   return out;
 }
 

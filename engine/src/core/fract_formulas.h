@@ -18,6 +18,9 @@ namespace fx {
 struct ImportedNode {
   std::string type;
   std::map<std::string, Value> params;
+  // param -> the Mandelbulber2 key whose value it is, unchanged: a [keyframes] column of that key
+  // becomes the param's track.
+  std::map<std::string, std::string> keys = {};
 };
 
 struct ImportedFormula {

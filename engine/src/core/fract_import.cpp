@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "fract_animation.h"
 #include "fract_formulas.h"
 #include "fract_reader.h"
 #include "fx/diagnostics.h"
@@ -84,9 +85,19 @@ class GraphBuilder {
     g_.nodes.push_back(Node{id, type, std::move(params), at});
     return id;
   }
+  // A formula's node: its params whose values are Mandelbulber2 keys unchanged become the keys'
+  // animation targets.
+  std::string add(const std::string& id_hint, const ImportedNode& node, const std::string& section,
+                  std::array<double, 2> at) {
+    const std::string id = add(id_hint, node.type, node.params, at);
+    for (const auto& [param, key] : node.keys) targets[section + "/" + key] = {id, node.type, param};
+    return id;
+  }
   void link(const std::string& from, const std::string& to_node, const std::string& to_port) {
     g_.links.push_back({{from, "out"}, {to_node, to_port}});
   }
+
+  AnimationTargets targets;
 
  private:
   bool taken(const std::string& id) const {
@@ -119,7 +130,7 @@ std::string add_chain(GraphBuilder& b, FractReader& r, const Slot& slot, double 
   std::string prev;
   double x = -140.0 * static_cast<double>(steps.size());
   for (const ImportedNode& step : steps) {
-    const std::string id = b.add(step.type + "_" + std::to_string(slot.k), step.type, step.params, {x, y});
+    const std::string id = b.add(step.type + "_" + std::to_string(slot.k), step, slot_section(slot.k), {x, y});
     if (!prev.empty()) b.link(prev, id, "prev");
     prev = id;
     x += 140.0;
@@ -164,7 +175,7 @@ std::string add_fractal(GraphBuilder& b, FractReader& r, const std::vector<Slot>
                         const std::string& id, double y) {
   const bool julia = r.flag(kMain, "julia_mode", false);
   if (slots.size() == 1 && slots[0].formula.whole && !julia)
-    return b.add(id, slots[0].formula.whole->type, slots[0].formula.whole->params, {120, y});
+    return b.add(id, *slots[0].formula.whole, slot_section(slots[0].k), {120, y});
   const ImportedFormula& lead = slots.front().formula;
   const std::string loop = b.add(id, "iterate",
                                  {{"iterations", r.within("iterate", "iterations", iterations, "N")},
@@ -357,6 +368,15 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library) {
   if (const std::string text = plain_text(file.description); !text.empty()) g.description += " " + text;
   g.output = "render";
 
+  // The animation: the camera's and the formulas' keys, as tracks.
+  using Map = AnimatedParam::Map;
+  b.targets["main_parameters/camera"] = {"render", "render", "camera_position", Map::Point};
+  b.targets["main_parameters/target"] = {"render", "render", "camera_target", Map::Point};
+  b.targets["main_parameters/camera_top"] = {"render", "render", "camera_up", Map::Direction};
+  b.targets["main_parameters/fov"] = {"render", "render", "fov", Map::Fov};
+  g.animation = import_fract_animation(r, b.targets);
+  r.take(kMain, "frames_per_keyframe");
+
   out.report = r.notes();
   for (auto& line : r.unread(kMain, "not mapped")) out.report.push_back(std::move(line));
   std::set<std::string> read_sections;
@@ -369,9 +389,6 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library) {
     if (section != kMain && !read_sections.count(section) && !s.values.empty())
       out.report.push_back("[" + section + "]: " + std::to_string(s.values.size()) +
                            " settings not mapped (another formula slot, or a part not imported)");
-  if (!file.raw_lines.empty())
-    out.report.push_back("[keyframes] / [frames]: " + std::to_string(file.raw_lines.size()) +
-                         " lines not imported (animation is not imported yet)");
   return out;
 }
 

@@ -380,6 +380,34 @@ TEST(EditorCamera, FlySpeedFollowsSurfaceDistanceAndTime) {
   EXPECT_NEAR(cam.distance(), 3.0, 1e-9);
 }
 
+// A camera whose up is z (an imported Mandelbulber2 scene) orbits about z and moves up along z,
+// as the same camera turned from y up would: the moves are the y-up ones in its frame.
+TEST(EditorCamera, OrbitAndFlyTurnAboutTheCamerasUp) {
+  fx::editor::Camera z_up;
+  z_up.set({0, -3, 0}, {0, 0, 0}, {0, 0, 2});
+  EXPECT_NEAR(z_up.up()[2], 1.0, 1e-12) << "normalised";
+  z_up.orbit(100, 0);
+  EXPECT_NEAR(z_up.position()[2], 0.0, 1e-9) << "a horizontal drag keeps the height along up";
+  EXPECT_NEAR(z_up.distance(), 3.0, 1e-9);
+  EXPECT_GT(std::abs(z_up.position()[0]), 0.5) << "it went round";
+  z_up.orbit(0, 40);
+  EXPECT_GT(std::abs(z_up.position()[2]), 0.3) << "a vertical drag climbs along up";
+  fx::editor::Camera flyer;
+  flyer.set({0, -3, 0}, {0, 0, 0}, {0, 0, 1});
+  fx::editor::FlyKeys keys;
+  keys.up = true;
+  flyer.fly(keys, 1.0, 0.5);
+  EXPECT_NEAR(flyer.position()[2], 0.5, 1e-9) << "E moves along up";
+  EXPECT_NEAR(flyer.position()[1], -3.0, 1e-9);
+  // Y up: the frame is the identity, so the moves are what they were before cameras had an up.
+  fx::editor::Camera plain, explicit_y;
+  plain.set({0, 0, -3}, {0, 0, 0});
+  explicit_y.set({0, 0, -3}, {0, 0, 0}, {0, 1, 0});
+  plain.orbit(70, 20);
+  explicit_y.orbit(70, 20);
+  for (int c = 0; c < 3; ++c) EXPECT_DOUBLE_EQ(plain.position()[c], explicit_y.position()[c]);
+}
+
 TEST(EditorReplay, ParsesCommandsIntoFrames) {
   auto frames = fx::editor::parse_replay(
       "# a test\nmove 10 20\ndrag 10 20 30 40 2\nkey z ctrl\nwait 3\nscreenshot a.png\n", "t.replay");

@@ -163,6 +163,11 @@ TEST(Framing, TheFrameIsTheRendersImage) {
   const double focal = 1.0 / std::tan(30.0 * 3.14159265358979323846 / 180.0);
   EXPECT_NEAR(corner[0] / corner[2], (1580.0 / 730.0) / focal, 1e-9);
   EXPECT_NEAR(corner[1] / corner[2], 1.0 / focal, 1e-9);
+  // A rolled camera (camera_up) looks where the render's rolled basis does: up along its up.
+  const CameraPose rolled{{0, 0, -5}, {0, 0, 0}, {1, 0, 0}};
+  const Vec3 top = pixel_ray(rolled, view, 0.5 * (view.x0 + view.x1), view.y0);  // top middle
+  EXPECT_NEAR(top[1], 0.0, 1e-9);
+  EXPECT_NEAR(top[0] / top[2], 1.0 / focal, 1e-9) << "the top of the picture is +x";
 }
 
 }  // namespace

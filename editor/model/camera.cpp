@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Camera motion in spherical coordinates around the target (orbit) or the eye (fly), y up.
+// Camera motion in spherical coordinates around the target (orbit) or the eye (fly), about the
+// camera's up (the render node's camera_up: y by default, z for an imported Mandelbulber2 scene).
 #include "model/camera.h"
 
 #include <algorithm>
@@ -21,22 +22,45 @@ void angles(const Vec3& d, double& yaw, double& pitch) {
   pitch = std::asin(std::clamp(n[1], -1.0, 1.0));
   yaw = std::atan2(n[0], n[2]);
 }
+
+// The rotation that takes y to `up` (the shortest one; the identity for y itself, so a y-up
+// camera moves exactly as it did before cameras had an up), applied forwards and backwards.
+struct UpFrame {
+  Vec3 x, y, z;  // the columns: where x, y and z go
+  Vec3 to_world(const Vec3& v) const { return add(add(mul(x, v[0]), mul(y, v[1])), mul(z, v[2])); }
+  Vec3 to_local(const Vec3& v) const { return {dot(x, v), dot(y, v), dot(z, v)}; }
+};
+UpFrame up_frame(const Vec3& up) {
+  const Vec3 u = norm(up);
+  const double c = u[1];  // cos of the angle from y
+  if (c > 1.0 - 1e-12) return {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  if (c < -1.0 + 1e-12) return {{1, 0, 0}, {0, -1, 0}, {0, 0, -1}};  // half a turn about x
+  // Rodrigues about k = y x u / |y x u|, by the angle whose cosine is c.
+  const Vec3 k = norm(cross({0, 1, 0}, u));
+  const double sn = std::sqrt(1.0 - c * c);
+  const auto rotate = [&](const Vec3& v) {
+    return add(add(mul(v, c), mul(cross(k, v), sn)), mul(k, dot(k, v) * (1.0 - c)));
+  };
+  return {rotate({1, 0, 0}), u, rotate({0, 0, 1})};
+}
 }  // namespace
 
-void Camera::set(const Vec3& position, const Vec3& target) {
+void Camera::set(const Vec3& position, const Vec3& target, const Vec3& up) {
   position_ = position;
   target_ = target;
-  if (len(sub(position_, target_)) < 1e-9) position_ = add(target_, {0, 0, -1});
+  up_ = len(up) > 1e-9 ? norm(up) : Vec3{0, 1, 0};
+  if (len(sub(position_, target_)) < 1e-9) position_ = add(target_, up_frame(up_).to_world({0, 0, -1}));
 }
 
 double Camera::distance() const { return len(sub(position_, target_)); }
 
 void Camera::orbit(double dx, double dy) {
+  const UpFrame frame = up_frame(up_);
   double yaw, pitch;
-  angles(sub(position_, target_), yaw, pitch);  // from the target out to the eye
+  angles(frame.to_local(sub(position_, target_)), yaw, pitch);  // from the target out to the eye
   yaw -= dx * kRadiansPerPixel;
   pitch = std::clamp(pitch + dy * kRadiansPerPixel, -kMaxPitch, kMaxPitch);
-  position_ = add(target_, mul(direction(yaw, pitch), distance()));
+  position_ = add(target_, mul(frame.to_world(direction(yaw, pitch)), distance()));
 }
 
 void Camera::zoom(double steps) {
@@ -45,17 +69,18 @@ void Camera::zoom(double steps) {
 }
 
 void Camera::look(double dx, double dy) {
+  const UpFrame frame = up_frame(up_);
   double yaw, pitch;
-  angles(sub(target_, position_), yaw, pitch);  // from the eye to the target
+  angles(frame.to_local(sub(target_, position_)), yaw, pitch);  // from the eye to the target
   yaw += dx * kRadiansPerPixel;
   pitch = std::clamp(pitch - dy * kRadiansPerPixel, -kMaxPitch, kMaxPitch);
-  target_ = add(position_, mul(direction(yaw, pitch), distance()));
+  target_ = add(position_, mul(frame.to_world(direction(yaw, pitch)), distance()));
 }
 
 void Camera::fly(const FlyKeys& keys, double seconds, double surface_distance) {
   Vec3 forward = norm(sub(target_, position_));
-  Vec3 right = norm(cross({0, 1, 0}, forward));
-  Vec3 up{0, 1, 0};
+  Vec3 right = norm(cross(up_, forward));
+  Vec3 up = up_;
   Vec3 move{0, 0, 0};
   if (keys.forward) move = add(move, forward);
   if (keys.back) move = sub(move, forward);

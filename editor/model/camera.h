@@ -19,8 +19,10 @@ class Camera {
  public:
   enum class Mode { Orbit, Fly };
 
-  void set(const Vec3& position, const Vec3& target);
+  // `up`: the render node's camera_up, the axis orbit and mouse look turn about and Q/E move along.
+  void set(const Vec3& position, const Vec3& target, const Vec3& up = {0.0, 1.0, 0.0});
   const Vec3& position() const { return position_; }
+  const Vec3& up() const { return up_; }
   const Vec3& target() const { return target_; }
   double distance() const;  // position to target
   Mode mode = Mode::Orbit;
@@ -43,6 +45,7 @@ class Camera {
  private:
   Vec3 position_{0.0, 0.0, -3.0};
   Vec3 target_{0.0, 0.0, 0.0};
+  Vec3 up_{0.0, 1.0, 0.0};
 };
 
 }  // namespace fx::editor

@@ -222,7 +222,8 @@ std::optional<SetCamera> graph_camera(const Graph& graph, const NodeLibrary& lib
     auto v = value_components(param_value(*render, p));
     return std::array<double, 3>{v.size() > 0 ? v[0] : 0.0, v.size() > 1 ? v[1] : 0.0, v.size() > 2 ? v[2] : 0.0};
   };
-  return SetCamera{vec3(*position), vec3(*target)};
+  const ParamDef* up = def->find_param("camera_up");
+  return SetCamera{vec3(*position), vec3(*target), up ? vec3(*up) : std::array<double, 3>{0.0, 1.0, 0.0}};
 }
 
 void put_camera(Graph& graph, const SetCamera& camera) {

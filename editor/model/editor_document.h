@@ -66,6 +66,9 @@ struct Paste {
 struct SetCamera {
   std::array<double, 3> position{0.0, 0.0, 0.0};
   std::array<double, 3> target{0.0, 0.0, 0.0};
+  // Read from the graph's camera_up (graph_camera) for the viewer's orbit and fly; put_camera
+  // leaves camera_up as it is: the viewer moves the camera, it never rolls it.
+  std::array<double, 3> up{0.0, 1.0, 0.0};
   bool operator==(const SetCamera&) const = default;
 };
 struct ReplaceGraph {  // hot reload of an external edit, open: undoable like any edit

@@ -32,10 +32,11 @@ struct Basis {
 };
 
 // The same basis as fx_camera_basis() in render.glsl.
-Basis camera_basis(const Vec3& forward) {
+Basis camera_basis(const Vec3& forward, const Vec3& camera_up) {
   Vec3 f = norm(forward);
-  Vec3 world_up = std::abs(f[1]) > 0.999 ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
-  Vec3 r = norm(cross(world_up, f));
+  Vec3 up = len(camera_up) > 0.0 ? norm(camera_up) : Vec3{0, 1, 0};
+  if (std::abs(dot(f, up)) > 0.999) up = std::abs(f[1]) > 0.999 ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
+  Vec3 r = norm(cross(up, f));
   return {r, cross(f, r), f};
 }
 
@@ -143,7 +144,7 @@ std::array<double, 4> frame_fractions(const Viewport& view) {
 }
 
 Vec3 pixel_ray(const CameraPose& pose, const Viewport& view, double px, double py) {
-  const Basis b = camera_basis(sub(pose.target, pose.position));
+  const Basis b = camera_basis(sub(pose.target, pose.position), pose.up);
   const auto uv = pixel_uv(view, px, py);
   return norm(add(add(mul(b.right, uv[0]), mul(b.up, uv[1])), mul(b.forward, focal_length(view.fov_degrees))));
 }

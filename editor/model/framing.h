@@ -55,6 +55,7 @@ std::array<double, 4> frame_fractions(const Viewport& view);
 
 struct CameraPose {
   Vec3 position, target;
+  Vec3 up{0.0, 1.0, 0.0};  // the render node's camera_up
 };
 
 // A camera looking along `forward` (the current view direction) at the sphere (centre, radius):

@@ -55,7 +55,7 @@ void Viewer::frame_fractal() {
   const editor::CameraPose pose =
       editor::frame_sphere(extent->centre, extent->radius, editor::sub(camera_.target(), camera_.position()), view);
   camera_.mode = editor::Camera::Mode::Orbit;
-  camera_.set(pose.position, pose.target);
+  camera_.set(pose.position, pose.target, camera_.up());
   push_camera();
   camera_gesture_ = true;  // one undo step of its own
   last_camera_commit_ = {};

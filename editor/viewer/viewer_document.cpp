@@ -35,7 +35,7 @@ void Viewer::open_document(Graph graph, const fs::path& path) {
   graph_mtime_ = path.empty() ? std::nullopt : mtime(path);
   camera_gesture_ = false;
   file_camera_ = doc_->camera();
-  if (file_camera_) camera_.set(file_camera_->position, file_camera_->target);
+  if (file_camera_) camera_.set(file_camera_->position, file_camera_->target, file_camera_->up);
   timeline_.reset();                                     // a hot reload keeps the time: it is an edit, not an open
   show_timeline_ = doc_->graph().animation.has_value();  // View > Timeline shows it for any graph
   problems_.clear("reload");
@@ -263,7 +263,7 @@ void Viewer::on_change(Change change) {
   auto c = editor::camera_at(doc_->graph(), library_, timeline_.time());  // an animated camera: at this time
   if (!c) c = doc_->camera();
   if (c && change != Change::None && (c->position != camera_.position() || c->target != camera_.target())) {
-    camera_.set(c->position, c->target);
+    camera_.set(c->position, c->target, c->up);
     push_camera();
   }
   update_title();
@@ -279,7 +279,7 @@ void Viewer::commit_camera() {
   if (editor::camera_at(doc_->graph(), library_, timeline_.time()))
     apply({editor::key_camera(doc_->graph(), library_, timeline_.time(), {camera_.position(), camera_.target()})}, true,
           "");
-  else apply({editor::SetCamera{camera_.position(), camera_.target()}}, true, "");
+  else apply({editor::SetCamera{camera_.position(), camera_.target(), camera_.up()}}, true, "");
 }
 
 void Viewer::apply(const std::vector<editor::Command>& commands, bool merge, const std::string& group) {

@@ -67,7 +67,7 @@ void Viewer::push_animated_uniforms() {
   // An animated camera is the view at this time (a camera gesture in progress keeps the hand's view).
   if (auto c = editor::camera_at(doc_->graph(), library_, t);
       c && !camera_gesture_ && (c->position != camera_.position() || c->target != camera_.target())) {
-    camera_.set(c->position, c->target);
+    camera_.set(c->position, c->target, c->up);
     push_camera();
   }
 }

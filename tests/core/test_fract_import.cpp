@@ -76,12 +76,12 @@ TEST(FractImport, TheGraphIsAnOrdinaryOneForEveryTarget) {
 }
 
 TEST(FractImport, EverySettingNotInTheGraphIsInTheReport) {
-  const auto r = import_text("formula_1 8;\nN 400;\nglow_enabled false;\nfov 1;\n",
+  const auto r = import_text("formula_1 8;\nN 400;\nDOF_enabled true;\nfov 1;\n",
                              "mandelbox_rotations_enabled true;\nmandelbox_folding_value 3;\n");
   const auto has = [&](const std::string& line) {
     return std::find(r.report.begin(), r.report.end(), line) != r.report.end();
   };
-  EXPECT_TRUE(has("glow_enabled false: not mapped"));
+  EXPECT_TRUE(has("DOF_enabled true: not mapped"));
   EXPECT_TRUE(has("N 400: mandelbox.iterations goes from 1 to 250, so 250"));
   EXPECT_TRUE(has("mandelbox_rotations_enabled true: not mapped (or another formula's setting, unused)"));
   EXPECT_TRUE(has("mandelbox_folding_value 3: the box fold here reflects at the limit (value 2)"));
@@ -231,6 +231,23 @@ TEST(FractImport, AKeyframeRowThatIsNotOneIsRefusedWithItsLine) {
   EXPECT_EQ(refused("1;1;2;3\n1;1;2;4\n"), "k.fract:6: [keyframes]: frame 1 is not after the row before it");
   EXPECT_NE(refused("0;1;x;3\n").find("k.fract:5:"), std::string::npos);
   EXPECT_EQ(refused("0;1;2;3\n1;1;2;4\n"), "");
+}
+
+// Where the scene turns them on: AO, basic fog and glow as effects (glow on by default, as in
+// Mandelbulber2), auxiliary lights as point lights chained to the sun, in fxplorer's axes.
+TEST(FractImport, EffectsAndAuxiliaryLightsWhereTheSceneHasThem) {
+  auto r = import_text("formula_1 8;\nglow_enabled false;\n");
+  EXPECT_EQ(feeds(r.graph, "render", "effect"), "") << "no effect on, none drawn";
+  r = import_text(
+      "formula_1 8;\nambient_occlusion_enabled true;\nbasic_fog_enabled true;\nbasic_fog_visibility 4;\n"
+      "aux_light_enabled_2 true;\naux_light_position_2 1 2 3;\n");
+  EXPECT_EQ(feeds(r.graph, "render", "effect"), "glow");
+  EXPECT_EQ(feeds(r.graph, "glow", "prev"), "fog");
+  EXPECT_EQ(feeds(r.graph, "fog", "prev"), "occlusion");
+  EXPECT_DOUBLE_EQ(num(r.graph, "fog", "density"), 0.25);
+  EXPECT_EQ(feeds(r.graph, "sun", "add"), "aux_light_2");
+  EXPECT_EQ(vec(r.graph, "aux_light_2", "position"), (std::vector<double>{1, 3, 2}));
+  EXPECT_TRUE(fx::validate_graph(r.graph, builtin_library()).empty());
 }
 
 // Hostile scenes: every byte of a small scene replaced, dropped or doubled in turn, and random

@@ -233,6 +233,72 @@ std::string add_placement(GraphBuilder& b, FractReader& r, int k, std::string sd
   return sdf;
 }
 
+// Mandelbulber2's auxiliary lights 1..4: point lights without falloff or shadows here (its
+// penetrating lights), added to the sun's chain.
+void add_aux_lights(GraphBuilder& b, FractReader& r) {
+  std::string chain = "sun";
+  for (int k = 1; k <= 4; ++k) {
+    if (!r.flag(kMain, slot_key("aux_light_enabled_", k), false)) {
+      for (const char* key : {"aux_light_position_", "aux_light_colour_", "aux_light_intensity_"})
+        r.take(kMain, slot_key(key, k));  // set for a light that is off: nothing to draw
+      continue;
+    }
+    const Vec3 position = to_fx(r.vec3(kMain, slot_key("aux_light_position_", k), {3, -3, 3}));
+    const auto colour =
+        r.colour(kMain, slot_key("aux_light_colour_", k), {0xb2c1 / 65535.0, 0xd181 / 65535.0, 0xe86a / 65535.0});
+    const double intensity = r.number(kMain, slot_key("aux_light_intensity_", k), 1.3);
+    const std::string id =
+        b.add("aux_light_" + std::to_string(k), "phong",
+              {{"position", vec(position)},
+               {"color", vec(colour)},
+               {"intensity", r.within("phong", "intensity", intensity, slot_key("aux_light_intensity_", k))},
+               {"ambient", 0.0},
+               {"shadows", std::string("none")}},
+              {-20, 330.0 + 40.0 * k});
+    b.link(id, chain, "add");
+    chain = id;
+  }
+}
+
+// Ambient occlusion, basic fog and glow where the scene turns them on (Mandelbulber2's glow is on
+// by default), chained in that order into the render node's effect.
+void add_effects(GraphBuilder& b, FractReader& r) {
+  std::string chain;
+  const auto append = [&](const std::string& id) {
+    if (!chain.empty()) b.link(chain, id, "prev");
+    chain = id;
+  };
+  if (r.flag(kMain, "ambient_occlusion_enabled", false)) {
+    // The step-count estimate: it needs no scale, as Mandelbulber2's AO needs none from the user.
+    append(b.add(
+        "occlusion", "step_ao",
+        {{"strength", r.within("step_ao", "strength", r.number(kMain, "ambient_occlusion", 1), "ambient_occlusion")}},
+        {260, 420}));
+    for (const char* key : {"ambient_occlusion_quality", "ambient_occlusion_mode", "ambient_occlusion_fast_tune"})
+      r.take(kMain, key);  // how Mandelbulber2 computes it
+  }
+  if (r.flag(kMain, "basic_fog_enabled", false)) {
+    const double visibility = std::max(1e-6, r.number(kMain, "basic_fog_visibility", 20));
+    const auto colour = r.colour(kMain, "basic_fog_color", {0xe807 / 65535.0, 0xef12 / 65535.0, 1});
+    append(b.add("fog", "fog",
+                 {{"color", vec(colour)},
+                  {"mode", std::string("exp")},
+                  {"density", r.within("fog", "density", 1.0 / visibility, "basic_fog_visibility")},
+                  {"start", 0.0}},
+                 {260, 460}));
+  }
+  if (r.flag(kMain, "glow_enabled", true)) {
+    // Calibrated so that Mandelbulber2's default intensity, 0.2, is the glow node's default 1.5.
+    const double intensity = r.number(kMain, "glow_intensity", 0.2);
+    const auto colour = r.colour(kMain, "glow_color_1", {0xa018 / 65535.0, 0xaea9 / 65535.0, 0xc152 / 65535.0});
+    append(
+        b.add("glow", "glow",
+              {{"color", vec(colour)}, {"strength", r.within("glow", "strength", 7.5 * intensity, "glow_intensity")}},
+              {260, 500}));
+  }
+  if (!chain.empty()) b.link(chain, "render", "effect");
+}
+
 }  // namespace
 
 std::string fract_formula_name(int id) {
@@ -361,6 +427,8 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library) {
   b.link("paint", "render", "color");
   b.link("sun", "render", "light");
   b.link("sky", "render", "background");
+  add_aux_lights(b, r);
+  add_effects(b, r);
 
   g.title = stem;
   g.description = "Imported from the Mandelbulber2 scene " + std::filesystem::path(file.path).filename().string() +

@@ -15,6 +15,7 @@ namespace {
 struct ImportOptions {
   std::string input, output;
   bool report = false;
+  bool still = false;  // --still: no tracks from [keyframes] / [frames]
 };
 }  // namespace
 
@@ -24,11 +25,14 @@ void register_import(CLI::App& app, const GlobalOptions& global, CommandBody& ru
   cmd->add_option("scene", options->input, "Mandelbulber2 settings file")->required()->type_name("SCENE.fract");
   cmd->add_option("-o,--output", options->output, "Graph file to write")->required()->type_name("GRAPH.json");
   cmd->add_flag("--report", options->report, "List every setting of the scene the graph does not carry");
+  cmd->add_flag("--still", options->still,
+                "Leave the scene's keyframes out: the still, as Mandelbulber2 renders the file");
   cmd->callback([&run, &global, options] {
     run = [&global, options] {
       NodeLibrary library = load_node_library(global);
       check_output_writable(options->output);
-      const FractImport imported = import_fract(load_fract_file(options->input), library);
+      const FractImport imported =
+          import_fract(load_fract_file(options->input), library, {.animation = !options->still});
       if (auto problems = validate_graph(imported.graph, library, options->output); !problems.empty())
         throw InputError(problems);
       save_graph_file(imported.graph, options->output);

@@ -22,7 +22,7 @@ echo "|---|---|---|---|---|"
 for f in "$examples"/*.fract; do
   name="$(basename "$f")"
   total=$((total + 1))
-  if out="$("$fx" import "$f" -o "$work/g.json" 2>&1)"; then
+  if out="$("$fx" import "$f" -o "$work/g.json" --still 2>&1)"; then
     imported=$((imported + 1))
     formula="$(printf '%s' "$out" | sed -n 's/.*: \(formula [^>]*\) ->.*/\1/p' | sed 's/ $//')"
     if ! iou="$(FXPLORER="$fx" "$root/scripts/mb2-compare.sh" "$work/g.json" "$f" 128x72 2>/dev/null)"; then

@@ -50,7 +50,9 @@ TEST_F(ImportMandelbulber, ImportedScenesHitWhereMandelbulber2Hits) {
                                   "flight_anim_menger sponge_3.fract", "boolean002.fract"}) {
     SCOPED_TRACE(scene);
     std::string out, err;
-    ASSERT_EQ(fxplorer("import '" + std::string(kExamples) + scene + "' -o g.json --report", &out, &err), 0) << err;
+    // --still: the scene as Mandelbulber2 renders the file (an animated one's time 0 is its first keyframe).
+    ASSERT_EQ(fxplorer("import '" + std::string(kExamples) + scene + "' -o g.json --report --still", &out, &err), 0)
+        << err;
     EXPECT_NE(out.find(" -> g.json ("), std::string::npos) << out;
     ASSERT_EQ(fxplorer("check -q g.json", &out, &err), 0) << "every target: " << err;
     ASSERT_EQ(fxplorer("render g.json -o fx.exr --size 128x72 --samples 1 --passes alpha -q", &out, &err), 0) << err;

@@ -27,8 +27,14 @@ struct FractImport {
   std::vector<std::string> report;  // "key value: why it is not in the graph", in the file's order
 };
 
+struct FractImportOptions {
+  // The scene's [keyframes] or [frames] as tracks. Off: the still alone, as Mandelbulber2 renders
+  // the file (with tracks, time 0 shows the first keyframe, which need not be the still).
+  bool animation = true;
+};
+
 // Throws InputError naming the file, the line and the key for a scene it refuses.
-FractImport import_fract(const FractFile& file, const NodeLibrary& library);
+FractImport import_fract(const FractFile& file, const NodeLibrary& library, const FractImportOptions& options = {});
 
 // Mandelbulber2's name for a formula id ("" for one this table does not know).
 std::string fract_formula_name(int id);

@@ -306,7 +306,7 @@ std::string fract_formula_name(int id) {
   return f ? f->name : "";
 }
 
-FractImport import_fract(const FractFile& file, const NodeLibrary& library) {
+FractImport import_fract(const FractFile& file, const NodeLibrary& library, const FractImportOptions& options) {
   FractReader r(file, library);
   if (!file.section(kMain)) r.refuse(kMain, "", "no [main_parameters] section: not a Mandelbulber2 scene");
   const std::string stem = std::filesystem::path(file.path).stem().string();
@@ -442,7 +442,8 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library) {
   b.targets["main_parameters/target"] = {"render", "render", "camera_target", Map::Point};
   b.targets["main_parameters/camera_top"] = {"render", "render", "camera_up", Map::Direction};
   b.targets["main_parameters/fov"] = {"render", "render", "fov", Map::Fov};
-  g.animation = import_fract_animation(r, b.targets);
+  if (options.animation) g.animation = import_fract_animation(r, b.targets);
+  else if (!file.tables.empty()) r.note("[keyframes] / [frames]: not imported (the still alone was asked for)");
   r.take(kMain, "frames_per_keyframe");
 
   out.report = r.notes();

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # editor/model: the editor's logic (commands, undo/redo, connect validation, clipboard), with no
-# window, so tests drive it directly. editor/viewer: the GLFW + ImGui window. editor/*.cpp: the
-# fxplorer executable's subcommands (cmd_*.cpp) and main.
+# window, so tests drive it directly. editor/viewer: the GLFW + ImGui window. editor/cli: the
+# fxplorer executable's subcommands (cmd_*.cpp), what they share, and main.
 file(GLOB_RECURSE FX_EDITOR_MODEL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp")
 if(FX_EDITOR_MODEL_SOURCES)
   add_library(fx_editor_model STATIC ${FX_EDITOR_MODEL_SOURCES})
@@ -21,18 +21,18 @@ endif()
 # they link"): fxplorer runs check, compile, nodes and tidy with fx_core and fx_glsl only, so it
 # starts in milliseconds; it execs fxplorer-gl, next to it, for render, extract, view, mesh and video
 # (gl_forward.cpp). fxplorer-gl is the whole CLI with GL, OpenImageIO, GLFW and the viewer.
-# editor/*.cpp build into fx_cli (the light commands and what they share) unless listed here.
+# editor/cli/*.cpp build into fx_cli (the light commands and what they share) unless listed here.
 set(FX_GL_COMMAND_SOURCES cmd_render.cpp cmd_extract.cpp cmd_mesh.cpp cmd_view.cpp cmd_video.cpp
                           frame_sequence.cpp progress_line.cpp cmd_thumbnails.cpp thumbnail_render.cpp
                           baked_bound.cpp)
-list(TRANSFORM FX_GL_COMMAND_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
-file(GLOB FX_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-list(REMOVE_ITEM FX_CLI_SOURCES ${FX_GL_COMMAND_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/main.cpp"
-     "${CMAKE_CURRENT_SOURCE_DIR}/gl_forward.cpp")
+list(TRANSFORM FX_GL_COMMAND_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/cli/")
+file(GLOB FX_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
+list(REMOVE_ITEM FX_CLI_SOURCES ${FX_GL_COMMAND_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/cli/gl_forward.cpp")
 add_library(fx_cli STATIC ${FX_CLI_SOURCES})
-target_include_directories(fx_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(fx_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/cli" "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(fx_cli PUBLIC FX_VERSION="${PROJECT_VERSION}")
-set_source_files_properties(main.cpp PROPERTIES COMPILE_DEFINITIONS "FX_RELEASE_DATE=\"${FX_RELEASE_DATE}\"")
+set_source_files_properties(cli/main.cpp PROPERTIES COMPILE_DEFINITIONS "FX_RELEASE_DATE=\"${FX_RELEASE_DATE}\"")
 target_link_libraries(fx_cli PUBLIC fx_core fx_glsl fx_editor_model CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE fx_warnings)
 # The page template of fxplorer export (editor/web/), embedded at build time as nodes/ are.
@@ -45,17 +45,17 @@ add_custom_command(
   COMMENT "Embedding the web page template (editor/web/page_template.html)")
 target_sources(fx_cli PRIVATE "${FX_WEB_TEMPLATE_CPP}")
 
-add_executable(fxplorer main.cpp gl_forward.cpp)
+add_executable(fxplorer cli/main.cpp cli/gl_forward.cpp)
 target_link_libraries(fxplorer PRIVATE fx_cli fx_warnings)
 # Installed, fxplorer-gl is no command of its own: <prefix>/libexec/fxplorer/ (cmake/install.cmake),
 # which fxplorer finds relative to itself, so the prefix can move.
 file(RELATIVE_PATH FX_GL_DIR_FROM_BINDIR "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBEXECDIR}/fxplorer")
-set_source_files_properties(gl_forward.cpp PROPERTIES COMPILE_DEFINITIONS "FX_GL_DIR_FROM_BINDIR=\"${FX_GL_DIR_FROM_BINDIR}\"")
+set_source_files_properties(cli/gl_forward.cpp PROPERTIES COMPILE_DEFINITIONS "FX_GL_DIR_FROM_BINDIR=\"${FX_GL_DIR_FROM_BINDIR}\"")
 
 file(GLOB_RECURSE FX_VIEWER_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp")
 # main.cpp alone differs between the two (FX_CLI_GL: no forwarding), so the other sources keep
 # the flags and ccache entries they had.
-add_library(fxplorer_gl_main OBJECT main.cpp)
+add_library(fxplorer_gl_main OBJECT cli/main.cpp)
 target_compile_definitions(fxplorer_gl_main PRIVATE FX_CLI_GL)
 target_link_libraries(fxplorer_gl_main PRIVATE fx_cli fx_warnings)
 add_executable(fxplorer-gl ${FX_GL_COMMAND_SOURCES} ${FX_VIEWER_SOURCES})

@@ -16,7 +16,7 @@ command -v mandelbulber2 >/dev/null || { echo "import-study: mandelbulber2 is mi
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-imported=0 refused=0 matched=0 total=0
+imported=0 refused=0 matched=0 total=0 checked_bad=0
 echo "| scene | formula | import | IoU | matched |"
 echo "|---|---|---|---|---|"
 for f in "$examples"/*.fract; do
@@ -25,6 +25,12 @@ for f in "$examples"/*.fract; do
   if out="$("$fx" import "$f" -o "$work/g.json" --still 2>&1)"; then
     imported=$((imported + 1))
     formula="$(printf '%s' "$out" | sed -n 's/.*: \(formula [^>]*\) ->.*/\1/p' | sed 's/ $//')"
+    # Every imported graph is an ordinary one: check validates it and compiles it for every target.
+    if ! "$fx" check -q "$work/g.json" > "$work/check.log" 2>&1; then
+      checked_bad=$((checked_bad + 1))
+      echo "| $name | $formula | imported, but check fails: $(head -1 "$work/check.log" | sed 's/|/\\|/g') | | |"
+      continue
+    fi
     if ! iou="$(FXPLORER="$fx" "$root/scripts/mb2-compare.sh" "$work/g.json" "$f" 128x72 2>/dev/null)"; then
       echo "| $name | $formula | imported | Mandelbulber2 did not render it | |"
       continue
@@ -39,4 +45,4 @@ for f in "$examples"/*.fract; do
   fi
 done
 echo
-echo "$total scenes: $imported imported, $refused refused, $matched matched (IoU >= 0.9)."
+echo "$total scenes: $imported imported, $refused refused, $matched matched (IoU >= 0.9); $checked_bad imported graphs fail check."

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The manual page and the bash completion come from the command line's own definitions
-// (editor/cli_docs.h): every command `fxplorer --help` lists and every option its own --help
+// (editor/cli/cli_docs.h): every command `fxplorer --help` lists and every option its own --help
 // lists is in the page, and bash completes commands, options, an option's choices and files by
 // the type an argument names. If a command or option were added without them, these fail.
 #include <gtest/gtest.h>

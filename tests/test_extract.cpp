@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// fxplorer extract on files someone sent (editor/cmd_extract.cpp, fx/extracted_graph.h): what a
+// fxplorer extract on files someone sent (editor/cli/cmd_extract.cpp, fx/extracted_graph.h): what a
 // PNG or a page carries must read as a graph (the bounded JSON reader, the graph format) or the
 // command says so in one line naming the file and exits 2, writing nothing; and what it writes
 // never holds a control character a terminal acts on (an escape sequence in a title could set

@@ -199,9 +199,11 @@ TEST(NodeLibrary, EveryNodeAndParamIsDocumentedAndBounded) {
         EXPECT_GE(v, p.min);
         EXPECT_LE(v, p.max);
       }
-      // Loop counts stay GPU-safe (no watchdog resets from one slider).
+      // Loop counts stay GPU-safe (no watchdog resets from one slider): 250 is what Mandelbulber2's
+      // scenes use (121 of its 139 examples), with a bailout that ends most orbits far sooner, and
+      // the renderer splits a slow program's draws by its time budget (gl/draw_scheduler.h).
       if (p.type == fx::ParamType::Int && p.name.find("iteration") != std::string::npos) {
-        EXPECT_LE(p.max, 64.0);
+        EXPECT_LE(p.max, 250.0);
       }
       if (p.type == fx::ParamType::Int && (p.name.find("steps") != std::string::npos || p.name == "samples")) {
         EXPECT_LE(p.max, 512.0);

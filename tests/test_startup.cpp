@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The executable split (editor/gl_forward.cpp): the light fxplorer links neither GL, a window
+// The executable split (editor/cli/gl_forward.cpp): the light fxplorer links neither GL, a window
 // nor OpenImageIO, and hands render, extract, view and mesh to fxplorer-gl beside it so that
 // help, errors and exit codes read exactly as from the whole CLI.
 #include <gtest/gtest.h>

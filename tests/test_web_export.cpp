@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// fxplorer export (editor/cmd_export.cpp) without a browser: the page is self-contained, carries
+// fxplorer export (editor/cli/cmd_export.cpp) without a browser: the page is self-contained, carries
 // the "webgl2" target's shader and its param table, gives its graph back to `fxplorer extract`
 // byte for byte, and refuses bad "exposed" lists and outputs with one line and exit 2. The page
 // running in Chromium is tests/web/test_web_page.cpp (ctest -L web).

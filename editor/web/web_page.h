@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The self-contained web page of `fxplorer export` (editor/cmd_export.cpp, docs/web-export.md):
+// The self-contained web page of `fxplorer export` (editor/cli/cmd_export.cpp, docs/web-export.md):
 // the embedded template and the graph block that `fxplorer extract page.html` reads back.
 #include <optional>
 #include <string>

@@ -133,7 +133,7 @@ std::string case_patterns(const CLI::App& cmd, const CLI::Option& o) {
 std::string man_page(const CLI::App& app, const ManPageInfo& info) {
   std::ostringstream out;
   out << ".\\\" The fxplorer manual page, written by `fxplorer-gl --man-page` from the command line's\n"
-         ".\\\" own definitions (editor/cli_docs.cpp). SPDX-License-Identifier: MIT\n";
+         ".\\\" own definitions (editor/cli/cli_docs.cpp). SPDX-License-Identifier: MIT\n";
   out << ".TH FXPLORER 1 \"" << roff(info.date) << "\" \"fxplorer " << roff(info.version) << "\" \"User Commands\"\n";
   out << ".SH NAME\nfxplorer \\- a node\\-graph fractal composer\n";
   out << ".SH SYNOPSIS\n.B fxplorer\n.I COMMAND\n[\\fIOPTIONS\\fR] [\\fIARGUMENTS\\fR]\n.br\n"
@@ -190,7 +190,7 @@ std::string bash_completion(const CLI::App& app) {
   for (const CLI::Option* o : visible_options(app, false))
     for (const std::string& l : o->get_lnames()) globals.push_back("--" + l);
   out << "# bash completion for fxplorer, written by `fxplorer-gl --bash-completion` from the command\n"
-         "# line's own definitions (editor/cli_docs.cpp). SPDX-License-Identifier: MIT\n\n";
+         "# line's own definitions (editor/cli/cli_docs.cpp). SPDX-License-Identifier: MIT\n\n";
   out << "_fxplorer_files() {  # $1: extensions (\"json png\"), dir, file, or empty for nothing\n"
          "  local IFS=$'\\n' kind\n"
          "  [ -z \"$1\" ] && return 0\n"

@@ -23,7 +23,9 @@ class ImportMandelbulber : public fx::test::FolderCliTest {
     const std::string line = "cd '" + dir_.string() + "' && HOME='" + dir_.string() +
                              "' QT_QPA_PLATFORM=offscreen timeout 240 mandelbulber2 --nogui -r 128x72 -f png16alpha "
                              "-O 'glow_enabled=0#basic_fog_enabled=0#volumetric_fog_enabled=0#DOF_enabled=0"
-                             "#ambient_occlusion_enabled=0#raytraced_reflections=0#iteration_fog_enable=0' -o '" +
+                             "#ambient_occlusion_enabled=0#raytraced_reflections=0#iteration_fog_enable=0"
+                             // lights drawn as sprites, and orbit-trap lights, paint its alpha too
+                             "#fake_lights_enabled=0#aux_light_visibility=0#main_light_visibility=0' -o '" +
                              out.string() + "' '" + kExamples + scene + "' > mb.log 2>&1";
     return std::system(line.c_str()) == 0 && fs::exists(out);
   }
@@ -47,7 +49,8 @@ TEST_F(ImportMandelbulber, ImportedScenesHitWhereMandelbulber2Hits) {
   ASSERT_EQ(std::system("command -v mandelbulber2 >/dev/null 2>&1"), 0)
       << "mandelbulber2 is missing: scripts/install-deps.sh installs it";
   for (const std::string scene : {"mandelbox001.fract", "mandelbox003.fract", "keyframe_anim_mandelbox_boxes.fract",
-                                  "flight_anim_menger sponge_3.fract", "boolean002.fract"}) {
+                                  "flight_anim_menger sponge_3.fract", "boolean002.fract", "monte carlo DOF 004.fract",
+                                  "transparent002.fract", "orbittrap005.fract"}) {
     SCOPED_TRACE(scene);
     std::string out, err;
     // --still: the scene as Mandelbulber2 renders the file (an animated one's time 0 is its first keyframe).
@@ -67,9 +70,9 @@ TEST_F(ImportMandelbulber, ImportedScenesHitWhereMandelbulber2Hits) {
 
 TEST_F(ImportMandelbulber, AFormulaWithNoNodeIsRefusedInOneLineAndNothingIsWritten) {
   std::string out, err;
-  EXPECT_EQ(fxplorer("import '" + std::string(kExamples) + "IFS_001.fract' -o g.json", &out, &err), 2);
+  EXPECT_EQ(fxplorer("import '" + std::string(kExamples) + "smooth_mandelbox_001.fract' -o g.json", &out, &err), 2);
   EXPECT_EQ(err, std::string(kExamples) +
-                     "IFS_001.fract:26: formula 10 (Kaleidoscopic IFS) has no fxplorer node yet; "
+                     "smooth_mandelbox_001.fract:17: formula 17 (Smooth Mandelbox) has no fxplorer node yet; "
                      "nothing written\n");
   EXPECT_FALSE(fs::exists(dir_ / "g.json"));
   EXPECT_EQ(fxplorer("import '" + std::string(kExamples) + "hybrid007.fract' -o g.json", &out, &err), 2);

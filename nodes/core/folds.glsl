@@ -117,6 +117,15 @@ void fx_fold_icosahedral(inout FoldState s) {
   s.z = z;
 }
 
+// Mandelbulber2's rotation from its angles (alpha, beta, gamma) in degrees: z turned by gamma
+// about x, then beta about y, then alpha about z (matched against its renders of the
+// Kaleidoscopic IFS: IFS_rotation 0 30 0, 0 0 30, 20 30 40 and 50 -25 70).
+mat3 fx_mb2_rotation(vec3 degrees) {
+  vec3 a = radians(degrees);
+  return fx_rotation(vec3(0.0, 0.0, 1.0), a.x) * fx_rotation(vec3(0.0, 1.0, 0.0), a.y) *
+         fx_rotation(vec3(1.0, 0.0, 0.0), a.z);
+}
+
 // Rotation step: z = M z for a rotation matrix built once per call site.
 void fx_fold_rotate(inout FoldState s, mat3 m) { s.z = m * s.z; }
 

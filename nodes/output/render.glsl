@@ -20,7 +20,7 @@
     {"name": "max_steps", "type": "int", "default": 128, "min": 1, "max": 4096, "scale": "log", "doc": "Most sphere-tracing steps per ray."},
     {"name": "threshold", "type": "enum", "options": ["absolute", "footprint"], "default": "footprint", "doc": "Hit when d < epsilon, or when d < footprint * t * pixel angle."},
     {"name": "epsilon", "type": "float", "default": 0.0005, "min": 0.000001, "max": 0.1, "scale": "log", "doc": "Absolute hit threshold (also the floor of the footprint threshold)."},
-    {"name": "footprint", "type": "float", "default": 1.0, "min": 0.05, "max": 8.0, "doc": "Hit threshold in pixels, for the footprint mode."},
+    {"name": "footprint", "type": "float", "default": 1.0, "min": 0.05, "max": 32.0, "doc": "Hit threshold in pixels, for the footprint mode."},
     {"name": "max_distance", "type": "float", "default": 50.0, "min": 0.1, "max": 10000.0, "soft_min": 1.0, "soft_max": 500.0, "scale": "log", "doc": "Rays that travel this far miss."},
     {"name": "normals", "type": "enum", "options": ["tetrahedral", "central"], "default": "tetrahedral", "doc": "Surface normal from 4 field evaluations (tetrahedral) or 6 (central differences)."},
     {"name": "relaxation", "type": "float", "default": 1.0, "fast_values": [1.0], "min": 1.0, "max": 2.0, "doc": "Over-relaxed sphere tracing (Keinert et al. 2014): steps of relaxation * d, falling back to plain steps when one overshoots; 1 = plain."},

@@ -89,15 +89,18 @@ TEST(FractImport, EverySettingNotInTheGraphIsInTheReport) {
 }
 
 TEST(FractImport, WhatItCannotExpressIsRefusedWithTheFormulasIdAndName) {
-  EXPECT_EQ(refusal("formula_1 10;\n"),
-            "s.fract:3: formula 10 (Kaleidoscopic IFS) has no fxplorer node yet; nothing written");
+  EXPECT_EQ(refusal("formula_1 17;\n"),
+            "s.fract:3: formula 17 (Smooth Mandelbox) has no fxplorer node yet; nothing written");
   EXPECT_EQ(refusal(""), "s.fract: formula 2 (Mandelbulb) has no fxplorer node yet; nothing written")
       << "no formula_1: Mandelbulber2's default, the Mandelbulb";
   EXPECT_EQ(refusal("formula_1 9999;\n"), "s.fract:3: formula 9999 has no fxplorer node yet; nothing written");
-  EXPECT_EQ(refusal("formula_1 8;\nformula_2 10;\nhybrid_fractal_enable true;\n"),
-            "s.fract:4: formula 10 (Kaleidoscopic IFS) has no fxplorer node yet (formula_2 of a hybrid); nothing "
+  EXPECT_EQ(refusal("formula_1 8;\nformula_2 77;\nhybrid_fractal_enable true;\n"),
+            "s.fract:4: formula 77 (Amazing Surf Mod1) has no fxplorer node yet (formula_2 of a hybrid); nothing "
             "written")
       << "a hybrid is refused for the formula it cannot chain, named with its slot";
+  EXPECT_EQ(refusal("formula_1 8;\nformula_2 103;\nhybrid_fractal_enable true;\n"),
+            "s.fract:4: formula 103 (Pseudo Kleinian) ends with an estimate of its own, so it is not imported in a "
+            "hybrid yet; nothing written");
   // A second formula with neither on: Mandelbulber2 draws the first alone, and so does the import.
   EXPECT_EQ(refusal("formula_1 8;\nformula_2 7;\n"), "");
 }

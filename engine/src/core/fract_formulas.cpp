@@ -1,11 +1,48 @@
 // SPDX-License-Identifier: MIT
 #include "fract_formulas.h"
 
+#include <algorithm>
+
 namespace fx {
 
 namespace {
 
 using Vec = std::vector<double>;
+using KeyMap = std::vector<std::pair<std::string, std::string>>;  // Mandelbulber2 key, param
+
+// A node of `type` with the params `keys` names set from the scene, each read as the param's type
+// and kept in its range (a clamp is reported). The nodes written for Mandelbulber2's formulas take
+// its defaults as theirs, so a key the file does not set needs no value here. Numbers and vectors
+// are their keys unchanged, so a [keyframes] column of one animates the param.
+ImportedNode from_keys(FormulaScene& f, const std::string& type, const KeyMap& keys) {
+  FractReader& r = f.r;
+  ImportedNode node{type, {}};
+  const NodeDef* def = r.library().find(type);
+  for (const auto& [key, param] : keys) {
+    const ParamDef* p = def ? def->find_param(param) : nullptr;
+    if (!p || !r.has(f.section, key)) {
+      r.take(f.section, key);
+      continue;
+    }
+    if (p->type == ParamType::Bool) {
+      node.params[param] = r.flag(f.section, key, false);
+      continue;
+    }
+    if (p->type == ParamType::Vec3) {
+      const auto v = r.vec3(f.section, key, {0, 0, 0});
+      Vec clamped;
+      for (double c : v) clamped.push_back(p->has_range ? std::clamp(c, p->min, p->max) : c);
+      if (clamped != Vec(v.begin(), v.end()))
+        r.note(key + ": " + type + "." + param + " goes from " + fract_show(p->min) + " to " + fract_show(p->max) +
+               " in each component, so clamped");
+      node.params[param] = clamped;
+    } else {
+      node.params[param] = r.within(type, param, r.number(f.section, key, 0), key);
+    }
+    node.keys[param] = key;
+  }
+  return node;
+}
 
 // The Mandelbox (Lowe): box fold, sphere fold, z = scale z (+ c, added by the importer). Its radii
 // are plain there and squared here.
@@ -50,6 +87,91 @@ ImportedFormula menger(FormulaScene& f) {
   return out;
 }
 
+// The Kaleidoscopic IFS (Knighty): abs, up to nine plane folds each turned first, a rotation
+// about the centre, an edge fold, z = scale z - offset (scale - 1); the linear estimate.
+ImportedFormula kaleidoscopic_ifs(FormulaScene& f) {
+  ImportedFormula out;
+  out.adds_c = false;
+  KeyMap keys = {{"IFS_scale", "scale"},       {"IFS_offset", "offset"},
+                 {"IFS_abs_x", "abs_x"},       {"IFS_abs_y", "abs_y"},
+                 {"IFS_abs_z", "abs_z"},       {"IFS_menger_sponge_mode", "menger_mode"},
+                 {"IFS_rotation", "rotation"}, {"IFS_edge_enabled", "edge_enabled"},
+                 {"IFS_edge", "edge"}};
+  for (int i = 0; i < 9; ++i) {
+    const std::string n = std::to_string(i);
+    for (const char* field : {"enabled_", "direction_", "distance_", "intensity_"})
+      keys.push_back({std::string("IFS_") + field + n, field + n});
+    keys.push_back({"IFS_rotations_" + n, "rotation_" + n});
+  }
+  ImportedNode step = from_keys(f, "ifs_fold", keys);
+  // Mandelbulber2 2.20 applies both rotations whatever this says (its renders with and without).
+  f.r.take(f.section, "IFS_rotation_enabled");
+  out.steps = {std::move(step)};
+  return out;
+}
+
+// Sierpinski 3D (DarkBeam's): the tetrahedral folds, z = scale z - offset (scale - 1) on the
+// iterations of its window, an optional rotation.
+ImportedFormula sierpinski_3d(FormulaScene& f) {
+  ImportedFormula out;
+  out.adds_c = false;
+  out.steps = {from_keys(f, "sierpinski3d_step",
+                         {{"transf_scaleA_2", "scale"},
+                          {"transf_offset_111", "offset"},
+                          {"transf_function_enabled", "normal"},
+                          {"transf_function_enabled_false", "reverse"},
+                          {"transf_start_iterations_C", "offset_start"},
+                          {"transf_stop_iterations_C", "offset_stop"},
+                          {"transf_function_enabledR_false", "rotation_enabled"},
+                          {"transf_rotation", "rotation"},
+                          {"transf_start_iterations_R", "rotation_start"},
+                          {"transf_stop_iterations_R", "rotation_stop"}})};
+  return out;
+}
+
+// Menger Smooth (Knighty's): the sponge with smooth abs, sort and middle-plane fold.
+ImportedFormula menger_smooth(FormulaScene& f) {
+  ImportedFormula out;
+  out.adds_c = false;
+  out.steps = {from_keys(f, "menger_smooth",
+                         {{"transf_scale_3", "scale"},
+                          {"transf_offset_0005", "smoothing"},
+                          {"transf_offset_1105", "offset"},
+                          {"transf_rotation_enabled", "rotation_enabled"},
+                          {"transf_rotation", "rotation"},
+                          {"transf_start_iterations_R", "rotation_start"},
+                          {"transf_stop_iterations_R", "rotation_stop"}})};
+  return out;
+}
+
+// Benesi's fast power-2 pine tree: its own + c, per axis; the log estimate.
+ImportedFormula benesi_pine_tree(FormulaScene& f) {
+  ImportedFormula out;
+  out.adds_c = false;  // the step adds c itself, times its multiplier
+  out.estimate = "log";
+  out.steps = {from_keys(f, "benesi_pine_tree",
+                         {{"transf_constant_multiplier_100", "c_multiplier"}, {"transf_angle_0", "angle"}})};
+  return out;
+}
+
+// The pseudo-Kleinian (Knighty, Theli-at): its own end estimate, so a node of its own and no
+// chain step (it cannot take part in a hybrid yet).
+ImportedFormula pseudo_kleinian(FormulaScene& f) {
+  ImportedFormula out;
+  out.adds_c = false;
+  ImportedNode whole = from_keys(f, "pseudo_kleinian",
+                                 {{"transf_addition_constant_0777", "csize"},
+                                  {"transf_minimum_radius_05", "size_r2"},
+                                  {"transf_addition_constant", "offset"},
+                                  {"analyticDE_tweak_005", "de_tweak"},
+                                  {"analyticDE_scale_1", "thickness"},
+                                  {"analyticDE_offset_0", "de_offset"}});
+  whole.params["iterations"] = f.r.within("pseudo_kleinian", "iterations", f.iterations, "N");
+  whole.params["bailout"] = f.r.within("pseudo_kleinian", "bailout", f.bailout, "bailout");
+  out.whole = std::move(whole);
+  return out;
+}
+
 // Formula ids and names as Mandelbulber2 2.20 lists them; those without a builder are named in
 // the refusal.
 constexpr FractFormula kFormulas[] = {
@@ -60,11 +182,19 @@ constexpr FractFormula kFormulas[] = {
     {5, "Quaternion", nullptr},
     {7, "Menger sponge", menger},
     {8, "Mandelbox", mandelbox},
-    {10, "Kaleidoscopic IFS", nullptr},
+    {10, "Kaleidoscopic IFS", kaleidoscopic_ifs},
     {16, "Box Fold Bulb Pow 2", nullptr},
-    {103, "Pseudo Kleinian", nullptr},
-    {110, "Sierpinski 3D", nullptr},
-    {113, "Menger Smooth", nullptr},
+    {17, "Smooth Mandelbox", nullptr},
+    {18, "Mandelbox Vary Scale 4D", nullptr},
+    {66, "Benesi Pine Tree", benesi_pine_tree},
+    {73, "Amazing Surf", nullptr},
+    {77, "Amazing Surf Mod1", nullptr},
+    {91, "Mandelbox Menger", nullptr},
+    {97, "Amazing Surf Multi", nullptr},
+    {101, "Pseudo Kleinian std DE", nullptr},
+    {103, "Pseudo Kleinian", pseudo_kleinian},
+    {110, "Sierpinski 3D", sierpinski_3d},
+    {113, "Menger Smooth", menger_smooth},
 };
 
 }  // namespace

@@ -233,6 +233,28 @@ std::string add_placement(GraphBuilder& b, FractReader& r, int k, std::string sd
   return sdf;
 }
 
+// limits_enabled: the fractal cut to the box limit_min .. limit_max (in its own axes).
+std::string add_limits(GraphBuilder& b, FractReader& r, const std::string& sdf) {
+  if (!r.flag(kMain, "limits_enabled", false)) {
+    r.take(kMain, "limit_min");
+    r.take(kMain, "limit_max");
+    return sdf;
+  }
+  const Vec3 lo = r.vec3(kMain, "limit_min", {-10, -10, -10}), hi = r.vec3(kMain, "limit_max", {10, 10, 10});
+  Vec3 centre{}, half{};
+  for (int c = 0; c < 3; ++c) {
+    centre[c] = 0.5 * (lo[c] + hi[c]);
+    half[c] = std::clamp(0.5 * std::abs(hi[c] - lo[c]), 0.001, 100.0);
+  }
+  const std::string box = b.add("limits", "box", {{"size", vec(half)}}, {120, 160});
+  const std::string moved = b.add("limits_at", "translate", {{"offset", vec(centre)}}, {160, 160});
+  b.link(box, moved, "in");
+  const std::string cut = b.add("limited", "intersection", {}, {200, 190});
+  b.link(sdf, cut, "a");
+  b.link(moved, cut, "b");
+  return cut;
+}
+
 // Mandelbulber2's auxiliary lights 1..4: point lights without falloff or shadows here (its
 // penetrating lights), added to the sun's chain.
 void add_aux_lights(GraphBuilder& b, FractReader& r) {
@@ -334,6 +356,11 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library, cons
                    "; nothing written");
     FormulaScene scene{r, slot_section(k), iterations, bailout};
     slots.push_back({k, id, f->build(scene)});
+    if (hybrid && slots.back().formula.steps.empty())
+      r.refuse(kMain, key,
+               formula_text(id) +
+                   " ends with an estimate of its own, so it is not imported in a hybrid yet; "
+                   "nothing written");
     chain_text += (chain_text.empty() ? "" : boolean ? " and " : " + ") + formula_text(id);
   }
   for (const Slot& s : slots)
@@ -372,17 +399,25 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library, cons
       y += 110.0;
     }
     b.add("z_up", "z_up", {}, {260, 220});
-    b.link(combined, "z_up", "in");
+    b.link(add_limits(b, r, combined), "z_up", "in");
   }
   for (const char* key : {"julia_mode", "julia_c", "repeat_from"}) r.take(kMain, key);
   if (!boolean) {
     b.add("z_up", "z_up", {}, {260, 220});
-    b.link("fractal", "z_up", "in");
+    b.link(add_limits(b, r, "fractal"), "z_up", "in");
   }
 
   // The camera: positions mapped (x, y, z) -> (x, z, y), the roll kept as camera_up.
   const Vec3 camera = to_fx(r.vec3(kMain, "camera", kDefaultCamera));
-  const Vec3 target = to_fx(r.vec3(kMain, "target", kDefaultTarget));
+  Vec3 target = to_fx(r.vec3(kMain, "target", kDefaultTarget));
+  // A flight keeps its target a hair in front of the camera (1e-12 away in some examples): the
+  // view direction would not survive float; the same direction one unit away does.
+  if (const Vec3 d{target[0] - camera[0], target[1] - camera[1], target[2] - camera[2]}; len(d) < 1e-3) {
+    const Vec3 n = len(d) > 0 ? norm(d) : Vec3{0, 0, 1};
+    target = {camera[0] + n[0], camera[1] + n[1], camera[2] + n[2]};
+  }
+  if (r.flag(kMain, "legacy_coordinate_system", false))
+    r.note("legacy_coordinate_system true: Mandelbulber2 turns this camera another way, which is not imported");
   const Vec3 up = norm(to_fx(r.vec3(kMain, "camera_top", kDefaultTop)));
   const double fov = r.number(kMain, "fov", 1.0);
   if (const double type = r.number(kMain, "perspective_type", 0); type != 0)
@@ -396,6 +431,14 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library, cons
   render["fov"] = r.within("render", "fov", 2.0 * std::atan(0.5 * fov) * 180.0 / kPi, "fov");
   render["max_distance"] =
       r.within("render", "max_distance", r.number(kMain, "view_distance_max", 50), "view_distance_max");
+  // Mandelbulber2's hit threshold is relative to the distance alone, detail_level times finer
+  // than a pixel: the footprint threshold, with the absolute floor out of its way (a camera
+  // 4e-5 from the surface is common there).
+  const double detail = std::max(1e-6, r.number(kMain, "detail_level", 1));
+  render["threshold"] = std::string("footprint");
+  render["footprint"] = r.within("render", "footprint", 1.0 / detail, "detail_level");
+  render["epsilon"] = 1e-6;
+  render["max_steps"] = 512.0;  // as deep as its scenes go, where 128 stops short
 
   // The main light: given relative to the camera (alpha across, beta up, in degrees).
   const double alpha = r.number(kMain, "main_light_alpha", -45) * kPi / 180.0;

@@ -76,23 +76,25 @@ TEST(FractImport, TheGraphIsAnOrdinaryOneForEveryTarget) {
 }
 
 TEST(FractImport, EverySettingNotInTheGraphIsInTheReport) {
-  const auto r = import_text("formula_1 8;\nN 400;\nDOF_enabled true;\nfov 1;\n",
-                             "mandelbox_rotations_enabled true;\nmandelbox_folding_value 3;\n");
+  const auto r = import_text("formula_1 8;\nN 400;\nDOF_enabled true;\nfov 1;\n", "IFS_scale 3;\n");
   const auto has = [&](const std::string& line) {
     return std::find(r.report.begin(), r.report.end(), line) != r.report.end();
   };
   EXPECT_TRUE(has("DOF_enabled true: not mapped"));
   EXPECT_TRUE(has("N 400: mandelbox.iterations goes from 1 to 250, so 250"));
-  EXPECT_TRUE(has("mandelbox_rotations_enabled true: not mapped (or another formula's setting, unused)"));
-  EXPECT_TRUE(has("mandelbox_folding_value 3: the box fold here reflects at the limit (value 2)"));
+  EXPECT_TRUE(has("IFS_scale 3: not mapped (or another formula's setting, unused)"));
   for (const auto& line : r.report) EXPECT_EQ(line.find("fov"), std::string::npos) << "fov is mapped: " << line;
+  const auto turned = import_text("formula_1 8;\n", "mandelbox_rotations_enabled true;\n");
+  EXPECT_NE(std::find(turned.report.begin(), turned.report.end(),
+                      "mandelbox rotations: drawn with the Kaleidoscopic IFS's angle convention, not checked for the "
+                      "Mandelbox"),
+            turned.report.end())
+      << "a convention not checked against Mandelbulber2 is said so";
 }
 
 TEST(FractImport, WhatItCannotExpressIsRefusedWithTheFormulasIdAndName) {
   EXPECT_EQ(refusal("formula_1 17;\n"),
             "s.fract:3: formula 17 (Smooth Mandelbox) has no fxplorer node yet; nothing written");
-  EXPECT_EQ(refusal(""), "s.fract: formula 2 (Mandelbulb) has no fxplorer node yet; nothing written")
-      << "no formula_1: Mandelbulber2's default, the Mandelbulb";
   EXPECT_EQ(refusal("formula_1 9999;\n"), "s.fract:3: formula 9999 has no fxplorer node yet; nothing written");
   EXPECT_EQ(refusal("formula_1 8;\nformula_2 77;\nhybrid_fractal_enable true;\n"),
             "s.fract:4: formula 77 (Amazing Surf Mod1) has no fxplorer node yet (formula_2 of a hybrid); nothing "
@@ -251,6 +253,79 @@ TEST(FractImport, EffectsAndAuxiliaryLightsWhereTheSceneHasThem) {
   EXPECT_EQ(feeds(r.graph, "sun", "add"), "aux_light_2");
   EXPECT_EQ(vec(r.graph, "aux_light_2", "position"), (std::vector<double>{1, 3, 2}));
   EXPECT_TRUE(fx::validate_graph(r.graph, builtin_library()).empty());
+}
+
+// Each formula's keys go to its step's params by the step's own types; the steps take
+// Mandelbulber2's defaults as theirs, so only what the file sets is written.
+TEST(FractImport, FormulaKeysBecomeTheirStepsParams) {
+  auto r = import_text("formula_1 10;\nN 30;\n",
+                       "IFS_scale 3;\nIFS_enabled_5 true;\nIFS_direction_5 0 1 -1;\nIFS_rotation 10 20 30;\n");
+  ASSERT_EQ(r.graph.find("fractal")->type, "iterate");
+  const std::string ifs = feeds(r.graph, "fractal", "steps");
+  ASSERT_EQ(r.graph.find(ifs)->type, "ifs_fold") << "an IFS adds no c: its step is the chain's last";
+  EXPECT_DOUBLE_EQ(num(r.graph, ifs, "scale"), 3.0);
+  EXPECT_EQ(std::get<bool>(r.graph.find(ifs)->params.at("enabled_5")), true);
+  EXPECT_EQ(vec(r.graph, ifs, "direction_5"), (std::vector<double>{0, 1, -1}));
+  EXPECT_EQ(vec(r.graph, ifs, "rotation"), (std::vector<double>{10, 20, 30}));
+  EXPECT_EQ(r.graph.find(ifs)->params.count("offset"), 0u) << "not in the file: the step's default is Mandelbulber2's";
+  EXPECT_EQ(std::get<std::string>(r.graph.find("fractal")->params.at("estimate")), "linear");
+
+  // The Mandelbox's fold value is absolute: value 2 with limit 1 is the plain fold (the node),
+  // another value the whole Mandelbulber2 step.
+  r = import_text("formula_1 8;\n", "mandelbox_folding_limit 1,5;\n");
+  const std::string box = feeds(r.graph, "fractal", "steps");
+  ASSERT_EQ(r.graph.find("fractal")->type, "iterate");
+  EXPECT_EQ(r.graph.find(feeds(r.graph, box, "prev"))->type, "mandelbox_fold");
+  EXPECT_DOUBLE_EQ(num(r.graph, feeds(r.graph, box, "prev"), "limit"), 1.5);
+  r = import_text("formula_1 8;\nfractal_constant_factor 1 0,5 1;\nhybrid_fractal_enable true;\n");
+  const std::string c = feeds(r.graph, "fractal", "steps");
+  EXPECT_EQ(r.graph.find(c)->type, "add_c") << "the + c with its factor";
+  EXPECT_EQ(vec(r.graph, c, "factor"), (std::vector<double>{1, 0.5, 1}));
+
+  r = import_text("formula_1 103;\nN 20;\n", "transf_addition_constant_0777 0,9 0,9 1;\n");
+  EXPECT_EQ(r.graph.find("fractal")->type, "pseudo_kleinian");
+  EXPECT_EQ(vec(r.graph, "fractal", "csize"), (std::vector<double>{0.9, 0.9, 1}));
+  EXPECT_DOUBLE_EQ(num(r.graph, "fractal", "iterations"), 20);
+  EXPECT_TRUE(fx::validate_graph(r.graph, builtin_library()).empty());
+}
+
+TEST(FractImport, LimitsThresholdAndAFlightsTargetAreMapped) {
+  const auto r = import_text(
+      "formula_1 8;\nlimits_enabled true;\nlimit_min -1 -2 -3;\nlimit_max 1 2 1;\ndetail_level 0,25;\n"
+      "camera 0 0 0;\ntarget 1e-12 0 0;\n");
+  const std::string cut = feeds(r.graph, "z_up", "in");
+  ASSERT_EQ(r.graph.find(cut)->type, "intersection");
+  EXPECT_EQ(feeds(r.graph, cut, "a"), "fractal");
+  const std::string at = feeds(r.graph, cut, "b");
+  EXPECT_EQ(vec(r.graph, at, "offset"), (std::vector<double>{0, 0, -1})) << "the box's centre, in z-up axes";
+  EXPECT_EQ(vec(r.graph, feeds(r.graph, at, "in"), "size"), (std::vector<double>{1, 2, 2}));
+  EXPECT_DOUBLE_EQ(num(r.graph, "render", "footprint"), 4.0) << "1 / detail_level pixels";
+  EXPECT_EQ(vec(r.graph, "render", "camera_target"), (std::vector<double>{1, 0, 0}))
+      << "a target 1e-12 ahead keeps its direction, one unit away";
+}
+
+// No formula_1: Mandelbulber2's default, its Mandelbulb (the latitude form, power 9), + c. The
+// squarings of formulas 3 to 5 take Mandelbulber2's derivative, dr = 2 r dr: dr_offset -1
+// cancels the + 1 of the add_c after them (and a Julia constant adds none to cancel).
+TEST(FractImport, TheBulbsAndSquaringsChainWithTheirConstant) {
+  auto r = import_text("", "alpha_angle_offset 40;\n");
+  ASSERT_EQ(r.graph.find("fractal")->type, "iterate");
+  EXPECT_EQ(std::get<std::string>(r.graph.find("fractal")->params.at("estimate")), "log");
+  const std::string c = feeds(r.graph, "fractal", "steps");
+  EXPECT_EQ(std::get<std::string>(r.graph.find(c)->params.at("mode")), "add_c");
+  const std::string bulb = feeds(r.graph, c, "prev");
+  ASSERT_EQ(r.graph.find(bulb)->type, "bulb_asin");
+  EXPECT_DOUBLE_EQ(num(r.graph, bulb, "alpha_offset"), 40.0);
+  for (const auto& [id, step] : std::vector<std::pair<std::string, std::string>>{
+           {"3", "bulb_pow2"}, {"4", "hypercomplex_square"}, {"5", "quaternion_square"}}) {
+    r = import_text("formula_1 " + id + ";\n");
+    const std::string square = feeds(r.graph, feeds(r.graph, "fractal", "steps"), "prev");
+    ASSERT_EQ(r.graph.find(square)->type, step);
+    EXPECT_DOUBLE_EQ(num(r.graph, square, "dr_offset"), -1.0) << step;
+    r = import_text("formula_1 " + id + ";\njulia_mode true;\njulia_c 0,5 0 0;\n");
+    EXPECT_EQ(r.graph.find(feeds(r.graph, feeds(r.graph, "fractal", "steps"), "prev"))->params.count("dr_offset"), 0u)
+        << step << ": a Julia constant adds no 1 to dr";
+  }
 }
 
 // Hostile scenes: every byte of a small scene replaced, dropped or doubled in turn, and random

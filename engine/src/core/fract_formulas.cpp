@@ -52,8 +52,34 @@ ImportedFormula mandelbox(FormulaScene& f) {
   const double min_r = r.number(f.section, "mandelbox_folding_min_radius", 0.5);
   const double fixed_r = r.number(f.section, "mandelbox_folding_fixed_radius", 1.0);
   const double limit = r.number(f.section, "mandelbox_folding_limit", 1.0);
-  r.expect(f.section, "mandelbox_folding_value", 2.0, "the box fold here reflects at the limit (value 2)");
   ImportedFormula out;
+  // Its fold value is absolute: a component beyond +-limit becomes +-value - it, which is the plain
+  // box fold (a reflection at the limit) only when value = 2 limit. That, a moved sphere fold or
+  // turned folds take the whole Mandelbulber2 step.
+  const double value = r.number(f.section, "mandelbox_folding_value", 2.0);
+  const bool turned = r.flag(f.section, "mandelbox_main_rotation_enabled", false) ||
+                      r.flag(f.section, "mandelbox_rotations_enabled", false);
+  if (value != 2.0 * limit || r.vec3(f.section, "mandelbox_offset", {0, 0, 0}) != std::array<double, 3>{0, 0, 0} ||
+      turned) {
+    KeyMap keys = {{"mandelbox_scale", "scale"},
+                   {"mandelbox_folding_limit", "limit"},
+                   {"mandelbox_folding_value", "fold_value"},
+                   {"mandelbox_folding_min_radius", "min_radius"},
+                   {"mandelbox_folding_fixed_radius", "fixed_radius"},
+                   {"mandelbox_offset", "sphere_offset"},
+                   {"mandelbox_main_rotation_enabled", "main_rotation"},
+                   {"mandelbox_rotation_main", "main_angles"},
+                   {"mandelbox_rotations_enabled", "plane_rotations"}};
+    const char* axes[] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a) {
+      keys.push_back({"mandelbox_rotation_pos_" + std::to_string(a + 1), std::string("pos_") + axes[a]});
+      keys.push_back({"mandelbox_rotation_neg_" + std::to_string(a + 1), std::string("neg_") + axes[a]});
+    }
+    out.steps = {from_keys(f, "mandelbox_fold", keys)};
+    if (turned)
+      r.note("mandelbox rotations: drawn with the Kaleidoscopic IFS's angle convention, not checked for the Mandelbox");
+    return out;
+  }
   const double min_r2 = r.within("sphere_fold", "min_radius2", min_r * min_r, "mandelbox_folding_min_radius");
   const double fixed_r2 = r.within("sphere_fold", "fixed_radius2", fixed_r * fixed_r, "mandelbox_folding_fixed_radius");
   const double fold_limit = r.within("box_fold", "limit", limit, "mandelbox_folding_limit");
@@ -154,6 +180,29 @@ ImportedFormula benesi_pine_tree(FormulaScene& f) {
   return out;
 }
 
+// Mandelbulber2's Mandelbulb: the triplex power in the latitude form (asin, z up) with angle
+// offsets in degrees, added before the power multiplies them; the log estimate.
+ImportedFormula mandelbulb(FormulaScene& f) {
+  ImportedFormula out;
+  out.estimate = "log";
+  out.steps = {
+      from_keys(f, "bulb_asin",
+                {{"power", "power"}, {"alpha_angle_offset", "alpha_offset"}, {"beta_angle_offset", "beta_offset"}})};
+  return out;
+}
+
+// The squarings, each with Mandelbulber2's derivative dr = 2 r dr (no + 1 for the constant).
+ImportedFormula squaring(const std::string& step) {
+  ImportedFormula out;
+  out.estimate = "log";
+  out.c_in_derivative = false;
+  out.steps = {{step, {}}};
+  return out;
+}
+ImportedFormula mandelbulb_power_2(FormulaScene&) { return squaring("bulb_pow2"); }      // White, Nylander
+ImportedFormula hypercomplex(FormulaScene&) { return squaring("hypercomplex_square"); }  // Makin's, 4D
+ImportedFormula quaternion(FormulaScene&) { return squaring("quaternion_square"); }
+
 // The pseudo-Kleinian (Knighty, Theli-at): its own end estimate, so a node of its own and no
 // chain step (it cannot take part in a hybrid yet).
 ImportedFormula pseudo_kleinian(FormulaScene& f) {
@@ -176,15 +225,18 @@ ImportedFormula pseudo_kleinian(FormulaScene& f) {
 // the refusal.
 constexpr FractFormula kFormulas[] = {
     {1, "none", nullptr},
-    {2, "Mandelbulb", nullptr},
-    {3, "Mandelbulb power 2", nullptr},
-    {4, "Hypercomplex", nullptr},
-    {5, "Quaternion", nullptr},
+    {2, "Mandelbulb", mandelbulb},
+    {3, "Mandelbulb power 2", mandelbulb_power_2},
+    {4, "Hypercomplex", hypercomplex},
+    {5, "Quaternion", quaternion},
     {7, "Menger sponge", menger},
     {8, "Mandelbox", mandelbox},
     {10, "Kaleidoscopic IFS", kaleidoscopic_ifs},
     {16, "Box Fold Bulb Pow 2", nullptr},
     {17, "Smooth Mandelbox", nullptr},
+    {19, "Aexion's Quadray Sets", nullptr},
+    {51, "Msltoe Sym2 Mod", nullptr},
+    {72, "Riemann Sphere Msltoe", nullptr},
     {18, "Mandelbox Vary Scale 4D", nullptr},
     {66, "Benesi Pine Tree", benesi_pine_tree},
     {73, "Amazing Surf", nullptr},

@@ -24,8 +24,11 @@ struct ImportedNode {
 };
 
 struct ImportedFormula {
-  std::vector<ImportedNode> steps;    // one iteration, in order, without Mandelbulber2's + c
-  bool adds_c = true;                 // Mandelbulber2 adds the point (c) after it unless told not to
+  std::vector<ImportedNode> steps;  // one iteration, in order, without Mandelbulber2's + c
+  bool adds_c = true;               // Mandelbulber2 adds the point (c) after it unless told not to
+  // Mandelbulber2's derivative takes the + c as + 1 (dr = 2 r dr + 1) for most formulas; where
+  // it does not (dr = 2 r dr), the last step's dr_offset of -1 cancels the + 1 of add_c.
+  bool c_in_derivative = true;
   std::string estimate = "linear";    // the `iterate` estimate that ends a chain of this formula
   double de_size = 1.0;               // that estimate's size (box, tetra, sphere)
   std::optional<ImportedNode> whole;  // one sdf node drawing the formula alone the same way, if any

@@ -114,16 +114,20 @@ std::string add_chain(GraphBuilder& b, FractReader& r, const Slot& slot, double 
   const bool julia = r.flag(kMain, "julia_mode", false);
   const Vec3 julia_c = r.vec3(kMain, "julia_c", {0, 0, 0});
   const bool add_c = slot.formula.adds_c && !r.flag(kMain, slot_key("dont_add_c_constant_", slot.k), false);
+  // fractal_constant_factor (the + c's factor, per axis): add_c takes it.
+  const Vec3 factor = r.vec3(kMain, "fractal_constant_factor", {1, 1, 1});
   if (add_c) {
     ImportedNode c{"scale_offset", {{"scale", 1.0}, {"mode", std::string("add_c")}}};
     if (julia) c.params = {{"scale", 1.0}, {"mode", std::string("constant")}, {"offset", vec(julia_c)}};
+    else if (factor != Vec3{1, 1, 1}) c = ImportedNode{"add_c", {{"factor", vec(factor)}}};
     ImportedNode* last = steps.empty() ? nullptr : &steps.back();
     const auto zero = [](const Value& v) { return v == Value(std::vector<double>{0, 0, 0}); };
-    if (!julia && last && last->type == "scale_offset" && last->params.count("mode") &&
+    if (!julia && c.type == "scale_offset" && last && last->type == "scale_offset" && last->params.count("mode") &&
         last->params["mode"] == Value(std::string("constant")) && zero(last->params["offset"])) {
       last->params["mode"] = std::string("add_c");
       last->params.erase("offset");
     } else {
+      if (!julia && !slot.formula.c_in_derivative && last) last->params["dr_offset"] = -1.0;
       steps.push_back(std::move(c));
     }
   }
@@ -173,8 +177,12 @@ std::vector<Window> hybrid_windows(FractReader& r, const std::vector<Slot>& slot
 // it is alone and fxplorer has one, else `iterate` over the chain, each hybrid slot in its window.
 std::string add_fractal(GraphBuilder& b, FractReader& r, const std::vector<Slot>& slots, int iterations, double bailout,
                         const std::string& id, double y) {
-  const bool julia = r.flag(kMain, "julia_mode", false);
-  if (slots.size() == 1 && slots[0].formula.whole && !julia)
+  // The formula's own node draws it with Mandelbulber2's usual constant: not a Julia one, none
+  // taken away, no factor on it.
+  const bool usual_constant = !r.flag(kMain, "julia_mode", false) &&
+                              !r.flag(kMain, slot_key("dont_add_c_constant_", slots[0].k), false) &&
+                              r.vec3(kMain, "fractal_constant_factor", {1, 1, 1}) == Vec3{1, 1, 1};
+  if (slots.size() == 1 && slots[0].formula.whole && (usual_constant || slots[0].formula.steps.empty()))
     return b.add(id, *slots[0].formula.whole, slot_section(slots[0].k), {120, y});
   const ImportedFormula& lead = slots.front().formula;
   const std::string loop = b.add(id, "iterate",
@@ -365,8 +373,6 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library, cons
   }
   for (const Slot& s : slots)
     r.expect(kMain, slot_key("formula_weight_", s.k), 1.0, "the formula's weight is not imported (1 is)");
-  if (const Vec3 f = r.vec3(kMain, "fractal_constant_factor", {1, 1, 1}); f != Vec3{1, 1, 1})
-    r.note("fractal_constant_factor: the constant's factor is not imported (1 1 1 is)");
 
   FractImport out;
   out.formula = chain_text;
@@ -420,8 +426,10 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library, cons
     r.note("legacy_coordinate_system true: Mandelbulber2 turns this camera another way, which is not imported");
   const Vec3 up = norm(to_fx(r.vec3(kMain, "camera_top", kDefaultTop)));
   const double fov = r.number(kMain, "fov", 1.0);
-  if (const double type = r.number(kMain, "perspective_type", 0); type != 0)
-    r.note("perspective_type " + fract_show(type) + ": only the three-point perspective is imported");
+  // An enum, written as its number or its name (fish_eye, equirectangular, three_point).
+  if (const FractValue* type = r.get(kMain, "perspective_type");
+      type && type->text != "0" && type->text != "three_point")
+    r.note("perspective_type " + type->text + ": only the three-point perspective is imported");
   // Derived from camera and target in Mandelbulber2 (it writes them too): nothing more to map.
   for (const char* derived : {"camera_distance_to_target", "camera_rotation"}) r.take(kMain, derived);
   std::map<std::string, Value> render;

@@ -25,7 +25,9 @@ class ImportMandelbulber : public fx::test::FolderCliTest {
                              "-O 'glow_enabled=0#basic_fog_enabled=0#volumetric_fog_enabled=0#DOF_enabled=0"
                              "#ambient_occlusion_enabled=0#raytraced_reflections=0#iteration_fog_enable=0"
                              // lights drawn as sprites, and orbit-trap lights, paint its alpha too
-                             "#fake_lights_enabled=0#aux_light_visibility=0#main_light_visibility=0' -o '" +
+                             "#fake_lights_enabled=0#aux_light_visibility=0#main_light_visibility=0"
+                             // Monte Carlo sampling changes no hit, only the time
+                             "#DOF_monte_carlo=0#DOF_MC_global_illumination=0#MC_soft_shadows_enable=0' -o '" +
                              out.string() + "' '" + kExamples + scene + "' > mb.log 2>&1";
     return std::system(line.c_str()) == 0 && fs::exists(out);
   }
@@ -48,9 +50,10 @@ double hit_iou(const fx::Image& a, int ca, const fx::Image& b, int cb) {
 TEST_F(ImportMandelbulber, ImportedScenesHitWhereMandelbulber2Hits) {
   ASSERT_EQ(std::system("command -v mandelbulber2 >/dev/null 2>&1"), 0)
       << "mandelbulber2 is missing: scripts/install-deps.sh installs it";
-  for (const std::string scene : {"mandelbox001.fract", "mandelbox003.fract", "keyframe_anim_mandelbox_boxes.fract",
-                                  "flight_anim_menger sponge_3.fract", "boolean002.fract", "monte carlo DOF 004.fract",
-                                  "transparent002.fract", "orbittrap005.fract"}) {
+  for (const std::string scene :
+       {"mandelbox001.fract", "mandelbox003.fract", "keyframe_anim_mandelbox_boxes.fract",
+        "flight_anim_menger sponge_3.fract", "boolean002.fract", "monte carlo DOF 004.fract", "transparent002.fract",
+        "orbittrap005.fract", "mandelbulb001.fract", "quaternion_001.fract", "hybrid001.fract", "boolean001.fract"}) {
     SCOPED_TRACE(scene);
     std::string out, err;
     // --still: the scene as Mandelbulber2 renders the file (an animated one's time 0 is its first keyframe).

@@ -21,6 +21,8 @@ effects_off+='#ambient_occlusion_enabled=0#raytraced_reflections=0#iteration_fog
 effects_off+='#fake_lights_enabled=0#aux_light_visibility=0#main_light_visibility=0'
 # Monte Carlo sampling (DOF, global illumination) changes no hit, only the time: minutes a scene.
 effects_off+='#DOF_monte_carlo=0#DOF_MC_global_illumination=0#MC_soft_shadows_enable=0'
+# A textured background is drawn opaque: its alpha would be 1 everywhere.
+effects_off+='#textured_background=0'
 mask() { oiiotool "$1" --ch A --subc 0.5 --mulc 1000 --clamp:min=0:max=1 -o "$2"; }
 mean() { oiiotool --stats "$1" 2>&1 | sed -n 's/.*Stats Avg: \([-0-9.e]*\).*/\1/p' | head -1; }
 

@@ -35,7 +35,11 @@ class Dice {
 
 // A number in the param's range: an end one time in ten, else uniform (rounded for ints).
 double random_component(Dice& dice, const ParamDef& def) {
-  const double lo = def.has_range ? def.min : -10.0, hi = def.has_range ? def.max : 10.0;
+  const double lo = def.has_range ? def.min : -10.0;
+  double hi = def.has_range ? def.max : 10.0;
+  // Loop counts up to 64: a count runs the same code 250 times as 64 (the nodes allow what
+  // Mandelbulber2's scenes use), only slower, and every graph here is drawn.
+  if (def.type == ParamType::Int && def.name.find("iteration") != std::string::npos) hi = std::min(hi, 64.0);
   double x = dice.chance(0.1) ? (dice.chance(0.5) ? lo : hi) : lo + (hi - lo) * dice.unit();
   if (def.type == ParamType::Int) x = std::clamp(std::round(x), std::ceil(lo), std::floor(hi));
   return x;

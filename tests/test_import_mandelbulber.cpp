@@ -27,7 +27,8 @@ class ImportMandelbulber : public fx::test::FolderCliTest {
                              // lights drawn as sprites, and orbit-trap lights, paint its alpha too
                              "#fake_lights_enabled=0#aux_light_visibility=0#main_light_visibility=0"
                              // Monte Carlo sampling changes no hit, only the time
-                             "#DOF_monte_carlo=0#DOF_MC_global_illumination=0#MC_soft_shadows_enable=0' -o '" +
+                             "#DOF_monte_carlo=0#DOF_MC_global_illumination=0#MC_soft_shadows_enable=0"
+                             "#textured_background=0' -o '" +
                              out.string() + "' '" + kExamples + scene + "' > mb.log 2>&1";
     return std::system(line.c_str()) == 0 && fs::exists(out);
   }
@@ -53,7 +54,8 @@ TEST_F(ImportMandelbulber, ImportedScenesHitWhereMandelbulber2Hits) {
   for (const std::string scene :
        {"mandelbox001.fract", "mandelbox003.fract", "keyframe_anim_mandelbox_boxes.fract",
         "flight_anim_menger sponge_3.fract", "boolean002.fract", "monte carlo DOF 004.fract", "transparent002.fract",
-        "orbittrap005.fract", "mandelbulb001.fract", "quaternion_001.fract", "hybrid001.fract", "boolean001.fract"}) {
+        "orbittrap005.fract", "mandelbulb001.fract", "quaternion_001.fract", "hybrid001.fract", "boolean001.fract",
+        "primitives002.fract"}) {
     SCOPED_TRACE(scene);
     std::string out, err;
     // --still: the scene as Mandelbulber2 renders the file (an animated one's time 0 is its first keyframe).

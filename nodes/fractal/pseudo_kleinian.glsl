@@ -5,7 +5,7 @@
   "output": "sdf",
   "doc": "Pseudo Kleinian (Knighty, Theli-at; Mandelbulber2 formula 103): box fold to +-csize, inversion by max(size_r2 / r2, 1), + offset, until z stops moving; ends with max(rxy - thickness, |rxy z| / |z|) / dr. z up.",
   "params": [
-    {"name": "iterations", "type": "int", "default": 250, "min": 1, "max": 250, "loop": true, "doc": "Most iterations (Mandelbulber2's N); the loop also ends once an iteration leaves z unchanged."},
+    {"name": "iterations", "type": "int", "default": 30, "min": 1, "max": 250, "loop": true, "doc": "Most iterations (an imported scene takes Mandelbulber2's N); the loop also ends once an iteration leaves z unchanged."},
     {"name": "csize", "type": "vec3", "default": [0.7, 0.7, 0.7], "min": 0.0, "max": 8.0, "doc": "Half size of the folding box (Mandelbulber2 Csize)."},
     {"name": "size_r2", "type": "float", "default": 0.5, "min": 0.0001, "max": 8.0, "doc": "Inversion: z *= max(size_r2 / |z|^2, 1) (Mandelbulber2 Size R2)."},
     {"name": "offset", "type": "vec3", "default": [0.0, 0.0, 0.0], "min": -8.0, "max": 8.0, "doc": "Added to z after the inversion (Mandelbulber2 Offset; the Julia seed)."},

@@ -328,6 +328,41 @@ TEST(FractImport, TheBulbsAndSquaringsChainWithTheirConstant) {
   }
 }
 
+// Primitives join the fractal under z_up, each in its own frame: the local point is
+// Rz Ry Rx (p - position) (so the outermost turn undoes x), a box's size is its full extent,
+// "empty" a wall of no thickness, a cylinder stands along z.
+TEST(FractImport, PrimitivesJoinTheFractalInTheirOwnFrames) {
+  const auto r = import_text(
+      "formula_1 8;\nprimitive_box_1_enabled true;\nprimitive_box_1_size 2 4 1;\nprimitive_box_1_position 0 0 -1;\n"
+      "primitive_box_1_rotation 10 20 0;\nprimitive_sphere_2_enabled true;\nprimitive_sphere_2_empty true;\n"
+      "primitive_cylinder_1_enabled true;\nprimitive_cone_1_enabled true;\nprimitive_sphere_3_radius 2;\n");
+  const fx::Graph& g = r.graph;
+  const std::string both = feeds(g, "z_up", "in");
+  ASSERT_EQ(g.find(both)->type, "union");
+  EXPECT_EQ(feeds(g, both, "a"), "fractal");
+  // box_1 (outermost first): translate, rotate about x by -10, rotate about y by -20, the box.
+  std::string box;
+  for (const auto& n : g.nodes)
+    if (n.type == "box") box = n.id;
+  ASSERT_FALSE(box.empty());
+  EXPECT_EQ(vec(g, box, "size"), (std::vector<double>{1, 2, 0.5})) << "half of the full extents";
+  const fx::Link* up = nullptr;
+  for (const auto& l : g.links)
+    if (l.from.node == box) up = &l;
+  ASSERT_NE(up, nullptr);
+  const std::string turn_y = up->to.node;
+  EXPECT_EQ(vec(g, turn_y, "axis"), (std::vector<double>{0, 1, 0}));
+  EXPECT_DOUBLE_EQ(num(g, turn_y, "angle"), -20.0);
+  std::string hollow_in;
+  for (const auto& n : g.nodes)
+    if (n.type == "hollow") hollow_in = feeds(g, n.id, "in");
+  ASSERT_NE(g.find(hollow_in), nullptr);
+  EXPECT_EQ(g.find(hollow_in)->type, "sphere") << "the empty sphere is a shell";
+  EXPECT_NE(std::find(r.report.begin(), r.report.end(), "primitive_cone_1: fxplorer has no cone node; not imported"),
+            r.report.end());
+  EXPECT_TRUE(fx::validate_graph(g, builtin_library()).empty());
+}
+
 // Hostile scenes: every byte of a small scene replaced, dropped or doubled in turn, and random
 // splices. Each either imports to a graph that validates or is refused with an InputError;
 // nothing else is thrown and nothing crashes (the ASan preset runs this too).

@@ -11,6 +11,8 @@
 
 #include "fract_animation.h"
 #include "fract_formulas.h"
+#include "fract_graph_builder.h"
+#include "fract_primitives.h"
 #include "fract_reader.h"
 #include "fx/diagnostics.h"
 
@@ -72,38 +74,6 @@ struct Slot {
   int k = 1;
   int id = 2;
   ImportedFormula formula;
-};
-
-// The graph under construction: nodes get ids from their types, unique in the graph.
-class GraphBuilder {
- public:
-  explicit GraphBuilder(Graph& g) : g_(g) {}
-  std::string add(const std::string& id_hint, const std::string& type, std::map<std::string, Value> params,
-                  std::array<double, 2> at) {
-    std::string id = id_hint;
-    for (int n = 2; taken(id); ++n) id = id_hint + "_" + std::to_string(n);
-    g_.nodes.push_back(Node{id, type, std::move(params), at});
-    return id;
-  }
-  // A formula's node: its params whose values are Mandelbulber2 keys unchanged become the keys'
-  // animation targets.
-  std::string add(const std::string& id_hint, const ImportedNode& node, const std::string& section,
-                  std::array<double, 2> at) {
-    const std::string id = add(id_hint, node.type, node.params, at);
-    for (const auto& [param, key] : node.keys) targets[section + "/" + key] = {id, node.type, param};
-    return id;
-  }
-  void link(const std::string& from, const std::string& to_node, const std::string& to_port) {
-    g_.links.push_back({{from, "out"}, {to_node, to_port}});
-  }
-
-  AnimationTargets targets;
-
- private:
-  bool taken(const std::string& id) const {
-    return std::any_of(g_.nodes.begin(), g_.nodes.end(), [&](const Node& n) { return n.id == id; });
-  }
-  Graph& g_;
 };
 
 // The slot's chain of one iteration, the formula's steps and then Mandelbulber2's + c (or the
@@ -239,6 +209,16 @@ std::string add_placement(GraphBuilder& b, FractReader& r, int k, std::string sd
     else r.note(slot_key("formula_repeat_", k) + ": a repeat on only some axes is not imported");
   }
   return sdf;
+}
+
+// The fractal and the scene's primitives (the water plane, a room's box...), in one field.
+std::string with_primitives(GraphBuilder& b, FractReader& r, const std::string& fractal) {
+  const std::string primitives = add_fract_primitives(b, r);
+  if (primitives.empty()) return fractal;
+  const std::string both = b.add("with_primitives", "union", {}, {220, 300});
+  b.link(fractal, both, "a");
+  b.link(primitives, both, "b");
+  return both;
 }
 
 // limits_enabled: the fractal cut to the box limit_min .. limit_max (in its own axes).
@@ -405,12 +385,12 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library, cons
       y += 110.0;
     }
     b.add("z_up", "z_up", {}, {260, 220});
-    b.link(add_limits(b, r, combined), "z_up", "in");
+    b.link(with_primitives(b, r, add_limits(b, r, combined)), "z_up", "in");
   }
   for (const char* key : {"julia_mode", "julia_c", "repeat_from"}) r.take(kMain, key);
   if (!boolean) {
     b.add("z_up", "z_up", {}, {260, 220});
-    b.link(add_limits(b, r, "fractal"), "z_up", "in");
+    b.link(with_primitives(b, r, add_limits(b, r, "fractal")), "z_up", "in");
   }
 
   // The camera: positions mapped (x, y, z) -> (x, z, y), the roll kept as camera_up.

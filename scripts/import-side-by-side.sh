@@ -14,7 +14,7 @@ shift || true
 scenes=("$@")
 [ ${#scenes[@]} -gt 0 ] || scenes=(mandelbulb001 quaternion_001 hybrid001 boolean001 boolean002 mandelbox001
   "monte carlo DOF 004" "menger sponge_with_orbit_trap_lights" mandelbulb_power_2_001 hypercomplex001
-  benesi_pine_tree_001 "sierpinski 3D 001")
+  primitives002 "sierpinski 3D 001")
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 pairs=()

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
-#include <sstream>
 
 #include "fract_animation.h"
 #include "fract_formulas.h"
@@ -158,8 +157,7 @@ std::string add_fractal(GraphBuilder& b, FractReader& r, const std::vector<Slot>
   const std::string loop = b.add(id, "iterate",
                                  {{"iterations", r.within("iterate", "iterations", iterations, "N")},
                                   {"bailout", r.within("iterate", "bailout", bailout, "bailout")},
-                                  {"estimate", lead.estimate},
-                                  {"de_size", lead.de_size}},
+                                  {"estimate", lead.estimate}},
                                  {120, y});
   if (slots.size() == 1) {
     b.link(add_chain(b, r, slots[0], y), loop, "steps");
@@ -185,30 +183,21 @@ std::string add_fractal(GraphBuilder& b, FractReader& r, const std::vector<Slot>
   return loop;
 }
 
-// A boolean scene's slot where the scene puts it: formula_scale_k times as large, turned by
-// formula_rotation_k (degrees about z, then x, then y), moved to formula_position_k and repeated
-// every formula_repeat_k (0: once) — the space nodes around its fractal, outermost last.
+// A boolean scene's slot where the scene puts it: formula_scale_k times as large, then placed
+// by formula_position_k, _rotation_k and _repeat_k as a primitive is (place_in_scene: the
+// rotation convention measured on primitives; no example shows a slot's rotation in its mask).
 std::string add_placement(GraphBuilder& b, FractReader& r, int k, std::string sdf, double y) {
-  const double scale = r.number(kMain, slot_key("formula_scale_", k), 1.0);
-  const Vec3 rotation = r.vec3(kMain, slot_key("formula_rotation_", k), {0, 0, 0});
-  const Vec3 position = r.vec3(kMain, slot_key("formula_position_", k), {0, 0, 0});
-  const Vec3 repeat = r.vec3(kMain, slot_key("formula_repeat_", k), {0, 0, 0});
-  const auto wrap = [&](const std::string& type, std::map<std::string, Value> params) {
-    const std::string id = b.add(type + "_" + std::to_string(k), type, std::move(params), {160, y + 40});
+  if (const double scale = r.number(kMain, slot_key("formula_scale_", k), 1.0); scale != 1.0 && scale > 0.0) {
+    const std::string id =
+        b.add("scale_" + std::to_string(k), "scale",
+              {{"factor", r.within("scale", "factor", scale, slot_key("formula_scale_", k))}}, {160, y + 40});
     b.link(sdf, id, "in");
     sdf = id;
-  };
-  if (scale != 1.0 && scale > 0.0)
-    wrap("scale", {{"factor", r.within("scale", "factor", scale, slot_key("formula_scale_", k))}});
-  const Vec3 axes[3] = {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}};
-  for (int a = 0; a < 3; ++a)
-    if (rotation[a] != 0.0) wrap("rotate", {{"axis", vec(axes[a])}, {"angle", rotation[a]}});
-  if (position != Vec3{0, 0, 0}) wrap("translate", {{"offset", vec(position)}});
-  if (repeat != Vec3{0, 0, 0}) {
-    if (repeat[0] > 0 && repeat[1] > 0 && repeat[2] > 0) wrap("repeat", {{"period", vec(repeat)}});
-    else r.note(slot_key("formula_repeat_", k) + ": a repeat on only some axes is not imported");
   }
-  return sdf;
+  return place_in_scene(b, "formula_" + std::to_string(k), sdf,
+                        r.vec3(kMain, slot_key("formula_position_", k), {0, 0, 0}),
+                        r.vec3(kMain, slot_key("formula_rotation_", k), {0, 0, 0}),
+                        r.vec3(kMain, slot_key("formula_repeat_", k), {0, 0, 0}), y);
 }
 
 // The fractal and the scene's primitives (the water plane, a room's box...), in one field.

@@ -47,6 +47,27 @@ Vec vec(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 
+std::string place_in_scene(GraphBuilder& b, const std::string& tag, std::string sdf,
+                           const std::array<double, 3>& position, const std::array<double, 3>& rotation,
+                           const std::array<double, 3>& repeat, double y) {
+  const auto wrap = [&](const std::string& hint, const std::string& type, std::map<std::string, Value> params) {
+    const std::string id = b.add(hint, type, std::move(params), {-200, y});
+    b.link(sdf, id, "in");
+    sdf = id;
+  };
+  if (repeat != std::array<double, 3>{0, 0, 0}) {
+    Vec period;
+    for (double c : repeat) period.push_back(c > 0 ? std::clamp(c, 0.001, 1000.0) : 1000.0);
+    wrap(tag + "_repeat", "repeat", {{"period", period}});
+  }
+  // Each rotate node evaluates its input at the inversely turned point: -angle, z innermost.
+  const Vec axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int a = 2; a >= 0; --a)
+    if (rotation[a] != 0.0) wrap(tag + "_turn", "rotate", {{"axis", axes[a]}, {"angle", -rotation[a]}});
+  if (position != std::array<double, 3>{0, 0, 0}) wrap(tag + "_at", "translate", {{"offset", vec(position)}});
+  return sdf;
+}
+
 std::string add_fract_primitives(GraphBuilder& b, FractReader& r) {
   std::string joined;
   double y = 600.0;
@@ -112,19 +133,8 @@ std::string add_fract_primitives(GraphBuilder& b, FractReader& r) {
       r.note("primitive_" + p.kind + "_" + std::to_string(p.n) + ": fxplorer has no " + p.kind + " node; not imported");
       continue;
     }
-    // Repeated in its own frame, every repeat (0: once on that axis).
-    if (const auto repeat = r.vec3(kMain, key("repeat"), {0, 0, 0}); repeat != std::array<double, 3>{0, 0, 0}) {
-      Vec period;
-      for (double c : repeat) period.push_back(c > 0 ? std::clamp(c, 0.001, 1000.0) : 1000.0);
-      wrap(tag + "_repeat", "repeat", {{"period", period}});
-    }
-    // Turned: the local point is Rz Ry Rx (p - position), so x is undone first, each angle negated.
-    const auto rotation = r.vec3(kMain, key("rotation"), {0, 0, 0});
-    const Vec axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    for (int a = 2; a >= 0; --a)
-      if (rotation[a] != 0.0) wrap(tag + "_turn", "rotate", {{"axis", axes[a]}, {"angle", -rotation[a]}});
-    if (const auto at = r.vec3(kMain, key("position"), {0, 0, 0}); at != std::array<double, 3>{0, 0, 0})
-      wrap(tag + "_at", "translate", {{"offset", vec(at)}});
+    sdf = place_in_scene(b, tag, sdf, r.vec3(kMain, key("position"), {0, 0, 0}),
+                         r.vec3(kMain, key("rotation"), {0, 0, 0}), r.vec3(kMain, key("repeat"), {0, 0, 0}), y);
     // "Empty": a wall of no thickness (a room seen from inside, the same shape from outside).
     if (r.flag(kMain, key("empty"), false)) wrap(tag + "_empty", "hollow", {});
     for (const char* look : {"color", "reflection", "material_id"}) r.take(kMain, key(look));
@@ -138,24 +148,9 @@ std::string add_fract_primitives(GraphBuilder& b, FractReader& r) {
     }
     y += 60;
   }
-  if (!joined.empty()) {
-    const auto rotation = r.vec3(kMain, "all_primitives_rotation", {0, 0, 0});
-    const Vec axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    std::string sdf = joined;
-    for (int a = 2; a >= 0; --a)
-      if (rotation[a] != 0.0) {
-        const std::string id =
-            b.add("primitives_turn", "rotate", {{"axis", axes[a]}, {"angle", -rotation[a]}}, {-60, y});
-        b.link(sdf, id, "in");
-        sdf = id;
-      }
-    if (const auto at = r.vec3(kMain, "all_primitives_position", {0, 0, 0}); at != std::array<double, 3>{0, 0, 0}) {
-      const std::string id = b.add("primitives_at", "translate", {{"offset", vec(at)}}, {-40, y});
-      b.link(sdf, id, "in");
-      sdf = id;
-    }
-    joined = sdf;
-  }
+  if (!joined.empty())
+    joined = place_in_scene(b, "primitives", joined, r.vec3(kMain, "all_primitives_position", {0, 0, 0}),
+                            r.vec3(kMain, "all_primitives_rotation", {0, 0, 0}), {0, 0, 0}, y);
   return joined;
 }
 

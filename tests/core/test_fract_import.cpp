@@ -369,8 +369,10 @@ TEST(FractImport, PrimitivesJoinTheFractalInTheirOwnFrames) {
 TEST(FractImport, MutatedScenesImportOrAreRefusedInOneLine) {
   const std::string scene =
       "# version 2.20\n[main_parameters]\ncamera 1,5 -2 0,5;\ntarget 0 0 0;\ncamera_top 0 0 1;\nfov 1;\n"
-      "formula_1 8;\nN 20;\nbackground_color_1 ffff 8000 0;\n[fractal_1]\nmandelbox_scale -1,5;\n"
-      "[description]\n<b>x</b>\n[keyframes]\n0;1\n";
+      "formula_1 8;\nformula_2 10;\nhybrid_fractal_enable true;\nN 20;\nbackground_color_1 ffff 8000 0;\n"
+      "primitive_box_1_enabled true;\nprimitive_box_1_size 1 2 3;\n[fractal_1]\nmandelbox_scale -1,5;\n"
+      "[fractal_2]\nIFS_enabled_5 true;\n[description]\n<b>x</b>\n[keyframes]\nframe;main_camera_x;main_camera_y;"
+      "main_camera_z\n0;1;2;3\n";
   const std::string bytes = std::string("\0;[] ,.-9e#\n\xff", 13);
   std::uint64_t state = 12345;
   const auto next = [&] { return state = state * 6364136223846793005ull + 1442695040888963407ull; };
@@ -378,7 +380,8 @@ TEST(FractImport, MutatedScenesImportOrAreRefusedInOneLine) {
   const auto attempt = [&](const std::string& text) {
     try {
       const auto r = fx::import_fract(fx::parse_fract(text, "m.fract"), builtin_library());
-      EXPECT_TRUE(fx::validate_graph(r.graph, builtin_library()).empty()) << text;
+      const auto problems = fx::validate_graph(r.graph, builtin_library());
+      EXPECT_TRUE(problems.empty()) << text << (problems.empty() ? "" : problems.front().to_string());
       ++imported;
     } catch (const fx::InputError& e) {
       EXPECT_EQ(e.diagnostics().size(), 1u) << text;

@@ -200,6 +200,35 @@ std::string add_placement(GraphBuilder& b, FractReader& r, int k, std::string sd
                         r.vec3(kMain, slot_key("formula_repeat_", k), {0, 0, 0}), y);
 }
 
+// Every value the graph got inside its param's range, whatever the scene said (a Julia constant,
+// a primitive's position, a scale beyond the node's): the graph validates, and each clamp is
+// reported. The builders clamp what they read where they can name the key; this catches the rest.
+void clamp_to_ranges(Graph& g, FractReader& r) {
+  const auto clamp_value = [&](const Node& node, const std::string& name, Value& value) {
+    const NodeDef* def = r.library().find(node.type);
+    const ParamDef* p = def ? def->find_param(name) : nullptr;
+    if (!p || !p->has_range) return;
+    bool clamped = false;
+    const auto clamp = [&](double& v) {
+      const double c = std::clamp(v, p->min, p->max);
+      clamped |= c != v;
+      v = c;
+    };
+    if (auto* number = std::get_if<double>(&value)) clamp(*number);
+    else if (auto* numbers = std::get_if<std::vector<double>>(&value))
+      for (double& v : *numbers) clamp(v);
+    if (clamped)
+      r.note(node.id + "." + name + ": outside " + node.type + "'s range " + fract_show(p->min) + " .. " +
+             fract_show(p->max) + ", so clamped");
+  };
+  for (Node& node : g.nodes)
+    for (auto& [name, value] : node.params) clamp_value(node, name, value);
+  if (g.animation)
+    for (AnimationTrack& track : g.animation->tracks)
+      if (const Node* node = g.find(track.node))
+        for (AnimationKey& key : track.keys) clamp_value(*node, track.param, key.value);
+}
+
 // The fractal and the scene's primitives (the water plane, a room's box...), in one field.
 std::string with_primitives(GraphBuilder& b, FractReader& r, const std::string& fractal) {
   const std::string primitives = add_fract_primitives(b, r);
@@ -466,6 +495,7 @@ FractImport import_fract(const FractFile& file, const NodeLibrary& library, cons
   else if (!file.tables.empty()) r.note("[keyframes] / [frames]: not imported (the still alone was asked for)");
   r.take(kMain, "frames_per_keyframe");
 
+  clamp_to_ranges(g, r);
   out.report = r.notes();
   for (auto& line : r.unread(kMain, "not mapped")) out.report.push_back(std::move(line));
   std::set<std::string> read_sections;
